@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.22)
+project(rotlab VERSION 0.1.0 LANGUAGES C CXX)
+
+# rotlab: a sandbox for 3D rotations. Layers, arrows pointing down only:
+#   app -> ui -> render -> math
+# Every dependency comes from Debian's packages (see README.md).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROTLAB_WERROR "Treat warnings as errors" ON)
+option(ROTLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(ROTLAB_BUILD_TESTS "Build the test suite" ON)
+option(ROTLAB_BUILD_BENCH "Build the benchmarks" ON)
+option(ROTLAB_BUILD_GUI "Build the render/ui layers and the window/capture hosts" ON)
+
+# Warnings for our own targets only (applied per target via rotlab_warnings).
+add_library(rotlab_warnings INTERFACE)
+target_compile_options(rotlab_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<BOOL:${ROTLAB_WERROR}>:-Werror>)
+
+if(ROTLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+
+add_subdirectory(src/math)
+if(ROTLAB_BUILD_GUI)
+  #add_subdirectory(src/render)
+  #add_subdirectory(src/ui)
+endif()
+add_subdirectory(src/app)
+
+if(ROTLAB_BUILD_TESTS)
+  enable_testing()
+  #add_subdirectory(tests)
+endif()
+if(ROTLAB_BUILD_BENCH)
+  #add_subdirectory(bench)
+endif()

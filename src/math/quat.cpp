@@ -1,0 +1,154 @@
+#include "math/quat.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+namespace rotlab {
+
+double norm(const Quat& q) { return std::sqrt(norm2(q)); }
+
+bool isFinite(const Quat& q) {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
+
+Quat inverse(const Quat& q) {
+    const double n2 = norm2(q);
+    if (!isFinite(q) || !(n2 > 0.0) || !std::isfinite(n2)) {
+        throw MathError("quaternion has no inverse (zero or not finite)");
+    }
+    return (1.0 / n2) * conjugate(q);
+}
+
+Quat normalize(const Quat& q) {
+    if (!isFinite(q)) throw MathError("quaternion has a NaN or infinite component");
+    const double n = norm(q);
+    if (!(n > 0.0)) throw MathError("zero quaternion cannot be normalized");
+    if (!std::isfinite(n)) {
+        // |Q|² overflowed: scale down by an exact power of two first.
+        return normalize(std::ldexp(1.0, -600) * q);
+    }
+    return (1.0 / n) * q;
+}
+
+Vec3 rotate(const Quat& q, const Vec3& c) {
+    // [0, c'] = Q [0, c] Q⁻¹; the scalar part of the product is 0 up to rounding.
+    return (q * Quat::pure(c) * inverse(q)).vec();
+}
+
+Mat3 toMat3(const Quat& q) {
+    const double w = q.w, x = q.x, y = q.y, z = q.z;
+    Mat3 m;  // m[column][row]
+    m[0][0] = 1 - 2 * y * y - 2 * z * z;
+    m[1][0] = 2 * x * y - 2 * w * z;
+    m[2][0] = 2 * x * z + 2 * w * y;
+    m[0][1] = 2 * x * y + 2 * w * z;
+    m[1][1] = 1 - 2 * x * x - 2 * z * z;
+    m[2][1] = 2 * y * z - 2 * w * x;
+    m[0][2] = 2 * x * z - 2 * w * y;
+    m[1][2] = 2 * y * z + 2 * w * x;
+    m[2][2] = 1 - 2 * x * x - 2 * y * y;
+    return m;
+}
+
+Mat4 toMat4(const Quat& q) { return Mat4(toMat3(q)); }
+
+Vec3 rotateByMatrix(const Quat& unitQ, const Vec3& c) { return toMat3(unitQ) * c; }
+
+Quat fromMat3(const Mat3& m) {
+    auto at = [&](int row, int col) { return m[col][row]; };
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            if (!std::isfinite(at(r, c))) throw MathError("matrix has a NaN or infinite entry");
+    const Mat3 mtm = glm::transpose(m) * m;
+    double worst = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            worst = std::max(worst, std::abs(mtm[c][r] - (r == c ? 1.0 : 0.0)));
+    const double det = glm::determinant(m);
+    if (worst > kRotationMatrixTolerance || std::abs(det - 1.0) > kRotationMatrixTolerance) {
+        char msg[160];
+        std::snprintf(msg, sizeof msg,
+                      "matrix is not a rotation: max |MtM - I| = %.3g, det = %.6g (tolerance %.0e)",
+                      worst, det, kRotationMatrixTolerance);
+        throw MathError(msg);
+    }
+    // Shepperd: divide by the largest of 4w², 4x², 4y², 4z² so nothing cancels badly; this
+    // covers every trace, including θ = π where w = 0.
+    const double m00 = at(0, 0), m11 = at(1, 1), m22 = at(2, 2);
+    const double trace = m00 + m11 + m22;
+    Quat q;
+    if (trace >= m00 && trace >= m11 && trace >= m22) {
+        const double w4 = 2.0 * std::sqrt(1.0 + trace);  // 4w
+        q = {0.25 * w4, (at(2, 1) - at(1, 2)) / w4, (at(0, 2) - at(2, 0)) / w4,
+             (at(1, 0) - at(0, 1)) / w4};
+    } else if (m00 >= m11 && m00 >= m22) {
+        const double x4 = 2.0 * std::sqrt(1.0 + m00 - m11 - m22);  // 4x
+        q = {(at(2, 1) - at(1, 2)) / x4, 0.25 * x4, (at(0, 1) + at(1, 0)) / x4,
+             (at(0, 2) + at(2, 0)) / x4};
+    } else if (m11 >= m22) {
+        const double y4 = 2.0 * std::sqrt(1.0 - m00 + m11 - m22);  // 4y
+        q = {(at(0, 2) - at(2, 0)) / y4, (at(0, 1) + at(1, 0)) / y4, 0.25 * y4,
+             (at(1, 2) + at(2, 1)) / y4};
+    } else {
+        const double z4 = 2.0 * std::sqrt(1.0 - m00 - m11 + m22);  // 4z
+        q = {(at(1, 0) - at(0, 1)) / z4, (at(0, 2) + at(2, 0)) / z4, (at(1, 2) + at(2, 1)) / z4,
+             0.25 * z4};
+    }
+    return shortWayRepresentative(normalize(q));
+}
+
+Quat fromAxisAngle(const Vec3& axis, double angle) {
+    if (!std::isfinite(axis.x) || !std::isfinite(axis.y) || !std::isfinite(axis.z))
+        throw MathError("axis has a NaN or infinite component");
+    if (!std::isfinite(angle)) throw MathError("angle is NaN or infinite");
+    const double len = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
+    if (!(len > 0.0)) throw MathError("axis is the zero vector");
+    const double s = std::sin(0.5 * angle) / len;
+    return {std::cos(0.5 * angle), s * axis.x, s * axis.y, s * axis.z};
+}
+
+AxisAngle toAxisAngle(const Quat& unitQ) {
+    const Quat q = shortWayRepresentative(unitQ);
+    const double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);  // sin(θ/2)
+    if (s == 0.0) return {Vec3{1.0, 0.0, 0.0}, 0.0, false};        // identity: no axis
+    return {q.vec() / s, 2.0 * std::atan2(s, q.w), true};
+}
+
+Quat fromTwoVectors(const Vec3& u, const Vec3& v) {
+    const auto finite = [](const Vec3& a) {
+        return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+    };
+    if (!finite(u) || !finite(v)) throw MathError("vector has a NaN or infinite component");
+    const double lu = glm::length(u), lv = glm::length(v);
+    if (!(lu > 0.0) || !(lv > 0.0)) throw MathError("vector is the zero vector");
+    const Vec3 a = u / lu, b = v / lv;
+    const Vec3 c = glm::cross(a, b);
+    const double d = glm::dot(a, b);
+    // [1 + a·b, a×b] is the shortest rotation's quaternion up to scale. It stays accurate
+    // while a×b carries a direction; for opposite vectors (|a×b| at rounding level) it is
+    // 0/0, so take the half turn about an axis perpendicular to a (each one is shortest).
+    if (d < 0.0 && glm::length(c) < 1e-14) {
+        const Vec3 absA = glm::abs(a);
+        const Vec3 other = (absA.x <= absA.y && absA.x <= absA.z) ? Vec3{1, 0, 0}
+                           : (absA.y <= absA.z)                    ? Vec3{0, 1, 0}
+                                                                   : Vec3{0, 0, 1};
+        return Quat::pure(glm::normalize(glm::cross(a, other)));
+    }
+    return normalize(Quat::fromScalarVector(1.0 + d, c));
+}
+
+double angleBetween(const Quat& unitA, const Quat& unitB) {
+    const Quat r = conjugate(unitA) * unitB;  // a⁻¹ b
+    return 2.0 * std::atan2(std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z), std::abs(r.w));
+}
+
+std::string toString(const Quat& q) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "[%.6f, %.6f, %.6f, %.6f]", q.w, q.x, q.y, q.z);
+    return buf;
+}
+
+}  // namespace rotlab
