@@ -1,1 +1,25 @@
-# placeholder until the app layer lands
+# The app layer: the entry point, the calculator, the state file and the two hosts.
+
+# --- no GL: calculator, argument parsing, state file (owned by the calc work) ---
+find_package(nlohmann_json REQUIRED)
+add_library(rotlab_app_core STATIC
+  cli_args.cpp
+  calc.cpp
+  state_file.cpp)
+target_link_libraries(rotlab_app_core
+  PUBLIC rotlab_math nlohmann_json::nlohmann_json
+  PRIVATE rotlab_warnings)
+
+# --- GL hosts: capture/OSMesa (capture work), window/GLFW (window work) ---
+if(ROTLAB_BUILD_GUI)
+  include(hosts.cmake)
+endif()
+
+add_executable(rotlab main.cpp)
+target_link_libraries(rotlab PRIVATE rotlab_app_core rotlab_warnings)
+if(ROTLAB_BUILD_GUI)
+  target_link_libraries(rotlab PRIVATE rotlab_hosts)
+  target_compile_definitions(rotlab PRIVATE ROTLAB_HAS_GUI)
+endif()
+# The binary lands at build/rotlab.
+set_target_properties(rotlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

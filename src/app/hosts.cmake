@@ -1,0 +1,6 @@
+# rotlab_hosts: the OSMesa capture host (capture work: capture.cpp, host_osmesa.cpp) and the
+# GLFW window host (window work: window.cpp, host_glfw.cpp). Each work edits its own lines.
+add_library(rotlab_hosts STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/capture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/window.cpp)
+target_link_libraries(rotlab_hosts PUBLIC rotlab_ui rotlab_app_core PRIVATE rotlab_warnings)

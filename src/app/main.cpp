@@ -1,0 +1,58 @@
+// rotlab: the entry point. Chooses the host and hands over:
+//   rotlab [--state FILE] [--state-out FILE] [...]   the window (app/window.h)
+//   rotlab capture ...                               headless capture (app/capture.h)
+//   rotlab calc ...                                  the calculator (app/calc.h)
+// Every failure a user can cause ends here as one line on stderr and a non-zero exit.
+#include "app/calc.h"
+#include "app/cli_args.h"
+#include "math/quat.h"
+#ifdef ROTLAB_HAS_GUI
+#include "app/capture.h"
+#include "app/window.h"
+#endif
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: rotlab [--state FILE] [--state-out FILE] [--frames N --screenshot OUT.png]\n"
+    "       rotlab capture -o OUT.png [options]   (rotlab capture --help)\n"
+    "       rotlab calc SUBCOMMAND ...            (rotlab calc --help)\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    try {
+        if (!args.empty() && args[0] == "calc") {
+            return rotlab::app::runCalc({args.begin() + 1, args.end()});
+        }
+        if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+#ifdef ROTLAB_HAS_GUI
+        if (!args.empty() && args[0] == "capture") {
+            return rotlab::app::runCapture({args.begin() + 1, args.end()});
+        }
+        return rotlab::app::runWindow(args);
+#else
+        std::fputs("rotlab: built without the window and capture (ROTLAB_BUILD_GUI=OFF)\n", stderr);
+        return 1;
+#endif
+    } catch (const rotlab::app::UsageError& e) {
+        std::fprintf(stderr, "rotlab: %s\n", e.what());
+        return 2;
+    } catch (const rotlab::MathError& e) {
+        std::fprintf(stderr, "rotlab: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rotlab: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,13 @@
+// rotlab (no subcommand): the GLFW window host (the window work owns the implementation).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rotlab::app {
+
+// Runs the window with ARGS (--state, --state-out, --frames, --screenshot, ...); returns the
+// exit code. No display: one line suggesting `rotlab capture`, exit 1.
+int runWindow(const std::vector<std::string>& args);
+
+}  // namespace rotlab::app

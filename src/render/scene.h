@@ -1,0 +1,54 @@
+// SceneRenderer: draws one pane's 3D scene (CONTRACT between render/ and ui/; render/ owns
+// the implementation). GL only: no GLFW, no ImGui. Needs a current GL 3.3 core context whose
+// functions were loaded with loadGl().
+#pragma once
+
+#include "math/quat.h"
+
+#include <glm/vec4.hpp>
+#include <memory>
+#include <vector>
+
+namespace rotlab::render {
+
+// A GL viewport in framebuffer pixels, origin bottom-left (glViewport's convention).
+struct PixelRect {
+    int x = 0, y = 0, width = 1, height = 1;
+};
+
+// Everything one pane shows, in world coordinates.
+struct PaneScene {
+    PixelRect viewport;             // where in the framebuffer (also the scissor)
+    Mat4 view{1.0};                 // world → eye (the inverse of the eye's Rbt matrix)
+    Mat4 projection{1.0};           // eye → clip
+    Mat4 object{1.0};               // the interpolated object (may be a non-rotation: matrix lerp)
+    Mat4 ghostA{1.0}, ghostB{1.0};  // key A and key B, drawn faint
+    std::vector<Vec3> trail;        // a polyline (the tip of one axis for α ∈ [0, 1])
+    Vec3 trailCurrent{0.0};         // the current point on it, marked
+    glm::vec4 trailColor{1.0f, 0.85f, 0.2f, 1.0f};
+    glm::vec4 clearColor{0.11f, 0.12f, 0.14f, 1.0f};
+    bool drawGrid = true;
+    bool drawGhosts = true;
+};
+
+class SceneRenderer {
+public:
+    // Compiles the programs (shaders/*.vert, *.frag, embedded at build time) and uploads the
+    // meshes: a cube with six distinctly coloured faces, an axis triad, a ground grid.
+    // Throws std::runtime_error with the GL info log on failure.
+    SceneRenderer();
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+    // Clears the pane's viewport and draws grid, ghosts, object with triad, trail.
+    // Leaves GL state as Dear ImGui's backend expects it to find it (no depth test,
+    // scissor off, viewport = whole framebuffer restored by the caller).
+    void drawPane(const PaneScene& pane);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rotlab::render

@@ -1,0 +1,67 @@
+// AppState: everything the sandbox is, in one plain struct. A frame is a function of this
+// state and the input (ui/frame.h); the window and headless capture share it, and the state
+// file (app/state_file.h) is its JSON form.
+#pragma once
+
+#include "math/arcball.h"
+#include "math/euler.h"
+#include "math/power.h"
+#include "math/rbt.h"
+
+#include <optional>
+
+namespace rotlab::ui {
+
+// What a left-drag rotates.
+enum class DragTarget { KeyA, KeyB, Eye };
+// Which auxiliary frame the arcball uses for an object (the notes' frames):
+//   ObjectEye: sphere on the object, A = T(O) R(E)     ("object-eye")
+//   WorldEye:  sphere at the world origin, A = R(E)     ("world-eye")
+// Moving the eye always uses the swapped order (ArcballMode::Eye).
+enum class ArcballFrame { ObjectEye, WorldEye };
+// The three panes, left to right.
+enum class PaneKind { MatrixLerp, EulerLerp, QuatPower };
+
+// The last completed (or in-progress) drag, in eye coordinates: v0, v1 and [v0·v1, v0×v1]
+// (or [v0·v1, v1×v0] for the eye).
+struct LastDrag {
+    Vec3 v0{0.0, 0.0, 1.0};
+    Vec3 v1{0.0, 0.0, 1.0};
+    Quat quat = Quat::identity();
+};
+
+// α playback: α advances by speed·dt while playing; at 1 it loops to 0, ping-pongs, or stops.
+struct Playback {
+    bool playing = false;
+    double speed = 0.25;  // α per second
+    bool loop = true;
+    bool pingPong = false;
+    int direction = +1;  // ping-pong's current direction
+};
+
+// A drag in progress: which pane it started in, the arcball, and the target's Rbt at press.
+struct ActiveDrag {
+    PaneKind pane = PaneKind::QuatPower;
+    ArcballDrag arcball;
+    Rbt targetAtPress;
+};
+
+struct AppState {
+    // Key A and key B: the two frames interpolated between. Translations are shared by the
+    // panes (each pane draws its object at the origin of its own viewport's scene).
+    Rbt keyA = Rbt::identity();
+    Rbt keyB = Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 2.5));
+    // The eye (sky camera) frame, world coordinates; it looks down its own −z.
+    Rbt eye = Rbt{{0.0, 0.25, 6.0}, Quat::identity()};
+    double alpha = 0.5;
+    DragTarget target = DragTarget::KeyB;
+    ArcballFrame frame = ArcballFrame::ObjectEye;
+    PowerPath path = PowerPath::Short;  // the quaternion pane's way round
+    EulerOrder eulerOrder = EulerOrder::XYZ;
+    std::optional<LastDrag> lastDrag;
+    std::optional<ActiveDrag> drag;
+    Playback playback;
+    float fontSize = 18.0f;  // pixels; the projector setting raises it
+};
+
+}  // namespace rotlab::ui

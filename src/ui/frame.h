@@ -1,0 +1,55 @@
+// One frame of rotlab: state × input → state, pixels (CONTRACT between ui/ and the hosts in
+// app/; ui/ owns the implementation). The window host and the headless capture host both
+// call exactly this; only how they fill FrameInput and where the pixels go differ.
+#pragma once
+
+#include "ui/app_state.h"
+
+#include <memory>
+#include <vector>
+
+namespace rotlab::ui {
+
+// A mouse event for the arcball, in window pixels (origin top-left, y down).
+struct MouseEvent {
+    enum class Kind { Press, Move, Release };
+    Kind kind = Kind::Move;
+    int button = 0;  // 0 left, 1 right, 2 middle
+    Vec2 position{0.0};
+};
+
+struct FrameInput {
+    double dtSeconds = 1.0 / 60.0;
+    Vec2 windowSize{1600.0, 900.0};  // logical pixels: the mouse's coordinates
+    int framebufferWidth = 1600;     // physical pixels (HiDPI: may exceed windowSize)
+    int framebufferHeight = 900;
+    // Arcball events, in order. The host passes only those not taken by a Dear ImGui widget.
+    std::vector<MouseEvent> mouse;
+    double scrollY = 0.0;  // wheel clicks over a pane this frame (zooms the eye)
+};
+
+// Advance the state by the input without drawing anything: playback of α, arcball drags
+// (press in a pane begins one, moves rotate the target, release ends it), scroll zoom.
+// Pure: no GL, no ImGui; the tests and the capture's replay use it directly.
+void applyInput(AppState& state, const FrameInput& input);
+
+// The drawing half. Needs a current GL context loaded with render::loadGl and a current
+// Dear ImGui context whose platform side (display size, mouse, keys, time) the host has
+// filled for this frame; the constructor initializes the ImGui OpenGL3 backend.
+class Frame {
+public:
+    Frame();
+    ~Frame();
+    Frame(const Frame&) = delete;
+    Frame& operator=(const Frame&) = delete;
+
+    // applyInput, then ImGui::NewFrame, the three panes and the panels, ImGui::Render, and
+    // the GL draw into the default framebuffer of the current context.
+    void run(AppState& state, const FrameInput& input);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rotlab::ui

@@ -1,0 +1,1 @@
+# tests/math: owned by the math work

@@ -1,0 +1,1 @@
+# tests/ui: owned by the ui work
