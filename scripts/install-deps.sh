@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package rotlab needs to build, run and test. Run as root.
+set -euo pipefail
+packages=(
+  # toolchain
+  build-essential cmake pkg-config
+  # libraries
+  libglm-dev libimgui-dev libglfw3-dev libosmesa6-dev libpng-dev nlohmann-json3-dev
+  python3 python3-glad fonts-dejavu-core
+  # tests and benchmarks
+  libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath
+  xvfb xauth xdotool imagemagick
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
