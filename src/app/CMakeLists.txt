@@ -5,6 +5,8 @@ find_package(nlohmann_json REQUIRED)
 add_library(rotlab_app_core STATIC
   cli_args.cpp
   calc.cpp
+  calc_cli.cpp
+  calc_output.cpp
   state_file.cpp)
 target_link_libraries(rotlab_app_core
   PUBLIC rotlab_math nlohmann_json::nlohmann_json

@@ -1,6 +1,314 @@
-// placeholder: being written
+// rotlab calc: one table row per subcommand (calc_cli.h reads the arguments, calc_output.h
+// prints the answer); each row's function is a few calls into the math core.
 #include "app/calc.h"
+
+#include "app/calc_cli.h"
+#include "app/calc_output.h"
 #include "app/cli_args.h"
+#include "math/arcball.h"
+#include "math/euler.h"
+#include "math/interpolation.h"
+#include "math/power.h"
+#include "math/quat.h"
+#include "math/rbt.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+
 namespace rotlab::app {
-int runCalc(const std::vector<std::string>&) { throw UsageError("calc: not built yet"); }
+namespace {
+
+using calc::CalcResult;
+using calc::Inputs;
+using calc::Option;
+using calc::Positional;
+using calc::Subcommand;
+using calc::ValueKind;
+
+CalcResult quatResult(const Quat& q) {
+    CalcResult r;
+    r.quat = q;
+    return r;
+}
+
+CalcResult rbtResult(const Rbt& m) {
+    CalcResult r;
+    r.translation = m.t;
+    r.quat = m.r;
+    return r;
+}
+
+// The interpolation subcommands share QA QB ALPHA.
+const std::vector<Positional> kTwoKeysAndAlpha = {
+    {"QA", ValueKind::UnitQuat, "key A (normalized first)"},
+    {"QB", ValueKind::UnitQuat, "key B (normalized first)"},
+    {"ALPHA", ValueKind::Number, "the fraction of the way from A to B (any real number)"},
+};
+const Option kPathDirect = {"--path", ValueKind::PowerPath, "direct",
+                            "direct: power Q as given; short: the antipode with w >= 0; long: w <= 0"};
+const Option kPathShort = {"--path", ValueKind::PowerPath, "short",
+                           "which way round: the transition b a^-1 as given, with w >= 0, or w <= 0"};
+const Option kOrder = {"--order", ValueKind::EulerOrder, "XYZ",
+                       "intrinsic order: XYZ means R = Rx(a1) Ry(a2) Rz(a3)"};
+
+const std::vector<Subcommand> kSubcommands = {
+    {"mul", "Q1 Q2 = [w1 w2 - v1.v2, w1 v2 + w2 v1 + v1 x v2] (represents R1 R2)",
+     {{"Q1", ValueKind::Quat, "the left factor, as given"},
+      {"Q2", ValueKind::Quat, "the right factor, as given"}},
+     {}, {"quat"}, "  quat: the product Q1 Q2 (unit when both factors are)",
+     [](const Inputs& in) { return quatResult(in.get<Quat>("Q1") * in.get<Quat>("Q2")); }},
+
+    {"inv", "Q^-1 = [w, -v] / |Q|^2 (the notes' negation of x, y, z for a unit Q)",
+     {{"Q", ValueKind::Quat, "the quaternion, as given"}},
+     {}, {"quat"}, "  quat: the inverse Q^-1",
+     [](const Inputs& in) { return quatResult(inverse(in.get<Quat>("Q"))); }},
+
+    {"normalize", "Q / |Q|",
+     {{"Q", ValueKind::Quat, "the quaternion, not zero"}},
+     {}, {"quat"}, "  quat: the unit quaternion Q / |Q|",
+     [](const Inputs& in) { return quatResult(normalize(in.get<Quat>("Q"))); }},
+
+    {"pow", "Q^alpha = [cos(alpha theta/2), a sin(alpha theta/2)], theta/2 = atan2(|v|, w)",
+     {{"Q", ValueKind::UnitQuat, "the rotation (normalized first)"},
+      {"ALPHA", ValueKind::Number, "the power (any real number)"}},
+     {kPathDirect}, {"quat"}, "  quat: Q^alpha along the chosen path",
+     [](const Inputs& in) {
+         return quatResult(pow(in.get<Quat>("Q"), in.get<double>("ALPHA"),
+                               in.get<PowerPath>("--path")));
+     }},
+
+    {"slerp", "slerp(a, b, alpha) = (b a^-1)^alpha a",
+     kTwoKeysAndAlpha, {kPathShort}, {"quat"}, "  quat: the rotation alpha of the way from A to B",
+     [](const Inputs& in) {
+         return quatResult(slerp(in.get<Quat>("QA"), in.get<Quat>("QB"), in.get<double>("ALPHA"),
+                                 in.get<PowerPath>("--path")));
+     }},
+
+    {"nlerp", "nlerp(a, b, alpha) = normalize((1 - alpha) a + alpha b'), b' = +-b by the path",
+     kTwoKeysAndAlpha, {kPathShort}, {"quat"},
+     "  quat: the normalized blend (not constant speed; for comparison with slerp)",
+     [](const Inputs& in) {
+         return quatResult(nlerp(in.get<Quat>("QA"), in.get<Quat>("QB"), in.get<double>("ALPHA"),
+                                 in.get<PowerPath>("--path")));
+     }},
+
+    {"lerp-matrix", "M(alpha) = (1 - alpha) R(A) + alpha R(B), entrywise: NOT a rotation in general",
+     kTwoKeysAndAlpha, {}, {"matrix", "det", "orthogonality_error"},
+     "  matrix: M(alpha), rows; det: det M (1 for a rotation);\n"
+     "  orthogonality_error: |MtM - I|_F (0 for a rotation); the text says \"not a rotation\"\n"
+     "  when M is not one within 1e-6",
+     [](const Inputs& in) {
+         const MatrixLerp lerp =
+             lerpMatrix(in.get<Quat>("QA"), in.get<Quat>("QB"), in.get<double>("ALPHA"));
+         CalcResult r;
+         r.matrix = lerp.m;
+         r.det = lerp.det;
+         r.orthogonalityError = lerp.orthogonalityError;
+         r.notes.push_back(lerp.isRotation() ? "a rotation (within 1e-6)"
+                                             : "not a rotation (det != 1 or MtM != I beyond 1e-6)");
+         return r;
+     }},
+
+    {"lerp-euler", "e(alpha) = (1 - alpha) euler(A) + alpha euler(B), recomposed in the order",
+     kTwoKeysAndAlpha, {kOrder}, {"quat", "euler", "order"},
+     "  quat: the recomposed rotation; euler: the lerped angles [a1, a2, a3]; order: the order",
+     [](const Inputs& in) {
+         const EulerLerp lerp = lerpEuler(in.get<Quat>("QA"), in.get<Quat>("QB"),
+                                          in.get<double>("ALPHA"), in.get<EulerOrder>("--order"));
+         CalcResult r;
+         r.quat = lerp.q;
+         r.euler = lerp.angles;
+         r.order = lerp.a.order;
+         return r;
+     }},
+
+    {"rotate", "[0, c'] = Q [0, c] Q^-1",
+     {{"Q", ValueKind::UnitQuat, "the rotation (normalized first)"},
+      {"V", ValueKind::Vec3, "the coordinate vector c"}},
+     {}, {"vector"}, "  vector: c', the rotated vector (the text also shows R(Q) c, which agrees)",
+     [](const Inputs& in) {
+         const Quat& q = in.get<Quat>("Q");
+         const Vec3& c = in.get<Vec3>("V");
+         CalcResult r;
+         r.vector = rotate(q, c);
+         const Vec3 byMatrix = rotateByMatrix(q, c);
+         r.notes.push_back("by the matrix, R(Q) c = " +
+                           calc::formatList({byMatrix.x, byMatrix.y, byMatrix.z}));
+         return r;
+     }},
+
+    {"to-matrix", "R(Q), the notes' matrix of [w, x, y, z]",
+     {{"Q", ValueKind::UnitQuat, "the rotation (normalized first)"}},
+     {}, {"matrix"}, "  matrix: the 3x3 rotation matrix, rows",
+     [](const Inputs& in) {
+         CalcResult r;
+         r.matrix = toMat3(in.get<Quat>("Q"));
+         return r;
+     }},
+
+    {"from-matrix", "the unit quaternion (w >= 0) of a rotation matrix (Shepperd's method)",
+     {{"M", ValueKind::RotationMatrix, "9 numbers, row-major; a rotation within 1e-6"}},
+     {}, {"quat"}, "  quat: the rotation's quaternion, the antipode with w >= 0",
+     [](const Inputs& in) { return quatResult(in.get<Quat>("M")); }},
+
+    {"to-axis-angle", "theta in [0, 180 deg] and axis a of Q (the antipode with w >= 0)",
+     {{"Q", ValueKind::UnitQuat, "the rotation (normalized first)"}},
+     {}, {"axis", "angle"}, "  axis: the unit axis, or null for the identity (theta = 0 has no axis);\n"
+                           "  angle: theta",
+     [](const Inputs& in) {
+         const AxisAngle aa = toAxisAngle(in.get<Quat>("Q"));
+         CalcResult r;
+         r.axis = aa.hasAxis ? std::optional<Vec3>(aa.axis) : std::nullopt;
+         r.angle = aa.angle;
+         return r;
+     }},
+
+    {"from-axis-angle", "[cos(theta/2), a sin(theta/2)], a = axis / |axis|",
+     {{"AX,AY,AZ,ANGLE", ValueKind::AxisAngle, "the axis (not zero, need not be unit) and theta"}},
+     {}, {"quat"}, "  quat: the rotation",
+     [](const Inputs& in) { return quatResult(in.get<Quat>("AX,AY,AZ,ANGLE")); }},
+
+    {"to-euler", "the intrinsic angles: Q = Q_first(a1) Q_second(a2) Q_third(a3)",
+     {{"Q", ValueKind::UnitQuat, "the rotation (normalized first)"}},
+     {kOrder}, {"euler", "order", "gimbal_lock"},
+     "  euler: [a1, a2, a3], a1 and a3 in (-180, 180], a2 in [-90, 90] degrees; order;\n"
+     "  gimbal_lock: true when a2 = +-90 deg, then a3 = 0 and a1 carries the combined turn",
+     [](const Inputs& in) {
+         const EulerAngles e = toEuler(in.get<Quat>("Q"), in.get<EulerOrder>("--order"));
+         CalcResult r;
+         r.euler = e.angles;
+         r.order = e.order;
+         r.gimbalLock = e.gimbalLock;
+         return r;
+     }},
+
+    {"from-euler", "Q = Q_first(a1) Q_second(a2) Q_third(a3) (a1 about the order's first axis)",
+     {{"A1,A2,A3", ValueKind::EulerAngles, "the three angles"}},
+     {kOrder}, {"quat", "order"}, "  quat: the rotation; order: the order used",
+     [](const Inputs& in) {
+         CalcResult r;
+         r.quat = fromEuler(in.get<Vec3>("A1,A2,A3"), in.get<EulerOrder>("--order"));
+         r.order = in.get<EulerOrder>("--order");
+         return r;
+     }},
+
+    {"from-two-vectors", "the shortest rotation taking direction U to direction V",
+     {{"U", ValueKind::NonZeroVec3, "the start direction (not zero)"},
+      {"V", ValueKind::NonZeroVec3, "the end direction (not zero)"}},
+     {}, {"quat"}, "  quat: the rotation (opposite vectors: a half turn about an axis perpendicular to U)",
+     [](const Inputs& in) { return quatResult(fromTwoVectors(in.get<Vec3>("U"), in.get<Vec3>("V"))); }},
+
+    {"angle-between", "the rotation angle of a^-1 b, in [0, 180 deg]",
+     {{"QA", ValueKind::UnitQuat, "rotation A (normalized first)"},
+      {"QB", ValueKind::UnitQuat, "rotation B (normalized first)"}},
+     {}, {"angle"}, "  angle: 2 atan2(|v(a^-1 b)|, |w(a^-1 b)|)",
+     [](const Inputs& in) {
+         CalcResult r;
+         r.angle = angleBetween(in.get<Quat>("QA"), in.get<Quat>("QB"));
+         return r;
+     }},
+
+    {"rbt-compose", "(t1, r1)(t2, r2) = (t1 + r1 t2, r1 r2)",
+     {{"T1", ValueKind::Vec3, "translation of the left RBT"},
+      {"Q1", ValueKind::UnitQuat, "rotation of the left RBT (normalized first)"},
+      {"T2", ValueKind::Vec3, "translation of the right RBT"},
+      {"Q2", ValueKind::UnitQuat, "rotation of the right RBT (normalized first)"}},
+     {}, {"translation", "quat"}, "  translation: t1 + r1 t2; quat: r1 r2",
+     [](const Inputs& in) {
+         return rbtResult(Rbt{in.get<Vec3>("T1"), in.get<Quat>("Q1")} *
+                          Rbt{in.get<Vec3>("T2"), in.get<Quat>("Q2")});
+     }},
+
+    {"rbt-inv", "(t, r)^-1 = (-(r^-1 t), r^-1)",
+     {{"T", ValueKind::Vec3, "the translation"},
+      {"Q", ValueKind::UnitQuat, "the rotation (normalized first)"}},
+     {}, {"translation", "quat"}, "  translation: -(r^-1 t); quat: r^-1",
+     [](const Inputs& in) { return rbtResult(inverse(Rbt{in.get<Vec3>("T"), in.get<Quat>("Q")})); }},
+
+    {"arcball", "a drag from pixel v0 to v1 on the sphere's screen circle: [v0.v1, v0 x v1]",
+     {},
+     {{"--center", ValueKind::Pixel, "", "the circle's centre in window pixels (y down)"},
+      {"--radius", ValueKind::PositiveNumber, "", "the circle's radius in pixels"},
+      {"--from", ValueKind::Pixel, "", "the press pixel"},
+      {"--to", ValueKind::Pixel, "", "the release pixel"},
+      {"--eye", ValueKind::Switch, "", "moving the eye: the swapped order [v0.v1, v1 x v0]"}},
+     {"quat", "angle", "v0", "v1"},
+     "  v0, v1: the pixels lifted onto the hemisphere, eye coordinates (x right, y up, z to\n"
+     "  the viewer; outside the circle: the rim); quat: [v0.v1, v0 x v1] (object) or\n"
+     "  [v0.v1, v1 x v0] (--eye); angle: theta = 2 phi, cos phi = v0.v1",
+     [](const Inputs& in) {
+         const bool eye = in.get<bool>("--eye");
+         ArcballDrag drag({in.get<Vec2>("--center"), in.get<double>("--radius")},
+                          eye ? ArcballMode::Eye : ArcballMode::Object);
+         drag.begin(in.get<Vec2>("--from"));
+         drag.drag(in.get<Vec2>("--to"));
+         const Vec3 &v0 = drag.v0(), &v1 = drag.v1();
+         const double phi = std::atan2(glm::length(glm::cross(v0, v1)), glm::dot(v0, v1));
+         CalcResult r;
+         r.quat = drag.rotation();
+         r.angle = 2.0 * phi;  // θ = 2φ: the arc asks for twice its own angle
+         r.v0 = v0;
+         r.v1 = v1;
+         // The notes write the quaternion as a product of pure quaternions; literally that
+         // product is the antipode (the same rotation), and we say so.
+         const Quat literal = eye ? Quat::pure(v0) * Quat::pure(v1) : Quat::pure(v1) * Quat::pure(v0);
+         r.notes.push_back(std::string(eye ? "[0,v0][0,v1]" : "[0,v1][0,v0]") + " = " +
+                           calc::formatList({literal.w, literal.x, literal.y, literal.z}) +
+                           " is the antipode -quat: the same rotation (the notes' \"=\" holds up to sign)");
+         r.notes.push_back("angle: theta = 2 phi, phi the arc from v0 to v1 (cos phi = v0.v1)");
+         return r;
+     }},
+};
+
+const Subcommand* findSubcommand(std::string_view name) {
+    for (const Subcommand& s : kSubcommands)
+        if (s.name == name) return &s;
+    return nullptr;
+}
+
+}  // namespace
+
+int runCalc(const std::vector<std::string>& args) {
+    // Global switches may come before the subcommand (rotlab calc --json mul ...): move them
+    // after it so one parser reads them.
+    std::vector<std::string> leading;
+    std::size_t first = 0;
+    while (first < args.size() && calc::isGlobalSwitch(args[first])) leading.push_back(args[first++]);
+    const bool wantsHelp = std::any_of(leading.begin(), leading.end(),
+                                       [](const std::string& a) { return a == "--help" || a == "-h"; });
+    if (first == args.size()) {
+        if (!wantsHelp) throw UsageError("calc: missing subcommand (rotlab calc --help lists them)");
+        std::fputs(calc::overviewHelp(kSubcommands).c_str(), stdout);
+        return 0;
+    }
+    const Subcommand* sub = findSubcommand(args[first]);
+    if (sub == nullptr) {
+        throw UsageError("calc: unknown subcommand " + quotedForMessage(args[first]) +
+                         " (rotlab calc --help lists them)");
+    }
+    std::vector<std::string> rest(args.begin() + static_cast<std::ptrdiff_t>(first) + 1, args.end());
+    rest.insert(rest.end(), leading.begin(), leading.end());
+
+    const std::string context = "calc " + std::string(sub->name) + ": ";
+    try {
+        const calc::Request request = calc::parseRequest(*sub, rest);
+        if (request.help) {
+            std::fputs(calc::helpText(*sub).c_str(), stdout);
+            return 0;
+        }
+        const CalcResult result = sub->run(request.inputs);
+        const std::string text = request.format == calc::OutputFormat::Json
+                                     ? calc::formatJson(result, request.unit)
+                                     : calc::formatText(result, request.unit);
+        std::fputs(text.c_str(), stdout);
+        return 0;
+    } catch (const UsageError& e) {
+        throw UsageError(context + e.what());
+    } catch (const MathError& e) {
+        throw UsageError(context + e.what());
+    }
+}
+
 }  // namespace rotlab::app

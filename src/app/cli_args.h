@@ -19,6 +19,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// 'text' in single quotes, control characters shown as '?': user input inside a one-line
+// error message stays one line.
+std::string quotedForMessage(std::string_view text);
+
 // "1.5,-2,3e-3" → exactly `count` finite numbers. `name` is the argument's name for errors,
 // e.g. parseNumbers("Q1", text, 4) → UsageError("Q1: expected 4 comma-separated numbers, got 3").
 std::vector<double> parseNumbers(std::string_view name, std::string_view text, std::size_t count);

@@ -1,0 +1,99 @@
+// The table-driven command line of rotlab calc: each subcommand is one Subcommand row
+// (its positional arguments, its options, what it prints and the function that computes
+// it); the code here reads any row's arguments, checks them and writes its --help.
+#pragma once
+
+#include "app/calc_output.h"
+#include "math/arcball.h"
+#include "math/power.h"
+
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace rotlab::app::calc {
+
+// What a command-line value is; each kind has one parser (parseValue in calc_cli.cpp).
+enum class ValueKind {
+    Switch,          // a flag without a value (--eye)
+    Number,          // one finite number (ALPHA)
+    PositiveNumber,  // one finite number > 0 (--radius)
+    Quat,            // W,X,Y,Z as given, not zero
+    UnitQuat,        // W,X,Y,Z, normalized (not zero)
+    Vec3,            // X,Y,Z
+    NonZeroVec3,     // X,Y,Z, not the zero vector
+    Pixel,           // X,Y in window pixels (origin top-left, y down)
+    RotationMatrix,  // 9 numbers, row-major, a rotation within 1e-6 → its quaternion (w ≥ 0)
+    AxisAngle,       // AX,AY,AZ,ANGLE (axis not zero) → the quaternion
+    EulerAngles,     // A1,A2,A3 → the angles, in radians
+    PowerPath,       // direct | short | long
+    EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX
+};
+
+using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder>;
+
+struct Positional {
+    std::string_view name;     // in usage and errors: "QA"
+    ValueKind kind;
+    std::string_view help;
+};
+
+struct Option {
+    std::string_view flag;          // "--path"
+    ValueKind kind;
+    std::string_view defaultValue;  // parsed like a typed value; empty: required (a Switch: off)
+    std::string_view help;
+};
+
+// The parsed, checked values of one command line, by positional name or option flag.
+class Inputs {
+public:
+    template <class T>
+    const T& get(std::string_view nameOrFlag) const {
+        return std::get<T>(values_.find(nameOrFlag)->second);
+    }
+    void set(std::string_view nameOrFlag, Value value) { values_[std::string(nameOrFlag)] = value; }
+
+private:
+    std::map<std::string, Value, std::less<>> values_;
+};
+
+struct Subcommand {
+    std::string_view name;
+    std::string_view summary;  // one line, the formula in the notes' notation
+    std::vector<Positional> positionals;
+    std::vector<Option> options;
+    std::vector<std::string_view> outputKeys;  // the --json keys it prints, in order
+    std::string_view outputHelp;               // what those keys mean
+    CalcResult (*run)(const Inputs&);
+};
+
+// What the command line asked for besides the values.
+struct Request {
+    bool help = false;
+    OutputFormat format = OutputFormat::Text;
+    AngleUnit unit = AngleUnit::Degrees;
+    Inputs inputs;
+};
+
+// Reads `args` (everything after the subcommand's name) against `sub`'s row: flags are
+// tokens starting with "--" (or -h), everything else is a positional value, so "-1,0,0,0" is
+// a value; "--flag=value" and "--flag value" both work. Throws UsageError naming the
+// argument for an unknown flag, a missing or extra argument, or a value that does not parse.
+// With --help anywhere, returns help = true and parses nothing else.
+Request parseRequest(const Subcommand& sub, std::span<const std::string> args);
+
+// The flags every subcommand takes: --json, --rad, --help, -h.
+bool isGlobalSwitch(std::string_view token);
+
+// "rotlab calc slerp QA QB ALPHA [--path direct|short|long] [--json] [--rad]"
+std::string usageLine(const Subcommand& sub);
+// The whole --help of one subcommand.
+std::string helpText(const Subcommand& sub);
+// `rotlab calc --help`: every subcommand, one line each, and the shared flags.
+std::string overviewHelp(std::span<const Subcommand> subs);
+
+}  // namespace rotlab::app::calc
