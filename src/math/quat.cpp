@@ -24,13 +24,18 @@ Quat inverse(const Quat& q) {
 
 Quat normalize(const Quat& q) {
     if (!isFinite(q)) throw MathError("quaternion has a NaN or infinite component");
-    const double n = norm(q);
-    if (!(n > 0.0)) throw MathError("zero quaternion cannot be normalized");
-    if (!std::isfinite(n)) {
+    if (q.w == 0.0 && q.x == 0.0 && q.y == 0.0 && q.z == 0.0)
+        throw MathError("zero quaternion cannot be normalized");
+    const double n2 = norm2(q);
+    if (!std::isfinite(n2)) {
         // |Q|² overflowed: scale down by an exact power of two first.
         return normalize(std::ldexp(1.0, -600) * q);
     }
-    return (1.0 / n) * q;
+    if (n2 < 0x1p-900) {
+        // |Q|² underflowed to zero or to a subnormal (too few digits): scale up exactly first.
+        return normalize(std::ldexp(1.0, 600) * q);
+    }
+    return (1.0 / std::sqrt(n2)) * q;
 }
 
 Vec3 rotate(const Quat& q, const Vec3& c) {
@@ -125,19 +130,29 @@ Quat fromTwoVectors(const Vec3& u, const Vec3& v) {
     const double lu = glm::length(u), lv = glm::length(v);
     if (!(lu > 0.0) || !(lv > 0.0)) throw MathError("vector is the zero vector");
     const Vec3 a = u / lu, b = v / lv;
-    const Vec3 c = glm::cross(a, b);
-    const double d = glm::dot(a, b);
-    // [1 + a·b, a×b] is the shortest rotation's quaternion up to scale. It stays accurate
-    // while a×b carries a direction; for opposite vectors (|a×b| at rounding level) it is
-    // 0/0, so take the half turn about an axis perpendicular to a (each one is shortest).
-    if (d < 0.0 && glm::length(c) < 1e-14) {
+    const double d = glm::dot(a, b);  // cos φ
+    // The axis a×b. Its rounding (~ε absolute) may lean it toward a by ε/|a×b|, which for
+    // nearly opposite vectors tips the image of a off by ~2ε/|a×b|; removing the component
+    // along a leaves only a lean within a's normal plane, which costs ~ε.
+    Vec3 c = glm::cross(a, b);
+    c -= glm::dot(c, a) * a;
+    const double s = glm::length(c);  // sin φ
+    if (s < 1e-150) {
+        // No axis (|a×b| = 0, or so small that 1/|a×b| could overflow; the vectors are then
+        // within 1e-150 rad of parallel). Same direction: the identity. Opposite: 0/0, so take
+        // the half turn about an axis perpendicular to a (each one is shortest).
+        if (d > 0.0) return Quat::identity();
         const Vec3 absA = glm::abs(a);
         const Vec3 other = (absA.x <= absA.y && absA.x <= absA.z) ? Vec3{1, 0, 0}
                            : (absA.y <= absA.z)                    ? Vec3{0, 1, 0}
                                                                    : Vec3{0, 0, 1};
         return Quat::pure(glm::normalize(glm::cross(a, other)));
     }
-    return normalize(Quat::fromScalarVector(1.0 + d, c));
+    // [cos(φ/2), â sin(φ/2)] with φ = atan2(|a×b|, a·b): the same quaternion as
+    // [1 + a·b, a×b] normalized, without that form's cancellation in 1 + a·b as φ → π
+    // (it loses ε/(π − φ): at 1e-9 rad short of opposite it returned a flip).
+    const double half = 0.5 * std::atan2(s, d);
+    return Quat::fromScalarVector(std::cos(half), (std::sin(half) / s) * c);
 }
 
 double angleBetween(const Quat& unitA, const Quat& unitB) {

@@ -108,9 +108,10 @@ Quat fromAxisAngle(const Vec3& axis, double angleRadians);
 // θ/2 = atan2(|v|, |w|), â = ±v/|v|. The identity has no axis: hasAxis = false, axis (1,0,0).
 AxisAngle toAxisAngle(const Quat& unitQ);
 
-// The shortest rotation taking direction u to direction v: [u·v + |u||v|, u×v] normalized.
-// Opposite vectors: a half turn about an axis perpendicular to u. Throws MathError on a zero
-// or non-finite vector.
+// The shortest rotation taking direction u to direction v: [u·v + |u||v|, u×v] normalized,
+// computed as [cos(φ/2), â sin(φ/2)], φ = atan2(|u×v|, u·v), â = u×v/|u×v| (accurate up to
+// opposite). Opposite vectors: a half turn about an axis perpendicular to u. Throws MathError
+// on a zero or non-finite vector.
 Quat fromTwoVectors(const Vec3& u, const Vec3& v);
 // The rotation angle of a⁻¹b in [0, π]: 2 atan2(|v(a⁻¹b)|, |w(a⁻¹b)|).
 double angleBetween(const Quat& unitA, const Quat& unitB);
