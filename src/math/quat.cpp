@@ -133,8 +133,10 @@ Quat fromTwoVectors(const Vec3& u, const Vec3& v) {
     const double d = glm::dot(a, b);  // cos φ
     // The axis a×b. Its rounding (~ε absolute) may lean it toward a by ε/|a×b|, which for
     // nearly opposite vectors tips the image of a off by ~2ε/|a×b|; removing the component
-    // along a leaves only a lean within a's normal plane, which costs ~ε.
+    // along a leaves only a lean within a's normal plane, which costs ~ε. Twice: when a×b is
+    // itself at rounding level, one pass leaves ε of the (larger) original along a.
     Vec3 c = glm::cross(a, b);
+    c -= glm::dot(c, a) * a;
     c -= glm::dot(c, a) * a;
     const double s = glm::length(c);  // sin φ
     if (s < 1e-150) {
