@@ -4,6 +4,7 @@
 #pragma once
 
 #include "math/quat.h"
+#include "render/geometry.h"  // the cube's colours and sizes (kTriadLength for the trail)
 
 #include <glm/vec4.hpp>
 #include <memory>

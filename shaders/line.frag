@@ -1,0 +1,9 @@
+#version 330 core
+// line: the interpolated vertex colour.
+
+in vec4 gColor;
+out vec4 fragColor;
+
+void main() {
+    fragColor = gColor;
+}

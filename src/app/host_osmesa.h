@@ -1,0 +1,61 @@
+// OsMesaHost: a GL host with no display — an OSMesa context drawing into a buffer in memory
+// (Mesa's llvmpipe on the CPU). The capture command and the render tests use it; the window
+// uses the GLFW host. Both hand render::loadGl their own get-proc-address.
+//
+// libOSMesa is opened at run time (dlopen), not linked: the binary starts (and the window
+// runs) where it is missing, capture reports "OSMesa unavailable" instead of failing to load,
+// and its exported gl* symbols never enter rotlab's symbol table.
+#pragma once
+
+#include "render/gl_context.h"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace rotlab::app {
+
+// libOSMesa missing, too old, or refusing a 3.3 core context.
+class OsMesaUnavailable : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class OsMesaHost final : public render::GlHost {
+public:
+    // The library dlopen() tries: $ROTLAB_OSMESA_LIBRARY when set (tests use it to simulate a
+    // machine without OSMesa), else libOSMesa.so.8, then libOSMesa.so.
+    static std::string libraryName();
+
+    // Creates a core-profile context (≥ 3.3; Mesa 22.3 gives 4.5) with 24-bit depth and 8-bit
+    // stencil over a width × height RGBA8 buffer, makes it current and loads GL through
+    // OSMesaGetProcAddress. Throws OsMesaUnavailable, or std::invalid_argument for a
+    // non-positive size.
+    OsMesaHost(int width, int height);
+    ~OsMesaHost() override;
+    OsMesaHost(const OsMesaHost&) = delete;
+    OsMesaHost& operator=(const OsMesaHost&) = delete;
+
+    // The largest framebuffer this context can draw: min(GL_MAX_VIEWPORT_DIMS,
+    // OSMESA_MAX_WIDTH/HEIGHT) per axis.
+    int maxWidth() const { return maxWidth_; }
+    int maxHeight() const { return maxHeight_; }
+
+    // Re-binds the context to a new width × height buffer (contents undefined until drawn).
+    // Throws std::invalid_argument outside 1..max.
+    void resize(int width, int height);
+
+    void makeCurrent() override;
+    int framebufferWidth() const override { return width_; }
+    int framebufferHeight() const override { return height_; }
+
+private:
+    struct Library;
+    std::unique_ptr<Library> library_;
+    void* context_ = nullptr;
+    std::unique_ptr<unsigned char[]> buffer_;
+    int width_ = 0, height_ = 0;
+    int maxWidth_ = 0, maxHeight_ = 0;
+};
+
+}  // namespace rotlab::app

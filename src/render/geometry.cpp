@@ -1,0 +1,135 @@
+// The scene's meshes as vertex lists.
+#include "render/geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <stdexcept>
+
+namespace rotlab::render {
+namespace {
+
+// Appends one face of the box centre ± half as two triangles, counter-clockwise from outside:
+// with u ⟂ n and v = n × u, (u, v, n) is right-handed, so corners (−u−v, u−v, u+v, −u+v) turn
+// counter-clockwise seen from +n.
+void appendFace(std::vector<LitVertex>& out, const glm::vec3& center, const glm::vec3& half,
+                CubeFace face, const glm::vec3& color) {
+    const glm::vec3 n = faceNormal(face);
+    const glm::vec3 reference = std::abs(n.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    const glm::vec3 u = glm::cross(reference, n);
+    const glm::vec3 v = glm::cross(n, u);
+    auto corner = [&](float su, float sv) { return center + half * (n + su * u + sv * v); };
+    const glm::vec3 a = corner(-1, -1), b = corner(1, -1), c = corner(1, 1), d = corner(-1, 1);
+    for (const glm::vec3& p : {a, b, c, a, c, d}) out.push_back({p, n, color});
+}
+
+// Appends the box [lo, hi] as 12 outward-facing triangles in one colour.
+void appendBox(std::vector<LitVertex>& out, const glm::vec3& lo, const glm::vec3& hi,
+               const glm::vec3& color) {
+    for (CubeFace face : kCubeFaces) appendFace(out, 0.5f * (lo + hi), 0.5f * (hi - lo), face, color);
+}
+
+}  // namespace
+
+glm::vec3 faceColor(CubeFace face) {
+    switch (face) {
+        case CubeFace::PlusX: return {0.88f, 0.16f, 0.14f};   // red
+        case CubeFace::MinusX: return {0.12f, 0.82f, 0.86f};  // cyan
+        case CubeFace::PlusY: return {0.20f, 0.78f, 0.22f};   // green
+        case CubeFace::MinusY: return {0.84f, 0.20f, 0.84f};  // magenta
+        case CubeFace::PlusZ: return {0.18f, 0.34f, 0.96f};   // blue
+        case CubeFace::MinusZ: return {0.95f, 0.86f, 0.16f};  // yellow
+    }
+    throw std::invalid_argument("faceColor: not a face");
+}
+
+glm::vec3 faceNormal(CubeFace face) {
+    switch (face) {
+        case CubeFace::PlusX: return {1, 0, 0};
+        case CubeFace::MinusX: return {-1, 0, 0};
+        case CubeFace::PlusY: return {0, 1, 0};
+        case CubeFace::MinusY: return {0, -1, 0};
+        case CubeFace::PlusZ: return {0, 0, 1};
+        case CubeFace::MinusZ: return {0, 0, -1};
+    }
+    throw std::invalid_argument("faceNormal: not a face");
+}
+
+glm::vec3 triadColor(int axis) {
+    switch (axis) {
+        case 0: return {1.00f, 0.45f, 0.40f};
+        case 1: return {0.50f, 1.00f, 0.45f};
+        case 2: return {0.45f, 0.62f, 1.00f};
+        default: throw std::invalid_argument("triadColor: axis must be 0, 1 or 2");
+    }
+}
+
+std::vector<LitVertex> cubeTriangles(float halfExtent) {
+    std::vector<LitVertex> vertices;
+    vertices.reserve(36);
+    for (CubeFace face : kCubeFaces) {
+        appendFace(vertices, glm::vec3(0.0f), glm::vec3(halfExtent), face, faceColor(face));
+    }
+    return vertices;
+}
+
+std::vector<LineVertex> cubeEdges(float halfExtent, const glm::vec4& color) {
+    std::vector<LineVertex> vertices;
+    vertices.reserve(24);
+    const float h = halfExtent;
+    for (int axis = 0; axis < 3; ++axis) {
+        for (float s : {-h, h}) {
+            for (float t : {-h, h}) {
+                glm::vec3 from(0.0f), to(0.0f);
+                from[axis] = -h;
+                to[axis] = h;
+                from[(axis + 1) % 3] = to[(axis + 1) % 3] = s;
+                from[(axis + 2) % 3] = to[(axis + 2) % 3] = t;
+                vertices.push_back({from, color});
+                vertices.push_back({to, color});
+            }
+        }
+    }
+    return vertices;
+}
+
+std::vector<LitVertex> triadTriangles(float length, float halfThickness) {
+    std::vector<LitVertex> vertices;
+    vertices.reserve(3 * 36);
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::vec3 lo(-halfThickness), hi(halfThickness);
+        lo[axis] = 0.0f;
+        hi[axis] = length;
+        appendBox(vertices, lo, hi, triadColor(axis));
+    }
+    return vertices;
+}
+
+std::vector<LineVertex> groundGrid(float halfExtent, float step, float height,
+                                   const glm::vec4& color) {
+    if (!(step > 0.0f) || !(halfExtent > 0.0f)) {
+        throw std::invalid_argument("groundGrid: halfExtent and step must be positive");
+    }
+    std::vector<LineVertex> vertices;
+    const int cells = static_cast<int>(std::lround(halfExtent / step));
+    auto faded = [&](const glm::vec3& p) {
+        // alpha · (1 − r/R)², r the distance from the grid's centre in its plane
+        const float r = std::min(glm::length(glm::vec2(p.x, p.z)) / halfExtent, 1.0f);
+        return LineVertex{p, {color.r, color.g, color.b, color.a * (1.0f - r) * (1.0f - r)}};
+    };
+    for (int line = -cells; line <= cells; ++line) {
+        const float fixed = static_cast<float>(line) * step;
+        for (int segment = -cells; segment < cells; ++segment) {
+            const float from = static_cast<float>(segment) * step;
+            const float to = from + step;
+            vertices.push_back(faded({fixed, height, from}));
+            vertices.push_back(faded({fixed, height, to}));
+            vertices.push_back(faded({from, height, fixed}));
+            vertices.push_back(faded({to, height, fixed}));
+        }
+    }
+    return vertices;
+}
+
+}  // namespace rotlab::render

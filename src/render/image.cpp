@@ -1,0 +1,105 @@
+// RgbaImage and its CPU operations.
+#include "render/image.h"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace rotlab::render {
+namespace {
+
+std::size_t offsetOf(int width, int x, int y) {
+    return 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                static_cast<std::size_t>(x));
+}
+
+std::uint8_t blendChannel(std::uint8_t over, std::uint8_t under, unsigned weight255) {
+    // (over·k + under·(255 − k)) / 255, rounded to nearest
+    const unsigned mixed = over * weight255 + under * (255u - weight255);
+    return static_cast<std::uint8_t>((mixed + 127u) / 255u);
+}
+
+}  // namespace
+
+RgbaImage::RgbaImage(int width_, int height_, Rgba fill) : width(width_), height(height_) {
+    if (width_ < 0 || height_ < 0) throw std::invalid_argument("RgbaImage: negative size");
+    rgba.resize(offsetOf(width_, 0, height_));
+    for (std::size_t i = 0; i < rgba.size(); i += 4) {
+        rgba[i] = fill.r;
+        rgba[i + 1] = fill.g;
+        rgba[i + 2] = fill.b;
+        rgba[i + 3] = fill.a;
+    }
+}
+
+Rgba RgbaImage::pixel(int x, int y) const {
+    const std::size_t i = offsetOf(width, x, y);
+    return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
+}
+
+void RgbaImage::setPixel(int x, int y, Rgba color) {
+    const std::size_t i = offsetOf(width, x, y);
+    rgba[i] = color.r;
+    rgba[i + 1] = color.g;
+    rgba[i + 2] = color.b;
+    rgba[i + 3] = color.a;
+}
+
+RgbaImage crop(const RgbaImage& image, const ImageRect& rect) {
+    if (rect.x < 0 || rect.y < 0 || rect.width < 0 || rect.height < 0 ||
+        rect.x + rect.width > image.width || rect.y + rect.height > image.height) {
+        throw std::out_of_range("crop: rectangle outside the " + std::to_string(image.width) +
+                                "x" + std::to_string(image.height) + " image");
+    }
+    RgbaImage result(rect.width, rect.height);
+    const std::size_t rowBytes = 4 * static_cast<std::size_t>(rect.width);
+    for (int row = 0; row < rect.height; ++row) {
+        std::memcpy(result.rgba.data() + offsetOf(rect.width, 0, row),
+                    image.rgba.data() + offsetOf(image.width, rect.x, rect.y + row), rowBytes);
+    }
+    return result;
+}
+
+void paste(RgbaImage& target, const RgbaImage& source, int x, int y) {
+    const int x0 = std::max(x, 0), x1 = std::min(x + source.width, target.width);
+    const int y0 = std::max(y, 0), y1 = std::min(y + source.height, target.height);
+    if (x0 >= x1) return;
+    const std::size_t rowBytes = 4 * static_cast<std::size_t>(x1 - x0);
+    for (int row = y0; row < y1; ++row) {
+        std::memcpy(target.rgba.data() + offsetOf(target.width, x0, row),
+                    source.rgba.data() + offsetOf(source.width, x0 - x, row - y), rowBytes);
+    }
+}
+
+void fillRect(RgbaImage& image, const ImageRect& rect, Rgba color) {
+    const int x0 = std::max(rect.x, 0), x1 = std::min(rect.x + rect.width, image.width);
+    const int y0 = std::max(rect.y, 0), y1 = std::min(rect.y + rect.height, image.height);
+    for (int row = y0; row < y1; ++row) {
+        for (int column = x0; column < x1; ++column) image.setPixel(column, row, color);
+    }
+}
+
+void blendMask(RgbaImage& image, const std::uint8_t* mask, int width, int height, int stride,
+               int x, int y, Rgba color) {
+    for (int row = 0; row < height; ++row) {
+        const int targetY = y + row;
+        if (targetY < 0 || targetY >= image.height) continue;
+        for (int column = 0; column < width; ++column) {
+            const int targetX = x + column;
+            if (targetX < 0 || targetX >= image.width) continue;
+            const unsigned coverage = mask[static_cast<std::size_t>(row) *
+                                               static_cast<std::size_t>(stride) +
+                                           static_cast<std::size_t>(column)];
+            const unsigned weight = (coverage * color.a + 127u) / 255u;
+            if (weight == 0) continue;
+            const Rgba under = image.pixel(targetX, targetY);
+            image.setPixel(targetX, targetY,
+                           {blendChannel(color.r, under.r, weight),
+                            blendChannel(color.g, under.g, weight),
+                            blendChannel(color.b, under.b, weight), under.a});
+        }
+    }
+}
+
+}  // namespace rotlab::render

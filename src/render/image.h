@@ -1,0 +1,48 @@
+// RgbaImage: 8-bit RGBA pixels in memory, rows top-down (the PNG order), and the few CPU
+// operations capture needs on them (crop, paste, fill, a coverage mask for text). No GL.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace rotlab::render {
+
+struct Rgba {
+    std::uint8_t r = 0, g = 0, b = 0, a = 255;
+    friend constexpr bool operator==(const Rgba&, const Rgba&) = default;
+};
+
+// A rectangle in image pixels: top-left corner (x, y), y down.
+struct ImageRect {
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
+struct RgbaImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;  // 4·width·height bytes; pixel (x, y) at 4(y·width + x)
+
+    RgbaImage() = default;
+    // width × height pixels of `fill`. Throws std::invalid_argument for a negative size.
+    RgbaImage(int width, int height, Rgba fill = {});
+
+    // The pixel at column x, row y (row 0 on top). Precondition: inside the image.
+    Rgba pixel(int x, int y) const;
+    void setPixel(int x, int y, Rgba color);
+
+    friend bool operator==(const RgbaImage&, const RgbaImage&) = default;
+};
+
+// The pixels of `rect` (which must lie inside `image`; std::out_of_range otherwise).
+RgbaImage crop(const RgbaImage& image, const ImageRect& rect);
+// Copies `source` into `target` with its top-left corner at (x, y), clipped to `target`.
+void paste(RgbaImage& target, const RgbaImage& source, int x, int y);
+// Sets every pixel of `rect` (clipped to `image`) to `color`.
+void fillRect(RgbaImage& image, const ImageRect& rect, Rgba color);
+// Blends `color` over `image` through an 8-bit coverage mask (a glyph): at each pixel,
+// out = c·k + out·(1 − k) with k = coverage/255 · color.a/255. The mask is `width` × `height`
+// bytes, rows `stride` bytes apart, placed with its top-left at (x, y), clipped to `image`.
+void blendMask(RgbaImage& image, const std::uint8_t* mask, int width, int height, int stride,
+               int x, int y, Rgba color);
+
+}  // namespace rotlab::render

@@ -1,0 +1,145 @@
+// SceneRenderer: one pane's 3D scene — opaque object, triad, edges, trail and its marker;
+// then the translucent grid and ghosts — inside the pane's viewport and scissor.
+#include "render/scene.h"
+
+#include "render/geometry.h"
+#include "render/gl.h"
+#include "render/gpu_mesh.h"
+#include "render/shader_program.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
+
+namespace rotlab::render {
+namespace {
+
+// Lit from above, right and in front of the eye, so the faces a default view shows differ.
+const glm::vec3 kLightDirectionEye = glm::normalize(glm::vec3(0.35f, 0.75f, 0.55f));
+constexpr float kAmbient = 0.30f;
+constexpr float kGhostOpacity = 0.20f;
+constexpr float kEdgeWidthPixels = 1.5f;
+constexpr float kTrailWidthPixels = 3.0f;
+constexpr float kGridWidthPixels = 1.0f;
+constexpr float kMarkerHalfExtent = 0.05f;
+constexpr float kGridHalfExtent = 3.0f;
+constexpr float kGridStep = 0.5f;
+const glm::vec4 kObjectEdgeColor{0.04f, 0.04f, 0.05f, 1.0f};
+const glm::vec4 kGhostEdgeColor{0.92f, 0.92f, 0.95f, 0.45f};
+const glm::vec4 kGridColor{0.62f, 0.64f, 0.68f, 0.55f};
+
+// cof(M) = det(M) M⁻ᵀ, columns (c1 × c2, c2 × c0, c0 × c1): the normal matrix without the
+// division by det, so it stays finite when a matrix lerp is singular. Its sign flips with
+// det; lit.frag normalizes and turns normals toward the eye.
+glm::mat3 cofactor(const glm::dmat3& m) {
+    return glm::mat3(glm::dmat3(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]),
+                                glm::cross(m[0], m[1])));
+}
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+    ShaderProgram lit{"lit.vert", "lit.frag"};
+    ShaderProgram line{"line.vert", "line.geom", "line.frag"};
+    GpuMesh cube{cubeTriangles(kCubeHalfExtent)};
+    GpuMesh objectEdges{cubeEdges(kCubeHalfExtent, kObjectEdgeColor)};
+    GpuMesh ghostEdges{cubeEdges(kCubeHalfExtent, kGhostEdgeColor)};
+    GpuMesh triad{triadTriangles(kTriadLength, kTriadHalfThickness)};
+    GpuMesh grid{groundGrid(kGridHalfExtent, kGridStep, kGroundHeight, kGridColor)};
+    GpuMesh trail{std::vector<LineVertex>{}};
+
+    // Draws `mesh` with the lit program: model M, opacity, optional solid colour.
+    void drawLit(const GpuMesh& mesh, const PaneScene& pane, const glm::dmat4& model,
+                 float opacity, const glm::vec4& solidColor) const {
+        const glm::dmat4 modelView = pane.view * model;
+        lit.use();
+        lit.set("uModelView", glm::mat4(modelView));
+        lit.set("uProjection", glm::mat4(pane.projection));
+        lit.set("uNormalMatrix", cofactor(glm::dmat3(modelView)));
+        lit.set("uLightDirectionEye", kLightDirectionEye);
+        lit.set("uAmbient", kAmbient);
+        lit.set("uOpacity", opacity);
+        lit.set("uSolidColor", solidColor);
+        mesh.draw(GL_TRIANGLES);
+    }
+
+    // Draws `mesh` with the line program, widened to `widthPixels`.
+    void drawLines(const GpuMesh& mesh, const PaneScene& pane, const glm::dmat4& model,
+                   float widthPixels, GLenum primitive) const {
+        line.use();
+        line.set("uModelViewProjection", glm::mat4(pane.projection * pane.view * model));
+        line.set("uViewportSize", glm::vec2(static_cast<float>(pane.viewport.width),
+                                            static_cast<float>(pane.viewport.height)));
+        line.set("uWidthPixels", widthPixels);
+        mesh.draw(primitive);
+    }
+};
+
+SceneRenderer::SceneRenderer() : impl_(std::make_unique<Impl>()) {}
+SceneRenderer::~SceneRenderer() = default;
+
+void SceneRenderer::drawPane(const PaneScene& pane) {
+    const PixelRect& v = pane.viewport;
+    glViewport(v.x, v.y, v.width, v.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(v.x, v.y, v.width, v.height);
+    glClearColor(pane.clearColor.r, pane.clearColor.g, pane.clearColor.b, pane.clearColor.a);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    // Blend colour only; keep the framebuffer's alpha (1 after the clear) for the ImGui pass.
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    const glm::vec4 vertexColors{0.0f};
+
+    // Opaque: the object (faces pushed back so its edges win the depth test), triad, edges.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    impl_->drawLit(impl_->cube, pane, pane.object, 1.0f, vertexColors);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    impl_->drawLit(impl_->triad, pane, pane.object, 1.0f, vertexColors);
+    impl_->drawLines(impl_->objectEdges, pane, pane.object, kEdgeWidthPixels, GL_LINES);
+
+    // The trail and the marker at its current point.
+    if (pane.trail.size() >= 2) {
+        std::vector<LineVertex> trailVertices;
+        trailVertices.reserve(pane.trail.size());
+        for (const Vec3& p : pane.trail) trailVertices.push_back({glm::vec3(p), pane.trailColor});
+        impl_->trail.upload(trailVertices);
+        impl_->drawLines(impl_->trail, pane, glm::dmat4(1.0), kTrailWidthPixels, GL_LINE_STRIP);
+    }
+    if (!pane.trail.empty()) {
+        const glm::dmat4 marker =
+            glm::scale(glm::translate(glm::dmat4(1.0), pane.trailCurrent),
+                       glm::dvec3(kMarkerHalfExtent / kCubeHalfExtent));
+        impl_->drawLit(impl_->cube, pane, marker, 1.0f, pane.trailColor);
+    }
+
+    // Translucent, after everything opaque, without writing depth.
+    glDepthMask(GL_FALSE);
+    if (pane.drawGrid) {
+        impl_->drawLines(impl_->grid, pane, glm::dmat4(1.0), kGridWidthPixels, GL_LINES);
+    }
+    if (pane.drawGhosts) {
+        glEnable(GL_CULL_FACE);  // ghosts are rotations: their back faces are hidden
+        glCullFace(GL_BACK);
+        for (const glm::dmat4* ghost : {&pane.ghostA, &pane.ghostB}) {
+            impl_->drawLit(impl_->cube, pane, *ghost, kGhostOpacity, vertexColors);
+            impl_->drawLines(impl_->ghostEdges, pane, *ghost, kEdgeWidthPixels, GL_LINES);
+        }
+        glDisable(GL_CULL_FACE);
+    }
+
+    // Leave GL as Dear ImGui's backend expects to find it.
+    glDepthMask(GL_TRUE);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_BLEND);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+}  // namespace rotlab::render
