@@ -3,7 +3,11 @@
 add_library(rotlab_hosts STATIC
   ${CMAKE_CURRENT_LIST_DIR}/capture.cpp
   ${CMAKE_CURRENT_LIST_DIR}/host_osmesa.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/window.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/window.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/host_glfw.cpp)
 target_link_libraries(rotlab_hosts PUBLIC rotlab_ui rotlab_app_core PRIVATE rotlab_warnings)
 # capture work: libOSMesa is dlopen()ed at run time (app/host_osmesa.h), never linked.
 target_link_libraries(rotlab_hosts PRIVATE ${CMAKE_DL_LIBS})
+# window work: GLFW 3.3 from Debian (libglfw3-dev) through pkg-config.
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+target_link_libraries(rotlab_hosts PUBLIC PkgConfig::GLFW3)

@@ -1,6 +1,152 @@
-// placeholder: being written
+// rotlab (no subcommand): the window. Set up (options, state, window, GL, frame), the main
+// loop (events → FrameInput → ui::Frame::run → swap), then the outputs (--screenshot,
+// --state-out) and clean-up in reverse order.
 #include "app/window.h"
+
 #include "app/cli_args.h"
+#include "app/host_glfw.h"
+#include "app/state_file.h"
+#include "render/png.h"
+#include "render/readback.h"
+#include "ui/frame.h"
+
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+
 namespace rotlab::app {
-int runWindow(const std::vector<std::string>&) { throw UsageError("window: not built yet"); }
+
+namespace {
+
+// SIGINT/SIGTERM end the loop like Esc does, so --state-out is still written. A signal
+// handler can only set a flag of this type at namespace scope.
+volatile std::sig_atomic_t gStopRequested = 0;
+extern "C" void requestStop(int) { gStopRequested = 1; }
+
+constexpr int kDefaultWidth = 1600;
+constexpr int kDefaultHeight = 900;
+constexpr float kBaseFontSize = 18.0f;
+
+struct WindowOptions {
+    std::optional<std::string> statePath;
+    std::optional<std::string> stateOutPath;
+    std::optional<std::string> screenshotPath;
+    std::optional<int> frames;  // render this many frames, then exit 0
+};
+
+WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
+    WindowOptions options;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& flag = args[i];
+        auto value = [&]() -> const std::string& {
+            if (i + 1 >= args.size()) throw UsageError(flag + ": expected a value");
+            return args[++i];
+        };
+        if (flag == "--state") {
+            options.statePath = value();
+        } else if (flag == "--state-out") {
+            options.stateOutPath = value();
+        } else if (flag == "--screenshot") {
+            options.screenshotPath = value();
+        } else if (flag == "--frames") {
+            const std::string& text = value();
+            const double n = parseNumber("--frames", text);
+            if (!(n >= 1.0) || n != std::floor(n) || n > 1e9) {
+                throw UsageError("--frames: expected a whole number ≥ 1, got " + text);
+            }
+            options.frames = static_cast<int>(n);
+        } else {
+            throw UsageError("unknown option " + flag + " (see rotlab --help)");
+        }
+    }
+    if (options.screenshotPath && !options.frames) {
+        throw UsageError("--screenshot: needs --frames N (the screenshot is of frame N)");
+    }
+    return options;
+}
+
+// Dear ImGui's window layout lives in $XDG_CONFIG_HOME/rotlab/imgui.ini (or ~/.config/...);
+// empty when neither variable is set or the folder cannot be made.
+std::string iniFilePath() {
+    std::filesystem::path dir;
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) {
+        dir = xdg;
+    } else if (const char* home = std::getenv("HOME"); home && *home) {
+        dir = std::filesystem::path(home) / ".config";
+    } else {
+        return {};
+    }
+    dir /= "rotlab";
+    std::error_code error;
+    std::filesystem::create_directories(dir, error);
+    if (error) return {};
+    return (dir / "imgui.ini").string();
+}
+
+ui::StateCodec stateCodec() {
+    ui::StateCodec codec;
+    codec.serialize = [](const ui::AppState& s) { return serializeState(s); };
+    codec.parse = [](const std::string& json, const ui::AppState& current) {
+        return parseState(json, current);
+    };
+    return codec;
+}
+
+}  // namespace
+
+int runWindow(const std::vector<std::string>& args) {
+    const WindowOptions options = parseWindowOptions(args);
+    // A bad state file is bad input: exit 2 before any window opens.
+    ui::AppState state = options.statePath ? loadStateFile(*options.statePath) : ui::AppState{};
+
+    std::optional<GlfwHost> host;
+    try {
+        host.emplace(kDefaultWidth, kDefaultHeight, "rotlab", WindowVisibility::Shown);
+    } catch (const NoDisplayError& e) {
+        std::fprintf(stderr,
+                     "rotlab: no display to open the window on (%s); for pictures without a "
+                     "display use `rotlab capture -o out.png`\n",
+                     e.what());
+        return 1;
+    }
+    if (!render::loadGl(GlfwHost::getProcAddress())) {
+        std::fputs("rotlab: the window's OpenGL context is not 3.3 core\n", stderr);
+        return 1;
+    }
+    // HiDPI: a fresh start scales the font with the monitor; a state file keeps its own.
+    if (!options.statePath) state.fontSize = std::round(kBaseFontSize * host->contentScale());
+    const std::string iniPath = iniFilePath();
+    host->setIniFile(iniPath.empty() ? nullptr : iniPath.c_str());
+
+    std::signal(SIGINT, requestStop);
+    std::signal(SIGTERM, requestStop);
+    {
+        ui::Frame frame(stateCodec());
+        int rendered = 0;
+        while (!host->shouldClose() && gStopRequested == 0) {
+            host->pollEvents();
+            const ui::FrameInput input = host->beginFrame();
+            frame.run(state, input);
+            ++rendered;
+            if (options.frames && rendered >= *options.frames) {
+                if (options.screenshotPath) {
+                    const render::RgbaImage image =
+                        render::readFramebuffer(input.framebufferWidth, input.framebufferHeight);
+                    writeFileAtomically(*options.screenshotPath,
+                                        render::encodePngRgb(image, render::PngCompression::Fast));
+                }
+                break;
+            }
+            host->swapBuffers();
+        }
+    }  // the frame's GL objects go before the context
+    state.drag.reset();
+    if (options.stateOutPath) saveStateFile(*options.stateOutPath, state);
+    return 0;
+}
+
 }  // namespace rotlab::app

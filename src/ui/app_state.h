@@ -9,6 +9,7 @@
 #include "math/rbt.h"
 
 #include <optional>
+#include <string>
 
 namespace rotlab::ui {
 
@@ -39,11 +40,15 @@ struct Playback {
     int direction = +1;  // ping-pong's current direction
 };
 
-// A drag in progress: which pane it started in, the arcball, and the target's Rbt at press.
+// A drag in progress: which pane it started in, the arcball, what it moves, the target's Rbt
+// and the auxiliary frame A at press. Every move sets target = A Q A⁻¹ targetAtPress with
+// Q = arcball.rotation(): the increments composed (path independence), with no drift.
 struct ActiveDrag {
     PaneKind pane = PaneKind::QuatPower;
     ArcballDrag arcball;
+    DragTarget target = DragTarget::KeyB;
     Rbt targetAtPress;
+    Rbt auxiliaryFrame;  // A: T(O) R(E) (object-eye) or R(E) (world-eye, and the eye)
 };
 
 struct AppState {
@@ -62,6 +67,10 @@ struct AppState {
     std::optional<ActiveDrag> drag;
     Playback playback;
     float fontSize = 18.0f;  // pixels; the projector setting raises it
+
+    // UI-only (not in the state file): panels shown, the last copy/paste message.
+    bool showHelp = false;
+    std::string statusMessage;
 };
 
 }  // namespace rotlab::ui

@@ -1,3 +1,148 @@
-// placeholder (ui work)
+// ui::Frame: one frame of the sandbox. Set up (fonts, style), the panels, the three panes'
+// 3D scenes, then Dear ImGui's draw data — in that order, every frame.
 #include "ui/frame.h"
-namespace rotlab::ui { void applyInput(AppState&, const FrameInput&) {} }
+
+#include "render/gl.h"
+#include "render/scene.h"
+#include "ui/input.h"
+#include "ui/layout.h"
+#include "ui/panels.h"
+#include "ui/pane_view.h"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace rotlab::ui {
+
+namespace {
+
+constexpr const char* kSansPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr const char* kMonoPath = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+constexpr const char* kBoldPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
+constexpr float kTitleScale = 1.25f;
+// ImGui's default style is sized for its 13 px font; scale it with ours.
+constexpr float kStyleBaseFont = 13.0f;
+
+// Latin-1, Greek (α φ θ ω), punctuation (‖ −), super/subscripts (⁻¹ ᵀ), arrows, math
+// operators (× · ≤), geometric shapes; zero-terminated, alive as long as the atlas.
+constexpr ImWchar kGlyphRanges[] = {
+    0x0020, 0x00FF, 0x0370, 0x03FF, 0x1D40, 0x1D40, 0x2000, 0x206F, 0x2070, 0x209F,
+    0x2190, 0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
+
+ImFont* addFont(const char* path, float size) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (std::filesystem::exists(path)) {
+        ImFontConfig config;
+        config.OversampleH = 2;
+        return io.Fonts->AddFontFromFileTTF(path, size, &config, kGlyphRanges);
+    }
+    // fonts-dejavu-core missing: Dear ImGui's built-in font, scaled (ASCII only).
+    ImFontConfig config;
+    config.SizePixels = size;
+    return io.Fonts->AddFontDefault(&config);
+}
+
+}  // namespace
+
+struct Frame::Impl {
+    render::SceneRenderer scene;
+    StateCodec codec;
+    UiFonts fonts;
+    float builtFontSize = 0.0f;
+
+    // Rebuild the font atlas and the backend's font texture for `size` (between frames).
+    void rebuildFonts(float size) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.Fonts->Clear();
+        fonts.text = addFont(kSansPath, size);
+        fonts.mono = addFont(kMonoPath, size);
+        fonts.title = addFont(kBoldPath, std::round(size * kTitleScale));
+        if (!io.Fonts->Build()) throw std::runtime_error("Dear ImGui: cannot build the font atlas");
+        io.FontDefault = fonts.text;
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        if (!ImGui_ImplOpenGL3_CreateFontsTexture()) {
+            throw std::runtime_error("Dear ImGui: cannot upload the font texture");
+        }
+        ImGuiStyle style;
+        ImGui::StyleColorsDark(&style);
+        style.WindowRounding = 0.0f;
+        style.WindowBorderSize = 1.0f;
+        style.ScaleAllSizes(size / kStyleBaseFont);
+        ImGui::GetStyle() = style;
+        builtFontSize = size;
+    }
+
+    render::PaneScene paneScene(const AppState& state, PaneKind pane, const Layout& layout,
+                                const FrameInput& input) const {
+        const Viewport& vp = layout.panes[paneIndex(pane)];
+        const PaneCamera camera = paneCamera(state.eye, vp);
+        render::PaneScene s;
+        s.viewport = toFramebufferRect(vp, input.windowSize, input.framebufferWidth,
+                                       input.framebufferHeight);
+        s.view = camera.view;
+        s.projection = camera.projection;
+        s.object = paneObjectMatrix(state, pane, state.alpha);
+        s.ghostA = state.keyA.matrix();
+        s.ghostB = state.keyB.matrix();
+        s.trail = paneTrail(state, pane);
+        Vec3 tip{0.0};
+        tip[trailAxis(state)] = kTrailAxisLength;
+        s.trailCurrent = Vec3(s.object * glm::dvec4(tip, 1.0));
+        return s;
+    }
+};
+
+Frame::Frame() : Frame(StateCodec{}) {}
+
+Frame::Frame(StateCodec codec) {
+    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+        throw std::runtime_error("Dear ImGui: the OpenGL3 backend did not initialize");
+    }
+    try {
+        impl_ = std::make_unique<Impl>();
+    } catch (...) {
+        ImGui_ImplOpenGL3_Shutdown();
+        throw;
+    }
+    impl_->codec = std::move(codec);
+}
+
+Frame::~Frame() {
+    impl_.reset();
+    ImGui_ImplOpenGL3_Shutdown();
+}
+
+void Frame::run(AppState& state, const FrameInput& input) {
+    applyInput(state, input);
+    state.fontSize = std::clamp(state.fontSize, kMinFontSize, kMaxFontSize);
+    if (state.fontSize != impl_->builtFontSize) impl_->rebuildFonts(state.fontSize);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    handleShortcuts(state, impl_->codec);
+
+    // The panels first, so this frame's edits show in this frame's panes.
+    const Layout layout = computeLayout(input.windowSize, state.fontSize);
+    drawToolbar(state, layout, impl_->fonts);
+    drawInspector(state, layout, impl_->fonts, impl_->codec);
+    drawNumbers(state, layout, impl_->fonts);
+    drawHelp(state, impl_->fonts);
+    drawOverlay(state, layout, impl_->fonts);
+    ImGui::Render();
+
+    glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const PaneKind pane : kAllPanes) {
+        impl_->scene.drawPane(impl_->paneScene(state, pane, layout, input));
+    }
+    glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace rotlab::ui

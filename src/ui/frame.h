@@ -5,7 +5,9 @@
 
 #include "ui/app_state.h"
 
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace rotlab::ui {
@@ -33,12 +35,22 @@ struct FrameInput {
 // Pure: no GL, no ImGui; the tests and the capture's replay use it directly.
 void applyInput(AppState& state, const FrameInput& input);
 
+// Copy/paste of the whole state as one line of JSON. The JSON form belongs to the app layer
+// (app/state_file.h), which ui/ must not include, so the host hands these two down.
+struct StateCodec {
+    std::function<std::string(const AppState&)> serialize;
+    // Parses JSON over `current` (fields it leaves out keep their values); throws a
+    // std::exception whose what() is a one-line message naming the bad field.
+    std::function<AppState(const std::string& json, const AppState& current)> parse;
+};
+
 // The drawing half. Needs a current GL context loaded with render::loadGl and a current
 // Dear ImGui context whose platform side (display size, mouse, keys, time) the host has
 // filled for this frame; the constructor initializes the ImGui OpenGL3 backend.
 class Frame {
 public:
-    Frame();
+    Frame();                          // copy/paste disabled
+    explicit Frame(StateCodec codec);  // copy/paste through `codec` (Ctrl+C / Ctrl+V, buttons)
     ~Frame();
     Frame(const Frame&) = delete;
     Frame& operator=(const Frame&) = delete;

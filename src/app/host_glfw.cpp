@@ -1,0 +1,170 @@
+#include "app/host_glfw.h"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace rotlab::app {
+
+namespace {
+
+GlfwHost* hostOf(GLFWwindow* window) {
+    return static_cast<GlfwHost*>(glfwGetWindowUserPointer(window));
+}
+
+void mouseButtonCallback(GLFWwindow* w, int button, int action, int) {
+    hostOf(w)->onMouseButton(button, action);
+}
+void cursorPosCallback(GLFWwindow* w, double x, double y) { hostOf(w)->onCursorPos(x, y); }
+void scrollCallback(GLFWwindow* w, double, double y) { hostOf(w)->onScroll(y); }
+void keyCallback(GLFWwindow* w, int key, int, int action, int mods) {
+    hostOf(w)->onKey(key, action, mods);
+}
+
+}  // namespace
+
+GlfwHost::GlfwHost(int width, int height, const char* title, WindowVisibility visibility) {
+    if (glfwInit() != GLFW_TRUE) {
+        const char* reason = nullptr;
+        glfwGetError(&reason);
+        throw NoDisplayError(reason ? reason : "glfwInit failed");
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // HiDPI: the window grows with the scale
+    glfwWindowHint(GLFW_VISIBLE, visibility == WindowVisibility::Shown ? GLFW_TRUE : GLFW_FALSE);
+    window_ = glfwCreateWindow(width, height, title, nullptr, nullptr);
+    if (window_ == nullptr) {
+        const char* reason = nullptr;
+        glfwGetError(&reason);
+        glfwTerminate();
+        throw std::runtime_error(std::string("cannot create a GL 3.3 core window: ") +
+                                 (reason ? reason : "unknown reason"));
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(1);
+    glfwSetWindowUserPointer(window_, this);
+    // Ours first: Dear ImGui's backend installs its own and chains to these.
+    glfwSetMouseButtonCallback(window_, mouseButtonCallback);
+    glfwSetCursorPosCallback(window_, cursorPosCallback);
+    glfwSetScrollCallback(window_, scrollCallback);
+    glfwSetKeyCallback(window_, keyCallback);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // until setIniFile
+    imguiGlfwInitialized_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    lastTime_ = glfwGetTime();
+}
+
+GlfwHost::~GlfwHost() {
+    if (imguiGlfwInitialized_) ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+void GlfwHost::makeCurrent() { glfwMakeContextCurrent(window_); }
+
+int GlfwHost::framebufferWidth() const {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    return w;
+}
+
+int GlfwHost::framebufferHeight() const {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    return h;
+}
+
+Vec2 GlfwHost::windowSize() const {
+    int w = 0, h = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    return {static_cast<double>(w), static_cast<double>(h)};
+}
+
+float GlfwHost::contentScale() const {
+    float sx = 1.0f, sy = 1.0f;
+    glfwGetWindowContentScale(window_, &sx, &sy);
+    return std::max(sx, sy);
+}
+
+render::GetProcAddress GlfwHost::getProcAddress() {
+    // GLFWglproc and render::GlProc are both `void (*)(void)`.
+    return reinterpret_cast<render::GetProcAddress>(&glfwGetProcAddress);
+}
+
+void GlfwHost::setIniFile(const char* path) { ImGui::GetIO().IniFilename = path; }
+
+void GlfwHost::pollEvents() { glfwPollEvents(); }
+
+ui::FrameInput GlfwHost::beginFrame() {
+    ImGui_ImplGlfw_NewFrame();
+    ui::FrameInput input;
+    const double now = glfwGetTime();
+    // A stall (a breakpoint, a dragged window) must not jump α: at most 0.1 s per frame.
+    input.dtSeconds = std::clamp(now - lastTime_, 0.0, 0.1);
+    lastTime_ = now;
+    input.windowSize = windowSize();
+    glfwGetFramebufferSize(window_, &input.framebufferWidth, &input.framebufferHeight);
+    input.mouse.swap(pendingMouse_);
+    pendingMouse_.clear();
+    input.scrollY = pendingScroll_;
+    pendingScroll_ = 0.0;
+    return input;
+}
+
+void GlfwHost::swapBuffers() { glfwSwapBuffers(window_); }
+bool GlfwHost::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+void GlfwHost::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void GlfwHost::setSwapInterval(int interval) { glfwSwapInterval(interval); }
+
+void GlfwHost::onMouseButton(int button, int action) {
+    if (button < 0 || button > 2) return;
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window_, &x, &y);
+    ui::MouseEvent event;
+    event.button = button;
+    event.position = {x, y};
+    if (action == GLFW_PRESS) {
+        // A press on a Dear ImGui widget belongs to the widget, not to the arcball.
+        if (ImGui::GetIO().WantCaptureMouse) return;
+        event.kind = ui::MouseEvent::Kind::Press;
+        ++arcballButtonsDown_;
+    } else if (action == GLFW_RELEASE) {
+        if (arcballButtonsDown_ == 0) return;
+        event.kind = ui::MouseEvent::Kind::Release;
+        --arcballButtonsDown_;
+    } else {
+        return;
+    }
+    pendingMouse_.push_back(event);
+}
+
+void GlfwHost::onCursorPos(double x, double y) {
+    if (arcballButtonsDown_ == 0) return;  // the arcball only cares about moves in a drag
+    ui::MouseEvent event;
+    event.kind = ui::MouseEvent::Kind::Move;
+    event.position = {x, y};
+    pendingMouse_.push_back(event);
+}
+
+void GlfwHost::onScroll(double yOffset) {
+    if (ImGui::GetIO().WantCaptureMouse) return;
+    pendingScroll_ += yOffset;
+}
+
+void GlfwHost::onKey(int key, int action, int mods) {
+    if (action != GLFW_PRESS) return;
+    const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+    if (key == GLFW_KEY_Q && ctrl) requestClose();
+    if (key == GLFW_KEY_ESCAPE && !ImGui::GetIO().WantTextInput) requestClose();
+}
+
+}  // namespace rotlab::app

@@ -1,0 +1,116 @@
+#include "ui/input.h"
+
+#include "ui/pane_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace rotlab::ui {
+
+void advancePlayback(AppState& state, double dt) {
+    Playback& p = state.playback;
+    if (!p.playing || !(dt > 0.0)) return;
+    const double step = std::max(p.speed, 0.0) * dt;
+    if (p.pingPong) {
+        // Phase φ ∈ [0, 2): going up α = φ, coming down α = 2 − φ.
+        double phase = p.direction > 0 ? state.alpha : 2.0 - state.alpha;
+        phase += step;
+        if (phase >= 2.0) {
+            if (p.loop) {
+                phase = std::fmod(phase, 2.0);
+            } else {
+                state.alpha = 0.0;
+                p.direction = +1;
+                p.playing = false;
+                return;
+            }
+        }
+        p.direction = phase < 1.0 ? +1 : -1;
+        state.alpha = phase < 1.0 ? phase : 2.0 - phase;
+        return;
+    }
+    double alpha = state.alpha + step;
+    if (alpha > 1.0) {
+        if (p.loop) {
+            alpha = std::fmod(alpha, 1.0);
+        } else {
+            alpha = 1.0;
+            p.playing = false;
+        }
+    }
+    state.alpha = alpha;
+}
+
+void togglePlayback(AppState& state) {
+    Playback& p = state.playback;
+    if (p.playing) {
+        p.playing = false;
+        return;
+    }
+    const bool atEnd = p.pingPong ? (state.alpha <= 0.0 && p.direction < 0) : state.alpha >= 1.0;
+    if (!p.loop && atEnd) {
+        state.alpha = 0.0;
+        p.direction = +1;
+    }
+    p.playing = true;
+}
+
+void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& event) {
+    switch (event.kind) {
+        case MouseEvent::Kind::Press: {
+            if (event.button != 0 || state.drag) return;
+            const std::optional<PaneKind> pane = paneAt(layout, event.position);
+            if (!pane) return;
+            const std::optional<ScreenCircle> circle =
+                arcballCircle(state, layout.panes[paneIndex(*pane)]);
+            if (!circle || !(circle->radius > 0.0)) return;  // the sphere is behind the eye
+            const ArcballSetup setup = arcballSetup(state);
+            ActiveDrag drag;
+            drag.pane = *pane;
+            drag.arcball = ArcballDrag(*circle, setup.mode);
+            drag.arcball.begin(event.position);
+            drag.target = state.target;
+            drag.targetAtPress = targetRbt(state, state.target);
+            drag.auxiliaryFrame = setup.auxiliaryFrame;
+            state.lastDrag = LastDrag{drag.arcball.v0(), drag.arcball.v1(), Quat::identity()};
+            state.drag = drag;
+            return;
+        }
+        case MouseEvent::Kind::Move: {
+            if (!state.drag) return;
+            ActiveDrag& drag = *state.drag;
+            drag.arcball.drag(event.position);
+            // Q is already renormalized by arcballRotation; the result's rotation is
+            // renormalized too, so |r| = 1 however long the drag.
+            const Quat q = drag.arcball.rotation();
+            Rbt moved = doQtoOwrtA(Rbt::fromRotation(q), drag.targetAtPress, drag.auxiliaryFrame);
+            moved.r = normalize(moved.r);
+            targetRbt(state, drag.target) = moved;
+            state.lastDrag = LastDrag{drag.arcball.v0(), drag.arcball.v1(), q};
+            return;
+        }
+        case MouseEvent::Kind::Release:
+            if (event.button != 0 || !state.drag) return;
+            state.drag->arcball.end();
+            state.drag.reset();
+            return;
+    }
+}
+
+void zoomEye(AppState& state, double clicks) {
+    const double distance = glm::length(state.eye.t);
+    if (!(distance > 0.0) || !std::isfinite(clicks)) return;
+    const double wanted =
+        std::clamp(distance * std::pow(0.9, clicks), kMinEyeDistance, kMaxEyeDistance);
+    state.eye.t *= wanted / distance;
+}
+
+void applyInput(AppState& state, const FrameInput& input) {
+    advancePlayback(state, input.dtSeconds);
+    const Layout layout = computeLayout(input.windowSize, state.fontSize);
+    for (const MouseEvent& event : input.mouse) applyMouseEvent(state, layout, event);
+    if (input.scrollY != 0.0) zoomEye(state, input.scrollY);
+}
+
+}  // namespace rotlab::ui

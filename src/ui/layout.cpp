@@ -1,0 +1,72 @@
+#include "ui/layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotlab::ui {
+
+namespace {
+
+// ImGui's line height is the font size plus the item spacing; the frame padding makes a
+// widget row a little taller. These factors are the font-relative sizes of the panels.
+constexpr double kToolbarRows = 2.0;
+constexpr double kWidgetRowPerFont = 1.75;  // FramePadding·2 + ItemSpacing ≈ 0.75 font
+constexpr double kNumbersLines = 12.0;
+constexpr double kTextLinePerFont = 1.3;
+constexpr double kPlotLines = 3.0;
+constexpr double kInspectorFonts = 20.0;
+constexpr double kInspectorFraction = 0.22;
+constexpr double kMinPaneSize = 40.0;
+
+}  // namespace
+
+Layout computeLayout(const Vec2& windowSize, float fontSize) {
+    const double w = std::max(windowSize.x, 1.0);
+    const double h = std::max(windowSize.y, 1.0);
+    const double f = std::max(static_cast<double>(fontSize), 6.0);
+
+    Layout layout;
+    const double inspectorWidth =
+        std::round(std::min(std::max(kInspectorFonts * f, kInspectorFraction * w),
+                            std::max(w - kPaneCount * kMinPaneSize, 0.0)));
+    const double panesWidth = w - inspectorWidth;
+    const double toolbarHeight =
+        std::round(std::min(kToolbarRows * kWidgetRowPerFont * f + 0.5 * f, 0.4 * h));
+    const double numbersHeight = std::round(std::min(
+        (kNumbersLines + kPlotLines) * kTextLinePerFont * f + f, std::max(h - toolbarHeight - kMinPaneSize, 0.0)));
+    const double paneHeight = std::max(h - toolbarHeight - numbersHeight, 0.0);
+
+    layout.toolbar = {0.0, 0.0, panesWidth, toolbarHeight};
+    layout.inspector = {panesWidth, 0.0, inspectorWidth, h};
+    for (int i = 0; i < kPaneCount; ++i) {
+        const double x0 = std::round(panesWidth * i / kPaneCount);
+        const double x1 = std::round(panesWidth * (i + 1) / kPaneCount);
+        layout.panes[i] = {x0, toolbarHeight, x1 - x0, paneHeight};
+        layout.numbers[i] = {x0, toolbarHeight + paneHeight, x1 - x0, numbersHeight};
+    }
+    return layout;
+}
+
+bool contains(const Viewport& r, const Vec2& p) {
+    return p.x >= r.x && p.x < r.x + r.width && p.y >= r.y && p.y < r.y + r.height;
+}
+
+std::optional<PaneKind> paneAt(const Layout& layout, const Vec2& pixel) {
+    for (const PaneKind pane : kAllPanes) {
+        if (contains(layout.panes[paneIndex(pane)], pixel)) return pane;
+    }
+    return std::nullopt;
+}
+
+render::PixelRect toFramebufferRect(const Viewport& rect, const Vec2& windowSize,
+                                    int framebufferWidth, int framebufferHeight) {
+    const double sx = framebufferWidth / std::max(windowSize.x, 1.0);
+    const double sy = framebufferHeight / std::max(windowSize.y, 1.0);
+    const int x0 = static_cast<int>(std::lround(rect.x * sx));
+    const int x1 = static_cast<int>(std::lround((rect.x + rect.width) * sx));
+    const int yTop = static_cast<int>(std::lround(rect.y * sy));
+    const int yBottom = static_cast<int>(std::lround((rect.y + rect.height) * sy));
+    return {x0, framebufferHeight - yBottom, std::max(x1 - x0, 1), std::max(yBottom - yTop, 1)};
+}
+
+}  // namespace rotlab::ui

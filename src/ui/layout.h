@@ -1,0 +1,45 @@
+// The window's layout as a pure function of its size and the font size: a toolbar strip on
+// top, three equal 3D panes side by side under it with each pane's live numbers below it,
+// and the inspector as a column on the right. Shared by applyInput (which pane a press hit),
+// the frame's drawing and capture's --pane crop, so all three agree to the pixel.
+#pragma once
+
+#include "math/arcball.h"
+#include "render/scene.h"
+#include "ui/app_state.h"
+
+#include <array>
+#include <optional>
+
+namespace rotlab::ui {
+
+inline constexpr int kPaneCount = 3;
+inline constexpr std::array<PaneKind, kPaneCount> kAllPanes = {
+    PaneKind::MatrixLerp, PaneKind::EulerLerp, PaneKind::QuatPower};
+
+// Rectangles in window pixels (origin top-left, y down; math's Viewport).
+struct Layout {
+    Viewport toolbar;                          // α, playback, target, frame, font size
+    std::array<Viewport, kPaneCount> panes;    // the 3D viewports, left to right
+    std::array<Viewport, kPaneCount> numbers;  // each pane's live numbers, under it
+    Viewport inspector;                        // keys, drag readout, copy/paste (right)
+};
+
+// Toolbar height = 2 rows of widgets; numbers height = 12 text lines + a plot; inspector
+// width = max(20 font sizes, 22 % of the width), panes share the rest equally. Every
+// rectangle is snapped to whole pixels. Sizes are clamped so that no rectangle is negative.
+Layout computeLayout(const Vec2& windowSize, float fontSize);
+
+// Index 0, 1, 2 of a pane, left to right.
+constexpr int paneIndex(PaneKind pane) { return static_cast<int>(pane); }
+// The pane whose 3D viewport contains `pixel` (half-open rectangles), or nullopt.
+std::optional<PaneKind> paneAt(const Layout& layout, const Vec2& pixel);
+// True when `pixel` lies in the half-open rectangle [x, x+w) × [y, y+h).
+bool contains(const Viewport& rect, const Vec2& pixel);
+
+// A window-pixel rectangle (y down) as a GL viewport in framebuffer pixels (y up):
+// scale by framebuffer/window, flip y. Used for the pane viewports and for --pane crops.
+render::PixelRect toFramebufferRect(const Viewport& rect, const Vec2& windowSize,
+                                    int framebufferWidth, int framebufferHeight);
+
+}  // namespace rotlab::ui

@@ -1,0 +1,161 @@
+#include "ui/pane_view.h"
+
+#include "math/interpolation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/matrix.hpp>
+
+namespace rotlab::ui {
+
+std::string_view paneTitle(PaneKind pane) {
+    switch (pane) {
+        case PaneKind::MatrixLerp: return "Matrix lerp";
+        case PaneKind::EulerLerp: return "Euler lerp (XYZ)";
+        case PaneKind::QuatPower: return "Quaternion power";
+    }
+    return "";
+}
+
+PaneCamera paneCamera(const Rbt& eye, const Viewport& vp) {
+    const double aspect = std::max(vp.width, 1.0) / std::max(vp.height, 1.0);
+    // A portrait pane keeps the 45° across its width: widen the vertical field of view.
+    const double halfTan = std::tan(0.5 * kFieldOfViewRadians);
+    const double fovy = aspect >= 1.0 ? kFieldOfViewRadians : 2.0 * std::atan(halfTan / aspect);
+    PaneCamera camera;
+    camera.view = inverse(eye).matrix();
+    camera.projection = glm::perspective(fovy, aspect, kNearPlane, kFarPlane);
+    return camera;
+}
+
+ArcballSetup arcballSetup(const AppState& state) {
+    ArcballSetup setup;
+    if (state.target == DragTarget::Eye) {
+        setup.centerWorld = Vec3{0.0};
+        setup.radius = kWorldSphereRadius;
+        setup.mode = ArcballMode::Eye;
+        setup.auxiliaryFrame = Rbt::fromRotation(state.eye.r);
+        return setup;
+    }
+    const Rbt& key = targetRbt(state, state.target);
+    setup.mode = ArcballMode::Object;
+    if (state.frame == ArcballFrame::ObjectEye) {
+        setup.centerWorld = key.t;
+        setup.radius = kObjectSphereRadius;
+        setup.auxiliaryFrame = makeMixedFrame(key, state.eye);
+    } else {
+        setup.centerWorld = Vec3{0.0};
+        setup.radius = kWorldSphereRadius;
+        setup.auxiliaryFrame = Rbt::fromRotation(state.eye.r);
+    }
+    return setup;
+}
+
+std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& vp) {
+    const ArcballSetup setup = arcballSetup(state);
+    const PaneCamera camera = paneCamera(state.eye, vp);
+    return screenCircle(setup.centerWorld, setup.radius, camera.view, camera.projection, vp);
+}
+
+Rbt& targetRbt(AppState& state, DragTarget target) {
+    switch (target) {
+        case DragTarget::KeyA: return state.keyA;
+        case DragTarget::KeyB: return state.keyB;
+        case DragTarget::Eye: break;
+    }
+    return state.eye;
+}
+
+const Rbt& targetRbt(const AppState& state, DragTarget target) {
+    return targetRbt(const_cast<AppState&>(state), target);
+}
+
+Mat3 paneRotationPart(const AppState& state, PaneKind pane, double alpha) {
+    switch (pane) {
+        case PaneKind::MatrixLerp: return lerpMatrix(state.keyA.r, state.keyB.r, alpha).m;
+        case PaneKind::EulerLerp:
+            return toMat3(lerpEuler(state.keyA.r, state.keyB.r, alpha, state.eulerOrder).q);
+        case PaneKind::QuatPower: break;
+    }
+    return toMat3(slerp(state.keyA.r, state.keyB.r, alpha, state.path));
+}
+
+Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double alpha) {
+    Mat4 m(paneRotationPart(state, pane, alpha));
+    const Vec3 t = (1.0 - alpha) * state.keyA.t + alpha * state.keyB.t;
+    m[3] = glm::dvec4(t, 1.0);
+    return m;
+}
+
+int trailAxis(const AppState& state) {
+    // The transition R_a⁻¹ R_b in A's own frame turns about â; the axis e_i with the smallest
+    // |e_i · â| sweeps the widest circle.
+    const AxisAngle aa = toAxisAngle(normalize(inverse(state.keyA.r) * state.keyB.r));
+    if (!aa.hasAxis) return 0;
+    int best = 0;
+    for (int i = 1; i < 3; ++i) {
+        if (std::abs(aa.axis[i]) < std::abs(aa.axis[best])) best = i;
+    }
+    return best;
+}
+
+std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples) {
+    const int n = std::max(samples, 2);
+    Vec3 tip{0.0};
+    tip[trailAxis(state)] = kTrailAxisLength;
+    std::vector<Vec3> points;
+    points.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        const double alpha = static_cast<double>(i) / (n - 1);
+        const Mat4 m = paneObjectMatrix(state, pane, alpha);
+        points.emplace_back(m * glm::dvec4(tip, 1.0));
+    }
+    return points;
+}
+
+std::optional<Quat> nearestRotation(const Mat3& m) {
+    if (!(glm::determinant(m) > 1e-12)) return std::nullopt;
+    Mat3 r = m;
+    // Newton's iteration for the polar factor converges quadratically for det > 0.
+    for (int i = 0; i < 30; ++i) {
+        const Mat3 next = 0.5 * (r + glm::transpose(glm::inverse(r)));
+        double change = 0.0;
+        for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < 3; ++k) change = std::max(change, std::abs(next[c][k] - r[c][k]));
+        r = next;
+        if (change < 1e-15) break;
+    }
+    try {
+        return fromMat3(r);
+    } catch (const MathError&) {
+        return std::nullopt;
+    }
+}
+
+std::vector<double> angularSpeedCurve(const AppState& state, PaneKind pane, int samples) {
+    const int n = std::max(samples, 1);
+    const double step = 1.0 / n;
+    auto rotationAt = [&](double alpha) -> std::optional<Quat> {
+        if (pane == PaneKind::MatrixLerp) {
+            return nearestRotation(paneRotationPart(state, pane, alpha));
+        }
+        if (pane == PaneKind::EulerLerp) {
+            return lerpEuler(state.keyA.r, state.keyB.r, alpha, state.eulerOrder).q;
+        }
+        return slerp(state.keyA.r, state.keyB.r, alpha, state.path);
+    };
+    std::vector<double> speed(static_cast<std::size_t>(n), 0.0);
+    std::optional<Quat> previous = rotationAt(0.0);
+    for (int i = 0; i < n; ++i) {
+        const std::optional<Quat> next = rotationAt((i + 1) * step);
+        if (previous && next) {
+            speed[static_cast<std::size_t>(i)] =
+                angleBetween(normalize(*previous), normalize(*next)) / step;
+        }
+        previous = next;
+    }
+    return speed;
+}
+
+}  // namespace rotlab::ui

@@ -1,0 +1,81 @@
+// What each pane shows, as pure functions of the state: its eye camera, the arcball's sphere
+// and screen circle, the object at α by the pane's method, the trail of one axis tip and the
+// angular-speed curve. The frame draws these and the tests check them, so both agree.
+#pragma once
+
+#include "math/arcball.h"
+#include "math/rbt.h"
+#include "ui/app_state.h"
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace rotlab::ui {
+
+// The eye's perspective: a 45° field of view across the pane's shorter side.
+inline constexpr double kFieldOfViewRadians = 0.7853981633974483;
+inline constexpr double kNearPlane = 0.05;
+inline constexpr double kFarPlane = 200.0;
+// The arcball sphere's radius: around the object (object-eye) and around the world origin
+// (world-eye, and the eye orbiting the origin).
+inline constexpr double kObjectSphereRadius = 1.0;
+inline constexpr double kWorldSphereRadius = 1.6;
+// The trail follows the tip of this long an axis of the object's triad.
+inline constexpr double kTrailAxisLength = 1.0;
+inline constexpr int kTrailSamples = 65;
+inline constexpr int kSpeedSamples = 64;
+
+std::string_view paneTitle(PaneKind pane);  // "Matrix lerp", "Euler lerp (XYZ)", ...
+
+struct PaneCamera {
+    Mat4 view{1.0};        // world → eye: E⁻¹
+    Mat4 projection{1.0};  // eye → clip: perspective, aspect = viewport width / height
+};
+// view = E⁻¹ (the eye Rbt's inverse matrix), projection = perspective(fovy, w/h) where fovy
+// makes kFieldOfViewRadians span the pane's shorter side.
+PaneCamera paneCamera(const Rbt& eye, const Viewport& paneViewport);
+
+// The arcball for the current target and frame (the notes' frames):
+//   target key, object-eye:  sphere on the key's origin, A = T(O) R(E), ArcballMode::Object
+//   target key, world-eye:   sphere at the world origin, A = R(E),     ArcballMode::Object
+//   target eye:              sphere at the world origin, A = R(E),     ArcballMode::Eye
+//                            (the swapped order: the eye orbits the origin)
+struct ArcballSetup {
+    Vec3 centerWorld{0.0};
+    double radius = kObjectSphereRadius;
+    ArcballMode mode = ArcballMode::Object;
+    Rbt auxiliaryFrame;  // A in "do Q to O wrt A"
+};
+ArcballSetup arcballSetup(const AppState& state);
+// The sphere's screen circle in this pane: math's screenCircle(centre, radius, E⁻¹, P, vp).
+std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& paneViewport);
+
+// The Rbt a drag with this target moves: key A, key B or the eye.
+Rbt& targetRbt(AppState& state, DragTarget target);
+const Rbt& targetRbt(const AppState& state, DragTarget target);
+
+// The pane's rotation part at α (a 3x3 that is not a rotation for matrix lerp):
+//   MatrixLerp: (1−α) R(A) + α R(B);  EulerLerp: R(lerp of the Euler angles);
+//   QuatPower:  R((R_b R_a⁻¹)^α R_a) along state.path.
+Mat3 paneRotationPart(const AppState& state, PaneKind pane, double alpha);
+// T((1−α) t_A + α t_B) with paneRotationPart as the 3x3 block.
+Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double alpha);
+
+// The object axis (0: x, 1: y, 2: z) whose tip moves the most from A to B: the one farthest
+// from the axis of the transition R_b R_a⁻¹ expressed in A's frame.
+int trailAxis(const AppState& state);
+// World points p(α) = t(α) + M(α) (kTrailAxisLength e_axis) for α = i/(samples−1).
+std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples = kTrailSamples);
+
+// Angular speed ω(α) ≈ angle(R(α_i), R(α_i+1)) / Δα in radians per unit α, at `samples`
+// intervals of [0, 1]. For matrix lerp R is the polar (nearest) rotation of M; where M is
+// singular the speed is reported as 0. Slerp's curve is constant: the transition's angle.
+std::vector<double> angularSpeedCurve(const AppState& state, PaneKind pane,
+                                      int samples = kSpeedSamples);
+
+// The rotation of the polar decomposition M = R S (Newton iteration R ← (R + R⁻ᵀ)/2), or
+// nullopt when det M ≤ 0 within 1e-12 (no rotation is nearest in the proper sense).
+std::optional<Quat> nearestRotation(const Mat3& m);
+
+}  // namespace rotlab::ui

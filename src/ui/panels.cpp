@@ -1,0 +1,456 @@
+#include "ui/panels.h"
+
+#include "math/interpolation.h"
+#include "ui/input.h"
+#include "ui/pane_view.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+#include <numbers>
+#include <vector>
+
+namespace rotlab::ui {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr ImU32 kRed = IM_COL32(255, 90, 80, 255);
+constexpr ImU32 kGreen = IM_COL32(120, 220, 120, 255);
+const ImVec4 kRedText{1.0f, 0.38f, 0.33f, 1.0f};
+const ImVec4 kGreenText{0.5f, 0.88f, 0.5f, 1.0f};
+const ImVec4 kDimText{0.7f, 0.72f, 0.76f, 1.0f};
+constexpr ImGuiWindowFlags kFixedPanel =
+    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+    ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+float toFloat(double v) { return static_cast<float>(v); }
+ImVec2 toImVec(const Vec2& v) { return {toFloat(v.x), toFloat(v.y)}; }
+
+// A fixed panel exactly over a layout rectangle.
+bool beginPanel(const char* name, const Viewport& rect, ImGuiWindowFlags extra = 0) {
+    ImGui::SetNextWindowPos({toFloat(rect.x), toFloat(rect.y)});
+    ImGui::SetNextWindowSize({toFloat(rect.width), toFloat(rect.height)});
+    return ImGui::Begin(name, nullptr, kFixedPanel | extra);
+}
+
+// SameLine only if a widget `width` wide still fits on this row, else a new row.
+void sameLineIfFits(float width) {
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    ImGui::SameLine();
+    if (ImGui::GetCursorScreenPos().x + width > right) ImGui::NewLine();
+}
+
+void quatText(const char* label, const Quat& q) {
+    ImGui::Text("%s[% .4f, % .4f, % .4f, % .4f]", label, q.w, q.x, q.y, q.z);
+}
+
+void vecText(const char* label, const Vec3& v) {
+    ImGui::Text("%s(% .4f, % .4f, % .4f)", label, v.x, v.y, v.z);
+}
+
+void speedPlot(const AppState& state, PaneKind pane) {
+    const std::vector<double> speed = angularSpeedCurve(state, pane);
+    std::vector<float> values(speed.size());
+    double peak = 0.0;
+    for (std::size_t i = 0; i < speed.size(); ++i) {
+        values[i] = toFloat(speed[i]);
+        peak = std::max(peak, speed[i]);
+    }
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "ω(α) max %.2f rad", peak);
+    const float height = 2.6f * ImGui::GetFontSize();
+    ImGui::PlotLines("##speed", values.data(), static_cast<int>(values.size()), 0, overlay, 0.0f,
+                     toFloat(std::max(peak * 1.15, 1e-3)), {-1.0f, height});
+}
+
+void matrixNumbers(const AppState& state) {
+    const MatrixLerp m = lerpMatrix(state.keyA.r, state.keyB.r, state.alpha);
+    ImGui::TextColored(kDimText, "M = (1−α) R_A + α R_B");
+    for (int row = 0; row < 3; ++row) {
+        ImGui::Text("[% .3f % .3f % .3f]", m.m[0][row], m.m[1][row], m.m[2][row]);
+    }
+    ImGui::Text("det M      = % .4f", m.det);
+    ImGui::Text("‖MᵀM − I‖ = % .4f", m.orthogonalityError);
+    if (m.isRotation()) {
+        ImGui::TextColored(kGreenText, "a rotation");
+    } else {
+        ImGui::TextColored(kRedText, "NOT A ROTATION");
+    }
+}
+
+void eulerNumbers(const AppState& state) {
+    const EulerLerp e = lerpEuler(state.keyA.r, state.keyB.r, state.alpha, state.eulerOrder);
+    const EulerAngles now = toEuler(e.q, state.eulerOrder);
+    ImGui::TextColored(kDimText, "e = (1−α) e_A + α e_B  (deg)");
+    ImGui::Text("A  % 8.2f % 8.2f % 8.2f", e.a.angles.x * kDegPerRad, e.a.angles.y * kDegPerRad,
+                e.a.angles.z * kDegPerRad);
+    ImGui::Text("B  % 8.2f % 8.2f % 8.2f", e.b.angles.x * kDegPerRad, e.b.angles.y * kDegPerRad,
+                e.b.angles.z * kDegPerRad);
+    ImGui::Text("e  % 8.2f % 8.2f % 8.2f", e.angles.x * kDegPerRad, e.angles.y * kDegPerRad,
+                e.angles.z * kDegPerRad);
+    const bool locked = now.gimbalLock || e.a.gimbalLock || e.b.gimbalLock;
+    const double middleDeg = std::abs(e.angles.y) * kDegPerRad;
+    if (locked) {
+        ImGui::TextColored(kRedText, "GIMBAL LOCK (middle angle ±90°)");
+    } else {
+        ImGui::Text("gimbal lock: no (|a2| = %.1f°)", middleDeg);
+    }
+}
+
+void quatNumbers(AppState& state) {
+    const Quat q = slerp(state.keyA.r, state.keyB.r, state.alpha, state.path);
+    const AxisAngle aa = toAxisAngle(q);
+    quatText("q = ", q);
+    if (aa.hasAxis) {
+        ImGui::Text("axis (% .3f, % .3f, % .3f)  θ %.1f°", aa.axis.x, aa.axis.y, aa.axis.z,
+                    aa.angle * kDegPerRad);
+    } else {
+        ImGui::Text("identity: θ = 0, no axis");
+    }
+    const Quat transition = normalize(state.keyB.r * inverse(state.keyA.r));
+    quatText("R_b R_a⁻¹ = ", transition);
+    const Quat shortWay = shortWayRepresentative(transition);
+    const double shortAngle = 2.0 * std::atan2(glm::length(shortWay.vec()), shortWay.w);
+    ImGui::Text("  angle %.1f° short, %.1f° long", shortAngle * kDegPerRad,
+                (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
+    int way = state.path == PowerPath::Long ? 1 : 0;
+    ImGui::TextUnformatted("way:");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("short", way == 0)) state.path = PowerPath::Short;
+    ImGui::SameLine();
+    if (ImGui::RadioButton("long (P)", way == 1)) state.path = PowerPath::Long;
+    if (state.path == PowerPath::Long) {
+        quatText("powers −q: ", -shortWay);
+        ImGui::TextColored(kRedText, "sign flipped: w ≤ 0, the long way");
+    } else {
+        quatText("powers q:  ", shortWay);
+        ImGui::TextColored(kDimText, "w ≥ 0: the short way");
+    }
+}
+
+// The arc from v0 to v1 on the unit sphere, seen through the screen-space hack: a point v
+// of the hemisphere sits at pixel c + r (v.x, −v.y).
+ImVec2 spherePixel(const ScreenCircle& c, const Vec3& v) {
+    return toImVec(c.center + c.radius * Vec2{v.x, -v.y});
+}
+
+}  // namespace
+
+void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
+    (void)fonts;
+    if (beginPanel("##toolbar", layout.toolbar, ImGuiWindowFlags_NoScrollbar)) {
+        const float font = ImGui::GetFontSize();
+        if (ImGui::Button(state.playback.playing ? "Pause" : "Play", {5.0f * font, 0.0f})) {
+            togglePlayback(state);
+        }
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(std::max(8.0f * font, 0.28f * toFloat(layout.toolbar.width)));
+        const double zero = 0.0, one = 1.0;
+        ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &state.alpha, &zero, &one,
+                            "α = %.3f");
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(5.0f * font);
+        if (ImGui::InputDouble("α##typed", &state.alpha, 0.0, 0.0, "%.4f")) {
+            state.alpha = std::clamp(state.alpha, 0.0, 1.0);
+        }
+        sameLineIfFits(9.0f * font);
+        ImGui::SetNextItemWidth(5.0f * font);
+        const double maxSpeed = 4.0;
+        ImGui::SliderScalar("speed", ImGuiDataType_Double, &state.playback.speed, &zero,
+                            &maxSpeed, "%.2f/s");
+        sameLineIfFits(4.0f * font);
+        ImGui::Checkbox("loop", &state.playback.loop);
+        sameLineIfFits(6.0f * font);
+        ImGui::Checkbox("ping-pong", &state.playback.pingPong);
+
+        ImGui::TextUnformatted("drag:");
+        ImGui::SameLine();
+        if (ImGui::RadioButton("A", state.target == DragTarget::KeyA)) state.target = DragTarget::KeyA;
+        ImGui::SameLine();
+        if (ImGui::RadioButton("B", state.target == DragTarget::KeyB)) state.target = DragTarget::KeyB;
+        ImGui::SameLine();
+        if (ImGui::RadioButton("Eye", state.target == DragTarget::Eye)) state.target = DragTarget::Eye;
+        sameLineIfFits(20.0f * font);
+        ImGui::TextUnformatted("  frame:");
+        ImGui::SameLine();
+        if (ImGui::RadioButton("object-eye", state.frame == ArcballFrame::ObjectEye)) {
+            state.frame = ArcballFrame::ObjectEye;
+        }
+        ImGui::SameLine();
+        if (ImGui::RadioButton("world-eye", state.frame == ArcballFrame::WorldEye)) {
+            state.frame = ArcballFrame::WorldEye;
+        }
+        sameLineIfFits(12.0f * font);
+        ImGui::TextUnformatted("  font");
+        ImGui::SameLine();
+        if (ImGui::Button("−")) state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f);
+        ImGui::SameLine();
+        ImGui::Text("%.0f", static_cast<double>(state.fontSize));
+        ImGui::SameLine();
+        if (ImGui::Button("+")) state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f);
+        sameLineIfFits(4.0f * font);
+        if (ImGui::Button("Help")) state.showHelp = !state.showHelp;
+    }
+    ImGui::End();
+}
+
+void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts) {
+    for (const PaneKind pane : kAllPanes) {
+        char name[32];
+        std::snprintf(name, sizeof name, "##numbers%d", paneIndex(pane));
+        if (beginPanel(name, layout.numbers[paneIndex(pane)])) {
+            if (fonts.mono) ImGui::PushFont(fonts.mono);
+            switch (pane) {
+                case PaneKind::MatrixLerp: matrixNumbers(state); break;
+                case PaneKind::EulerLerp: eulerNumbers(state); break;
+                case PaneKind::QuatPower: quatNumbers(state); break;
+            }
+            speedPlot(state, pane);
+            if (fonts.mono) ImGui::PopFont();
+        }
+        ImGui::End();
+    }
+}
+
+namespace {
+
+// Editors for one key: quaternion components, axis-angle (degrees), XYZ Euler (degrees).
+// Every edit is normalized; an edit that names no rotation (a zero quaternion or axis) is
+// ignored and the message says why.
+void keyEditor(const char* name, Rbt& key, AppState& state) {
+    ImGui::PushID(name);
+    double q[4] = {key.r.w, key.r.x, key.r.y, key.r.z};
+    if (ImGui::DragScalarN("w x y z", ImGuiDataType_Double, q, 4, 0.005f, nullptr, nullptr,
+                           "%.3f")) {
+        try {
+            key.r = normalize(Quat{q[0], q[1], q[2], q[3]});
+        } catch (const MathError& e) {
+            state.statusMessage = std::string(name) + ": " + e.what();
+        }
+    }
+    const AxisAngle aa = toAxisAngle(key.r);
+    double axis[3] = {aa.axis.x, aa.axis.y, aa.axis.z};
+    double angleDeg = aa.hasAxis ? aa.angle * kDegPerRad : 0.0;
+    bool axisAngleEdited =
+        ImGui::DragScalarN("axis", ImGuiDataType_Double, axis, 3, 0.005f, nullptr, nullptr, "%.3f");
+    axisAngleEdited |= ImGui::DragScalar("angle°", ImGuiDataType_Double, &angleDeg, 0.5f, nullptr,
+                                         nullptr, "%.1f");
+    if (axisAngleEdited) {
+        try {
+            key.r = fromAxisAngle({axis[0], axis[1], axis[2]}, angleDeg / kDegPerRad);
+        } catch (const MathError& e) {
+            state.statusMessage = std::string(name) + ": " + e.what();
+        }
+    }
+    const EulerAngles euler = toEuler(key.r, EulerOrder::XYZ);
+    double deg[3] = {euler.angles.x * kDegPerRad, euler.angles.y * kDegPerRad,
+                     euler.angles.z * kDegPerRad};
+    if (ImGui::DragScalarN("XYZ°", ImGuiDataType_Double, deg, 3, 0.5f, nullptr, nullptr, "%.1f")) {
+        key.r = normalize(fromEuler(Vec3{deg[0], deg[1], deg[2]} / kDegPerRad, EulerOrder::XYZ));
+    }
+    if (ImGui::Button("identity")) key.r = Quat::identity();
+    ImGui::PopID();
+}
+
+}  // namespace
+
+void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
+                   const StateCodec& codec) {
+    if (beginPanel("##inspector", layout.inspector)) {
+        if (fonts.title) ImGui::PushFont(fonts.title);
+        ImGui::TextUnformatted("Inspector");
+        if (fonts.title) ImGui::PopFont();
+
+        if (ImGui::CollapsingHeader("Arcball drag", ImGuiTreeNodeFlags_DefaultOpen)) {
+            if (state.lastDrag) {
+                const LastDrag& d = *state.lastDrag;
+                if (fonts.mono) ImGui::PushFont(fonts.mono);
+                const double cosPhi = std::clamp(glm::dot(d.v0, d.v1), -1.0, 1.0);
+                const double phi = std::acos(cosPhi);
+                ImGui::TextColored(state.drag ? kGreenText : kDimText,
+                                   state.drag ? "dragging" : "last drag");
+                vecText("v0 ", d.v0);
+                vecText("v1 ", d.v1);
+                ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", phi * kDegPerRad, 2.0 * phi * kDegPerRad);
+                const Vec3 cross = glm::cross(d.v0, d.v1);
+                ImGui::Text("[v0·v1, v0×v1] =");
+                ImGui::Text(" [% .4f, % .4f, % .4f, % .4f]", cosPhi, cross.x, cross.y, cross.z);
+                quatText("Q = ", d.quat);
+                if (fonts.mono) ImGui::PopFont();
+                ImGui::TextWrapped(
+                    "[0,v1][0,v0] = −[v0·v1, v0×v1]: its antipode, the same rotation. "
+                    "The eye uses the swapped order [v0·v1, v1×v0].");
+            } else {
+                ImGui::TextColored(kDimText, "left-drag in a pane");
+            }
+        }
+        if (ImGui::CollapsingHeader("Key A", ImGuiTreeNodeFlags_DefaultOpen)) {
+            keyEditor("A", state.keyA, state);
+        }
+        if (ImGui::CollapsingHeader("Key B", ImGuiTreeNodeFlags_DefaultOpen)) {
+            keyEditor("B", state.keyB, state);
+        }
+        if (ImGui::CollapsingHeader("State", ImGuiTreeNodeFlags_DefaultOpen)) {
+            const bool canCopy = static_cast<bool>(codec.serialize) && static_cast<bool>(codec.parse);
+            if (!canCopy) ImGui::BeginDisabled();
+            if (ImGui::Button("Copy JSON")) copyState(state, codec);
+            ImGui::SameLine();
+            if (ImGui::Button("Paste JSON")) pasteState(state, codec);
+            if (!canCopy) ImGui::EndDisabled();
+            ImGui::SameLine();
+            if (ImGui::Button("Reset")) {
+                const AppState defaults;
+                state.keyA = defaults.keyA;
+                state.keyB = defaults.keyB;
+                state.eye = defaults.eye;
+                state.alpha = defaults.alpha;
+                state.path = defaults.path;
+                state.drag.reset();
+                state.lastDrag.reset();
+                state.statusMessage = "reset keys, eye and α";
+            }
+            if (ImGui::Button("Reset eye")) state.eye = AppState{}.eye;
+            if (!state.statusMessage.empty()) ImGui::TextWrapped("%s", state.statusMessage.c_str());
+        }
+    }
+    ImGui::End();
+}
+
+void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts) {
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    const float font = ImGui::GetFontSize();
+    const MatrixLerp matrix = lerpMatrix(state.keyA.r, state.keyB.r, state.alpha);
+    for (const PaneKind pane : kAllPanes) {
+        const Viewport& vp = layout.panes[paneIndex(pane)];
+        const ImVec2 topLeft{toFloat(vp.x), toFloat(vp.y)};
+        draw->PushClipRect(topLeft, {toFloat(vp.x + vp.width), toFloat(vp.y + vp.height)}, true);
+        // The title, and the matrix pane's warning, large enough for the back of the room.
+        ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
+        const float titleSize = fonts.title ? fonts.title->FontSize : font;
+        const std::string_view title = paneTitle(pane);
+        draw->AddText(titleFont, titleSize, {topLeft.x + 0.5f * font, topLeft.y + 0.3f * font},
+                      IM_COL32(235, 235, 240, 255), title.data(), title.data() + title.size());
+        if (pane == PaneKind::MatrixLerp && !matrix.isRotation()) {
+            draw->AddText(titleFont, titleSize,
+                          {topLeft.x + 0.5f * font, topLeft.y + 0.4f * font + titleSize}, kRed,
+                          "NOT A ROTATION");
+        }
+        // The arcball sphere's circle; while dragging in this pane, v0, v1 and the arc.
+        const bool draggingHere = state.drag && state.drag->pane == pane;
+        std::optional<ScreenCircle> circle =
+            draggingHere ? std::optional<ScreenCircle>(state.drag->arcball.circle())
+                         : arcballCircle(state, vp);
+        if (circle) {
+            draw->AddCircle(toImVec(circle->center), toFloat(circle->radius),
+                            IM_COL32(255, 255, 255, draggingHere ? 200 : 90), 96, 2.0f);
+        }
+        if (draggingHere && circle) {
+            const Vec3& v0 = state.drag->arcball.v0();
+            const Vec3& v1 = state.drag->arcball.v1();
+            const ImVec2 c = toImVec(circle->center);
+            const ImVec2 p0 = spherePixel(*circle, v0);
+            const ImVec2 p1 = spherePixel(*circle, v1);
+            draw->AddLine(c, p0, IM_COL32(90, 200, 255, 255), 3.0f);
+            draw->AddLine(c, p1, IM_COL32(255, 110, 220, 255), 3.0f);
+            // The great-circle arc: v(t) = (sin((1−t)φ) v0 + sin(tφ) v1) / sin φ.
+            const double phi = std::acos(std::clamp(glm::dot(v0, v1), -1.0, 1.0));
+            constexpr int kArcPoints = 48;
+            ImVec2 points[kArcPoints + 1];
+            for (int i = 0; i <= kArcPoints; ++i) {
+                const double t = static_cast<double>(i) / kArcPoints;
+                Vec3 v = phi > 1e-9 ? (std::sin((1.0 - t) * phi) * v0 + std::sin(t * phi) * v1) /
+                                          std::sin(phi)
+                                    : v0;
+                points[i] = spherePixel(*circle, v);
+            }
+            draw->AddPolyline(points, kArcPoints + 1, IM_COL32(255, 215, 60, 255), 0, 3.0f);
+            draw->AddText({p0.x + 4.0f, p0.y}, IM_COL32(90, 200, 255, 255), "v0");
+            draw->AddText({p1.x + 4.0f, p1.y}, IM_COL32(255, 110, 220, 255), "v1");
+        }
+        draw->PopClipRect();
+    }
+    (void)kGreen;
+}
+
+void drawHelp(AppState& state, const UiFonts& fonts) {
+    if (!state.showHelp) return;
+    const float font = ImGui::GetFontSize();
+    ImGui::SetNextWindowPos({4.0f * font, 6.0f * font}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({30.0f * font, 20.0f * font}, ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Help", &state.showHelp)) {
+        if (fonts.title) ImGui::PushFont(fonts.title);
+        ImGui::TextUnformatted("Shortcuts");
+        if (fonts.title) ImGui::PopFont();
+        if (ImGui::BeginTable("##shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+            for (const Shortcut& s : kShortcuts) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(s.keys.data(), s.keys.data() + s.keys.size());
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(s.action.data(), s.action.data() + s.action.size());
+            }
+            ImGui::EndTable();
+        }
+    }
+    ImGui::End();
+}
+
+void copyState(AppState& state, const StateCodec& codec) {
+    if (!codec.serialize) return;
+    ImGui::SetClipboardText(codec.serialize(state).c_str());
+    state.statusMessage = "copied the state to the clipboard";
+}
+
+void pasteState(AppState& state, const StateCodec& codec) {
+    if (!codec.parse) return;
+    const char* text = ImGui::GetClipboardText();
+    if (text == nullptr || *text == '\0') {
+        state.statusMessage = "paste: the clipboard is empty";
+        return;
+    }
+    try {
+        AppState pasted = codec.parse(text, state);
+        pasted.drag.reset();
+        pasted.showHelp = state.showHelp;
+        pasted.statusMessage = "pasted a state from the clipboard";
+        state = std::move(pasted);
+    } catch (const std::exception& e) {
+        state.statusMessage = std::string("paste: ") + e.what();
+    }
+}
+
+void handleShortcuts(AppState& state, const StateCodec& codec) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;
+    if (io.KeyCtrl) {
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_C), false)) copyState(state, codec);
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_V), false)) pasteState(state, codec);
+        return;
+    }
+    for (const ImWchar c : io.InputQueueCharacters) {
+        switch (c) {
+            case ' ': togglePlayback(state); break;
+            case 'a': case 'A': state.target = DragTarget::KeyA; break;
+            case 'b': case 'B': state.target = DragTarget::KeyB; break;
+            case 'e': case 'E': state.target = DragTarget::Eye; break;
+            case 'f': case 'F':
+                state.frame = state.frame == ArcballFrame::ObjectEye ? ArcballFrame::WorldEye
+                                                                     : ArcballFrame::ObjectEye;
+                break;
+            case 'p': case 'P':
+                state.path = state.path == PowerPath::Long ? PowerPath::Short : PowerPath::Long;
+                break;
+            case '+': case '=': state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f); break;
+            case '-': case '_': state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f); break;
+            case 'h': case 'H': case '?': state.showHelp = !state.showHelp; break;
+            default: break;
+        }
+    }
+}
+
+}  // namespace rotlab::ui

@@ -1,0 +1,64 @@
+// The Dear ImGui panels over AppState, one function each (ui/frame.cpp calls them in order):
+//   drawToolbar   α slider + typed entry, play/pause, speed, loop, ping-pong, target, frame
+//   drawNumbers   each pane's live numbers and its angular-speed plot
+//   drawInspector the drag readout, key A/B editors, copy/paste, reset
+//   drawOverlay   pane titles and the arcball (circle, v0, v1, the arc) on the foreground
+//   drawHelp      every shortcut (kShortcuts)
+#pragma once
+
+#include "ui/app_state.h"
+#include "ui/frame.h"
+#include "ui/layout.h"
+
+#include <array>
+#include <string_view>
+
+struct ImFont;
+
+namespace rotlab::ui {
+
+struct UiFonts {
+    ImFont* text = nullptr;   // DejaVu Sans at the font size
+    ImFont* mono = nullptr;   // DejaVu Sans Mono at the font size: the numbers
+    ImFont* title = nullptr;  // DejaVu Sans Bold at 1.25× : pane titles, "NOT A ROTATION"
+};
+
+struct Shortcut {
+    std::string_view keys;
+    std::string_view action;
+};
+inline constexpr std::array<Shortcut, 13> kShortcuts = {{
+    {"Space", "play / pause α"},
+    {"A / B / E", "arcball target: key A, key B, the eye"},
+    {"F", "arcball frame: object-eye ↔ world-eye"},
+    {"P", "quaternion pane: short way ↔ long way"},
+    {"Left-drag in a pane", "arcball: rotate the target"},
+    {"Wheel over a pane", "zoom the eye"},
+    {"+ / −", "font size up / down"},
+    {"H or ?", "this help"},
+    {"Ctrl+C", "copy the state as one line of JSON"},
+    {"Ctrl+V", "paste a state (JSON) from the clipboard"},
+    {"Ctrl+click a slider", "type a value"},
+    {"Esc", "quit (window)"},
+    {"Ctrl+Q", "quit (window)"},
+}};
+
+inline constexpr float kMinFontSize = 10.0f;
+inline constexpr float kMaxFontSize = 48.0f;
+
+void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts);
+void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts);
+void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
+                   const StateCodec& codec);
+void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts);
+void drawHelp(AppState& state, const UiFonts& fonts);
+
+// Keyboard shortcuts of kShortcuts (all but quitting, which the window host handles), read
+// from this frame's Dear ImGui input when no text field has the keyboard.
+void handleShortcuts(AppState& state, const StateCodec& codec);
+
+// Copy/paste through the ImGui clipboard; the outcome goes to state.statusMessage.
+void copyState(AppState& state, const StateCodec& codec);
+void pasteState(AppState& state, const StateCodec& codec);
+
+}  // namespace rotlab::ui
