@@ -80,7 +80,14 @@ EulerAngles toEuler(const Quat& unitQ, EulerOrder order) {
         e.angles[2] = 0.0;
     } else {
         e.angles[0] = std::atan2(-s * R(j, k), R(k, k));
-        e.angles[2] = std::atan2(-s * R(i, j), R(i, i));
+        // a3 from M = R_i(a1)ᵀ R = R_j(a2) R_k(a3), whose row j is row j of R_k(a3):
+        // M_ji = s sin a3, M_jj = cos a3, with column j of R_i(a1) = c1 e_j + s s1 e_k.
+        // Near the lock a1 comes from entries of size cos a2 and loses ε/cos a2; reading a3
+        // from R_ij, R_ii (also of size cos a2) would lose as much independently, and the
+        // rebuilt rotation with it (1e-10 at cos a2 = 1e-6). Read this way, a3 absorbs a1's
+        // error and the rebuilt rotation stays at rounding level.
+        const double c1 = std::cos(e.angles[0]), s1 = std::sin(e.angles[0]);
+        e.angles[2] = std::atan2(s * c1 * R(j, i) + s1 * R(k, i), c1 * R(j, j) + s * s1 * R(k, j));
     }
     return e;
 }

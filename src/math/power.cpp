@@ -22,7 +22,12 @@ std::string_view toString(PowerPath path) {
 }
 
 Quat pow(const Quat& q, double alpha) {
-    const double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);  // |v| = sin(θ/2)·|Q|
+    double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);  // |v| = sin(θ/2)·|Q|
+    if (s < 0x1p-500) {
+        // |v|² may have underflowed (|v| < 1e-154): measure |v| at an exact scale of 2^600.
+        const double x = 0x1p600 * q.x, y = 0x1p600 * q.y, z = 0x1p600 * q.z;
+        s = 0x1p-600 * std::sqrt(x * x + y * y + z * z);
+    }
     if (s == 0.0) {
         // No axis. w > 0: the identity, every power of it is itself. w < 0: −1, a full turn
         // (θ = 2π) about an axis nobody chose; we turn about x so the path is still a rotation.

@@ -2,9 +2,9 @@
 # and (accuracy.py) against a 50-digit mpmath reference. Links only rotlab_math (+ GTest, GLM).
 set(ROTLAB_MATH_TEST_SOURCES
   quat_test.cpp
-  # power_test.cpp
-  # rbt_test.cpp
-  # euler_test.cpp
+  power_test.cpp
+  rbt_test.cpp
+  euler_test.cpp
   # interpolation_test.cpp
   # arcball_test.cpp
   )

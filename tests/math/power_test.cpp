@@ -1,0 +1,377 @@
+// Power Q^α (direct, short, long), slerp = (b a⁻¹)^α a with the same paths, and nlerp.
+#include "math/power.h"
+
+#include "test_support.h"
+
+#include <glm/ext/quaternion_exponential.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace rotlab {
+namespace {
+
+using namespace rotlab::testing;
+constexpr double kPi = std::numbers::pi;
+constexpr double kSqrtHalf = 0.70710678118654752440;
+constexpr PowerPath kAllPaths[] = {PowerPath::Direct, PowerPath::Short, PowerPath::Long};
+
+TEST(Pow, AlphaZeroIsExactlyTheIdentity) {
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat q = rnd.unitQuat();
+        for (PowerPath path : kAllPaths) ASSERT_EQ(pow(q, 0.0, path), Quat::identity());
+    }
+}
+
+TEST(Pow, AlphaOneIsTheChosenRepresentative) {
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat q = rnd.unitQuat();
+        // cos(atan2(|v|, w)) and sin(...)·v/|v| reproduce w and v up to a few roundings.
+        ASSERT_LE(maxDiff(pow(q, 1.0), q), kFewUlps) << toString(q);
+        ASSERT_LE(maxDiff(powShortWay(q, 1.0), shortWayRepresentative(q)), kFewUlps);
+        ASSERT_LE(maxDiff(powLongWay(q, 1.0), -shortWayRepresentative(q)), kFewUlps);
+    }
+}
+
+TEST(Pow, AlphaHalfIsTheSquareRoot) {
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat q = rnd.unitQuat();
+        const Quat h = pow(q, 0.5);
+        ASSERT_LE(maxDiff(h * h, q), kChain);
+        const Quat hs = powShortWay(q, 0.5);
+        ASSERT_LE(maxDiff(hs * hs, shortWayRepresentative(q)), kChain);
+        ASSERT_GE(hs.w, kSqrtHalf - kFewUlps);  // half of at most π: at most π/2
+    }
+    // Hard-coded: half of 90° about z is 45° about z.
+    EXPECT_LE(maxDiff(pow(Quat{kSqrtHalf, 0, 0, kSqrtHalf}, 0.5),
+                      Quat{std::cos(kPi / 8), 0, 0, std::sin(kPi / 8)}),
+              kFewUlps);
+    EXPECT_LE(maxDiff(pow(Quat{kSqrtHalf, 0, 0, kSqrtHalf}, 0.5),
+                      Quat{0.92387953251128674, 0, 0, 0.38268343236508978}),
+              kFewUlps);
+}
+
+TEST(Pow, IsTheNotesFormulaForEveryAngle) {
+    // [cos(θ/2), â sin(θ/2)]^α = [cos(αθ/2), â sin(αθ/2)] for θ ∈ (−2π, 2π), direct path.
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Vec3 axis = rnd.unitVec();
+        const double theta = rnd.uniform(-2 * kPi, 2 * kPi);
+        const double alpha = rnd.uniform(-2, 3);  // outside [0, 1] too
+        const Quat q = pow(fromAxisAngle(axis, theta), alpha);
+        ASSERT_LE(maxDiff(q, fromAxisAngle(axis, alpha * theta)), kChain)
+            << "theta " << theta << " alpha " << alpha;
+        ASSERT_NEAR(norm(q), 1.0, kFewUlps);
+    }
+}
+
+TEST(Pow, MatchesGlmForShortWayQuaternions) {
+    // glm::pow as an independent oracle where it is right: w ≥ 0 (its asin branch drops the
+    // sign of w) and |v|² above its epsilon cut-off. Its acos/asin steps round more than
+    // atan2, hence the chain budget.
+    Random rnd;
+    double worst = 0.0;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat q = shortWayRepresentative(rnd.unitQuat());
+        const double alpha = rnd.uniform(-1, 2);
+        const double d = maxDiff(pow(q, alpha), fromGlm(glm::pow(toGlm(q), alpha)));
+        worst = std::fmax(worst, d);
+        ASSERT_LE(d, kChain) << toString(q) << " alpha " << alpha;
+        // glm::slerp from the identity is the short-way power too.
+        ASSERT_LE(maxDiff(powShortWay(q, alpha),
+                          fromGlm(glm::slerp(glm::dquat(1, 0, 0, 0), toGlm(q), alpha))),
+                  kChain);
+    }
+    RecordProperty("worst", std::to_string(worst));
+}
+
+TEST(Pow, DirectGoesTheLongWayWhenWIsNegative) {
+    const Quat q = fromAxisAngle({0, 0, 1}, 1.5 * kPi);  // 270° ccw about z: w < 0
+    ASSERT_LT(q.w, 0.0);
+    // direct: half of 270° ccw = 135° ccw.
+    EXPECT_LE(maxDiff(pow(q, 0.5), fromAxisAngle({0, 0, 1}, 0.75 * kPi)), kFewUlps);
+    EXPECT_LE(maxDiff(pow(q, 0.5, PowerPath::Long), fromAxisAngle({0, 0, 1}, 0.75 * kPi)),
+              kFewUlps);
+    // short: −Q is 90° cw; half of it is 45° cw.
+    EXPECT_LE(maxDiff(pow(q, 0.5, PowerPath::Short), fromAxisAngle({0, 0, 1}, -0.25 * kPi)),
+              kFewUlps);
+    EXPECT_LE(maxDiff(pow(q, 0.5, PowerPath::Short), Quat{std::cos(kPi / 8), 0, 0, -std::sin(kPi / 8)}),
+              kFewUlps);
+}
+
+TEST(Pow, ShortAndLongDifferByAHalfTurnAtAlphaHalf) {
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat q = rnd.unitQuat();
+        const Quat s = powShortWay(q, 0.5), l = powLongWay(q, 0.5);
+        // Same rotation at α = 1, ...
+        ASSERT_LE(maxDiff(toMat3(powShortWay(q, 1.0)), toMat3(powLongWay(q, 1.0))), kChain);
+        // ... but halves of θ and θ − 2π: they differ by π, l = s · [0, ±â].
+        ASSERT_NEAR(angleBetween(s, l), kPi, 1e-7);  // acos-like conditioning at π: √ε
+        ASSERT_LE(std::abs(dot(s, l)), kFewUlps);
+        // Short turns at most π, long at least π (as angles of the powered representative).
+        const double shortAngle = 2 * std::atan2(glm::length(powShortWay(q, 1.0).vec()), shortWayRepresentative(q).w);
+        ASSERT_LE(shortAngle, kPi + kFewUlps);
+        ASSERT_LE(std::abs(2 * std::atan2(glm::length(l.vec()), l.w) - 0.5 * (2 * kPi - shortAngle)), kChain);
+    }
+}
+
+TEST(Pow, DirectMatchesShortOrLongBySignOfW) {
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat q = rnd.unitQuat();
+        const double alpha = rnd.uniform(-1, 2);
+        ASSERT_EQ(pow(q, alpha), q.w >= 0 ? powShortWay(q, alpha) : powLongWay(q, alpha));
+        ASSERT_EQ(pow(q, alpha, PowerPath::Direct), pow(q, alpha));
+        ASSERT_EQ(pow(q, alpha, PowerPath::Short), powShortWay(q, alpha));
+        ASSERT_EQ(pow(q, alpha, PowerPath::Long), powLongWay(q, alpha));
+    }
+}
+
+TEST(Pow, FlipTurnsCcwAboutTheGivenAxisOnEveryPath) {
+    // w = 0 (θ = π): no short way; every path keeps v's sign and turns ccw about v̂.
+    for (PowerPath path : kAllPaths) {
+        EXPECT_LE(maxDiff(pow(Quat{0, 0, 0, 1}, 0.5, path), Quat{kSqrtHalf, 0, 0, kSqrtHalf}), kFewUlps);
+        EXPECT_LE(maxDiff(pow(Quat{0, 0, 0, -1}, 0.5, path), Quat{kSqrtHalf, 0, 0, -kSqrtHalf}),
+                  kFewUlps);
+        EXPECT_LE(maxDiff(pow(Quat{-0.0, 0, 1, 0}, 0.5, path), Quat{kSqrtHalf, 0, kSqrtHalf, 0}),
+                  kFewUlps);
+    }
+}
+
+TEST(Pow, IdentityAndMinusOne) {
+    for (double alpha : {-1.0, 0.25, 0.5, 2.0})
+        for (PowerPath path : {PowerPath::Direct, PowerPath::Short})
+            EXPECT_EQ(pow(Quat::identity(), alpha, path), Quat::identity());
+    // −1 = a full turn with no axis: direct and long power it about x (documented).
+    EXPECT_LE(maxDiff(pow(Quat{-1, 0, 0, 0}, 0.5), Quat{0, 1, 0, 0}), kEps);
+    EXPECT_LE(maxDiff(pow(Quat{-1, 0, 0, 0}, 0.25), Quat{kSqrtHalf, kSqrtHalf, 0, 0}), kEps);
+    EXPECT_LE(maxDiff(powLongWay(Quat::identity(), 0.5), Quat{0, 1, 0, 0}), kEps);
+    // short: −1 ↦ 1, the identity.
+    EXPECT_EQ(powShortWay(Quat{-1, 0, 0, 0}, 0.5), Quat::identity());
+}
+
+TEST(Pow, AlphaOutsideUnitIntervalExtrapolates) {
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat q = rnd.unitQuat();
+        ASSERT_LE(maxDiff(pow(q, 2.0), q * q), kChain);
+        ASSERT_LE(maxDiff(pow(q, 3.0), q * q * q), kChain);
+        ASSERT_LE(maxDiff(pow(q, -1.0), conjugate(q)), kFewUlps);
+    }
+}
+
+TEST(Pow, NoNanAndFullAccuracyNearIdentity) {
+    // θ = 1e-9 (and smaller): the vector part ~5e-10 keeps its relative accuracy, because
+    // sin(αθ/2)/|v| is formed from accurate small numbers (no 1 − cos cancellation).
+    // (θ ≤ 1e-154: |v|² underflows unless |v| is measured at a scale, which pow does.)
+    for (double theta : {1e-9, 1e-12, 1e-20, 1e-100, 1e-200, 1e-300}) {
+        const Vec3 axis = glm::normalize(Vec3{1, -2, 3});
+        const Quat q = fromAxisAngle(axis, theta);
+        for (double alpha : {0.0, 0.25, 0.5, 1.0, 2.0}) {
+            for (PowerPath path : {PowerPath::Direct, PowerPath::Short}) {
+                const Quat p = pow(q, alpha, path);
+                ASSERT_TRUE(isFinite(p));
+                const Quat expected = fromAxisAngle(axis, alpha * theta);
+                ASSERT_NEAR(p.w, expected.w, kEps);
+                ASSERT_LE(maxDiff(p.vec(), expected.vec()),
+                          kFewUlps * glm::length(expected.vec()) + 1e-320)
+                    << "theta " << theta << " alpha " << alpha;
+            }
+        }
+        // The long way from near identity goes almost a full turn.
+        const Quat l = powLongWay(q, 0.5);
+        ASSERT_TRUE(isFinite(l));
+        ASSERT_LE(maxDiff(l, fromAxisAngle(-axis, 0.5 * (2 * kPi - theta))), kChain);
+    }
+}
+
+TEST(Pow, NoNanAndAccurateNearHalfTurn) {
+    // θ = π − 1e-9: w ≈ 5e-10. Short keeps it, long negates it; both finite and on formula.
+    const Vec3 axis = glm::normalize(Vec3{2, 1, -1});
+    for (double gap : {1e-9, 1e-12, 1e-15}) {
+        const double theta = kPi - gap;
+        const Quat q = fromAxisAngle(axis, theta);
+        for (double alpha : {0.0, 0.5, 1.0, 1.5}) {
+            const Quat s = powShortWay(q, alpha), l = powLongWay(q, alpha);
+            ASSERT_TRUE(isFinite(s) && isFinite(l));
+            ASSERT_LE(maxDiff(s, fromAxisAngle(axis, alpha * theta)), kChain);
+            ASSERT_LE(maxDiff(l, fromAxisAngle(-axis, alpha * (2 * kPi - theta))), kChain);
+        }
+    }
+}
+
+TEST(PowerPathNames, ParseAndPrintRoundTrip) {
+    for (PowerPath path : kAllPaths) EXPECT_EQ(parsePowerPath(toString(path)), path);
+    EXPECT_EQ(toString(PowerPath::Direct), "direct");
+    EXPECT_EQ(toString(PowerPath::Short), "short");
+    EXPECT_EQ(toString(PowerPath::Long), "long");
+    EXPECT_FALSE(parsePowerPath("shortest").has_value());
+    EXPECT_FALSE(parsePowerPath("").has_value());
+}
+
+TEST(Slerp, EndpointsAreExact) {
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat a = rnd.unitQuat(), b = rnd.unitQuat();
+        // α = 0: the power is exactly [1, 0, 0, 0], and 1·a is exact.
+        for (PowerPath path : kAllPaths) ASSERT_EQ(slerp(a, b, 0.0, path), a);
+        // α = 1: (b a⁻¹) a = b up to the rounding of two products and a power.
+        const Quat bShort = dot(a, b) < 0 ? -b : b;
+        ASSERT_LE(maxDiff(slerp(a, b, 1.0), bShort), kChain);
+        ASSERT_LE(maxDiff(slerpDirect(a, b, 1.0), b), kChain);
+        ASSERT_LE(maxDiff(slerpLongWay(a, b, 1.0), -bShort), kChain);
+    }
+}
+
+TEST(Slerp, MatchesGlmSlerp) {
+    // glm::slerp = (sin((1−α)Ω) a + sin(αΩ) b') / sin Ω, b' = ±b with a·b' ≥ 0: the same
+    // curve, another formula. Both are chains of a dozen roundings; GLM's acos(a·b) loses
+    // digits of Ω near Ω = 0, which its ratio of sines mostly cancels.
+    Random rnd;
+    double worst = 0.0;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat a = rnd.unitQuat(), b = rnd.unitQuat();
+        const double alpha = rnd.uniform(0, 1);
+        const double d = maxDiff(slerp(a, b, alpha), fromGlm(glm::slerp(toGlm(a), toGlm(b), alpha)));
+        worst = std::fmax(worst, d);
+        ASSERT_LE(d, kChain) << toString(a) << " " << toString(b) << " alpha " << alpha;
+    }
+    RecordProperty("worst", std::to_string(worst));
+}
+
+TEST(Slerp, HasConstantAngularSpeed) {
+    Random rnd;
+    constexpr int kSteps = 16;
+    for (int n = 0; n < kSweep / kSteps; ++n) {
+        const Quat a = rnd.unitQuat(), b = rnd.unitQuat();
+        const double total = angleBetween(a, b);
+        Quat previous = a;
+        for (int i = 1; i <= kSteps; ++i) {
+            const double alpha = double(i) / kSteps;
+            const Quat q = slerp(a, b, alpha);
+            // Each step covers Ω/N and the path so far covers αΩ. angleBetween's atan2 is
+            // well conditioned, so this holds to a chain of roundings.
+            ASSERT_NEAR(angleBetween(previous, q), total / kSteps, kChain);
+            ASSERT_NEAR(angleBetween(a, q), alpha * total, kChain);
+            ASSERT_NEAR(norm(q), 1.0, kFewUlps);
+            previous = q;
+        }
+    }
+}
+
+TEST(Slerp, TakesShortWayWhenDotNegative) {
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        Quat a = rnd.unitQuat(), b = rnd.unitQuat();
+        if (dot(a, b) > 0) b = -b;
+        const double alpha = rnd.uniform(0, 1);
+        // The short way ignores b's sign and covers α of the (≤ π) angle between a and b.
+        ASSERT_LE(maxDiff(slerp(a, b, alpha), slerp(a, -b, alpha)), kChain);
+        ASSERT_NEAR(angleBetween(a, slerp(a, b, alpha)), alpha * angleBetween(a, b), kChain);
+        // Direct honours the sign: the long way, 2π − Ω in all.
+        ASSERT_LE(maxDiff(slerpDirect(a, b, alpha), slerpLongWay(a, b, alpha)), kChain);
+    }
+}
+
+TEST(Slerp, LongWayCoversTheRestOfTheTurn) {
+    // a = identity, b = 90° about z: the long way is 270° cw; at α = ⅓, 90° cw.
+    const Quat b = fromAxisAngle({0, 0, 1}, kPi / 2);
+    EXPECT_LE(maxDiff(slerpLongWay(Quat::identity(), b, 1.0 / 3.0),
+                      fromAxisAngle({0, 0, 1}, -kPi / 2)),
+              kFewUlps);
+    EXPECT_LE(maxDiff(slerp(Quat::identity(), b, 1.0 / 3.0), fromAxisAngle({0, 0, 1}, kPi / 6)),
+              kFewUlps);
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat a = rnd.unitQuat(), c = rnd.unitQuat();
+        const Quat s = slerp(a, c, 0.5), l = slerpLongWay(a, c, 0.5);
+        ASSERT_LE(std::abs(dot(s, l)), kChain);  // the two midpoints are a half turn apart
+    }
+}
+
+TEST(Slerp, PathOverloadDispatches) {
+    Random rnd;
+    for (int n = 0; n < 1000; ++n) {
+        const Quat a = rnd.unitQuat(), b = rnd.unitQuat();
+        const double alpha = rnd.uniform(-1, 2);
+        ASSERT_EQ(slerp(a, b, alpha, PowerPath::Short), slerp(a, b, alpha));
+        ASSERT_EQ(slerp(a, b, alpha, PowerPath::Direct), slerpDirect(a, b, alpha));
+        ASSERT_EQ(slerp(a, b, alpha, PowerPath::Long), slerpLongWay(a, b, alpha));
+    }
+}
+
+TEST(Slerp, NearIdenticalInputsGiveNoNan) {
+    Random rnd;
+    for (double theta : {1e-9, 1e-12, 1e-16, 0.0}) {
+        for (int n = 0; n < 100; ++n) {
+            const Quat a = rnd.unitQuat();
+            const Vec3 axis = rnd.unitVec();
+            const Quat b = fromAxisAngle(axis, theta) * a;
+            for (PowerPath path : {PowerPath::Direct, PowerPath::Short}) {
+                const Quat q = slerp(a, b, 0.5, path);
+                ASSERT_TRUE(isFinite(q));
+                ASSERT_LE(maxDiff(q, fromAxisAngle(axis, 0.5 * theta) * a), kChain);
+            }
+        }
+    }
+}
+
+TEST(Slerp, NegativeDotRegressionCases) {
+    Random rnd;
+    for (int n = 0; n < 1000; ++n) {
+        const Quat a = rnd.unitQuat();
+        // b = −a: the same rotation. Short: stay at a. (Regression: a sign test on a·b that
+        // picks the long way would spin a full turn here.)
+        for (double alpha : {0.25, 0.5, 0.75}) ASSERT_LE(maxDiff(slerp(a, -a, alpha), a), kChain);
+        // b = −(small rotation of a): short is a tiny move, direct a near full turn.
+        const Vec3 axis = rnd.unitVec();
+        const Quat b = -(fromAxisAngle(axis, 1e-6) * a);
+        ASSERT_LT(dot(a, b), 0.0);
+        ASSERT_LE(maxDiff(slerp(a, b, 0.5), fromAxisAngle(axis, 0.5e-6) * a), kChain);
+        ASSERT_NEAR(angleBetween(a, slerpDirect(a, b, 0.5)), kPi - 0.5e-6, 1e-9);
+        // Dot just below zero (θ just over π): short goes the other way round.
+        const Quat c = fromAxisAngle(axis, kPi + 1e-9) * a;
+        const Quat m = slerp(a, c, 0.5);
+        ASSERT_LE(maxDiffUpToSign(m, fromAxisAngle(axis, -0.5 * (kPi - 1e-9)) * a), kChain);
+    }
+}
+
+TEST(Nlerp, EndpointsAndMidpointAgreeWithSlerp) {
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat a = rnd.unitQuat(), b = rnd.unitQuat();
+        const Quat bShort = dot(a, b) < 0 ? -b : b;
+        ASSERT_LE(maxDiff(nlerp(a, b, 0.0), a), kFewUlps);
+        ASSERT_LE(maxDiff(nlerp(a, b, 1.0), bShort), kFewUlps);
+        // By symmetry the normalized chord midpoint is the arc midpoint.
+        ASSERT_LE(maxDiff(nlerp(a, b, 0.5), slerp(a, b, 0.5)), kChain);
+        ASSERT_NEAR(norm(nlerp(a, b, 0.3)), 1.0, kFewUlps);
+        ASSERT_LE(maxDiff(nlerp(a, b, 0.5, PowerPath::Long), slerpLongWay(a, b, 0.5)), 1e-7)
+            << "long nlerp midpoint";  // near a·b' ≈ −1 the chord is short: √ε conditioning
+        ASSERT_LE(maxDiff(nlerp(a, b, 0.5, PowerPath::Direct), slerpDirect(a, b, 0.5)), 1e-7);
+    }
+}
+
+TEST(Nlerp, IsNotConstantSpeed) {
+    // 160° apart: at α = ¼, nlerp has covered less than ¼ of the angle... no, more: the chord
+    // projects to the arc fastest near the ends. Either way it is off αΩ by a visible amount.
+    const Quat a = Quat::identity(), b = fromAxisAngle({0, 1, 0}, 160.0 * kPi / 180.0);
+    const double quarter = angleBetween(a, nlerp(a, b, 0.25));
+    EXPECT_GT(std::abs(quarter - 0.25 * angleBetween(a, b)), 0.05);
+    EXPECT_NEAR(angleBetween(a, slerp(a, b, 0.25)), 0.25 * angleBetween(a, b), kFewUlps);
+}
+
+TEST(Nlerp, ThrowsWhenTheBlendIsZero) {
+    // The long way from a to a blends a with −a: the zero quaternion at α = ½.
+    const Quat a = normalize(Quat{1, 2, 3, 4});
+    EXPECT_THROW(nlerp(a, a, 0.5, PowerPath::Long), MathError);
+    EXPECT_NO_THROW(nlerp(a, -a, 0.5, PowerPath::Short));
+}
+
+}  // namespace
+}  // namespace rotlab
