@@ -215,7 +215,7 @@ const std::vector<Subcommand> kSubcommands = {
       {"Q1", ValueKind::UnitQuat, "rotation of the left RBT (normalized first)"},
       {"T2", ValueKind::Vec3, "translation of the right RBT"},
       {"Q2", ValueKind::UnitQuat, "rotation of the right RBT (normalized first)"}},
-     {}, {"translation", "quat"}, "  translation: t1 + r1 t2; quat: r1 r2",
+     {}, {"quat", "translation"}, "  quat: r1 r2; translation: t1 + r1 t2",
      [](const Inputs& in) {
          return rbtResult(Rbt{in.get<Vec3>("T1"), in.get<Quat>("Q1")} *
                           Rbt{in.get<Vec3>("T2"), in.get<Quat>("Q2")});
@@ -224,7 +224,7 @@ const std::vector<Subcommand> kSubcommands = {
     {"rbt-inv", "(t, r)^-1 = (-(r^-1 t), r^-1)",
      {{"T", ValueKind::Vec3, "the translation"},
       {"Q", ValueKind::UnitQuat, "the rotation (normalized first)"}},
-     {}, {"translation", "quat"}, "  translation: -(r^-1 t); quat: r^-1",
+     {}, {"quat", "translation"}, "  quat: r^-1; translation: -(r^-1 t)",
      [](const Inputs& in) { return rbtResult(inverse(Rbt{in.get<Vec3>("T"), in.get<Quat>("Q")})); }},
 
     {"arcball", "a drag from pixel v0 to v1 on the sphere's screen circle: [v0.v1, v0 x v1]",

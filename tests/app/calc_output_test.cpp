@@ -1,0 +1,61 @@
+// rotlab calc's printers (app/calc_output.h): one field list, two formats.
+#include "app/calc_output.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace {
+
+using namespace rotlab::app::calc;
+
+TEST(CalcOutput, NumbersUseSeventeenSignificantDigitsAndReadBackExactly) {
+    EXPECT_EQ(formatNumber(0.1), "0.10000000000000001");
+    EXPECT_EQ(formatNumber(1.0), "1");
+    EXPECT_EQ(std::stod(formatNumber(std::numbers::pi)), std::numbers::pi);
+}
+
+TEST(CalcOutput, JsonKeysFollowTheResultOrder) {
+    CalcResult r;
+    r.translation = rotlab::Vec3{1, 2, 3};
+    r.quat = rotlab::Quat::identity();
+    EXPECT_EQ(jsonKeys(r), (std::vector<std::string_view>{"quat", "translation"}));
+    EXPECT_EQ(formatJson(r, AngleUnit::Degrees), "{\"quat\": [1,0,0,0], \"translation\": [1,2,3]}\n");
+}
+
+TEST(CalcOutput, MissingAxisIsJsonNullAndSaidInText) {
+    CalcResult r;
+    r.axis = std::optional<rotlab::Vec3>{};
+    r.angle = 0.0;
+    EXPECT_EQ(formatJson(r, AngleUnit::Radians), "{\"axis\": null, \"angle\": 0}\n");
+    EXPECT_NE(formatText(r, AngleUnit::Degrees).find("has no axis"), std::string::npos);
+}
+
+TEST(CalcOutput, AnglesArePrintedInTheChosenUnit) {
+    CalcResult r;
+    r.angle = std::numbers::pi / 2;
+    r.euler = rotlab::Vec3{std::numbers::pi, 0, 0};
+    EXPECT_EQ(formatJson(r, AngleUnit::Degrees), "{\"angle\": 90, \"euler\": [180,0,0]}\n");
+    EXPECT_NE(formatText(r, AngleUnit::Radians).find("angle (rad)"), std::string::npos);
+}
+
+TEST(CalcOutput, MatrixIsRowMajorInJsonAndThreeRowsInText) {
+    CalcResult r;
+    rotlab::Mat3 m(0.0);
+    m[1][0] = 5.0;  // column 1, row 0
+    r.matrix = m;
+    EXPECT_EQ(formatJson(r, AngleUnit::Degrees), "{\"matrix\": [[0,5,0],[0,0,0],[0,0,0]]}\n");
+    const std::string text = formatText(r, AngleUnit::Degrees);
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3) << text;
+    EXPECT_EQ(text.find("[0, 5, 0]\n"), text.find('[')) << text;
+}
+
+TEST(CalcOutput, NotesFollowTheNumbersInTextOnly) {
+    CalcResult r;
+    r.det = 1.0;
+    r.notes.push_back("a rotation");
+    EXPECT_EQ(formatText(r, AngleUnit::Degrees), "det: 1\na rotation\n");
+    EXPECT_EQ(formatJson(r, AngleUnit::Degrees), "{\"det\": 1}\n");
+}
+
+}  // namespace

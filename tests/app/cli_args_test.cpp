@@ -1,0 +1,128 @@
+// The shared command-line value parsers (app/cli_args.h).
+#include "app/cli_args.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace {
+
+using rotlab::Quat;
+using rotlab::Vec3;
+using rotlab::app::parseNumber;
+using rotlab::app::parseNumbers;
+using rotlab::app::parseQuat;
+using rotlab::app::parseRotation;
+using rotlab::app::parseVec3;
+using rotlab::app::quotedForMessage;
+using rotlab::app::UsageError;
+
+// The message of the UsageError `f` throws ("" if it throws none).
+template <class F>
+std::string errorOf(F f) {
+    try {
+        f();
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(ParseNumbers, ReadsSignedDecimalAndExponentForms) {
+    const std::vector<double> v = parseNumbers("V", "1.5,-2,+3e-3,.25, 7 ", 5);
+    EXPECT_EQ(v, (std::vector<double>{1.5, -2.0, 3e-3, 0.25, 7.0}));
+}
+
+TEST(ParseNumbers, ReadsTheNearestDoubleOfSeventeenDigits) {
+    EXPECT_EQ(parseNumber("X", "0.70710678118654757"), std::sqrt(0.5));
+    EXPECT_EQ(parseNumber("X", "3.1415926535897931"), std::numbers::pi);
+}
+
+TEST(ParseNumbers, WrongCountNamesTheArgumentAndBothCounts) {
+    EXPECT_EQ(errorOf([] { parseNumbers("Q1", "1,2,3", 4); }),
+              "Q1: expected 4 comma-separated numbers, got 3 in '1,2,3'");
+    EXPECT_EQ(errorOf([] { parseNumbers("Q1", "1,2,3,4,5", 4); }),
+              "Q1: expected 4 comma-separated numbers, got 5 in '1,2,3,4,5'");
+    EXPECT_EQ(errorOf([] { parseNumbers("Q1", "", 4); }),
+              "Q1: expected 4 comma-separated numbers, got 0 in ''");
+}
+
+TEST(ParseNumbers, NotANumberNamesTheArgumentAndItem) {
+    EXPECT_EQ(errorOf([] { parseNumbers("V", "1,x,3", 3); }), "V (item 2 of 3): 'x' is not a number");
+}
+
+TEST(ParseNumbers, RejectsTrailingGarbageHexAndDoubleSigns) {
+    for (const char* bad : {"1.5x", "0x10", "+-1", "--1", "1e", "1 2", "+"}) {
+        SCOPED_TRACE(bad);
+        EXPECT_NE(errorOf([&] { parseNumber("A", bad); }).find("A: "), std::string::npos);
+    }
+}
+
+TEST(ParseNumbers, RejectsNanAndInfinityAsNotFinite) {
+    for (const char* bad : {"nan", "NaN", "inf", "-inf", "infinity"}) {
+        SCOPED_TRACE(bad);
+        EXPECT_NE(errorOf([&] { parseNumber("A", bad); }).find("is not finite"), std::string::npos);
+    }
+}
+
+TEST(ParseNumbers, RejectsOverflowAsOutOfRange) {
+    EXPECT_EQ(errorOf([] { parseNumber("A", "1e999"); }), "A: '1e999' is out of the range of a double");
+}
+
+TEST(ParseNumbers, EmptyItemIsNamed) {
+    EXPECT_EQ(errorOf([] { parseNumbers("Q", "1,,2,3", 4); }), "Q (item 2 of 4): empty, expected a number");
+}
+
+TEST(ParseNumbers, MessageStaysOnOneLineWhateverTheInput) {
+    const std::string message = errorOf([] { parseNumbers("Q", "1,\n2", 3); });
+    EXPECT_FALSE(message.empty());
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_EQ(quotedForMessage("a\tb\nc"), "'a?b?c'");
+}
+
+TEST(ParseQuat, KeepsTheQuaternionAsGiven) {
+    EXPECT_EQ(parseQuat("Q", "2,0,-1,0.5"), (Quat{2.0, 0.0, -1.0, 0.5}));
+}
+
+TEST(ParseQuat, ZeroQuaternionIsAnErrorNamingTheArgument) {
+    EXPECT_EQ(errorOf([] { parseQuat("QA", "0,-0,0,0"); }), "QA: the zero quaternion is not a rotation");
+}
+
+TEST(ParseVec3, ReadsThreeNumbers) {
+    EXPECT_EQ(parseVec3("V", "1,-2,3"), (Vec3{1.0, -2.0, 3.0}));
+    EXPECT_NE(errorOf([] { parseVec3("V", "1,2"); }).find("V: expected 3"), std::string::npos);
+}
+
+TEST(ParseRotation, QuaternionFormIsNormalized) {
+    const Quat q = parseRotation("R", "0,0,0,2");
+    EXPECT_EQ(q, (Quat{0.0, 0.0, 0.0, 1.0}));
+}
+
+TEST(ParseRotation, AxisAngleFormIsInDegrees) {
+    const Quat q = parseRotation("R", "aa:0,0,3,90");
+    EXPECT_NEAR(q.w, std::sqrt(0.5), 2.3e-16);  // 2 ulp
+    EXPECT_NEAR(q.z, std::sqrt(0.5), 2.3e-16);  // 2 ulp
+    EXPECT_EQ(q.x, 0.0);
+    EXPECT_EQ(q.y, 0.0);
+}
+
+TEST(ParseRotation, EulerFormIsXYZInDegrees) {
+    const Quat q = parseRotation("R", "euler:0,90,0");
+    EXPECT_NEAR(q.w, std::sqrt(0.5), 2.3e-16);  // 2 ulp
+    EXPECT_NEAR(q.y, std::sqrt(0.5), 2.3e-16);  // 2 ulp
+}
+
+TEST(ParseRotation, ErrorsNameTheArgument) {
+    EXPECT_EQ(errorOf([] { parseRotation("--key-a", "aa:0,0,0,90"); }),
+              "--key-a: the axis is the zero vector");
+    EXPECT_NE(errorOf([] { parseRotation("--key-a", "euler:1,2"); }).find("--key-a: expected 3"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { parseRotation("--key-a", "0,0,0,0"); }).find("--key-a: the zero quaternion"),
+              std::string::npos);
+    EXPECT_NE(errorOf([] { parseRotation("--key-a", "aa:1,0,0,nan"); }).find("--key-a (item 4 of 4)"),
+              std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,282 @@
+// The state file (app/state_file.h): parse, serialize, load and the atomic save.
+#include "app/cli_args.h"
+#include "app/state_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using rotlab::Quat;
+using rotlab::Rbt;
+using rotlab::Vec3;
+using rotlab::app::UsageError;
+using rotlab::ui::AppState;
+
+template <class F>
+std::string errorOf(F f) {
+    try {
+        f();
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// Bitwise comparison of every field the state file holds (not playback or a live drag).
+void expectSameSavedFields(const AppState& a, const AppState& b) {
+    const auto sameRbt = [](const Rbt& x, const Rbt& y) { return x.t == y.t && x.r == y.r; };
+    EXPECT_TRUE(sameRbt(a.keyA, b.keyA));
+    EXPECT_TRUE(sameRbt(a.keyB, b.keyB));
+    EXPECT_TRUE(sameRbt(a.eye, b.eye));
+    EXPECT_EQ(a.alpha, b.alpha);
+    EXPECT_EQ(a.target, b.target);
+    EXPECT_EQ(a.frame, b.frame);
+    EXPECT_EQ(a.path, b.path);
+    EXPECT_EQ(a.eulerOrder, b.eulerOrder);
+    ASSERT_EQ(a.lastDrag.has_value(), b.lastDrag.has_value());
+    if (a.lastDrag) {
+        EXPECT_EQ(a.lastDrag->v0, b.lastDrag->v0);
+        EXPECT_EQ(a.lastDrag->v1, b.lastDrag->v1);
+        EXPECT_EQ(a.lastDrag->quat, b.lastDrag->quat);
+    }
+    EXPECT_EQ(a.fontSize, b.fontSize);
+}
+
+// A seeded random state with unit quaternions (as the app keeps them) and awkward numbers.
+AppState randomState(std::mt19937_64& rng) {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    std::uniform_real_distribution<double> uniform(-1e3, 1e3);
+    const auto unitQuat = [&] {
+        return rotlab::normalize(Quat{normal(rng), normal(rng), normal(rng), normal(rng)});
+    };
+    const auto vec = [&] { return Vec3{uniform(rng), uniform(rng) * 1e-9, uniform(rng) * 1e9}; };
+    AppState s;
+    s.keyA = {vec(), unitQuat()};
+    s.keyB = {vec(), unitQuat()};
+    s.eye = {vec(), unitQuat()};
+    s.alpha = normal(rng);
+    s.target = static_cast<rotlab::ui::DragTarget>(rng() % 3);
+    s.frame = static_cast<rotlab::ui::ArcballFrame>(rng() % 2);
+    s.path = static_cast<rotlab::PowerPath>(rng() % 3);
+    s.eulerOrder = rotlab::kAllEulerOrders[rng() % 6];
+    if (rng() % 2) s.lastDrag = rotlab::ui::LastDrag{vec(), vec(), unitQuat()};
+    s.fontSize = static_cast<float>(8.0 + 40.0 * std::uniform_real_distribution<double>(0, 1)(rng));
+    return s;
+}
+
+TEST(StateFile, SerializeThenParseIsExactOverARandomSweep) {
+    std::mt19937_64 rng(20261214);
+    for (int i = 0; i < 2000; ++i) {
+        const AppState s = randomState(rng);
+        const std::string text = rotlab::app::serializeState(s);
+        const AppState back = rotlab::app::parseState(text);
+        expectSameSavedFields(s, back);
+        EXPECT_EQ(rotlab::app::serializeState(back), text);
+        if (::testing::Test::HasFailure()) break;
+    }
+}
+
+TEST(StateFile, SerializedTextHasEveryDocumentedMemberOnOneLine) {
+    const std::string text = rotlab::app::serializeState(AppState{});
+    EXPECT_EQ(text.find('\n'), std::string::npos);
+    for (const char* key : {"\"version\":1", "\"keys\"", "\"a\"", "\"b\"", "\"eye\"", "\"alpha\"",
+                            "\"target\":\"b\"", "\"frame\":\"object-eye\"", "\"path\":\"short\"",
+                            "\"euler_order\":\"XYZ\"", "\"last_drag\":null", "\"font_size\""})
+        EXPECT_NE(text.find(key), std::string::npos) << key << " in " << text;
+}
+
+TEST(StateFile, MissingMembersKeepTheDefaults) {
+    AppState defaults;
+    defaults.alpha = 0.25;
+    defaults.target = rotlab::ui::DragTarget::Eye;
+    const AppState s = rotlab::app::parseState(R"({"version": 1, "keys": {"a": {"t": [1, 2, 3]}}})", defaults);
+    EXPECT_EQ(s.keyA.t, (Vec3{1, 2, 3}));
+    EXPECT_EQ(s.keyA.r, defaults.keyA.r);
+    EXPECT_EQ(s.keyB.r, defaults.keyB.r);
+    EXPECT_EQ(s.alpha, 0.25);
+    EXPECT_EQ(s.target, rotlab::ui::DragTarget::Eye);
+}
+
+TEST(StateFile, ReadsEveryMember) {
+    const AppState s = rotlab::app::parseState(R"({"version": 1,
+        "keys": {"a": {"t": [1, 0, 0], "q": [0, 0, 0, 1]}, "b": {"t": [0, 1, 0], "q": [0, 1, 0, 0]}},
+        "eye": {"t": [0, 0, 5], "q": [1, 0, 0, 0]}, "alpha": 0.75, "target": "eye",
+        "frame": "world-eye", "path": "long", "euler_order": "zyx",
+        "last_drag": {"v0": [0, 0, 1], "v1": [1, 0, 0], "quat": [0, 0, 1, 0]}, "font_size": 32})");
+    EXPECT_EQ(s.keyA.r, (Quat{0, 0, 0, 1}));
+    EXPECT_EQ(s.keyB.t, (Vec3{0, 1, 0}));
+    EXPECT_EQ(s.eye.t, (Vec3{0, 0, 5}));
+    EXPECT_EQ(s.alpha, 0.75);
+    EXPECT_EQ(s.target, rotlab::ui::DragTarget::Eye);
+    EXPECT_EQ(s.frame, rotlab::ui::ArcballFrame::WorldEye);
+    EXPECT_EQ(s.path, rotlab::PowerPath::Long);
+    EXPECT_EQ(s.eulerOrder, rotlab::EulerOrder::ZYX);
+    ASSERT_TRUE(s.lastDrag.has_value());
+    EXPECT_EQ(s.lastDrag->v1, (Vec3{1, 0, 0}));
+    EXPECT_EQ(s.lastDrag->quat, (Quat{0, 0, 1, 0}));
+    EXPECT_EQ(s.fontSize, 32.0f);
+}
+
+TEST(StateFile, NullLastDragMeansNoDragEvenIfTheDefaultHasOne) {
+    AppState defaults;
+    defaults.lastDrag = rotlab::ui::LastDrag{};
+    EXPECT_FALSE(rotlab::app::parseState(R"({"version": 1, "last_drag": null})", defaults).lastDrag);
+}
+
+TEST(StateFile, NonUnitQuaternionsAreNormalized) {
+    const AppState s = rotlab::app::parseState(R"({"version": 1, "keys": {"b": {"q": [0, 0, 3, 4]}}})");
+    EXPECT_EQ(s.keyB.r.w, 0.0);
+    EXPECT_EQ(s.keyB.r.x, 0.0);
+    EXPECT_DOUBLE_EQ(s.keyB.r.y, 0.6);
+    EXPECT_DOUBLE_EQ(s.keyB.r.z, 0.8);
+}
+
+TEST(StateFile, UnknownMembersAreIgnored) {
+    EXPECT_NO_THROW(rotlab::app::parseState(R"({"version": 1, "comment": "hi", "keys": {"c": 3}})"));
+}
+
+struct BadState {
+    const char* property;
+    const char* json;
+    const char* message;  // the whole expected message
+};
+
+void PrintTo(const BadState& c, std::ostream* os) { *os << c.property; }
+
+class StateFileBadInput : public ::testing::TestWithParam<BadState> {};
+
+TEST_P(StateFileBadInput, ThrowsOneLineNamingTheField) {
+    const std::string message = errorOf([] { rotlab::app::parseState(GetParam().json); });
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_EQ(message.rfind(GetParam().message, 0), 0u) << message;
+}
+
+const BadState kBadStates[] = {
+    {"NotJson", "{version: 1", "state: (text): not valid JSON"},
+    {"TopLevelArray", "[1]", "state: (top level): expected an object, got an array"},
+    {"MissingVersion", R"({"alpha": 0.5})", "state: version: missing (this rotlab reads version 1)"},
+    {"UnknownVersion", R"({"version": 2})", "state: version: unsupported version 2 (this rotlab reads version 1)"},
+    {"VersionAsString", R"({"version": "1"})", "state: version: expected the number 1, got a string"},
+    {"QuatWithThreeNumbers", R"({"version": 1, "keys": {"a": {"q": [1, 0, 0]}}})", "state: keys.a.q: expected 4 numbers, got 3"},
+    {"QuatAsString", R"({"version": 1, "keys": {"a": {"q": "1,0,0,0"}}})", "state: keys.a.q: expected 4 numbers, got a string"},
+    {"NanAsStringInQuat", R"({"version": 1, "keys": {"b": {"q": [1, "NaN", 0, 0]}}})", "state: keys.b.q: expected 4 numbers, item 2 is a string"},
+    {"NullInTranslation", R"({"version": 1, "keys": {"b": {"t": [0, null, 0]}}})", "state: keys.b.t: expected 3 numbers, item 2 is null"},
+    {"ZeroQuaternion", R"({"version": 1, "eye": {"q": [0, 0, 0, 0]}})", "state: eye.q: the zero quaternion is not a rotation"},
+    {"KeysNotAnObject", R"({"version": 1, "keys": []})", "state: keys: expected an object, got an array"},
+    {"KeyNotAnObject", R"({"version": 1, "keys": {"a": 5}})", "state: keys.a: expected an object, got a number"},
+    {"AlphaNull", R"({"version": 1, "alpha": null})", "state: alpha: expected a number, got null"},
+    {"AlphaString", R"({"version": 1, "alpha": "0.5"})", "state: alpha: expected a number, got a string"},
+    {"UnknownTarget", R"({"version": 1, "target": "c"})", "state: target: unknown value 'c' (expected one of \"a\", \"b\", \"eye\")"},
+    {"FrameNotString", R"({"version": 1, "frame": 3})", "state: frame: expected one of \"object-eye\", \"world-eye\", got a number"},
+    {"UnknownPath", R"({"version": 1, "path": "sideways"})", "state: path: unknown value 'sideways'"},
+    {"UnknownEulerOrder", R"({"version": 1, "euler_order": "XYX"})", "state: euler_order: unknown order 'XYX'"},
+    {"LastDragMissingV1", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "quat": [1, 0, 0, 0]}})", "state: last_drag.v1: missing"},
+    {"LastDragZeroQuat", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "v1": [0, 0, 1], "quat": [0, 0, 0, 0]}})", "state: last_drag.quat: the zero quaternion"},
+    {"LastDragNotObject", R"({"version": 1, "last_drag": true})", "state: last_drag: expected an object, got a boolean"},
+    {"NegativeFontSize", R"({"version": 1, "font_size": -1})", "state: font_size: expected a size in pixels in (0, 1000]"},
+};
+
+INSTANTIATE_TEST_SUITE_P(AllFields, StateFileBadInput, ::testing::ValuesIn(kBadStates),
+                         [](const ::testing::TestParamInfo<BadState>& param) {
+                             return std::string(param.param.property);
+                         });
+
+// A fresh folder under the system's temporary directory, removed afterwards.
+class StateFileOnDisk : public ::testing::Test {
+protected:
+    void SetUp() override {
+        char name[] = "/tmp/rotlab-state-test-XXXXXX";
+        ASSERT_NE(::mkdtemp(name), nullptr);
+        dir_ = name;
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::vector<std::string> filesInDir() const {
+        std::vector<std::string> names;
+        for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+    static std::string read(const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(StateFileOnDisk, SaveThenLoadRoundTripsAndLeavesOnlyTheFile) {
+    std::mt19937_64 rng(7);
+    const AppState s = randomState(rng);
+    const std::string path = (dir_ / "state.json").string();
+    rotlab::app::saveStateFile(path, s);
+    expectSameSavedFields(s, rotlab::app::loadStateFile(path));
+    EXPECT_EQ(filesInDir(), std::vector<std::string>{"state.json"});
+}
+
+TEST_F(StateFileOnDisk, WriteReplacesAnExistingFileWhole) {
+    const fs::path path = dir_ / "out.txt";
+    rotlab::app::writeFileAtomically(path.string(), std::string(10000, 'x'));
+    rotlab::app::writeFileAtomically(path.string(), "short");
+    EXPECT_EQ(read(path), "short");
+    EXPECT_EQ(filesInDir(), std::vector<std::string>{"out.txt"});
+}
+
+TEST_F(StateFileOnDisk, WriteIntoAMissingFolderNamesThePathAndLeavesNothing) {
+    const std::string path = (dir_ / "no-such-folder" / "state.json").string();
+    const std::string message = errorOf([&] { rotlab::app::writeFileAtomically(path, "{}"); });
+    EXPECT_NE(message.find("cannot write '" + path + "'"), std::string::npos) << message;
+    EXPECT_NE(message.find(std::strerror(ENOENT)), std::string::npos) << message;
+    EXPECT_TRUE(filesInDir().empty());
+}
+
+TEST_F(StateFileOnDisk, WriteBelowAFileNamesThePathAndLeavesNothing) {
+    rotlab::app::writeFileAtomically((dir_ / "plain").string(), "x");
+    const std::string path = (dir_ / "plain" / "state.json").string();
+    EXPECT_NE(errorOf([&] { rotlab::app::saveStateFile(path, AppState{}); }).find(path), std::string::npos);
+    EXPECT_EQ(filesInDir(), std::vector<std::string>{"plain"});
+}
+
+TEST_F(StateFileOnDisk, WriteOntoADirectoryFailsAndRemovesItsTemporaryFile) {
+    fs::create_directory(dir_ / "taken");
+    const std::string path = (dir_ / "taken").string();
+    EXPECT_NE(errorOf([&] { rotlab::app::writeFileAtomically(path, "data"); }).find(path), std::string::npos);
+    EXPECT_EQ(filesInDir(), std::vector<std::string>{"taken"});
+}
+
+TEST_F(StateFileOnDisk, WriteToAPathEndingInASlashIsRefused) {
+    const std::string path = dir_.string() + "/";
+    EXPECT_NE(errorOf([&] { rotlab::app::writeFileAtomically(path, "data"); }).find("not a file name"),
+              std::string::npos);
+    EXPECT_TRUE(filesInDir().empty());
+}
+
+TEST_F(StateFileOnDisk, LoadingAMissingFileNamesIt) {
+    const std::string path = (dir_ / "absent.json").string();
+    const std::string message = errorOf([&] { rotlab::app::loadStateFile(path); });
+    EXPECT_NE(message.find("cannot read state file '" + path + "'"), std::string::npos) << message;
+}
+
+TEST_F(StateFileOnDisk, LoadingAMalformedFileNamesTheFileAndTheField) {
+    const std::string path = (dir_ / "bad.json").string();
+    rotlab::app::writeFileAtomically(path, R"({"version": 1, "keys": {"a": {"q": [1, 0]}}})");
+    EXPECT_EQ(errorOf([&] { rotlab::app::loadStateFile(path); }),
+              "state file '" + path + "': keys.a.q: expected 4 numbers, got 2");
+}
+
+TEST_F(StateFileOnDisk, LoadingADirectoryIsAnError) {
+    EXPECT_NE(errorOf([&] { rotlab::app::loadStateFile(dir_.string()); }).find("is a directory"),
+              std::string::npos);
+}
+
+}  // namespace
