@@ -1,6 +1,8 @@
 // The shared command-line value parsers (app/cli_args.h).
 #include "app/cli_args.h"
 
+#include "error_message.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,16 +21,7 @@ using rotlab::app::parseVec3;
 using rotlab::app::quotedForMessage;
 using rotlab::app::UsageError;
 
-// The message of the UsageError `f` throws ("" if it throws none).
-template <class F>
-std::string errorOf(F f) {
-    try {
-        f();
-    } catch (const UsageError& e) {
-        return e.what();
-    }
-    return "";
-}
+using rotlab::testing::usageErrorOf;
 
 TEST(ParseNumbers, ReadsSignedDecimalAndExponentForms) {
     const std::vector<double> v = parseNumbers("V", "1.5,-2,+3e-3,.25, 7 ", 5);
@@ -41,42 +34,42 @@ TEST(ParseNumbers, ReadsTheNearestDoubleOfSeventeenDigits) {
 }
 
 TEST(ParseNumbers, WrongCountNamesTheArgumentAndBothCounts) {
-    EXPECT_EQ(errorOf([] { parseNumbers("Q1", "1,2,3", 4); }),
+    EXPECT_EQ(usageErrorOf([] { parseNumbers("Q1", "1,2,3", 4); }),
               "Q1: expected 4 comma-separated numbers, got 3 in '1,2,3'");
-    EXPECT_EQ(errorOf([] { parseNumbers("Q1", "1,2,3,4,5", 4); }),
+    EXPECT_EQ(usageErrorOf([] { parseNumbers("Q1", "1,2,3,4,5", 4); }),
               "Q1: expected 4 comma-separated numbers, got 5 in '1,2,3,4,5'");
-    EXPECT_EQ(errorOf([] { parseNumbers("Q1", "", 4); }),
+    EXPECT_EQ(usageErrorOf([] { parseNumbers("Q1", "", 4); }),
               "Q1: expected 4 comma-separated numbers, got 0 in ''");
 }
 
 TEST(ParseNumbers, NotANumberNamesTheArgumentAndItem) {
-    EXPECT_EQ(errorOf([] { parseNumbers("V", "1,x,3", 3); }), "V (item 2 of 3): 'x' is not a number");
+    EXPECT_EQ(usageErrorOf([] { parseNumbers("V", "1,x,3", 3); }), "V (item 2 of 3): 'x' is not a number");
 }
 
 TEST(ParseNumbers, RejectsTrailingGarbageHexAndDoubleSigns) {
     for (const char* bad : {"1.5x", "0x10", "+-1", "--1", "1e", "1 2", "+"}) {
         SCOPED_TRACE(bad);
-        EXPECT_NE(errorOf([&] { parseNumber("A", bad); }).find("A: "), std::string::npos);
+        EXPECT_NE(usageErrorOf([&] { parseNumber("A", bad); }).find("A: "), std::string::npos);
     }
 }
 
 TEST(ParseNumbers, RejectsNanAndInfinityAsNotFinite) {
     for (const char* bad : {"nan", "NaN", "inf", "-inf", "infinity"}) {
         SCOPED_TRACE(bad);
-        EXPECT_NE(errorOf([&] { parseNumber("A", bad); }).find("is not finite"), std::string::npos);
+        EXPECT_NE(usageErrorOf([&] { parseNumber("A", bad); }).find("is not finite"), std::string::npos);
     }
 }
 
 TEST(ParseNumbers, RejectsOverflowAsOutOfRange) {
-    EXPECT_EQ(errorOf([] { parseNumber("A", "1e999"); }), "A: '1e999' is out of the range of a double");
+    EXPECT_EQ(usageErrorOf([] { parseNumber("A", "1e999"); }), "A: '1e999' is out of the range of a double");
 }
 
 TEST(ParseNumbers, EmptyItemIsNamed) {
-    EXPECT_EQ(errorOf([] { parseNumbers("Q", "1,,2,3", 4); }), "Q (item 2 of 4): empty, expected a number");
+    EXPECT_EQ(usageErrorOf([] { parseNumbers("Q", "1,,2,3", 4); }), "Q (item 2 of 4): empty, expected a number");
 }
 
 TEST(ParseNumbers, MessageStaysOnOneLineWhateverTheInput) {
-    const std::string message = errorOf([] { parseNumbers("Q", "1,\n2", 3); });
+    const std::string message = usageErrorOf([] { parseNumbers("Q", "1,\n2", 3); });
     EXPECT_FALSE(message.empty());
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     EXPECT_EQ(quotedForMessage("a\tb\nc"), "'a?b?c'");
@@ -87,12 +80,12 @@ TEST(ParseQuat, KeepsTheQuaternionAsGiven) {
 }
 
 TEST(ParseQuat, ZeroQuaternionIsAnErrorNamingTheArgument) {
-    EXPECT_EQ(errorOf([] { parseQuat("QA", "0,-0,0,0"); }), "QA: the zero quaternion is not a rotation");
+    EXPECT_EQ(usageErrorOf([] { parseQuat("QA", "0,-0,0,0"); }), "QA: the zero quaternion is not a rotation");
 }
 
 TEST(ParseVec3, ReadsThreeNumbers) {
     EXPECT_EQ(parseVec3("V", "1,-2,3"), (Vec3{1.0, -2.0, 3.0}));
-    EXPECT_NE(errorOf([] { parseVec3("V", "1,2"); }).find("V: expected 3"), std::string::npos);
+    EXPECT_NE(usageErrorOf([] { parseVec3("V", "1,2"); }).find("V: expected 3"), std::string::npos);
 }
 
 TEST(ParseRotation, QuaternionFormIsNormalized) {
@@ -115,13 +108,13 @@ TEST(ParseRotation, EulerFormIsXYZInDegrees) {
 }
 
 TEST(ParseRotation, ErrorsNameTheArgument) {
-    EXPECT_EQ(errorOf([] { parseRotation("--key-a", "aa:0,0,0,90"); }),
+    EXPECT_EQ(usageErrorOf([] { parseRotation("--key-a", "aa:0,0,0,90"); }),
               "--key-a: the axis is the zero vector");
-    EXPECT_NE(errorOf([] { parseRotation("--key-a", "euler:1,2"); }).find("--key-a: expected 3"),
+    EXPECT_NE(usageErrorOf([] { parseRotation("--key-a", "euler:1,2"); }).find("--key-a: expected 3"),
               std::string::npos);
-    EXPECT_NE(errorOf([] { parseRotation("--key-a", "0,0,0,0"); }).find("--key-a: the zero quaternion"),
+    EXPECT_NE(usageErrorOf([] { parseRotation("--key-a", "0,0,0,0"); }).find("--key-a: the zero quaternion"),
               std::string::npos);
-    EXPECT_NE(errorOf([] { parseRotation("--key-a", "aa:1,0,0,nan"); }).find("--key-a (item 4 of 4)"),
+    EXPECT_NE(usageErrorOf([] { parseRotation("--key-a", "aa:1,0,0,nan"); }).find("--key-a (item 4 of 4)"),
               std::string::npos);
 }
 

@@ -2,6 +2,8 @@
 #include "app/cli_args.h"
 #include "app/state_file.h"
 
+#include "error_message.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -22,15 +24,7 @@ using rotlab::Vec3;
 using rotlab::app::UsageError;
 using rotlab::ui::AppState;
 
-template <class F>
-std::string errorOf(F f) {
-    try {
-        f();
-    } catch (const UsageError& e) {
-        return e.what();
-    }
-    return "";
-}
+using rotlab::testing::usageErrorOf;
 
 // Bitwise comparison of every field the state file holds (not playback or a live drag).
 void expectSameSavedFields(const AppState& a, const AppState& b) {
@@ -156,7 +150,7 @@ void PrintTo(const BadState& c, std::ostream* os) { *os << c.property; }
 class StateFileBadInput : public ::testing::TestWithParam<BadState> {};
 
 TEST_P(StateFileBadInput, ThrowsOneLineNamingTheField) {
-    const std::string message = errorOf([] { rotlab::app::parseState(GetParam().json); });
+    const std::string message = usageErrorOf([] { rotlab::app::parseState(GetParam().json); });
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     EXPECT_EQ(message.rfind(GetParam().message, 0), 0u) << message;
 }
@@ -234,7 +228,7 @@ TEST_F(StateFileOnDisk, WriteReplacesAnExistingFileWhole) {
 
 TEST_F(StateFileOnDisk, WriteIntoAMissingFolderNamesThePathAndLeavesNothing) {
     const std::string path = (dir_ / "no-such-folder" / "state.json").string();
-    const std::string message = errorOf([&] { rotlab::app::writeFileAtomically(path, "{}"); });
+    const std::string message = usageErrorOf([&] { rotlab::app::writeFileAtomically(path, "{}"); });
     EXPECT_NE(message.find("cannot write '" + path + "'"), std::string::npos) << message;
     EXPECT_NE(message.find(std::strerror(ENOENT)), std::string::npos) << message;
     EXPECT_TRUE(filesInDir().empty());
@@ -243,39 +237,39 @@ TEST_F(StateFileOnDisk, WriteIntoAMissingFolderNamesThePathAndLeavesNothing) {
 TEST_F(StateFileOnDisk, WriteBelowAFileNamesThePathAndLeavesNothing) {
     rotlab::app::writeFileAtomically((dir_ / "plain").string(), "x");
     const std::string path = (dir_ / "plain" / "state.json").string();
-    EXPECT_NE(errorOf([&] { rotlab::app::saveStateFile(path, AppState{}); }).find(path), std::string::npos);
+    EXPECT_NE(usageErrorOf([&] { rotlab::app::saveStateFile(path, AppState{}); }).find(path), std::string::npos);
     EXPECT_EQ(filesInDir(), std::vector<std::string>{"plain"});
 }
 
 TEST_F(StateFileOnDisk, WriteOntoADirectoryFailsAndRemovesItsTemporaryFile) {
     fs::create_directory(dir_ / "taken");
     const std::string path = (dir_ / "taken").string();
-    EXPECT_NE(errorOf([&] { rotlab::app::writeFileAtomically(path, "data"); }).find(path), std::string::npos);
+    EXPECT_NE(usageErrorOf([&] { rotlab::app::writeFileAtomically(path, "data"); }).find(path), std::string::npos);
     EXPECT_EQ(filesInDir(), std::vector<std::string>{"taken"});
 }
 
 TEST_F(StateFileOnDisk, WriteToAPathEndingInASlashIsRefused) {
     const std::string path = dir_.string() + "/";
-    EXPECT_NE(errorOf([&] { rotlab::app::writeFileAtomically(path, "data"); }).find("not a file name"),
+    EXPECT_NE(usageErrorOf([&] { rotlab::app::writeFileAtomically(path, "data"); }).find("not a file name"),
               std::string::npos);
     EXPECT_TRUE(filesInDir().empty());
 }
 
 TEST_F(StateFileOnDisk, LoadingAMissingFileNamesIt) {
     const std::string path = (dir_ / "absent.json").string();
-    const std::string message = errorOf([&] { rotlab::app::loadStateFile(path); });
+    const std::string message = usageErrorOf([&] { rotlab::app::loadStateFile(path); });
     EXPECT_NE(message.find("cannot read state file '" + path + "'"), std::string::npos) << message;
 }
 
 TEST_F(StateFileOnDisk, LoadingAMalformedFileNamesTheFileAndTheField) {
     const std::string path = (dir_ / "bad.json").string();
     rotlab::app::writeFileAtomically(path, R"({"version": 1, "keys": {"a": {"q": [1, 0]}}})");
-    EXPECT_EQ(errorOf([&] { rotlab::app::loadStateFile(path); }),
+    EXPECT_EQ(usageErrorOf([&] { rotlab::app::loadStateFile(path); }),
               "state file '" + path + "': keys.a.q: expected 4 numbers, got 2");
 }
 
 TEST_F(StateFileOnDisk, LoadingADirectoryIsAnError) {
-    EXPECT_NE(errorOf([&] { rotlab::app::loadStateFile(dir_.string()); }).find("is a directory"),
+    EXPECT_NE(usageErrorOf([&] { rotlab::app::loadStateFile(dir_.string()); }).find("is a directory"),
               std::string::npos);
 }
 
