@@ -3,6 +3,7 @@
 add_library(rotlab_hosts STATIC
   ${CMAKE_CURRENT_LIST_DIR}/capture.cpp
   ${CMAKE_CURRENT_LIST_DIR}/host_osmesa.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/input_script.cpp
   ${CMAKE_CURRENT_LIST_DIR}/window.cpp
   ${CMAKE_CURRENT_LIST_DIR}/host_glfw.cpp)
 target_link_libraries(rotlab_hosts PUBLIC rotlab_ui rotlab_app_core PRIVATE rotlab_warnings)

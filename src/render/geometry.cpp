@@ -35,10 +35,10 @@ void appendBox(std::vector<LitVertex>& out, const glm::vec3& lo, const glm::vec3
 glm::vec3 faceColor(CubeFace face) {
     switch (face) {
         case CubeFace::PlusX: return {0.88f, 0.16f, 0.14f};   // red
-        case CubeFace::MinusX: return {0.12f, 0.82f, 0.86f};  // cyan
+        case CubeFace::MinusX: return {0.10f, 0.85f, 0.80f};  // cyan
         case CubeFace::PlusY: return {0.20f, 0.78f, 0.22f};   // green
         case CubeFace::MinusY: return {0.84f, 0.20f, 0.84f};  // magenta
-        case CubeFace::PlusZ: return {0.18f, 0.34f, 0.96f};   // blue
+        case CubeFace::PlusZ: return {0.15f, 0.25f, 0.98f};   // blue
         case CubeFace::MinusZ: return {0.95f, 0.86f, 0.16f};  // yellow
     }
     throw std::invalid_argument("faceColor: not a face");
@@ -102,6 +102,18 @@ std::vector<LitVertex> triadTriangles(float length, float halfThickness) {
         lo[axis] = 0.0f;
         hi[axis] = length;
         appendBox(vertices, lo, hi, triadColor(axis));
+    }
+    return vertices;
+}
+
+std::vector<LineVertex> triadLines(float length, float opacity) {
+    std::vector<LineVertex> vertices;
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::vec3 tip(0.0f);
+        tip[axis] = length;
+        const glm::vec4 color(triadColor(axis), opacity);
+        vertices.push_back({glm::vec3(0.0f), color});
+        vertices.push_back({tip, color});
     }
     return vertices;
 }

@@ -51,6 +51,9 @@ std::vector<LineVertex> cubeEdges(float halfExtent, const glm::vec4& color);
 // The triad: three square-section arms (boxes) from the origin along +x, +y, +z, `length`
 // long and 2·halfThickness thick, in triadColor; GL_TRIANGLES.
 std::vector<LitVertex> triadTriangles(float length, float halfThickness);
+// The triad as three GL_LINES segments from the origin, `length` long, in triadColor with
+// alpha `opacity` (the ghosts' triads).
+std::vector<LineVertex> triadLines(float length, float opacity);
 // A square grid of lines in the plane y = height, from −halfExtent to halfExtent every
 // `step`, split into step-long segments whose alpha fades with distance from the centre;
 // GL_LINES.

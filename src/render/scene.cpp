@@ -1,5 +1,5 @@
 // SceneRenderer: one pane's 3D scene — opaque object, triad, edges, trail and its marker;
-// then the translucent grid and ghosts — inside the pane's viewport and scissor.
+// then the translucent grid and the ghosts (key A, key B) as lines — inside the pane's viewport and scissor.
 #include "render/scene.h"
 
 #include "render/geometry.h"
@@ -17,7 +17,8 @@ namespace {
 // Lit from above, right and in front of the eye, so the faces a default view shows differ.
 const glm::vec3 kLightDirectionEye = glm::normalize(glm::vec3(0.35f, 0.75f, 0.55f));
 constexpr float kAmbient = 0.30f;
-constexpr float kGhostOpacity = 0.20f;
+constexpr float kGhostTriadOpacity = 0.75f;
+constexpr float kGhostTriadWidthPixels = 2.0f;
 constexpr float kEdgeWidthPixels = 1.5f;
 constexpr float kTrailWidthPixels = 3.0f;
 constexpr float kGridWidthPixels = 1.0f;
@@ -45,6 +46,7 @@ struct SceneRenderer::Impl {
     GpuMesh objectEdges{cubeEdges(kCubeHalfExtent, kObjectEdgeColor)};
     GpuMesh ghostEdges{cubeEdges(kCubeHalfExtent, kGhostEdgeColor)};
     GpuMesh triad{triadTriangles(kTriadLength, kTriadHalfThickness)};
+    GpuMesh ghostTriad{triadLines(kTriadLength, kGhostTriadOpacity)};
     GpuMesh grid{groundGrid(kGridHalfExtent, kGridStep, kGroundHeight, kGridColor)};
     GpuMesh trail{std::vector<LineVertex>{}};
 
@@ -123,14 +125,13 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
     if (pane.drawGrid) {
         impl_->drawLines(impl_->grid, pane, glm::dmat4(1.0), kGridWidthPixels, GL_LINES);
     }
+    // The ghosts: key A's and key B's edges and triad as lines. Lines, not faces: the keys
+    // share the object's centre, so translucent faces would band the object's own faces.
     if (pane.drawGhosts) {
-        glEnable(GL_CULL_FACE);  // ghosts are rotations: their back faces are hidden
-        glCullFace(GL_BACK);
         for (const glm::dmat4* ghost : {&pane.ghostA, &pane.ghostB}) {
-            impl_->drawLit(impl_->cube, pane, *ghost, kGhostOpacity, vertexColors);
             impl_->drawLines(impl_->ghostEdges, pane, *ghost, kEdgeWidthPixels, GL_LINES);
+            impl_->drawLines(impl_->ghostTriad, pane, *ghost, kGhostTriadWidthPixels, GL_LINES);
         }
-        glDisable(GL_CULL_FACE);
     }
 
     // Leave GL as Dear ImGui's backend expects to find it.

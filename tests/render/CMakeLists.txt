@@ -1,1 +1,12 @@
-# tests/render: owned by the render work
+# tests/render: owned by the render work. Everything runs under OSMesa (no display).
+
+# Pure CPU parts of the render layer: geometry, images, PNG.
+add_executable(rotlab_render_unit_tests geometry_test.cpp image_test.cpp)
+target_link_libraries(rotlab_render_unit_tests PRIVATE rotlab_render GTest::gtest_main rotlab_warnings)
+gtest_discover_tests(rotlab_render_unit_tests)
+
+# SceneRenderer drawing into an OSMesa buffer.
+add_executable(rotlab_render_scene_tests scene_test.cpp)
+target_link_libraries(rotlab_render_scene_tests
+  PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)
+gtest_discover_tests(rotlab_render_scene_tests PROPERTIES ENVIRONMENT "DISPLAY=")

@@ -1,0 +1,114 @@
+// Parsing the capture's mouse script.
+#include "app/input_script.h"
+
+#include "app/cli_args.h"
+
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace rotlab::app {
+namespace {
+
+std::vector<std::string_view> splitFields(std::string_view line) {
+    std::vector<std::string_view> fields;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        if (i > start) fields.push_back(line.substr(start, i - start));
+    }
+    return fields;
+}
+
+bool parseWhole(std::string_view text, int& value) {
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return error == std::errc{} && end == text.data() + text.size();
+}
+
+bool parseFinite(std::string_view text, double& value) {
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return error == std::errc{} && end == text.data() + text.size() && std::isfinite(value);
+}
+
+}  // namespace
+
+std::vector<ScriptedMouseEvent> parseInputScript(std::string_view text,
+                                                 std::string_view sourceName) {
+    std::vector<ScriptedMouseEvent> events;
+    int lineNumber = 0;
+    std::size_t position = 0;
+    while (position <= text.size()) {
+        std::size_t end = text.find('\n', position);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view line = text.substr(position, end - position);
+        position = end + 1;
+        ++lineNumber;
+        if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
+            line = line.substr(0, hash);
+        }
+        const std::vector<std::string_view> fields = splitFields(line);
+        if (fields.empty()) continue;
+        const std::string where = std::string(sourceName) + ":" + std::to_string(lineNumber) + ": ";
+        auto fail = [&](const std::string& what, std::string_view got) {
+            throw UsageError(where + what + ", got '" + std::string(got) + "'");
+        };
+        if (fields.size() != 5) {
+            const std::size_t first = line.find_first_not_of(" \t\r");
+            const std::size_t last = line.find_last_not_of(" \t\r");
+            fail("expected 5 fields FRAME BUTTON ACTION X Y", line.substr(first, last - first + 1));
+        }
+        ScriptedMouseEvent scripted;
+        scripted.line = lineNumber;
+        if (!parseWhole(fields[0], scripted.frame) || scripted.frame < 0 ||
+            scripted.frame > kMaxScriptFrame) {
+            fail("FRAME must be a whole number in 0.." + std::to_string(kMaxScriptFrame),
+                 fields[0]);
+        }
+        if (!events.empty() && scripted.frame < events.back().frame) {
+            fail("FRAME must not decrease (previous event is in frame " +
+                     std::to_string(events.back().frame) + ")",
+                 fields[0]);
+        }
+        if (fields[1] == "left") {
+            scripted.event.button = 0;
+        } else if (fields[1] == "right") {
+            scripted.event.button = 1;
+        } else if (fields[1] == "middle") {
+            scripted.event.button = 2;
+        } else {
+            fail("BUTTON must be left, right or middle", fields[1]);
+        }
+        if (fields[2] == "press") {
+            scripted.event.kind = ui::MouseEvent::Kind::Press;
+        } else if (fields[2] == "move") {
+            scripted.event.kind = ui::MouseEvent::Kind::Move;
+        } else if (fields[2] == "release") {
+            scripted.event.kind = ui::MouseEvent::Kind::Release;
+        } else {
+            fail("ACTION must be press, move or release", fields[2]);
+        }
+        if (!parseFinite(fields[3], scripted.event.position.x)) fail("X must be a number", fields[3]);
+        if (!parseFinite(fields[4], scripted.event.position.y)) fail("Y must be a number", fields[4]);
+        events.push_back(scripted);
+    }
+    return events;
+}
+
+std::vector<ScriptedMouseEvent> loadInputScript(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        throw UsageError("--input " + path + ": cannot read (" + std::strerror(errno) + ")");
+    }
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (file.bad()) throw UsageError("--input " + path + ": read error");
+    return parseInputScript(text.str(), "--input " + path);
+}
+
+}  // namespace rotlab::app

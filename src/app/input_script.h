@@ -1,0 +1,31 @@
+// The mouse script `rotlab capture --input FILE` replays: one event per line,
+//   FRAME BUTTON ACTION X Y      e.g.  "3 left move 812 455"
+// FRAME the frame it happens in (0, 1, ...; never decreasing), BUTTON left|right|middle,
+// ACTION press|move|release, X Y window pixels (origin top-left, y down). Fields are
+// separated by whitespace; `#` starts a comment; blank lines are skipped.
+#pragma once
+
+#include "ui/frame.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rotlab::app {
+
+inline constexpr int kMaxScriptFrame = 100000;
+
+struct ScriptedMouseEvent {
+    int frame = 0;
+    ui::MouseEvent event;
+    int line = 0;  // 1-based, for messages
+};
+
+// Parses the script text. `sourceName` prefixes messages: UsageError("<sourceName>:<line>:
+// <what is wrong>, got '<text>'").
+std::vector<ScriptedMouseEvent> parseInputScript(std::string_view text,
+                                                 std::string_view sourceName);
+// Reads and parses FILE; UsageError naming it when it cannot be read.
+std::vector<ScriptedMouseEvent> loadInputScript(const std::string& path);
+
+}  // namespace rotlab::app
