@@ -20,6 +20,9 @@ enum class DragTarget { KeyA, KeyB, Eye };
 //   WorldEye:  sphere at the world origin, A = R(E)     ("world-eye")
 // Moving the eye always uses the swapped order (ArcballMode::Eye).
 enum class ArcballFrame { ObjectEye, WorldEye };
+// The inspector column on the right: shown, or hidden to give the panes the whole width
+// (a projector at a large font).
+enum class InspectorVisibility { Shown, Hidden };
 // The three panes, left to right.
 enum class PaneKind { MatrixLerp, EulerLerp, QuatPower };
 
@@ -70,6 +73,7 @@ struct AppState {
 
     // UI-only (not in the state file): panels shown, the last copy/paste message.
     bool showHelp = false;
+    InspectorVisibility inspector = InspectorVisibility::Shown;
     std::string statusMessage;
 };
 

@@ -126,7 +126,7 @@ void Frame::run(AppState& state, const FrameInput& input) {
     handleShortcuts(state, impl_->codec);
 
     // The panels first, so this frame's edits show in this frame's panes.
-    const Layout layout = computeLayout(input.windowSize, state.fontSize);
+    const Layout layout = computeLayout(input.windowSize, state.fontSize, state.inspector);
     drawToolbar(state, layout, impl_->fonts);
     drawInspector(state, layout, impl_->fonts, impl_->codec);
     drawNumbers(state, layout, impl_->fonts);

@@ -10,34 +10,40 @@ namespace {
 // ImGui's line height is the font size plus the item spacing; the frame padding makes a
 // widget row a little taller. These factors are the font-relative sizes of the panels.
 constexpr double kToolbarRows = 2.0;
+constexpr double kToolbarRowFonts = 48.0;  // the wider toolbar row, in font sizes
 constexpr double kWidgetRowPerFont = 1.75;  // FramePadding·2 + ItemSpacing ≈ 0.75 font
-constexpr double kNumbersLines = 12.0;
+constexpr double kNumbersLines = 10.0;
 constexpr double kTextLinePerFont = 1.3;
-constexpr double kPlotLines = 3.0;
+constexpr double kPlotLines = 2.4;
 constexpr double kInspectorFonts = 20.0;
 constexpr double kInspectorFraction = 0.22;
 constexpr double kMinPaneSize = 40.0;
 
 }  // namespace
 
-Layout computeLayout(const Vec2& windowSize, float fontSize) {
+Layout computeLayout(const Vec2& windowSize, float fontSize, InspectorVisibility inspector) {
     const double w = std::max(windowSize.x, 1.0);
     const double h = std::max(windowSize.y, 1.0);
     const double f = std::max(static_cast<double>(fontSize), 6.0);
 
     Layout layout;
+    // The toolbar spans the window; each of its two rows wraps in two when narrower than
+    // kToolbarRowFonts font sizes.
+    const double rows = w >= kToolbarRowFonts * f ? kToolbarRows : 2.0 * kToolbarRows;
+    const double toolbarHeight = std::round(std::min(rows * kWidgetRowPerFont * f + 0.5 * f, 0.4 * h));
     const double inspectorWidth =
-        std::round(std::min(std::max(kInspectorFonts * f, kInspectorFraction * w),
-                            std::max(w - kPaneCount * kMinPaneSize, 0.0)));
+        inspector == InspectorVisibility::Hidden
+            ? 0.0
+            : std::round(std::min(std::max(kInspectorFonts * f, kInspectorFraction * w),
+                                  std::max(w - kPaneCount * kMinPaneSize, 0.0)));
     const double panesWidth = w - inspectorWidth;
-    const double toolbarHeight =
-        std::round(std::min(kToolbarRows * kWidgetRowPerFont * f + 0.5 * f, 0.4 * h));
+    const double below = std::max(h - toolbarHeight, 0.0);
     const double numbersHeight = std::round(std::min(
-        (kNumbersLines + kPlotLines) * kTextLinePerFont * f + f, std::max(h - toolbarHeight - kMinPaneSize, 0.0)));
-    const double paneHeight = std::max(h - toolbarHeight - numbersHeight, 0.0);
+        (kNumbersLines + kPlotLines) * kTextLinePerFont * f + f, std::max(below - kMinPaneSize, 0.0)));
+    const double paneHeight = std::max(below - numbersHeight, 0.0);
 
-    layout.toolbar = {0.0, 0.0, panesWidth, toolbarHeight};
-    layout.inspector = {panesWidth, 0.0, inspectorWidth, h};
+    layout.toolbar = {0.0, 0.0, w, toolbarHeight};
+    layout.inspector = {panesWidth, toolbarHeight, inspectorWidth, below};
     for (int i = 0; i < kPaneCount; ++i) {
         const double x0 = std::round(panesWidth * i / kPaneCount);
         const double x1 = std::round(panesWidth * (i + 1) / kPaneCount);

@@ -1,6 +1,6 @@
-// The window's layout as a pure function of its size and the font size: a toolbar strip on
-// top, three equal 3D panes side by side under it with each pane's live numbers below it,
-// and the inspector as a column on the right. Shared by applyInput (which pane a press hit),
+// The window's layout as a pure function of its size and the font size: a toolbar strip
+// across the top, three equal 3D panes side by side under it with each pane's live numbers
+// below it, and the inspector as a column on the right under the toolbar. Shared by applyInput (which pane a press hit),
 // the frame's drawing and capture's --pane crop, so all three agree to the pixel.
 #pragma once
 
@@ -25,10 +25,11 @@ struct Layout {
     Viewport inspector;                        // keys, drag readout, copy/paste (right)
 };
 
-// Toolbar height = 2 rows of widgets; numbers height = 12 text lines + a plot; inspector
-// width = max(20 font sizes, 22 % of the width), panes share the rest equally. Every
-// rectangle is snapped to whole pixels. Sizes are clamped so that no rectangle is negative.
-Layout computeLayout(const Vec2& windowSize, float fontSize);
+// Toolbar height = 2 rows of widgets (4 when narrower than 48 font sizes); numbers height = 10 text lines + a plot; inspector
+// width = max(20 font sizes, 22 % of the width) (0 when hidden), panes share the rest
+// equally. Every rectangle is snapped to whole pixels; none is negative.
+Layout computeLayout(const Vec2& windowSize, float fontSize,
+                     InspectorVisibility inspector = InspectorVisibility::Shown);
 
 // Index 0, 1, 2 of a pane, left to right.
 constexpr int paneIndex(PaneKind pane) { return static_cast<int>(pane); }

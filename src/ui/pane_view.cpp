@@ -20,7 +20,7 @@ std::string_view paneTitle(PaneKind pane) {
 
 PaneCamera paneCamera(const Rbt& eye, const Viewport& vp) {
     const double aspect = std::max(vp.width, 1.0) / std::max(vp.height, 1.0);
-    // A portrait pane keeps the 45° across its width: widen the vertical field of view.
+    // A portrait pane keeps kFieldOfViewRadians across its width: widen the vertical field of view.
     const double halfTan = std::tan(0.5 * kFieldOfViewRadians);
     const double fovy = aspect >= 1.0 ? kFieldOfViewRadians : 2.0 * std::atan(halfTan / aspect);
     PaneCamera camera;

@@ -28,6 +28,11 @@ constexpr ImGuiWindowFlags kFixedPanel =
     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
     ImGuiWindowFlags_NoBringToFrontOnFocus;
 
+void toggleInspector(AppState& state) {
+    state.inspector = state.inspector == InspectorVisibility::Shown ? InspectorVisibility::Hidden
+                                                                    : InspectorVisibility::Shown;
+}
+
 float toFloat(double v) { return static_cast<float>(v); }
 ImVec2 toImVec(const Vec2& v) { return {toFloat(v.x), toFloat(v.y)}; }
 
@@ -45,14 +50,21 @@ void sameLineIfFits(float width) {
     if (ImGui::GetCursorScreenPos().x + width > right) ImGui::NewLine();
 }
 
+// Rounds what would print as "-0.000" to 0, so signs shown are signs that matter.
+double shown(double v, double halfUlpOfFormat = 5e-4) {
+    return std::abs(v) < halfUlpOfFormat ? 0.0 : v;
+}
+
 void quatText(const char* label, const Quat& q) {
-    ImGui::Text("%s[% .4f, % .4f, % .4f, % .4f]", label, q.w, q.x, q.y, q.z);
+    ImGui::Text("%s[% .3f% .3f% .3f% .3f]", label, shown(q.w), shown(q.x), shown(q.y),
+                shown(q.z));
 }
 
 void vecText(const char* label, const Vec3& v) {
-    ImGui::Text("%s(% .4f, % .4f, % .4f)", label, v.x, v.y, v.z);
+    ImGui::Text("%s(% .3f% .3f% .3f)", label, shown(v.x), shown(v.y), shown(v.z));
 }
 
+// ω(α) over [0, 1], filling the rest of the panel, with the current α marked.
 void speedPlot(const AppState& state, PaneKind pane) {
     const std::vector<double> speed = angularSpeedCurve(state, pane);
     std::vector<float> values(speed.size());
@@ -63,16 +75,24 @@ void speedPlot(const AppState& state, PaneKind pane) {
     }
     char overlay[64];
     std::snprintf(overlay, sizeof overlay, "ω(α) max %.2f rad", peak);
-    const float height = 2.6f * ImGui::GetFontSize();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float height = std::max(avail.y, 2.6f * ImGui::GetFontSize());
+    const float width = std::max(avail.x, 4.0f);
+    ImGui::PushStyleColor(ImGuiCol_PlotLines, ImVec4(1.0f, 0.85f, 0.2f, 1.0f));
     ImGui::PlotLines("##speed", values.data(), static_cast<int>(values.size()), 0, overlay, 0.0f,
-                     toFloat(std::max(peak * 1.15, 1e-3)), {-1.0f, height});
+                     toFloat(std::max(peak * 1.15, 1e-3)), {width, height});
+    ImGui::PopStyleColor();
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    const float x = lo.x + toFloat(state.alpha) * (hi.x - lo.x);
+    ImGui::GetWindowDrawList()->AddLine({x, lo.y}, {x, hi.y}, IM_COL32(120, 200, 255, 200), 2.0f);
 }
 
 void matrixNumbers(const AppState& state) {
     const MatrixLerp m = lerpMatrix(state.keyA.r, state.keyB.r, state.alpha);
     ImGui::TextColored(kDimText, "M = (1−α) R_A + α R_B");
     for (int row = 0; row < 3; ++row) {
-        ImGui::Text("[% .3f % .3f % .3f]", m.m[0][row], m.m[1][row], m.m[2][row]);
+        ImGui::Text("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
+                    shown(m.m[2][row]));
     }
     ImGui::Text("det M      = % .4f", m.det);
     ImGui::Text("‖MᵀM − I‖ = % .4f", m.orthogonalityError);
@@ -87,12 +107,14 @@ void eulerNumbers(const AppState& state) {
     const EulerLerp e = lerpEuler(state.keyA.r, state.keyB.r, state.alpha, state.eulerOrder);
     const EulerAngles now = toEuler(e.q, state.eulerOrder);
     ImGui::TextColored(kDimText, "e = (1−α) e_A + α e_B  (deg)");
-    ImGui::Text("A  % 8.2f % 8.2f % 8.2f", e.a.angles.x * kDegPerRad, e.a.angles.y * kDegPerRad,
-                e.a.angles.z * kDegPerRad);
-    ImGui::Text("B  % 8.2f % 8.2f % 8.2f", e.b.angles.x * kDegPerRad, e.b.angles.y * kDegPerRad,
-                e.b.angles.z * kDegPerRad);
-    ImGui::Text("e  % 8.2f % 8.2f % 8.2f", e.angles.x * kDegPerRad, e.angles.y * kDegPerRad,
-                e.angles.z * kDegPerRad);
+    auto row = [](const char* label, const Vec3& radians) {
+        const Vec3 d = radians * kDegPerRad;
+        ImGui::Text("%s % 7.1f % 7.1f % 7.1f", label, shown(d.x, 0.05), shown(d.y, 0.05),
+                    shown(d.z, 0.05));
+    };
+    row("e_A", e.a.angles);
+    row("e_B", e.b.angles);
+    row("e  ", e.angles);
     const bool locked = now.gimbalLock || e.a.gimbalLock || e.b.gimbalLock;
     const double middleDeg = std::abs(e.angles.y) * kDegPerRad;
     if (locked) {
@@ -105,19 +127,19 @@ void eulerNumbers(const AppState& state) {
 void quatNumbers(AppState& state) {
     const Quat q = slerp(state.keyA.r, state.keyB.r, state.alpha, state.path);
     const AxisAngle aa = toAxisAngle(q);
-    quatText("q = ", q);
+    quatText("q ", q);
     if (aa.hasAxis) {
-        ImGui::Text("axis (% .3f, % .3f, % .3f)  θ %.1f°", aa.axis.x, aa.axis.y, aa.axis.z,
-                    aa.angle * kDegPerRad);
+        ImGui::Text("â (% .3f% .3f% .3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
+                    shown(aa.axis.z), aa.angle * kDegPerRad);
     } else {
         ImGui::Text("identity: θ = 0, no axis");
     }
     const Quat transition = normalize(state.keyB.r * inverse(state.keyA.r));
-    quatText("R_b R_a⁻¹ = ", transition);
     const Quat shortWay = shortWayRepresentative(transition);
     const double shortAngle = 2.0 * std::atan2(glm::length(shortWay.vec()), shortWay.w);
-    ImGui::Text("  angle %.1f° short, %.1f° long", shortAngle * kDegPerRad,
-                (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
+    ImGui::TextColored(kDimText, "R_b R_a⁻¹  θ %.1f° / %.1f°", shortAngle * kDegPerRad,
+                       (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
+    quatText("  ", transition);
     int way = state.path == PowerPath::Long ? 1 : 0;
     ImGui::TextUnformatted("way:");
     ImGui::SameLine();
@@ -125,11 +147,11 @@ void quatNumbers(AppState& state) {
     ImGui::SameLine();
     if (ImGui::RadioButton("long (P)", way == 1)) state.path = PowerPath::Long;
     if (state.path == PowerPath::Long) {
-        quatText("powers −q: ", -shortWay);
-        ImGui::TextColored(kRedText, "sign flipped: w ≤ 0, the long way");
+        ImGui::TextColored(kRedText, "powers −q (w ≤ 0), long:");
+        quatText("  ", -shortWay);
     } else {
-        quatText("powers q:  ", shortWay);
-        ImGui::TextColored(kDimText, "w ≥ 0: the short way");
+        ImGui::TextColored(kDimText, "powers q (w ≥ 0), short:");
+        quatText("  ", shortWay);
     }
 }
 
@@ -149,7 +171,7 @@ void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
             togglePlayback(state);
         }
         ImGui::SameLine();
-        ImGui::SetNextItemWidth(std::max(8.0f * font, 0.28f * toFloat(layout.toolbar.width)));
+        ImGui::SetNextItemWidth(14.0f * font);
         const double zero = 0.0, one = 1.0;
         ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &state.alpha, &zero, &one,
                             "α = %.3f");
@@ -195,6 +217,8 @@ void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
         if (ImGui::Button("+")) state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f);
         sameLineIfFits(4.0f * font);
         if (ImGui::Button("Help")) state.showHelp = !state.showHelp;
+        sameLineIfFits(6.0f * font);
+        if (ImGui::Button("Inspector")) toggleInspector(state);
     }
     ImGui::End();
 }
@@ -224,7 +248,9 @@ namespace {
 // ignored and the message says why.
 void keyEditor(const char* name, Rbt& key, AppState& state) {
     ImGui::PushID(name);
-    double q[4] = {key.r.w, key.r.x, key.r.y, key.r.z};
+    // shown(·, 1e-12): no "-0.000" for an exact or rounding-level zero.
+    double q[4] = {shown(key.r.w, 1e-12), shown(key.r.x, 1e-12), shown(key.r.y, 1e-12),
+                   shown(key.r.z, 1e-12)};
     if (ImGui::DragScalarN("w x y z", ImGuiDataType_Double, q, 4, 0.005f, nullptr, nullptr,
                            "%.3f")) {
         try {
@@ -248,8 +274,9 @@ void keyEditor(const char* name, Rbt& key, AppState& state) {
         }
     }
     const EulerAngles euler = toEuler(key.r, EulerOrder::XYZ);
-    double deg[3] = {euler.angles.x * kDegPerRad, euler.angles.y * kDegPerRad,
-                     euler.angles.z * kDegPerRad};
+    double deg[3] = {shown(euler.angles.x * kDegPerRad, 1e-12),
+                     shown(euler.angles.y * kDegPerRad, 1e-12),
+                     shown(euler.angles.z * kDegPerRad, 1e-12)};
     if (ImGui::DragScalarN("XYZ°", ImGuiDataType_Double, deg, 3, 0.5f, nullptr, nullptr, "%.1f")) {
         key.r = normalize(fromEuler(Vec3{deg[0], deg[1], deg[2]} / kDegPerRad, EulerOrder::XYZ));
     }
@@ -261,6 +288,7 @@ void keyEditor(const char* name, Rbt& key, AppState& state) {
 
 void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                    const StateCodec& codec) {
+    if (state.inspector == InspectorVisibility::Hidden) return;
     if (beginPanel("##inspector", layout.inspector)) {
         if (fonts.title) ImGui::PushFont(fonts.title);
         ImGui::TextUnformatted("Inspector");
@@ -448,6 +476,7 @@ void handleShortcuts(AppState& state, const StateCodec& codec) {
             case '+': case '=': state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f); break;
             case '-': case '_': state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f); break;
             case 'h': case 'H': case '?': state.showHelp = !state.showHelp; break;
+            case 'i': case 'I': toggleInspector(state); break;
             default: break;
         }
     }

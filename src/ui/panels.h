@@ -27,7 +27,7 @@ struct Shortcut {
     std::string_view keys;
     std::string_view action;
 };
-inline constexpr std::array<Shortcut, 13> kShortcuts = {{
+inline constexpr std::array<Shortcut, 14> kShortcuts = {{
     {"Space", "play / pause α"},
     {"A / B / E", "arcball target: key A, key B, the eye"},
     {"F", "arcball frame: object-eye ↔ world-eye"},
@@ -36,6 +36,7 @@ inline constexpr std::array<Shortcut, 13> kShortcuts = {{
     {"Wheel over a pane", "zoom the eye"},
     {"+ / −", "font size up / down"},
     {"H or ?", "this help"},
+    {"I", "show / hide the inspector (wider panes)"},
     {"Ctrl+C", "copy the state as one line of JSON"},
     {"Ctrl+V", "paste a state (JSON) from the clipboard"},
     {"Ctrl+click a slider", "type a value"},

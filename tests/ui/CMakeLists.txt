@@ -1,1 +1,31 @@
-# tests/ui: owned by the ui work
+# tests/ui: owned by the ui work.
+#   rotlab_ui_tests   the pure ui core (layout, pane cameras, arcball input, playback)
+#   ui_window_*       the window under Xvfb, driven by tests/ui/window_test.py
+
+add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp)
+target_link_libraries(rotlab_ui_tests PRIVATE rotlab_ui_core GTest::gtest_main rotlab_warnings)
+gtest_discover_tests(rotlab_ui_tests DISCOVERY_TIMEOUT 60)
+
+# The layout and arcball circles the window uses, as JSON, for the window tests to aim with.
+add_executable(ui_layout_probe layout_probe.cpp)
+target_link_libraries(ui_layout_probe PRIVATE rotlab_ui_core rotlab_app_core rotlab_warnings)
+
+# The window under Xvfb (real X input through xdotool), driven by window_test.py. They share
+# one lock: two xvfb-run -a started together can race for a display number.
+set(ROTLAB_XVFB xvfb-run -a -s "-screen 0 1600x900x24")
+set(ROTLAB_WINDOW_TEST /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/window_test.py)
+set(ROTLAB_WINDOW_WORK ${CMAKE_CURRENT_BINARY_DIR}/window_test)
+add_test(NAME ui_window_screenshot_shows_three_panes
+  COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} screenshot $<TARGET_FILE:rotlab>
+          $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
+add_test(NAME ui_window_xdotool_drag_turns_key_by_arcball_rotation
+  COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} drag $<TARGET_FILE:rotlab>
+          $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
+add_test(NAME ui_window_bad_state_exits_2_before_opening
+  COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} badstate $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
+add_test(NAME ui_window_no_display_exits_1_suggesting_capture
+  COMMAND ${ROTLAB_WINDOW_TEST} nodisplay $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
+set_tests_properties(
+  ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
+  ui_window_bad_state_exits_2_before_opening
+  PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)

@@ -1,0 +1,335 @@
+#include "ui/frame.h"
+#include "ui/input.h"
+#include "ui/layout.h"
+#include "ui/pane_view.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <random>
+
+namespace rotlab::ui {
+namespace {
+
+constexpr double kTight = 1e-12;
+const Vec2 kWindow{1600.0, 900.0};
+
+void expectRbtNear(const Rbt& actual, const Rbt& expected, double tolerance) {
+    EXPECT_NEAR(actual.r.w, expected.r.w, tolerance);
+    EXPECT_NEAR(actual.r.x, expected.r.x, tolerance);
+    EXPECT_NEAR(actual.r.y, expected.r.y, tolerance);
+    EXPECT_NEAR(actual.r.z, expected.r.z, tolerance);
+    EXPECT_NEAR(actual.t.x, expected.t.x, tolerance);
+    EXPECT_NEAR(actual.t.y, expected.t.y, tolerance);
+    EXPECT_NEAR(actual.t.z, expected.t.z, tolerance);
+}
+
+MouseEvent event(MouseEvent::Kind kind, Vec2 position, int button = 0) {
+    MouseEvent e;
+    e.kind = kind;
+    e.button = button;
+    e.position = position;
+    return e;
+}
+
+FrameInput dragInput(const std::vector<Vec2>& path) {
+    FrameInput input;
+    input.dtSeconds = 0.0;
+    input.windowSize = kWindow;
+    input.mouse.push_back(event(MouseEvent::Kind::Press, path.front()));
+    for (std::size_t i = 1; i < path.size(); ++i) {
+        input.mouse.push_back(event(MouseEvent::Kind::Move, path[i]));
+    }
+    input.mouse.push_back(event(MouseEvent::Kind::Release, path.back()));
+    return input;
+}
+
+AppState sampleState() {
+    AppState s;
+    s.keyA = Rbt{{0.3, -0.2, 0.1}, normalize(Quat{0.9, 0.1, -0.3, 0.2})};
+    s.keyB = Rbt{{0.2, 0.1, -0.3}, normalize(Quat{0.4, -0.5, 0.6, 0.3})};
+    s.eye = Rbt{{0.5, 1.0, 6.0}, fromAxisAngle({1.0, 0.2, 0.0}, -0.15)};
+    return s;
+}
+
+Viewport quatPane(const AppState& s) {
+    return computeLayout(kWindow, s.fontSize, s.inspector).panes[paneIndex(PaneKind::QuatPower)];
+}
+
+// The circle the math core gives for the sphere on `centre`, seen from the pane's eye.
+ScreenCircle expectedCircle(const AppState& s, const Vec3& centre, double radius) {
+    const Viewport vp = quatPane(s);
+    const PaneCamera camera = paneCamera(s.eye, vp);
+    const auto circle = screenCircle(centre, radius, camera.view, camera.projection, vp);
+    EXPECT_TRUE(circle);
+    return *circle;
+}
+
+TEST(ArcballInput, DragInQuatPaneRotatesKeyByArcballRotationWrtObjectEyeFrame) {
+    AppState s = sampleState();
+    s.target = DragTarget::KeyB;
+    s.frame = ArcballFrame::ObjectEye;
+    const Rbt before = s.keyB;
+    const ScreenCircle c = expectedCircle(s, before.t, kObjectSphereRadius);
+    const Vec2 p0 = c.center + Vec2{-0.3, 0.2} * c.radius;
+    const Vec2 p1 = c.center + Vec2{0.4, -0.1} * c.radius;
+    applyInput(s, dragInput({p0, p1}));
+
+    const Quat q = arcballRotation(lift(c, p0), lift(c, p1), ArcballMode::Object);
+    const Rbt expected =
+        doQtoOwrtA(Rbt::fromRotation(q), before, makeMixedFrame(before, sampleState().eye));
+    expectRbtNear(s.keyB, expected, kTight);
+    // The object turns about its own origin: its translation does not move.
+    EXPECT_NEAR(glm::length(s.keyB.t - before.t), 0.0, kTight);
+    expectRbtNear(s.keyA, sampleState().keyA, 0.0);
+}
+
+TEST(ArcballInput, WorldEyeFrameTurnsKeyAboutWorldOriginWithEyeAxes) {
+    AppState s = sampleState();
+    s.target = DragTarget::KeyA;
+    s.frame = ArcballFrame::WorldEye;
+    const Rbt before = s.keyA;
+    const ScreenCircle c = expectedCircle(s, Vec3{0.0}, kWorldSphereRadius);
+    const Vec2 p0 = c.center + Vec2{0.1, 0.1} * c.radius;
+    const Vec2 p1 = c.center + Vec2{-0.5, 0.3} * c.radius;
+    applyInput(s, dragInput({p0, p1}));
+
+    const Quat q = arcballRotation(lift(c, p0), lift(c, p1), ArcballMode::Object);
+    const Rbt expected = doQtoOwrtA(Rbt::fromRotation(q), before, Rbt::fromRotation(s.eye.r));
+    expectRbtNear(s.keyA, expected, kTight);
+    // About the origin: the distance to it is kept, the position itself moves.
+    EXPECT_NEAR(glm::length(s.keyA.t), glm::length(before.t), kTight);
+    EXPECT_GT(glm::length(s.keyA.t - before.t), 1e-3);
+}
+
+TEST(ArcballInput, EyeTargetUsesSwappedOrderAndOrbitsTheOrigin) {
+    AppState s = sampleState();
+    s.target = DragTarget::Eye;
+    const Rbt before = s.eye;
+    const ScreenCircle c = expectedCircle(s, Vec3{0.0}, kWorldSphereRadius);
+    const Vec2 p0 = c.center + Vec2{0.2, -0.1} * c.radius;
+    const Vec2 p1 = c.center + Vec2{-0.2, 0.4} * c.radius;
+    applyInput(s, dragInput({p0, p1}));
+
+    const Quat q = arcballRotation(lift(c, p0), lift(c, p1), ArcballMode::Eye);
+    // The notes: moving the eye, [v0·v1, v1×v0], right-concatenated: R(E') = R(E) Q.
+    const Quat expectedR = before.r * q;
+    EXPECT_NEAR(std::abs(dot(s.eye.r, expectedR)), 1.0, kTight);
+    EXPECT_NEAR(glm::length(s.eye.t), glm::length(before.t), kTight);
+    expectRbtNear(s.eye, doQtoOwrtA(Rbt::fromRotation(q), before, Rbt::fromRotation(before.r)),
+                  kTight);
+    // Orbiting about the origin keeps the origin at the same eye coordinates.
+    const Vec3 originInEyeBefore = transformPoint(inverse(before), Vec3{0.0});
+    const Vec3 originInEyeAfter = transformPoint(inverse(s.eye), Vec3{0.0});
+    EXPECT_NEAR(glm::length(originInEyeAfter - originInEyeBefore), 0.0, kTight);
+}
+
+TEST(ArcballInput, PathIndependentThroughApplyInput) {
+    AppState direct = sampleState();
+    AppState wandering = sampleState();
+    const ScreenCircle c = expectedCircle(direct, direct.keyB.t, kObjectSphereRadius);
+    const Vec2 start = c.center + Vec2{-0.2, -0.3} * c.radius;
+    const Vec2 end = c.center + Vec2{0.35, 0.25} * c.radius;
+    std::vector<Vec2> path{start};
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.9, 0.9);
+    for (int i = 0; i < 50; ++i) path.push_back(c.center + Vec2{u(rng), u(rng)} * c.radius);
+    path.push_back(end);
+    applyInput(direct, dragInput({start, end}));
+    applyInput(wandering, dragInput(path));
+    expectRbtNear(wandering.keyB, direct.keyB, kTight);
+}
+
+TEST(ArcballInput, PathIndependentForTheEyeToo) {
+    AppState direct = sampleState();
+    direct.target = DragTarget::Eye;
+    AppState wandering = direct;
+    const ScreenCircle c = expectedCircle(direct, Vec3{0.0}, kWorldSphereRadius);
+    const Vec2 start = c.center + Vec2{0.3, 0.1} * c.radius;
+    const Vec2 end = c.center + Vec2{-0.4, -0.2} * c.radius;
+    applyInput(direct, dragInput({start, end}));
+    applyInput(wandering, dragInput({start, c.center + Vec2{0.8, -0.5} * c.radius,
+                                     c.center + Vec2{-0.1, 0.7} * c.radius, end}));
+    expectRbtNear(wandering.eye, direct.eye, kTight);
+}
+
+TEST(ArcballInput, EachMoveShowsInTheSameFrame) {
+    AppState s = sampleState();
+    const Rbt before = s.keyB;
+    const ScreenCircle c = expectedCircle(s, before.t, kObjectSphereRadius);
+    FrameInput press;
+    press.windowSize = kWindow;
+    press.mouse.push_back(event(MouseEvent::Kind::Press, c.center));
+    applyInput(s, press);
+    ASSERT_TRUE(s.drag);
+    expectRbtNear(s.keyB, before, 0.0);
+    FrameInput move;
+    move.windowSize = kWindow;
+    move.mouse.push_back(event(MouseEvent::Kind::Move, c.center + Vec2{0.5 * c.radius, 0.0}));
+    applyInput(s, move);
+    EXPECT_GT(angleBetween(s.keyB.r, before.r), 0.1);
+    ASSERT_TRUE(s.drag);  // still dragging until the release
+}
+
+TEST(ArcballInput, LastDragRecordsV0V1AndQuatInEyeCoordinates) {
+    AppState s = sampleState();
+    const ScreenCircle c = expectedCircle(s, s.keyB.t, kObjectSphereRadius);
+    const Vec2 p0 = c.center + Vec2{0.0, 0.0};
+    const Vec2 p1 = c.center + Vec2{0.6, 0.0} * c.radius;
+    applyInput(s, dragInput({p0, p1}));
+    ASSERT_TRUE(s.lastDrag);
+    EXPECT_NEAR(s.lastDrag->v0.z, 1.0, kTight);                 // the centre lifts to +z
+    EXPECT_NEAR(s.lastDrag->v1.x, 0.6, kTight);                 // right of centre: +x
+    EXPECT_NEAR(s.lastDrag->v1.z, std::sqrt(1.0 - 0.36), kTight);
+    const Quat q = arcballRotation(s.lastDrag->v0, s.lastDrag->v1, ArcballMode::Object);
+    EXPECT_EQ(s.lastDrag->quat, q);
+    EXPECT_FALSE(s.drag);  // released
+}
+
+TEST(ArcballInput, LongDragKeepsUnitNorm) {
+    AppState s = sampleState();
+    const ScreenCircle c = expectedCircle(s, s.keyB.t, kObjectSphereRadius);
+    std::vector<Vec2> path{c.center};
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.3, 1.3);
+    for (int i = 0; i < 20000; ++i) path.push_back(c.center + Vec2{u(rng), u(rng)} * c.radius);
+    applyInput(s, dragInput(path));
+    EXPECT_NEAR(norm(s.keyB.r), 1.0, 1e-15);
+}
+
+TEST(ArcballInput, PressOutsidePanesOrWithOtherButtonsDoesNothing) {
+    AppState s = sampleState();
+    const Layout l = computeLayout(kWindow, s.fontSize);
+    FrameInput input;
+    input.windowSize = kWindow;
+    input.mouse.push_back(event(MouseEvent::Kind::Press, {l.inspector.x + 10.0, 300.0}));
+    input.mouse.push_back(event(MouseEvent::Kind::Move, {100.0, 300.0}));
+    const Viewport& vp = l.panes[0];
+    input.mouse.push_back(event(MouseEvent::Kind::Press, {vp.x + 50.0, vp.y + 50.0}, 1));
+    input.mouse.push_back(event(MouseEvent::Kind::Move, {vp.x + 150.0, vp.y + 90.0}));
+    applyInput(s, input);
+    EXPECT_FALSE(s.drag);
+    EXPECT_FALSE(s.lastDrag);
+    expectRbtNear(s.keyB, sampleState().keyB, 0.0);
+}
+
+TEST(ArcballInput, MovesAfterReleaseDoNothing) {
+    AppState s = sampleState();
+    const ScreenCircle c = expectedCircle(s, s.keyB.t, kObjectSphereRadius);
+    applyInput(s, dragInput({c.center, c.center + Vec2{0.3, 0.2} * c.radius}));
+    const Rbt afterDrag = s.keyB;
+    FrameInput move;
+    move.windowSize = kWindow;
+    move.mouse.push_back(event(MouseEvent::Kind::Move, c.center + Vec2{-0.5, 0.0} * c.radius));
+    applyInput(s, move);
+    expectRbtNear(s.keyB, afterDrag, 0.0);
+}
+
+TEST(ArcballInput, DragInAnyPaneUsesThatPanesCircle) {
+    AppState s = sampleState();
+    const Layout l = computeLayout(kWindow, s.fontSize);
+    const Viewport vp = l.panes[paneIndex(PaneKind::MatrixLerp)];
+    const PaneCamera camera = paneCamera(s.eye, vp);
+    const ScreenCircle c =
+        *screenCircle(s.keyB.t, kObjectSphereRadius, camera.view, camera.projection, vp);
+    const Rbt before = s.keyB;
+    const Vec2 p0 = c.center + Vec2{0.1, 0.4} * c.radius;
+    const Vec2 p1 = c.center + Vec2{-0.3, -0.2} * c.radius;
+    applyInput(s, dragInput({p0, p1}));
+    const Quat q = arcballRotation(lift(c, p0), lift(c, p1), ArcballMode::Object);
+    expectRbtNear(s.keyB, doQtoOwrtA(Rbt::fromRotation(q), before, makeMixedFrame(before, s.eye)),
+                  kTight);
+}
+
+TEST(Playback, AdvancesBySpeedTimesDt) {
+    AppState s;
+    s.alpha = 0.2;
+    s.playback.playing = true;
+    s.playback.speed = 0.5;
+    advancePlayback(s, 0.1);
+    EXPECT_NEAR(s.alpha, 0.25, 1e-15);
+}
+
+TEST(Playback, PausedOrZeroDtDoesNothing) {
+    AppState s;
+    s.alpha = 0.2;
+    advancePlayback(s, 1.0);
+    EXPECT_EQ(s.alpha, 0.2);
+    s.playback.playing = true;
+    advancePlayback(s, 0.0);
+    EXPECT_EQ(s.alpha, 0.2);
+}
+
+TEST(Playback, LoopWrapsPastOne) {
+    AppState s;
+    s.alpha = 0.9;
+    s.playback = {true, 1.0, true, false, +1};
+    advancePlayback(s, 0.3);
+    EXPECT_NEAR(s.alpha, 0.2, 1e-12);
+    EXPECT_TRUE(s.playback.playing);
+}
+
+TEST(Playback, WithoutLoopStopsAtOne) {
+    AppState s;
+    s.alpha = 0.9;
+    s.playback = {true, 1.0, false, false, +1};
+    advancePlayback(s, 0.3);
+    EXPECT_EQ(s.alpha, 1.0);
+    EXPECT_FALSE(s.playback.playing);
+    togglePlayback(s);  // playing again from the end restarts at 0
+    EXPECT_EQ(s.alpha, 0.0);
+    EXPECT_TRUE(s.playback.playing);
+}
+
+TEST(Playback, PingPongReflectsAtOneAndComesBack) {
+    AppState s;
+    s.alpha = 0.9;
+    s.playback = {true, 1.0, true, true, +1};
+    advancePlayback(s, 0.3);  // 0.9 → 1 → 0.8
+    EXPECT_NEAR(s.alpha, 0.8, 1e-12);
+    EXPECT_EQ(s.playback.direction, -1);
+    advancePlayback(s, 0.7);  // 0.8 → 0.1
+    EXPECT_NEAR(s.alpha, 0.1, 1e-12);
+    advancePlayback(s, 0.3);  // 0.1 → 0 → 0.2, going up again
+    EXPECT_NEAR(s.alpha, 0.2, 1e-12);
+    EXPECT_EQ(s.playback.direction, +1);
+}
+
+TEST(Playback, PingPongWithoutLoopStopsBackAtZero) {
+    AppState s;
+    s.alpha = 0.5;
+    s.playback = {true, 1.0, false, true, +1};
+    advancePlayback(s, 1.0);  // up to 1, down to 0.5
+    EXPECT_NEAR(s.alpha, 0.5, 1e-12);
+    EXPECT_TRUE(s.playback.playing);
+    advancePlayback(s, 0.8);  // past 0: stop there
+    EXPECT_EQ(s.alpha, 0.0);
+    EXPECT_FALSE(s.playback.playing);
+}
+
+TEST(Playback, PingPongStaysInRangeForHugeSteps) {
+    AppState s;
+    s.playback = {true, 4.0, true, true, +1};
+    for (int i = 0; i < 1000; ++i) {
+        advancePlayback(s, 0.37);
+        ASSERT_GE(s.alpha, 0.0);
+        ASSERT_LE(s.alpha, 1.0);
+    }
+}
+
+TEST(Zoom, ScrollUpMovesTheEyeTowardTheOriginAndIsClamped) {
+    AppState s;
+    const double d0 = glm::length(s.eye.t);
+    FrameInput input;
+    input.scrollY = 1.0;
+    applyInput(s, input);
+    EXPECT_NEAR(glm::length(s.eye.t), 0.9 * d0, 1e-12);
+    zoomEye(s, 1000.0);
+    EXPECT_NEAR(glm::length(s.eye.t), kMinEyeDistance, 1e-12);
+    zoomEye(s, -1000.0);
+    EXPECT_NEAR(glm::length(s.eye.t), kMaxEyeDistance, 1e-12);
+}
+
+}  // namespace
+}  // namespace rotlab::ui

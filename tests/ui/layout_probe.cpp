@@ -1,0 +1,51 @@
+// ui_layout_probe WIDTHxHEIGHT [STATE_FILE]: prints the window layout and each pane's arcball
+// circle for the state (the default state without a file) as one JSON object, so the window
+// tests (window_test.py) aim their xdotool drags with the very functions the window uses.
+#include "app/state_file.h"
+#include "ui/layout.h"
+#include "ui/pane_view.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+int main(int argc, char** argv) {
+    using namespace rotlab;
+    try {
+        if (argc < 2) {
+            std::fputs("usage: ui_layout_probe WIDTHxHEIGHT [STATE_FILE]\n", stderr);
+            return 2;
+        }
+        int width = 0, height = 0;
+        if (std::sscanf(argv[1], "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0) {
+            std::fprintf(stderr, "ui_layout_probe: size: expected WIDTHxHEIGHT, got %s\n", argv[1]);
+            return 2;
+        }
+        const ui::AppState state = argc > 2 ? app::loadStateFile(argv[2]) : ui::AppState{};
+        const Vec2 size{static_cast<double>(width), static_cast<double>(height)};
+        const ui::Layout layout = ui::computeLayout(size, state.fontSize, state.inspector);
+        auto rect = [](const Viewport& r) {
+            return nlohmann::json::array({r.x, r.y, r.width, r.height});
+        };
+        nlohmann::json out;
+        out["toolbar"] = rect(layout.toolbar);
+        out["inspector"] = rect(layout.inspector);
+        for (int i = 0; i < ui::kPaneCount; ++i) {
+            out["panes"].push_back(rect(layout.panes[i]));
+            out["numbers"].push_back(rect(layout.numbers[i]));
+            const auto circle = ui::arcballCircle(state, layout.panes[i]);
+            out["circles"].push_back(circle ? nlohmann::json::array({circle->center.x,
+                                                                     circle->center.y,
+                                                                     circle->radius})
+                                            : nlohmann::json());
+        }
+        std::cout << out.dump() << "\n";
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "ui_layout_probe: %s\n", e.what());
+        return 2;
+    }
+}

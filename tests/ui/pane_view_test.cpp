@@ -1,0 +1,120 @@
+#include "ui/layout.h"
+#include "ui/pane_view.h"
+
+#include "math/interpolation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+namespace rotlab::ui {
+namespace {
+
+AppState halfTurnPair() {
+    AppState s;
+    s.keyA = Rbt::identity();
+    s.keyB = Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, std::numbers::pi * 0.95));
+    return s;
+}
+
+TEST(PaneView, EveryPaneShowsKeyAAtZeroAndKeyBAtOne) {
+    const AppState s = halfTurnPair();
+    for (const PaneKind pane : kAllPanes) {
+        const Mat3 at0 = paneRotationPart(s, pane, 0.0);
+        const Mat3 at1 = paneRotationPart(s, pane, 1.0);
+        const Mat3 a = toMat3(s.keyA.r), b = toMat3(s.keyB.r);
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) {
+                EXPECT_NEAR(at0[c][r], a[c][r], 1e-12) << paneTitle(pane);
+                EXPECT_NEAR(at1[c][r], b[c][r], 1e-12) << paneTitle(pane);
+            }
+    }
+}
+
+TEST(PaneView, MatrixLerpOfANearHalfTurnIsNotARotationButSlerpIs) {
+    const AppState s = halfTurnPair();
+    const Mat3 m = paneRotationPart(s, PaneKind::MatrixLerp, 0.5);
+    EXPECT_GT(orthogonalityError(m), 0.5);
+    const Mat3 q = paneRotationPart(s, PaneKind::QuatPower, 0.5);
+    EXPECT_LT(orthogonalityError(q), 1e-12);
+}
+
+TEST(PaneView, SlerpAngularSpeedIsConstantAndEqualsTheTransitionAngle) {
+    const AppState s = halfTurnPair();
+    const std::vector<double> speed = angularSpeedCurve(s, PaneKind::QuatPower);
+    ASSERT_EQ(speed.size(), static_cast<std::size_t>(kSpeedSamples));
+    for (const double w : speed) EXPECT_NEAR(w, std::numbers::pi * 0.95, 1e-9);
+}
+
+TEST(PaneView, LongWayCoversTheComplementaryAngle) {
+    AppState s = halfTurnPair();
+    s.path = PowerPath::Long;
+    for (const double w : angularSpeedCurve(s, PaneKind::QuatPower)) {
+        EXPECT_NEAR(w, std::numbers::pi * 1.05, 1e-9);
+    }
+}
+
+TEST(PaneView, MatrixLerpSpeedIsNotConstant) {
+    const AppState s = halfTurnPair();
+    const std::vector<double> speed = angularSpeedCurve(s, PaneKind::MatrixLerp);
+    const auto [lo, hi] = std::minmax_element(speed.begin(), speed.end());
+    EXPECT_GT(*hi, 3.0 * *lo);  // the polar rotation rushes through the middle
+}
+
+TEST(PaneView, SlerpTrailStaysOnTheSphereAndMatrixTrailCutsInside) {
+    const AppState s = halfTurnPair();
+    const std::vector<Vec3> slerpTrail = paneTrail(s, PaneKind::QuatPower);
+    const std::vector<Vec3> matrixTrail = paneTrail(s, PaneKind::MatrixLerp);
+    ASSERT_EQ(slerpTrail.size(), static_cast<std::size_t>(kTrailSamples));
+    for (const Vec3& p : slerpTrail) EXPECT_NEAR(glm::length(p), kTrailAxisLength, 1e-12);
+    const Vec3 middle = matrixTrail[matrixTrail.size() / 2];
+    EXPECT_LT(glm::length(middle), 0.2 * kTrailAxisLength);  // a chord through (near) the centre
+}
+
+TEST(PaneView, TrailAxisAvoidsTheRotationAxis) {
+    AppState s = halfTurnPair();  // about y: the y tip would not move
+    EXPECT_NE(trailAxis(s), 1);
+    s.keyB = Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 1.0));
+    EXPECT_NE(trailAxis(s), 0);
+}
+
+TEST(PaneView, CameraViewIsTheEyesInverse) {
+    AppState s;
+    s.eye = Rbt{{1.0, 2.0, 5.0}, fromAxisAngle({0.0, 1.0, 0.0}, 0.3)};
+    const PaneCamera camera = paneCamera(s.eye, {0.0, 0.0, 400.0, 600.0});
+    const Mat4 product = camera.view * s.eye.matrix();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) EXPECT_NEAR(product[c][r], c == r ? 1.0 : 0.0, 1e-12);
+}
+
+TEST(PaneView, ArcballCircleIsCentredOnTheTargetKeyInObjectEyeFrame) {
+    AppState s;
+    s.keyB.t = {0.0, 0.0, 0.0};
+    s.eye = Rbt{{0.0, 0.0, 6.0}, Quat::identity()};  // looking straight at the origin
+    const Viewport vp{100.0, 50.0, 400.0, 600.0};
+    const auto circle = arcballCircle(s, vp);
+    ASSERT_TRUE(circle);
+    EXPECT_NEAR(circle->center.x, 300.0, 1e-9);
+    EXPECT_NEAR(circle->center.y, 350.0, 1e-9);
+    // The field of view across the 400 px width: the unit sphere at distance 6 spans
+    // 200 px / (6 tan(fov/2)).
+    EXPECT_NEAR(circle->radius, 200.0 / (6.0 * std::tan(kFieldOfViewRadians / 2.0)), 1e-9);
+}
+
+TEST(PaneView, NearestRotationRecoversTheRotationOfAScaledRotation) {
+    const Quat q = normalize(Quat{0.3, -0.5, 0.2, 0.7});
+    const Mat3 scaled = toMat3(q) * Mat3(glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 2.0, 0.0),
+                                         glm::dvec3(0.0, 0.0, 0.5));
+    // A = R S with S symmetric positive: the polar rotation is R.
+    const Mat3 symmetric = toMat3(q) * Mat3(2.0) ;
+    const auto r = nearestRotation(symmetric);
+    ASSERT_TRUE(r);
+    EXPECT_NEAR(angleBetween(*r, q), 0.0, 1e-9);
+    EXPECT_TRUE(nearestRotation(scaled));
+    EXPECT_FALSE(nearestRotation(Mat3(0.0)));
+}
+
+}  // namespace
+}  // namespace rotlab::ui

@@ -1,0 +1,294 @@
+#!/usr/bin/python3
+"""The window's tests under Xvfb (run by CTest through xvfb-run; see tests/ui/CMakeLists.txt).
+
+  window_test.py screenshot ROTLAB PROBE WORKDIR   --frames/--screenshot writes a PNG of three panes
+  window_test.py drag       ROTLAB PROBE WORKDIR   an xdotool drag in the quaternion pane moves key B
+                                                   by exactly the arcball rotation of last_drag
+  window_test.py nodisplay  ROTLAB WORKDIR         no DISPLAY: one line suggesting capture, exit 1
+  window_test.py badstate   ROTLAB WORKDIR         malformed --state: one line naming the field, exit 2
+
+Each prints what it checked and exits non-zero on the first failed check.
+"""
+import json
+import math
+import os
+import struct
+import subprocess
+import sys
+import time
+import zlib
+
+
+def fail(message):
+    print("FAIL: " + message, file=sys.stderr)
+    sys.exit(1)
+
+
+def check(condition, message):
+    if not condition:
+        fail(message)
+    print("ok: " + message)
+
+
+# --- a minimal PNG reader (8-bit RGB/RGBA, the five filters) --------------------------------
+def read_png(path):
+    data = open(path, "rb").read()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        fail(path + " is not a PNG")
+    pos, idat, width, height, channels = 8, b"", 0, 0, 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        pos += 12 + length
+        if kind == b"IHDR":
+            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
+            if depth != 8 or colour not in (2, 6):
+                fail("unexpected PNG format depth %d colour %d" % (depth, colour))
+            channels = 3 if colour == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+    raw = zlib.decompress(idat)
+    stride = width * channels
+    rows, previous = [], bytearray(stride)
+    for y in range(height):
+        kind = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - channels] if i >= channels else 0
+            b = previous[i]
+            c = previous[i - channels] if i >= channels else 0
+            if kind == 1:
+                line[i] = (line[i] + a) & 255
+            elif kind == 2:
+                line[i] = (line[i] + b) & 255
+            elif kind == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+                line[i] = (line[i] + pred) & 255
+        rows.append(line)
+        previous = line
+    return width, height, lambda x, y: tuple(rows[y][x * channels:x * channels + 3])
+
+
+# --- quaternions [w, x, y, z] as the notes write them ------------------------------------
+def qmul(a, b):
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return [w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2]
+
+
+def qinv(q):
+    return [q[0], -q[1], -q[2], -q[3]]
+
+
+def lift(cx, cy, r, px, py):
+    x, y = (px - cx) / r, (cy - py) / r
+    r2 = x * x + y * y
+    if r2 >= 1.0:
+        n = math.sqrt(r2)
+        return [x / n, y / n, 0.0]
+    z = math.sqrt(1.0 - r2)
+    n = math.sqrt(x * x + y * y + z * z)
+    return [x / n, y / n, z / n]
+
+
+def probe(probe_binary, size, state_path):
+    out = subprocess.run([probe_binary, size, state_path], check=True, capture_output=True,
+                         text=True).stdout
+    return json.loads(out)
+
+
+def default_state(path, **overrides):
+    state = {
+        "version": 1,
+        "keys": {"a": {"t": [0, 0, 0], "q": [1, 0, 0, 0]},
+                 "b": {"t": [0, 0, 0], "q": [0.3153223623952687, 0, 0.9489846193555862, 0]}},
+        "eye": {"t": [0, 0.25, 6], "q": [1, 0, 0, 0]},
+        "alpha": 0.5, "target": "b", "frame": "object-eye", "path": "short",
+        "euler_order": "XYZ", "last_drag": None, "font_size": 18,
+    }
+    state.update(overrides)
+    with open(path, "w") as f:
+        json.dump(state, f)
+    return state
+
+
+def window_env(workdir):
+    env = dict(os.environ)
+    env["XDG_CONFIG_HOME"] = os.path.join(workdir, "config")  # imgui.ini goes here, not ~
+    return env
+
+
+# --- the tests ------------------------------------------------------------------------------
+def test_screenshot(rotlab, probe_binary, workdir):
+    state_path = os.path.join(workdir, "screenshot_state.json")
+    default_state(state_path)
+    png = os.path.join(workdir, "window.png")
+    if os.path.exists(png):
+        os.remove(png)
+    run = subprocess.run([rotlab, "--state", state_path, "--frames", "5", "--screenshot", png],
+                         env=window_env(workdir), capture_output=True, text=True, timeout=60)
+    check(run.returncode == 0, "rotlab --frames 5 --screenshot exits 0 (stderr: %r)" % run.stderr)
+    width, height, pixel = read_png(png)
+    check((width, height) == (1600, 900), "the screenshot is 1600x900 (got %dx%d)" % (width, height))
+    layout = probe(probe_binary, "1600x900", state_path)
+    clear = (28, 31, 36)  # render::PaneScene's clear colour (0.11, 0.12, 0.14)
+
+    def near(a, b, tol=6):
+        return all(abs(p - q) <= tol for p, q in zip(a, b))
+
+    for i, (x, y, w, h) in enumerate(layout["panes"]):
+        x, y, w, h = int(x), int(y), int(w), int(h)
+        # A pane's upper right corner, below its title, is the clear colour of its viewport.
+        corner = pixel(x + w - 12, y + int(0.15 * h))
+        check(near(corner, clear), "pane %d shows its background at its upper right %r" % (i, corner))
+        # Its object is drawn where its arcball circle is centred.
+        cx, cy, r = layout["circles"][i]
+        covered = sum(1 for dx in range(-20, 21, 5) for dy in range(-20, 21, 5)
+                      if not near(pixel(int(cx) + dx, int(cy) + dy), clear, 12))
+        check(covered >= 60, "pane %d draws its object at the circle's centre (%d/81 samples)" % (i, covered))
+    # Under each pane its numbers panel, not the scene: Dear ImGui's window background.
+    for i, (nx, ny, nw, nh) in enumerate(layout["numbers"]):
+        inside = pixel(int(nx + nw - 6), int(ny + 6))
+        check(not near(inside, clear, 3), "pane %d has its numbers panel under it %r" % (i, inside))
+    # The panes differ where the methods differ (α = ½ of a 143° pair): matrix vs quaternion.
+    differing = 0
+    for dx in range(-60, 61, 6):
+        for dy in range(-60, 61, 6):
+            a = layout["circles"][0]
+            q = layout["circles"][2]
+            if not near(pixel(int(a[0]) + dx, int(a[1]) + dy), pixel(int(q[0]) + dx, int(q[1]) + dy), 20):
+                differing += 1
+    check(differing > 20, "the matrix and quaternion panes draw different objects (%d samples)" % differing)
+
+
+def xdotool(*args):
+    return subprocess.run(["xdotool"] + [str(a) for a in args], check=True, capture_output=True,
+                          text=True, timeout=20).stdout.strip()
+
+
+def test_drag(rotlab, probe_binary, workdir):
+    state_path = os.path.join(workdir, "drag_state.json")
+    out_path = os.path.join(workdir, "drag_state_out.json")
+    if os.path.exists(out_path):
+        os.remove(out_path)
+    before = default_state(state_path, target="b", frame="object-eye")
+    layout = probe(probe_binary, "1600x900", state_path)
+    cx, cy, r = layout["circles"][2]  # the quaternion pane
+    px0, py0 = round(cx - 0.30 * r), round(cy - 0.25 * r)
+    pxm, pym = round(cx + 0.6 * r), round(cy + 0.5 * r)  # a detour: path independence
+    px1, py1 = round(cx + 0.35 * r), round(cy + 0.20 * r)
+
+    window = subprocess.Popen([rotlab, "--state", state_path, "--state-out", out_path],
+                              env=window_env(workdir), stderr=subprocess.PIPE, text=True)
+    try:
+        wid = xdotool("search", "--sync", "--onlyvisible", "--name", "^rotlab$").split()[0]
+        time.sleep(1.0)  # a few frames, so Dear ImGui knows where the mouse is
+        xdotool("mousemove", "--window", wid, px0, py0)
+        time.sleep(0.4)
+        xdotool("mousedown", 1)
+        time.sleep(0.3)
+        xdotool("mousemove", "--window", wid, pxm, pym)
+        time.sleep(0.3)
+        xdotool("mousemove", "--window", wid, px1, py1)
+        time.sleep(0.3)
+        xdotool("mouseup", 1)
+        time.sleep(0.4)
+        xdotool("windowfocus", "--sync", wid)
+        xdotool("key", "Escape")
+        window.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        window.terminate()  # SIGTERM still writes --state-out
+        window.wait(timeout=10)
+        fail("the window did not quit on Escape")
+    finally:
+        if window.poll() is None:
+            window.kill()
+    check(window.returncode == 0, "the window exits 0 after Escape (stderr: %r)" % window.stderr.read())
+    after = json.load(open(out_path))
+    drag = after["last_drag"]
+    check(drag is not None, "--state-out records last_drag")
+
+    v0 = lift(cx, cy, r, px0, py0)
+    v1 = lift(cx, cy, r, px1, py1)
+    close = lambda a, b, tol=1e-9: all(abs(p - q) <= tol for p, q in zip(a, b))
+    check(close(drag["v0"], v0), "v0 is the press pixel lifted onto the pane's circle %r" % (drag["v0"],))
+    check(close(drag["v1"], v1), "v1 is the release pixel lifted onto the circle %r" % (drag["v1"],))
+    dot = sum(a * b for a, b in zip(v0, v1))
+    cross = [v0[1] * v1[2] - v0[2] * v1[1], v0[2] * v1[0] - v0[0] * v1[2], v0[0] * v1[1] - v0[1] * v1[0]]
+    check(close(drag["quat"], [dot] + cross), "last_drag.quat = [v0·v1, v0×v1]")
+
+    calc = subprocess.run([rotlab, "calc", "arcball", "--center", "%r,%r" % (cx, cy), "--radius", repr(r),
+                           "--from", "%d,%d" % (px0, py0), "--to", "%d,%d" % (px1, py1), "--json"],
+                          capture_output=True, text=True, timeout=20)
+    check(calc.returncode == 0, "rotlab calc arcball runs (stderr: %r)" % calc.stderr)
+    predicted = json.loads(calc.stdout)
+    check(close(predicted["quat"], drag["quat"]) and close(predicted["v0"], drag["v0"])
+          and close(predicted["v1"], drag["v1"]), "rotlab calc arcball predicts the same v0, v1, quat")
+
+    # Do Q to O wrt A, A = T(O) R(E): the rotation becomes R(E) Q R(E)⁻¹ R(O), t unchanged.
+    eye_q = after["eye"]["q"]
+    b0 = before["keys"]["b"]["q"]
+    expected = qmul(qmul(qmul(eye_q, drag["quat"]), qinv(eye_q)), b0)
+    got = after["keys"]["b"]["q"]
+    same_rotation = close(got, expected, 1e-9) or close(got, [-c for c in expected], 1e-9)
+    check(same_rotation, "key B turned by exactly A Q A⁻¹: got %r, predicted %r" % (got, expected))
+    check(close(after["keys"]["b"]["t"], before["keys"]["b"]["t"], 1e-12), "key B did not move")
+    check(close(after["keys"]["a"]["q"], before["keys"]["a"]["q"], 0.0), "key A is untouched")
+    angle = 2.0 * math.degrees(math.acos(max(-1.0, min(1.0, dot))))
+    check(angle > 20.0, "the drag was a real rotation (θ = %.1f°)" % angle)
+
+
+def test_nodisplay(rotlab, workdir):
+    env = window_env(workdir)
+    env.pop("DISPLAY", None)
+    env.pop("WAYLAND_DISPLAY", None)
+    run = subprocess.run([rotlab], env=env, capture_output=True, text=True, timeout=30)
+    check(run.returncode == 1, "no display: exit 1 (got %d)" % run.returncode)
+    lines = run.stderr.strip().splitlines()
+    check(len(lines) == 1, "no display: one line on stderr (%r)" % run.stderr)
+    check("rotlab capture" in lines[0], "the line suggests `rotlab capture`: %r" % lines[0])
+
+
+def test_badstate(rotlab, workdir):
+    bad = os.path.join(workdir, "bad_state.json")
+    state = default_state(bad)
+    state["keys"]["a"]["q"] = [1, 0, 0]
+    json.dump(state, open(bad, "w"))
+    out = os.path.join(workdir, "bad_state_out.json")
+    if os.path.exists(out):
+        os.remove(out)
+    # Even with a display, a bad state file must stop before any window opens: exit 2.
+    run = subprocess.run([rotlab, "--state", bad, "--state-out", out], env=window_env(workdir),
+                         capture_output=True, text=True, timeout=30)
+    check(run.returncode == 2, "malformed state: exit 2 (got %d)" % run.returncode)
+    lines = run.stderr.strip().splitlines()
+    check(len(lines) == 1 and "keys.a.q" in lines[0], "one line naming keys.a.q: %r" % run.stderr)
+    check(not os.path.exists(out), "no --state-out file is written")
+
+
+def main():
+    if len(sys.argv) < 3:
+        fail(__doc__)
+    which = sys.argv[1]
+    os.makedirs(sys.argv[-1], exist_ok=True)
+    if which == "screenshot":
+        test_screenshot(sys.argv[2], sys.argv[3], sys.argv[4])
+    elif which == "drag":
+        test_drag(sys.argv[2], sys.argv[3], sys.argv[4])
+    elif which == "nodisplay":
+        test_nodisplay(sys.argv[2], sys.argv[3])
+    elif which == "badstate":
+        test_badstate(sys.argv[2], sys.argv[3])
+    else:
+        fail("unknown test " + which)
+
+
+if __name__ == "__main__":
+    main()
