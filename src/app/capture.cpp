@@ -396,16 +396,35 @@ private:
     int atlasWidth_ = 0, atlasHeight_ = 0;
 };
 
-// The label in the cell's top-right corner, light text on a dark box.
+// Where a cell's label goes, relative to the cell: right-aligned at `rightEdge`, its top at
+// `top` — in the last (or only) pane shown, just under its title line (ui draws the title
+// 0.3 font sizes from the pane's top, 1.25 font sizes tall).
+struct LabelAnchor {
+    int rightEdge = 0;
+    int top = 0;
+};
+
+LabelAnchor labelAnchor(PaneCrop pane, Size size, float fontSize, const render::ImageRect& crop) {
+    const ui::Layout layout = ui::computeLayout(
+        {static_cast<double>(size.width), static_cast<double>(size.height)}, fontSize);
+    const Viewport& lastPane = layout.panes[ui::kPaneCount - 1];
+    const int rightEdge = pane == PaneCrop::All
+                              ? static_cast<int>(std::lround(lastPane.x + lastPane.width))
+                              : crop.width;
+    const int top = static_cast<int>(std::lround(lastPane.y + 1.8 * fontSize)) - crop.y;
+    return {rightEdge, top};
+}
+
+// Light text on a dark box at the cell's anchor.
 void labelCell(render::RgbaImage& sheet, const LabelFont& font, const render::ImageRect& cell,
-               double alpha) {
+               const LabelAnchor& anchor, double alpha) {
     const std::u32string text = font.alphaLabel(alpha);
     const int pad = static_cast<int>(std::lround(0.3f * font.lineHeight()));
     const int textWidth = static_cast<int>(std::ceil(font.width(text)));
     const int boxWidth = textWidth + 2 * pad;
     const int boxHeight = static_cast<int>(std::ceil(font.lineHeight())) + 2 * pad;
-    const int boxX = cell.x + cell.width - boxWidth - pad;
-    const int boxY = cell.y + pad;
+    const int boxX = cell.x + anchor.rightEdge - boxWidth - pad;
+    const int boxY = cell.y + anchor.top;
     render::fillRect(sheet, {boxX, boxY, boxWidth, boxHeight}, {12, 12, 16, 255});
     font.draw(sheet, text, boxX + pad, boxY + pad, {255, 214, 64, 255});
 }
@@ -498,12 +517,13 @@ int runCapture(const std::vector<std::string>& args) {
         const int columns = options.sheet->width, rows = options.sheet->height;
         render::RgbaImage sheet(crop.width * columns, crop.height * rows);
         const LabelFont font(std::round(state.fontSize * 1.2f));
+        const LabelAnchor anchor = labelAnchor(options.pane, options.size, state.fontSize, crop);
         for (int i = 0; i < columns * rows; ++i) {
             const double alpha = sequenceAlpha(i, columns * rows);
             const render::ImageRect cell{(i % columns) * crop.width, (i / columns) * crop.height,
                                          crop.width, crop.height};
             render::paste(sheet, pictureAt(alpha), cell.x, cell.y);
-            labelCell(sheet, font, cell, alpha);
+            labelCell(sheet, font, cell, anchor, alpha);
         }
         writePng(options.output, sheet);
     } else {

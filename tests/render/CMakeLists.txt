@@ -10,3 +10,12 @@ add_executable(rotlab_render_scene_tests scene_test.cpp)
 target_link_libraries(rotlab_render_scene_tests
   PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)
 gtest_discover_tests(rotlab_render_scene_tests PROPERTIES ENVIRONMENT "DISPLAY=")
+
+# `rotlab capture` run as a process: outputs, determinism, bad input.
+add_executable(rotlab_capture_cli_tests capture_cli_test.cpp)
+target_link_libraries(rotlab_capture_cli_tests
+  PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)
+target_compile_definitions(rotlab_capture_cli_tests PRIVATE
+  ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
+add_dependencies(rotlab_capture_cli_tests rotlab)
+gtest_discover_tests(rotlab_capture_cli_tests PROPERTIES ENVIRONMENT "DISPLAY=")

@@ -1,0 +1,233 @@
+// `rotlab capture` as a user runs it: outputs, determinism, and every bad input (exit 2, one
+// line on stderr naming the argument, no file left behind).
+#include "app/input_script.h"
+#include "app/state_file.h"
+#include "run_rotlab.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace rotlab::testing {
+namespace {
+
+// A small frame keeps each run around a quarter of a second.
+const std::vector<std::string> kSmall = {"--size", "480x270", "--font-size", "10"};
+// Big enough for 3D panes a drag can land in: at font 10 the quaternion pane spans
+// x ∈ [499, 749), y ∈ [40, 335) (ui::computeLayout).
+const std::vector<std::string> kMedium = {"--size", "960x540", "--font-size", "10"};
+
+std::vector<std::string> with(std::vector<std::string> args,
+                              const std::vector<std::string>& size = kSmall) {
+    args.insert(args.end(), size.begin(), size.end());
+    return args;
+}
+
+// exit 2, exactly one line on stderr containing `phrase`, and the folder holds only `kept`.
+void expectBadInput(const RunResult& run, const std::string& phrase, const TempFolder& folder,
+                    const std::vector<std::string>& kept = {}) {
+    EXPECT_EQ(run.exitCode, 2) << run.stderrText;
+    EXPECT_NE(run.stderrText.find(phrase), std::string::npos) << run.stderrText;
+    EXPECT_EQ(std::count(run.stderrText.begin(), run.stderrText.end(), '\n'), 1)
+        << run.stderrText;
+    EXPECT_EQ(folder.files(), kept);
+}
+
+TEST(CaptureCli, WritesAPngOfTheRequestedSizeWithoutADisplay) {
+    TempFolder folder;
+    const RunResult run = runRotlab(with({"capture", "-o", folder / "out.png"}));
+    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    const render::RgbaImage image = readPng(folder / "out.png");
+    EXPECT_EQ(image.width, 480);
+    EXPECT_EQ(image.height, 270);
+    EXPECT_EQ(folder.files(), std::vector<std::string>{"out.png"});  // no temporary left
+}
+
+TEST(CaptureCli, SameInputsGiveByteIdenticalPngs) {
+    TempFolder folder;
+    writeFile(folder / "drag.txt", "0 left press 600 190\n2 left move 630 170\n4 left move 650 150\n");
+    for (const char* name : {"a.png", "b.png"}) {
+        const RunResult run = runRotlab(with({"capture", "-o", folder / name, "--alpha", "0.3",
+                                              "--input", folder / "drag.txt"},
+                                             kMedium));
+        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    }
+    EXPECT_EQ(readFile(folder / "a.png"), readFile(folder / "b.png"));
+}
+
+TEST(CaptureCli, FramesWriteNumberedFilesFromAlphaZeroToOne) {
+    TempFolder folder;
+    const RunResult run = runRotlab(with({"capture", "-o", folder / "seq.png", "--frames", "3"}));
+    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    EXPECT_EQ(folder.files(),
+              (std::vector<std::string>{"seq_000.png", "seq_001.png", "seq_002.png"}));
+    // Each sequence frame is the single capture at its α: no frame lags behind its α.
+    for (const auto& [index, alpha] : {std::pair{0, "0"}, std::pair{1, "0.5"}, std::pair{2, "1"}}) {
+        const RunResult single =
+            runRotlab(with({"capture", "-o", folder / "single.png", "--alpha", alpha}));
+        ASSERT_EQ(single.exitCode, 0) << single.stderrText;
+        EXPECT_EQ(readFile(folder / ("seq_00" + std::to_string(index) + ".png")),
+                  readFile(folder / "single.png"))
+            << "frame " << index;
+    }
+}
+
+TEST(CaptureCli, SheetTilesPaneCropsInOneImage) {
+    TempFolder folder;
+    const RunResult pane =
+        runRotlab(with({"capture", "-o", folder / "pane.png", "--pane", "quat"}));
+    ASSERT_EQ(pane.exitCode, 0) << pane.stderrText;
+    const render::RgbaImage cell = readPng(folder / "pane.png");
+    EXPECT_LT(cell.width, 480 / 3 + 1);
+    const RunResult sheet = runRotlab(
+        with({"capture", "-o", folder / "sheet.png", "--pane", "quat", "--sheet", "3x2"}));
+    ASSERT_EQ(sheet.exitCode, 0) << sheet.stderrText;
+    const render::RgbaImage image = readPng(folder / "sheet.png");
+    EXPECT_EQ(image.width, 3 * cell.width);
+    EXPECT_EQ(image.height, 2 * cell.height);
+    // The last cell is α = 1 and the pane crop at α = 1 is its pixels (but for the label).
+    const RunResult last = runRotlab(
+        with({"capture", "-o", folder / "last.png", "--pane", "quat", "--alpha", "1"}));
+    ASSERT_EQ(last.exitCode, 0) << last.stderrText;
+    const render::RgbaImage lastCell = readPng(folder / "last.png");
+    const render::RgbaImage fromSheet =
+        render::crop(image, {2 * cell.width, cell.height, cell.width, cell.height});
+    int differing = 0;
+    for (int y = 0; y < cell.height; ++y) {
+        for (int x = 0; x < cell.width; ++x) differing += fromSheet.pixel(x, y) != lastCell.pixel(x, y);
+    }
+    EXPECT_GT(differing, 0);                                // the label is there
+    EXPECT_LT(differing, cell.width * cell.height / 20);  // and only the label
+}
+
+TEST(CaptureCli, StateOutRecordsTheReplayedDrag) {
+    TempFolder folder;
+    writeFile(folder / "drag.txt", "# a short drag in the quaternion pane\n0 left press 600 190\n"
+                                   "1 left move 640 170\n2 left release 640 170\n");
+    const RunResult run = runRotlab(with({"capture", "-o", folder / "out.png", "--input",
+                                          folder / "drag.txt", "--state-out",
+                                          folder / "state.json"},
+                                         kMedium));
+    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    const ui::AppState state = app::loadStateFile(folder / "state.json");
+    ASSERT_TRUE(state.lastDrag.has_value());
+    EXPECT_NE(state.lastDrag->v0, state.lastDrag->v1);
+    // It is the window's state format: it loads back as a state.
+    const RunResult again = runRotlab(
+        with({"capture", "-o", folder / "again.png", "--state", folder / "state.json"}));
+    EXPECT_EQ(again.exitCode, 0) << again.stderrText;
+}
+
+TEST(CaptureCli, HelpPrintsUsageAndExitsZero) {
+    const RunResult run = runRotlab({"capture", "--help"});
+    EXPECT_EQ(run.exitCode, 0);
+}
+
+// --- bad input -----------------------------------------------------------------------
+
+TEST(CaptureBadInput, MissingOutput) {
+    TempFolder folder;
+    expectBadInput(runRotlab({"capture"}), "-o OUT.png is required", folder);
+}
+
+TEST(CaptureBadInput, SizeZeroNegativeMalformedOrBeyondTheViewportLimit) {
+    TempFolder folder;
+    for (const char* size : {"0x900", "1600x0", "-5x900", "1600", "axb", "16x9x2"}) {
+        expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--size", size}), "--size",
+                       folder);
+    }
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--size", "16385x100"}),
+                   "GL_MAX_VIEWPORT_DIMS", folder);
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--size", "99999999999x100"}),
+                   "--size", folder);
+}
+
+TEST(CaptureBadInput, UnwritableOutputPath) {
+    TempFolder folder;
+    expectBadInput(runRotlab({"capture", "-o", folder / "missing/x.png"}), "no folder", folder);
+    std::filesystem::create_directory(folder.path() / "dir");
+    expectBadInput(runRotlab({"capture", "-o", folder / "dir"}), "is a folder", folder, {"dir"});
+    writeFile(folder / "file", "");
+    expectBadInput(runRotlab({"capture", "-o", folder / "file/x.png"}), "-o", folder,
+                   {"dir", "file"});
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--state-out",
+                              folder / "missing/s.json"}),
+                   "--state-out", folder, {"dir", "file"});
+}
+
+TEST(CaptureBadInput, MalformedStateFileNamesTheField) {
+    TempFolder folder;
+    writeFile(folder / "state.json", R"({"version": 1, "keys": {"a": {"q": [1, 2]}}})");
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--state", folder / "state.json"}),
+                   "keys.a.q", folder, {"state.json"});
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--state", folder / "none.json"}),
+                   "none.json", folder, {"state.json"});
+}
+
+TEST(CaptureBadInput, MalformedInputFileNamesTheLine) {
+    TempFolder folder;
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"0 left press 10 10\n# fine\n0 lefty press 10 10\n", ":3: BUTTON"},
+        {"0 left press 10 10\n0 left jump 10 10\n", ":2: ACTION"},
+        {"0 left press 10\n", ":1: expected 5 fields"},
+        {"x left press 10 10\n", ":1: FRAME"},
+        {"-1 left press 10 10\n", ":1: FRAME"},
+        {"3 left press 10 10\n2 left move 10 10\n", ":2: FRAME must not decrease"},
+        {"0 left press 10 nan\n", ":1: Y"},
+        {"0 left press 1e400 10\n", ":1: X"},
+    };
+    for (const auto& [text, phrase] : cases) {
+        writeFile(folder / "in.txt", text);
+        expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--input", folder / "in.txt"}),
+                       phrase, folder, {"in.txt"});
+    }
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--input", folder / "none.txt"}),
+                   "none.txt", folder, {"in.txt"});
+}
+
+TEST(CaptureBadInput, OsMesaUnavailable) {
+    TempFolder folder;
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png"},
+                             {"ROTLAB_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8"}),
+                   "OSMesa unavailable", folder);
+}
+
+TEST(CaptureBadInput, BadValuesOfEveryOption) {
+    TempFolder folder;
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--alpha", "1.5"}, "--alpha"},       {{"--alpha", "half"}, "--alpha"},
+        {{"--from", "1,2,3"}, "--from"},        {{"--to", "aa:0,0,0,90"}, "--to"},
+        {{"--pane", "left"}, "--pane"},         {{"--font-size", "3"}, "--font-size"},
+        {{"--frames", "0"}, "--frames"},        {{"--frames", "2.5"}, "--frames"},
+        {{"--sheet", "3"}, "--sheet"},          {{"--sheet", "0x2"}, "--sheet"},
+        {{"--frames", "2", "--sheet", "2x1"}, "exclude"}, {{"--bogus"}, "unknown option"},
+        {{"--size"}, "--size: expected a value"},
+    };
+    for (const auto& [extra, phrase] : cases) {
+        std::vector<std::string> args = {"capture", "-o", folder / "x.png"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        expectBadInput(runRotlab(args), phrase, folder);
+    }
+}
+
+// --- the input script parser ----------------------------------------------------------
+
+TEST(InputScript, ParsesEventsSkippingCommentsAndBlankLines) {
+    const auto events = app::parseInputScript(
+        "# drag\n\n0 left press 10 20   # start\n  3\tright move 1.5 -2\n3 middle release 0 0\n",
+        "test");
+    ASSERT_EQ(events.size(), 3u);
+    EXPECT_EQ(events[0].frame, 0);
+    EXPECT_EQ(events[0].event.kind, ui::MouseEvent::Kind::Press);
+    EXPECT_EQ(events[0].event.button, 0);
+    EXPECT_EQ(events[0].event.position, Vec2(10.0, 20.0));
+    EXPECT_EQ(events[0].line, 3);
+    EXPECT_EQ(events[1].event.button, 1);
+    EXPECT_EQ(events[1].event.position, Vec2(1.5, -2.0));
+    EXPECT_EQ(events[2].event.kind, ui::MouseEvent::Kind::Release);
+    EXPECT_EQ(events[2].event.button, 2);
+    EXPECT_EQ(events[2].line, 5);
+}
+
+}  // namespace
+}  // namespace rotlab::testing
