@@ -21,6 +21,32 @@ std::string_view toString(PowerPath path) {
     return "?";
 }
 
+namespace {
+
+// (sin πα, cos πα) to ~1 ulp for every α. sin(α·π) would round α·π first, an error of up to
+// half an ulp of a number as large as |α|π (4.4e-16 at α = 1.5); here α is reduced exactly
+// (Sterbenz) to t ∈ [0, ¼] first, so the one rounded product is π·t ≤ 0.79.
+void sinCosPi(double alpha, double& sinOut, double& cosOut) {
+    double r = alpha - 2.0 * std::nearbyint(0.5 * alpha);  // r ∈ [−1, 1], same sin and cos
+    double sinSign = 1.0, cosSign = 1.0;
+    if (r < 0.0) {  // sin(−x) = −sin x
+        r = -r;
+        sinSign = -1.0;
+    }
+    if (r > 0.5) {  // sin(π − x) = sin x, cos(π − x) = −cos x
+        r = 1.0 - r;
+        cosSign = -1.0;
+    }
+    const bool swap = r > 0.25;  // sin(π/2 − x) = cos x
+    if (swap) r = 0.5 - r;
+    const double x = std::numbers::pi * r;
+    const double sx = std::sin(x), cx = std::cos(x);
+    sinOut = sinSign * (swap ? cx : sx);
+    cosOut = cosSign * (swap ? sx : cx);
+}
+
+}  // namespace
+
 Quat pow(const Quat& q, double alpha) {
     double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);  // |v| = sin(θ/2)·|Q|
     if (s < 0x1p-500) {
@@ -32,15 +58,33 @@ Quat pow(const Quat& q, double alpha) {
         // No axis. w > 0: the identity, every power of it is itself. w < 0: −1, a full turn
         // (θ = 2π) about an axis nobody chose; we turn about x so the path is still a rotation.
         if (q.w >= 0.0) return Quat::identity();
-        const double a = alpha * std::numbers::pi;
-        return {std::cos(a), std::sin(a), 0.0, 0.0};
+        double sinA, cosA;
+        sinCosPi(alpha, sinA, cosA);  // [cos(απ), x̂ sin(απ)]
+        return {cosA, sinA, 0.0, 0.0};
     }
-    // θ/2 = atan2(|v|, w) ∈ (0, π]: well conditioned at every angle, unlike acos(w) near 0.
-    const double halfAngle = alpha * std::atan2(s, q.w);  // αθ/2
+    double cosH, sinH;  // cos(αθ/2), sin(αθ/2)
+    if (q.w >= 0.0) {
+        // θ/2 = atan2(|v|, w) ∈ (0, π/2]: well conditioned at every angle, unlike acos(w)
+        // near 0.
+        const double halfAngle = alpha * std::atan2(s, q.w);  // αθ/2
+        cosH = std::cos(halfAngle);
+        sinH = std::sin(halfAngle);
+    } else {
+        // The long way: θ/2 = π − h with h = atan2(|v|, −w) ∈ [0, π/2). Rounding αθ/2 itself
+        // (up to 1.5π at α = 1.5) would cost half an ulp of it, 4.4e-16, twice over in the
+        // angle; instead expand cos and sin of απ − αh by the difference formulas, with
+        // (sin πα, cos πα) computed exactly reduced.
+        const double h = alpha * std::atan2(s, -q.w);
+        const double ch = std::cos(h), sh = std::sin(h);
+        double sinA, cosA;
+        sinCosPi(alpha, sinA, cosA);
+        cosH = cosA * ch + sinA * sh;  // cos(απ − αh)
+        sinH = sinA * ch - cosA * sh;  // sin(απ − αh)
+    }
     // â sin(αθ/2) = v · sin(αθ/2)/|v|. As θ → 0 both shrink together; the quotient stays
     // accurate for every s > 0 (it tends to α/|Q|), so no small-angle branch is needed.
-    const double k = std::sin(halfAngle) / s;
-    return {std::cos(halfAngle), k * q.x, k * q.y, k * q.z};
+    const double k = sinH / s;
+    return {cosH, k * q.x, k * q.y, k * q.z};
 }
 
 Quat powShortWay(const Quat& q, double alpha) { return pow(q.w < 0.0 ? -q : q, alpha); }
@@ -56,20 +100,77 @@ Quat pow(const Quat& q, double alpha, PowerPath path) {
     return pow(q, alpha);
 }
 
+namespace {
+
+// Error-free transformations (Dekker, Knuth): a·b = p + e and a + b = s + e exactly, in plain
+// double arithmetic (no FMA needed; the build contracts nothing, -ffp-contract=off in ISO
+// mode).
+struct TwoTerm {
+    double value, error;
+};
+TwoTerm twoSum(double a, double b) {
+    const double s = a + b, bb = s - a;
+    return {s, (a - (s - bb)) + (b - bb)};
+}
+TwoTerm twoProduct(double a, double b) {
+    constexpr double kSplit = 134217729.0;  // 2^27 + 1: Veltkamp's split into 26-bit halves
+    const double p = a * b;
+    const double ca = kSplit * a, ah = ca - (ca - a), al = a - ah;
+    const double cb = kSplit * b, bh = cb - (cb - b), bl = b - bh;
+    return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
+}
+// x·y over four terms as if in twice the working precision, then rounded (Ogita-Rump-Oishi
+// Dot2): accurate to ~ε relative even when the terms cancel.
+double dot4Accurate(double x0, double y0, double x1, double y1, double x2, double y2, double x3,
+                    double y3) {
+    TwoTerm acc = twoProduct(x0, y0);
+    double carry = acc.error;
+    for (const TwoTerm& p : {twoProduct(x1, y1), twoProduct(x2, y2), twoProduct(x3, y3)}) {
+        const TwoTerm sum = twoSum(acc.value, p.value);
+        acc.value = sum.value;
+        carry += sum.error + p.error;
+    }
+    return acc.value + carry;
+}
+
+// The transition b a⁻¹ (= b conj(a) for unit a), each component a compensated dot product.
+Quat transitionAccurate(const Quat& b, const Quat& a) {
+    return {dot4Accurate(b.w, a.w, b.x, a.x, b.y, a.y, b.z, a.z),
+            dot4Accurate(b.x, a.w, -b.w, a.x, -b.y, a.z, b.z, a.y),
+            dot4Accurate(b.y, a.w, -b.w, a.y, -b.z, a.x, b.x, a.z),
+            dot4Accurate(b.z, a.w, -b.w, a.z, -b.x, a.y, b.y, a.x)};
+}
+
+// (b a⁻¹)^α along `path`, with the transition's antipode chosen as pow(q, α, path) does.
+// The long way round (the chosen transition has w < 0) powers the axis v/|v| through a
+// turn of up to 2πα, so rounding in v of the plain product (~ε absolute) would tilt the
+// result by ~ε/|v|: 1e-14 when a and b are 0.05 rad from antipodal. That branch recomputes
+// the transition with compensated sums, good to ~ε relative; the short way scales v's
+// rounding by α and needs no such care.
+Quat powTransition(const Quat& a, const Quat& b, double alpha, PowerPath path) {
+    const Quat t = b * conjugate(a);
+    // The chosen antipode has w < 0: long always powers w ≤ 0, direct when w < 0 as given.
+    const bool longWay = path == PowerPath::Long ? t.w != 0.0 : path == PowerPath::Direct && t.w < 0.0;
+    if (!longWay) return pow(t, alpha, path);
+    return pow(transitionAccurate(b, a), alpha, path);
+}
+
+}  // namespace
+
 Quat slerp(const Quat& a, const Quat& b, double alpha) {
     return powShortWay(b * conjugate(a), alpha) * a;
 }
 
 Quat slerpDirect(const Quat& a, const Quat& b, double alpha) {
-    return pow(b * conjugate(a), alpha) * a;
+    return powTransition(a, b, alpha, PowerPath::Direct) * a;
 }
 
 Quat slerpLongWay(const Quat& a, const Quat& b, double alpha) {
-    return powLongWay(b * conjugate(a), alpha) * a;
+    return powTransition(a, b, alpha, PowerPath::Long) * a;
 }
 
 Quat slerp(const Quat& a, const Quat& b, double alpha, PowerPath path) {
-    return pow(b * conjugate(a), alpha, path) * a;
+    return powTransition(a, b, alpha, path) * a;
 }
 
 Quat nlerp(const Quat& a, const Quat& b, double alpha, PowerPath path) {

@@ -10,3 +10,20 @@ set(ROTLAB_MATH_TEST_SOURCES
 add_executable(rotlab_math_tests ${ROTLAB_MATH_TEST_SOURCES})
 target_link_libraries(rotlab_math_tests PRIVATE rotlab_math glm::glm GTest::gtest_main rotlab_warnings)
 gtest_discover_tests(rotlab_math_tests PROPERTIES LABELS math)
+
+# accuracy_dump: rotlab's (and GLM's, and Eigen's if present) pow and slerp at 17 digits for
+# scripts/accuracy.py, which checks them and the `rotlab calc` CLI against mpmath at 50 digits.
+add_executable(rotlab_accuracy_dump accuracy_dump.cpp)
+target_link_libraries(rotlab_accuracy_dump PRIVATE rotlab_math glm::glm rotlab_warnings)
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+if(TARGET Eigen3::Eigen)
+  target_link_libraries(rotlab_accuracy_dump PRIVATE Eigen3::Eigen)
+  target_compile_definitions(rotlab_accuracy_dump PRIVATE ROTLAB_ACCURACY_WITH_EIGEN)
+endif()
+
+# The accuracy proof (issue 2 §5): worst angle and |norm − 1| per input class, limit 1e-15,
+# through the CLI (a few hundred runs) and the dump (thousands of cases, GLM/Eigen beside).
+add_test(NAME math.accuracy
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/accuracy.py
+          --rotlab $<TARGET_FILE:rotlab> --dump $<TARGET_FILE:rotlab_accuracy_dump>)
+set_tests_properties(math.accuracy PROPERTIES LABELS "math;accuracy" TIMEOUT 120)
