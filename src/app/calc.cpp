@@ -49,7 +49,8 @@ const std::vector<Positional> kTwoKeysAndAlpha = {
 const Option kPathDirect = {"--path", ValueKind::PowerPath, "direct",
                             "direct: power Q as given; short: the antipode with w >= 0; long: w <= 0"};
 const Option kPathShort = {"--path", ValueKind::PowerPath, "short",
-                           "which way round: the transition b a^-1 as given, with w >= 0, or w <= 0"};
+                           "which way round: the transition b a^-1 as given (direct), its antipode with\n"
+                           "                            w >= 0 (short) or with w <= 0 (long)"};
 const Option kOrder = {"--order", ValueKind::EulerOrder, "XYZ",
                        "intrinsic order: XYZ means R = Rx(a1) Ry(a2) Rz(a3)"};
 
@@ -299,6 +300,9 @@ int runCalc(const std::vector<std::string>& args) {
             return 0;
         }
         const CalcResult result = sub->run(request.inputs);
+        // A safety net under the math core: never print NaN or inf as an answer.
+        if (!calc::isFinite(result))
+            throw UsageError("the result is not finite (an input too large or too small to compute with)");
         const std::string text = request.format == calc::OutputFormat::Json
                                      ? calc::formatJson(result, request.unit)
                                      : calc::formatText(result, request.unit);

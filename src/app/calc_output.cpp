@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <type_traits>
 #include <variant>
 
 namespace rotlab::app::calc {
@@ -77,7 +79,8 @@ struct JsonValue {
     }
 };
 
-// The text of one value; `indent` starts continuation lines (the matrix's second and third row).
+// The text of one value; `indent` starts continuation lines (the matrix's second and third
+// row), whose numbers are right-aligned in columns.
 struct TextValue {
     std::string indent;
     std::string operator()(Null) const { return "none (the identity: theta = 0 has no axis)"; }
@@ -86,9 +89,17 @@ struct TextValue {
     std::string operator()(const std::string& s) const { return s; }
     std::string operator()(const Numbers& n) const { return formatList(n); }
     std::string operator()(const MatrixRows& m) const {
+        std::size_t width = 0;
+        for (const auto& r : m)
+            for (double d : r) width = std::max(width, formatNumber(d).size());
         std::string out;
-        for (std::size_t row = 0; row < 3; ++row)
-            out += (row > 0 ? "\n" + indent : "") + (*this)(Numbers(m[row].begin(), m[row].end()));
+        for (std::size_t row = 0; row < 3; ++row) {
+            out += row > 0 ? "\n" + indent + "[" : "[";
+            for (std::size_t col = 0; col < 3; ++col) {
+                const std::string number = formatNumber(m[row][col]);
+                out += std::string(width - number.size(), ' ') + number + (col < 2 ? ", " : "]");
+            }
+        }
         return out;
     }
 };
@@ -102,6 +113,26 @@ std::string formatNumber(double value) {
 }
 
 std::string formatList(const std::vector<double>& values) { return "[" + joined(values, ", ") + "]"; }
+
+bool isFinite(const CalcResult& result) {
+    const auto finite = [](const auto& value) {
+        using T = std::decay_t<decltype(value)>;
+        if constexpr (std::is_same_v<T, double>) {
+            return std::isfinite(value);
+        } else if constexpr (std::is_same_v<T, Numbers>) {
+            return std::all_of(value.begin(), value.end(), [](double d) { return std::isfinite(d); });
+        } else if constexpr (std::is_same_v<T, MatrixRows>) {
+            return std::all_of(value.begin(), value.end(), [](const std::array<double, 3>& row) {
+                return std::all_of(row.begin(), row.end(), [](double d) { return std::isfinite(d); });
+            });
+        } else {
+            return true;  // null, bool, string
+        }
+    };
+    for (const Field& f : fieldsOf(result, AngleUnit::Radians))
+        if (!std::visit(finite, f.value)) return false;
+    return true;
+}
 
 std::vector<std::string_view> jsonKeys(const CalcResult& result) {
     std::vector<std::string_view> keys;

@@ -36,6 +36,9 @@ struct CalcResult {
     std::vector<std::string> notes;             // text only: remarks under the numbers
 };
 
+// True when every number `result` would print is finite (no overflow, no NaN).
+bool isFinite(const CalcResult& result);
+
 // The JSON keys `result` sets, in output order.
 std::vector<std::string_view> jsonKeys(const CalcResult& result);
 

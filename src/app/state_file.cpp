@@ -168,7 +168,7 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
     json root;
     try {
         root = json::parse(jsonText);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
         fail("(text)", std::string("not valid JSON: ") + e.what());
     }
     requireObject(root, "(top level)");

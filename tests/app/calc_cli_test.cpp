@@ -444,6 +444,7 @@ const BadInput kBadInputs[] = {
     {"RepeatedOptionIsNamed", {"pow", "1,0,0,0", "0.5", "--path", "short", "--path", "long"}, "--path: given more than once"},
     {"SwitchWithValueIsNamed", {"inv", "1,0,0,0", "--json=yes"}, "--json: takes no value"},
     {"NewlineInInputStaysOneLine", {"inv", "1,0,0,\n0"}, "Q (item 4 of 4)"},
+    {"OverflowingResultIsRefusedNotPrinted", {"rbt-compose", "1e308,0,0", "1,0,0,0", "1e308,0,0", "1,0,0,0"}, "calc rbt-compose: the result is not finite"},
     {"ZeroBlendOfNlerpNamesTheSubcommand", {"nlerp", "1,0,0,0", "1,0,0,0", "0.5", "--path", "long"}, "calc nlerp: "},
 };
 

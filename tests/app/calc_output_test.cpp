@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace {
@@ -47,7 +49,30 @@ TEST(CalcOutput, MatrixIsRowMajorInJsonAndThreeRowsInText) {
     EXPECT_EQ(formatJson(r, AngleUnit::Degrees), "{\"matrix\": [[0,5,0],[0,0,0],[0,0,0]]}\n");
     const std::string text = formatText(r, AngleUnit::Degrees);
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3) << text;
-    EXPECT_EQ(text.find("[0, 5, 0]\n"), text.find('[')) << text;
+    EXPECT_NE(text.find("[0, 5, 0]\n"), std::string::npos) << text;
+}
+
+TEST(CalcOutput, MatrixTextAlignsItsColumns) {
+    CalcResult r;
+    rotlab::Mat3 m(1.0);
+    m[0][1] = -0.25;  // column 0, row 1
+    r.matrix = m;
+    EXPECT_EQ(formatText(r, AngleUnit::Degrees),
+              "matrix (rows): [    1,     0,     0]\n"
+              "               [-0.25,     1,     0]\n"
+              "               [    0,     0,     1]\n");
+}
+
+TEST(CalcOutput, IsFiniteSeesEveryNumberIncludingMatrixEntries) {
+    CalcResult r;
+    r.axis = std::optional<rotlab::Vec3>{};  // null counts as finite
+    r.matrix = rotlab::Mat3(1.0);
+    EXPECT_TRUE(isFinite(r));
+    (*r.matrix)[2][1] = std::numeric_limits<double>::infinity();
+    EXPECT_FALSE(isFinite(r));
+    CalcResult q;
+    q.quat = rotlab::Quat{1, std::nan(""), 0, 0};
+    EXPECT_FALSE(isFinite(q));
 }
 
 TEST(CalcOutput, NotesFollowTheNumbersInTextOnly) {

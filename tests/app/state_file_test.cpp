@@ -157,6 +157,8 @@ TEST_P(StateFileBadInput, ThrowsOneLineNamingTheField) {
 
 const BadState kBadStates[] = {
     {"NotJson", "{version: 1", "state: (text): not valid JSON"},
+    {"NanLiteralIsNotJson", R"({"version": 1, "alpha": NaN})", "state: (text): not valid JSON"},
+    {"OverflowingNumber", R"({"version": 1, "alpha": 1e999})", "state: (text): not valid JSON"},
     {"TopLevelArray", "[1]", "state: (top level): expected an object, got an array"},
     {"MissingVersion", R"({"alpha": 0.5})", "state: version: missing (this rotlab reads version 1)"},
     {"UnknownVersion", R"({"version": 2})", "state: version: unsupported version 2 (this rotlab reads version 1)"},
