@@ -19,3 +19,11 @@ target_compile_definitions(rotlab_capture_cli_tests PRIVATE
   ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_capture_cli_tests rotlab)
 gtest_discover_tests(rotlab_capture_cli_tests PROPERTIES ENVIRONMENT "DISPLAY=")
+
+# The full frame through `rotlab capture`: pixels the math predicts.
+add_executable(rotlab_frame_pixel_tests frame_pixels_test.cpp)
+target_link_libraries(rotlab_frame_pixel_tests
+  PRIVATE rotlab_app_core rotlab_ui_core rotlab_render GTest::gtest_main rotlab_warnings)
+target_compile_definitions(rotlab_frame_pixel_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
+add_dependencies(rotlab_frame_pixel_tests rotlab)
+gtest_discover_tests(rotlab_frame_pixel_tests PROPERTIES ENVIRONMENT "DISPLAY=")
