@@ -8,6 +8,8 @@
 //    "path": "short"|"long", "euler_order": "XYZ",
 //    "last_drag": {"v0": [...], "v1": [...], "quat": [w,x,y,z]} | null,
 //    "font_size": 18}
+// Only "version" (1) is required: a missing member keeps the `defaults` value, a present one
+// must be well formed, unknown members are ignored. "path" also reads "direct" (PowerPath).
 #pragma once
 
 #include "ui/app_state.h"
