@@ -27,3 +27,11 @@ target_link_libraries(rotlab_frame_pixel_tests
 target_compile_definitions(rotlab_frame_pixel_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_frame_pixel_tests rotlab)
 gtest_discover_tests(rotlab_frame_pixel_tests PROPERTIES ENVIRONMENT "DISPLAY=")
+
+# Golden PNGs (tests/golden/; regenerate with tests/golden/regenerate.sh BUILD_DIR).
+add_executable(rotlab_golden_tests golden_test.cpp)
+target_link_libraries(rotlab_golden_tests PRIVATE rotlab_render GTest::gtest_main rotlab_warnings)
+target_compile_definitions(rotlab_golden_tests PRIVATE
+  ROTLAB_BINARY="$<TARGET_FILE:rotlab>" ROTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+add_dependencies(rotlab_golden_tests rotlab)
+gtest_discover_tests(rotlab_golden_tests PROPERTIES ENVIRONMENT "DISPLAY=")
