@@ -1,1 +1,20 @@
 # benchmarks
+# rotlab_bench (math work): rotlab's slerp, pow, product, vector rotation and quat→matrix beside
+# GLM's and Eigen's, in double, over 64K fresh inputs; prints ns/op and rotlab/GLM at the end.
+# Built with the project's build type (default RelWithDebInfo: -O2 -g -DNDEBUG).
+find_package(benchmark REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_executable(rotlab_bench math_bench.cpp)
+target_link_libraries(rotlab_bench
+  PRIVATE rotlab_math glm::glm Eigen3::Eigen benchmark::benchmark rotlab_warnings)
+if(ROTLAB_BUILD_TESTS)
+  # Smoke test: every benchmark runs once, briefly, so the binary cannot rot.
+  add_test(NAME bench.math_smoke COMMAND rotlab_bench --benchmark_min_time=0.001)
+  set_tests_properties(bench.math_smoke PROPERTIES LABELS bench TIMEOUT 30)
+endif()
+
+# ui work: the full UI's frame time vs the bare ImGui demo window (run under xvfb-run).
+if(ROTLAB_BUILD_GUI)
+  add_executable(ui_frame_bench ui_frame_bench.cpp)
+  target_link_libraries(ui_frame_bench PRIVATE rotlab_hosts rotlab_warnings)
+endif()

@@ -136,8 +136,8 @@ void Frame::run(AppState& state, const FrameInput& input) {
 
     glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);
     glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.06f, 0.06f, 0.07f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClearColor(kPanelBackground[0], kPanelBackground[1], kPanelBackground[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);  // each pane clears its own depth
     for (const PaneKind pane : kAllPanes) {
         impl_->scene.drawPane(impl_->paneScene(state, pane, layout, input));
     }

@@ -23,10 +23,12 @@ constexpr ImU32 kGreen = IM_COL32(120, 220, 120, 255);
 const ImVec4 kRedText{1.0f, 0.38f, 0.33f, 1.0f};
 const ImVec4 kGreenText{0.5f, 0.88f, 0.5f, 1.0f};
 const ImVec4 kDimText{0.7f, 0.72f, 0.76f, 1.0f};
+// The fixed panels draw no background: the frame clears the window to kPanelBackground
+// first (a clear is a fill llvmpipe does at memset speed; a blended window quad is not).
 constexpr ImGuiWindowFlags kFixedPanel =
     ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-    ImGuiWindowFlags_NoBringToFrontOnFocus;
+    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground;
 
 void toggleInspector(AppState& state) {
     state.inspector = state.inspector == InspectorVisibility::Shown ? InspectorVisibility::Hidden

@@ -1,0 +1,147 @@
+// ui_frame_bench: the full rotlab UI (three panes, trails, plots, numbers, inspector, the
+// arcball overlay mid-drag, α playing) rendered in a 1600x900 GLFW window — run it under
+// `xvfb-run -a -s "-screen 0 1600x900x24"` for Mesa's llvmpipe — and, in the same run and
+// context, the bare Dear ImGui demo window (ImGui::ShowDemoWindow) for comparison. Each frame
+// is timed twice (vsync off): rendered (from input to glFinish) and presented (to after
+// glfwSwapBuffers, which under Xvfb copies the 1600x900 frame to the X server); prints medians.
+//   ui_frame_bench [FRAMES]   (default 200 measured frames per case, after 20 warm-up frames)
+#include "app/host_glfw.h"
+#include "render/gl.h"
+#include "ui/frame.h"
+#include "ui/layout.h"
+#include "ui/pane_view.h"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <functional>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Figures {
+    double renderMedianMs = 0.0;   // input → glFinish
+    double renderP90Ms = 0.0;
+    double presentMedianMs = 0.0;  // input → after the swap
+    double cpuMedianMs = 0.0;      // CPU time of the whole process (llvmpipe's threads too)
+};
+
+// CPU time of every thread of the process: on a loaded machine the wall clock also counts
+// other processes' turns; this does not.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+double median(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    return ms[ms.size() / 2];
+}
+
+double p90(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    return ms[ms.size() * 9 / 10];
+}
+
+Figures timeFrames(int warmup, int frames, rotlab::app::GlfwHost& host,
+                   const std::function<void(int)>& frame) {
+    std::vector<double> rendered, presented, cpu;
+    for (int i = 0; i < warmup + frames; ++i) {
+        const Clock::time_point start = Clock::now();
+        const double cpuStart = processCpuMs();
+        frame(i);
+        glFinish();
+        const Clock::time_point done = Clock::now();
+        const double cpuDone = processCpuMs();
+        host.swapBuffers();
+        glFinish();
+        const Clock::time_point shown = Clock::now();
+        if (i < warmup) continue;
+        rendered.push_back(std::chrono::duration<double, std::milli>(done - start).count());
+        presented.push_back(std::chrono::duration<double, std::milli>(shown - start).count());
+        cpu.push_back(cpuDone - cpuStart);
+    }
+    return {median(rendered), p90(rendered), median(presented), median(cpu)};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace rotlab;
+    const int frames = argc > 1 ? std::max(std::atoi(argv[1]), 1) : 200;
+    constexpr int kWarmup = 20;
+    try {
+        app::GlfwHost host(1600, 900, "ui_frame_bench", app::WindowVisibility::Shown);
+        if (!render::loadGl(app::GlfwHost::getProcAddress())) {
+            std::fputs("ui_frame_bench: no GL 3.3 core context\n", stderr);
+            return 1;
+        }
+        host.setSwapInterval(0);
+        std::printf("GL_RENDERER: %s\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+        ui::Frame uiFrame;
+        ui::AppState state;
+        state.playback.playing = true;
+
+        // The full UI, dragging in the quaternion pane the whole time (the overlay drawn).
+        const ui::Layout layout = ui::computeLayout({1600.0, 900.0}, state.fontSize);
+        const auto circle = ui::arcballCircle(state, layout.panes[ui::paneIndex(ui::PaneKind::QuatPower)]);
+        const Vec2 centre = circle ? circle->center : Vec2{1000.0, 300.0};
+        const double radius = circle ? circle->radius : 100.0;
+        int fullVertices = 0, demoVertices = 0;
+        const Figures full = timeFrames(kWarmup, frames, host, [&](int i) {
+            host.pollEvents();
+            ui::FrameInput input = host.beginFrame();
+            input.dtSeconds = 1.0 / 60.0;
+            ui::MouseEvent event;
+            event.kind = i == 0 ? ui::MouseEvent::Kind::Press : ui::MouseEvent::Kind::Move;
+            const double phase = 0.05 * i;
+            event.position = i == 0 ? centre
+                                    : centre + 0.6 * radius * Vec2{std::cos(phase), std::sin(phase)};
+            input.mouse.push_back(event);
+            uiFrame.run(state, input);
+            if (i == kWarmup) fullVertices = ImGui::GetDrawData()->TotalVtxCount;
+        });
+
+        // The bare demo window: same context, fonts and backend.
+        bool showDemo = true;
+        const Figures demo = timeFrames(kWarmup, frames, host, [&](int i) {
+            host.pollEvents();
+            const ui::FrameInput input = host.beginFrame();
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui::NewFrame();
+            ImGui::ShowDemoWindow(&showDemo);
+            ImGui::Render();
+            glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);
+            glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (i == kWarmup) demoVertices = ImGui::GetDrawData()->TotalVtxCount;
+        });
+
+        std::printf("%d frames each, 1600x900   rendered: median (p90)  presented  CPU (all threads)\n",
+                    frames);
+        std::printf("full rotlab UI              %8.2f ms (%6.2f)   %8.2f ms  %8.2f ms   %d ImGui vertices\n",
+                    full.renderMedianMs, full.renderP90Ms, full.presentMedianMs, full.cpuMedianMs,
+                    fullVertices);
+        std::printf("ImGui::ShowDemoWindow only  %8.2f ms (%6.2f)   %8.2f ms  %8.2f ms   %d ImGui vertices\n",
+                    demo.renderMedianMs, demo.renderP90Ms, demo.presentMedianMs, demo.cpuMedianMs,
+                    demoVertices);
+        return 0;
+    } catch (const app::NoDisplayError& e) {
+        std::fprintf(stderr, "ui_frame_bench: no display (%s); run it under xvfb-run\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "ui_frame_bench: %s\n", e.what());
+        return 1;
+    }
+}
