@@ -12,7 +12,7 @@ namespace {
 constexpr double kToolbarRows = 2.0;
 constexpr double kToolbarRowFonts = 48.0;  // the wider toolbar row, in font sizes
 constexpr double kWidgetRowPerFont = 1.75;  // FramePadding·2 + ItemSpacing ≈ 0.75 font
-constexpr double kNumbersLines = 10.0;
+constexpr double kNumbersLines = 8.0;
 constexpr double kTextLinePerFont = 1.3;
 constexpr double kPlotLines = 2.4;
 constexpr double kInspectorFonts = 20.0;

@@ -25,7 +25,7 @@ struct Layout {
     Viewport inspector;                        // keys, drag readout, copy/paste (right)
 };
 
-// Toolbar height = 2 rows of widgets (4 when narrower than 48 font sizes); numbers height = 10 text lines + a plot; inspector
+// Toolbar height = 2 rows of widgets (4 when narrower than 48 font sizes); numbers height = 8 text lines + a plot; inspector
 // width = max(20 font sizes, 22 % of the width) (0 when hidden), panes share the rest
 // equally. Every rectangle is snapped to whole pixels; none is negative.
 Layout computeLayout(const Vec2& windowSize, float fontSize,

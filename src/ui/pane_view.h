@@ -13,9 +13,9 @@
 
 namespace rotlab::ui {
 
-// The eye's perspective: a 32° field of view across the pane's shorter side (narrow, so the
+// The eye's perspective: a 28° field of view across the pane's shorter side (narrow, so the
 // object fills a tall pane).
-inline constexpr double kFieldOfViewRadians = 32.0 * 3.14159265358979323846 / 180.0;
+inline constexpr double kFieldOfViewRadians = 28.0 * 3.14159265358979323846 / 180.0;
 inline constexpr double kNearPlane = 0.05;
 inline constexpr double kFarPlane = 200.0;
 // The arcball sphere's radius: around the object (object-eye) and around the world origin

@@ -58,12 +58,12 @@ double shown(double v, double halfUlpOfFormat = 5e-4) {
 }
 
 void quatText(const char* label, const Quat& q) {
-    ImGui::Text("%s[% .3f% .3f% .3f% .3f]", label, shown(q.w), shown(q.x), shown(q.y),
+    ImGui::Text("%s[%6.3f %6.3f %6.3f %6.3f]", label, shown(q.w), shown(q.x), shown(q.y),
                 shown(q.z));
 }
 
 void vecText(const char* label, const Vec3& v) {
-    ImGui::Text("%s(% .3f% .3f% .3f)", label, shown(v.x), shown(v.y), shown(v.z));
+    ImGui::Text("%s(%6.3f %6.3f %6.3f)", label, shown(v.x), shown(v.y), shown(v.z));
 }
 
 // ω(α) over [0, 1], filling the rest of the panel, with the current α marked.
@@ -131,7 +131,7 @@ void quatNumbers(AppState& state) {
     const AxisAngle aa = toAxisAngle(q);
     quatText("q ", q);
     if (aa.hasAxis) {
-        ImGui::Text("â (% .3f% .3f% .3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
+        ImGui::Text("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
                     shown(aa.axis.z), aa.angle * kDegPerRad);
     } else {
         ImGui::Text("identity: θ = 0, no axis");
@@ -308,9 +308,12 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 vecText("v1 ", d.v1);
                 ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", phi * kDegPerRad, 2.0 * phi * kDegPerRad);
                 const Vec3 cross = glm::cross(d.v0, d.v1);
-                ImGui::Text("[v0·v1, v0×v1] =");
-                ImGui::Text(" [% .4f, % .4f, % .4f, % .4f]", cosPhi, cross.x, cross.y, cross.z);
-                quatText("Q = ", d.quat);
+                ImGui::TextUnformatted("[v0·v1, v0×v1] =");
+                quatText(" ", Quat{cosPhi, cross.x, cross.y, cross.z});
+                ImGui::TextUnformatted(d.quat == arcballRotation(d.v0, d.v1, ArcballMode::Eye)
+                                           ? "Q applied (eye: [v0·v1, v1×v0]) ="
+                                           : "Q applied =");
+                quatText(" ", d.quat);
                 if (fonts.mono) ImGui::PopFont();
                 ImGui::TextWrapped(
                     "[0,v1][0,v0] = −[v0·v1, v0×v1]: its antipode, the same rotation. "
@@ -352,7 +355,9 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
 }
 
 void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts) {
-    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    // Dear ImGui's background draw list: over the 3D panes (drawn before Dear ImGui), under
+    // every window — so the floating Help window covers the overlay instead of the reverse.
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const float font = ImGui::GetFontSize();
     const MatrixLerp matrix = lerpMatrix(state.keyA.r, state.keyB.r, state.alpha);
     for (const PaneKind pane : kAllPanes) {
@@ -399,8 +404,8 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
                 points[i] = spherePixel(*circle, v);
             }
             draw->AddPolyline(points, kArcPoints + 1, IM_COL32(255, 215, 60, 255), 0, 3.0f);
-            draw->AddText({p0.x + 4.0f, p0.y}, IM_COL32(90, 200, 255, 255), "v0");
-            draw->AddText({p1.x + 4.0f, p1.y}, IM_COL32(255, 110, 220, 255), "v1");
+            draw->AddText(titleFont, titleSize, {p0.x + 4.0f, p0.y}, IM_COL32(90, 200, 255, 255), "v0");
+            draw->AddText(titleFont, titleSize, {p1.x + 4.0f, p1.y}, IM_COL32(255, 110, 220, 255), "v1");
         }
         draw->PopClipRect();
     }
@@ -411,12 +416,13 @@ void drawHelp(AppState& state, const UiFonts& fonts) {
     if (!state.showHelp) return;
     const float font = ImGui::GetFontSize();
     ImGui::SetNextWindowPos({4.0f * font, 6.0f * font}, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize({30.0f * font, 20.0f * font}, ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("Help", &state.showHelp)) {
+    // Always sized to its table, whatever the font size (imgui.ini keeps only its position).
+    if (ImGui::Begin("Help", &state.showHelp, ImGuiWindowFlags_AlwaysAutoResize)) {
         if (fonts.title) ImGui::PushFont(fonts.title);
         ImGui::TextUnformatted("Shortcuts");
         if (fonts.title) ImGui::PopFont();
-        if (ImGui::BeginTable("##shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+        if (ImGui::BeginTable("##shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                                    ImGuiTableFlags_SizingFixedFit)) {
             for (const Shortcut& s : kShortcuts) {
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();

@@ -2,7 +2,7 @@
 //   drawToolbar   α slider + typed entry, play/pause, speed, loop, ping-pong, target, frame
 //   drawNumbers   each pane's live numbers and its angular-speed plot
 //   drawInspector the drag readout, key A/B editors, copy/paste, reset
-//   drawOverlay   pane titles and the arcball (circle, v0, v1, the arc) on the foreground
+//   drawOverlay   pane titles and the arcball (circle, v0, v1, the arc) over the panes
 //   drawHelp      every shortcut (kShortcuts)
 #pragma once
 
