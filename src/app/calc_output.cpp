@@ -64,6 +64,9 @@ std::string joined(const Numbers& values, std::string_view separator) {
     return out;
 }
 
+// A number for reading: formatNumber, but a negative zero reads as 0 (JSON keeps -0).
+std::string textNumber(double d) { return formatNumber(d == 0.0 ? 0.0 : d); }
+
 // The JSON text of one value: numbers %.17g, arrays flat, the matrix nested.
 struct JsonValue {
     std::string operator()(Null) const { return "null"; }
@@ -85,19 +88,19 @@ struct TextValue {
     std::string indent;
     std::string operator()(Null) const { return "none (the identity: theta = 0 has no axis)"; }
     std::string operator()(bool b) const { return b ? "yes" : "no"; }
-    std::string operator()(double d) const { return formatNumber(d); }
+    std::string operator()(double d) const { return textNumber(d); }
     std::string operator()(const std::string& s) const { return s; }
     std::string operator()(const Numbers& n) const { return formatList(n); }
     std::string operator()(const MatrixRows& m) const {
         std::size_t width = 0;
         for (const auto& r : m)
-            for (double d : r) width = std::max(width, formatNumber(d).size());
+            for (double d : r) width = std::max(width, textNumber(d).size());
         std::string out;
         for (std::size_t row = 0; row < 3; ++row) {
             out += row > 0 ? "\n" + indent + "[" : "[";
             for (std::size_t col = 0; col < 3; ++col) {
-                const std::string number = formatNumber(m[row][col]);
-                out += std::string(width - number.size(), ' ') + number + (col < 2 ? ", " : "]");
+                const std::string text = textNumber(m[row][col]);
+                out += std::string(width - text.size(), ' ') + text + (col < 2 ? ", " : "]");
             }
         }
         return out;
@@ -112,7 +115,11 @@ std::string formatNumber(double value) {
     return buffer;
 }
 
-std::string formatList(const std::vector<double>& values) { return "[" + joined(values, ", ") + "]"; }
+std::string formatList(const std::vector<double>& values) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) out += (i > 0 ? ", " : "") + textNumber(values[i]);
+    return out + "]";
+}
 
 bool isFinite(const CalcResult& result) {
     const auto finite = [](const auto& value) {

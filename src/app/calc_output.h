@@ -48,7 +48,7 @@ std::string formatText(const CalcResult& result, AngleUnit unit);
 // One JSON object on one line, keys as in CalcResult, numbers %.17g, then a newline.
 std::string formatJson(const CalcResult& result, AngleUnit unit);
 
-// "[a, b, c]" with each number as formatNumber writes it.
+// "[a, b, c]" for the text: each number as formatNumber writes it, a negative zero as 0.
 std::string formatList(const std::vector<double>& values);
 
 // %.17g: enough digits that the printed decimal reads back as the same double.

@@ -75,6 +75,13 @@ TEST(CalcOutput, IsFiniteSeesEveryNumberIncludingMatrixEntries) {
     EXPECT_FALSE(isFinite(q));
 }
 
+TEST(CalcOutput, NegativeZeroReadsAsZeroInTextButStaysInJson) {
+    CalcResult r;
+    r.translation = rotlab::Vec3{-0.0, 1.0, -0.0};
+    EXPECT_EQ(formatText(r, AngleUnit::Degrees), "translation: [0, 1, 0]\n");
+    EXPECT_EQ(formatJson(r, AngleUnit::Degrees), "{\"translation\": [-0,1,-0]}\n");
+}
+
 TEST(CalcOutput, NotesFollowTheNumbersInTextOnly) {
     CalcResult r;
     r.det = 1.0;
