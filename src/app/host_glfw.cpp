@@ -100,7 +100,10 @@ render::GetProcAddress GlfwHost::getProcAddress() {
     return reinterpret_cast<render::GetProcAddress>(&glfwGetProcAddress);
 }
 
-void GlfwHost::setIniFile(const char* path) { ImGui::GetIO().IniFilename = path; }
+void GlfwHost::setIniFile(std::string path) {
+    iniPath_ = std::move(path);
+    ImGui::GetIO().IniFilename = iniPath_.empty() ? nullptr : iniPath_.c_str();
+}
 
 void GlfwHost::pollEvents() { glfwPollEvents(); }
 

@@ -7,6 +7,7 @@
 #include "ui/frame.h"
 
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 struct GLFWwindow;
@@ -40,8 +41,9 @@ public:
     float contentScale() const;
     // glfwGetProcAddress, for render::loadGl.
     static render::GetProcAddress getProcAddress();
-    // Sets where Dear ImGui keeps its window layout (imgui.ini); nullptr: nowhere.
-    void setIniFile(const char* path);
+    // Sets where Dear ImGui keeps its window layout (imgui.ini); empty: nowhere (the default).
+    // The host keeps the path alive until Dear ImGui's context is destroyed (which saves it).
+    void setIniFile(std::string path);
 
     // Processes window events; mouse events the arcball should see are queued.
     void pollEvents();
@@ -69,6 +71,7 @@ private:
     int arcballButtonsDown_ = 0;  // presses passed to the arcball and not yet released
     double lastTime_ = 0.0;
     bool imguiGlfwInitialized_ = false;
+    std::string iniPath_;  // outlives ImGui::DestroyContext in ~GlfwHost
 };
 
 }  // namespace rotlab::app

@@ -63,9 +63,6 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
             throw UsageError("unknown option " + flag + " (see rotlab --help)");
         }
     }
-    if (options.screenshotPath && !options.frames) {
-        throw UsageError("--screenshot: needs --frames N (the screenshot is of frame N)");
-    }
     return options;
 }
 
@@ -119,27 +116,28 @@ int runWindow(const std::vector<std::string>& args) {
     }
     // HiDPI: a fresh start scales the font with the monitor; a state file keeps its own.
     if (!options.statePath) state.fontSize = std::round(kBaseFontSize * host->contentScale());
-    const std::string iniPath = iniFilePath();
-    host->setIniFile(iniPath.empty() ? nullptr : iniPath.c_str());
+    host->setIniFile(iniFilePath());
 
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
     {
         ui::Frame frame(stateCodec());
         int rendered = 0;
-        while (!host->shouldClose() && gStopRequested == 0) {
+        bool lastFrame = false;
+        while (!lastFrame) {
             host->pollEvents();
+            // Closing (Esc, Ctrl+Q, the window's close box, SIGINT/SIGTERM) or the N-th frame:
+            // this frame is the last, and the one --screenshot reads back before the swap.
+            lastFrame = host->shouldClose() || gStopRequested != 0 ||
+                        (options.frames && rendered + 1 >= *options.frames);
             const ui::FrameInput input = host->beginFrame();
             frame.run(state, input);
             ++rendered;
-            if (options.frames && rendered >= *options.frames) {
-                if (options.screenshotPath) {
-                    const render::RgbaImage image =
-                        render::readFramebuffer(input.framebufferWidth, input.framebufferHeight);
-                    writeFileAtomically(*options.screenshotPath,
-                                        render::encodePngRgb(image, render::PngCompression::Fast));
-                }
-                break;
+            if (lastFrame && options.screenshotPath) {
+                const render::RgbaImage image =
+                    render::readFramebuffer(input.framebufferWidth, input.framebufferHeight);
+                writeFileAtomically(*options.screenshotPath,
+                                    render::encodePngRgb(image, render::PngCompression::Fast));
             }
             host->swapBuffers();
         }
