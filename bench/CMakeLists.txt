@@ -9,7 +9,8 @@ target_link_libraries(rotlab_bench
   PRIVATE rotlab_math glm::glm Eigen3::Eigen benchmark::benchmark rotlab_warnings)
 if(ROTLAB_BUILD_TESTS)
   # Smoke test: every benchmark runs once, briefly, so the binary cannot rot.
-  add_test(NAME bench.math_smoke COMMAND rotlab_bench --benchmark_min_time=0.001)
+  add_test(NAME bench.math_smoke
+    COMMAND rotlab_bench --benchmark_repetitions=1 --benchmark_min_time=0.001)
   set_tests_properties(bench.math_smoke PROPERTIES LABELS bench TIMEOUT 30)
 endif()
 

@@ -157,10 +157,6 @@ Quat powTransition(const Quat& a, const Quat& b, double alpha, PowerPath path) {
 
 }  // namespace
 
-Quat slerp(const Quat& a, const Quat& b, double alpha) {
-    return powShortWay(b * conjugate(a), alpha) * a;
-}
-
 Quat slerpDirect(const Quat& a, const Quat& b, double alpha) {
     return powTransition(a, b, alpha, PowerPath::Direct) * a;
 }

@@ -38,29 +38,7 @@ Quat normalize(const Quat& q) {
     return (1.0 / std::sqrt(n2)) * q;
 }
 
-Vec3 rotate(const Quat& q, const Vec3& c) {
-    // [0, c'] = Q [0, c] Q⁻¹; the scalar part of the product is 0 up to rounding.
-    return (q * Quat::pure(c) * inverse(q)).vec();
-}
-
-Mat3 toMat3(const Quat& q) {
-    const double w = q.w, x = q.x, y = q.y, z = q.z;
-    Mat3 m;  // m[column][row]
-    m[0][0] = 1 - 2 * y * y - 2 * z * z;
-    m[1][0] = 2 * x * y - 2 * w * z;
-    m[2][0] = 2 * x * z + 2 * w * y;
-    m[0][1] = 2 * x * y + 2 * w * z;
-    m[1][1] = 1 - 2 * x * x - 2 * z * z;
-    m[2][1] = 2 * y * z - 2 * w * x;
-    m[0][2] = 2 * x * z - 2 * w * y;
-    m[1][2] = 2 * y * z + 2 * w * x;
-    m[2][2] = 1 - 2 * x * x - 2 * y * y;
-    return m;
-}
-
 Mat4 toMat4(const Quat& q) { return Mat4(toMat3(q)); }
-
-Vec3 rotateByMatrix(const Quat& unitQ, const Vec3& c) { return toMat3(unitQ) * c; }
 
 Quat fromMat3(const Mat3& m) {
     auto at = [&](int row, int col) { return m[col][row]; };

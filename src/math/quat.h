@@ -7,6 +7,7 @@
 // C++ and GLM vectors: no GL, no UI.
 #pragma once
 
+#include <cmath>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -74,16 +75,18 @@ bool isFinite(const Quat& q);
 // The antipode of Q with w ≥ 0 (the one that powers the short way).
 constexpr Quat shortWayRepresentative(const Quat& q) { return q.w < 0.0 ? -q : q; }
 
-// c' from [0, c'] = Q [0, c] Q⁻¹ (Q need not be unit: Q⁻¹ is the true inverse).
-Vec3 rotate(const Quat& q, const Vec3& c);
-// c' = R(Q) c with R the notes' matrix (unit Q).
-Vec3 rotateByMatrix(const Quat& unitQ, const Vec3& c);
+// c' from [0, c'] = Q [0, c] Q⁻¹ (Q need not be unit: Q⁻¹ is the true inverse). Throws
+// MathError, as inverse() does, if Q is zero or not finite. Inline (below).
+inline Vec3 rotate(const Quat& q, const Vec3& c);
+// c' = R(Q) c with R the notes' matrix (unit Q). Inline (below).
+inline Vec3 rotateByMatrix(const Quat& unitQ, const Vec3& c);
 
 // The notes' matrix of unit [w, x, y, z]:
 //   [1−2y²−2z²  2xy−2wz   2xz+2wy ]
 //   [2xy+2wz   1−2x²−2z²  2yz−2wx ]
 //   [2xz−2wy    2yz+2wx  1−2x²−2y²]
-Mat3 toMat3(const Quat& unitQ);
+// Inline (below).
+inline Mat3 toMat3(const Quat& unitQ);
 // The same 3x3 block with [0 0 0 1] as last row and column.
 Mat4 toMat4(const Quat& unitQ);
 
@@ -117,5 +120,34 @@ Quat fromTwoVectors(const Vec3& u, const Vec3& v);
 double angleBetween(const Quat& unitA, const Quat& unitB);
 
 std::string toString(const Quat& q);
+
+// ---- inline definitions (hot in the panes and the benchmark) -----------------------------
+
+inline Vec3 rotate(const Quat& q, const Vec3& c) {
+    const double n2 = norm2(q);
+    if (!(n2 > 0.0) || !std::isfinite(n2))
+        throw MathError("quaternion has no inverse (zero or not finite)");
+    // [0, c'] = Q [0, c] conj(Q) / |Q|²; its scalar part is 0 up to rounding and unused.
+    const Quat qc = q * Quat::pure(c);
+    const Vec3 v = (qc * conjugate(q)).vec();
+    return (1.0 / n2) * v;  // exact when |Q|² = 1
+}
+
+inline Mat3 toMat3(const Quat& q) {
+    const double w = q.w, x = q.x, y = q.y, z = q.z;
+    Mat3 m;  // m[column][row]
+    m[0][0] = 1 - 2 * y * y - 2 * z * z;
+    m[1][0] = 2 * x * y - 2 * w * z;
+    m[2][0] = 2 * x * z + 2 * w * y;
+    m[0][1] = 2 * x * y + 2 * w * z;
+    m[1][1] = 1 - 2 * x * x - 2 * z * z;
+    m[2][1] = 2 * y * z - 2 * w * x;
+    m[0][2] = 2 * x * z - 2 * w * y;
+    m[1][2] = 2 * y * z + 2 * w * x;
+    m[2][2] = 1 - 2 * x * x - 2 * y * y;
+    return m;
+}
+
+inline Vec3 rotateByMatrix(const Quat& unitQ, const Vec3& c) { return toMat3(unitQ) * c; }
 
 }  // namespace rotlab
