@@ -19,8 +19,8 @@ void mouseButtonCallback(GLFWwindow* w, int button, int action, int) {
 }
 void cursorPosCallback(GLFWwindow* w, double x, double y) { hostOf(w)->onCursorPos(x, y); }
 void scrollCallback(GLFWwindow* w, double, double y) { hostOf(w)->onScroll(y); }
-void keyCallback(GLFWwindow* w, int key, int, int action, int mods) {
-    hostOf(w)->onKey(key, action, mods);
+void keyCallback(GLFWwindow* w, int key, int scancode, int action, int mods) {
+    hostOf(w)->onKey(key, scancode, action, mods);
 }
 
 }  // namespace
@@ -53,12 +53,13 @@ GlfwHost::GlfwHost(int width, int height, const char* title, WindowVisibility vi
     glfwSetMouseButtonCallback(window_, mouseButtonCallback);
     glfwSetCursorPosCallback(window_, cursorPosCallback);
     glfwSetScrollCallback(window_, scrollCallback);
-    glfwSetKeyCallback(window_, keyCallback);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // until setIniFile
     imguiGlfwInitialized_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    // Keys after: ours replaces the backend's and forwards to it (see deferredReleases_).
+    glfwSetKeyCallback(window_, keyCallback);
     lastTime_ = glfwGetTime();
 }
 
@@ -105,7 +106,15 @@ void GlfwHost::setIniFile(std::string path) {
     ImGui::GetIO().IniFilename = iniPath_.empty() ? nullptr : iniPath_.c_str();
 }
 
-void GlfwHost::pollEvents() { glfwPollEvents(); }
+void GlfwHost::pollEvents() {
+    // The previous NewFrame has seen these keys down; now let Dear ImGui see them go up.
+    for (const KeyRelease& r : deferredReleases_) {
+        ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
+    }
+    deferredReleases_.clear();
+    keysPressedThisFrame_.clear();
+    glfwPollEvents();
+}
 
 ui::FrameInput GlfwHost::beginFrame() {
     ImGui_ImplGlfw_NewFrame();
@@ -163,11 +172,19 @@ void GlfwHost::onScroll(double yOffset) {
     pendingScroll_ += yOffset;
 }
 
-void GlfwHost::onKey(int key, int action, int mods) {
-    if (action != GLFW_PRESS) return;
-    const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
-    if (key == GLFW_KEY_Q && ctrl) requestClose();
-    if (key == GLFW_KEY_ESCAPE && !ImGui::GetIO().WantTextInput) requestClose();
+void GlfwHost::onKey(int key, int scancode, int action, int mods) {
+    if (action == GLFW_PRESS) {
+        const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+        if (key == GLFW_KEY_Q && ctrl) requestClose();
+        if (key == GLFW_KEY_ESCAPE && !ImGui::GetIO().WantTextInput) requestClose();
+        keysPressedThisFrame_.push_back(key);
+    } else if (action == GLFW_RELEASE &&
+               std::find(keysPressedThisFrame_.begin(), keysPressedThisFrame_.end(), key) !=
+                   keysPressedThisFrame_.end()) {
+        deferredReleases_.push_back({key, scancode, mods});
+        return;
+    }
+    ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);
 }
 
 }  // namespace rotlab::app

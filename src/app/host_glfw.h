@@ -62,7 +62,7 @@ public:
     void onMouseButton(int button, int action);
     void onCursorPos(double x, double y);
     void onScroll(double yOffset);
-    void onKey(int key, int action, int mods);
+    void onKey(int key, int scancode, int action, int mods);
 
 private:
     GLFWwindow* window_ = nullptr;
@@ -72,6 +72,14 @@ private:
     double lastTime_ = 0.0;
     bool imguiGlfwInitialized_ = false;
     std::string iniPath_;  // outlives ImGui::DestroyContext in ~GlfwHost
+    // Dear ImGui 1.86 reads keys as up/down state at NewFrame, so a key pressed and released
+    // within one frame (xdotool, a fast typist) would never be seen: such releases are held
+    // back and handed to Dear ImGui after the next NewFrame.
+    struct KeyRelease {
+        int key, scancode, mods;
+    };
+    std::vector<int> keysPressedThisFrame_;
+    std::vector<KeyRelease> deferredReleases_;
 };
 
 }  // namespace rotlab::app

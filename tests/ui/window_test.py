@@ -4,6 +4,7 @@
   window_test.py screenshot ROTLAB PROBE WORKDIR   --frames/--screenshot writes a PNG of three panes
   window_test.py drag       ROTLAB PROBE WORKDIR   an xdotool drag in the quaternion pane moves key B
                                                    by exactly the arcball rotation of last_drag
+  window_test.py keys       ROTLAB WORKDIR         shortcuts E, P and Ctrl+C / Ctrl+V through the clipboard
   window_test.py nodisplay  ROTLAB WORKDIR         no DISPLAY: one line suggesting capture, exit 1
   window_test.py badstate   ROTLAB WORKDIR         malformed --state: one line naming the field, exit 2
 
@@ -245,6 +246,43 @@ def test_drag(rotlab, probe_binary, workdir):
     check(angle > 20.0, "the drag was a real rotation (θ = %.1f°)" % angle)
 
 
+def run_keys(rotlab, workdir, name, keys):
+    """Opens the window on the default state, types `keys` (xdotool key names), quits with
+    Escape and returns the --state-out JSON."""
+    state_path = os.path.join(workdir, name + "_state.json")
+    out_path = os.path.join(workdir, name + "_state_out.json")
+    if os.path.exists(out_path):
+        os.remove(out_path)
+    default_state(state_path)
+    window = subprocess.Popen([rotlab, "--state", state_path, "--state-out", out_path],
+                              env=window_env(workdir))
+    try:
+        wid = xdotool("search", "--sync", "--onlyvisible", "--name", "^rotlab$").split()[0]
+        time.sleep(1.0)
+        xdotool("mousemove", "--window", wid, 5, 300)  # over a pane, not a widget
+        xdotool("windowfocus", "--sync", wid)
+        for key in keys:
+            xdotool("key", key)
+            time.sleep(0.3)
+        xdotool("key", "Escape")
+        window.wait(timeout=10)
+    finally:
+        if window.poll() is None:
+            window.kill()
+            fail("the window did not quit on Escape")
+    return json.load(open(out_path))
+
+
+def test_keys(rotlab, workdir):
+    # Shortcuts: E targets the eye, P switches to the long way, Space starts playing.
+    after = run_keys(rotlab, workdir, "keys", ["e", "p"])
+    check(after["target"] == "eye", "E selects the eye as the arcball target")
+    check(after["path"] == "long", "P switches the quaternion pane to the long way")
+    # Ctrl+C copies the state (path short) to the clipboard, P changes it, Ctrl+V restores it.
+    after = run_keys(rotlab, workdir, "copypaste", ["ctrl+c", "p", "ctrl+v"])
+    check(after["path"] == "short", "Ctrl+C then P then Ctrl+V pastes back the copied state")
+
+
 def test_nodisplay(rotlab, workdir):
     env = window_env(workdir)
     env.pop("DISPLAY", None)
@@ -282,6 +320,8 @@ def main():
         test_screenshot(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "drag":
         test_drag(sys.argv[2], sys.argv[3], sys.argv[4])
+    elif which == "keys":
+        test_keys(sys.argv[2], sys.argv[3])
     elif which == "nodisplay":
         test_nodisplay(sys.argv[2], sys.argv[3])
     elif which == "badstate":
