@@ -112,7 +112,6 @@ void GlfwHost::pollEvents() {
         ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
     }
     deferredReleases_.clear();
-    keysPressedThisFrame_.clear();
     glfwPollEvents();
 }
 
@@ -177,10 +176,9 @@ void GlfwHost::onKey(int key, int scancode, int action, int mods) {
         const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
         if (key == GLFW_KEY_Q && ctrl) requestClose();
         if (key == GLFW_KEY_ESCAPE && !ImGui::GetIO().WantTextInput) requestClose();
-        keysPressedThisFrame_.push_back(key);
-    } else if (action == GLFW_RELEASE &&
-               std::find(keysPressedThisFrame_.begin(), keysPressedThisFrame_.end(), key) !=
-                   keysPressedThisFrame_.end()) {
+    } else if (action == GLFW_RELEASE) {
+        // Every release waits one NewFrame: a chord (Ctrl+C) typed within one frame, or
+        // split over two, is still seen whole.
         deferredReleases_.push_back({key, scancode, mods});
         return;
     }

@@ -73,12 +73,11 @@ private:
     bool imguiGlfwInitialized_ = false;
     std::string iniPath_;  // outlives ImGui::DestroyContext in ~GlfwHost
     // Dear ImGui 1.86 reads keys as up/down state at NewFrame, so a key pressed and released
-    // within one frame (xdotool, a fast typist) would never be seen: such releases are held
-    // back and handed to Dear ImGui after the next NewFrame.
+    // within one frame (xdotool, a fast typist) would never be seen: releases are held back
+    // and handed to Dear ImGui after the next NewFrame.
     struct KeyRelease {
         int key, scancode, mods;
     };
-    std::vector<int> keysPressedThisFrame_;
     std::vector<KeyRelease> deferredReleases_;
 };
 

@@ -274,10 +274,11 @@ def run_keys(rotlab, workdir, name, keys):
 
 
 def test_keys(rotlab, workdir):
-    # Shortcuts: E targets the eye, P switches to the long way, Space starts playing.
-    after = run_keys(rotlab, workdir, "keys", ["e", "p"])
+    # Shortcuts: E targets the eye, P switches to the long way, + rebuilds the fonts larger.
+    after = run_keys(rotlab, workdir, "keys", ["e", "p", "plus", "plus"])
     check(after["target"] == "eye", "E selects the eye as the arcball target")
     check(after["path"] == "long", "P switches the quaternion pane to the long way")
+    check(after["font_size"] == 22, "+ twice raises the font from 18 to 22 (got %r)" % after["font_size"])
     # Ctrl+C copies the state (path short) to the clipboard, P changes it, Ctrl+V restores it.
     after = run_keys(rotlab, workdir, "copypaste", ["ctrl+c", "p", "ctrl+v"])
     check(after["path"] == "short", "Ctrl+C then P then Ctrl+V pastes back the copied state")
