@@ -13,7 +13,6 @@
 #include "app/state_file.h"
 #include "render/image.h"
 #include "render/png.h"
-#include "render/readback.h"
 #include "ui/frame.h"
 #include "ui/layout.h"
 
@@ -217,8 +216,10 @@ void checkWritable(const std::string& flag, const std::string& path) {
 // [SECTION] Session ---------------------------------------------------------------------
 
 constexpr double kFrameSeconds = 1.0 / 60.0;
-// Frames drawn before the first picture: Dear ImGui sizes a new window in its first frame
-// and shows it in the next; the third frame is the first steady one.
+// Frames drawn before the picture. Dear ImGui needs three to settle a window: the first
+// sizes it (hidden), the second shows it and finds its content overflowing, the third adds
+// the scrollbar and lays the narrower content out again; the fourth is steady (tested:
+// CaptureCli.SettledFramesAreSteady).
 constexpr int kSettleFrames = 3;
 
 // Dear ImGui's context for the life of the session (before ui::Frame, after it).
@@ -247,7 +248,8 @@ public:
 // it while an arcball button is down.
 class CaptureSession {
 public:
-    CaptureSession(OsMesaHost& host, Size size) : size_(size), imgui_((host.makeCurrent(), size)) {}
+    CaptureSession(OsMesaHost& host, Size size)
+        : host_(host), size_(size), imgui_((host.makeCurrent(), size)) {}
 
     // One frame with this frame's scripted events (possibly none).
     void runFrame(ui::AppState& state, const std::vector<ui::MouseEvent>& events) {
@@ -287,9 +289,11 @@ public:
         frame_.run(state, input);
     }
 
-    render::RgbaImage grab() const { return render::readFramebuffer(size_.width, size_.height); }
+    // The last frame's pixels, in the host's buffer (valid until the next frame).
+    render::RgbaView pixels() const { return host_.finishedPixels(); }
 
 private:
+    OsMesaHost& host_;
     Size size_;
     ImGuiSession imgui_;
     ui::Frame frame_;  // after imgui_: the OpenGL3 backend needs the context
@@ -434,8 +438,8 @@ void labelCell(render::RgbaImage& sheet, const LabelFont& font, const render::Im
 // α for picture i of n, evenly from 0 to 1 (a single picture: 0).
 double sequenceAlpha(int i, int n) { return n > 1 ? static_cast<double>(i) / (n - 1) : 0.0; }
 
-void writePng(const std::string& path, const render::RgbaImage& image) {
-    writeFileAtomically(path, render::encodePngRgb(image, render::PngCompression::Fast));
+void writePng(const std::string& path, const render::RgbaView& pixels) {
+    writeFileAtomically(path, render::encodePngRgb(pixels, render::PngCompression::Fast));
 }
 
 // Per-frame event lists for frames 0 .. last scripted frame.
@@ -506,7 +510,7 @@ int runCapture(const std::vector<std::string>& args) {
     auto pictureAt = [&](double alpha) {
         state.alpha = alpha;
         session.runFrame(state, {});
-        return render::crop(session.grab(), crop);
+        return render::crop(session.pixels(), crop);
     };
     if (options.frames) {
         for (int i = 0; i < *options.frames; ++i) {
@@ -525,9 +529,9 @@ int runCapture(const std::vector<std::string>& args) {
             render::paste(sheet, pictureAt(alpha), cell.x, cell.y);
             labelCell(sheet, font, cell, anchor, alpha);
         }
-        writePng(options.output, sheet);
+        writePng(options.output, render::view(sheet));
     } else {
-        writePng(options.output, render::crop(session.grab(), crop));
+        writePng(options.output, render::crop(session.pixels(), crop));
     }
     return 0;
 }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 namespace rotlab::app {
@@ -45,9 +46,11 @@ std::string OsMesaHost::libraryName() {
 OsMesaHost::OsMesaHost(int width, int height) : library_(std::make_unique<Library>()) {
     if (width <= 0 || height <= 0) throw std::invalid_argument("OSMesa buffer size must be positive");
     const std::string name = libraryName();
-    library_->handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+    // RTLD_LAZY: libOSMesa pulls in libLLVM; resolving all their functions up front (RTLD_NOW)
+    // costs a noticeable share of a capture's start-up.
+    library_->handle = dlopen(name.c_str(), RTLD_LAZY | RTLD_LOCAL);
     if (library_->handle == nullptr && std::getenv("ROTLAB_OSMESA_LIBRARY") == nullptr) {
-        library_->handle = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+        library_->handle = dlopen("libOSMesa.so", RTLD_LAZY | RTLD_LOCAL);
     }
     if (library_->handle == nullptr) {
         throw OsMesaUnavailable("OSMesa unavailable: cannot load " + name +
@@ -100,8 +103,9 @@ void OsMesaHost::resize(int width, int height) {
     if (width <= 0 || height <= 0 || (maxWidth_ > 0 && (width > maxWidth_ || height > maxHeight_))) {
         throw std::invalid_argument("OSMesa buffer size out of range");
     }
-    auto buffer = std::make_unique<unsigned char[]>(static_cast<std::size_t>(width) *
-                                                    static_cast<std::size_t>(height) * 4);
+    // Not zero-filled: GL owns the contents, and touching 4·w·h fresh bytes costs page faults.
+    auto buffer = std::make_unique_for_overwrite<unsigned char[]>(
+        static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
     if (!library_->makeCurrent(static_cast<OSMesaContext>(context_), buffer.get(),
                                GL_UNSIGNED_BYTE, width, height)) {
         throw OsMesaUnavailable("OSMesa unavailable: OSMesaMakeCurrent failed");
@@ -109,6 +113,13 @@ void OsMesaHost::resize(int width, int height) {
     buffer_ = std::move(buffer);
     width_ = width;
     height_ = height;
+}
+
+render::RgbaView OsMesaHost::finishedPixels() const {
+    glFinish();
+    // OSMESA_Y_UP (the default): the buffer's first row is the bottom one.
+    const std::ptrdiff_t rowBytes = 4 * static_cast<std::ptrdiff_t>(width_);
+    return {buffer_.get() + rowBytes * (height_ - 1), width_, height_, -rowBytes};
 }
 
 void OsMesaHost::makeCurrent() {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "render/gl_context.h"
+#include "render/image.h"
 
 #include <memory>
 #include <stdexcept>
@@ -44,6 +45,11 @@ public:
     // Re-binds the context to a new width × height buffer (contents undefined until drawn).
     // Throws std::invalid_argument outside 1..max.
     void resize(int width, int height);
+
+    // The buffer's pixels, top-down, after glFinish (OSMesa copies the frame into the buffer
+    // when GL finishes): the same pixels as render::readFramebuffer, read in place — no
+    // glReadPixels, no copy. Valid until the next frame or resize.
+    render::RgbaView finishedPixels() const;
 
     void makeCurrent() override;
     int framebufferWidth() const override { return width_; }

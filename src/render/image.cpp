@@ -25,6 +25,7 @@ std::uint8_t blendChannel(std::uint8_t over, std::uint8_t under, unsigned weight
 RgbaImage::RgbaImage(int width_, int height_, Rgba fill) : width(width_), height(height_) {
     if (width_ < 0 || height_ < 0) throw std::invalid_argument("RgbaImage: negative size");
     rgba.resize(offsetOf(width_, 0, height_));
+    if (fill == Rgba{0, 0, 0, 0}) return;  // resize zero-filled already
     for (std::size_t i = 0; i < rgba.size(); i += 4) {
         rgba[i] = fill.r;
         rgba[i + 1] = fill.g;
@@ -46,29 +47,47 @@ void RgbaImage::setPixel(int x, int y, Rgba color) {
     rgba[i + 3] = color.a;
 }
 
-RgbaImage crop(const RgbaImage& image, const ImageRect& rect) {
-    if (rect.x < 0 || rect.y < 0 || rect.width < 0 || rect.height < 0 ||
-        rect.x + rect.width > image.width || rect.y + rect.height > image.height) {
-        throw std::out_of_range("crop: rectangle outside the " + std::to_string(image.width) +
-                                "x" + std::to_string(image.height) + " image");
-    }
-    RgbaImage result(rect.width, rect.height);
-    const std::size_t rowBytes = 4 * static_cast<std::size_t>(rect.width);
-    for (int row = 0; row < rect.height; ++row) {
-        std::memcpy(result.rgba.data() + offsetOf(rect.width, 0, row),
-                    image.rgba.data() + offsetOf(image.width, rect.x, rect.y + row), rowBytes);
-    }
-    return result;
+Rgba RgbaView::pixel(int x, int y) const {
+    const std::uint8_t* p = row(y) + 4 * static_cast<std::ptrdiff_t>(x);
+    return {p[0], p[1], p[2], p[3]};
 }
 
-void paste(RgbaImage& target, const RgbaImage& source, int x, int y) {
+RgbaView view(const RgbaImage& image) {
+    return {image.rgba.data(), image.width, image.height,
+            4 * static_cast<std::ptrdiff_t>(image.width)};
+}
+
+RgbaView crop(const RgbaView& pixels, const ImageRect& rect) {
+    if (rect.x < 0 || rect.y < 0 || rect.width < 0 || rect.height < 0 ||
+        rect.x + rect.width > pixels.width || rect.y + rect.height > pixels.height) {
+        throw std::out_of_range("crop: rectangle outside the " + std::to_string(pixels.width) +
+                                "x" + std::to_string(pixels.height) + " image");
+    }
+    return {pixels.row(rect.y) + 4 * static_cast<std::ptrdiff_t>(rect.x), rect.width, rect.height,
+            pixels.rowStride};
+}
+
+RgbaImage toImage(const RgbaView& pixels) {
+    RgbaImage image(pixels.width, pixels.height);
+    const std::size_t rowBytes = 4 * static_cast<std::size_t>(pixels.width);
+    for (int y = 0; y < pixels.height; ++y) {
+        std::memcpy(image.rgba.data() + offsetOf(pixels.width, 0, y), pixels.row(y), rowBytes);
+    }
+    return image;
+}
+
+RgbaImage crop(const RgbaImage& image, const ImageRect& rect) {
+    return toImage(crop(view(image), rect));
+}
+
+void paste(RgbaImage& target, const RgbaView& source, int x, int y) {
     const int x0 = std::max(x, 0), x1 = std::min(x + source.width, target.width);
     const int y0 = std::max(y, 0), y1 = std::min(y + source.height, target.height);
     if (x0 >= x1) return;
     const std::size_t rowBytes = 4 * static_cast<std::size_t>(x1 - x0);
     for (int row = y0; row < y1; ++row) {
         std::memcpy(target.rgba.data() + offsetOf(target.width, x0, row),
-                    source.rgba.data() + offsetOf(source.width, x0 - x, row - y), rowBytes);
+                    source.row(row - y) + 4 * static_cast<std::ptrdiff_t>(x0 - x), rowBytes);
     }
 }
 

@@ -2,6 +2,7 @@
 // operations capture needs on them (crop, paste, fill, a coverage mask for text). No GL.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -33,10 +34,32 @@ struct RgbaImage {
     friend bool operator==(const RgbaImage&, const RgbaImage&) = default;
 };
 
+// A read-only window onto RGBA8 pixels owned elsewhere (an RgbaImage, an OSMesa buffer):
+// row r (top-down) starts at data + r·rowStride bytes; a negative stride walks a bottom-up
+// buffer top-down. Valid while the owner's pixels are.
+struct RgbaView {
+    const std::uint8_t* data = nullptr;
+    int width = 0;
+    int height = 0;
+    std::ptrdiff_t rowStride = 0;
+
+    const std::uint8_t* row(int y) const { return data + y * rowStride; }
+    Rgba pixel(int x, int y) const;
+};
+
+// The whole image as a view.
+RgbaView view(const RgbaImage& image);
+// The pixels of `rect` (which must lie inside; std::out_of_range otherwise), no copy.
+RgbaView crop(const RgbaView& pixels, const ImageRect& rect);
+// A copy of the viewed pixels.
+RgbaImage toImage(const RgbaView& pixels);
 // The pixels of `rect` (which must lie inside `image`; std::out_of_range otherwise).
 RgbaImage crop(const RgbaImage& image, const ImageRect& rect);
 // Copies `source` into `target` with its top-left corner at (x, y), clipped to `target`.
-void paste(RgbaImage& target, const RgbaImage& source, int x, int y);
+void paste(RgbaImage& target, const RgbaView& source, int x, int y);
+inline void paste(RgbaImage& target, const RgbaImage& source, int x, int y) {
+    paste(target, view(source), x, y);
+}
 // Sets every pixel of `rect` (clipped to `image`) to `color`.
 void fillRect(RgbaImage& image, const ImageRect& rect, Rgba color);
 // Blends `color` over `image` through an 8-bit coverage mask (a glyph): at each pixel,

@@ -32,7 +32,7 @@ void flushNothing(png_structp) {}
 
 // Runs libpng's write calls under its setjmp error handler. Only trivially destructible
 // locals live in this frame, so a longjmp out of libpng skips no destructor.
-bool writePng(ByteSink& sink, png_bytep* rows, int width, int height,
+bool writePng(ByteSink& sink, png_bytepp rows, int width, int height,
               PngCompression compression) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     if (png == nullptr) return false;
@@ -51,12 +51,13 @@ bool writePng(ByteSink& sink, png_bytep* rows, int width, int height,
                  PNG_FILTER_TYPE_DEFAULT);
     if (compression == PngCompression::Fast) {
         png_set_compression_level(png, 1);
-        png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+        png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
     } else {
         png_set_compression_level(png, 9);
         png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
     }
     png_write_info(png, info);
+    png_set_filler(png, 0, PNG_FILLER_AFTER);  // the rows are RGBA: drop each 4th byte
     png_write_image(png, rows);
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
@@ -65,24 +66,19 @@ bool writePng(ByteSink& sink, png_bytep* rows, int width, int height,
 
 }  // namespace
 
-std::string encodePngRgb(const RgbaImage& image, PngCompression compression) {
-    if (image.width <= 0 || image.height <= 0) {
+std::string encodePngRgb(const RgbaView& pixels, PngCompression compression) {
+    if (pixels.width <= 0 || pixels.height <= 0) {
         throw std::runtime_error("PNG: cannot encode an empty image");
     }
-    const std::size_t width = static_cast<std::size_t>(image.width);
-    const std::size_t height = static_cast<std::size_t>(image.height);
-    std::vector<png_byte> rgb(3 * width * height);
-    for (std::size_t i = 0, n = width * height; i < n; ++i) {
-        rgb[3 * i] = image.rgba[4 * i];
-        rgb[3 * i + 1] = image.rgba[4 * i + 1];
-        rgb[3 * i + 2] = image.rgba[4 * i + 2];
+    // libpng's row pointers are non-const but it only reads them when writing.
+    std::vector<png_bytep> rows(static_cast<std::size_t>(pixels.height));
+    for (int y = 0; y < pixels.height; ++y) {
+        rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(pixels.row(y));
     }
-    std::vector<png_bytep> rows(height);
-    for (std::size_t row = 0; row < height; ++row) rows[row] = rgb.data() + 3 * width * row;
-
     ByteSink sink;
-    sink.bytes.reserve(rgb.size() / 4);
-    if (!writePng(sink, rows.data(), image.width, image.height, compression) ||
+    sink.bytes.reserve(static_cast<std::size_t>(pixels.width) *
+                       static_cast<std::size_t>(pixels.height) / 4);
+    if (!writePng(sink, rows.data(), pixels.width, pixels.height, compression) ||
         sink.outOfMemory) {
         throw std::runtime_error("PNG: encoding failed");
     }

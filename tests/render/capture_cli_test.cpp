@@ -52,7 +52,20 @@ TEST(CaptureCli, SameInputsGiveByteIdenticalPngs) {
                                              kMedium));
         ASSERT_EQ(run.exitCode, 0) << run.stderrText;
     }
-    EXPECT_EQ(readFile(folder / "a.png"), readFile(folder / "b.png"));
+    EXPECT_TRUE(readFile(folder / "a.png") == readFile(folder / "b.png"));
+}
+
+// The picture is taken once the frames have settled: six more frames change nothing. (The
+// script only moves the pointer off the window in frame 6: no button, no hover.)
+TEST(CaptureCli, SettledFramesAreSteady) {
+    TempFolder folder;
+    writeFile(folder / "later.txt", "6 right release -100 -100\n");
+    ASSERT_EQ(runRotlab(with({"capture", "-o", folder / "now.png"})).exitCode, 0);
+    ASSERT_EQ(runRotlab(with({"capture", "-o", folder / "later.png", "--input",
+                              folder / "later.txt"}))
+                  .exitCode,
+              0);
+    EXPECT_TRUE(readFile(folder / "now.png") == readFile(folder / "later.png"));
 }
 
 TEST(CaptureCli, FramesWriteNumberedFilesFromAlphaZeroToOne) {
@@ -66,8 +79,7 @@ TEST(CaptureCli, FramesWriteNumberedFilesFromAlphaZeroToOne) {
         const RunResult single =
             runRotlab(with({"capture", "-o", folder / "single.png", "--alpha", alpha}));
         ASSERT_EQ(single.exitCode, 0) << single.stderrText;
-        EXPECT_EQ(readFile(folder / ("seq_00" + std::to_string(index) + ".png")),
-                  readFile(folder / "single.png"))
+        EXPECT_TRUE(readFile(folder / ("seq_00" + std::to_string(index) + ".png")) == readFile(folder / "single.png"))
             << "frame " << index;
     }
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace rotlab::render {
 namespace {
 
@@ -58,6 +60,21 @@ TEST(Png, RoundTripsEveryPixelAtBothCompressions) {
     for (PngCompression compression : {PngCompression::Fast, PngCompression::Small}) {
         EXPECT_EQ(decodePng(encodePngRgb(image, compression)), image);
     }
+}
+
+TEST(Png, EncodesABottomUpViewTopDown) {
+    const RgbaImage image = gradient(16, 9);
+    // The same pixels stored bottom-up, as OSMesa stores its buffer.
+    std::vector<std::uint8_t> bottomUp(image.rgba.size());
+    const std::size_t rowBytes = 4 * 16;
+    for (std::size_t row = 0; row < 9; ++row) {
+        std::copy_n(image.rgba.begin() + static_cast<std::ptrdiff_t>(rowBytes * row), rowBytes,
+                    bottomUp.begin() + static_cast<std::ptrdiff_t>(rowBytes * (8 - row)));
+    }
+    const RgbaView flipped{bottomUp.data() + rowBytes * 8, 16, 9, -static_cast<std::ptrdiff_t>(rowBytes)};
+    EXPECT_EQ(decodePng(encodePngRgb(flipped, PngCompression::Fast)), image);
+    EXPECT_EQ(decodePng(encodePngRgb(crop(flipped, {2, 3, 5, 4}), PngCompression::Fast)),
+              crop(image, {2, 3, 5, 4}));
 }
 
 TEST(Png, EncodingIsByteIdenticalAcrossRuns) {

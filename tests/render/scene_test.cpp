@@ -109,6 +109,14 @@ TEST_F(Scene, DrawsOnlyInsideItsViewport) {
     EXPECT_NE(image.pixel(kWidth / 6, kHeight / 2), (Rgba{255, 255, 255, 255}));
 }
 
+TEST_F(Scene, HostBufferReadInPlaceEqualsGlReadPixels) {
+    const RgbaImage image = draw(paneAt(kWhole, toMat4(fromAxisAngle({1.0, 2.0, 0.5}, 0.7))));
+    EXPECT_EQ(toImage(host_->finishedPixels()), image);
+    // and a crop of the view is the crop of the image
+    const ImageRect rect{30, 20, 100, 50};
+    EXPECT_EQ(toImage(crop(host_->finishedPixels(), rect)), crop(image, rect));
+}
+
 TEST_F(Scene, LeavesStateAsImGuiExpects) {
     draw(paneAt(kWhole, Mat4(1.0)));
     EXPECT_FALSE(glIsEnabled(GL_DEPTH_TEST));
