@@ -1,12 +1,15 @@
 #version 330 core
-// lit: colour = albedo (ambient + diffuse · max(n·l, 0)), with n turned toward the eye.
+// lit: colour = albedo (ambient + key · max(n·l_key, 0) + fill · max(n·l_fill, 0)), with n
+// turned toward the eye. Light only scales the albedo (no specular), so a pixel's colour
+// direction still names its face (the render tests rely on it).
 
 in vec3 vPositionEye;
 in vec3 vNormalEye;
 in vec3 vColor;
 
-uniform vec3 uLightDirectionEye;  // unit, toward the light, eye coordinates
-uniform float uAmbient;           // the unlit share of the albedo
+uniform vec3 uKeyDirectionEye;   // unit, toward the key light (upper right), eye coordinates
+uniform vec3 uFillDirectionEye;  // unit, toward the weaker fill light (left)
+uniform vec3 uLightStrengths;    // (ambient, key, fill)
 uniform float uOpacity;           // 1 for the object; the ghosts are faint
 uniform vec4 uSolidColor;         // when uSolidColor.a > 0 it replaces the vertex colours
 
@@ -20,7 +23,8 @@ void main() {
     vec3 n = normalLength > 1e-8 ? vNormalEye / normalLength : toEye;
     // det < 0 flips cofactor normals; a visible face of a closed object faces the eye.
     n = faceforward(n, -toEye, n);
-    float diffuse = max(dot(n, uLightDirectionEye), 0.0);
+    float light = uLightStrengths.x + uLightStrengths.y * max(dot(n, uKeyDirectionEye), 0.0) +
+                  uLightStrengths.z * max(dot(n, uFillDirectionEye), 0.0);
     vec3 albedo = uSolidColor.a > 0.0 ? uSolidColor.rgb : vColor;
-    fragColor = vec4(albedo * (uAmbient + (1.0 - uAmbient) * diffuse), uOpacity);
+    fragColor = vec4(albedo * light, uOpacity);
 }

@@ -14,9 +14,14 @@
 namespace rotlab::render {
 namespace {
 
-// Lit from above, right and in front of the eye, so the faces a default view shows differ.
-const glm::vec3 kLightDirectionEye = glm::normalize(glm::vec3(0.35f, 0.75f, 0.55f));
-constexpr float kAmbient = 0.30f;
+// A key light above, right of and in front of the eye and a weaker fill from the left, so
+// the faces a view shows differ in brightness and none is left at bare ambient. The largest
+// total, 0.25 + |0.6 l_key + 0.22 l_fill| ≈ 0.88, stays below 1: no channel clips, so a
+// pixel keeps its face's hue.
+const glm::vec3 kKeyDirectionEye = glm::normalize(glm::vec3(0.35f, 0.75f, 0.55f));
+const glm::vec3 kFillDirectionEye = glm::normalize(glm::vec3(-0.75f, -0.1f, 0.45f));
+const glm::vec3 kLitStrengths{0.25f, 0.60f, 0.22f};     // ambient, key, fill
+const glm::vec3 kUnlitStrengths{1.0f, 0.0f, 0.0f};      // the trail marker: its flat colour
 constexpr float kGhostTriadOpacity = 0.75f;
 constexpr float kGhostTriadWidthPixels = 2.0f;
 constexpr float kEdgeWidthPixels = 1.5f;
@@ -50,16 +55,18 @@ struct SceneRenderer::Impl {
     GpuMesh grid{groundGrid(kGridHalfExtent, kGridStep, kGroundHeight, kGridColor)};
     GpuMesh trail{std::vector<LineVertex>{}};
 
-    // Draws `mesh` with the lit program: model M, opacity, optional solid colour.
+    // Draws `mesh` with the lit program: model M, opacity, optional solid colour, lighting.
     void drawLit(const GpuMesh& mesh, const PaneScene& pane, const glm::dmat4& model,
-                 float opacity, const glm::vec4& solidColor) const {
+                 float opacity, const glm::vec4& solidColor,
+                 const glm::vec3& strengths = kLitStrengths) const {
         const glm::dmat4 modelView = pane.view * model;
         lit.use();
         lit.set("uModelView", glm::mat4(modelView));
         lit.set("uProjection", glm::mat4(pane.projection));
         lit.set("uNormalMatrix", cofactor(glm::dmat3(modelView)));
-        lit.set("uLightDirectionEye", kLightDirectionEye);
-        lit.set("uAmbient", kAmbient);
+        lit.set("uKeyDirectionEye", kKeyDirectionEye);
+        lit.set("uFillDirectionEye", kFillDirectionEye);
+        lit.set("uLightStrengths", strengths);
         lit.set("uOpacity", opacity);
         lit.set("uSolidColor", solidColor);
         mesh.draw(GL_TRIANGLES);
@@ -117,7 +124,7 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
         const glm::dmat4 marker =
             glm::scale(glm::translate(glm::dmat4(1.0), pane.trailCurrent),
                        glm::dvec3(kMarkerHalfExtent / kCubeHalfExtent));
-        impl_->drawLit(impl_->cube, pane, marker, 1.0f, pane.trailColor);
+        impl_->drawLit(impl_->cube, pane, marker, 1.0f, pane.trailColor, kUnlitStrengths);
     }
 
     // Translucent, after everything opaque, without writing depth.

@@ -13,8 +13,8 @@ namespace {
 
 // A small frame keeps each run around a quarter of a second.
 const std::vector<std::string> kSmall = {"--size", "480x270", "--font-size", "10"};
-// Big enough for 3D panes a drag can land in: at font 10 the quaternion pane spans
-// x ∈ [499, 749), y ∈ [40, 335) (ui::computeLayout).
+// Big enough for 3D panes a drag can land in: at font 10 the quaternion pane starts at
+// x = 499, y = 40 and is over 250 pixels tall (ui::computeLayout).
 const std::vector<std::string> kMedium = {"--size", "960x540", "--font-size", "10"};
 
 std::vector<std::string> with(std::vector<std::string> args,
