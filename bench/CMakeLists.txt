@@ -10,7 +10,7 @@ target_link_libraries(rotlab_bench
 if(ROTLAB_BUILD_TESTS)
   # Smoke test: every benchmark runs once, briefly, so the binary cannot rot.
   add_test(NAME bench.math_smoke
-    COMMAND rotlab_bench --benchmark_repetitions=1 --benchmark_min_time=0.001)
+    COMMAND rotlab_bench --benchmark_repetitions=1 --benchmark_min_time=0.001 --paired_rounds=2)
   set_tests_properties(bench.math_smoke PROPERTIES LABELS bench TIMEOUT 30)
 endif()
 

@@ -2,13 +2,16 @@
 //
 //   build/bench/rotlab_bench                      all benchmarks, then a summary with ratios
 //   build/bench/rotlab_bench --benchmark_filter=slerp
-//   build/bench/rotlab_bench --benchmark_repetitions=1 --benchmark_min_time=0.001   (smoke)
+//   build/bench/rotlab_bench --benchmark_repetitions=1 --benchmark_min_time=0.001
+//       --paired_rounds=2                                          (the smoke test, one line)
 //
 // Each benchmark walks a table of 64K fresh inputs (seeded random unit quaternions, vectors,
 // α ∈ [0, 1]), one element per iteration: a single repeated pair would let the branch
 // predictor learn it and flatter every figure. Every library reads the same table (converted
-// once to its own types before timing). The summary at the end prints ns/op per library and
-// the ratio rotlab/GLM (< 1 is faster than GLM).
+// once to its own types before timing). Two summaries at the end print ns/op per library and
+// the ratio rotlab/GLM (< 1 is faster than GLM): Google Benchmark's best repetition, and an
+// interleaved measurement (libraries alternating on the same chunks; see runPaired) that
+// stays fair when the machine's load changes between runs.
 #include "math/power.h"
 #include "math/quat.h"
 
@@ -19,7 +22,11 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
 #include <cstdio>
 #include <map>
 #include <random>
@@ -84,6 +91,44 @@ void run(benchmark::State& state, Op op) {
     state.SetItemsProcessed(state.iterations());
 }
 
+// The interleaved measurement: each op's libraries take turns on the same 4096-element chunk,
+// round after round, and each keeps its fastest chunk. On a shared machine whose load comes
+// and goes this compares the libraries under the same conditions, which separate runs of
+// Google Benchmark cannot promise.
+constexpr std::size_t kChunk = 4096;
+struct Paired {
+    std::string name;
+    std::function<double(std::size_t)> timeChunk;  // ns per element over the chunk at start
+};
+std::vector<Paired>& paired() {
+    static std::vector<Paired> list;
+    return list;
+}
+
+template <typename Op>
+double timeChunk(const Op& op, std::size_t start) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t i = start; i < start + kChunk; ++i) {
+        auto r = op(i);
+        benchmark::DoNotOptimize(r);
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    return std::chrono::duration<double, std::nano>(t1 - t0).count() / double(kChunk);
+}
+
+std::map<std::string, double> runPaired(int rounds) {
+    std::map<std::string, double> best;
+    for (int round = 0; round < rounds; ++round) {
+        const std::size_t start = (std::size_t(round) * kChunk) & kMask;
+        for (const Paired& p : paired()) {
+            const double ns = p.timeChunk(start);
+            const auto it = best.find(p.name);
+            if (it == best.end() || ns < it->second) best[p.name] = ns;
+        }
+    }
+    return best;
+}
+
 // The console output plus a record of ns/op per benchmark, for the summary: the "min"
 // aggregate over the repetitions when there are several (the run least disturbed by the
 // other processes on a shared machine), else the single run's real time.
@@ -113,6 +158,7 @@ private:
 void registerAll() {
     const Table& t = table();
     auto add = [](const char* name, auto op) {
+        paired().push_back({name, [op](std::size_t start) { return timeChunk(op, start); }});
         benchmark::RegisterBenchmark(name, [op](benchmark::State& s) { run(s, op); })
             ->Unit(benchmark::kNanosecond)
             ->ComputeStatistics("min", [](const std::vector<double>& v) {
@@ -143,8 +189,8 @@ void registerAll() {
         [&t](std::size_t i) { return Eigen::Matrix3d(t.ea[i].toRotationMatrix()); });
 }
 
-void printSummary(const std::map<std::string, double>& ns) {
-    std::printf("\nsummary (ns/op, best of the repetitions; ratio = rotlab / glm, < 1 is faster)\n");
+void printSummary(const char* title, const std::map<std::string, double>& ns) {
+    std::printf("\n%s (ns/op; ratio = rotlab / glm, < 1 is faster than GLM)\n", title);
     std::printf("%-10s %10s %10s %10s %8s\n", "op", "rotlab", "glm", "eigen", "ratio");
     for (const char* op : {"slerp", "pow", "product", "rotate", "to-matrix"}) {
         auto get = [&](const char* lib) {
@@ -169,7 +215,17 @@ void printSummary(const std::map<std::string, double>& ns) {
 int main(int argc, char** argv) {
     // Defaults, overridable on the command line (later flags win): 5 repetitions of 0.2 s
     // each, aggregates only; the summary takes the best repetition.
-    std::vector<char*> args(argv, argv + argc);
+    // --paired_rounds=N (ours): rounds of the interleaved measurement; 0 skips it.
+    int pairedRounds = 300;
+    std::vector<char*> args;
+    for (int i = 0; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a.rfind("--paired_rounds=", 0) == 0) {
+            pairedRounds = std::atoi(a.c_str() + std::strlen("--paired_rounds="));
+        } else {
+            args.push_back(argv[i]);
+        }
+    }
     char repetitions[] = "--benchmark_repetitions=5";
     char minTime[] = "--benchmark_min_time=0.2";
     char aggregatesOnly[] = "--benchmark_report_aggregates_only=true";
@@ -182,7 +238,14 @@ int main(int argc, char** argv) {
     registerAll();
     SummaryReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
-    printSummary(reporter.nsPerOp());
+    printSummary("summary, Google Benchmark: best of the repetitions", reporter.nsPerOp());
+    if (pairedRounds > 0) {
+        char title[96];
+        std::snprintf(title, sizeof title,
+                      "summary, interleaved: best %zu-element chunk of %d rounds", kChunk,
+                      pairedRounds);
+        printSummary(title, runPaired(pairedRounds));
+    }
     benchmark::Shutdown();
     return 0;
 }

@@ -166,6 +166,7 @@ Quat slerpLongWay(const Quat& a, const Quat& b, double alpha) {
 }
 
 Quat slerp(const Quat& a, const Quat& b, double alpha, PowerPath path) {
+    if (path == PowerPath::Short) return slerp(a, b, alpha);  // the inline fast form
     return powTransition(a, b, alpha, path) * a;
 }
 

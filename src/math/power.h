@@ -50,17 +50,28 @@ Quat nlerp(const Quat& unitA, const Quat& unitB, double alpha, PowerPath path = 
 // ---- inline definitions -------------------------------------------------------------------
 
 inline Quat slerp(const Quat& unitA, const Quat& unitB, double alpha) {
-    // (b a⁻¹)^α a with pow's w ≥ 0 branch written out, so the short way costs no call and no
-    // branch but the antipode's sign: one atan2 and one sincos, like glm::slerp's acos and
-    // three sines.
-    Quat t = unitB * conjugate(unitA);  // b a⁻¹
-    if (t.w < 0.0) t = -t;              // short way: the antipode with w ≥ 0
-    const double s2 = t.x * t.x + t.y * t.y + t.z * t.z;
-    if (!(s2 >= 0x1p-1000)) return pow(t, alpha) * unitA;  // no axis, or |v|² near underflow
-    const double s = std::sqrt(s2);                        // |v| = sin(θ/2)
-    const double halfAngle = std::atan2(s, t.w);           // θ/2 ∈ (0, π/2], as in pow
-    const double k = std::sin(alpha * halfAngle) / s;      // sin(αθ/2)/|v|
-    return Quat{std::cos(alpha * halfAngle), k * t.x, k * t.y, k * t.z} * unitA;
+    // (b a⁻¹)^α a, short way, with the last product folded in by an identity of unit a:
+    //   (b a⁻¹)^α a = [cos(αθ/2), v̂ sin(αθ/2)] a = cos(αθ/2) a + sin(αθ/2)/|v| · [0, v] a,
+    //   [0, v] a = (b a⁻¹ − [w, 0]) a = b − w a,   w = (b a⁻¹).w = a·b,   |v| = |b − w a|.
+    // So the transition b a⁻¹ is never multiplied out: one dot product, one atan2 and one
+    // sincos, against glm::slerp's acos and three sines; and one rounded product fewer.
+    double w = dot(unitA, unitB);  // cos(θ/2)
+    Quat b = unitB;
+    if (w < 0.0) {  // short way: the antipode of b a⁻¹ with w ≥ 0, i.e. of b
+        w = -w;
+        b = -b;
+    }
+    const Quat u{b.w - w * unitA.w, b.x - w * unitA.x, b.y - w * unitA.y, b.z - w * unitA.z};
+    const double s2 = norm2(u);  // |v|² = sin²(θ/2)
+    if (!(s2 >= 0x1p-1000)) {
+        // No axis (b = ±a), or |v|² near underflow: pow's general code has the limits.
+        return powShortWay(unitB * conjugate(unitA), alpha) * unitA;
+    }
+    const double s = std::sqrt(s2);
+    const double halfAngle = alpha * std::atan2(s, w);  // αθ/2, θ/2 ∈ (0, π/2] as in pow
+    const double c = std::cos(halfAngle), k = std::sin(halfAngle) / s;
+    return {c * unitA.w + k * u.w, c * unitA.x + k * u.x, c * unitA.y + k * u.y,
+            c * unitA.z + k * u.z};
 }
 
 }  // namespace rotlab

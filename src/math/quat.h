@@ -127,10 +127,18 @@ inline Vec3 rotate(const Quat& q, const Vec3& c) {
     const double n2 = norm2(q);
     if (!(n2 > 0.0) || !std::isfinite(n2))
         throw MathError("quaternion has no inverse (zero or not finite)");
-    // [0, c'] = Q [0, c] conj(Q) / |Q|²; its scalar part is 0 up to rounding and unused.
-    const Quat qc = q * Quat::pure(c);
-    const Vec3 v = (qc * conjugate(q)).vec();
-    return (1.0 / n2) * v;  // exact when |Q|² = 1
+    // [0, c'] = Q [0, c] conj(Q) / |Q|², the two products written out so that the zero
+    // scalar of [0, c] costs nothing (IEEE arithmetic may not drop a 0·x by itself):
+    //   r = Q [0, c] = [−v·c, w c + v × c],   c' = (r conj(Q)).v = −r_w v + w r_v − r_v × v.
+    // (r conj(Q)).w = 0 up to rounding and is not formed.
+    const Vec3 v = q.vec();
+    const double rw = -(v.x * c.x + v.y * c.y + v.z * c.z);
+    const Vec3 rv{q.w * c.x + (v.y * c.z - v.z * c.y), q.w * c.y + (v.z * c.x - v.x * c.z),
+                  q.w * c.z + (v.x * c.y - v.y * c.x)};
+    const Vec3 out{-rw * v.x + q.w * rv.x - (rv.y * v.z - rv.z * v.y),
+                   -rw * v.y + q.w * rv.y - (rv.z * v.x - rv.x * v.z),
+                   -rw * v.z + q.w * rv.z - (rv.x * v.y - rv.y * v.x)};
+    return (1.0 / n2) * out;  // exact when |Q|² = 1
 }
 
 inline Mat3 toMat3(const Quat& q) {

@@ -228,6 +228,19 @@ TEST(Slerp, EndpointsAreExact) {
     }
 }
 
+TEST(Slerp, IsTheNotesPowerFormLiterally) {
+    // slerp folds the last product into cos(αθ/2) a + sin(αθ/2)/|v| (b − w a); check it
+    // against (b a⁻¹)^α a multiplied out, as the notes write it. Two different roundings of
+    // the same chain.
+    Random rnd;
+    for (int n = 0; n < kSweep; ++n) {
+        const Quat a = rnd.unitQuat(), b = rnd.unitQuat();
+        const double alpha = rnd.uniform(-0.5, 1.5);
+        ASSERT_LE(maxDiff(slerp(a, b, alpha), powShortWay(b * inverse(a), alpha) * a), kChain)
+            << toString(a) << " " << toString(b) << " alpha " << alpha;
+    }
+}
+
 TEST(Slerp, MatchesGlmSlerp) {
     // glm::slerp = (sin((1−α)Ω) a + sin(αΩ) b') / sin Ω, b' = ±b with a·b' ≥ 0: the same
     // curve, another formula. Both are chains of a dozen roundings; GLM's acos(a·b) loses
