@@ -242,6 +242,17 @@ public:
     ImGuiSession& operator=(const ImGuiSession&) = delete;
 };
 
+// Copy/paste of the state as JSON, as the window has it (so its buttons look the same; with
+// no keyboard in a capture they are never pressed).
+ui::StateCodec stateCodec() {
+    ui::StateCodec codec;
+    codec.serialize = [](const ui::AppState& s) { return serializeState(s); };
+    codec.parse = [](const std::string& json, const ui::AppState& current) {
+        return parseState(json, current);
+    };
+    return codec;
+}
+
 // The headless host of ui::Frame: the same frame function as the window, fed the way the
 // GLFW host feeds it (app/host_glfw.cpp): Dear ImGui sees the pointer and buttons; a press
 // goes to the arcball only when no ImGui widget wants the mouse; moves and releases go to
@@ -249,7 +260,7 @@ public:
 class CaptureSession {
 public:
     CaptureSession(OsMesaHost& host, Size size)
-        : host_(host), size_(size), imgui_((host.makeCurrent(), size)) {}
+        : host_(host), size_(size), imgui_((host.makeCurrent(), size)), frame_(stateCodec()) {}
 
     // One frame with this frame's scripted events (possibly none).
     void runFrame(ui::AppState& state, const std::vector<ui::MouseEvent>& events) {
@@ -296,7 +307,7 @@ private:
     OsMesaHost& host_;
     Size size_;
     ImGuiSession imgui_;
-    ui::Frame frame_;  // after imgui_: the OpenGL3 backend needs the context
+    ui::Frame frame_;  // after imgui_: the OpenGL3 backend needs the Dear ImGui context
     Vec2 pointer_{0.0};
     bool hasPointer_ = false;
     std::array<bool, 3> buttonsDown_{};

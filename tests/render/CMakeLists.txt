@@ -35,3 +35,11 @@ target_compile_definitions(rotlab_golden_tests PRIVATE
   ROTLAB_BINARY="$<TARGET_FILE:rotlab>" ROTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 add_dependencies(rotlab_golden_tests rotlab)
 gtest_discover_tests(rotlab_golden_tests PROPERTIES ENVIRONMENT "DISPLAY=")
+
+# Capture vs the window under Xvfb (xvfb-run, xdotool: Debian packages xvfb, xauth, xdotool).
+add_executable(rotlab_window_parity_tests window_parity_test.cpp)
+target_link_libraries(rotlab_window_parity_tests
+  PRIVATE rotlab_app_core rotlab_render GTest::gtest_main rotlab_warnings)
+target_compile_definitions(rotlab_window_parity_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
+add_dependencies(rotlab_window_parity_tests rotlab)
+gtest_discover_tests(rotlab_window_parity_tests PROPERTIES ENVIRONMENT "DISPLAY=" RUN_SERIAL TRUE)

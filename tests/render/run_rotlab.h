@@ -1,5 +1,5 @@
-// Running the built `rotlab` binary from a test: exit code, stderr, and files in a fresh
-// temporary folder. DISPLAY is always unset: capture must not need it.
+// Running the built `rotlab` binary (or another program) from a test: exit code, stderr, and
+// files in a fresh temporary folder. DISPLAY is always unset: capture must not need it.
 #pragma once
 
 #include "render/image.h"
@@ -39,13 +39,11 @@ inline void writeFile(const std::filesystem::path& path, const std::string& text
     std::ofstream(path, std::ios::binary) << text;
 }
 
-// Runs ROTLAB_BINARY with `args`; `extraEnvironment` entries are "NAME=value".
-inline RunResult runRotlab(const std::vector<std::string>& args,
-                           const std::vector<std::string>& extraEnvironment = {}) {
+// Runs argv[0] (a path) with `argv`; `extraEnvironment` entries are "NAME=value".
+inline RunResult runProcess(std::vector<std::string> argStorage,
+                            const std::vector<std::string>& extraEnvironment = {}) {
     const std::filesystem::path errPath =
         std::filesystem::temp_directory_path() / ("rotlab-test-stderr-" + std::to_string(getpid()));
-    std::vector<std::string> argStorage{ROTLAB_BINARY};
-    argStorage.insert(argStorage.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : argStorage) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -74,6 +72,14 @@ inline RunResult runRotlab(const std::vector<std::string>& args,
     result.stderrText = readFile(errPath);
     std::filesystem::remove(errPath);
     return result;
+}
+
+// Runs ROTLAB_BINARY with `args`.
+inline RunResult runRotlab(const std::vector<std::string>& args,
+                           const std::vector<std::string>& extraEnvironment = {}) {
+    std::vector<std::string> argv{ROTLAB_BINARY};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return runProcess(argv, extraEnvironment);
 }
 
 // A fresh, empty folder for one test, removed afterwards.
