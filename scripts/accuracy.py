@@ -33,6 +33,7 @@ Exits 1 if any rotlab figure is above 1e-15 (or a CLI run fails), 0 otherwise.
 """
 
 import argparse
+import concurrent.futures
 import json
 import math
 import random
@@ -239,8 +240,9 @@ def run_dump(dump, inputs, per_cell, worst):
     return len(cases)
 
 
-def run_cli(rotlab, inputs, per_cell, worst, failures):
-    runs = 0
+def run_cli(rotlab, inputs, per_cell, worst, failures, jobs):
+    """Runs the CLI on per_cell cases of every (op, class, path), `jobs` processes at a time."""
+    cases = []  # (op, cls, path, args, ref)
     for op in ("pow", "slerp"):
         for cls in CLASSES:
             for path in PATHS:
@@ -258,18 +260,23 @@ def run_cli(rotlab, inputs, per_cell, worst, failures):
                                 "--json", "--rad"]
                         ref = ref_slerp(tuple(map(mpf, rotlab_normalize(a))),
                                         tuple(map(mpf, rotlab_normalize(b))), mpf(alpha), path)
-                    runs += 1
-                    p = subprocess.run([rotlab] + args, capture_output=True, text=True)
-                    try:
-                        if p.returncode != 0:
-                            raise ValueError("exit %d: %s" % (p.returncode, p.stderr.strip()))
-                        q = json.loads(p.stdout)["quat"]
-                        if len(q) != 4:
-                            raise ValueError("quat has %d numbers" % len(q))
-                        worst.add("rotlab (cli)", op, cls, path, *errors(tuple(map(float, q)), ref))
-                    except (ValueError, KeyError, TypeError) as e:
-                        failures.append("rotlab %s -> %s" % (" ".join(args), e))
-    return runs
+                    cases.append((op, cls, path, args, ref))
+
+    def run(case):
+        return subprocess.run([rotlab] + case[3], capture_output=True, text=True)
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        for (op, cls, path, args, ref), p in zip(cases, pool.map(run, cases)):
+            try:
+                if p.returncode != 0:
+                    raise ValueError("exit %d: %s" % (p.returncode, p.stderr.strip()))
+                q = json.loads(p.stdout)["quat"]
+                if len(q) != 4:
+                    raise ValueError("quat has %d numbers" % len(q))
+                worst.add("rotlab (cli)", op, cls, path, *errors(tuple(map(float, q)), ref))
+            except (ValueError, KeyError, TypeError) as e:
+                failures.append("rotlab %s -> %s" % (" ".join(args), e))
+    return len(cases)
 
 
 def main():
@@ -278,6 +285,7 @@ def main():
     ap.add_argument("--dump", help="the built rotlab_accuracy_dump (bulk checks, GLM/Eigen)")
     ap.add_argument("--dump-cases", type=int, default=500, help="cases per (op, class, path)")
     ap.add_argument("--cli-cases", type=int, default=10, help="CLI runs per (op, class, path)")
+    ap.add_argument("--jobs", type=int, default=4, help="CLI processes at a time")
     ap.add_argument("--seed", type=int, default=20261214)
     args = ap.parse_args()
     if not args.rotlab and not args.dump:
@@ -290,7 +298,8 @@ def main():
     if args.dump:
         counts["dump cases"] = run_dump(args.dump, Inputs(args.seed), args.dump_cases, worst)
     if args.rotlab:
-        counts["cli runs"] = run_cli(args.rotlab, Inputs(args.seed + 1), args.cli_cases, worst, failures)
+        counts["cli runs"] = run_cli(args.rotlab, Inputs(args.seed + 1), args.cli_cases, worst, failures,
+                                     args.jobs)
 
     print("accuracy of pow and slerp vs mpmath (%d digits); limit %.0e; %s; %.1f s"
           % (mp.dps, LIMIT, ", ".join("%d %s" % (v, k) for k, v in counts.items()),

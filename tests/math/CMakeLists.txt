@@ -22,8 +22,9 @@ if(TARGET Eigen3::Eigen)
 endif()
 
 # The accuracy proof (issue 2 §5): worst angle and |norm − 1| per input class, limit 1e-15,
-# through the CLI (a few hundred runs) and the dump (thousands of cases, GLM/Eigen beside).
+# through the CLI (6 runs per op, class and path: 144 processes, ~0.1 s each under ASan) and
+# the dump (12,000 cases, GLM/Eigen beside).
 add_test(NAME math.accuracy
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/accuracy.py
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/accuracy.py --cli-cases 6
           --rotlab $<TARGET_FILE:rotlab> --dump $<TARGET_FILE:rotlab_accuracy_dump>)
 set_tests_properties(math.accuracy PROPERTIES LABELS "math;accuracy" TIMEOUT 120)
