@@ -23,6 +23,28 @@ std::string_view toString(PowerPath path) {
 
 namespace {
 
+// Error-free transformations (Dekker, Knuth): a·b = p + e and a + b = s + e exactly, in plain
+// double arithmetic (no FMA needed; the build contracts nothing, -ffp-contract=off in ISO
+// mode).
+struct TwoTerm {
+    double value, error;
+};
+TwoTerm twoSum(double a, double b) {
+    const double s = a + b, bb = s - a;
+    return {s, (a - (s - bb)) + (b - bb)};
+}
+TwoTerm twoProduct(double a, double b) {
+    constexpr double kSplit = 134217729.0;  // 2^27 + 1: Veltkamp's split into 26-bit halves
+    const double p = a * b;
+    const double ca = kSplit * a, ah = ca - (ca - a), al = a - ah;
+    const double cb = kSplit * b, bh = cb - (cb - b), bl = b - bh;
+    return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
+}
+// α·h with its rounding error, for the angle of a power: the error is only carried while the
+// split cannot overflow (|α| < 2^900; beyond, the angle is meaningless to the last ulp anyway).
+TwoTerm angleProduct(double alpha, double h) {
+    return std::abs(alpha) < 0x1p900 ? twoProduct(alpha, h) : TwoTerm{alpha * h, 0.0};
+}
 // (sin πα, cos πα) to ~1 ulp for every α. sin(α·π) would round α·π first, an error of up to
 // half an ulp of a number as large as |α|π (4.4e-16 at α = 1.5); here α is reduced exactly
 // (Sterbenz) to t ∈ [0, ¼] first, so the one rounded product is π·t ≤ 0.79.
@@ -66,16 +88,21 @@ Quat pow(const Quat& q, double alpha) {
     if (q.w >= 0.0) {
         // θ/2 = atan2(|v|, w) ∈ (0, π/2]: well conditioned at every angle, unlike acos(w)
         // near 0.
-        const double halfAngle = alpha * std::atan2(s, q.w);  // αθ/2
-        cosH = std::cos(halfAngle);
-        sinH = std::sin(halfAngle);
+        const double h = std::atan2(s, q.w);
+        const TwoTerm halfAngle = angleProduct(alpha, h);  // αθ/2 = value + error, exactly
+        // Carry the product's rounding (half an ulp of αθ/2: 2.2e-16 at 2) through the sine
+        // and cosine: cos(p + e) = cos p − e sin p, sin(p + e) = sin p + e cos p.
+        const double c = std::cos(halfAngle.value), sn = std::sin(halfAngle.value);
+        cosH = c - halfAngle.error * sn;
+        sinH = sn + halfAngle.error * c;
     } else {
         // The long way: θ/2 = π − h with h = atan2(|v|, −w) ∈ [0, π/2). Rounding αθ/2 itself
         // (up to 1.5π at α = 1.5) would cost half an ulp of it, 4.4e-16, twice over in the
         // angle; instead expand cos and sin of απ − αh by the difference formulas, with
         // (sin πα, cos πα) computed exactly reduced.
-        const double h = alpha * std::atan2(s, -q.w);
-        const double ch = std::cos(h), sh = std::sin(h);
+        const TwoTerm h = angleProduct(alpha, std::atan2(s, -q.w));  // αh, rounding kept
+        const double c = std::cos(h.value), sn = std::sin(h.value);
+        const double ch = c - h.error * sn, sh = sn + h.error * c;
         double sinA, cosA;
         sinCosPi(alpha, sinA, cosA);
         cosH = cosA * ch + sinA * sh;  // cos(απ − αh)
@@ -102,23 +129,6 @@ Quat pow(const Quat& q, double alpha, PowerPath path) {
 
 namespace {
 
-// Error-free transformations (Dekker, Knuth): a·b = p + e and a + b = s + e exactly, in plain
-// double arithmetic (no FMA needed; the build contracts nothing, -ffp-contract=off in ISO
-// mode).
-struct TwoTerm {
-    double value, error;
-};
-TwoTerm twoSum(double a, double b) {
-    const double s = a + b, bb = s - a;
-    return {s, (a - (s - bb)) + (b - bb)};
-}
-TwoTerm twoProduct(double a, double b) {
-    constexpr double kSplit = 134217729.0;  // 2^27 + 1: Veltkamp's split into 26-bit halves
-    const double p = a * b;
-    const double ca = kSplit * a, ah = ca - (ca - a), al = a - ah;
-    const double cb = kSplit * b, bh = cb - (cb - b), bl = b - bh;
-    return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
-}
 // x·y over four terms as if in twice the working precision, then rounded (Ogita-Rump-Oishi
 // Dot2): accurate to ~ε relative even when the terms cancel.
 double dot4Accurate(double x0, double y0, double x1, double y1, double x2, double y2, double x3,
