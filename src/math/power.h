@@ -55,12 +55,13 @@ inline Quat slerp(const Quat& unitA, const Quat& unitB, double alpha) {
     //   [0, v] a = (b a⁻¹ − [w, 0]) a = b − w a,   w = (b a⁻¹).w = a·b,   |v| = |b − w a|.
     // So the transition b a⁻¹ is never multiplied out: one dot product, one atan2 and one
     // sincos, against glm::slerp's acos and three sines; and one rounded product fewer.
-    double w = dot(unitA, unitB);  // cos(θ/2)
-    Quat b = unitB;
-    if (w < 0.0) {  // short way: the antipode of b a⁻¹ with w ≥ 0, i.e. of b
-        w = -w;
-        b = -b;
-    }
+    // Short way: the antipode of b a⁻¹ with w ≥ 0, i.e. b' = ±b with a·b' ≥ 0 (w = 0 keeps
+    // b, as pow keeps a flip's sign). A multiplication by ±1, not a branch: random data
+    // would mispredict it half the time.
+    const double d = dot(unitA, unitB);
+    const double sign = d < 0.0 ? -1.0 : 1.0;
+    const double w = sign * d;  // cos(θ/2) ≥ 0
+    const Quat b = sign * unitB;
     const Quat u{b.w - w * unitA.w, b.x - w * unitA.x, b.y - w * unitA.y, b.z - w * unitA.z};
     const double s2 = norm2(u);  // |v|² = sin²(θ/2)
     if (!(s2 >= 0x1p-1000)) {
