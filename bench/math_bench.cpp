@@ -24,10 +24,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
-#include <cstdio>
 #include <map>
 #include <random>
 #include <string>
@@ -133,7 +133,7 @@ std::map<std::string, double> runPaired(int rounds) {
 // aggregate over the repetitions when there are several (the run least disturbed by the
 // other processes on a shared machine), else the single run's real time.
 class SummaryReporter : public benchmark::ConsoleReporter {
-public:
+  public:
     void ReportRuns(const std::vector<Run>& runs) override {
         ConsoleReporter::ReportRuns(runs);
         for (const Run& r : runs) {
@@ -151,7 +151,7 @@ public:
         return out;
     }
 
-private:
+  private:
     std::map<std::string, double> single, minimum;
 };
 

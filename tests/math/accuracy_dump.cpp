@@ -49,17 +49,18 @@ int main() {
                          line.c_str());
             return 2;
         }
-        const Quat r = op == "pow" ? rotlab::pow(a, alpha, *path) : rotlab::slerp(a, b, alpha, *path);
+        const Quat r =
+            op == "pow" ? rotlab::pow(a, alpha, *path) : rotlab::slerp(a, b, alpha, *path);
         std::printf("rotlab %.17g %.17g %.17g %.17g", r.w, r.x, r.y, r.z);
         if (*path == rotlab::PowerPath::Short) {
             const glm::dquat ga(a.w, a.x, a.y, a.z), gb(b.w, b.x, b.y, b.z);
-            const glm::dquat g = op == "pow" ? glm::pow(a.w < 0 ? -ga : ga, alpha)
-                                             : glm::slerp(ga, gb, alpha);
+            const glm::dquat g =
+                op == "pow" ? glm::pow(a.w < 0 ? -ga : ga, alpha) : glm::slerp(ga, gb, alpha);
             print("glm", g.w, g.x, g.y, g.z);
 #ifdef ROTLAB_ACCURACY_WITH_EIGEN
             const Eigen::Quaterniond ea(a.w, a.x, a.y, a.z), eb(b.w, b.x, b.y, b.z);
-            const Eigen::Quaterniond e = op == "pow" ? Eigen::Quaterniond::Identity().slerp(alpha, ea)
-                                                     : ea.slerp(alpha, eb);
+            const Eigen::Quaterniond e =
+                op == "pow" ? Eigen::Quaterniond::Identity().slerp(alpha, ea) : ea.slerp(alpha, eb);
             print("eigen", e.w(), e.x(), e.y(), e.z());
 #endif
         }

@@ -113,7 +113,8 @@ TEST(Arcball, RotationIsDotAndCross) {
     for (int n = 0; n < kSweep; ++n) {
         const Vec3 v0 = hemispherePoint(rnd), v1 = hemispherePoint(rnd);
         const Quat q = arcballRotation(v0, v1, ArcballMode::Object);
-        ASSERT_LE(maxDiff(q, Quat::fromScalarVector(glm::dot(v0, v1), glm::cross(v0, v1))), kFewUlps);
+        ASSERT_LE(maxDiff(q, Quat::fromScalarVector(glm::dot(v0, v1), glm::cross(v0, v1))),
+                  kFewUlps);
         ASSERT_NEAR(norm(q), 1.0, kFewUlps);
     }
 }
@@ -199,7 +200,8 @@ TEST(Arcball, PathIndependentInBothModes) {
             ASSERT_LE(maxDiff(q1, d1.rotation()), 11 * kFewUlps);
             ASSERT_LE(maxDiff(q2, d2.rotation()), 11 * kFewUlps);
             ASSERT_LE(maxDiff(d1.rotation(), d2.rotation()), 0.0);  // same v0, v1
-            ASSERT_LE(maxDiff(d1.rotation(), arcballRotation(lift(circle, start), lift(circle, end), mode)),
+            ASSERT_LE(maxDiff(d1.rotation(),
+                              arcballRotation(lift(circle, start), lift(circle, end), mode)),
                       0.0);
         }
     }

@@ -27,7 +27,9 @@ Mat3 axisMatrix(int axis, double angle) {
     return m;
 }
 
-int axisIndex(char letter) { return letter - 'X'; }
+int axisIndex(char letter) {
+    return letter - 'X';
+}
 
 // R = R_first(a1) R_second(a2) R_third(a3) built from matrices.
 Mat3 eulerMatrix(const Vec3& a, EulerOrder order) {
@@ -71,10 +73,13 @@ TEST(Euler, HardCodedSingleAxisCases) {
     EXPECT_LE(maxDiff(fromEuler({0, kPi / 2, 0}, EulerOrder::XYZ), Quat{h, 0, h, 0}), kFewUlps);
     EXPECT_LE(maxDiff(fromEuler({kPi / 2, 0, 0}, EulerOrder::ZXY), Quat{h, 0, 0, h}), kFewUlps);
     // XYZ (90°, 90°, 0): Rx(90°) Ry(90°) sends z ↦ Rx(x) = x.
-    EXPECT_LE(maxDiff(rotate(fromEuler({kPi / 2, kPi / 2, 0}), {0, 0, 1}), Vec3{1, 0, 0}), kFewUlps);
+    EXPECT_LE(maxDiff(rotate(fromEuler({kPi / 2, kPi / 2, 0}), {0, 0, 1}), Vec3{1, 0, 0}),
+              kFewUlps);
     // ... and y ↦ Rx(y) = z, while x ↦ Rx(−z) = y.
-    EXPECT_LE(maxDiff(rotate(fromEuler({kPi / 2, kPi / 2, 0}), {0, 1, 0}), Vec3{0, 0, 1}), kFewUlps);
-    EXPECT_LE(maxDiff(rotate(fromEuler({kPi / 2, kPi / 2, 0}), {1, 0, 0}), Vec3{0, 1, 0}), kFewUlps);
+    EXPECT_LE(maxDiff(rotate(fromEuler({kPi / 2, kPi / 2, 0}), {0, 1, 0}), Vec3{0, 0, 1}),
+              kFewUlps);
+    EXPECT_LE(maxDiff(rotate(fromEuler({kPi / 2, kPi / 2, 0}), {1, 0, 0}), Vec3{0, 1, 0}),
+              kFewUlps);
     const EulerAngles e = toEuler(fromAxisAngle({0, 1, 0}, 0.5), EulerOrder::XYZ);
     EXPECT_LE(maxDiff(e.angles, Vec3{0, 0.5, 0}), kFewUlps);
     EXPECT_FALSE(e.gimbalLock);
@@ -126,7 +131,8 @@ TEST(Euler, GimbalLockIsFlaggedWithFiniteAnglesThatRebuildTheRotation) {
                             std::isfinite(e.angles[2]));
                 ASSERT_EQ(e.angles[2], 0.0);  // all of a1 ± a3 put in a1
                 ASSERT_NEAR(e.angles[1], middle, kChain);
-                ASSERT_LE(maxDiffUpToSign(fromEuler(e.angles, order), q), kChain) << toString(order);
+                ASSERT_LE(maxDiffUpToSign(fromEuler(e.angles, order), q), kChain)
+                    << toString(order);
             }
         }
     }

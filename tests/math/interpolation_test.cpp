@@ -68,7 +68,8 @@ TEST(MatrixLerp, NearHalfTurnPairHasDetBelowOneAtHalf) {
 
 TEST(MatrixLerp, OrthogonalityErrorIsZeroForRotationsOnly) {
     EXPECT_EQ(orthogonalityError(Mat3(1.0)), 0.0);
-    EXPECT_NEAR(orthogonalityError(2.0 * Mat3(1.0)), 3.0 * std::sqrt(3.0), kFewUlps);  // 3 on the diagonal
+    EXPECT_NEAR(orthogonalityError(2.0 * Mat3(1.0)), 3.0 * std::sqrt(3.0),
+                kFewUlps);  // 3 on the diagonal
     Random rnd;
     for (int n = 0; n < 1000; ++n) ASSERT_LE(orthogonalityError(toMat3(rnd.unitQuat())), kChain);
 }

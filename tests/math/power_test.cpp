@@ -99,8 +99,9 @@ TEST(Pow, DirectGoesTheLongWayWhenWIsNegative) {
     // short: −Q is 90° cw; half of it is 45° cw.
     EXPECT_LE(maxDiff(pow(q, 0.5, PowerPath::Short), fromAxisAngle({0, 0, 1}, -0.25 * kPi)),
               kFewUlps);
-    EXPECT_LE(maxDiff(pow(q, 0.5, PowerPath::Short), Quat{std::cos(kPi / 8), 0, 0, -std::sin(kPi / 8)}),
-              kFewUlps);
+    EXPECT_LE(
+        maxDiff(pow(q, 0.5, PowerPath::Short), Quat{std::cos(kPi / 8), 0, 0, -std::sin(kPi / 8)}),
+        kFewUlps);
 }
 
 TEST(Pow, ShortAndLongDifferByAHalfTurnAtAlphaHalf) {
@@ -114,9 +115,12 @@ TEST(Pow, ShortAndLongDifferByAHalfTurnAtAlphaHalf) {
         ASSERT_NEAR(angleBetween(s, l), kPi, 1e-7);  // acos-like conditioning at π: √ε
         ASSERT_LE(std::abs(dot(s, l)), kFewUlps);
         // Short turns at most π, long at least π (as angles of the powered representative).
-        const double shortAngle = 2 * std::atan2(glm::length(powShortWay(q, 1.0).vec()), shortWayRepresentative(q).w);
+        const double shortAngle =
+            2 * std::atan2(glm::length(powShortWay(q, 1.0).vec()), shortWayRepresentative(q).w);
         ASSERT_LE(shortAngle, kPi + kFewUlps);
-        ASSERT_LE(std::abs(2 * std::atan2(glm::length(l.vec()), l.w) - 0.5 * (2 * kPi - shortAngle)), kChain);
+        ASSERT_LE(
+            std::abs(2 * std::atan2(glm::length(l.vec()), l.w) - 0.5 * (2 * kPi - shortAngle)),
+            kChain);
     }
 }
 
@@ -135,7 +139,8 @@ TEST(Pow, DirectMatchesShortOrLongBySignOfW) {
 TEST(Pow, FlipTurnsCcwAboutTheGivenAxisOnEveryPath) {
     // w = 0 (θ = π): no short way; every path keeps v's sign and turns ccw about v̂.
     for (PowerPath path : kAllPaths) {
-        EXPECT_LE(maxDiff(pow(Quat{0, 0, 0, 1}, 0.5, path), Quat{kSqrtHalf, 0, 0, kSqrtHalf}), kFewUlps);
+        EXPECT_LE(maxDiff(pow(Quat{0, 0, 0, 1}, 0.5, path), Quat{kSqrtHalf, 0, 0, kSqrtHalf}),
+                  kFewUlps);
         EXPECT_LE(maxDiff(pow(Quat{0, 0, 0, -1}, 0.5, path), Quat{kSqrtHalf, 0, 0, -kSqrtHalf}),
                   kFewUlps);
         EXPECT_LE(maxDiff(pow(Quat{-0.0, 0, 1, 0}, 0.5, path), Quat{kSqrtHalf, 0, kSqrtHalf, 0}),
@@ -250,7 +255,8 @@ TEST(Slerp, MatchesGlmSlerp) {
     for (int n = 0; n < kSweep; ++n) {
         const Quat a = rnd.unitQuat(), b = rnd.unitQuat();
         const double alpha = rnd.uniform(0, 1);
-        const double d = maxDiff(slerp(a, b, alpha), fromGlm(glm::slerp(toGlm(a), toGlm(b), alpha)));
+        const double d =
+            maxDiff(slerp(a, b, alpha), fromGlm(glm::slerp(toGlm(a), toGlm(b), alpha)));
         worst = std::fmax(worst, d);
         ASSERT_LE(d, kChain) << toString(a) << " " << toString(b) << " alpha " << alpha;
     }
@@ -294,9 +300,9 @@ TEST(Slerp, TakesShortWayWhenDotNegative) {
 TEST(Slerp, LongWayCoversTheRestOfTheTurn) {
     // a = identity, b = 90° about z: the long way is 270° cw; at α = ⅓, 90° cw.
     const Quat b = fromAxisAngle({0, 0, 1}, kPi / 2);
-    EXPECT_LE(maxDiff(slerpLongWay(Quat::identity(), b, 1.0 / 3.0),
-                      fromAxisAngle({0, 0, 1}, -kPi / 2)),
-              kFewUlps);
+    EXPECT_LE(
+        maxDiff(slerpLongWay(Quat::identity(), b, 1.0 / 3.0), fromAxisAngle({0, 0, 1}, -kPi / 2)),
+        kFewUlps);
     EXPECT_LE(maxDiff(slerp(Quat::identity(), b, 1.0 / 3.0), fromAxisAngle({0, 0, 1}, kPi / 6)),
               kFewUlps);
     Random rnd;

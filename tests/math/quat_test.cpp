@@ -45,7 +45,7 @@ TEST(Quat, IdentityIsOneZeroZeroZero) {
     EXPECT_EQ(id, (Quat{1.0, 0.0, 0.0, 0.0}));
     EXPECT_EQ(Quat{}, id);
     EXPECT_EQ(fromAxisAngle({0.3, -2.0, 5.0}, 0.0), id);  // θ = 0 about any axis
-    EXPECT_EQ(toMat3(id), Mat3(1.0));                    // exactly
+    EXPECT_EQ(toMat3(id), Mat3(1.0));                     // exactly
     const Vec3 c{1.5, -2.0, 0.25};
     EXPECT_EQ(rotate(id, c), c);
     EXPECT_EQ(rotateByMatrix(id, c), c);
@@ -308,9 +308,10 @@ TEST(FromMat3, AgreesWithGlmQuatCast) {
 }
 
 TEST(FromMat3, RejectsNonRotations) {
-    EXPECT_THROW(fromMat3(2.0 * Mat3(1.0)), MathError);                               // scale
-    EXPECT_THROW(fromMat3(Mat3(Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, -1})), MathError);  // mirror
-    EXPECT_THROW(fromMat3(-Mat3(1.0)), MathError);                                    // det −1
+    EXPECT_THROW(fromMat3(2.0 * Mat3(1.0)), MathError);  // scale
+    EXPECT_THROW(fromMat3(Mat3(Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, -1})),
+                 MathError);                        // mirror
+    EXPECT_THROW(fromMat3(-Mat3(1.0)), MathError);  // det −1
     Mat3 shear(1.0);
     shear[1][0] = 0.5;
     EXPECT_THROW(fromMat3(shear), MathError);
@@ -385,7 +386,8 @@ TEST(AxisAngle, RejectsZeroAndNonFiniteInput) {
 TEST(FromTwoVectors, TakesUToVTheShortestWay) {
     Random rnd;
     for (int n = 0; n < kSweep; ++n) {
-        const Vec3 u = rnd.uniform(0.1, 10) * rnd.unitVec(), v = rnd.uniform(0.1, 10) * rnd.unitVec();
+        const Vec3 u = rnd.uniform(0.1, 10) * rnd.unitVec(),
+                   v = rnd.uniform(0.1, 10) * rnd.unitVec();
         const Quat q = fromTwoVectors(u, v);
         ASSERT_NEAR(norm(q), 1.0, kFewUlps);
         ASSERT_LE(maxDiff(rotate(q, glm::normalize(u)), glm::normalize(v)), kChain);

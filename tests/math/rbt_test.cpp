@@ -14,7 +14,9 @@ namespace {
 using namespace rotlab::testing;
 constexpr double kPi = std::numbers::pi;
 
-Rbt randomRbt(Random& rnd) { return {rnd.vec(-5, 5), rnd.unitQuat()}; }
+Rbt randomRbt(Random& rnd) {
+    return {rnd.vec(-5, 5), rnd.unitQuat()};
+}
 
 // Translations up to 5·√3 in size scale the rounding of the translation column.
 constexpr double kTranslationScale = 10.0;

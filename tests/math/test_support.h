@@ -9,8 +9,8 @@
 
 #include "math/quat.h"
 
-#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/quaternion.hpp>
 
 #include <cfloat>
 #include <cmath>
@@ -30,10 +30,12 @@ inline constexpr std::uint64_t kSeed = 0x5eed2026u;
 inline constexpr int kSweep = 10000;
 
 class Random {
-public:
+  public:
     explicit Random(std::uint64_t seed = kSeed) : gen_(seed) {}
     // Uniform in [lo, hi).
-    double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen_); }
+    double uniform(double lo, double hi) {
+        return std::uniform_real_distribution<double>(lo, hi)(gen_);
+    }
     // A uniformly distributed unit quaternion (rejection sampling in the 4-ball), either sign.
     Quat unitQuat() {
         for (;;) {
@@ -52,14 +54,18 @@ public:
     }
     Vec3 vec(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
 
-private:
+  private:
     std::mt19937_64 gen_;
 };
 
 // GLM 0.9.9.8: the constructor takes (w, x, y, z) (storage is x, y, z, w unless
 // GLM_FORCE_QUAT_DATA_WXYZ; quat_test checks this against the members).
-inline glm::dquat toGlm(const Quat& q) { return glm::dquat(q.w, q.x, q.y, q.z); }
-inline Quat fromGlm(const glm::dquat& q) { return {q.w, q.x, q.y, q.z}; }
+inline glm::dquat toGlm(const Quat& q) {
+    return glm::dquat(q.w, q.x, q.y, q.z);
+}
+inline Quat fromGlm(const glm::dquat& q) {
+    return {q.w, q.x, q.y, q.z};
+}
 
 // max |a_i − b_i| over the four components (the quaternions themselves, sign included).
 inline double maxDiff(const Quat& a, const Quat& b) {
