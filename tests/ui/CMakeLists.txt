@@ -31,3 +31,14 @@ set_tests_properties(
   ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
   ui_window_shortcuts_and_clipboard_copy_paste ui_window_bad_state_exits_2_before_opening
   PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+
+# Under -DROTLAB_SANITIZE=ON, LeakSanitizer finds 255 strdup'd strings (5323 bytes) that Mesa's
+# GLX driver leaks at exit from a module it has already unloaded, so no suppression can name
+# it. A bare GLFW program that only opens a GL 3.3 window and closes it leaks exactly the same;
+# ASan and UBSan stay on for these tests, only the leak check at exit is off.
+if(ROTLAB_SANITIZE)
+  set_tests_properties(
+    ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
+    ui_window_shortcuts_and_clipboard_copy_paste
+    PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()

@@ -270,6 +270,7 @@ def run_keys(rotlab, workdir, name, keys):
         if window.poll() is None:
             window.kill()
             fail("the window did not quit on Escape")
+    check(window.returncode == 0, "%s: the window exits 0 after Escape" % name)
     return json.load(open(out_path))
 
 
