@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
             if (i == kWarmup) demoVertices = ImGui::GetDrawData()->TotalVtxCount;
         });
 
+        std::printf("font atlas %dx%d\n", ImGui::GetIO().Fonts->TexWidth, ImGui::GetIO().Fonts->TexHeight);
         std::printf("%d frames each, 1600x900   rendered: median (p90)  presented  CPU (all threads)\n",
                     frames);
         std::printf("full rotlab UI              %8.2f ms (%6.2f)   %8.2f ms  %8.2f ms   %d ImGui vertices\n",
