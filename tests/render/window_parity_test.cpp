@@ -11,9 +11,13 @@ namespace rotlab::testing {
 namespace {
 
 // xvfb-run with a screen larger than the window's default 1600x900, running `script` in sh.
+// In the sanitizer build LeakSanitizer is off for this side only (the window and X tools):
+// Mesa's GLX driver, unloaded before exit, leaves strdup'd strings LSan cannot attribute to
+// a module, so no suppression can name them. The capture side stays checked.
 RunResult underXvfb(const std::string& script) {
     return runProcess({"/usr/bin/xvfb-run", "-a", "-s", "-screen 0 1920x1080x24", "/bin/sh",
-                       "-c", script});
+                       "-c", script},
+                      {"ASAN_OPTIONS=detect_leaks=0"});
 }
 
 ui::AppState demoState() {
