@@ -7,6 +7,18 @@
 #include <glm/matrix.hpp>
 
 namespace rotlab {
+namespace {
+
+// |v| without overflow or underflow in the squares: divide by the largest |component|
+// first (sqrt(x²+y²+z²) is 0 below ~1e-154 and inf above ~1e154).
+double scaledLength(const Vec3& v) {
+    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (m == 0.0 || !std::isfinite(m)) return m;
+    const Vec3 u = v / m;
+    return m * std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+}
+
+}  // namespace
 
 double norm(const Quat& q) { return std::sqrt(norm2(q)); }
 
@@ -95,8 +107,8 @@ Quat fromAxisAngle(const Vec3& axis, double angle) {
 
 AxisAngle toAxisAngle(const Quat& unitQ) {
     const Quat q = shortWayRepresentative(unitQ);
-    const double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);  // sin(θ/2)
-    if (s == 0.0) return {Vec3{1.0, 0.0, 0.0}, 0.0, false};        // identity: no axis
+    const double s = scaledLength(q.vec());  // sin(θ/2), exact even for |v| < 1e-154
+    if (s == 0.0) return {Vec3{1.0, 0.0, 0.0}, 0.0, false};  // identity: no axis
     return {q.vec() / s, 2.0 * std::atan2(s, q.w), true};
 }
 
@@ -105,7 +117,7 @@ Quat fromTwoVectors(const Vec3& u, const Vec3& v) {
         return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
     };
     if (!finite(u) || !finite(v)) throw MathError("vector has a NaN or infinite component");
-    const double lu = glm::length(u), lv = glm::length(v);
+    const double lu = scaledLength(u), lv = scaledLength(v);  // no overflow at 1e200
     if (!(lu > 0.0) || !(lv > 0.0)) throw MathError("vector is the zero vector");
     const Vec3 a = u / lu, b = v / lv;
     const double d = glm::dot(a, b);  // cos φ
@@ -137,7 +149,7 @@ Quat fromTwoVectors(const Vec3& u, const Vec3& v) {
 
 double angleBetween(const Quat& unitA, const Quat& unitB) {
     const Quat r = conjugate(unitA) * unitB;  // a⁻¹ b
-    return 2.0 * std::atan2(std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z), std::abs(r.w));
+    return 2.0 * std::atan2(scaledLength(r.vec()), std::abs(r.w));
 }
 
 std::string toString(const Quat& q) {

@@ -369,6 +369,15 @@ TEST(AxisAngle, ToAxisAngleGivesAngleInZeroPiAndFlipsAxis) {
     }
 }
 
+TEST(AxisAngle, TinyRotationKeepsItsAxisBelowTheSquareUnderflow) {
+    // [1, 1e-170, 0, 0] is a 2e-170 rad turn about x: x² underflows, the axis must not vanish.
+    const AxisAngle aa = toAxisAngle(Quat{1.0, 1e-170, 0.0, 0.0});
+    EXPECT_TRUE(aa.hasAxis);
+    EXPECT_EQ(aa.axis, Vec3(1.0, 0.0, 0.0));
+    EXPECT_DOUBLE_EQ(aa.angle, 2e-170);
+    EXPECT_DOUBLE_EQ(angleBetween(Quat::identity(), Quat{1.0, 0.0, 1e-170, 0.0}), 2e-170);
+}
+
 TEST(AxisAngle, IdentityHasNoAxis) {
     const AxisAngle aa = toAxisAngle(Quat::identity());
     EXPECT_FALSE(aa.hasAxis);
@@ -432,6 +441,17 @@ TEST(FromTwoVectors, NearlyOppositeVectorsStayAccurate) {
         const Vec3 v = -std::cos(gap) * u + std::sin(gap) * glm::cross(perp, u);
         const Quat q = fromTwoVectors(u, v);
         ASSERT_LE(maxDiff(rotate(q, u), v), kChain) << "gap " << gap;
+    }
+}
+
+TEST(FromTwoVectors, HugeAndTinyVectorsKeepTheirDirection) {
+    // |u|² overflows above ~1e154 and underflows below ~1e-154; the direction must not care.
+    for (const double scale : {1e200, 1e-200, 1e300, 1e-300}) {
+        const Quat q = fromTwoVectors(Vec3{scale, 0.0, 0.0}, Vec3{0.0, scale, 0.0});
+        EXPECT_NEAR(q.w, kSqrtHalf, 4e-16) << scale;
+        EXPECT_NEAR(q.z, kSqrtHalf, 4e-16) << scale;
+        EXPECT_EQ(q.x, 0.0);
+        EXPECT_EQ(q.y, 0.0);
     }
 }
 
