@@ -10,6 +10,7 @@
 #include "app/cli_args.h"
 #include "app/host_osmesa.h"
 #include "app/input_script.h"
+#include "app/state_codec.h"
 #include "app/state_file.h"
 #include "render/image.h"
 #include "render/png.h"
@@ -242,17 +243,6 @@ public:
     ImGuiSession& operator=(const ImGuiSession&) = delete;
 };
 
-// Copy/paste of the state as JSON, as the window has it (so its buttons look the same; with
-// no keyboard in a capture they are never pressed).
-ui::StateCodec stateCodec() {
-    ui::StateCodec codec;
-    codec.serialize = [](const ui::AppState& s) { return serializeState(s); };
-    codec.parse = [](const std::string& json, const ui::AppState& current) {
-        return parseState(json, current);
-    };
-    return codec;
-}
-
 // The headless host of ui::Frame: the same frame function as the window, fed the way the
 // GLFW host feeds it (app/host_glfw.cpp): Dear ImGui sees the pointer and buttons; a press
 // goes to the arcball only when no ImGui widget wants the mouse; moves and releases go to
@@ -260,7 +250,7 @@ ui::StateCodec stateCodec() {
 class CaptureSession {
 public:
     CaptureSession(OsMesaHost& host, Size size)
-        : host_(host), size_(size), imgui_((host.makeCurrent(), size)), frame_(stateCodec()) {}
+        : host_(host), size_(size), imgui_((host.makeCurrent(), size)), frame_(stateFileCodec()) {}
 
     // One frame with this frame's scripted events (possibly none).
     void runFrame(ui::AppState& state, const std::vector<ui::MouseEvent>& events) {

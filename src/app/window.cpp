@@ -5,6 +5,7 @@
 
 #include "app/cli_args.h"
 #include "app/host_glfw.h"
+#include "app/state_codec.h"
 #include "app/state_file.h"
 #include "render/png.h"
 #include "render/readback.h"
@@ -84,15 +85,6 @@ std::string iniFilePath() {
     return (dir / "imgui.ini").string();
 }
 
-ui::StateCodec stateCodec() {
-    ui::StateCodec codec;
-    codec.serialize = [](const ui::AppState& s) { return serializeState(s); };
-    codec.parse = [](const std::string& json, const ui::AppState& current) {
-        return parseState(json, current);
-    };
-    return codec;
-}
-
 }  // namespace
 
 int runWindow(const std::vector<std::string>& args) {
@@ -121,7 +113,7 @@ int runWindow(const std::vector<std::string>& args) {
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
     {
-        ui::Frame frame(stateCodec());
+        ui::Frame frame(stateFileCodec());
         int rendered = 0;
         bool lastFrame = false;
         while (!lastFrame) {
