@@ -8,6 +8,7 @@
 #include "math/power.h"
 #include "math/rbt.h"
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -54,13 +55,25 @@ struct ActiveDrag {
     Rbt auxiliaryFrame;  // A: T(O) R(E) (object-eye) or R(E) (world-eye, and the eye)
 };
 
+// The default eye: kDefaultEyeDistance from the world origin, raised by
+// kDefaultEyeElevationRadians and pitched down as much, so it looks at the origin (the
+// object stays centred) from slightly above and the ground grid reads as a floor:
+//   E = T(d (0, sin ε, cos ε)) R(x̂, −ε).
+inline constexpr double kDefaultEyeDistance = 6.0;
+inline constexpr double kDefaultEyeElevationRadians = 20.0 * 3.14159265358979323846 / 180.0;
+inline Rbt defaultEye() {
+    const double e = kDefaultEyeElevationRadians;
+    return Rbt{{0.0, kDefaultEyeDistance * std::sin(e), kDefaultEyeDistance * std::cos(e)},
+               fromAxisAngle({1.0, 0.0, 0.0}, -e)};
+}
+
 struct AppState {
     // Key A and key B: the two frames interpolated between. Translations are shared by the
     // panes (each pane draws its object at the origin of its own viewport's scene).
     Rbt keyA = Rbt::identity();
     Rbt keyB = Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 2.5));
     // The eye (sky camera) frame, world coordinates; it looks down its own −z.
-    Rbt eye = Rbt{{0.0, 0.25, 6.0}, Quat::identity()};
+    Rbt eye = defaultEye();
     double alpha = 0.5;
     DragTarget target = DragTarget::KeyB;
     ArcballFrame frame = ArcballFrame::ObjectEye;
