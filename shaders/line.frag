@@ -1,9 +1,9 @@
 #version 330 core
 // line: the interpolated vertex colour.
 
-in vec4 gColor;
+in vec4 vColor;
 out vec4 fragColor;
 
 void main() {
-    fragColor = gColor;
+    fragColor = vColor;
 }

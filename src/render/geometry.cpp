@@ -144,4 +144,56 @@ std::vector<LineVertex> groundGrid(float halfExtent, float step, float height,
     return vertices;
 }
 
+std::vector<WideLineVertex> wideLineQuads(const std::vector<LineVertex>& segments) {
+    if (segments.size() % 2 != 0) {
+        throw std::invalid_argument("wideLineQuads: segments must come in pairs (GL_LINES)");
+    }
+    std::vector<WideLineVertex> corners;
+    corners.reserve(2 * segments.size());
+    for (std::size_t i = 0; i < segments.size(); i += 2) {
+        const LineVertex& a = segments[i];
+        const LineVertex& b = segments[i + 1];
+        for (float across : {1.0f, -1.0f}) {
+            corners.push_back({a.position, b.position, a.color, b.color, {-1.0f, across}});
+        }
+        for (float across : {1.0f, -1.0f}) {
+            corners.push_back({b.position, a.position, b.color, a.color, {1.0f, across}});
+        }
+    }
+    return corners;
+}
+
+std::vector<LineVertex> polylineSegments(const std::vector<glm::vec3>& points,
+                                         const glm::vec4& color) {
+    std::vector<LineVertex> segments;
+    if (points.size() < 2) return segments;
+    segments.reserve(2 * (points.size() - 1));
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+        segments.push_back({points[i], color});
+        segments.push_back({points[i + 1], color});
+    }
+    return segments;
+}
+
+std::vector<LineVertex> withoutTransparentSegments(const std::vector<LineVertex>& segments) {
+    std::vector<LineVertex> kept;
+    kept.reserve(segments.size());
+    for (std::size_t i = 0; i + 1 < segments.size(); i += 2) {
+        if (segments[i].color.a == 0.0f && segments[i + 1].color.a == 0.0f) continue;
+        kept.push_back(segments[i]);
+        kept.push_back(segments[i + 1]);
+    }
+    return kept;
+}
+
+std::vector<std::uint32_t> wideLineIndices(std::size_t quads) {
+    std::vector<std::uint32_t> indices;
+    indices.reserve(6 * quads);
+    for (std::size_t k = 0; k < quads; ++k) {
+        const auto first = static_cast<std::uint32_t>(4 * k);
+        for (std::uint32_t corner : {0u, 1u, 2u, 2u, 1u, 3u}) indices.push_back(first + corner);
+    }
+    return indices;
+}
+
 }  // namespace rotlab::render

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <vector>
@@ -43,6 +45,17 @@ struct LineVertex {
     glm::vec4 color;
 };
 
+// One corner of a wide line's quad. The vertex shader (line.vert) projects both ends and
+// pushes the corner half a width across the segment and half a width past its own end, in
+// pixels: corner = p + (w/2)(along · d + across · d⊥), d the unit screen direction p0 → p1.
+struct WideLineVertex {
+    glm::vec3 position;    // this end of the segment
+    glm::vec3 otherEnd;    // the segment's other end
+    glm::vec4 color;       // this end's colour
+    glm::vec4 otherColor;  // the other end's (the colour where the near plane cuts the segment)
+    glm::vec2 corner;      // (along, across): along −1 at p0, +1 at p1; across ±1
+};
+
 // 36 vertices (2 triangles per face, counter-clockwise seen from outside) of the cube
 // [−h, h]³, each face flat with faceNormal and faceColor.
 std::vector<LitVertex> cubeTriangles(float halfExtent);
@@ -59,5 +72,20 @@ std::vector<LineVertex> triadLines(float length, float opacity);
 // GL_LINES.
 std::vector<LineVertex> groundGrid(float halfExtent, float step, float height,
                                    const glm::vec4& color);
+
+// Each GL_LINES pair (p0, p1) of `segments` as the 4 corners of its quad, in the order
+// p0 (−1, +1), p0 (−1, −1), p1 (+1, +1), p1 (+1, −1). Throws std::invalid_argument for an
+// odd count.
+std::vector<WideLineVertex> wideLineQuads(const std::vector<LineVertex>& segments);
+// The polyline p0 p1 … p(n−1) in one colour as GL_LINES pairs (p0 p1, p1 p2, …): n − 1
+// segments, none for n < 2.
+std::vector<LineVertex> polylineSegments(const std::vector<glm::vec3>& points,
+                                         const glm::vec4& color);
+// The GL_LINES pairs of `segments` without those whose two ends both have alpha 0: blended,
+// they change no pixel (the grid's faded rim).
+std::vector<LineVertex> withoutTransparentSegments(const std::vector<LineVertex>& segments);
+// The GL_TRIANGLES indices of `quads` wide-line quads: (4k, 4k+1, 4k+2), (4k+2, 4k+1, 4k+3)
+// for quad k, the two triangles a strip of its 4 corners makes.
+std::vector<std::uint32_t> wideLineIndices(std::size_t quads);
 
 }  // namespace rotlab::render

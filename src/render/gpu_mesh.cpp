@@ -1,7 +1,8 @@
-// GpuMesh: VAO + VBO.
+// GpuMesh: VAO + VBO (+ index buffer for wide lines).
 #include "render/gpu_mesh.h"
 
 #include <cstddef>
+#include <cstdint>
 
 namespace rotlab::render {
 namespace {
@@ -13,6 +14,11 @@ void attribute(GLuint index, GLint components, GLsizei stride, std::size_t offse
                           reinterpret_cast<const void*>(offset));
 }
 
+template <typename T>
+GLsizeiptr bytes(const std::vector<T>& v) {
+    return static_cast<GLsizeiptr>(v.size() * sizeof(T));
+}
+
 }  // namespace
 
 GpuMesh::GpuMesh(const std::vector<LitVertex>& vertices) {
@@ -20,8 +26,7 @@ GpuMesh::GpuMesh(const std::vector<LitVertex>& vertices) {
     glGenBuffers(1, &buffer_);
     glBindVertexArray(vertexArray_);
     glBindBuffer(GL_ARRAY_BUFFER, buffer_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(LitVertex)),
-                 vertices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, bytes(vertices), vertices.data(), GL_STATIC_DRAW);
     constexpr auto stride = static_cast<GLsizei>(sizeof(LitVertex));
     attribute(0, 3, stride, offsetof(LitVertex, position));
     attribute(1, 3, stride, offsetof(LitVertex, normal));
@@ -30,35 +35,56 @@ GpuMesh::GpuMesh(const std::vector<LitVertex>& vertices) {
     count_ = static_cast<GLsizei>(vertices.size());
 }
 
-GpuMesh::GpuMesh(const std::vector<LineVertex>& vertices) {
+GpuMesh::GpuMesh(const std::vector<WideLineVertex>& corners) {
     glGenVertexArrays(1, &vertexArray_);
     glGenBuffers(1, &buffer_);
+    glGenBuffers(1, &indexBuffer_);
     glBindVertexArray(vertexArray_);
     glBindBuffer(GL_ARRAY_BUFFER, buffer_);
-    constexpr auto stride = static_cast<GLsizei>(sizeof(LineVertex));
-    attribute(0, 3, stride, offsetof(LineVertex, position));
-    attribute(1, 4, stride, offsetof(LineVertex, color));
+    constexpr auto stride = static_cast<GLsizei>(sizeof(WideLineVertex));
+    attribute(0, 3, stride, offsetof(WideLineVertex, position));
+    attribute(1, 3, stride, offsetof(WideLineVertex, otherEnd));
+    attribute(2, 4, stride, offsetof(WideLineVertex, color));
+    attribute(3, 4, stride, offsetof(WideLineVertex, otherColor));
+    attribute(4, 2, stride, offsetof(WideLineVertex, corner));
+    // The element buffer binding is part of the vertex array's state.
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
     glBindVertexArray(0);
-    upload(vertices);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    upload(corners);
 }
 
 GpuMesh::~GpuMesh() {
+    if (indexBuffer_ != 0) glDeleteBuffers(1, &indexBuffer_);
     glDeleteBuffers(1, &buffer_);
     glDeleteVertexArrays(1, &vertexArray_);
 }
 
-void GpuMesh::upload(const std::vector<LineVertex>& vertices) {
+void GpuMesh::upload(const std::vector<WideLineVertex>& corners) {
+    const std::size_t quads = corners.size() / 4;
     glBindBuffer(GL_ARRAY_BUFFER, buffer_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(LineVertex)),
-                 vertices.data(), GL_DYNAMIC_DRAW);
+    if (quads <= capacityQuads_) {
+        glBufferSubData(GL_ARRAY_BUFFER, 0, bytes(corners), corners.data());
+    } else {
+        glBufferData(GL_ARRAY_BUFFER, bytes(corners), corners.data(), GL_DYNAMIC_DRAW);
+        const std::vector<std::uint32_t> indices = wideLineIndices(quads);
+        glBindVertexArray(vertexArray_);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, bytes(indices), indices.data(), GL_STATIC_DRAW);
+        glBindVertexArray(0);
+        capacityQuads_ = quads;
+    }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    count_ = static_cast<GLsizei>(vertices.size());
+    count_ = static_cast<GLsizei>(6 * quads);
 }
 
-void GpuMesh::draw(GLenum primitive) const {
+void GpuMesh::draw() const {
     if (count_ == 0) return;
     glBindVertexArray(vertexArray_);
-    glDrawArrays(primitive, 0, count_);
+    if (indexBuffer_ != 0) {
+        glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+    } else {
+        glDrawArrays(GL_TRIANGLES, 0, count_);
+    }
 }
 
 }  // namespace rotlab::render

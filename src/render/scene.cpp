@@ -46,14 +46,16 @@ glm::mat3 cofactor(const glm::dmat3& m) {
 
 struct SceneRenderer::Impl {
     ShaderProgram lit{"lit.vert", "lit.frag"};
-    ShaderProgram line{"line.vert", "line.geom", "line.frag"};
+    ShaderProgram line{"line.vert", "line.frag"};
     GpuMesh cube{cubeTriangles(kCubeHalfExtent)};
-    GpuMesh objectEdges{cubeEdges(kCubeHalfExtent, kObjectEdgeColor)};
-    GpuMesh ghostEdges{cubeEdges(kCubeHalfExtent, kGhostEdgeColor)};
+    GpuMesh objectEdges{wideLineQuads(cubeEdges(kCubeHalfExtent, kObjectEdgeColor))};
+    GpuMesh ghostEdges{wideLineQuads(cubeEdges(kCubeHalfExtent, kGhostEdgeColor))};
     GpuMesh triad{triadTriangles(kTriadLength, kTriadHalfThickness)};
-    GpuMesh ghostTriad{triadLines(kTriadLength, kGhostTriadOpacity)};
-    GpuMesh grid{groundGrid(kGridHalfExtent, kGridStep, kGroundHeight, kGridColor)};
-    GpuMesh trail{std::vector<LineVertex>{}};
+    GpuMesh ghostTriad{wideLineQuads(triadLines(kTriadLength, kGhostTriadOpacity))};
+    GpuMesh grid{wideLineQuads(withoutTransparentSegments(
+        groundGrid(kGridHalfExtent, kGridStep, kGroundHeight, kGridColor)))};
+    GpuMesh trail{std::vector<WideLineVertex>{}};
+    std::vector<glm::vec3> trailPoints;  // this frame's trail, reused from frame to frame
 
     // Draws `mesh` with the lit program: model M, opacity, optional solid colour, lighting.
     void drawLit(const GpuMesh& mesh, const PaneScene& pane, const glm::dmat4& model,
@@ -69,18 +71,18 @@ struct SceneRenderer::Impl {
         lit.set("uLightStrengths", strengths);
         lit.set("uOpacity", opacity);
         lit.set("uSolidColor", solidColor);
-        mesh.draw(GL_TRIANGLES);
+        mesh.draw();
     }
 
-    // Draws `mesh` with the line program, widened to `widthPixels`.
+    // Draws the wide-line `mesh` with the line program, `widthPixels` wide.
     void drawLines(const GpuMesh& mesh, const PaneScene& pane, const glm::dmat4& model,
-                   float widthPixels, GLenum primitive) const {
+                   float widthPixels) const {
         line.use();
         line.set("uModelViewProjection", glm::mat4(pane.projection * pane.view * model));
         line.set("uViewportSize", glm::vec2(static_cast<float>(pane.viewport.width),
                                             static_cast<float>(pane.viewport.height)));
         line.set("uWidthPixels", widthPixels);
-        mesh.draw(primitive);
+        mesh.draw();
     }
 };
 
@@ -110,15 +112,13 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
     impl_->drawLit(impl_->cube, pane, pane.object, 1.0f, vertexColors);
     glDisable(GL_POLYGON_OFFSET_FILL);
     impl_->drawLit(impl_->triad, pane, pane.object, 1.0f, vertexColors);
-    impl_->drawLines(impl_->objectEdges, pane, pane.object, kEdgeWidthPixels, GL_LINES);
+    impl_->drawLines(impl_->objectEdges, pane, pane.object, kEdgeWidthPixels);
 
     // The trail and the marker at its current point.
     if (pane.trail.size() >= 2) {
-        std::vector<LineVertex> trailVertices;
-        trailVertices.reserve(pane.trail.size());
-        for (const Vec3& p : pane.trail) trailVertices.push_back({glm::vec3(p), pane.trailColor});
-        impl_->trail.upload(trailVertices);
-        impl_->drawLines(impl_->trail, pane, glm::dmat4(1.0), kTrailWidthPixels, GL_LINE_STRIP);
+        impl_->trailPoints.assign(pane.trail.begin(), pane.trail.end());
+        impl_->trail.upload(wideLineQuads(polylineSegments(impl_->trailPoints, pane.trailColor)));
+        impl_->drawLines(impl_->trail, pane, glm::dmat4(1.0), kTrailWidthPixels);
     }
     if (!pane.trail.empty()) {
         const glm::dmat4 marker =
@@ -130,14 +130,14 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
     // Translucent, after everything opaque, without writing depth.
     glDepthMask(GL_FALSE);
     if (pane.drawGrid) {
-        impl_->drawLines(impl_->grid, pane, glm::dmat4(1.0), kGridWidthPixels, GL_LINES);
+        impl_->drawLines(impl_->grid, pane, glm::dmat4(1.0), kGridWidthPixels);
     }
     // The ghosts: key A's and key B's edges and triad as lines. Lines, not faces: the keys
     // share the object's centre, so translucent faces would band the object's own faces.
     if (pane.drawGhosts) {
         for (const glm::dmat4* ghost : {&pane.ghostA, &pane.ghostB}) {
-            impl_->drawLines(impl_->ghostEdges, pane, *ghost, kEdgeWidthPixels, GL_LINES);
-            impl_->drawLines(impl_->ghostTriad, pane, *ghost, kGhostTriadWidthPixels, GL_LINES);
+            impl_->drawLines(impl_->ghostEdges, pane, *ghost, kEdgeWidthPixels);
+            impl_->drawLines(impl_->ghostTriad, pane, *ghost, kGhostTriadWidthPixels);
         }
     }
 

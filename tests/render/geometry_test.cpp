@@ -103,5 +103,54 @@ TEST(GroundGrid, LiesInItsPlaneAndFadesToZeroAtTheRim) {
     EXPECT_THROW(groundGrid(3.0f, 0.0f, 0.0f, {}), std::invalid_argument);
 }
 
+TEST(WideLineQuads, EachSegmentBecomesFourCornersThatKnowBothEnds) {
+    const std::vector<LineVertex> segments = {{{0, 0, 0}, {1, 0, 0, 1}}, {{1, 2, 3}, {0, 1, 0, 0.5f}}};
+    const auto corners = wideLineQuads(segments);
+    ASSERT_EQ(corners.size(), 4u);
+    const glm::vec2 expectedCorner[4] = {{-1, 1}, {-1, -1}, {1, 1}, {1, -1}};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const LineVertex& self = segments[i / 2];
+        const LineVertex& other = segments[1 - i / 2];
+        EXPECT_EQ(corners[i].position, self.position) << i;
+        EXPECT_EQ(corners[i].otherEnd, other.position) << i;
+        EXPECT_EQ(corners[i].color, self.color) << i;
+        EXPECT_EQ(corners[i].otherColor, other.color) << i;
+        EXPECT_EQ(corners[i].corner, expectedCorner[i]) << i;
+    }
+    EXPECT_THROW(wideLineQuads({segments[0]}), std::invalid_argument);
+}
+
+TEST(PolylineSegments, JoinConsecutivePointsAndNeedTwoPoints) {
+    const auto segments = polylineSegments({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {1, 1, 0, 1});
+    ASSERT_EQ(segments.size(), 4u);
+    EXPECT_EQ(segments[1].position, segments[2].position);  // the shared joint
+    EXPECT_EQ(segments[3].position, glm::vec3(1, 1, 0));
+    EXPECT_TRUE(polylineSegments({{0, 0, 0}}, {1, 1, 1, 1}).empty());
+}
+
+TEST(WithoutTransparentSegments, DropsOnlySegmentsTransparentAtBothEnds) {
+    const auto grid = groundGrid(3.0f, 0.5f, 0.0f, {1, 1, 1, 0.5f});
+    const auto kept = withoutTransparentSegments(grid);
+    EXPECT_LT(kept.size(), grid.size());  // the rim fades to 0
+    std::size_t transparentPairs = 0;
+    for (std::size_t i = 0; i < grid.size(); i += 2) {
+        if (grid[i].color.a == 0.0f && grid[i + 1].color.a == 0.0f) ++transparentPairs;
+    }
+    EXPECT_EQ(kept.size(), grid.size() - 2 * transparentPairs);
+    for (std::size_t i = 0; i < kept.size(); i += 2) {
+        EXPECT_GT(kept[i].color.a + kept[i + 1].color.a, 0.0f);
+    }
+}
+
+TEST(WideLineIndices, TwoTrianglesPerQuadCoverItsFourCornersOnce) {
+    const auto indices = wideLineIndices(2);
+    ASSERT_EQ(indices.size(), 12u);
+    const std::vector<std::uint32_t> second(indices.begin() + 6, indices.end());
+    EXPECT_EQ(second, (std::vector<std::uint32_t>{4, 5, 6, 6, 5, 7}));
+    // The two triangles share the diagonal (corner 1, corner 2) and no other edge.
+    EXPECT_EQ(indices[1], indices[4]);
+    EXPECT_EQ(indices[2], indices[3]);
+}
+
 }  // namespace
 }  // namespace rotlab::render
