@@ -23,7 +23,10 @@ option(ROTLAB_BUILD_GUI "Build the render/ui layers and the window/capture hosts
 add_library(rotlab_warnings INTERFACE)
 target_compile_options(rotlab_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-  $<$<BOOL:${ROTLAB_WERROR}>:-Werror>)
+  $<$<BOOL:${ROTLAB_WERROR}>:-Werror>
+  # GCC 12 at -O3 (Release) reports false -Wrestrict overlaps inside std::string's
+  # operator+ (GCC bug 105329): keep the warning visible, but not fatal, on that compiler.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=restrict>)
 
 if(ROTLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
