@@ -268,17 +268,10 @@ public:
             if (event.kind == ui::MouseEvent::Kind::Press) {
                 buttonsDown_[button] = true;
                 pressedThisFrame[button] = true;
-                if (io.WantCaptureMouse) continue;  // the widget under the pointer takes it
-                ++arcballButtonsDown_;
-                input.mouse.push_back(event);
             } else if (event.kind == ui::MouseEvent::Kind::Release) {
                 buttonsDown_[button] = false;
-                if (arcballButtonsDown_ == 0) continue;
-                --arcballButtonsDown_;
-                input.mouse.push_back(event);
-            } else if (arcballButtonsDown_ > 0) {
-                input.mouse.push_back(event);
             }
+            if (arcballRouter_.accept(event, io.WantCaptureMouse)) input.mouse.push_back(event);
         }
         io.DisplaySize = {static_cast<float>(size_.width), static_cast<float>(size_.height)};
         io.DeltaTime = static_cast<float>(kFrameSeconds);
@@ -301,7 +294,7 @@ private:
     Vec2 pointer_{0.0};
     bool hasPointer_ = false;
     std::array<bool, 3> buttonsDown_{};
-    int arcballButtonsDown_ = 0;
+    ui::ArcballMouseRouter arcballRouter_;  // the window's rule for what reaches the arcball
 };
 
 // The part of the frame `pane` names, in image pixels (top-left origin): the pane's 3D view

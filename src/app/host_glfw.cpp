@@ -144,26 +144,20 @@ void GlfwHost::onMouseButton(int button, int action) {
     event.button = button;
     event.position = {x, y};
     if (action == GLFW_PRESS) {
-        // A press on a Dear ImGui widget belongs to the widget, not to the arcball.
-        if (ImGui::GetIO().WantCaptureMouse) return;
         event.kind = ui::MouseEvent::Kind::Press;
-        ++arcballButtonsDown_;
     } else if (action == GLFW_RELEASE) {
-        if (arcballButtonsDown_ == 0) return;
         event.kind = ui::MouseEvent::Kind::Release;
-        --arcballButtonsDown_;
     } else {
         return;
     }
-    pendingMouse_.push_back(event);
+    if (arcballRouter_.accept(event, ImGui::GetIO().WantCaptureMouse)) pendingMouse_.push_back(event);
 }
 
 void GlfwHost::onCursorPos(double x, double y) {
-    if (arcballButtonsDown_ == 0) return;  // the arcball only cares about moves in a drag
     ui::MouseEvent event;
     event.kind = ui::MouseEvent::Kind::Move;
     event.position = {x, y};
-    pendingMouse_.push_back(event);
+    if (arcballRouter_.accept(event, ImGui::GetIO().WantCaptureMouse)) pendingMouse_.push_back(event);
 }
 
 void GlfwHost::onScroll(double yOffset) {

@@ -68,7 +68,7 @@ private:
     GLFWwindow* window_ = nullptr;
     std::vector<ui::MouseEvent> pendingMouse_;
     double pendingScroll_ = 0.0;
-    int arcballButtonsDown_ = 0;  // presses passed to the arcball and not yet released
+    ui::ArcballMouseRouter arcballRouter_;
     double lastTime_ = 0.0;
     bool imguiGlfwInitialized_ = false;
     std::string iniPath_;  // outlives ImGui::DestroyContext in ~GlfwHost

@@ -20,6 +20,18 @@ struct MouseEvent {
     Vec2 position{0.0};
 };
 
+// Which mouse events reach the arcball — the one rule both hosts follow: a press only when no
+// Dear ImGui widget wants the mouse; after it, moves and releases until every press it let
+// through is released. Moves outside a drag never reach it.
+class ArcballMouseRouter {
+public:
+    // True when `event` belongs to the arcball; counts the presses it lets through.
+    bool accept(const MouseEvent& event, bool widgetWantsMouse);
+
+private:
+    int buttonsDown_ = 0;  // presses passed to the arcball and not yet released
+};
+
 struct FrameInput {
     double dtSeconds = 1.0 / 60.0;
     Vec2 windowSize{1600.0, 900.0};  // logical pixels: the mouse's coordinates

@@ -113,4 +113,19 @@ void applyInput(AppState& state, const FrameInput& input) {
     if (input.scrollY != 0.0) zoomEye(state, input.scrollY);
 }
 
+bool ArcballMouseRouter::accept(const MouseEvent& event, bool widgetWantsMouse) {
+    switch (event.kind) {
+        case MouseEvent::Kind::Press:
+            if (widgetWantsMouse) return false;  // the widget under the pointer takes it
+            ++buttonsDown_;
+            return true;
+        case MouseEvent::Kind::Release:
+            if (buttonsDown_ == 0) return false;
+            --buttonsDown_;
+            return true;
+        case MouseEvent::Kind::Move: break;
+    }
+    return buttonsDown_ > 0;
+}
+
 }  // namespace rotlab::ui

@@ -333,3 +333,31 @@ TEST(Zoom, ScrollUpMovesTheEyeTowardTheOriginAndIsClamped) {
 
 }  // namespace
 }  // namespace rotlab::ui
+
+namespace rotlab::ui {
+namespace {
+
+MouseEvent routed(MouseEvent::Kind kind) {
+    MouseEvent e;
+    e.kind = kind;
+    return e;
+}
+
+TEST(ArcballMouseRouter, PressOnAWidgetAndItsReleaseNeverReachTheArcball) {
+    ArcballMouseRouter router;
+    EXPECT_FALSE(router.accept(routed(MouseEvent::Kind::Press), /*widgetWantsMouse=*/true));
+    EXPECT_FALSE(router.accept(routed(MouseEvent::Kind::Move), false));
+    EXPECT_FALSE(router.accept(routed(MouseEvent::Kind::Release), false));
+}
+
+TEST(ArcballMouseRouter, ADragKeepsItsMovesAndReleaseEvenOverAWidget) {
+    ArcballMouseRouter router;
+    EXPECT_FALSE(router.accept(routed(MouseEvent::Kind::Move), false));  // no drag yet
+    EXPECT_TRUE(router.accept(routed(MouseEvent::Kind::Press), false));
+    EXPECT_TRUE(router.accept(routed(MouseEvent::Kind::Move), true));
+    EXPECT_TRUE(router.accept(routed(MouseEvent::Kind::Release), true));
+    EXPECT_FALSE(router.accept(routed(MouseEvent::Kind::Move), false));  // drag over
+}
+
+}  // namespace
+}  // namespace rotlab::ui
