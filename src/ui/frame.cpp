@@ -63,9 +63,12 @@ struct Frame::Impl {
         fonts.title = addFont(kBoldPath, std::round(size * kTitleScale));
         if (!io.Fonts->Build()) throw std::runtime_error("Dear ImGui: cannot build the font atlas");
         io.FontDefault = fonts.text;
-        ImGui_ImplOpenGL3_DestroyFontsTexture();
-        if (!ImGui_ImplOpenGL3_CreateFontsTexture()) {
-            throw std::runtime_error("Dear ImGui: cannot upload the font texture");
+        // Recreate the backend's device objects, font texture included. Only recreating the
+        // font texture would leave the first frame's NewFrame to create the device objects
+        // itself, uploading the atlas a second time and losing the texture made here.
+        ImGui_ImplOpenGL3_DestroyDeviceObjects();
+        if (!ImGui_ImplOpenGL3_CreateDeviceObjects()) {
+            throw std::runtime_error("Dear ImGui: cannot create the OpenGL3 backend's objects");
         }
         ImGuiStyle style;
         ImGui::StyleColorsDark(&style);
