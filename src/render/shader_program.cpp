@@ -18,20 +18,21 @@ GLenum stageOf(std::string_view fileName) {
     throw std::runtime_error("shader " + std::string(fileName) + ": unknown stage");
 }
 
-std::string shaderLog(GLuint shader) {
+// The info log of a shader (glGetShaderiv, glGetShaderInfoLog) or a program
+// (glGetProgramiv, glGetProgramInfoLog): the two APIs have the same shape.
+std::string infoLog(GLuint object, PFNGLGETSHADERIVPROC getLength,
+                    PFNGLGETSHADERINFOLOGPROC getLog) {
     GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    getLength(object, GL_INFO_LOG_LENGTH, &length);
     std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetShaderInfoLog(shader, length, nullptr, log.data());
+    getLog(object, length, nullptr, log.data());
     return log.c_str();
 }
 
+std::string shaderLog(GLuint shader) { return infoLog(shader, glGetShaderiv, glGetShaderInfoLog); }
+
 std::string programLog(GLuint program) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetProgramInfoLog(program, length, nullptr, log.data());
-    return log.c_str();
+    return infoLog(program, glGetProgramiv, glGetProgramInfoLog);
 }
 
 GLuint compile(std::string_view fileName) {
