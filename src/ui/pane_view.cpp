@@ -31,20 +31,16 @@ PaneCamera paneCamera(const Rbt& eye, const Viewport& vp) {
 
 ArcballSetup arcballSetup(const AppState& state) {
     ArcballSetup setup;
-    if (state.target == DragTarget::Eye) {
-        setup.centerWorld = Vec3{0.0};
-        setup.radius = kWorldSphereRadius;
-        setup.mode = ArcballMode::Eye;
-        setup.auxiliaryFrame = Rbt::fromRotation(state.eye.r);
-        return setup;
-    }
-    const Rbt& key = targetRbt(state, state.target);
-    setup.mode = ArcballMode::Object;
-    if (state.frame == ArcballFrame::ObjectEye) {
+    const bool movingEye = state.target == DragTarget::Eye;
+    setup.mode = movingEye ? ArcballMode::Eye : ArcballMode::Object;
+    if (!movingEye && state.frame == ArcballFrame::ObjectEye) {
+        // Sphere on the object, A = T(O) R(E).
+        const Rbt& key = targetRbt(state, state.target);
         setup.centerWorld = key.t;
         setup.radius = kObjectSphereRadius;
         setup.auxiliaryFrame = makeMixedFrame(key, state.eye);
     } else {
+        // World-eye, and the eye itself: sphere at the world origin, A = R(E).
         setup.centerWorld = Vec3{0.0};
         setup.radius = kWorldSphereRadius;
         setup.auxiliaryFrame = Rbt::fromRotation(state.eye.r);
