@@ -1,4 +1,5 @@
 #include "app/host_glfw.h"
+#include "app/heap_tuning.h"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -26,6 +27,7 @@ void keyCallback(GLFWwindow* w, int key, int scancode, int action, int mods) {
 }  // namespace
 
 GlfwHost::GlfwHost(int width, int height, const char* title, WindowVisibility visibility) {
+    retainFreedHeapMemory();
     if (glfwInit() != GLFW_TRUE) {
         const char* reason = nullptr;
         glfwGetError(&reason);

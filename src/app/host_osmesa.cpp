@@ -1,5 +1,6 @@
 // OsMesaHost: dlopen libOSMesa, create a core context, bind it to a buffer in memory.
 #include "app/host_osmesa.h"
+#include "app/heap_tuning.h"
 
 #include "render/gl.h"
 // After glad: osmesa.h includes <GL/gl.h>, which glad's header has already stood in for.
@@ -45,6 +46,7 @@ std::string OsMesaHost::libraryName() {
 
 OsMesaHost::OsMesaHost(int width, int height) : library_(std::make_unique<Library>()) {
     if (width <= 0 || height <= 0) throw std::invalid_argument("OSMesa buffer size must be positive");
+    retainFreedHeapMemory();
     const std::string name = libraryName();
     // RTLD_LAZY: libOSMesa pulls in libLLVM; resolving all their functions up front (RTLD_NOW)
     // costs a noticeable share of a capture's start-up.

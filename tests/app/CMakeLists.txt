@@ -13,3 +13,11 @@ target_link_libraries(rotlab_calc_cli_tests
 target_compile_definitions(rotlab_calc_cli_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_calc_cli_tests rotlab)
 gtest_discover_tests(rotlab_calc_cli_tests DISCOVERY_TIMEOUT 60)
+
+# The heap tuning the GL hosts apply. glibc's malloc only: ASan's allocator replaces it (and
+# ignores mallopt), so the sanitizer build has nothing here to test.
+if(TARGET rotlab_hosts AND NOT ROTLAB_SANITIZE)
+  add_executable(rotlab_heap_tuning_tests heap_tuning_test.cpp)
+  target_link_libraries(rotlab_heap_tuning_tests PRIVATE rotlab_hosts GTest::gtest_main rotlab_warnings)
+  gtest_discover_tests(rotlab_heap_tuning_tests DISCOVERY_TIMEOUT 60)
+endif()
