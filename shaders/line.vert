@@ -15,23 +15,27 @@ uniform vec2 uViewportSize;         // pixels
 uniform float uWidthPixels;
 
 out vec4 vColor;
+out vec3 vPosition;  // this corner's end, object coordinates (line.frag's fade)
 
 void main() {
     vec4 p = uModelViewProjection * vec4(aPosition, 1.0);
     vec4 q = uModelViewProjection * vec4(aOtherEnd, 1.0);
     vec4 color = aColor;
+    vec3 position = aPosition;
     // Clip against the near plane z = −w first: past it the division by w flips the segment.
     float dp = p.z + p.w;
     float dq = q.z + q.w;
     if (dp < 0.0 && dq < 0.0) {
         gl_Position = vec4(0.0, 0.0, 2.0, 1.0);  // the whole quad beyond the far plane: culled
         vColor = color;
+        vPosition = aPosition;
         return;
     }
     if (dp < 0.0) {
         float t = dp / (dp - dq);
         p = mix(p, q, t);
         color = mix(aColor, aOtherColor, t);
+        position = mix(aPosition, aOtherEnd, t);
     } else if (dq < 0.0) {
         float t = dq / (dq - dp);
         q = mix(q, p, t);
@@ -46,5 +50,6 @@ void main() {
     // Half a width along and across, back from pixels to NDC, then to clip (× w).
     vec2 offsetNdc = (aCorner.x * along + aCorner.y * across) * (0.5 * uWidthPixels) / halfViewport;
     vColor = color;
+    vPosition = position;
     gl_Position = vec4(p.xy + offsetNdc * p.w, p.zw);
 }

@@ -118,28 +118,22 @@ std::vector<LineVertex> triadLines(float length, float opacity) {
     return vertices;
 }
 
-std::vector<LineVertex> groundGrid(float halfExtent, float step, float height,
+std::vector<LineVertex> groundGrid(float radius, float step, float height,
                                    const glm::vec4& color) {
-    if (!(step > 0.0f) || !(halfExtent > 0.0f)) {
-        throw std::invalid_argument("groundGrid: halfExtent and step must be positive");
+    if (!(step > 0.0f) || !(radius > 0.0f)) {
+        throw std::invalid_argument("groundGrid: radius and step must be positive");
     }
     std::vector<LineVertex> vertices;
-    const int cells = static_cast<int>(std::lround(halfExtent / step));
-    auto faded = [&](const glm::vec3& p) {
-        // alpha · (1 − r/R)², r the distance from the grid's centre in its plane
-        const float r = std::min(glm::length(glm::vec2(p.x, p.z)) / halfExtent, 1.0f);
-        return LineVertex{p, {color.r, color.g, color.b, color.a * (1.0f - r) * (1.0f - r)}};
-    };
+    const int cells = static_cast<int>(std::lround(radius / step));
     for (int line = -cells; line <= cells; ++line) {
-        const float fixed = static_cast<float>(line) * step;
-        for (int segment = -cells; segment < cells; ++segment) {
-            const float from = static_cast<float>(segment) * step;
-            const float to = from + step;
-            vertices.push_back(faded({fixed, height, from}));
-            vertices.push_back(faded({fixed, height, to}));
-            vertices.push_back(faded({from, height, fixed}));
-            vertices.push_back(faded({to, height, fixed}));
-        }
+        const float c = static_cast<float>(line) * step;
+        // The chord of the disc at distance |c| from its centre: ±√(R² − c²).
+        const float half = std::sqrt(std::max(radius * radius - c * c, 0.0f));
+        if (!(half > 0.0f)) continue;  // |c| ≥ R: the rim's tangents are empty
+        vertices.push_back({{c, height, -half}, color});
+        vertices.push_back({{c, height, half}, color});
+        vertices.push_back({{-half, height, c}, color});
+        vertices.push_back({{half, height, c}, color});
     }
     return vertices;
 }
@@ -173,17 +167,6 @@ std::vector<LineVertex> polylineSegments(const std::vector<glm::vec3>& points,
         segments.push_back({points[i + 1], color});
     }
     return segments;
-}
-
-std::vector<LineVertex> withoutTransparentSegments(const std::vector<LineVertex>& segments) {
-    std::vector<LineVertex> kept;
-    kept.reserve(segments.size());
-    for (std::size_t i = 0; i + 1 < segments.size(); i += 2) {
-        if (segments[i].color.a == 0.0f && segments[i + 1].color.a == 0.0f) continue;
-        kept.push_back(segments[i]);
-        kept.push_back(segments[i + 1]);
-    }
-    return kept;
 }
 
 std::vector<std::uint32_t> wideLineIndices(std::size_t quads) {

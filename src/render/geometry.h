@@ -67,10 +67,10 @@ std::vector<LitVertex> triadTriangles(float length, float halfThickness);
 // The triad as three GL_LINES segments from the origin, `length` long, in triadColor with
 // alpha `opacity` (the ghosts' triads).
 std::vector<LineVertex> triadLines(float length, float opacity);
-// A square grid of lines in the plane y = height, from −halfExtent to halfExtent every
-// `step`, split into step-long segments whose alpha fades with distance from the centre;
-// GL_LINES.
-std::vector<LineVertex> groundGrid(float halfExtent, float step, float height,
+// The ground grid: in the plane y = height, the lines x = k·step and z = k·step across the
+// disc r = √(x² + z²) < radius, each one chord of it in `color`; GL_LINES. The line program
+// fades it to the rim per fragment, alpha · (1 − r/radius)² (uFadeRadius).
+std::vector<LineVertex> groundGrid(float radius, float step, float height,
                                    const glm::vec4& color);
 
 // Each GL_LINES pair (p0, p1) of `segments` as the 4 corners of its quad, in the order
@@ -81,9 +81,6 @@ std::vector<WideLineVertex> wideLineQuads(const std::vector<LineVertex>& segment
 // segments, none for n < 2.
 std::vector<LineVertex> polylineSegments(const std::vector<glm::vec3>& points,
                                          const glm::vec4& color);
-// The GL_LINES pairs of `segments` without those whose two ends both have alpha 0: blended,
-// they change no pixel (the grid's faded rim).
-std::vector<LineVertex> withoutTransparentSegments(const std::vector<LineVertex>& segments);
 // The GL_TRIANGLES indices of `quads` wide-line quads: (4k, 4k+1, 4k+2), (4k+2, 4k+1, 4k+3)
 // for quad k, the two triangles a strip of its 4 corners makes.
 std::vector<std::uint32_t> wideLineIndices(std::size_t quads);

@@ -28,7 +28,7 @@ constexpr float kEdgeWidthPixels = 1.5f;
 constexpr float kTrailWidthPixels = 3.0f;
 constexpr float kGridWidthPixels = 1.0f;
 constexpr float kMarkerHalfExtent = 0.05f;
-constexpr float kGridHalfExtent = 3.0f;
+constexpr float kGridRadius = 3.0f;
 constexpr float kGridStep = 0.5f;
 const glm::vec4 kObjectEdgeColor{0.04f, 0.04f, 0.05f, 1.0f};
 const glm::vec4 kGhostEdgeColor{0.92f, 0.92f, 0.95f, 0.45f};
@@ -52,8 +52,7 @@ struct SceneRenderer::Impl {
     GpuMesh ghostEdges{wideLineQuads(cubeEdges(kCubeHalfExtent, kGhostEdgeColor))};
     GpuMesh triad{triadTriangles(kTriadLength, kTriadHalfThickness)};
     GpuMesh ghostTriad{wideLineQuads(triadLines(kTriadLength, kGhostTriadOpacity))};
-    GpuMesh grid{wideLineQuads(withoutTransparentSegments(
-        groundGrid(kGridHalfExtent, kGridStep, kGroundHeight, kGridColor)))};
+    GpuMesh grid{wideLineQuads(groundGrid(kGridRadius, kGridStep, kGroundHeight, kGridColor))};
     GpuMesh trail{std::vector<WideLineVertex>{}};
     std::vector<glm::vec3> trailPoints;  // this frame's trail, reused from frame to frame
 
@@ -74,14 +73,16 @@ struct SceneRenderer::Impl {
         mesh.draw();
     }
 
-    // Draws the wide-line `mesh` with the line program, `widthPixels` wide.
+    // Draws the wide-line `mesh` with the line program, `widthPixels` wide, its alpha faded
+    // to 0 at r = fadeRadius in its model's xz plane (0: no fade).
     void drawLines(const GpuMesh& mesh, const PaneScene& pane, const glm::dmat4& model,
-                   float widthPixels) const {
+                   float widthPixels, float fadeRadius = 0.0f) const {
         line.use();
         line.set("uModelViewProjection", glm::mat4(pane.projection * pane.view * model));
         line.set("uViewportSize", glm::vec2(static_cast<float>(pane.viewport.width),
                                             static_cast<float>(pane.viewport.height)));
         line.set("uWidthPixels", widthPixels);
+        line.set("uFadeRadius", fadeRadius);
         mesh.draw();
     }
 };
@@ -94,9 +95,12 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
     glViewport(v.x, v.y, v.width, v.height);
     glEnable(GL_SCISSOR_TEST);
     glScissor(v.x, v.y, v.width, v.height);
-    glClearColor(pane.clearColor.r, pane.clearColor.g, pane.clearColor.b, pane.clearColor.a);
-    glDepthMask(GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (pane.clearViewport) {
+        glClearColor(pane.clearColor.r, pane.clearColor.g, pane.clearColor.b, pane.clearColor.a);
+        glDepthMask(GL_TRUE);
+        glStencilMask(0xFF);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    }
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -130,7 +134,7 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
     // Translucent, after everything opaque, without writing depth.
     glDepthMask(GL_FALSE);
     if (pane.drawGrid) {
-        impl_->drawLines(impl_->grid, pane, glm::dmat4(1.0), kGridWidthPixels);
+        impl_->drawLines(impl_->grid, pane, glm::dmat4(1.0), kGridWidthPixels, kGridRadius);
     }
     // The ghosts: key A's and key B's edges and triad as lines. Lines, not faces: the keys
     // share the object's centre, so translucent faces would band the object's own faces.

@@ -17,6 +17,9 @@ struct PixelRect {
     int x = 0, y = 0, width = 1, height = 1;
 };
 
+// The panes' background (and the sandbox window's, under its panels): a dark slate.
+inline constexpr glm::vec4 kSceneBackground{0.11f, 0.12f, 0.14f, 1.0f};
+
 // Everything one pane shows, in world coordinates.
 struct PaneScene {
     PixelRect viewport;             // where in the framebuffer (also the scissor)
@@ -27,7 +30,11 @@ struct PaneScene {
     std::vector<Vec3> trail;        // a polyline (the tip of one axis for α ∈ [0, 1])
     Vec3 trailCurrent{0.0};         // the current point on it, marked
     glm::vec4 trailColor{1.0f, 0.85f, 0.2f, 1.0f};
-    glm::vec4 clearColor{0.11f, 0.12f, 0.14f, 1.0f};
+    glm::vec4 clearColor = kSceneBackground;
+    // Clear the viewport (colour and depth) first. The sandbox's frame clears the whole window
+    // once instead and sets false: llvmpipe fills a full clear at memset speed, but Mesa
+    // draws a scissored clear as a quad, shaded and depth-tested.
+    bool clearViewport = true;
     bool drawGrid = true;
     bool drawGhosts = true;
 };

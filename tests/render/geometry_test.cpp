@@ -86,21 +86,26 @@ TEST(TriadLines, RunFromTheOriginAlongEachAxisInItsColour) {
     }
 }
 
-TEST(GroundGrid, LiesInItsPlaneAndFadesToZeroAtTheRim) {
-    const auto vertices = groundGrid(3.0f, 0.5f, -1.25f, {1, 1, 1, 0.5f});
-    ASSERT_FALSE(vertices.empty());
-    float centreAlpha = 0.0f;
-    for (const LineVertex& v : vertices) {
-        EXPECT_FLOAT_EQ(v.position.y, -1.25f);
-        EXPECT_LE(std::abs(v.position.x), 3.0f);
-        EXPECT_LE(std::abs(v.position.z), 3.0f);
-        if (v.position.x == 0.0f && v.position.z == 0.0f) centreAlpha = v.color.a;
-        if (std::abs(v.position.x) == 3.0f && std::abs(v.position.z) == 3.0f) {
-            EXPECT_FLOAT_EQ(v.color.a, 0.0f);
-        }
+TEST(GroundGrid, IsOneChordOfTheDiscPerGridLineInItsPlane) {
+    const float radius = 3.0f, step = 0.5f;
+    const auto vertices = groundGrid(radius, step, -1.25f, {1, 1, 1, 0.5f});
+    // x = k·step and z = k·step for |k| < 6: 11 lines each way, the tangents at |k| = 6 dropped.
+    ASSERT_EQ(vertices.size(), 2u * 2u * 11u);
+    for (std::size_t i = 0; i < vertices.size(); i += 2) {
+        const glm::vec3 a = vertices[i].position, b = vertices[i + 1].position;
+        EXPECT_FLOAT_EQ(a.y, -1.25f);
+        EXPECT_FLOAT_EQ(b.y, -1.25f);
+        // Both ends on the rim, the chord along one axis at a multiple of the step.
+        EXPECT_NEAR(glm::length(glm::vec2(a.x, a.z)), radius, 1e-5f) << i;
+        EXPECT_NEAR(glm::length(glm::vec2(b.x, b.z)), radius, 1e-5f) << i;
+        const bool alongZ = a.x == b.x;
+        const float fixed = alongZ ? a.x : a.z;
+        EXPECT_TRUE(alongZ || a.z == b.z) << i;
+        EXPECT_FLOAT_EQ(std::remainder(fixed, step), 0.0f) << i;
+        EXPECT_EQ(vertices[i].color, glm::vec4(1, 1, 1, 0.5f));
     }
-    EXPECT_FLOAT_EQ(centreAlpha, 0.5f);
     EXPECT_THROW(groundGrid(3.0f, 0.0f, 0.0f, {}), std::invalid_argument);
+    EXPECT_THROW(groundGrid(0.0f, 0.5f, 0.0f, {}), std::invalid_argument);
 }
 
 TEST(WideLineQuads, EachSegmentBecomesFourCornersThatKnowBothEnds) {
@@ -126,20 +131,6 @@ TEST(PolylineSegments, JoinConsecutivePointsAndNeedTwoPoints) {
     EXPECT_EQ(segments[1].position, segments[2].position);  // the shared joint
     EXPECT_EQ(segments[3].position, glm::vec3(1, 1, 0));
     EXPECT_TRUE(polylineSegments({{0, 0, 0}}, {1, 1, 1, 1}).empty());
-}
-
-TEST(WithoutTransparentSegments, DropsOnlySegmentsTransparentAtBothEnds) {
-    const auto grid = groundGrid(3.0f, 0.5f, 0.0f, {1, 1, 1, 0.5f});
-    const auto kept = withoutTransparentSegments(grid);
-    EXPECT_LT(kept.size(), grid.size());  // the rim fades to 0
-    std::size_t transparentPairs = 0;
-    for (std::size_t i = 0; i < grid.size(); i += 2) {
-        if (grid[i].color.a == 0.0f && grid[i + 1].color.a == 0.0f) ++transparentPairs;
-    }
-    EXPECT_EQ(kept.size(), grid.size() - 2 * transparentPairs);
-    for (std::size_t i = 0; i < kept.size(); i += 2) {
-        EXPECT_GT(kept[i].color.a + kept[i + 1].color.a, 0.0f);
-    }
 }
 
 TEST(WideLineIndices, TwoTrianglesPerQuadCoverItsFourCornersOnce) {

@@ -8,15 +8,19 @@
 #include "render/gl.h"
 #include "render/png.h"
 #include "render/readback.h"
+#include "render/geometry.h"
 #include "render/scene.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <memory>
+#include <numbers>
 
 namespace rotlab::render {
 namespace {
@@ -168,6 +172,32 @@ TEST_F(Scene, TrailMarkerDrawsInTrailColourAtItsPoint) {
     // The trail passes through the centre row at a quarter of the width as well.
     const Rgba onTrail = image.pixel(kWidth / 2 - 40, kHeight / 2);
     EXPECT_EQ(onTrail, (Rgba{255, 0, 255, 255}));
+}
+
+TEST_F(Scene, GroundGridFadesFromItsCentreToItsRim) {
+    // The eye straight above the grid's centre, looking down (−y), screen up = −z.
+    PaneScene pane = paneAt(kWhole, glm::translate(Mat4(1.0), Vec3(0.0, 50.0, 0.0)));  // object behind the eye
+    pane.view = inverse(Rbt{{0.0, 5.0, 0.0}, fromAxisAngle({1.0, 0.0, 0.0}, -std::numbers::pi / 2.0)}).matrix();
+    const RgbaImage image = draw(pane);
+    // The brightest green above the background within 2 px of where a point of the grid line
+    // x = 0.5 projects: its contrast, which the fade (1 − r/3)² scales.
+    auto contrastAt = [&](double z) {
+        const glm::dvec4 clip = pane.projection * pane.view * glm::dvec4(0.5, kGroundHeight, z, 1.0);
+        const int px = static_cast<int>(std::lround((clip.x / clip.w + 1.0) * 0.5 * kWidth - 0.5));
+        const int py = static_cast<int>(std::lround((clip.y / clip.w + 1.0) * 0.5 * kHeight - 0.5));
+        int best = 0;
+        for (int y = py - 2; y <= py + 2; ++y) {
+            for (int x = px - 2; x <= px + 2; ++x) {
+                best = std::max(best, int(image.pixel(x, y).g) - int(std::lround(pane.clearColor.g * 255.0f)));
+            }
+        }
+        return best;
+    };
+    const int nearCentre = contrastAt(0.25);  // r ≈ 0.56: (1 − r/3)² ≈ 0.66
+    const int nearRim = contrastAt(-2.0);     // r ≈ 2.06: (1 − r/3)² ≈ 0.10
+    EXPECT_GT(nearCentre, 30);
+    EXPECT_GT(nearRim, 0);  // still drawn, faintly
+    EXPECT_GT(nearCentre, 3 * nearRim);
 }
 
 }  // namespace
