@@ -13,6 +13,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 
@@ -36,8 +37,11 @@ constexpr ImWchar kGlyphRanges[] = {
 ImFont* addFont(const char* path, float size) {
     ImGuiIO& io = ImGui::GetIO();
     if (std::filesystem::exists(path)) {
+        // One texel per pixel, glyphs on whole pixels: the atlas is then drawn texel for
+        // pixel, so nearest sampling (rebuildFonts) shows exactly what bilinear would.
         ImFontConfig config;
-        config.OversampleH = 2;
+        config.OversampleH = 1;
+        config.PixelSnapH = true;
         return io.Fonts->AddFontFromFileTTF(path, size, &config, kGlyphRanges);
     }
     // fonts-dejavu-core missing: Dear ImGui's built-in font, scaled (ASCII only).
@@ -58,6 +62,9 @@ struct Frame::Impl {
     void rebuildFonts(float size) {
         ImGuiIO& io = ImGui::GetIO();
         io.Fonts->Clear();
+        // No baked anti-aliased line textures: they need bilinear sampling, the atlas is
+        // sampled nearest (below); lines get their anti-aliasing from geometry instead.
+        io.Fonts->Flags |= ImFontAtlasFlags_NoBakedLines;
         fonts.text = addFont(kSansPath, size);
         fonts.mono = addFont(kMonoPath, size);
         fonts.title = addFont(kBoldPath, std::round(size * kTitleScale));
@@ -70,10 +77,17 @@ struct Frame::Impl {
         if (!ImGui_ImplOpenGL3_CreateDeviceObjects()) {
             throw std::runtime_error("Dear ImGui: cannot create the OpenGL3 backend's objects");
         }
+        // Nearest sampling: llvmpipe fetches one texel per fragment instead of four, and every
+        // Dear ImGui fragment samples the atlas (its solid shapes sample its white texel).
+        glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<std::intptr_t>(io.Fonts->TexID)));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glBindTexture(GL_TEXTURE_2D, 0);
         ImGuiStyle style;
         ImGui::StyleColorsDark(&style);
         style.WindowRounding = 0.0f;
         style.WindowBorderSize = 1.0f;
+        style.AntiAliasedLinesUseTex = false;  // see ImFontAtlasFlags_NoBakedLines above
         style.ScaleAllSizes(size / kStyleBaseFont);
         ImGui::GetStyle() = style;
         builtFontSize = size;
@@ -86,6 +100,7 @@ struct Frame::Impl {
         render::PaneScene s;
         s.viewport = toFramebufferRect(vp, input.windowSize, input.framebufferWidth,
                                        input.framebufferHeight);
+        s.clearViewport = false;  // run() has cleared the whole window
         s.view = camera.view;
         s.projection = camera.projection;
         s.object = paneObjectMatrix(state, pane, state.alpha);
@@ -139,8 +154,15 @@ void Frame::run(AppState& state, const FrameInput& input) {
 
     glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);
     glDisable(GL_SCISSOR_TEST);
-    glClearColor(kPanelBackground[0], kPanelBackground[1], kPanelBackground[2], 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);  // each pane clears its own depth
+    // One clear for the whole window, panes and panels alike (the panels draw no background;
+    // drawOverlay's separator lines part them): cheaper under llvmpipe than one per pane.
+    // Stencil too, though nothing uses it: with depth alone llvmpipe must keep the stencil
+    // bits of each packed depth-stencil texel, a read-modify-write 2–3× slower than a fill.
+    const glm::vec4& background = render::kSceneBackground;
+    glClearColor(background.r, background.g, background.b, background.a);
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     for (const PaneKind pane : kAllPanes) {
         impl_->scene.drawPane(impl_->paneScene(state, pane, layout, input));
     }

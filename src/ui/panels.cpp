@@ -20,11 +20,13 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr ImU32 kRed = IM_COL32(255, 90, 80, 255);
 constexpr ImU32 kGreen = IM_COL32(120, 220, 120, 255);
+constexpr ImU32 kSeparator = IM_COL32(87, 92, 107, 255);
 const ImVec4 kRedText{1.0f, 0.38f, 0.33f, 1.0f};
 const ImVec4 kGreenText{0.5f, 0.88f, 0.5f, 1.0f};
 const ImVec4 kDimText{0.7f, 0.72f, 0.76f, 1.0f};
-// The fixed panels draw no background: the frame clears the window to kPanelBackground
-// first (a clear is a fill llvmpipe does at memset speed; a blended window quad is not).
+// The fixed panels draw no background (and so, in Dear ImGui, no border): the frame clears the
+// whole window to render::kSceneBackground first (a clear is a fill llvmpipe does at memset
+// speed; a blended window quad is not), and drawSeparators draws the lines between them.
 constexpr ImGuiWindowFlags kFixedPanel =
     ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
@@ -81,8 +83,11 @@ void speedPlot(const AppState& state, PaneKind pane) {
     const float height = std::max(avail.y, 2.6f * ImGui::GetFontSize());
     const float width = std::max(avail.x, 4.0f);
     ImGui::PushStyleColor(ImGuiCol_PlotLines, ImVec4(1.0f, 0.85f, 0.2f, 1.0f));
+    // The peak a label's height below the top, so the curve never runs through the label.
+    const float labelRoom = 1.4f * ImGui::GetFontSize();
+    const double scaleMax = peak * height / std::max(height - labelRoom, 0.3f * height);
     ImGui::PlotLines("##speed", values.data(), static_cast<int>(values.size()), 0, overlay, 0.0f,
-                     toFloat(std::max(peak * 1.15, 1e-3)), {width, height});
+                     toFloat(std::max(scaleMax, 1e-3)), {width, height});
     ImGui::PopStyleColor();
     const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
     const float x = lo.x + toFloat(state.alpha) * (hi.x - lo.x);
@@ -354,10 +359,37 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
     ImGui::End();
 }
 
+namespace {
+
+// One-pixel lines along the edges the panes, numbers panels, toolbar and inspector share.
+void drawSeparators(ImDrawList* draw, const Layout& layout) {
+    // Pixel row y (or column x) from a to b: AddLine itself moves to the pixels' centres.
+    auto horizontal = [&](double y, double a, double b) {
+        draw->AddLine({toFloat(a), toFloat(y)}, {toFloat(b), toFloat(y)}, kSeparator);
+    };
+    auto vertical = [&](double x, double a, double b) {
+        draw->AddLine({toFloat(x), toFloat(a)}, {toFloat(x), toFloat(b)}, kSeparator);
+    };
+    const Viewport& first = layout.panes.front();
+    const Viewport& last = layout.panes.back();
+    const double right = last.x + last.width;
+    const double bottom = layout.numbers.front().y + layout.numbers.front().height;
+    const bool inspector = layout.inspector.width > 0.0;
+    horizontal(first.y - 1.0, 0.0, inspector ? layout.inspector.x + layout.inspector.width : right);
+    horizontal(layout.numbers.front().y - 1.0, first.x, right);
+    for (std::size_t i = 1; i < layout.panes.size(); ++i) {
+        vertical(layout.panes[i].x - 1.0, first.y, bottom);
+    }
+    if (inspector) vertical(layout.inspector.x - 1.0, first.y, bottom);
+}
+
+}  // namespace
+
 void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts) {
     // Dear ImGui's background draw list: over the 3D panes (drawn before Dear ImGui), under
     // every window — so the floating Help window covers the overlay instead of the reverse.
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    drawSeparators(draw, layout);
     const float font = ImGui::GetFontSize();
     const MatrixLerp matrix = lerpMatrix(state.keyA.r, state.keyB.r, state.alpha);
     for (const PaneKind pane : kAllPanes) {

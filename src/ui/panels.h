@@ -44,9 +44,6 @@ inline constexpr std::array<Shortcut, 14> kShortcuts = {{
     {"Ctrl+Q", "quit (window)"},
 }};
 
-// The fixed panels' background, cleared by the frame under them (Dear ImGui's dark WindowBg).
-inline constexpr float kPanelBackground[3] = {0.06f, 0.06f, 0.06f};
-
 inline constexpr float kMinFontSize = 10.0f;
 inline constexpr float kMaxFontSize = 48.0f;
 

@@ -156,10 +156,16 @@ def test_screenshot(rotlab, probe_binary, workdir):
         covered = sum(1 for dx in range(-20, 21, 5) for dy in range(-20, 21, 5)
                       if not near(pixel(int(cx) + dx, int(cy) + dy), clear, 12))
         check(covered >= 60, "pane %d draws its object at the circle's centre (%d/81 samples)" % (i, covered))
-    # Under each pane its numbers panel, not the scene: Dear ImGui's window background.
+    # Under each pane its numbers panel, parted from the scene by the panel's border: a line
+    # across the panel's top edge, on the window's one background (no per-pane clear).
     for i, (nx, ny, nw, nh) in enumerate(layout["numbers"]):
+        columns = range(int(nx) + 8, int(nx + nw) - 8, 16)
+        on_border = sum(1 for x in columns if any(not near(pixel(x, int(ny) + dy), clear, 30)
+                                                  for dy in (-1, 0, 1)))
+        check(on_border == len(columns), "pane %d's numbers panel has its border along its top "
+              "(%d/%d columns)" % (i, on_border, len(columns)))
         inside = pixel(int(nx + nw - 6), int(ny + 6))
-        check(not near(inside, clear, 3), "pane %d has its numbers panel under it %r" % (i, inside))
+        check(near(inside, clear, 3), "pane %d's numbers panel shows the window's background %r" % (i, inside))
     # The panes differ where the methods differ (α = ½ of a 143° pair): matrix vs quaternion.
     differing = 0
     for dx in range(-60, 61, 6):
