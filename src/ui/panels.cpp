@@ -361,6 +361,15 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
 
 namespace {
 
+// The fewest segments n whose chords stay within a quarter pixel of a circle of radius r:
+// the sagitta r (1 − cos(π/n)) ≤ ¼ px, so n = ⌈π / acos(1 − 1/(4r))⌉, within [24, 128].
+int circleSegments(double radiusPixels) {
+    constexpr double kMaxSagittaPixels = 0.25;
+    if (!(radiusPixels > kMaxSagittaPixels)) return 24;
+    const double n = std::ceil(std::numbers::pi / std::acos(1.0 - kMaxSagittaPixels / radiusPixels));
+    return static_cast<int>(std::clamp(n, 24.0, 128.0));
+}
+
 // One-pixel lines along the edges the panes, numbers panels, toolbar and inspector share.
 void drawSeparators(ImDrawList* draw, const Layout& layout) {
     // Pixel row y (or column x) from a to b: AddLine itself moves to the pixels' centres.
@@ -414,7 +423,8 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
                          : arcballCircle(state, vp);
         if (circle) {
             draw->AddCircle(toImVec(circle->center), toFloat(circle->radius),
-                            IM_COL32(255, 255, 255, draggingHere ? 200 : 90), 96, 2.0f);
+                            IM_COL32(255, 255, 255, draggingHere ? 200 : 90),
+                            circleSegments(circle->radius), 2.0f);
         }
         if (draggingHere && circle) {
             const Vec3& v0 = state.drag->arcball.v0();
