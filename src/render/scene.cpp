@@ -87,6 +87,14 @@ struct SceneRenderer::Impl {
     }
 };
 
+void clearColorDepthStencil(const glm::vec4& color) {
+    glClearColor(color.r, color.g, color.b, color.a);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
 SceneRenderer::SceneRenderer() : impl_(std::make_unique<Impl>()) {}
 SceneRenderer::~SceneRenderer() = default;
 
@@ -95,12 +103,7 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
     glViewport(v.x, v.y, v.width, v.height);
     glEnable(GL_SCISSOR_TEST);
     glScissor(v.x, v.y, v.width, v.height);
-    if (pane.clearViewport) {
-        glClearColor(pane.clearColor.r, pane.clearColor.g, pane.clearColor.b, pane.clearColor.a);
-        glDepthMask(GL_TRUE);
-        glStencilMask(0xFF);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    }
+    if (pane.clearViewport) clearColorDepthStencil(pane.clearColor);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);

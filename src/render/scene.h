@@ -20,6 +20,12 @@ struct PixelRect {
 // The panes' background (and the sandbox window's, under its panels): a dark slate.
 inline constexpr glm::vec4 kSceneBackground{0.11f, 0.12f, 0.14f, 1.0f};
 
+// Clears colour to `color`, depth to 1 and stencil to 0 (inside the scissor when it is on).
+// Stencil always, though nothing uses it: a depth-only clear of a packed depth-stencil
+// buffer keeps each texel's stencil bits, a read-modify-write llvmpipe does 2–3× slower
+// than the fill it does for both.
+void clearColorDepthStencil(const glm::vec4& color);
+
 // Everything one pane shows, in world coordinates.
 struct PaneScene {
     PixelRect viewport;             // where in the framebuffer (also the scissor)
@@ -31,7 +37,7 @@ struct PaneScene {
     Vec3 trailCurrent{0.0};         // the current point on it, marked
     glm::vec4 trailColor{1.0f, 0.85f, 0.2f, 1.0f};
     glm::vec4 clearColor = kSceneBackground;
-    // Clear the viewport (colour and depth) first. The sandbox's frame clears the whole window
+    // Clear the viewport (clearColorDepthStencil) first. The sandbox's frame clears the whole window
     // once instead and sets false: llvmpipe fills a full clear at memset speed, but Mesa
     // draws a scissored clear as a quad, shaded and depth-tested.
     bool clearViewport = true;

@@ -156,13 +156,7 @@ void Frame::run(AppState& state, const FrameInput& input) {
     glDisable(GL_SCISSOR_TEST);
     // One clear for the whole window, panes and panels alike (the panels draw no background;
     // drawOverlay's separator lines part them): cheaper under llvmpipe than one per pane.
-    // Stencil too, though nothing uses it: with depth alone llvmpipe must keep the stencil
-    // bits of each packed depth-stencil texel, a read-modify-write 2–3× slower than a fill.
-    const glm::vec4& background = render::kSceneBackground;
-    glClearColor(background.r, background.g, background.b, background.a);
-    glDepthMask(GL_TRUE);
-    glStencilMask(0xFF);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    render::clearColorDepthStencil(render::kSceneBackground);
     for (const PaneKind pane : kAllPanes) {
         impl_->scene.drawPane(impl_->paneScene(state, pane, layout, input));
     }

@@ -379,17 +379,16 @@ void drawSeparators(ImDrawList* draw, const Layout& layout) {
     auto vertical = [&](double x, double a, double b) {
         draw->AddLine({toFloat(x), toFloat(a)}, {toFloat(x), toFloat(b)}, kSeparator);
     };
+    const Viewport& toolbar = layout.toolbar;
     const Viewport& first = layout.panes.front();
     const Viewport& last = layout.panes.back();
-    const double right = last.x + last.width;
     const double bottom = layout.numbers.front().y + layout.numbers.front().height;
-    const bool inspector = layout.inspector.width > 0.0;
-    horizontal(first.y - 1.0, 0.0, inspector ? layout.inspector.x + layout.inspector.width : right);
-    horizontal(layout.numbers.front().y - 1.0, first.x, right);
+    horizontal(toolbar.y + toolbar.height - 1.0, toolbar.x, toolbar.x + toolbar.width);
+    horizontal(layout.numbers.front().y - 1.0, first.x, last.x + last.width);
     for (std::size_t i = 1; i < layout.panes.size(); ++i) {
         vertical(layout.panes[i].x - 1.0, first.y, bottom);
     }
-    if (inspector) vertical(layout.inspector.x - 1.0, first.y, bottom);
+    if (layout.inspector.width > 0.0) vertical(layout.inspector.x - 1.0, first.y, bottom);
 }
 
 }  // namespace
