@@ -1,9 +1,13 @@
-// The Dear ImGui panels over AppState, one function each (ui/frame.cpp calls them in order):
-//   drawToolbar   α slider + typed entry, play/pause, speed, loop, ping-pong, target, frame
-//   drawNumbers   each pane's live numbers and its angular-speed plot
-//   drawInspector the drag readout, key A/B editors, copy/paste, reset
-//   drawOverlay   pane titles and the arcball (circle, v0, v1, the arc) over the panes
-//   drawHelp      every shortcut (kShortcuts)
+// The Dear ImGui panels over AppState, one function and one file each (ui/frame.cpp calls
+// them in order); what they share is in ui/panel_style.h:
+//   drawToolbar   toolbar.cpp       α slider + typed entry, play/pause, speed, loop,
+//                                   ping-pong, target, frame, font size
+//   drawInspector inspector.cpp     the drag readout, key A/B editors, copy/paste, reset
+//   drawNumbers   pane_numbers.cpp  each pane's live numbers and its angular-speed plot
+//   drawOverlay   overlay.cpp       separators, pane titles and the arcball (circle, v0, v1,
+//                                   the arc) over the panes
+//   drawHelp      help.cpp          every shortcut (kShortcuts); the shortcuts and the
+//                                   clipboard copy/paste of the state live there too
 #pragma once
 
 #include "ui/app_state.h"
@@ -57,6 +61,9 @@ void drawHelp(AppState& state, const UiFonts& fonts);
 // Keyboard shortcuts of kShortcuts (all but quitting, which the window host handles), read
 // from this frame's Dear ImGui input when no text field has the keyboard.
 void handleShortcuts(AppState& state, const StateCodec& codec);
+
+// Shows or hides the inspector column (key I, the toolbar's button).
+void toggleInspector(AppState& state);
 
 // Copy/paste through the ImGui clipboard; the outcome goes to state.statusMessage.
 void copyState(AppState& state, const StateCodec& codec);

@@ -1,0 +1,95 @@
+// The Help window (every shortcut of kShortcuts), the shortcuts themselves, and the state's
+// copy/paste through the clipboard that Ctrl+C / Ctrl+V and the inspector's buttons share.
+#include "ui/input.h"
+#include "ui/panel_style.h"
+#include "ui/panels.h"
+
+#include <algorithm>
+#include <string>
+
+namespace rotlab::ui {
+
+void toggleInspector(AppState& state) {
+    state.inspector = state.inspector == InspectorVisibility::Shown ? InspectorVisibility::Hidden
+                                                                    : InspectorVisibility::Shown;
+}
+
+void drawHelp(AppState& state, const UiFonts& fonts) {
+    if (!state.showHelp) return;
+    const float font = ImGui::GetFontSize();
+    ImGui::SetNextWindowPos({4.0f * font, 6.0f * font}, ImGuiCond_FirstUseEver);
+    // Always sized to its table, whatever the font size (imgui.ini keeps only its position).
+    if (ImGui::Begin("Help", &state.showHelp, ImGuiWindowFlags_AlwaysAutoResize)) {
+        if (fonts.title) ImGui::PushFont(fonts.title);
+        ImGui::TextUnformatted("Shortcuts");
+        if (fonts.title) ImGui::PopFont();
+        if (ImGui::BeginTable("##shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                                    ImGuiTableFlags_SizingFixedFit)) {
+            for (const Shortcut& s : kShortcuts) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(s.keys.data(), s.keys.data() + s.keys.size());
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(s.action.data(), s.action.data() + s.action.size());
+            }
+            ImGui::EndTable();
+        }
+    }
+    ImGui::End();
+}
+
+void copyState(AppState& state, const StateCodec& codec) {
+    if (!codec.serialize) return;
+    ImGui::SetClipboardText(codec.serialize(state).c_str());
+    state.statusMessage = "copied the state to the clipboard";
+}
+
+void pasteState(AppState& state, const StateCodec& codec) {
+    if (!codec.parse) return;
+    const char* text = ImGui::GetClipboardText();
+    if (text == nullptr || *text == '\0') {
+        state.statusMessage = "paste: the clipboard is empty";
+        return;
+    }
+    try {
+        AppState pasted = codec.parse(text, state);
+        pasted.drag.reset();
+        pasted.showHelp = state.showHelp;
+        pasted.statusMessage = "pasted a state from the clipboard";
+        state = std::move(pasted);
+    } catch (const std::exception& e) {
+        state.statusMessage = std::string("paste: ") + e.what();
+    }
+}
+
+void handleShortcuts(AppState& state, const StateCodec& codec) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;
+    if (io.KeyCtrl) {
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_C), false)) copyState(state, codec);
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_V), false)) pasteState(state, codec);
+        return;
+    }
+    for (const ImWchar c : io.InputQueueCharacters) {
+        switch (c) {
+            case ' ': togglePlayback(state); break;
+            case 'a': case 'A': state.target = DragTarget::KeyA; break;
+            case 'b': case 'B': state.target = DragTarget::KeyB; break;
+            case 'e': case 'E': state.target = DragTarget::Eye; break;
+            case 'f': case 'F':
+                state.frame = state.frame == ArcballFrame::ObjectEye ? ArcballFrame::WorldEye
+                                                                     : ArcballFrame::ObjectEye;
+                break;
+            case 'p': case 'P':
+                state.path = state.path == PowerPath::Long ? PowerPath::Short : PowerPath::Long;
+                break;
+            case '+': case '=': state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f); break;
+            case '-': case '_': state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f); break;
+            case 'h': case 'H': case '?': state.showHelp = !state.showHelp; break;
+            case 'i': case 'I': toggleInspector(state); break;
+            default: break;
+        }
+    }
+}
+
+}  // namespace rotlab::ui

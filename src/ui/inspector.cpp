@@ -1,0 +1,123 @@
+// The inspector column: the arcball drag readout, key A and key B editors, and the state's
+// copy/paste and reset.
+#include "ui/panel_style.h"
+#include "ui/panels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <string>
+
+namespace rotlab::ui {
+
+namespace {
+
+// Editors for one key: quaternion components, axis-angle (degrees), XYZ Euler (degrees).
+// Every edit is normalized; an edit that names no rotation (a zero quaternion or axis) is
+// ignored and the message says why.
+void keyEditor(const char* name, Rbt& key, AppState& state) {
+    ImGui::PushID(name);
+    // shown(·, 1e-12): no "-0.000" for an exact or rounding-level zero.
+    double q[4] = {shown(key.r.w, 1e-12), shown(key.r.x, 1e-12), shown(key.r.y, 1e-12),
+                   shown(key.r.z, 1e-12)};
+    if (ImGui::DragScalarN("w x y z", ImGuiDataType_Double, q, 4, 0.005f, nullptr, nullptr,
+                           "%.3f")) {
+        try {
+            key.r = normalize(Quat{q[0], q[1], q[2], q[3]});
+        } catch (const MathError& e) {
+            state.statusMessage = std::string(name) + ": " + e.what();
+        }
+    }
+    const AxisAngle aa = toAxisAngle(key.r);
+    double axis[3] = {aa.axis.x, aa.axis.y, aa.axis.z};
+    double angleDeg = aa.hasAxis ? aa.angle * kDegPerRad : 0.0;
+    bool axisAngleEdited =
+        ImGui::DragScalarN("axis", ImGuiDataType_Double, axis, 3, 0.005f, nullptr, nullptr, "%.3f");
+    axisAngleEdited |= ImGui::DragScalar("angle°", ImGuiDataType_Double, &angleDeg, 0.5f, nullptr,
+                                         nullptr, "%.1f");
+    if (axisAngleEdited) {
+        try {
+            key.r = fromAxisAngle({axis[0], axis[1], axis[2]}, angleDeg / kDegPerRad);
+        } catch (const MathError& e) {
+            state.statusMessage = std::string(name) + ": " + e.what();
+        }
+    }
+    const EulerAngles euler = toEuler(key.r, EulerOrder::XYZ);
+    double deg[3] = {shown(euler.angles.x * kDegPerRad, 1e-12),
+                     shown(euler.angles.y * kDegPerRad, 1e-12),
+                     shown(euler.angles.z * kDegPerRad, 1e-12)};
+    if (ImGui::DragScalarN("XYZ°", ImGuiDataType_Double, deg, 3, 0.5f, nullptr, nullptr, "%.1f")) {
+        key.r = normalize(fromEuler(Vec3{deg[0], deg[1], deg[2]} / kDegPerRad, EulerOrder::XYZ));
+    }
+    if (ImGui::Button("identity")) key.r = Quat::identity();
+    ImGui::PopID();
+}
+
+}  // namespace
+
+void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
+                   const StateCodec& codec) {
+    if (state.inspector == InspectorVisibility::Hidden) return;
+    if (beginPanel("##inspector", layout.inspector)) {
+        if (fonts.title) ImGui::PushFont(fonts.title);
+        ImGui::TextUnformatted("Inspector");
+        if (fonts.title) ImGui::PopFont();
+
+        if (ImGui::CollapsingHeader("Arcball drag", ImGuiTreeNodeFlags_DefaultOpen)) {
+            if (state.lastDrag) {
+                const LastDrag& d = *state.lastDrag;
+                if (fonts.mono) ImGui::PushFont(fonts.mono);
+                const double cosPhi = std::clamp(glm::dot(d.v0, d.v1), -1.0, 1.0);
+                const double phi = std::acos(cosPhi);
+                ImGui::TextColored(state.drag ? kGreenText : kDimText,
+                                   state.drag ? "dragging" : "last drag");
+                vecText("v0 ", d.v0);
+                vecText("v1 ", d.v1);
+                ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", phi * kDegPerRad, 2.0 * phi * kDegPerRad);
+                const Vec3 cross = glm::cross(d.v0, d.v1);
+                ImGui::TextUnformatted("[v0·v1, v0×v1] =");
+                quatText(" ", Quat{cosPhi, cross.x, cross.y, cross.z});
+                ImGui::TextUnformatted(d.quat == arcballRotation(d.v0, d.v1, ArcballMode::Eye)
+                                           ? "Q applied (eye: [v0·v1, v1×v0]) ="
+                                           : "Q applied =");
+                quatText(" ", d.quat);
+                if (fonts.mono) ImGui::PopFont();
+                ImGui::TextWrapped(
+                    "[0,v1][0,v0] = −[v0·v1, v0×v1]: its antipode, the same rotation. "
+                    "The eye uses the swapped order [v0·v1, v1×v0].");
+            } else {
+                ImGui::TextColored(kDimText, "left-drag in a pane");
+            }
+        }
+        if (ImGui::CollapsingHeader("Key A", ImGuiTreeNodeFlags_DefaultOpen)) {
+            keyEditor("A", state.keyA, state);
+        }
+        if (ImGui::CollapsingHeader("Key B", ImGuiTreeNodeFlags_DefaultOpen)) {
+            keyEditor("B", state.keyB, state);
+        }
+        if (ImGui::CollapsingHeader("State", ImGuiTreeNodeFlags_DefaultOpen)) {
+            const bool canCopy = static_cast<bool>(codec.serialize) && static_cast<bool>(codec.parse);
+            if (!canCopy) ImGui::BeginDisabled();
+            if (ImGui::Button("Copy JSON")) copyState(state, codec);
+            ImGui::SameLine();
+            if (ImGui::Button("Paste JSON")) pasteState(state, codec);
+            if (!canCopy) ImGui::EndDisabled();
+            ImGui::SameLine();
+            if (ImGui::Button("Reset")) {
+                const AppState defaults;
+                state.keyA = defaults.keyA;
+                state.keyB = defaults.keyB;
+                state.eye = defaults.eye;
+                state.alpha = defaults.alpha;
+                state.path = defaults.path;
+                state.drag.reset();
+                state.lastDrag.reset();
+                state.statusMessage = "reset keys, eye and α";
+            }
+            if (ImGui::Button("Reset eye")) state.eye = AppState{}.eye;
+            if (!state.statusMessage.empty()) ImGui::TextWrapped("%s", state.statusMessage.c_str());
+        }
+    }
+    ImGui::End();
+}
+}  // namespace rotlab::ui
