@@ -72,7 +72,8 @@ def normalized(q):
 def ref_pow(q, alpha, path):
     """The notes' power of q (as given, normalized), after the path's choice of antipode."""
     q = normalized(q)
-    if (path == "short" and q[0] < 0) or (path == "long" and q[0] > 0):
+    # At an exact flip (w = 0) long takes −q, short keeps q (rotlab's documented choice).
+    if (path == "short" and q[0] < 0) or (path == "long" and q[0] >= 0):
         q = tuple(-c for c in q)
     s = sqrt(q[1] ** 2 + q[2] ** 2 + q[3] ** 2)
     if s == 0:

@@ -114,9 +114,22 @@ Quat pow(const Quat& q, double alpha) {
     return {cosH, k * q.x, k * q.y, k * q.z};
 }
 
-Quat powShortWay(const Quat& q, double alpha) { return pow(q.w < 0.0 ? -q : q, alpha); }
+Quat poweredRepresentative(const Quat& q, PowerPath path) {
+    switch (path) {
+        case PowerPath::Direct: return q;
+        case PowerPath::Short: return q.w < 0.0 ? -q : q;     // a flip (w = ±0) keeps its sign
+        case PowerPath::Long: return q.w >= 0.0 ? -q : q;     // a flip (w = ±0) is negated
+    }
+    return q;
+}
 
-Quat powLongWay(const Quat& q, double alpha) { return pow(q.w > 0.0 ? -q : q, alpha); }
+Quat powShortWay(const Quat& q, double alpha) {
+    return pow(poweredRepresentative(q, PowerPath::Short), alpha);
+}
+
+Quat powLongWay(const Quat& q, double alpha) {
+    return pow(poweredRepresentative(q, PowerPath::Long), alpha);
+}
 
 Quat pow(const Quat& q, double alpha, PowerPath path) {
     switch (path) {
@@ -185,7 +198,8 @@ Quat nlerp(const Quat& a, const Quat& b, double alpha, PowerPath path) {
     // ((b a⁻¹).w = a·b for unit quaternions).
     const double d = dot(a, b);
     Quat bb = b;
-    if ((path == PowerPath::Short && d < 0.0) || (path == PowerPath::Long && d > 0.0)) bb = -b;
+    // At d = 0 (a flip between them) short keeps b and long negates it, as the powers do.
+    if ((path == PowerPath::Short && d < 0.0) || (path == PowerPath::Long && d >= 0.0)) bb = -b;
     return normalize((1.0 - alpha) * a + alpha * bb);
 }
 

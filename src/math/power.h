@@ -27,9 +27,14 @@ std::string_view toString(PowerPath path);
 // θ → 0 uses the limit sin(αθ/2)/|v| → α/|Q|; at w = 0 (a flip, θ = π) the power turns ccw
 // about v̂ (the given sign of v). w = −1 (a full 2π turn with no axis) turns about x.
 Quat pow(const Quat& unitQ, double alpha);
-// Q^α along the short way: (Q or −Q, whichever has w ≥ 0)^α. A flip (w = 0) keeps v's sign.
+// The antipode a path powers: Direct → Q; Short → ±Q with w ≥ 0; Long → ±Q with w ≤ 0.
+// At an exact flip (w = ±0) both antipodes qualify: short keeps Q (turns about v̂) and long
+// takes −Q (turns about −v̂), so the two ways always turn opposite ways, as the notes say
+// Q and −Q do; only θ = 0 (no axis) has one way.
+Quat poweredRepresentative(const Quat& unitQ, PowerPath path);
+// Q^α along the short way: poweredRepresentative(Q, Short)^α. A flip keeps v's sign.
 Quat powShortWay(const Quat& unitQ, double alpha);
-// Q^α along the long way: (Q or −Q, whichever has w ≤ 0)^α. A flip (w = 0) keeps v's sign.
+// Q^α along the long way: poweredRepresentative(Q, Long)^α. A flip takes −Q: about −v̂.
 Quat powLongWay(const Quat& unitQ, double alpha);
 // Dispatch on a PowerPath chosen at run time (the CLI, the UI's toggle).
 Quat pow(const Quat& unitQ, double alpha, PowerPath path);
@@ -43,8 +48,9 @@ Quat slerpDirect(const Quat& unitA, const Quat& unitB, double alpha);
 Quat slerpLongWay(const Quat& unitA, const Quat& unitB, double alpha);
 Quat slerp(const Quat& unitA, const Quat& unitB, double alpha, PowerPath path);
 
-// nlerp(a, b, α) = normalize((1−α) a + α b'), b' = ±b picked as the path says (short:
-// a·b' ≥ 0). Not constant speed; for comparison. Throws MathError if the blend is zero.
+// nlerp(a, b, α) = normalize((1−α) a + α b'), b' = ±b picked as the path says (short: a·b' ≥ 0
+// keeping b at a·b = 0; long: a·b' ≤ 0 negating b at a·b = 0). Not constant speed; for
+// comparison. Throws MathError if the blend is zero.
 Quat nlerp(const Quat& unitA, const Quat& unitB, double alpha, PowerPath path = PowerPath::Short);
 
 // ---- inline definitions -------------------------------------------------------------------

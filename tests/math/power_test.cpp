@@ -136,9 +136,9 @@ TEST(Pow, DirectMatchesShortOrLongBySignOfW) {
     }
 }
 
-TEST(Pow, FlipTurnsCcwAboutTheGivenAxisOnEveryPath) {
-    // w = 0 (θ = π): no short way; every path keeps v's sign and turns ccw about v̂.
-    for (PowerPath path : kAllPaths) {
+TEST(Pow, ShortAndDirectAtAnExactFlipTurnCcwAboutTheGivenAxis) {
+    // w = ±0 (θ = π): both antipodes have w ≥ 0; short (and direct) keep v's sign.
+    for (PowerPath path : {PowerPath::Direct, PowerPath::Short}) {
         EXPECT_LE(maxDiff(pow(Quat{0, 0, 0, 1}, 0.5, path), Quat{kSqrtHalf, 0, 0, kSqrtHalf}),
                   kFewUlps);
         EXPECT_LE(maxDiff(pow(Quat{0, 0, 0, -1}, 0.5, path), Quat{kSqrtHalf, 0, 0, -kSqrtHalf}),
@@ -146,6 +146,29 @@ TEST(Pow, FlipTurnsCcwAboutTheGivenAxisOnEveryPath) {
         EXPECT_LE(maxDiff(pow(Quat{-0.0, 0, 1, 0}, 0.5, path), Quat{kSqrtHalf, 0, kSqrtHalf, 0}),
                   kFewUlps);
     }
+}
+
+TEST(Pow, LongAtAnExactFlipTurnsTheOtherWay) {
+    // Q and −Q power opposite ways; at θ = π both turn 180°, so the long way takes −Q and turns
+    // about −v̂: the short/long toggle changes the motion at a flip too.
+    EXPECT_LE(maxDiff(powLongWay(Quat{0, 0, 0, 1}, 0.5), Quat{kSqrtHalf, 0, 0, -kSqrtHalf}),
+              kFewUlps);
+    EXPECT_LE(maxDiff(powLongWay(Quat{0, 0, 0, -1}, 0.5), Quat{kSqrtHalf, 0, 0, kSqrtHalf}),
+              kFewUlps);
+    EXPECT_LE(maxDiff(powLongWay(Quat{-0.0, 0, 1, 0}, 0.5), Quat{kSqrtHalf, 0, -kSqrtHalf, 0}),
+              kFewUlps);
+    EXPECT_EQ(poweredRepresentative(Quat{0, 0.6, 0, 0.8}, PowerPath::Long),
+              (Quat{-0.0, -0.6, -0.0, -0.8}));
+    EXPECT_EQ(poweredRepresentative(Quat{0, 0.6, 0, 0.8}, PowerPath::Short),
+              (Quat{0, 0.6, 0, 0.8}));
+    // The same through slerp: a = 1, b = a flip about z; long turns about −z.
+    const Quat flipZ{0, 0, 0, 1};
+    EXPECT_LE(maxDiff(slerp(Quat::identity(), flipZ, 0.5, PowerPath::Long),
+                      Quat{kSqrtHalf, 0, 0, -kSqrtHalf}),
+              kFewUlps);
+    EXPECT_LE(maxDiff(slerp(Quat::identity(), flipZ, 0.5, PowerPath::Short),
+                      Quat{kSqrtHalf, 0, 0, kSqrtHalf}),
+              kFewUlps);
 }
 
 TEST(Pow, IdentityAndMinusOne) {
