@@ -45,6 +45,7 @@ constexpr const char* kCaptureUsage =
     "                         euler:A1,A2,A3 (XYZ, degrees)\n"
     "  --pane all|matrix|euler|quat   crop to one pane (its 3D view and its numbers)\n"
     "  --font-size PX         the UI font size (10..48)\n"
+    "  --no-inspector         hide the inspector column (the projector layout, key I)\n"
     "  --frames N             N frames, α = 0 .. 1 evenly, to OUT_000.png ... OUT_{N-1}.png\n"
     "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them,\n"
     "                         each cell a --pane crop labelled with its α\n"
@@ -75,6 +76,7 @@ struct CaptureOptions {
     std::optional<Quat> from, to;
     PaneCrop pane = PaneCrop::All;
     std::optional<float> fontSize;
+    bool noInspector = false;
     std::optional<int> frames;
     std::optional<Size> sheet;  // columns × rows
     std::optional<std::string> inputFile;
@@ -149,6 +151,8 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
                                  "'");
             }
             options.fontSize = static_cast<float>(size);
+        } else if (flag == "--no-inspector") {
+            options.noInspector = true;
         } else if (flag == "--frames") {
             const std::string& text = value();
             int frames = 0;
@@ -217,11 +221,12 @@ void checkWritable(const std::string& flag, const std::string& path) {
 // [SECTION] Session ---------------------------------------------------------------------
 
 constexpr double kFrameSeconds = 1.0 / 60.0;
-// Frames drawn before the picture. Dear ImGui needs three to settle a window: the first
+// Frames drawn before the picture. Dear ImGui needs four to settle a window: the first
 // sizes it (hidden), the second shows it and finds its content overflowing, the third adds
-// the scrollbar and lays the narrower content out again; the fourth is steady (tested:
-// CaptureCli.SettledFramesAreSteady).
-constexpr int kSettleFrames = 3;
+// the scrollbar and lays the narrower content out again, and where that scrollbar is the
+// horizontal one of a panel whose lines still overflow, the fourth adds the vertical one
+// (ui::beginPanel); the fifth is steady (tested: CaptureCli.SettledFramesAreSteady).
+constexpr int kSettleFrames = 4;
 
 // Dear ImGui's context for the life of the session (before ui::Frame, after it).
 class ImGuiSession {
@@ -299,10 +304,11 @@ private:
 
 // The part of the frame `pane` names, in image pixels (top-left origin): the pane's 3D view
 // and its numbers under it; everything for PaneCrop::All.
-render::ImageRect cropRect(PaneCrop pane, Size size, float fontSize) {
+render::ImageRect cropRect(PaneCrop pane, Size size, float fontSize,
+                           ui::InspectorVisibility inspector) {
     if (pane == PaneCrop::All) return {0, 0, size.width, size.height};
     const ui::Layout layout = ui::computeLayout(
-        {static_cast<double>(size.width), static_cast<double>(size.height)}, fontSize);
+        {static_cast<double>(size.width), static_cast<double>(size.height)}, fontSize, inspector);
     const ui::PaneKind kind = pane == PaneCrop::Matrix  ? ui::PaneKind::MatrixLerp
                               : pane == PaneCrop::Euler ? ui::PaneKind::EulerLerp
                                                         : ui::PaneKind::QuatPower;
@@ -402,9 +408,10 @@ struct LabelAnchor {
     int top = 0;
 };
 
-LabelAnchor labelAnchor(PaneCrop pane, Size size, float fontSize, const render::ImageRect& crop) {
+LabelAnchor labelAnchor(PaneCrop pane, Size size, float fontSize, ui::InspectorVisibility inspector,
+                        const render::ImageRect& crop) {
     const ui::Layout layout = ui::computeLayout(
-        {static_cast<double>(size.width), static_cast<double>(size.height)}, fontSize);
+        {static_cast<double>(size.width), static_cast<double>(size.height)}, fontSize, inspector);
     const Viewport& lastPane = layout.panes[ui::kPaneCount - 1];
     const int rightEdge = pane == PaneCrop::All
                               ? static_cast<int>(std::lround(lastPane.x + lastPane.width))
@@ -462,6 +469,7 @@ int runCapture(const std::vector<std::string>& args) {
     if (options.from) state.keyA.r = *options.from;
     if (options.to) state.keyB.r = *options.to;
     if (options.fontSize) state.fontSize = *options.fontSize;
+    if (options.noInspector) state.inspector = ui::InspectorVisibility::Hidden;
     state.playback.playing = false;  // a picture is of one α: playback never runs here
     const std::vector<ScriptedMouseEvent> script =
         options.inputFile ? loadInputScript(*options.inputFile) : std::vector<ScriptedMouseEvent>{};
@@ -480,7 +488,7 @@ int runCapture(const std::vector<std::string>& args) {
                          "GL_MAX_VIEWPORT_DIMS " + std::to_string(host->maxWidth()) + "x" +
                          std::to_string(host->maxHeight()));
     }
-    const render::ImageRect crop = cropRect(options.pane, options.size, state.fontSize);
+    const render::ImageRect crop = cropRect(options.pane, options.size, state.fontSize, state.inspector);
     if (options.sheet &&
         (static_cast<long long>(crop.width) * options.sheet->width > kMaxSheetSide ||
          static_cast<long long>(crop.height) * options.sheet->height > kMaxSheetSide)) {
@@ -515,7 +523,7 @@ int runCapture(const std::vector<std::string>& args) {
         const int columns = options.sheet->width, rows = options.sheet->height;
         render::RgbaImage sheet(crop.width * columns, crop.height * rows);
         const LabelFont font(std::round(state.fontSize * 1.2f));
-        const LabelAnchor anchor = labelAnchor(options.pane, options.size, state.fontSize, crop);
+        const LabelAnchor anchor = labelAnchor(options.pane, options.size, state.fontSize, state.inspector, crop);
         for (int i = 0; i < columns * rows; ++i) {
             const double alpha = sequenceAlpha(i, columns * rows);
             const render::ImageRect cell{(i % columns) * crop.width, (i / columns) * crop.height,

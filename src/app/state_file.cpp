@@ -110,6 +110,8 @@ constexpr EnumName<ui::DragTarget> kTargets[] = {
     {"a", ui::DragTarget::KeyA}, {"b", ui::DragTarget::KeyB}, {"eye", ui::DragTarget::Eye}};
 constexpr EnumName<ui::ArcballFrame> kFrames[] = {
     {"object-eye", ui::ArcballFrame::ObjectEye}, {"world-eye", ui::ArcballFrame::WorldEye}};
+constexpr EnumName<ArcballMode> kDragModes[] = {
+    {"object", ArcballMode::Object}, {"eye", ArcballMode::Eye}};
 constexpr EnumName<PowerPath> kPaths[] = {
     {"short", PowerPath::Short}, {"long", PowerPath::Long}, {"direct", PowerPath::Direct}};
 
@@ -150,6 +152,16 @@ ui::LastDrag readLastDrag(const json& j) {
     drag.v0 = readVec3(required("v0"), "last_drag.v0");
     drag.v1 = readVec3(required("v1"), "last_drag.v1");
     drag.quat = readQuat(required("quat"), "last_drag.quat");
+    if (const json* mode = member(j, "mode")) {
+        drag.mode = readEnum<ArcballMode>(*mode, "last_drag.mode", kDragModes);
+    } else {
+        // Files written before "mode": the eye's order is the one quat matches (the two agree
+        // only when v0 ∥ v1, and then the order does not matter).
+        drag.mode = drag.quat == arcballRotation(drag.v0, drag.v1, ArcballMode::Eye) &&
+                            drag.quat != arcballRotation(drag.v0, drag.v1, ArcballMode::Object)
+                        ? ArcballMode::Eye
+                        : ArcballMode::Object;
+    }
     return drag;
 }
 
@@ -191,6 +203,11 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
     if (const json* drag = member(root, "last_drag")) {
         if (drag->is_null()) s.lastDrag.reset();
         else s.lastDrag = readLastDrag(*drag);
+    }
+    if (const json* formulas = member(root, "show_formulas")) {
+        if (!formulas->is_boolean())
+            fail("show_formulas", "expected true or false, got " + kindOf(*formulas));
+        s.showFormulas = formulas->get<bool>();
     }
     if (const json* font = member(root, "font_size")) {
         const double size = readNumber(*font, "font_size");
@@ -256,11 +273,13 @@ std::string serializeState(const ui::AppState& state) {
     if (state.lastDrag) {
         j["last_drag"] = ordered_json{{"v0", toJson(state.lastDrag->v0)},
                                       {"v1", toJson(state.lastDrag->v1)},
-                                      {"quat", toJson(state.lastDrag->quat)}};
+                                      {"quat", toJson(state.lastDrag->quat)},
+                                      {"mode", nameOf<ArcballMode>(state.lastDrag->mode, kDragModes)}};
     } else {
         j["last_drag"] = nullptr;
     }
     j["font_size"] = static_cast<double>(state.fontSize);
+    j["show_formulas"] = state.showFormulas;
     return j.dump();
 }
 

@@ -6,8 +6,8 @@
 //    "eye": {"t": [...], "q": [...]},
 //    "alpha": 0.5, "target": "a"|"b"|"eye", "frame": "object-eye"|"world-eye",
 //    "path": "short"|"long", "euler_order": "XYZ",
-//    "last_drag": {"v0": [...], "v1": [...], "quat": [w,x,y,z]} | null,
-//    "font_size": 18}
+//    "last_drag": {"v0": [...], "v1": [...], "quat": [w,x,y,z], "mode": "object"|"eye"} | null,
+//    "font_size": 18, "show_formulas": false}
 // Only "version" (1) is required: a missing member keeps the `defaults` value, a present one
 // must be well formed, unknown members are ignored. "path" also reads "direct" (PowerPath).
 #pragma once

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rotlab::ui {
 
@@ -33,6 +34,7 @@ struct LastDrag {
     Vec3 v0{0.0, 0.0, 1.0};
     Vec3 v1{0.0, 0.0, 1.0};
     Quat quat = Quat::identity();
+    ArcballMode mode = ArcballMode::Object;  // which order made quat: object or the eye's
 };
 
 // α playback: α advances by speed·dt while playing; at 1 it loops to 0, ping-pongs, or stops.
@@ -53,7 +55,13 @@ struct ActiveDrag {
     DragTarget target = DragTarget::KeyB;
     Rbt targetAtPress;
     Rbt auxiliaryFrame;  // A: T(O) R(E) (object-eye) or R(E) (world-eye, and the eye)
+    ArcballFrame frame = ArcballFrame::ObjectEye;  // the frame chosen at the press
+    // The points the pointer lifted to on the sphere, press first (eye coordinates; at most
+    // kMaxPointerPathPoints): the overlay draws the path the drag took, which the arc from v0
+    // to v1 is not (across the hemisphere's edge, v1 runs along the rim).
+    std::vector<Vec3> pointerPath;
 };
+inline constexpr std::size_t kMaxPointerPathPoints = 512;
 
 // The default eye: kDefaultEyeDistance from the world origin, raised by
 // kDefaultEyeElevationRadians and pitched down as much, so it looks at the origin (the
@@ -67,11 +75,17 @@ inline Rbt defaultEye() {
                fromAxisAngle({1.0, 0.0, 0.0}, -e)};
 }
 
+// The default key B: 140° about (−0.3, 1, 0.4). Its XYZ Euler angles (−126.2°, 23.9°, 134.3°)
+// are far from every branch cut (a1, a3 = ±180°, a2 = ±90°), so rounding noise cannot move the
+// Euler pane's first picture; the turn is large enough that matrix lerp is visibly no rotation.
+inline constexpr Vec3 kDefaultKeyBAxis{-0.3, 1.0, 0.4};
+inline constexpr double kDefaultKeyBAngleRadians = 140.0 * 3.14159265358979323846 / 180.0;
+
 struct AppState {
     // Key A and key B: the two frames interpolated between. Translations are shared by the
     // panes (each pane draws its object at the origin of its own viewport's scene).
     Rbt keyA = Rbt::identity();
-    Rbt keyB = Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 2.5));
+    Rbt keyB = Rbt::fromRotation(fromAxisAngle(kDefaultKeyBAxis, kDefaultKeyBAngleRadians));
     // The eye (sky camera) frame, world coordinates; it looks down its own −z.
     Rbt eye = defaultEye();
     double alpha = 0.5;
@@ -83,6 +97,8 @@ struct AppState {
     std::optional<ActiveDrag> drag;
     Playback playback;
     float fontSize = 18.0f;  // pixels; the projector setting raises it
+
+    bool showFormulas = false;  // the inspector's Formulas section is open
 
     // UI-only (not in the state file): panels shown, the last copy/paste message.
     bool showHelp = false;

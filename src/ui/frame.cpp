@@ -11,11 +11,14 @@
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 
 namespace rotlab::ui {
 
@@ -57,6 +60,7 @@ struct Frame::Impl {
     StateCodec codec;
     UiFonts fonts;
     float builtFontSize = 0.0f;
+    std::vector<std::string> overwideToolbarGroups;  // the last frame's (drawToolbar)
 
     // Rebuild the font atlas and the backend's font texture for `size` (between frames).
     void rebuildFonts(float size) {
@@ -103,7 +107,7 @@ struct Frame::Impl {
         s.clearViewport = false;  // run() has cleared the whole window
         s.view = camera.view;
         s.projection = camera.projection;
-        s.object = paneObjectMatrix(state, pane, state.alpha);
+        s.object = paneObjectMatrix(state, pane, shownAlpha(state));
         s.ghostA = state.keyA.matrix();
         s.ghostB = state.keyB.matrix();
         s.trail = paneTrail(state, pane);
@@ -145,7 +149,7 @@ void Frame::run(AppState& state, const FrameInput& input) {
 
     // The panels first, so this frame's edits show in this frame's panes.
     const Layout layout = computeLayout(input.windowSize, state.fontSize, state.inspector);
-    drawToolbar(state, layout, impl_->fonts);
+    impl_->overwideToolbarGroups = drawToolbar(state, layout, impl_->fonts);
     drawInspector(state, layout, impl_->fonts, impl_->codec);
     drawNumbers(state, layout, impl_->fonts);
     drawHelp(state, impl_->fonts);
@@ -162,6 +166,58 @@ void Frame::run(AppState& state, const FrameInput& input) {
     }
     glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+namespace {
+
+// The fixed panels are the "##" windows drawn this frame (Help sizes itself to its table).
+bool isFixedPanel(const ImGuiWindow& window) {
+    return window.WasActive && std::string_view(window.Name).substr(0, 2) == "##";
+}
+
+// What the window's items reached this frame (Dear ImGui's next ContentSize).
+ImVec2 contentReached(const ImGuiWindow& window) {
+    return {window.DC.CursorMaxPos.x - window.DC.CursorStartPos.x,
+            window.DC.CursorMaxPos.y - window.DC.CursorStartPos.y};
+}
+
+}  // namespace
+
+bool Frame::layoutSettled() const {
+    for (const ImGuiWindow* window : ImGui::GetCurrentContext()->Windows) {
+        if (!isFixedPanel(*window)) continue;
+        const ImVec2 reached = contentReached(*window);
+        // Dear ImGui floors the content size it keeps.
+        if (IM_FLOOR(reached.x) != window->ContentSize.x || IM_FLOOR(reached.y) != window->ContentSize.y) {
+            return false;
+        }
+    }
+    return true;
+}
+
+std::vector<std::string> Frame::clippedPanels() const {
+    std::vector<std::string> clipped = impl_->overwideToolbarGroups;
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    for (const ImGuiWindow* window : g.Windows) {
+        if (!isFixedPanel(*window)) continue;
+        // What the items reached this frame, against the room inside the padding.
+        const ImVec2 content = contentReached(*window);
+        const float roomX = window->InnerRect.GetWidth() - 2.0f * window->WindowPadding.x;
+        const float roomY = window->InnerRect.GetHeight() - 2.0f * window->WindowPadding.y;
+        constexpr float kSlack = 1.0f;  // a pixel of rounding
+        char what[160];
+        if (content.x > roomX + kSlack && !window->ScrollbarX) {
+            std::snprintf(what, sizeof what, "%s: %.0f px wide in %.0f, no horizontal scrollbar",
+                          window->Name, static_cast<double>(content.x), static_cast<double>(roomX));
+            clipped.emplace_back(what);
+        }
+        if (content.y > roomY + kSlack && !window->ScrollbarY) {
+            std::snprintf(what, sizeof what, "%s: %.0f px tall in %.0f, no vertical scrollbar",
+                          window->Name, static_cast<double>(content.y), static_cast<double>(roomY));
+            clipped.emplace_back(what);
+        }
+    }
+    return clipped;
 }
 
 }  // namespace rotlab::ui

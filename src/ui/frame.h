@@ -71,6 +71,18 @@ public:
     // the GL draw into the default framebuffer of the current context.
     void run(AppState& state, const FrameInput& input);
 
+    // The fixed panels (toolbar, inspector, numbers) whose content did not fit in the last
+    // frame and has no scrollbar to reach it, each as "name: what overflowed". Empty when every
+    // word is on screen or a scroll away. Tests call it after a few settled frames.
+    std::vector<std::string> clippedPanels() const;
+
+    // True when the last frame laid every fixed panel out as the frame before it had: each
+    // panel's content is the size Dear ImGui sized its scrollbars for, so the next frame of
+    // the same state draws the same pixels. Dear ImGui sizes scrollbars from the previous
+    // frame's content, so a change of α that changes a panel's content (a line grows) takes a
+    // second frame to show steady; headless capture draws until this holds.
+    bool layoutSettled() const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;

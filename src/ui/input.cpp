@@ -56,6 +56,24 @@ void togglePlayback(AppState& state) {
     p.playing = true;
 }
 
+namespace {
+
+// Appends the pointer's new point on the sphere to the drag's path, keeping at most
+// kMaxPointerPathPoints: when full, every other point is dropped (the path's shape stays, its
+// memory is bounded however long the drag).
+void recordPointerPath(ActiveDrag& drag) {
+    std::vector<Vec3>& path = drag.pointerPath;
+    if (!path.empty() && path.back() == drag.arcball.v1()) return;
+    if (path.size() >= kMaxPointerPathPoints) {
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < path.size(); i += 2) path[kept++] = path[i];
+        path.resize(kept);
+    }
+    path.push_back(drag.arcball.v1());
+}
+
+}  // namespace
+
 void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& event) {
     switch (event.kind) {
         case MouseEvent::Kind::Press: {
@@ -73,7 +91,10 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             drag.target = state.target;
             drag.targetAtPress = targetRbt(state, state.target);
             drag.auxiliaryFrame = setup.auxiliaryFrame;
-            state.lastDrag = LastDrag{drag.arcball.v0(), drag.arcball.v1(), Quat::identity()};
+            drag.frame = state.frame;
+            drag.pointerPath.push_back(drag.arcball.v0());
+            state.lastDrag =
+                LastDrag{drag.arcball.v0(), drag.arcball.v1(), Quat::identity(), setup.mode};
             state.drag = drag;
             return;
         }
@@ -81,13 +102,22 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             if (!state.drag) return;
             ActiveDrag& drag = *state.drag;
             drag.arcball.drag(event.position);
+            recordPointerPath(drag);
             // Q is already renormalized by arcballRotation; the result's rotation is
             // renormalized too, so |r| = 1 however long the drag.
             const Quat q = drag.arcball.rotation();
-            Rbt moved = doQtoOwrtA(Rbt::fromRotation(q), drag.targetAtPress, drag.auxiliaryFrame);
-            moved.r = normalize(moved.r);
-            targetRbt(state, drag.target) = moved;
-            state.lastDrag = LastDrag{drag.arcball.v0(), drag.arcball.v1(), q};
+            Rbt& target = targetRbt(state, drag.target);
+            if (q == Quat::identity()) {
+                // Back where it was pressed (v1 = v0): the target as it was, bit for bit. A Q A⁻¹ O
+                // with Q = 1 is O only up to rounding, and rounding noise can move an Euler
+                // readout across a branch cut.
+                target = drag.targetAtPress;
+            } else {
+                Rbt moved = doQtoOwrtA(Rbt::fromRotation(q), drag.targetAtPress, drag.auxiliaryFrame);
+                moved.r = normalize(moved.r);
+                target = moved;
+            }
+            state.lastDrag = LastDrag{drag.arcball.v0(), drag.arcball.v1(), q, drag.arcball.mode()};
             return;
         }
         case MouseEvent::Kind::Release:

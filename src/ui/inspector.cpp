@@ -12,16 +12,32 @@ namespace rotlab::ui {
 
 namespace {
 
-// Editors for one key: quaternion components, axis-angle (degrees), XYZ Euler (degrees).
-// Every edit is normalized; an edit that names no rotation (a zero quaternion or axis) is
-// ignored and the message says why.
+// DragScalarN over `values` without "-0.000": the widget is shown each value rounded to 0 when
+// it is below half the format's last digit (`halfUlp`); on an edit, the components the user
+// did not touch keep their exact values (so editing one never rounds the others).
+bool dragDoubles(const char* label, double* values, int count, float speed, const char* format,
+                 double halfUlp) {
+    double seen[4], edited[4];
+    for (int i = 0; i < count; ++i) seen[i] = edited[i] = shown(values[i], halfUlp);
+    if (!ImGui::DragScalarN(label, ImGuiDataType_Double, edited, count, speed, nullptr, nullptr,
+                            format)) {
+        return false;
+    }
+    for (int i = 0; i < count; ++i) {
+        if (edited[i] != seen[i]) values[i] = edited[i];
+    }
+    return true;
+}
+
+// Editors for one key: translation t, quaternion components, axis-angle (degrees), XYZ Euler
+// (degrees). Every rotation edit is normalized; an edit that names no rotation (a zero
+// quaternion or axis) is ignored and the message says why.
 void keyEditor(const char* name, Rbt& key, AppState& state) {
     ImGui::PushID(name);
-    // shown(·, 1e-12): no "-0.000" for an exact or rounding-level zero.
-    double q[4] = {shown(key.r.w, 1e-12), shown(key.r.x, 1e-12), shown(key.r.y, 1e-12),
-                   shown(key.r.z, 1e-12)};
-    if (ImGui::DragScalarN("w x y z", ImGuiDataType_Double, q, 4, 0.005f, nullptr, nullptr,
-                           "%.3f")) {
+    double t[3] = {key.t.x, key.t.y, key.t.z};
+    if (dragDoubles("t", t, 3, 0.01f, "%.3f", 5e-4)) key.t = Vec3{t[0], t[1], t[2]};
+    double q[4] = {key.r.w, key.r.x, key.r.y, key.r.z};
+    if (dragDoubles("w x y z", q, 4, 0.005f, "%.3f", 5e-4)) {
         try {
             key.r = normalize(Quat{q[0], q[1], q[2], q[3]});
         } catch (const MathError& e) {
@@ -30,26 +46,25 @@ void keyEditor(const char* name, Rbt& key, AppState& state) {
     }
     const AxisAngle aa = toAxisAngle(key.r);
     double axis[3] = {aa.axis.x, aa.axis.y, aa.axis.z};
-    double angleDeg = aa.hasAxis ? aa.angle * kDegPerRad : 0.0;
-    bool axisAngleEdited =
-        ImGui::DragScalarN("axis", ImGuiDataType_Double, axis, 3, 0.005f, nullptr, nullptr, "%.3f");
-    axisAngleEdited |= ImGui::DragScalar("angle°", ImGuiDataType_Double, &angleDeg, 0.5f, nullptr,
-                                         nullptr, "%.1f");
+    double angleDeg[1] = {aa.hasAxis ? aa.angle * kDegPerRad : 0.0};
+    bool axisAngleEdited = dragDoubles("axis", axis, 3, 0.005f, "%.3f", 5e-4);
+    axisAngleEdited |= dragDoubles("angle°", angleDeg, 1, 0.5f, "%.1f", 0.05);
     if (axisAngleEdited) {
         try {
-            key.r = fromAxisAngle({axis[0], axis[1], axis[2]}, angleDeg / kDegPerRad);
+            key.r = fromAxisAngle({axis[0], axis[1], axis[2]}, angleDeg[0] / kDegPerRad);
         } catch (const MathError& e) {
             state.statusMessage = std::string(name) + ": " + e.what();
         }
     }
     const EulerAngles euler = toEuler(key.r, EulerOrder::XYZ);
-    double deg[3] = {shown(euler.angles.x * kDegPerRad, 1e-12),
-                     shown(euler.angles.y * kDegPerRad, 1e-12),
-                     shown(euler.angles.z * kDegPerRad, 1e-12)};
-    if (ImGui::DragScalarN("XYZ°", ImGuiDataType_Double, deg, 3, 0.5f, nullptr, nullptr, "%.1f")) {
+    double deg[3] = {euler.angles.x * kDegPerRad, euler.angles.y * kDegPerRad,
+                     euler.angles.z * kDegPerRad};
+    if (dragDoubles("XYZ°", deg, 3, 0.5f, "%.1f", 0.05)) {
         key.r = normalize(fromEuler(Vec3{deg[0], deg[1], deg[2]} / kDegPerRad, EulerOrder::XYZ));
     }
     if (ImGui::Button("identity")) key.r = Quat::identity();
+    ImGui::SameLine();
+    if (ImGui::Button("t = 0")) key.t = Vec3{0.0};
     ImGui::PopID();
 }
 
@@ -58,7 +73,8 @@ void keyEditor(const char* name, Rbt& key, AppState& state) {
 void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                    const StateCodec& codec) {
     if (state.inspector == InspectorVisibility::Hidden) return;
-    if (beginPanel("##inspector", layout.inspector)) {
+    // Never clipped: what does not fit (a large projector font) scrolls, both ways.
+    if (beginPanel("##inspector", layout.inspector, ImGuiWindowFlags_HorizontalScrollbar)) {
         if (fonts.title) ImGui::PushFont(fonts.title);
         ImGui::TextUnformatted("Inspector");
         if (fonts.title) ImGui::PopFont();
@@ -77,9 +93,9 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 const Vec3 cross = glm::cross(d.v0, d.v1);
                 ImGui::TextUnformatted("[v0·v1, v0×v1] =");
                 quatText(" ", Quat{cosPhi, cross.x, cross.y, cross.z});
-                ImGui::TextUnformatted(d.quat == arcballRotation(d.v0, d.v1, ArcballMode::Eye)
+                ImGui::TextUnformatted(d.mode == ArcballMode::Eye
                                            ? "Q applied (eye: [v0·v1, v1×v0]) ="
-                                           : "Q applied =");
+                                           : "Q applied (object: [v0·v1, v0×v1]) =");
                 quatText(" ", d.quat);
                 if (fonts.mono) ImGui::PopFont();
                 ImGui::TextWrapped(
@@ -95,6 +111,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
         if (ImGui::CollapsingHeader("Key B", ImGuiTreeNodeFlags_DefaultOpen)) {
             keyEditor("B", state.keyB, state);
         }
+        drawFormulas(state, fonts);
         if (ImGui::CollapsingHeader("State", ImGuiTreeNodeFlags_DefaultOpen)) {
             const bool canCopy = static_cast<bool>(codec.serialize) && static_cast<bool>(codec.parse);
             if (!canCopy) ImGui::BeginDisabled();

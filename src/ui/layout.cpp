@@ -9,10 +9,15 @@ namespace {
 
 // ImGui's line height is the font size plus the item spacing; the frame padding makes a
 // widget row a little taller. These factors are the font-relative sizes of the panels.
-constexpr double kToolbarRows = 2.0;
-constexpr double kToolbarRowFonts = 48.0;  // the wider toolbar row, in font sizes
-constexpr double kWidgetRowPerFont = 1.75;  // FramePadding·2 + ItemSpacing ≈ 0.75 font
-constexpr double kNumbersLines = 8.0;
+// Dear ImGui's default style, scaled with the font (ui::Frame scales it by font / 13 px):
+// FramePadding.y 3, ItemSpacing.y 4, WindowPadding.y 8 at 13 px. A widget row is the font plus
+// two frame paddings; rows are parted by the item spacing; the window pads top and bottom.
+constexpr double kStyleFont = 13.0;
+constexpr double kWidgetRowPerFont = 1.0 + 2.0 * 3.0 / kStyleFont;
+constexpr double kItemSpacingPerFont = 4.0 / kStyleFont;
+constexpr double kWindowPaddingPerFont = 8.0 / kStyleFont;
+constexpr double kItemSpacingXPerFont = 8.0 / kStyleFont;
+constexpr double kNumbersLines = 9.0;  // 8 text lines and a widget row
 constexpr double kTextLinePerFont = 1.3;
 constexpr double kPlotLines = 2.4;
 constexpr double kInspectorFonts = 20.0;
@@ -27,10 +32,13 @@ Layout computeLayout(const Vec2& windowSize, float fontSize, InspectorVisibility
     const double f = std::max(static_cast<double>(fontSize), 6.0);
 
     Layout layout;
-    // The toolbar spans the window; each of its two rows wraps in two when narrower than
-    // kToolbarRowFonts font sizes.
-    const double rows = w >= kToolbarRowFonts * f ? kToolbarRows : 2.0 * kToolbarRows;
-    const double toolbarHeight = std::round(std::min(rows * kWidgetRowPerFont * f + 0.5 * f, 0.4 * h));
+    // The toolbar spans the window, as many widget lines tall as its groups wrap into.
+    double rows = 0.0;
+    for (const bool starts : toolbarLineStarts(w / f - 2.0 * kWindowPaddingPerFont)) rows += starts;
+    const double toolbarHeight = std::round(std::min(
+        (rows * (kWidgetRowPerFont + kItemSpacingPerFont) - kItemSpacingPerFont +
+         2.0 * kWindowPaddingPerFont) * f,
+        0.4 * h));
     const double inspectorWidth =
         inspector == InspectorVisibility::Hidden
             ? 0.0
@@ -51,6 +59,17 @@ Layout computeLayout(const Vec2& windowSize, float fontSize, InspectorVisibility
         layout.numbers[i] = {x0, toolbarHeight + paneHeight, x1 - x0, numbersHeight};
     }
     return layout;
+}
+
+std::array<bool, kToolbarGroups.size()> toolbarLineStarts(double roomFonts) {
+    std::array<bool, kToolbarGroups.size()> starts{};
+    double used = 0.0;
+    for (std::size_t i = 0; i < kToolbarGroups.size(); ++i) {
+        const ToolbarGroupSpec& g = kToolbarGroups[i];
+        starts[i] = i == 0 || g.startsRow || used + kItemSpacingXPerFont + g.widthFonts > roomFonts;
+        used = starts[i] ? g.widthFonts : used + kItemSpacingXPerFont + g.widthFonts;
+    }
+    return starts;
 }
 
 bool contains(const Viewport& r, const Vec2& p) {

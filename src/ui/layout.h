@@ -17,6 +17,33 @@ inline constexpr int kPaneCount = 3;
 inline constexpr std::array<PaneKind, kPaneCount> kAllPanes = {
     PaneKind::MatrixLerp, PaneKind::EulerLerp, PaneKind::QuatPower};
 
+// The toolbar: two rows of groups. A group stays on one line; a row wraps between its groups
+// when the next one does not fit. Each group's width in font sizes is an upper bound of what
+// Dear ImGui draws for it (tests/ui/frame_fit_test.cpp checks nothing clips); the toolbar
+// wraps by these same widths (toolbarLineStarts), so the layout knows how many lines the
+// toolbar takes at any window width and font size. A new toolbar control joins a group or
+// adds one here.
+enum class ToolbarGroup { Alpha, Speed, Loop, PingPong, Target, Frame, Font, Help, Inspector };
+struct ToolbarGroupSpec {
+    ToolbarGroup group;
+    double widthFonts;  // at most this many font sizes wide
+    bool startsRow;     // the first group of the second row starts a line whatever the room
+};
+inline constexpr std::array<ToolbarGroupSpec, 9> kToolbarGroups = {{
+    {ToolbarGroup::Alpha, 27.0, true},
+    {ToolbarGroup::Speed, 8.5, false},
+    {ToolbarGroup::Loop, 4.0, false},
+    {ToolbarGroup::PingPong, 6.5, false},
+    {ToolbarGroup::Target, 12.5, true},
+    {ToolbarGroup::Frame, 17.0, false},
+    {ToolbarGroup::Font, 7.6, false},
+    {ToolbarGroup::Help, 2.8, false},
+    {ToolbarGroup::Inspector, 4.8, false},
+}};
+// Which groups start a line when the toolbar has `roomFonts` font sizes of width inside its
+// padding: a row's groups packed left to right, parted by the item spacing.
+std::array<bool, kToolbarGroups.size()> toolbarLineStarts(double roomFonts);
+
 // Rectangles in window pixels (origin top-left, y down; math's Viewport).
 struct Layout {
     Viewport toolbar;                          // α, playback, target, frame, font size
@@ -25,7 +52,8 @@ struct Layout {
     Viewport inspector;                        // keys, drag readout, copy/paste (right)
 };
 
-// Toolbar height = 2 rows of widgets (4 when narrower than 48 font sizes); numbers height = 8 text lines + a plot; inspector
+// Toolbar height = 2 rows of widgets (4 when narrower than 54 font sizes) in Dear ImGui's
+// scaled default style; numbers height = 8 text lines + a plot; inspector
 // width = max(20 font sizes, 22 % of the width) (0 when hidden), panes share the rest
 // equally. Every rectangle is snapped to whole pixels; none is negative.
 Layout computeLayout(const Vec2& windowSize, float fontSize,

@@ -8,7 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <cfloat>
+#include <iterator>
 #include <numbers>
+#include <string_view>
+#include <vector>
 
 namespace rotlab::ui {
 
@@ -54,27 +58,117 @@ void drawSeparators(ImDrawList* draw, const Layout& layout) {
 
 }  // namespace
 
+namespace {
+
+constexpr ImU32 kTitleColor = IM_COL32(235, 235, 240, 255);
+constexpr ImU32 kV0Color = IM_COL32(90, 200, 255, 255);
+constexpr ImU32 kV1Color = IM_COL32(255, 110, 220, 255);
+// The pointer's path on the sphere and the great-circle arc v0 → v1: colours of their own,
+// apart from the trail's yellow (render::PaneScene::trailColor).
+constexpr ImU32 kPointerPathColor = IM_COL32(120, 230, 140, 255);
+constexpr ImU32 kGreatArcColor = IM_COL32(255, 255, 255, 150);
+
+// `text` at `pos` in `font` at `size`, shrunk (never below the text font) so it fits `width`.
+void fittedText(ImDrawList* draw, ImFont* font, float size, float minSize, ImVec2 pos, float width,
+                ImU32 color, std::string_view text) {
+    const float natural = font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.data(),
+                                              text.data() + text.size()).x;
+    const float fitted = natural > width && natural > 0.0f ? std::max(minSize, size * width / natural)
+                                                           : size;
+    draw->AddText(font, fitted, pos, color, text.data(), text.data() + text.size());
+}
+
+// While dragging in a pane: the radii to v0 and v1, the path the pointer took on the sphere,
+// the great-circle arc from v0 to v1 (its angle is φ, the rotation asked for θ = 2φ), the two
+// labels (apart when v0 and v1 meet), and a legend in the pane's lower left.
+void drawDrag(ImDrawList* draw, const ActiveDrag& drag, const ScreenCircle& circle,
+              const Viewport& vp, ImFont* labelFont, float labelSize) {
+    const float font = ImGui::GetFontSize();
+    const Vec3& v0 = drag.arcball.v0();
+    const Vec3& v1 = drag.arcball.v1();
+    const ImVec2 c = toImVec(circle.center);
+    const ImVec2 p0 = spherePixel(circle, v0);
+    const ImVec2 p1 = spherePixel(circle, v1);
+    draw->AddLine(c, p0, kV0Color, 3.0f);
+    draw->AddLine(c, p1, kV1Color, 3.0f);
+    // The great-circle arc: v(t) = (sin((1−t)φ) v0 + sin(tφ) v1) / sin φ, thin.
+    const double phi = std::acos(std::clamp(glm::dot(v0, v1), -1.0, 1.0));
+    if (phi > 1e-9 && std::sin(phi) > 1e-9) {
+        constexpr int kArcPoints = 48;
+        ImVec2 points[kArcPoints + 1];
+        for (int i = 0; i <= kArcPoints; ++i) {
+            const double t = static_cast<double>(i) / kArcPoints;
+            points[i] = spherePixel(
+                circle, (std::sin((1.0 - t) * phi) * v0 + std::sin(t * phi) * v1) / std::sin(phi));
+        }
+        draw->AddPolyline(points, kArcPoints + 1, kGreatArcColor, 0, 1.5f);
+    }
+    // The path the pointer took, lifted onto the sphere (outside the circle: along the rim).
+    std::vector<ImVec2> path;
+    path.reserve(drag.pointerPath.size());
+    for (const Vec3& v : drag.pointerPath) path.push_back(spherePixel(circle, v));
+    if (path.size() >= 2) {
+        draw->AddPolyline(path.data(), static_cast<int>(path.size()), kPointerPathColor, 0, 3.0f);
+    }
+    // Labels beside their tips; when the tips (nearly) meet, v0 goes left and v1 right.
+    const ImVec2 v0Size = labelFont->CalcTextSizeA(labelSize, FLT_MAX, 0.0f, "v0");
+    const float dx = p1.x - p0.x, dy = p1.y - p0.y;
+    const bool apart = dx * dx + dy * dy >= labelSize * labelSize * 2.0f;
+    draw->AddText(labelFont, labelSize, apart ? ImVec2{p0.x + 4.0f, p0.y} : ImVec2{p0.x - 4.0f - v0Size.x, p0.y},
+                  kV0Color, "v0");
+    draw->AddText(labelFont, labelSize, {p1.x + 4.0f, p1.y}, kV1Color, "v1");
+    // The legend, one entry a line, bottom left of the pane.
+    struct Entry {
+        ImU32 color;
+        const char* text;
+    };
+    const Entry entries[] = {{kV0Color, "v0: the press point"},
+                             {kV1Color, "v1: the pointer now"},
+                             {kPointerPathColor, "the pointer's path on the sphere"},
+                             {kGreatArcColor, "great circle v0 → v1: φ, θ = 2φ"}};
+    const float line = 1.2f * font;
+    float y = toFloat(vp.y + vp.height) - line * static_cast<float>(std::size(entries)) - 0.4f * font;
+    const float x = toFloat(vp.x) + 0.5f * font;
+    for (const Entry& e : entries) {
+        draw->AddLine({x, y + 0.55f * font}, {x + 1.5f * font, y + 0.55f * font}, e.color, 3.0f);
+        draw->AddText({x + 2.0f * font, y}, kTitleColor, e.text);
+        y += line;
+    }
+}
+
+}  // namespace
+
 void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts) {
     // Dear ImGui's background draw list: over the 3D panes (drawn before Dear ImGui), under
     // every window — so the floating Help window covers the overlay instead of the reverse.
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     drawSeparators(draw, layout);
     const float font = ImGui::GetFontSize();
-    const MatrixLerp matrix = lerpMatrix(state.keyA.r, state.keyB.r, state.alpha);
+    const MatrixLerp matrix = lerpMatrix(state.keyA.r, state.keyB.r, shownAlpha(state));
+    ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
+    const float titleSize = fonts.title ? fonts.title->FontSize : font;
     for (const PaneKind pane : kAllPanes) {
         const Viewport& vp = layout.panes[paneIndex(pane)];
         const ImVec2 topLeft{toFloat(vp.x), toFloat(vp.y)};
+        const float textWidth = toFloat(vp.width) - font;
         draw->PushClipRect(topLeft, {toFloat(vp.x + vp.width), toFloat(vp.y + vp.height)}, true);
-        // The title, and the matrix pane's warning, large enough for the back of the room.
-        ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
-        const float titleSize = fonts.title ? fonts.title->FontSize : font;
-        const std::string_view title = paneTitle(pane);
-        draw->AddText(titleFont, titleSize, {topLeft.x + 0.5f * font, topLeft.y + 0.3f * font},
-                      IM_COL32(235, 235, 240, 255), title.data(), title.data() + title.size());
+        // The title, and the matrix pane's warning, large enough for the back of the room and
+        // shrunk to fit a narrow pane (never clipped).
+        float y = topLeft.y + 0.3f * font;
+        fittedText(draw, titleFont, titleSize, font, {topLeft.x + 0.5f * font, y}, textWidth,
+                   kTitleColor, paneTitle(pane));
+        y += titleSize + 0.1f * font;
         if (pane == PaneKind::MatrixLerp && !matrix.isRotation()) {
-            draw->AddText(titleFont, titleSize,
-                          {topLeft.x + 0.5f * font, topLeft.y + 0.4f * font + titleSize}, kRed,
-                          "NOT A ROTATION");
+            fittedText(draw, titleFont, titleSize, font, {topLeft.x + 0.5f * font, y}, textWidth,
+                       kRed, "NOT A ROTATION");
+            y += titleSize + 0.1f * font;
+        }
+        // While a key is dragged every pane shows that key (shownAlpha): say so.
+        if (state.drag && state.drag->target != DragTarget::Eye) {
+            fittedText(draw, ImGui::GetFont(), font, 0.75f * font, {topLeft.x + 0.5f * font, y},
+                       textWidth, kGreenTextU32,
+                       state.drag->target == DragTarget::KeyA ? "showing key A (dragging; α = 0)"
+                                                              : "showing key B (dragging; α = 1)");
         }
         // The arcball sphere's circle; while dragging in this pane, v0, v1 and the arc.
         const bool draggingHere = state.drag && state.drag->pane == pane;
@@ -86,29 +180,7 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
                             IM_COL32(255, 255, 255, draggingHere ? 200 : 90),
                             circleSegments(circle->radius), 2.0f);
         }
-        if (draggingHere && circle) {
-            const Vec3& v0 = state.drag->arcball.v0();
-            const Vec3& v1 = state.drag->arcball.v1();
-            const ImVec2 c = toImVec(circle->center);
-            const ImVec2 p0 = spherePixel(*circle, v0);
-            const ImVec2 p1 = spherePixel(*circle, v1);
-            draw->AddLine(c, p0, IM_COL32(90, 200, 255, 255), 3.0f);
-            draw->AddLine(c, p1, IM_COL32(255, 110, 220, 255), 3.0f);
-            // The great-circle arc: v(t) = (sin((1−t)φ) v0 + sin(tφ) v1) / sin φ.
-            const double phi = std::acos(std::clamp(glm::dot(v0, v1), -1.0, 1.0));
-            constexpr int kArcPoints = 48;
-            ImVec2 points[kArcPoints + 1];
-            for (int i = 0; i <= kArcPoints; ++i) {
-                const double t = static_cast<double>(i) / kArcPoints;
-                Vec3 v = phi > 1e-9 ? (std::sin((1.0 - t) * phi) * v0 + std::sin(t * phi) * v1) /
-                                          std::sin(phi)
-                                    : v0;
-                points[i] = spherePixel(*circle, v);
-            }
-            draw->AddPolyline(points, kArcPoints + 1, IM_COL32(255, 215, 60, 255), 0, 3.0f);
-            draw->AddText(titleFont, titleSize, {p0.x + 4.0f, p0.y}, IM_COL32(90, 200, 255, 255), "v0");
-            draw->AddText(titleFont, titleSize, {p1.x + 4.0f, p1.y}, IM_COL32(255, 110, 220, 255), "v1");
-        }
+        if (draggingHere && circle) drawDrag(draw, *state.drag, *circle, vp, titleFont, titleSize);
         draw->PopClipRect();
     }
 }

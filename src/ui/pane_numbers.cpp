@@ -9,40 +9,71 @@
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
+#include <numbers>
+#include <optional>
 #include <vector>
 
 namespace rotlab::ui {
 
 namespace {
 
-// ω(α) over [0, 1], filling the rest of the panel, with the current α marked.
+constexpr ImU32 kSpeedCurve = IM_COL32(255, 217, 51, 255);
+constexpr ImU32 kSpeedGap = IM_COL32(255, 90, 80, 70);
+constexpr ImU32 kAlphaCursor = IM_COL32(120, 200, 255, 200);
+
+// ω(α) over [0, 1], filling the rest of the panel: a header line (what is plotted, its unit and
+// peak, or where it is undefined), then the curve under it, with the current α marked. The
+// header is above the plot, so neither the curve nor the α cursor ever runs through it.
 void speedPlot(const AppState& state, PaneKind pane) {
-    const std::vector<double> speed = angularSpeedCurve(state, pane);
-    std::vector<float> values(speed.size());
+    const SpeedCurve curve = angularSpeedCurve(state, pane);
     double peak = 0.0;
-    for (std::size_t i = 0; i < speed.size(); ++i) {
-        values[i] = toFloat(speed[i]);
-        peak = std::max(peak, speed[i]);
+    for (const std::optional<double>& w : curve.omega) peak = std::max(peak, w.value_or(0.0));
+    if (curve.undefinedAlpha) {
+        ImGui::TextColored(kRedText, "ω undefined at α = %.2f: det M = %.2g", *curve.undefinedAlpha,
+                           shown(curve.undefinedDet, 5e-13));
+    } else {
+        ImGui::TextColored(kDimText, "ω, rad per unit α: max %.2f", peak);
     }
-    char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "ω(α) max %.2f rad", peak);
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float height = std::max(avail.y, 2.6f * ImGui::GetFontSize());
-    const float width = std::max(avail.x, 4.0f);
-    ImGui::PushStyleColor(ImGuiCol_PlotLines, ImVec4(1.0f, 0.85f, 0.2f, 1.0f));
-    // The peak a label's height below the top, so the curve never runs through the label.
-    const float labelRoom = 1.4f * ImGui::GetFontSize();
-    const double scaleMax = peak * height / std::max(height - labelRoom, 0.3f * height);
-    ImGui::PlotLines("##speed", values.data(), static_cast<int>(values.size()), 0, overlay, 0.0f,
-                     toFloat(std::max(scaleMax, 1e-3)), {width, height});
-    ImGui::PopStyleColor();
-    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-    const float x = lo.x + toFloat(state.alpha) * (hi.x - lo.x);
-    ImGui::GetWindowDrawList()->AddLine({x, lo.y}, {x, hi.y}, IM_COL32(120, 200, 255, 200), 2.0f);
+    // The rest of the panel; a sliver at least, when a large font leaves almost no room.
+    const ImVec2 size{std::max(avail.x, 4.0f), std::max(avail.y, 0.5f * ImGui::GetFontSize())};
+    const ImVec2 lo = ImGui::GetCursorScreenPos();
+    const ImVec2 hi{lo.x + size.x, lo.y + size.y};
+    ImGui::Dummy(size);
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    draw->AddRectFilled(lo, hi, ImGui::GetColorU32(ImGuiCol_FrameBg));
+    const float pad = 0.15f * ImGui::GetFontSize();
+    const float top = lo.y + pad, bottom = hi.y - pad;
+    const double scale = std::max(1.1 * peak, 1e-3);
+    const std::size_t n = curve.omega.size();
+    auto xAt = [&](double alpha) { return lo.x + toFloat(alpha) * size.x; };
+    auto yAt = [&](double w) { return bottom - toFloat(w / scale) * (bottom - top); };
+    // Each interval's speed at its middle; a run of defined intervals is one polyline, an
+    // undefined interval is a shaded gap.
+    std::vector<ImVec2> run;
+    auto flush = [&] {
+        if (run.size() >= 2) draw->AddPolyline(run.data(), static_cast<int>(run.size()), kSpeedCurve, 0, 2.0f);
+        run.clear();
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const double a0 = static_cast<double>(i) / static_cast<double>(n);
+        const double a1 = static_cast<double>(i + 1) / static_cast<double>(n);
+        if (const std::optional<double>& w = curve.omega[i]) {
+            if (run.empty()) run.push_back({xAt(a0), yAt(*w)});
+            run.push_back({xAt(0.5 * (a0 + a1)), yAt(*w)});
+            if (i + 1 == n || !curve.omega[i + 1]) run.push_back({xAt(a1), yAt(*w)});
+        } else {
+            flush();
+            draw->AddRectFilled({xAt(a0), lo.y}, {xAt(a1), hi.y}, kSpeedGap);
+        }
+    }
+    flush();
+    const float x = xAt(shownAlpha(state));
+    draw->AddLine({x, lo.y}, {x, hi.y}, kAlphaCursor, 2.0f);
 }
 
 void matrixNumbers(const AppState& state) {
-    const MatrixLerp m = lerpMatrix(state.keyA.r, state.keyB.r, state.alpha);
+    const MatrixLerp m = lerpMatrix(state.keyA.r, state.keyB.r, shownAlpha(state));
     ImGui::TextColored(kDimText, "M = (1−α) R_A + α R_B");
     for (int row = 0; row < 3; ++row) {
         ImGui::Text("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
@@ -58,7 +89,7 @@ void matrixNumbers(const AppState& state) {
 }
 
 void eulerNumbers(const AppState& state) {
-    const EulerLerp e = lerpEuler(state.keyA.r, state.keyB.r, state.alpha, state.eulerOrder);
+    const EulerLerp e = lerpEuler(state.keyA.r, state.keyB.r, shownAlpha(state), state.eulerOrder);
     const EulerAngles now = toEuler(e.q, state.eulerOrder);
     ImGui::TextColored(kDimText, "e = (1−α) e_A + α e_B  (deg)");
     auto row = [](const char* label, const Vec3& radians) {
@@ -79,34 +110,44 @@ void eulerNumbers(const AppState& state) {
 }
 
 void quatNumbers(AppState& state) {
-    const Quat q = slerp(state.keyA.r, state.keyB.r, state.alpha, state.path);
-    const AxisAngle aa = toAxisAngle(q);
-    quatText("q ", q);
+    const double alpha = shownAlpha(state);
+    ImGui::TextColored(kDimText, "q(α) = (R_b R_a⁻¹)^α R_a");
+    quatText("q ", slerp(state.keyA.r, state.keyB.r, alpha, state.path));
+    const AxisAngle aa = quatPaneAxisAngle(state, alpha);
     if (aa.hasAxis) {
         ImGui::Text("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
                     shown(aa.axis.z), aa.angle * kDegPerRad);
     } else {
-        ImGui::Text("identity: θ = 0, no axis");
+        ImGui::Text("θ = %.0f°, no axis", aa.angle * kDegPerRad);
     }
     const Quat transition = normalize(state.keyB.r * inverse(state.keyA.r));
-    const Quat shortWay = shortWayRepresentative(transition);
+    quatText("T ", transition);
+    // The two ways of T = R_b R_a⁻¹: the short one turns θ ≤ 180°, the long one 360° − θ the
+    // other way; the radio buttons carry the angles, the one in use is marked.
+    const Quat shortWay = poweredRepresentative(transition, PowerPath::Short);
     const double shortAngle = 2.0 * std::atan2(glm::length(shortWay.vec()), shortWay.w);
-    ImGui::TextColored(kDimText, "R_b R_a⁻¹  θ %.1f° / %.1f°", shortAngle * kDegPerRad,
-                       (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
-    quatText("  ", transition);
-    int way = state.path == PowerPath::Long ? 1 : 0;
-    ImGui::TextUnformatted("way:");
+    const bool flip = transition.w == 0.0;
+    char shortLabel[48], longLabel[48];
+    std::snprintf(shortLabel, sizeof shortLabel, flip ? "short %.1f° +v̂" : "short %.1f°",
+                  shortAngle * kDegPerRad);
+    std::snprintf(longLabel, sizeof longLabel, flip ? "long %.1f° −v̂ (P)" : "long %.1f° (P)",
+                  (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
+    if (ImGui::RadioButton(shortLabel, state.path != PowerPath::Long)) state.path = PowerPath::Short;
     ImGui::SameLine();
-    if (ImGui::RadioButton("short", way == 0)) state.path = PowerPath::Short;
-    ImGui::SameLine();
-    if (ImGui::RadioButton("long (P)", way == 1)) state.path = PowerPath::Long;
+    if (ImGui::RadioButton(longLabel, state.path == PowerPath::Long)) state.path = PowerPath::Long;
+    // Exactly what is powered: T itself or its antipode −T, and why.
+    const Quat powered = poweredRepresentative(transition, state.path);
+    const bool negated = powered != transition;
     if (state.path == PowerPath::Long) {
-        ImGui::TextColored(kRedText, "powers −q (w ≤ 0), long:");
-        quatText("  ", -shortWay);
+        ImGui::TextColored(kRedText, flip ? "powers −T (flip: about −v̂), long:"
+                                          : negated ? "powers −T (w ≤ 0), long:"
+                                                    : "powers T (w ≤ 0), long:");
     } else {
-        ImGui::TextColored(kDimText, "powers q (w ≥ 0), short:");
-        quatText("  ", shortWay);
+        ImGui::TextColored(kDimText, flip ? "powers T (flip: about +v̂), short:"
+                                          : negated ? "powers −T (w ≥ 0), short:"
+                                                    : "powers T (w ≥ 0), short:");
     }
+    quatText("  ", powered);
 }
 
 }  // namespace
@@ -115,7 +156,8 @@ void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts) {
     for (const PaneKind pane : kAllPanes) {
         char name[32];
         std::snprintf(name, sizeof name, "##numbers%d", paneIndex(pane));
-        if (beginPanel(name, layout.numbers[paneIndex(pane)])) {
+        // Never clipped: a line too wide for a narrow pane at a projector font scrolls.
+        if (beginPanel(name, layout.numbers[paneIndex(pane)], ImGuiWindowFlags_HorizontalScrollbar)) {
             if (fonts.mono) ImGui::PushFont(fonts.mono);
             switch (pane) {
                 case PaneKind::MatrixLerp: matrixNumbers(state); break;

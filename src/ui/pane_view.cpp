@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/ext/matrix_clip_space.hpp>
+#include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <numbers>
 
 namespace rotlab::ui {
 
@@ -54,6 +56,16 @@ std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport&
     return screenCircle(setup.centerWorld, setup.radius, camera.view, camera.projection, vp);
 }
 
+double shownAlpha(const AppState& state) {
+    if (!state.drag) return state.alpha;
+    switch (state.drag->target) {
+        case DragTarget::KeyA: return 0.0;
+        case DragTarget::KeyB: return 1.0;
+        case DragTarget::Eye: break;
+    }
+    return state.alpha;
+}
+
 Rbt& targetRbt(AppState& state, DragTarget target) {
     switch (target) {
         case DragTarget::KeyA: return state.keyA;
@@ -82,6 +94,21 @@ Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double alpha) {
     const Vec3 t = (1.0 - alpha) * state.keyA.t + alpha * state.keyB.t;
     m[3] = glm::dvec4(t, 1.0);
     return m;
+}
+
+AxisAngle quatPaneAxisAngle(const AppState& state, double alpha) {
+    const Quat q = slerp(state.keyA.r, state.keyB.r, alpha, state.path);
+    const Quat followed = state.keyA.r.w < 0.0 ? -q : q;  // q(0) = R_a, started at w ≥ 0
+    const double s = glm::length(followed.vec());
+    AxisAngle aa;
+    if (!(s > 0.0)) {
+        aa.hasAxis = false;
+        aa.angle = followed.w >= 0.0 ? 0.0 : 2.0 * std::numbers::pi;
+        return aa;
+    }
+    aa.axis = followed.vec() / s;
+    aa.angle = 2.0 * std::atan2(s, followed.w);
+    return aa;
 }
 
 int trailAxis(const AppState& state) {
@@ -129,29 +156,37 @@ std::optional<Quat> nearestRotation(const Mat3& m) {
     }
 }
 
-std::vector<double> angularSpeedCurve(const AppState& state, PaneKind pane, int samples) {
+SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples) {
     const int n = std::max(samples, 1);
     const double step = 1.0 / n;
+    SpeedCurve curve;
     auto rotationAt = [&](double alpha) -> std::optional<Quat> {
         if (pane == PaneKind::MatrixLerp) {
-            return nearestRotation(paneRotationPart(state, pane, alpha));
+            const Mat3 m = paneRotationPart(state, pane, alpha);
+            std::optional<Quat> r = nearestRotation(m);
+            const double det = glm::determinant(m);
+            if (!r && (!curve.undefinedAlpha || det < curve.undefinedDet)) {
+                curve.undefinedAlpha = alpha;
+                curve.undefinedDet = det;
+            }
+            return r;
         }
         if (pane == PaneKind::EulerLerp) {
             return lerpEuler(state.keyA.r, state.keyB.r, alpha, state.eulerOrder).q;
         }
         return slerp(state.keyA.r, state.keyB.r, alpha, state.path);
     };
-    std::vector<double> speed(static_cast<std::size_t>(n), 0.0);
+    curve.omega.assign(static_cast<std::size_t>(n), std::nullopt);
     std::optional<Quat> previous = rotationAt(0.0);
     for (int i = 0; i < n; ++i) {
         const std::optional<Quat> next = rotationAt((i + 1) * step);
         if (previous && next) {
-            speed[static_cast<std::size_t>(i)] =
+            curve.omega[static_cast<std::size_t>(i)] =
                 angleBetween(normalize(*previous), normalize(*next)) / step;
         }
         previous = next;
     }
-    return speed;
+    return curve;
 }
 
 }  // namespace rotlab::ui

@@ -52,6 +52,10 @@ ArcballSetup arcballSetup(const AppState& state);
 // The sphere's screen circle in this pane: math's screenCircle(centre, radius, E⁻¹, P, vp).
 std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& paneViewport);
 
+// The α every pane shows: 0 while key A is dragged, 1 while key B is (each pane then shows the
+// dragged key itself, solid, so the cube follows the mouse at any α), else state.alpha.
+double shownAlpha(const AppState& state);
+
 // The Rbt a drag with this target moves: key A, key B or the eye.
 Rbt& targetRbt(AppState& state, DragTarget target);
 const Rbt& targetRbt(const AppState& state, DragTarget target);
@@ -63,6 +67,13 @@ Mat3 paneRotationPart(const AppState& state, PaneKind pane, double alpha);
 // T((1−α) t_A + α t_B) with paneRotationPart as the 3x3 block.
 Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double alpha);
 
+// The quaternion pane's q(α) = (R_b R_a⁻¹)^α R_a as an angle and axis that follow the path
+// continuously: q(α) with the sign that starts it at w ≥ 0 (q(0) = ±R_a), read without folding
+// to w ≥ 0, so θ = 2 atan2(|v|, w) ∈ [0, 2π] about â = v/|v|. Past θ = π the long way shows
+// θ growing about the same axis (the same rotation as 2π − θ about −â) instead of a flip of the
+// axis mid-motion. The identity (v = 0) has no axis.
+AxisAngle quatPaneAxisAngle(const AppState& state, double alpha);
+
 // The object axis (0: x, 1: y, 2: z) whose tip moves the most from A to B: the one farthest
 // from the axis of the transition R_b R_a⁻¹ expressed in A's frame.
 int trailAxis(const AppState& state);
@@ -70,10 +81,17 @@ int trailAxis(const AppState& state);
 std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples = kTrailSamples);
 
 // Angular speed ω(α) ≈ angle(R(α_i), R(α_i+1)) / Δα in radians per unit α, at `samples`
-// intervals of [0, 1]. For matrix lerp R is the polar (nearest) rotation of M; where M is
-// singular the speed is reported as 0. Slerp's curve is constant: the transition's angle.
-std::vector<double> angularSpeedCurve(const AppState& state, PaneKind pane,
-                                      int samples = kSpeedSamples);
+// intervals of [0, 1]. For matrix lerp R is the polar (nearest) rotation of M; an interval
+// with an end where M has no nearest rotation (det M ≤ 1e-12, as a half-turn pair at α = ½)
+// has no speed: nullopt, never a made-up number. Slerp's curve is constant: the transition's
+// angle.
+struct SpeedCurve {
+    std::vector<std::optional<double>> omega;  // one per interval
+    // The sample α where M is most singular among those without a rotation, and its det M.
+    std::optional<double> undefinedAlpha;
+    double undefinedDet = 0.0;
+};
+SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples = kSpeedSamples);
 
 // The rotation of the polar decomposition M = R S (Newton iteration R ← (R + R⁻ᵀ)/2), or
 // nullopt when det M ≤ 0 within 1e-12 (no rotation is nearest in the proper sense).

@@ -1,10 +1,23 @@
 #include "ui/panel_style.h"
 
+#include <imgui_internal.h>
+
 namespace rotlab::ui {
 
 bool beginPanel(const char* name, const Viewport& rect, ImGuiWindowFlags extra) {
     ImGui::SetNextWindowPos({toFloat(rect.x), toFloat(rect.y)});
     ImGui::SetNextWindowSize({toFloat(rect.width), toFloat(rect.height)});
+    // Dear ImGui 1.86 decides the vertical scrollbar against the window's height without the
+    // horizontal scrollbar: content that fits only with that height hides behind the horizontal
+    // scrollbar, unreachable. When last frame's content did not fit above it, ask for the
+    // vertical scrollbar explicitly.
+    if ((extra & ImGuiWindowFlags_HorizontalScrollbar) != 0) {
+        if (const ImGuiWindow* last = ImGui::FindWindowByName(name);
+            last != nullptr && last->ScrollbarX &&
+            last->ContentSize.y + 2.0f * last->WindowPadding.y > last->InnerRect.GetHeight()) {
+            extra |= ImGuiWindowFlags_AlwaysVerticalScrollbar;
+        }
+    }
     return ImGui::Begin(name, nullptr, kFixedPanel | extra);
 }
 

@@ -17,6 +17,7 @@ inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 inline constexpr ImU32 kRed = IM_COL32(255, 90, 80, 255);
 inline constexpr ImU32 kSeparator = IM_COL32(87, 92, 107, 255);
+inline constexpr ImU32 kGreenTextU32 = IM_COL32(128, 224, 128, 255);
 inline const ImVec4 kRedText{1.0f, 0.38f, 0.33f, 1.0f};
 inline const ImVec4 kGreenText{0.5f, 0.88f, 0.5f, 1.0f};
 inline const ImVec4 kDimText{0.7f, 0.72f, 0.76f, 1.0f};

@@ -3,6 +3,7 @@
 //   drawToolbar   toolbar.cpp       α slider + typed entry, play/pause, speed, loop,
 //                                   ping-pong, target, frame, font size
 //   drawInspector inspector.cpp     the drag readout, key A/B editors, copy/paste, reset
+//   drawFormulas  formulas_panel.cpp  the inspector's Formulas: inverse, sandwich, Rbt, A Q A⁻¹ O
 //   drawNumbers   pane_numbers.cpp  each pane's live numbers and its angular-speed plot
 //   drawOverlay   overlay.cpp       separators, pane titles and the arcball (circle, v0, v1,
 //                                   the arc) over the panes
@@ -15,7 +16,9 @@
 #include "ui/layout.h"
 
 #include <array>
+#include <string>
 #include <string_view>
+#include <vector>
 
 struct ImFont;
 
@@ -51,11 +54,15 @@ inline constexpr std::array<Shortcut, 14> kShortcuts = {{
 inline constexpr float kMinFontSize = 10.0f;
 inline constexpr float kMaxFontSize = 48.0f;
 
-void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts);
+// Returns the toolbar groups drawn wider than kToolbarGroups says (empty unless a label grew):
+// Frame::clippedPanels reports them.
+std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts);
 void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts);
 void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                    const StateCodec& codec);
 void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts);
+// Inside the inspector: the collapsible Formulas section (formulas_panel.cpp).
+void drawFormulas(AppState& state, const UiFonts& fonts);
 void drawHelp(AppState& state, const UiFonts& fonts);
 
 // Keyboard shortcuts of kShortcuts (all but quitting, which the window host handles), read

@@ -1,23 +1,67 @@
 // The toolbar across the top: α (slider and typed entry), play/pause, speed, loop, ping-pong,
-// the drag target and frame, font size, Help and Inspector.
+// the drag target and frame, font size, Help and Inspector — in the groups of
+// ui::kToolbarGroups, which wrap where the layout says (ui/layout.h).
 #include "ui/input.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace rotlab::ui {
 
-void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
+namespace {
+
+// Places the toolbar's groups: each begins on the same line as the last unless the layout's
+// wrap says it starts a line, and each is measured against the width the layout assumed.
+class ToolbarFlow {
+public:
+    ToolbarFlow(const Layout& layout, std::vector<std::string>& overwide)
+        : starts_(toolbarLineStarts(layout.toolbar.width / ImGui::GetFontSize() -
+                                    2.0 * ImGui::GetStyle().WindowPadding.x / ImGui::GetFontSize())),
+          overwide_(overwide) {}
+
+    void begin(ToolbarGroup group) {
+        index_ = static_cast<std::size_t>(group);
+        if (!starts_[index_]) ImGui::SameLine();
+        ImGui::BeginGroup();
+    }
+    void end() {
+        ImGui::EndGroup();
+        const float width = ImGui::GetItemRectSize().x / ImGui::GetFontSize();
+        const double allowed = kToolbarGroups[index_].widthFonts;
+        if (width > allowed + 1e-3) {
+            char what[96];
+            std::snprintf(what, sizeof what, "##toolbar: group %zu is %.2f font sizes wide, laid out as %.2f",
+                          index_, static_cast<double>(width), allowed);
+            overwide_.emplace_back(what);
+        }
+    }
+
+private:
+    std::array<bool, kToolbarGroups.size()> starts_;
+    std::vector<std::string>& overwide_;
+    std::size_t index_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
     (void)fonts;
-    if (beginPanel("##toolbar", layout.toolbar, ImGuiWindowFlags_NoScrollbar)) {
+    std::vector<std::string> overwide;
+    // The layout makes the toolbar as tall as its lines, up to 40% of the window; past that
+    // (a 46 px font on a 900 px screen) it scrolls rather than clip.
+    if (beginPanel("##toolbar", layout.toolbar)) {
         const float font = ImGui::GetFontSize();
+        const double zero = 0.0, one = 1.0;
+        ToolbarFlow flow(layout, overwide);
+
+        flow.begin(ToolbarGroup::Alpha);
         if (ImGui::Button(state.playback.playing ? "Pause" : "Play", {5.0f * font, 0.0f})) {
             togglePlayback(state);
         }
         ImGui::SameLine();
         ImGui::SetNextItemWidth(14.0f * font);
-        const double zero = 0.0, one = 1.0;
         ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &state.alpha, &zero, &one,
                             "α = %.3f");
         ImGui::SameLine();
@@ -25,16 +69,22 @@ void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
         if (ImGui::InputDouble("α##typed", &state.alpha, 0.0, 0.0, "%.4f")) {
             state.alpha = std::clamp(state.alpha, 0.0, 1.0);
         }
-        sameLineIfFits(9.0f * font);
+        flow.end();
+
+        flow.begin(ToolbarGroup::Speed);
         ImGui::SetNextItemWidth(5.0f * font);
         const double maxSpeed = 4.0;
         ImGui::SliderScalar("speed", ImGuiDataType_Double, &state.playback.speed, &zero,
                             &maxSpeed, "%.2f/s");
-        sameLineIfFits(4.0f * font);
+        flow.end();
+        flow.begin(ToolbarGroup::Loop);
         ImGui::Checkbox("loop", &state.playback.loop);
-        sameLineIfFits(6.0f * font);
+        flow.end();
+        flow.begin(ToolbarGroup::PingPong);
         ImGui::Checkbox("ping-pong", &state.playback.pingPong);
+        flow.end();
 
+        flow.begin(ToolbarGroup::Target);
         ImGui::TextUnformatted("drag:");
         ImGui::SameLine();
         if (ImGui::RadioButton("A", state.target == DragTarget::KeyA)) state.target = DragTarget::KeyA;
@@ -42,8 +92,14 @@ void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
         if (ImGui::RadioButton("B", state.target == DragTarget::KeyB)) state.target = DragTarget::KeyB;
         ImGui::SameLine();
         if (ImGui::RadioButton("Eye", state.target == DragTarget::Eye)) state.target = DragTarget::Eye;
-        sameLineIfFits(20.0f * font);
-        ImGui::TextUnformatted("  frame:");
+        flow.end();
+
+        flow.begin(ToolbarGroup::Frame);
+        // The frame is the auxiliary frame for moving a key; the eye always orbits the origin
+        // with the swapped order, so while it is the target the choice does not apply.
+        const bool frameApplies = state.target != DragTarget::Eye;
+        if (!frameApplies) ImGui::BeginDisabled();
+        ImGui::TextUnformatted("frame:");
         ImGui::SameLine();
         if (ImGui::RadioButton("object-eye", state.frame == ArcballFrame::ObjectEye)) {
             state.frame = ArcballFrame::ObjectEye;
@@ -52,20 +108,28 @@ void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
         if (ImGui::RadioButton("world-eye", state.frame == ArcballFrame::WorldEye)) {
             state.frame = ArcballFrame::WorldEye;
         }
-        sameLineIfFits(12.0f * font);
-        ImGui::TextUnformatted("  font");
+        if (!frameApplies) ImGui::EndDisabled();
+        flow.end();
+
+        flow.begin(ToolbarGroup::Font);
+        ImGui::TextUnformatted("font");
         ImGui::SameLine();
         if (ImGui::Button("−")) state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f);
         ImGui::SameLine();
         ImGui::Text("%.0f", static_cast<double>(state.fontSize));
         ImGui::SameLine();
         if (ImGui::Button("+")) state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f);
-        sameLineIfFits(4.0f * font);
+        flow.end();
+
+        flow.begin(ToolbarGroup::Help);
         if (ImGui::Button("Help")) state.showHelp = !state.showHelp;
-        sameLineIfFits(6.0f * font);
+        flow.end();
+        flow.begin(ToolbarGroup::Inspector);
         if (ImGui::Button("Inspector")) toggleInspector(state);
+        flow.end();
     }
     ImGui::End();
+    return overwide;
 }
 
 }  // namespace rotlab::ui

@@ -6,9 +6,24 @@ add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp
 target_link_libraries(rotlab_ui_tests PRIVATE rotlab_ui_core GTest::gtest_main rotlab_warnings)
 gtest_discover_tests(rotlab_ui_tests DISCOVERY_TIMEOUT 60)
 
+# ui::Frame in process under OSMesa: what the frame lays out fits (no clipped panel).
+add_executable(rotlab_ui_frame_tests frame_fit_test.cpp)
+target_link_libraries(rotlab_ui_frame_tests PRIVATE rotlab_hosts rotlab_ui GTest::gtest_main rotlab_warnings)
+if(ROTLAB_SANITIZE)
+  gtest_discover_tests(rotlab_ui_frame_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-osmesa.supp:print_suppressions=0")
+else()
+  gtest_discover_tests(rotlab_ui_frame_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
+endif()
+
 # The layout and arcball circles the window uses, as JSON, for the window tests to aim with.
 add_executable(ui_layout_probe layout_probe.cpp)
 target_link_libraries(ui_layout_probe PRIVATE rotlab_ui_core rotlab_app_core rotlab_warnings)
+
+# docs/arcball-drag.input's comment names the circle the drag aims at: it is the window's.
+add_test(NAME ui_docs_drag_input_names_the_windows_circle
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_input_comment_test.py
+          $<TARGET_FILE:ui_layout_probe> ${PROJECT_SOURCE_DIR}/docs/arcball-drag.input)
 
 # The window under Xvfb (real X input through xdotool), driven by window_test.py. They share
 # one lock: two xvfb-run -a started together can race for a display number.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace rotlab::ui {
 namespace {
 
@@ -53,10 +55,31 @@ TEST(Layout, LargerFontGrowsThePanelsAndShrinksThePanes) {
     EXPECT_GT(large.panes[0].height, 0.0);
 }
 
-TEST(Layout, NarrowWindowGivesTheToolbarTwiceTheRows) {
+TEST(Layout, NarrowWindowWrapsTheToolbarIntoMoreLines) {
+    // At 28 px, 1600 px holds each toolbar row on one line; 900 px wraps each into two.
     const Layout wide = computeLayout({1600.0, 900.0}, 28.0f);
     const Layout narrow = computeLayout({900.0, 900.0}, 28.0f);
-    EXPECT_NEAR(narrow.toolbar.height - 0.5 * 28.0, 2.0 * (wide.toolbar.height - 0.5 * 28.0), 1.0);
+    const double line = (1.0 + 10.0 / 13.0) * 28.0;  // a widget row and the item spacing
+    EXPECT_NEAR(narrow.toolbar.height - wide.toolbar.height, 2.0 * line, 1.0);
+}
+
+TEST(Layout, ToolbarWrapsAGroupOnlyWhenItDoesNotFit) {
+    // Room for everything: two lines, one per row.
+    const auto wide = toolbarLineStarts(1000.0);
+    EXPECT_EQ(std::count(wide.begin(), wide.end(), true), 2);
+    // Room for no two groups side by side: every group starts a line.
+    const auto narrow = toolbarLineStarts(1.0);
+    EXPECT_EQ(std::count(narrow.begin(), narrow.end(), true),
+              static_cast<long>(kToolbarGroups.size()));
+    // Exactly the first row's widths and spacings: it still fits on one line.
+    double row = 0.0;
+    std::size_t firstRowGroups = 0;
+    for (std::size_t i = 0; i < kToolbarGroups.size() && (i == 0 || !kToolbarGroups[i].startsRow); ++i) {
+        row += kToolbarGroups[i].widthFonts + (i > 0 ? 8.0 / 13.0 : 0.0);
+        ++firstRowGroups;
+    }
+    const auto exact = toolbarLineStarts(row);
+    EXPECT_EQ(std::count(exact.begin(), exact.begin() + static_cast<long>(firstRowGroups), true), 1);
 }
 
 TEST(Layout, TinyWindowHasNoNegativeRectangles) {

@@ -43,24 +43,51 @@ TEST(PaneView, MatrixLerpOfANearHalfTurnIsNotARotationButSlerpIs) {
 
 TEST(PaneView, SlerpAngularSpeedIsConstantAndEqualsTheTransitionAngle) {
     const AppState s = halfTurnPair();
-    const std::vector<double> speed = angularSpeedCurve(s, PaneKind::QuatPower);
-    ASSERT_EQ(speed.size(), static_cast<std::size_t>(kSpeedSamples));
-    for (const double w : speed) EXPECT_NEAR(w, std::numbers::pi * 0.95, 1e-9);
+    const SpeedCurve speed = angularSpeedCurve(s, PaneKind::QuatPower);
+    ASSERT_EQ(speed.omega.size(), static_cast<std::size_t>(kSpeedSamples));
+    for (const std::optional<double>& w : speed.omega) {
+        ASSERT_TRUE(w);
+        EXPECT_NEAR(*w, std::numbers::pi * 0.95, 1e-9);
+    }
+    EXPECT_FALSE(speed.undefinedAlpha);
 }
 
 TEST(PaneView, LongWayCoversTheComplementaryAngle) {
     AppState s = halfTurnPair();
     s.path = PowerPath::Long;
-    for (const double w : angularSpeedCurve(s, PaneKind::QuatPower)) {
-        EXPECT_NEAR(w, std::numbers::pi * 1.05, 1e-9);
+    for (const std::optional<double>& w : angularSpeedCurve(s, PaneKind::QuatPower).omega) {
+        ASSERT_TRUE(w);
+        EXPECT_NEAR(*w, std::numbers::pi * 1.05, 1e-9);
     }
 }
 
 TEST(PaneView, MatrixLerpSpeedIsNotConstant) {
     const AppState s = halfTurnPair();
-    const std::vector<double> speed = angularSpeedCurve(s, PaneKind::MatrixLerp);
+    std::vector<double> speed;
+    for (const std::optional<double>& w : angularSpeedCurve(s, PaneKind::MatrixLerp).omega) {
+        ASSERT_TRUE(w);  // 0.95 of a half turn: det M > 0 everywhere
+        speed.push_back(*w);
+    }
     const auto [lo, hi] = std::minmax_element(speed.begin(), speed.end());
     EXPECT_GT(*hi, 3.0 * *lo);  // the polar rotation rushes through the middle
+}
+
+TEST(PaneView, MatrixLerpSpeedOfAnExactFlipIsUndefinedAtHalfNotZero) {
+    // R_b = a half turn about y from R_a: det M(½) = 0, M(½) has no nearest rotation, so the
+    // two intervals around ½ have no speed (a gap), and the curve says where and why.
+    AppState s;
+    s.keyA.r = Quat::identity();
+    s.keyB.r = Quat{0.0, 0.0, 1.0, 0.0};
+    const SpeedCurve curve = angularSpeedCurve(s, PaneKind::MatrixLerp);
+    ASSERT_TRUE(curve.undefinedAlpha);
+    EXPECT_EQ(*curve.undefinedAlpha, 0.5);
+    EXPECT_LT(std::abs(curve.undefinedDet), 1e-12);
+    const std::size_t half = curve.omega.size() / 2;
+    EXPECT_FALSE(curve.omega[half - 1]);
+    EXPECT_FALSE(curve.omega[half]);
+    int defined = 0;
+    for (const std::optional<double>& w : curve.omega) defined += w ? 1 : 0;
+    EXPECT_EQ(defined, static_cast<int>(curve.omega.size()) - 2);
 }
 
 TEST(PaneView, SlerpTrailStaysOnTheSphereAndMatrixTrailCutsInside) {

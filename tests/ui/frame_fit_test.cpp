@@ -1,0 +1,83 @@
+// ui::Frame under OSMesa, in process: at every font size from 10 to 48 px, at 1600x900 and
+// 1920x1080, with and without the inspector, no panel clips its content (what does not fit
+// wraps, shrinks or scrolls), and the pane titles fit their panes.
+#include "app/host_osmesa.h"
+#include "ui/frame.h"
+#include "ui/layout.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+namespace rotlab::ui {
+namespace {
+
+struct Window {
+    int width, height;
+};
+
+// One OSMesa context, one Dear ImGui context and one Frame for the whole sweep.
+class FrameFit : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        host_ = new app::OsMesaHost(1920, 1080);
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;
+        frame_ = new Frame();
+    }
+    static void TearDownTestSuite() {
+        delete frame_;
+        ImGui::DestroyContext();
+        delete host_;
+    }
+
+    // Runs the frame until it settles (as capture does: four frames size a window and its
+    // scrollbars, app/capture.cpp) and returns what clipped.
+    static std::vector<std::string> clippedAt(const Window& w, AppState state) {
+        host_->resize(w.width, w.height);
+        FrameInput input;
+        input.windowSize = {static_cast<double>(w.width), static_cast<double>(w.height)};
+        input.framebufferWidth = w.width;
+        input.framebufferHeight = w.height;
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = {static_cast<float>(w.width), static_cast<float>(w.height)};
+        io.DeltaTime = 1.0f / 60.0f;
+        for (int i = 0; i < 5; ++i) frame_->run(state, input);
+        return frame_->clippedPanels();
+    }
+
+    static app::OsMesaHost* host_;
+    static Frame* frame_;
+};
+app::OsMesaHost* FrameFit::host_ = nullptr;
+Frame* FrameFit::frame_ = nullptr;
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string all;
+    for (const std::string& line : lines) all += "\n  " + line;
+    return all;
+}
+
+TEST_F(FrameFit, NoPanelClipsFromFont10To48AtBothSizesWithAndWithoutTheInspector) {
+    for (const Window w : {Window{1600, 900}, Window{1920, 1080}}) {
+        for (const InspectorVisibility inspector :
+             {InspectorVisibility::Shown, InspectorVisibility::Hidden}) {
+            for (float font = 10.0f; font <= 48.0f; font += 2.0f) {
+                AppState state;
+                state.fontSize = font;
+                state.inspector = inspector;
+                state.showFormulas = true;
+                const std::vector<std::string> clipped = clippedAt(w, state);
+                EXPECT_TRUE(clipped.empty())
+                    << w.width << "x" << w.height << " font " << font
+                    << (inspector == InspectorVisibility::Shown ? " inspector" : " no inspector")
+                    << joined(clipped);
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace rotlab::ui
