@@ -67,15 +67,25 @@ void sinCosPi(double alpha, double& sinOut, double& cosOut) {
     cosOut = cosSign * (swap ? sx : cx);
 }
 
-}  // namespace
-
-Quat pow(const Quat& q, double alpha) {
-    double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);  // |v| = sin(θ/2)·|Q|
+// |v| = sin(θ/2)·|Q|, also when |v|² would underflow.
+double vectorLength(const Quat& q) {
+    double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
     if (s < 0x1p-500) {
         // |v|² may have underflowed (|v| < 1e-154): measure |v| at an exact scale of 2^600.
         const double x = 0x1p600 * q.x, y = 0x1p600 * q.y, z = 0x1p600 * q.z;
         s = 0x1p-600 * std::sqrt(x * x + y * y + z * z);
     }
+    return s;
+}
+
+// θ/2 = atan2(|v|, w) of Q as given: well conditioned at every angle, unlike acos(w) near 0.
+// In (0, π/2] for w ≥ 0 (the short way), in (π/2, π] for w < 0.
+double halfAngleOf(double vectorLengthOfQ, double w) { return std::atan2(vectorLengthOfQ, w); }
+
+}  // namespace
+
+Quat pow(const Quat& q, double alpha) {
+    const double s = vectorLength(q);  // |v| = sin(θ/2)·|Q|
     if (s == 0.0) {
         // No axis. w > 0: the identity, every power of it is itself. w < 0: −1, a full turn
         // (θ = 2π) about an axis nobody chose; we turn about x so the path is still a rotation.
@@ -86,9 +96,7 @@ Quat pow(const Quat& q, double alpha) {
     }
     double cosH, sinH;  // cos(αθ/2), sin(αθ/2)
     if (q.w >= 0.0) {
-        // θ/2 = atan2(|v|, w) ∈ (0, π/2]: well conditioned at every angle, unlike acos(w)
-        // near 0.
-        const double h = std::atan2(s, q.w);
+        const double h = halfAngleOf(s, q.w);  // θ/2 ∈ (0, π/2]
         const TwoTerm halfAngle = angleProduct(alpha, h);  // αθ/2 = value + error, exactly
         // Carry the product's rounding (half an ulp of αθ/2: 2.2e-16 at 2) through the sine
         // and cosine: cos(p + e) = cos p − e sin p, sin(p + e) = sin p + e cos p.
@@ -112,6 +120,25 @@ Quat pow(const Quat& q, double alpha) {
     // accurate for every s > 0 (it tends to α/|Q|), so no small-angle branch is needed.
     const double k = sinH / s;
     return {cosH, k * q.x, k * q.y, k * q.z};
+}
+
+Quat quatLog(const Quat& q) {
+    const double s = vectorLength(q);
+    if (s == 0.0) {
+        // No axis: log [1, 0] = 0; −1 is a full turn about an axis nobody chose, x as in pow.
+        return q.w >= 0.0 ? Quat{0.0, 0.0, 0.0, 0.0} : Quat{0.0, std::numbers::pi, 0.0, 0.0};
+    }
+    const double k = halfAngleOf(s, q.w) / s;  // θ/2 / |v|: tends to 1/w as θ → 0, no branch
+    return {0.0, k * q.x, k * q.y, k * q.z};
+}
+
+Quat quatExp(const Quat& q) {
+    const double phi = vectorLength(q);  // |u|
+    const double scale = std::exp(q.w);
+    if (phi == 0.0) return {scale, 0.0, 0.0, 0.0};
+    // sin|u| / |u| is accurate for every |u| > 0 (sin φ rounds to φ itself when φ is tiny).
+    const double k = scale * std::sin(phi) / phi;
+    return {scale * std::cos(phi), k * q.x, k * q.y, k * q.z};
 }
 
 Quat powShortWay(const Quat& q, double alpha) { return pow(q.w < 0.0 ? -q : q, alpha); }

@@ -34,6 +34,13 @@ Quat powLongWay(const Quat& unitQ, double alpha);
 // Dispatch on a PowerPath chosen at run time (the CLI, the UI's toggle).
 Quat pow(const Quat& unitQ, double alpha, PowerPath path);
 
+// log Q = [0, v̂ θ/2], θ/2 = atan2(|v|, w), Q as given (unit): the direct path, as pow takes it
+// (Q^α = exp(α log Q)). θ → 0: (θ/2)/|v| → 1/w, no branch. No axis: log [1, 0] = 0 and
+// log [−1, 0] = [0, π x̂] (pow's axis for a full turn).
+Quat quatLog(const Quat& unitQ);
+// exp [w, u] = e^w [cos|u|, û sin|u|]; exp [w, 0] = [e^w, 0]. exp(log Q) = Q for unit Q.
+Quat quatExp(const Quat& q);
+
 // slerp(a, b, α) = (b a⁻¹)^α a, short way (the default of the notes' moral). Inline: the hot
 // path of the panes and the benchmark (see below).
 inline Quat slerp(const Quat& unitA, const Quat& unitB, double alpha);

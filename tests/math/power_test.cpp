@@ -392,5 +392,44 @@ TEST(Nlerp, ThrowsWhenTheBlendIsZero) {
     EXPECT_NO_THROW(nlerp(a, -a, 0.5, PowerPath::Short));
 }
 
+// ---- log and exp (the pieces of squad) ------------------------------------------------------
+
+TEST(QuatLog, IsHalfTheAngleAlongTheAxisAsGlmLogSays) {
+    Random rnd;
+    for (int n = 0; n < 1000; ++n) {
+        const Quat q = rnd.unitQuat();  // either sign: log takes Q as given
+        const glm::dquat expected = glm::log(toGlm(q));
+        const Quat l = quatLog(q);
+        EXPECT_EQ(l.w, 0.0);
+        EXPECT_LT(maxDiff(l, {0.0, expected.x, expected.y, expected.z}), kChain);
+    }
+}
+
+TEST(QuatLog, ExpUndoesLogAndPowIsExpOfAlphaLog) {
+    Random rnd;
+    for (int n = 0; n < 1000; ++n) {
+        const Quat q = rnd.unitQuat();
+        EXPECT_LT(maxDiff(quatExp(quatLog(q)), q), kChain);
+        const double alpha = rnd.uniform(-2, 2);
+        EXPECT_LT(maxDiff(quatExp(alpha * quatLog(q)), pow(q, alpha)), kChain);
+    }
+}
+
+TEST(QuatLog, NearAndAtTheIdentityHasNoNaN) {
+    EXPECT_EQ(quatLog(Quat::identity()), (Quat{0, 0, 0, 0}));
+    EXPECT_EQ(quatExp(Quat{0, 0, 0, 0}), Quat::identity());
+    const Quat tiny = fromAxisAngle({0, 1, 0}, 1e-300);
+    EXPECT_NEAR(quatLog(tiny).y, 0.5e-300, 1e-315);
+    EXPECT_NEAR(quatExp(Quat::pure({0, 0.5e-300, 0})).y, 0.5e-300, 1e-315);
+    // −1: a full turn about an axis nobody chose; x, as pow turns it.
+    EXPECT_EQ(quatLog(Quat{-1, 0, 0, 0}), (Quat{0, kPi, 0, 0}));
+    EXPECT_LT(maxDiff(quatExp(0.3 * quatLog(Quat{-1, 0, 0, 0})), pow(Quat{-1, 0, 0, 0}, 0.3)), kFewUlps);
+}
+
+TEST(QuatExp, ScalesByEToTheScalarPart) {
+    const Quat e = quatExp({1.0, 0.0, 0.0, kPi / 2});
+    EXPECT_LT(maxDiff(e, {0.0, 0.0, 0.0, std::exp(1.0)}), 1e-15);
+}
+
 }  // namespace
 }  // namespace rotlab

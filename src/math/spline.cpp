@@ -1,0 +1,234 @@
+#include "math/spline.h"
+
+#include "math/power.h"
+
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <string>
+
+namespace rotlab {
+
+std::optional<SplineScheme> parseSplineScheme(std::string_view name) {
+    if (name == "slerp") return SplineScheme::Slerp;
+    if (name == "catmull-rom") return SplineScheme::CatmullRom;
+    if (name == "squad") return SplineScheme::Squad;
+    return std::nullopt;
+}
+
+std::string_view toString(SplineScheme scheme) {
+    switch (scheme) {
+        case SplineScheme::Slerp: return "slerp";
+        case SplineScheme::CatmullRom: return "catmull-rom";
+        case SplineScheme::Squad: return "squad";
+    }
+    return "?";
+}
+
+namespace {
+
+void checkKeyCount(std::size_t n) {
+    if (n < kMinSplineKeys || n > kMaxSplineKeys) {
+        throw MathError("a spline needs 2 to 64 keys, got " + std::to_string(n));
+    }
+}
+
+std::string numberText(double value) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", value);
+    return buf;
+}
+
+}  // namespace
+
+SplineTime splineTime(std::size_t keyCount, double t) {
+    checkKeyCount(keyCount);
+    const double last = static_cast<double>(keyCount - 1);
+    if (!(t >= 0.0 && t <= last)) {
+        throw MathError("time " + numberText(t) + " is outside [0, " + numberText(last) + "]");
+    }
+    const auto segment = std::min(static_cast<std::size_t>(std::floor(t)), keyCount - 2);
+    return {segment, t - static_cast<double>(segment)};
+}
+
+CatmullRomControls catmullRomControls(std::span<const Quat> c) {
+    checkKeyCount(c.size());
+    const std::size_t n = c.size();
+    CatmullRomControls out;
+    out.d.reserve(n);
+    out.e.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Quat& before = c[i == 0 ? 0 : i - 1];   // c_{−1} = c_0
+        const Quat& after = c[i + 1 == n ? i : i + 1];  // c_N = c_{N−1}
+        const Quat x = after * conjugate(before);      // c_{i+1} c_{i−1}⁻¹
+        out.d.push_back(powShortWay(x, 1.0 / 6.0) * c[i]);
+        out.e.push_back(powShortWay(x, -1.0 / 6.0) * c[i]);
+    }
+    return out;
+}
+
+std::vector<Quat> alignSigns(std::span<const Quat> c) {
+    std::vector<Quat> out(c.begin(), c.end());
+    for (std::size_t i = 1; i < out.size(); ++i)
+        if (dot(out[i - 1], out[i]) < 0.0) out[i] = -out[i];
+    return out;
+}
+
+std::vector<Quat> squadControls(std::span<const Quat> c) {
+    checkKeyCount(c.size());
+    const std::size_t n = c.size();
+    std::vector<Quat> s(c.begin(), c.end());  // s_0 = c_0, s_{N−1} = c_{N−1}
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+        const Quat inv = conjugate(c[i]);  // c_i⁻¹ of a unit key
+        const Quat sum = quatLog(inv * c[i + 1]) + quatLog(inv * c[i - 1]);
+        s[i] = c[i] * quatExp(-0.25 * sum);
+    }
+    return s;
+}
+
+QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme) {
+    checkKeyCount(keys.size());
+    QuatSpline spline;
+    spline.scheme = scheme;
+    spline.keys.reserve(keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        try {
+            spline.keys.push_back(normalize(keys[i]));
+        } catch (const MathError& e) {
+            throw MathError("key " + std::to_string(i) + ": " + e.what());
+        }
+    }
+    switch (scheme) {
+        case SplineScheme::Slerp: break;
+        case SplineScheme::CatmullRom: {
+            CatmullRomControls controls = catmullRomControls(spline.keys);
+            spline.outer = std::move(controls.d);
+            spline.inner = std::move(controls.e);
+            break;
+        }
+        case SplineScheme::Squad:
+            spline.keys = alignSigns(spline.keys);
+            spline.outer = squadControls(spline.keys);
+            break;
+    }
+    return spline;
+}
+
+Quat evaluateSegment(const QuatSpline& spline, std::size_t i, double u) {
+    if (spline.keys.size() < 2 || i > spline.keys.size() - 2)
+        throw MathError("segment " + std::to_string(i) + " does not exist");
+    const Quat& a = spline.keys[i];
+    const Quat& b = spline.keys[i + 1];
+    switch (spline.scheme) {
+        case SplineScheme::Slerp: return slerp(a, b, u);
+        case SplineScheme::CatmullRom: {
+            // de Casteljau on c_i, d_i, e_{i+1}, c_{i+1}, each lerp a short-way slerp.
+            const Quat& d = spline.outer[i];
+            const Quat& e = spline.inner[i + 1];
+            const Quat p01 = slerp(a, d, u), p12 = slerp(d, e, u), p23 = slerp(e, b, u);
+            const Quat p012 = slerp(p01, p12, u), p123 = slerp(p12, p23, u);
+            return slerp(p012, p123, u);
+        }
+        case SplineScheme::Squad:
+            return slerpDirect(slerpDirect(a, b, u),
+                               slerpDirect(spline.outer[i], spline.outer[i + 1], u),
+                               2.0 * u * (1.0 - u));
+    }
+    return a;
+}
+
+Quat evaluate(const QuatSpline& spline, double t) {
+    const SplineTime s = splineTime(spline.keys.size(), t);
+    return evaluateSegment(spline, s.segment, s.u);
+}
+
+SplineSample sampleAt(const QuatSpline& spline, double t) {
+    const SplineTime s = splineTime(spline.keys.size(), t);
+    SplineSample out;
+    out.t = t;
+    out.q = evaluateSegment(spline, s.segment, s.u);
+    // g(δ) = 2 log(q(u+δ) q(u)⁻¹), the short way: the rotation vector of the motion from u to
+    // u+δ in world coordinates. By the Magnus expansion g = ω⃗ δ + ω⃗' δ²/2 + O(δ³) (the first
+    // commutator term is O(δ³)), and g(0) = 0; the five-point stencils below are exact for
+    // polynomials of degree 4 in δ. The segment's own formula is continued past u ∈ [0, 1],
+    // so the differences at a key stay on one side of it.
+    const Quat inv = conjugate(out.q);
+    const auto g = [&](double delta) {
+        const Quat rel = shortWayRepresentative(evaluateSegment(spline, s.segment, s.u + delta) * inv);
+        return 2.0 * quatLog(rel).vec();
+    };
+    // Each step balances the rounding in g (a few ε, divided by h or h²) against the h⁴ of
+    // truncation; measured on Catmull-Rom keys 0.3–2.1 rad apart, the errors are ~1e-12 for
+    // ω⃗ at h = 2⁻¹¹ and ~2e-9 for ω⃗' at h = 2⁻⁹ (halving either step makes it worse).
+    constexpr double hv = 0x1p-11, ha = 0x1p-9;
+    out.angularVelocity = (8.0 * (g(hv) - g(-hv)) - (g(2.0 * hv) - g(-2.0 * hv))) / (12.0 * hv);
+    out.angularAcceleration = (16.0 * (g(ha) + g(-ha)) - (g(2.0 * ha) + g(-2.0 * ha))) / (12.0 * ha * ha);
+    out.omega = glm::length(out.angularVelocity);
+    out.omegaDot = out.omega > 0.0 ? glm::dot(out.angularVelocity, out.angularAcceleration) / out.omega
+                                   : glm::length(out.angularAcceleration);
+    return out;
+}
+
+std::vector<SplineSample> sampleEvenly(const QuatSpline& spline, std::size_t count) {
+    if (count < 2) throw MathError("evenly spaced samples need at least 2, got " + std::to_string(count));
+    checkKeyCount(spline.keys.size());
+    const double last = static_cast<double>(spline.keys.size() - 1);
+    std::vector<SplineSample> out;
+    out.reserve(count);
+    for (std::size_t j = 0; j < count; ++j) {
+        // j (N−1)/(K−1): exactly N−1 at j = K−1.
+        const double t = last * static_cast<double>(j) / static_cast<double>(count - 1);
+        out.push_back(sampleAt(spline, t));
+    }
+    return out;
+}
+
+ChannelScheme channelSchemeFor(SplineScheme scheme) {
+    return scheme == SplineScheme::Slerp ? ChannelScheme::Lerp : ChannelScheme::CatmullRom;
+}
+
+MatrixLerp matrixSpline(std::span<const Quat> unitKeys, ChannelScheme scheme, double t) {
+    std::vector<Mat3> matrices;
+    matrices.reserve(unitKeys.size());
+    for (const Quat& q : unitKeys) matrices.push_back(toMat3(q));
+    MatrixLerp out;
+    out.m = channelSpline<Mat3>(matrices, scheme, t);
+    out.det = glm::determinant(out.m);
+    out.orthogonalityError = orthogonalityError(out.m);
+    return out;
+}
+
+EulerLerp eulerSpline(std::span<const Quat> unitKeys, ChannelScheme scheme, double t,
+                      EulerOrder order) {
+    std::vector<EulerAngles> decomposed;
+    std::vector<Vec3> angles;
+    decomposed.reserve(unitKeys.size());
+    angles.reserve(unitKeys.size());
+    for (const Quat& q : unitKeys) {
+        decomposed.push_back(toEuler(q, order));
+        angles.push_back(decomposed.back().angles);
+    }
+    const SplineTime s = splineTime(unitKeys.size(), t);
+    EulerLerp out;
+    out.a = decomposed[s.segment];
+    out.b = decomposed[s.segment + 1];
+    out.angles = channelSpline<Vec3>(angles, scheme, t);
+    out.q = fromEuler(out.angles, order);
+    return out;
+}
+
+Rbt rbtSpline(std::span<const Rbt> keys, SplineScheme scheme, double t) {
+    std::vector<Quat> rotations;
+    std::vector<Vec3> translations;
+    rotations.reserve(keys.size());
+    translations.reserve(keys.size());
+    for (const Rbt& k : keys) {
+        rotations.push_back(k.r);
+        translations.push_back(k.t);
+    }
+    const QuatSpline spline = makeQuatSpline(rotations, scheme);
+    return {channelSpline<Vec3>(translations, channelSchemeFor(scheme), t), evaluate(spline, t)};
+}
+
+}  // namespace rotlab
