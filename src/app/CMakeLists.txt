@@ -7,6 +7,7 @@ add_library(rotlab_app_core STATIC
   calc.cpp
   calc_cli.cpp
   calc_output.cpp
+  keys_csv.cpp
   state_file.cpp)
 target_link_libraries(rotlab_app_core
   PUBLIC rotlab_math nlohmann_json::nlohmann_json

@@ -5,14 +5,17 @@
 #include "app/calc_cli.h"
 #include "app/calc_output.h"
 #include "app/cli_args.h"
+#include "app/keys_csv.h"
 #include "math/arcball.h"
 #include "math/euler.h"
 #include "math/interpolation.h"
 #include "math/power.h"
 #include "math/quat.h"
 #include "math/rbt.h"
+#include "math/spline.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
@@ -53,6 +56,80 @@ const Option kPathShort = {"--path", ValueKind::PowerPath, "short",
                            "                            w >= 0 (short) or with w <= 0 (long)"};
 const Option kOrder = {"--order", ValueKind::EulerOrder, "XYZ",
                        "intrinsic order: XYZ means R = Rx(a1) Ry(a2) Rz(a3)"};
+
+// The shortest decimal that reads back as `value` (for messages: -0.1, not -0.10000000000000001).
+std::string shortNumber(double value) {
+    char buf[40];
+    const auto end = std::to_chars(buf, buf + sizeof buf, value).ptr;
+    return std::string(buf, end);
+}
+
+// spline: the keys come as Q0 Q1 ... or from --keys FILE.csv; --t T or --samples K.
+std::vector<Quat> splineKeys(const Inputs& in, CalcResult& result) {
+    const std::vector<Quat>& listed = in.get<std::vector<Quat>>("Q");
+    const bool fromFile = in.has("--keys");
+    if (!fromFile && (in.get<bool>("--fix-flips") || in.has("--max-jump")))
+        throw UsageError("--fix-flips and --max-jump apply to --keys FILE only");
+    if (fromFile && !listed.empty())
+        throw UsageError("give the keys either as Q0 Q1 ... or with --keys FILE, not both");
+    std::vector<Quat> keys = listed;
+    if (fromFile) {
+        KeysCsvOptions options;
+        options.fixSignFlips = in.get<bool>("--fix-flips");
+        if (in.has("--max-jump")) {
+            options.maxJumpRadians = in.get<double>("--max-jump");
+            if (!(options.maxJumpRadians >= 0.0)) throw UsageError("--max-jump: must not be negative");
+        }
+        const KeysCsv csv = readKeysCsv(in.get<std::string>("--keys"), options);
+        result.warnings = csv.warnings;
+        bool uniform = true;
+        for (const KeySample& k : csv.samples) {
+            keys.push_back(k.q);
+            uniform = uniform && k.t == static_cast<double>(keys.size() - 1);
+        }
+        if (csv.hasTime && !uniform) {
+            result.warnings.push_back(quotedForMessage(in.get<std::string>("--keys")) +
+                                      ": the t column is read and checked, but the spline puts key k at T = k");
+        }
+        if (keys.size() > kMaxSplineKeys) {
+            throw UsageError("--keys: " + std::to_string(keys.size()) +
+                             " samples, a spline takes at most 64 keys");
+        }
+    }
+    if (keys.size() < kMinSplineKeys) {
+        throw UsageError(keys.empty() ? "missing keys: Q0 Q1 ... (at least 2) or --keys FILE"
+                                      : "a spline needs at least 2 keys, got " + std::to_string(keys.size()));
+    }
+    if (keys.size() > kMaxSplineKeys)
+        throw UsageError("a spline takes at most 64 keys, got " + std::to_string(keys.size()));
+    return keys;
+}
+
+CalcResult runSpline(const Inputs& in) {
+    CalcResult result;
+    if (in.has("--t") == in.has("--samples"))
+        throw UsageError(in.has("--t") ? "give --t T or --samples K, not both" : "missing --t T or --samples K");
+    const std::vector<Quat> keys = splineKeys(in, result);
+    const QuatSpline spline = makeQuatSpline(keys, in.get<SplineScheme>("--scheme"));
+    const double last = static_cast<double>(keys.size() - 1);
+    if (in.has("--t")) {
+        const double t = in.get<double>("--t");
+        if (!(t >= 0.0 && t <= last)) {
+            throw UsageError("--t: " + shortNumber(t) + " is outside [0, N-1] = [0, " +
+                             shortNumber(last) + "] for " + std::to_string(keys.size()) + " keys");
+        }
+        result.quat = evaluate(spline, t);
+        const SplineTime s = splineTime(keys.size(), t);
+        result.notes.push_back("segment " + std::to_string(s.segment) + " (keys " + std::to_string(s.segment) +
+                               " to " + std::to_string(s.segment + 1) + "), u = " + calc::formatNumber(s.u));
+        return result;
+    }
+    std::vector<calc::MotionSample> samples;
+    for (const SplineSample& s : sampleEvenly(spline, in.get<std::size_t>("--samples")))
+        samples.push_back({s.t, s.q, s.omega, s.omegaDot});
+    result.samples = std::move(samples);
+    return result;
+}
 
 const std::vector<Subcommand> kSubcommands = {
     {"mul", "Q1 Q2 = [w1 w2 - v1.v2, w1 v2 + w2 v1 + v1 x v2] (represents R1 R2)",
@@ -228,6 +305,41 @@ const std::vector<Subcommand> kSubcommands = {
      {}, {"quat", "translation"}, "  quat: r^-1; translation: -(r^-1 t)",
      [](const Inputs& in) { return rbtResult(inverse(Rbt{in.get<Vec3>("T"), in.get<Quat>("Q")})); }},
 
+    {"spline", "keys c_0 ... c_{N-1} at T = 0 ... N-1: piecewise slerp, Catmull-Rom (CS175) or squad",
+     {{"Q", ValueKind::UnitQuat, "the keys c_0, c_1, ... (2 to 64, each normalized first; not zero)",
+       /*repeated=*/true}},
+     {{"--scheme", ValueKind::SplineScheme, "", "the interpolation (formulas below)"},
+      {"--t", ValueKind::Number, "", "the time T in [0, N-1]: print quat", /*optional=*/true},
+      {"--samples", ValueKind::SampleCount, "",
+       "K evenly spaced samples, K from 2 to 10000: print samples", true},
+      {"--keys", ValueKind::File, "",
+       "read the keys from a CSV instead: rows w,x,y,z or t,w,x,y,z, a header\n"
+       "                            row allowed; warns on stderr of sign flips, jumps and\n"
+       "                            non-unit rows (normalized); a bad row is an error",
+       true},
+      {"--fix-flips", ValueKind::Switch, "", "with --keys: negate a row whose dot with the row before is < 0"},
+      {"--max-jump", ValueKind::Angle, "",
+       "with --keys: warn of a step between rows larger than this (default 45 deg)", true}},
+     {"quat", "samples"},
+     "  quat (with --t): q(T); segment i = floor(T), the last key belonging to the last\n"
+     "  segment (i <= N-2), u = T - i:\n"
+     "    slerp:       slerp(c_i, c_{i+1}, u), short way\n"
+     "    catmull-rom: the Bezier curve c_i, d_i, e_{i+1}, c_{i+1} by de Casteljau with\n"
+     "                 short-way slerp in place of lerp; d_i = (c_{i+1} c_{i-1}^-1)^(1/6) c_i,\n"
+     "                 e_i = (c_{i+1} c_{i-1}^-1)^(-1/6) c_i, powers the short way, phantom\n"
+     "                 keys c_{-1} = c_0, c_N = c_{N-1}\n"
+     "    squad:       signs aligned first (c_{i+1} -> -c_{i+1} when c_i.c_{i+1} < 0), then\n"
+     "                 slerp(slerp(c_i, c_{i+1}, u), slerp(s_i, s_{i+1}, u), 2u(1-u)), each\n"
+     "                 slerp (b a^-1)^alpha a exactly as given (no sign flips), s_0 = c_0,\n"
+     "                 s_{N-1} = c_{N-1}, s_i = c_i exp(-(log(c_i^-1 c_{i+1}) + log(c_i^-1 c_{i-1}))/4),\n"
+     "                 log [cos(theta/2), a sin(theta/2)] = [0, a theta/2], exp the inverse\n"
+     "  samples (with --samples K): [{t, quat, omega, omega_dot}] at T_j = j (N-1)/(K-1):\n"
+     "    omega = |w|, w = 2 vec(q' q^-1) the angular velocity (world frame), per unit T;\n"
+     "    omega_dot = d omega/dT = w.w'/|w|, per unit T^2 (angles in degrees, or radians\n"
+     "    with --rad); derivatives within T's segment (at an interior key: the segment it\n"
+     "    starts), by five-point differences, good to ~1e-9 rad",
+     runSpline},
+
     {"arcball", "a drag from pixel v0 to v1 on the sphere's screen circle: [v0.v1, v0 x v1]",
      {},
      {{"--center", ValueKind::Pixel, "", "the circle's centre in window pixels (y down)"},
@@ -303,6 +415,7 @@ int runCalc(const std::vector<std::string>& args) {
         // A safety net under the math core: never print NaN or inf as an answer.
         if (!calc::isFinite(result))
             throw UsageError("the result is not finite (an input too large or too small to compute with)");
+        for (const std::string& warning : result.warnings) std::fprintf(stderr, "rotlab: warning: %s\n", warning.c_str());
         const std::string text = request.format == calc::OutputFormat::Json
                                      ? calc::formatJson(result, request.unit)
                                      : calc::formatText(result, request.unit);

@@ -3,7 +3,9 @@
 #include "app/cli_args.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
+#include <string>
 
 namespace rotlab::app::calc {
 namespace {
@@ -24,6 +26,10 @@ std::string_view metavar(ValueKind kind) {
         case ValueKind::EulerAngles: return "A1,A2,A3";
         case ValueKind::PowerPath: return "direct|short|long";
         case ValueKind::EulerOrder: return "XYZ|XZY|YXZ|YZX|ZXY|ZYX";
+        case ValueKind::SplineScheme: return "slerp|catmull-rom|squad";
+        case ValueKind::SampleCount: return "K";
+        case ValueKind::Angle: return "ANGLE";
+        case ValueKind::File: return "FILE";
     }
     return "?";
 }
@@ -75,6 +81,24 @@ Value parseTypedValue(ValueKind kind, const std::string& name, std::string_view 
             if (const auto order = parseEulerOrder(text)) return *order;
             throw UsageError(name + ": unknown order " + quotedForMessage(text) +
                              " (expected XYZ, XZY, YXZ, YZX, ZXY or ZYX)");
+        case ValueKind::SplineScheme:
+            if (const auto scheme = parseSplineScheme(text)) return *scheme;
+            throw UsageError(name + ": unknown scheme " + quotedForMessage(text) +
+                             " (expected slerp, catmull-rom or squad)");
+        case ValueKind::SampleCount: {
+            const double value = parseNumber(name, text);
+            if (value != std::floor(value) || value < static_cast<double>(kMinSampleCount) ||
+                value > static_cast<double>(kMaxSampleCount)) {
+                throw UsageError(name + ": " + quotedForMessage(text) + " is not a whole number from " +
+                                 std::to_string(kMinSampleCount) + " to " +
+                                 std::to_string(kMaxSampleCount));
+            }
+            return static_cast<std::size_t>(value);
+        }
+        case ValueKind::Angle: return parseNumber(name, text) * radiansPerUnit;
+        case ValueKind::File:
+            if (text.empty()) throw UsageError(name + ": empty file name");
+            return std::string(text);
     }
     throw UsageError(name + ": unsupported value kind");
 }
@@ -119,8 +143,14 @@ const Option* findOption(const Subcommand& sub, std::string_view flag) {
 std::string optionUsage(const Option& o) {
     std::string text(o.flag);
     if (o.kind != ValueKind::Switch) text += " " + std::string(metavar(o.kind));
-    const bool required = o.kind != ValueKind::Switch && o.defaultValue.empty();
+    const bool required = o.kind != ValueKind::Switch && o.defaultValue.empty() && !o.optional;
     return required ? text : "[" + text + "]";
+}
+
+// "Q" repeated → "Q0 Q1 ...".
+std::string positionalUsage(const Positional& p) {
+    const std::string name(p.name);
+    return p.repeated ? name + "0 " + name + "1 ..." : name;
 }
 
 // "  NAME   text" rows with the first column padded to `width`.
@@ -180,17 +210,29 @@ Request parseRequest(const Subcommand& sub, std::span<const std::string> args) {
             throw UsageError(flagText + ": missing value " + std::string(metavar(option->kind)));
         }
     }
-    if (positionalTexts.size() < sub.positionals.size()) {
+    // A repeated last positional takes zero or more values (the row's run checks how many).
+    const bool repeatedLast = !sub.positionals.empty() && sub.positionals.back().repeated;
+    const std::size_t fixed = sub.positionals.size() - (repeatedLast ? 1 : 0);
+    if (positionalTexts.size() < fixed) {
         const Positional& missing = sub.positionals[positionalTexts.size()];
         throw UsageError("missing argument " + std::string(missing.name) + usage());
     }
-    if (positionalTexts.size() > sub.positionals.size()) {
+    if (!repeatedLast && positionalTexts.size() > fixed) {
         throw UsageError("unexpected extra argument " +
-                         quotedForMessage(positionalTexts[sub.positionals.size()]) + usage());
+                         quotedForMessage(positionalTexts[fixed]) + usage());
     }
-    for (std::size_t i = 0; i < sub.positionals.size(); ++i) {
+    for (std::size_t i = 0; i < fixed; ++i) {
         const Positional& p = sub.positionals[i];
         request.inputs.set(p.name, parseValue(p.kind, p.name, positionalTexts[i], request.unit));
+    }
+    if (repeatedLast) {
+        const Positional& p = sub.positionals.back();
+        std::vector<Quat> values;
+        for (std::size_t i = fixed; i < positionalTexts.size(); ++i) {
+            const std::string name = std::string(p.name) + std::to_string(i - fixed);
+            values.push_back(std::get<Quat>(parseValue(p.kind, name, positionalTexts[i], request.unit)));
+        }
+        request.inputs.set(p.name, std::move(values));
     }
     for (const Option& o : sub.options) {
         const auto given = optionTexts.find(o.flag);
@@ -200,7 +242,7 @@ Request parseRequest(const Subcommand& sub, std::span<const std::string> args) {
             request.inputs.set(o.flag, parseValue(o.kind, o.flag, given->second, request.unit));
         } else if (!o.defaultValue.empty()) {
             request.inputs.set(o.flag, parseValue(o.kind, o.flag, o.defaultValue, request.unit));
-        } else {
+        } else if (!o.optional) {
             throw UsageError(std::string(o.flag) + ": missing (required)" + usage());
         }
     }
@@ -209,7 +251,7 @@ Request parseRequest(const Subcommand& sub, std::span<const std::string> args) {
 
 std::string usageLine(const Subcommand& sub) {
     std::string line = "rotlab calc " + std::string(sub.name);
-    for (const Positional& p : sub.positionals) line += " " + std::string(p.name);
+    for (const Positional& p : sub.positionals) line += " " + positionalUsage(p);
     for (const Option& o : sub.options) line += " " + optionUsage(o);
     return line + " [--json] [--rad]";
 }
@@ -218,19 +260,19 @@ std::string helpText(const Subcommand& sub) {
     std::string out = "usage: " + usageLine(sub) + "\n  " + std::string(sub.summary) + "\n";
     std::size_t width = 0;
     for (const Positional& p : sub.positionals)
-        width = std::max(width, p.name.size() + 1 + metavar(p.kind).size());
+        width = std::max(width, positionalUsage(p).size() + 1 + metavar(p.kind).size());
     for (const Option& o : sub.options)
         width = std::max(width, o.flag.size() + 1 + metavar(o.kind).size());
     if (!sub.positionals.empty()) out += "\narguments:\n";
     for (const Positional& p : sub.positionals) {
-        const std::string name = std::string(p.name) + " " + std::string(metavar(p.kind));
+        const std::string name = positionalUsage(p) + " " + std::string(metavar(p.kind));
         out += row(name, p.help, width);
     }
     out += "\noptions:\n";
     for (const Option& o : sub.options) {
         std::string help(o.help);
         if (!o.defaultValue.empty()) help += " (default " + std::string(o.defaultValue) + ")";
-        if (o.kind != ValueKind::Switch && o.defaultValue.empty()) help += " (required)";
+        if (o.kind != ValueKind::Switch && o.defaultValue.empty() && !o.optional) help += " (required)";
         out += row(std::string(o.flag) + " " + std::string(metavar(o.kind)), help, width);
     }
     for (const GlobalSwitch& s : kGlobalSwitches)
@@ -258,7 +300,7 @@ std::string overviewHelp(std::span<const Subcommand> subs) {
     out +=
         "\n--json keys (where they apply): quat [w,x,y,z], vector, matrix (row-major 3x3), det,\n"
         "orthogonality_error, axis (null: no axis), angle, euler [a1,a2,a3], order, gimbal_lock,\n"
-        "translation, v0, v1.\n";
+        "translation, v0, v1, samples [{t, quat, omega, omega_dot}].\n";
     return out;
 }
 

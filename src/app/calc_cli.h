@@ -6,11 +6,14 @@
 #include "app/calc_output.h"
 #include "math/arcball.h"
 #include "math/power.h"
+#include "math/spline.h"
 
+#include <cstddef>
 #include <map>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -31,14 +34,26 @@ enum class ValueKind {
     EulerAngles,     // A1,A2,A3 → the angles, in radians
     PowerPath,       // direct | short | long
     EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX
+    SplineScheme,    // slerp | catmull-rom | squad
+    SampleCount,     // a whole number in [kMinSampleCount, kMaxSampleCount]
+    Angle,           // one finite angle in the chosen unit → radians
+    File,            // a file name, not empty
 };
 
-using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder>;
+// The range of --samples K (spline).
+inline constexpr std::size_t kMinSampleCount = 2;
+inline constexpr std::size_t kMaxSampleCount = 10000;
+
+using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder, SplineScheme,
+                           std::size_t, std::string, std::vector<Quat>>;
 
 struct Positional {
     std::string_view name;     // in usage and errors: "QA"
     ValueKind kind;
     std::string_view help;
+    // Takes this and every further value (usage "Q0 Q1 ..."; errors name Q0, Q1, ...), as a
+    // std::vector<Quat>; only the last positional, only UnitQuat, and zero values are allowed.
+    bool repeated = false;
 };
 
 struct Option {
@@ -46,6 +61,8 @@ struct Option {
     ValueKind kind;
     std::string_view defaultValue;  // parsed like a typed value; empty: required (a Switch: off)
     std::string_view help;
+    // Without a default, may still be left out: then Inputs::has(flag) is false.
+    bool optional = false;
 };
 
 // The parsed, checked values of one command line, by positional name or option flag.
@@ -55,7 +72,8 @@ public:
     const T& get(std::string_view nameOrFlag) const {
         return std::get<T>(values_.find(nameOrFlag)->second);
     }
-    void set(std::string_view nameOrFlag, Value value) { values_[std::string(nameOrFlag)] = value; }
+    bool has(std::string_view nameOrFlag) const { return values_.contains(nameOrFlag); }
+    void set(std::string_view nameOrFlag, Value value) { values_[std::string(nameOrFlag)] = std::move(value); }
 
 private:
     std::map<std::string, Value, std::less<>> values_;

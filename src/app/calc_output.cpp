@@ -14,12 +14,17 @@ namespace {
 using Numbers = std::vector<double>;
 using MatrixRows = std::array<std::array<double, 3>, 3>;
 struct Null {};
+// Samples already in output units: per row t, w, x, y, z, omega, omega_dot.
+struct SampleRows {
+    std::vector<std::array<double, 7>> rows;
+    std::string speedUnit;  // "deg" or "rad", for the text's header
+};
 
 // One printed member: its JSON key, its text label and its value, already in output units.
 struct Field {
     std::string_view key;
     std::string label;
-    std::variant<Null, bool, double, std::string, Numbers, MatrixRows> value;
+    std::variant<Null, bool, double, std::string, Numbers, MatrixRows, SampleRows> value;
 };
 
 Numbers numbers(const Vec3& v) { return {v.x, v.y, v.z}; }
@@ -52,6 +57,13 @@ std::vector<Field> fieldsOf(const CalcResult& r, AngleUnit unit) {
     if (r.translation) f.push_back({"translation", "translation", numbers(*r.translation)});
     if (r.v0) f.push_back({"v0", "v0 (eye coords)", numbers(*r.v0)});
     if (r.v1) f.push_back({"v1", "v1 (eye coords)", numbers(*r.v1)});
+    if (r.samples) {
+        SampleRows rows{{}, degrees ? "deg" : "rad"};
+        for (const MotionSample& s : *r.samples)
+            rows.rows.push_back({s.t, s.quat.w, s.quat.x, s.quat.y, s.quat.z, s.omega * perRadian,
+                                 s.omegaDot * perRadian});
+        f.push_back({"samples", "samples", rows});
+    }
     return f;
 }
 
@@ -80,6 +92,16 @@ struct JsonValue {
             out += (row > 0 ? "," : "") + (*this)(Numbers(m[row].begin(), m[row].end()));
         return out + "]";
     }
+    std::string operator()(const SampleRows& samples) const {
+        std::string out = "[";
+        for (std::size_t i = 0; i < samples.rows.size(); ++i) {
+            const auto& s = samples.rows[i];
+            out += (i > 0 ? ", " : "") + std::string("{\"t\": ") + formatNumber(s[0]) + ", \"quat\": [" +
+                   joined({s[1], s[2], s[3], s[4]}, ",") + "], \"omega\": " + formatNumber(s[5]) +
+                   ", \"omega_dot\": " + formatNumber(s[6]) + "}";
+        }
+        return out + "]";
+    }
 };
 
 // The text of one value; `indent` starts continuation lines (the matrix's second and third
@@ -102,6 +124,16 @@ struct TextValue {
                 const std::string text = textNumber(m[row][col]);
                 out += std::string(width - text.size(), ' ') + text + (col < 2 ? ", " : "]");
             }
+        }
+        return out;
+    }
+    // A header line, then one row per sample: t, quat [w, x, y, z], omega, omega_dot.
+    std::string operator()(const SampleRows& samples) const {
+        std::string out = "t, quat [w, x, y, z], omega (" + samples.speedUnit + "/unit t), omega_dot (" +
+                          samples.speedUnit + "/unit t^2)";
+        for (const auto& s : samples.rows) {
+            out += "\n" + indent + textNumber(s[0]) + ", " + formatList({s[1], s[2], s[3], s[4]}) + ", " +
+                   textNumber(s[5]) + ", " + textNumber(s[6]);
         }
         return out;
     }
@@ -128,6 +160,10 @@ bool isFinite(const CalcResult& result) {
             return std::isfinite(value);
         } else if constexpr (std::is_same_v<T, Numbers>) {
             return std::all_of(value.begin(), value.end(), [](double d) { return std::isfinite(d); });
+        } else if constexpr (std::is_same_v<T, SampleRows>) {
+            return std::all_of(value.rows.begin(), value.rows.end(), [](const std::array<double, 7>& row) {
+                return std::all_of(row.begin(), row.end(), [](double d) { return std::isfinite(d); });
+            });
         } else if constexpr (std::is_same_v<T, MatrixRows>) {
             return std::all_of(value.begin(), value.end(), [](const std::array<double, 3>& row) {
                 return std::all_of(row.begin(), row.end(), [](double d) { return std::isfinite(d); });

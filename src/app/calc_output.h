@@ -17,6 +17,14 @@ namespace rotlab::app::calc {
 enum class AngleUnit { Degrees, Radians };
 enum class OutputFormat { Text, Json };
 
+// One sample of a motion: time, rotation, angular speed and its rate (radians inside).
+struct MotionSample {
+    double t = 0.0;
+    Quat quat;
+    double omega = 0.0;     // angular speed, per unit t
+    double omegaDot = 0.0;  // its rate of change, per unit t²
+};
+
 // What a subcommand computed. A set member is printed under its JSON key (in this order);
 // angles are stored in radians and printed in the chosen unit.
 struct CalcResult {
@@ -33,7 +41,9 @@ struct CalcResult {
     std::optional<Vec3> translation;            // "translation": [x, y, z]
     std::optional<Vec3> v0;                     // "v0": lifted start, eye coordinates
     std::optional<Vec3> v1;                     // "v1": lifted end, eye coordinates
+    std::optional<std::vector<MotionSample>> samples;  // "samples": [{t, quat, omega, omega_dot}]
     std::vector<std::string> notes;             // text only: remarks under the numbers
+    std::vector<std::string> warnings;          // stderr, one line each, in both formats
 };
 
 // True when every number `result` would print is finite (no overflow, no NaN).

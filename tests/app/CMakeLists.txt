@@ -2,12 +2,13 @@
 #   rotlab_app_tests       unit tests of the shared CLI value parsers and the state file
 #   rotlab_calc_cli_tests  runs the built `rotlab calc` binary on good and bad input
 
-add_executable(rotlab_app_tests cli_args_test.cpp state_file_test.cpp calc_output_test.cpp)
+add_executable(rotlab_app_tests cli_args_test.cpp state_file_test.cpp calc_output_test.cpp
+  keys_csv_test.cpp)
 target_link_libraries(rotlab_app_tests PRIVATE rotlab_app_core GTest::gtest_main rotlab_warnings)
 gtest_discover_tests(rotlab_app_tests DISCOVERY_TIMEOUT 60)
 
 find_package(nlohmann_json REQUIRED)
-add_executable(rotlab_calc_cli_tests calc_cli_test.cpp run_process.cpp)
+add_executable(rotlab_calc_cli_tests calc_cli_test.cpp calc_spline_cli_test.cpp run_process.cpp)
 target_link_libraries(rotlab_calc_cli_tests
   PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_calc_cli_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
