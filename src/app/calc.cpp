@@ -337,7 +337,7 @@ const std::vector<Subcommand> kSubcommands = {
      "    omega = |w|, w = 2 vec(q' q^-1) the angular velocity (world frame), per unit T;\n"
      "    omega_dot = d omega/dT = w.w'/|w|, per unit T^2 (angles in degrees, or radians\n"
      "    with --rad); derivatives within T's segment (at an interior key: the segment it\n"
-     "    starts), by five-point differences, good to ~1e-9 rad",
+     "    starts), by five-point differences: omega to ~1e-11, omega_dot to ~1e-8 rad",
      runSpline},
 
     {"arcball", "a drag from pixel v0 to v1 on the sphere's screen circle: [v0.v1, v0 x v1]",

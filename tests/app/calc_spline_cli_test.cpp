@@ -266,6 +266,16 @@ TEST_F(CalcSplineKeys, WarnsOnStderrOneLineEachAndFixesSignFlipsWhenAsked) {
     EXPECT_EQ(calc(wide).err.find("jump"), std::string::npos);
 }
 
+TEST_F(CalcSplineKeys, UnevenTimesAreSaidOnceBecauseKeyKSitsAtTEqualsK) {
+    const std::string file = write("uneven.csv", "t,w,x,y,z\n0,1,0,0,0\n0.5," + aboutZ(20) + "\n2," + aboutZ(40) + "\n");
+    const ProcessResult r = calc({"spline", "--scheme", "slerp", "--t", "2", "--keys", file, "--json"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("the t column is read and checked, but the spline puts key k at T = k"), std::string::npos)
+        << r.err;
+    expectAboutZ(json::parse(r.out)["quat"], 40 * kDeg, 1e-15);  // T = 2 is the third key
+}
+
 TEST_F(CalcSplineKeys, ABadRowIsItsLineNumberAndReasonAndExitTwo) {
     const std::string file = write("bad.csv", "w,x,y,z\n1,0,0,0\n\n1,0,0\n");
     const ProcessResult r = calc({"spline", "--scheme", "squad", "--t", "0", "--keys", file});
