@@ -7,9 +7,12 @@ packages=(
   # libraries
   libglm-dev libimgui-dev libglfw3-dev libosmesa6-dev libpng-dev nlohmann-json3-dev
   python3 python3-glad fonts-dejavu-core
+  # capture's animations: WebP, GIF and its palette (MP4 runs ffmpeg, below, when installed)
+  libwebp-dev libgif-dev libimagequant-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath
   xvfb xauth xdotool imagemagick
+  python3-pil ffmpeg
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,10 +1,11 @@
 #!/bin/sh
-# Regenerates every PNG in docs/ with `rotlab capture` (no display needed):
+# Regenerates every picture in docs/ with `rotlab capture` (no display needed):
 #   scripts/make-docs.sh [BUILD_DIR]        (default: build)
 #   docs/panes-alpha-half.png   the three panes at α = ½ of a 160° turn about a tilted axis
 #   docs/contact-sheet.png      the quaternion pane from α = 0 to 1, eight cells
 #   docs/matrix-lerp-sheet.png  the matrix pane across a 170° turn: the cube squashes
 #   docs/arcball-drag.png       an arcball drag in progress (docs/arcball-drag.input)
+#   docs/quat-power.webp        the quaternion pane there and back, 3 s, captioned
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-build}
@@ -21,4 +22,6 @@ capture -o "$docs/matrix-lerp-sheet.png" --size 1600x900 --pane matrix --sheet 5
   --from 1,0,0,0 --to aa:0,1,0,170
 capture -o "$docs/arcball-drag.png" --size 1600x900 --alpha 0.5 \
   --input "$docs/arcball-drag.input"
-ls -l "$docs"/*.png
+capture -o "$docs/quat-power.webp" --size 1600x900 --pane quat --frames 46 --ping-pong \
+  --fps 30 --from 1,0,0,0 --to aa:0.3,1,0.6,160 --caption "quaternion power: constant speed"
+ls -l "$docs"/*.png "$docs"/*.webp

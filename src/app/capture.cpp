@@ -2,11 +2,11 @@
 //
 // [SECTION] Options       — parsing `rotlab capture ...` into CaptureOptions
 // [SECTION] Session       — OSMesa context + Dear ImGui context + ui::Frame, mouse replay
-// [SECTION] Sheet labels  — "α = 0.25" in each contact-sheet cell (DejaVu Sans via ImGui's
-//                           font atlas, rasterized on the CPU)
-// [SECTION] runCapture    — state, replay, single frame / sequence / sheet, outputs
+// [SECTION] Captions      — --caption and the sheet's "α = 0.25" labels, drawn by the frame
+// [SECTION] runCapture    — state, replay, single frame / sequence / animation / sheet
 #include "app/capture.h"
 
+#include "app/animation_writer.h"
 #include "app/cli_args.h"
 #include "app/host_osmesa.h"
 #include "app/input_script.h"
@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <chrono>
+#include <cstdlib>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -36,8 +38,12 @@ namespace {
 // [SECTION] Options ---------------------------------------------------------------------
 
 constexpr const char* kCaptureUsage =
-    "usage: rotlab capture -o OUT.png [options]\n"
-    "  -o, --output OUT.png   the PNG to write (sequences: OUT_000.png, OUT_001.png, ...)\n"
+    "usage: rotlab capture -o OUT.png|OUT.webp|OUT.gif|OUT.mp4 [options]\n"
+    "  -o, --output OUT       the file to write; its extension picks the format: .png (one\n"
+    "                         picture; with --frames OUT_000.png, OUT_001.png, ...), .webp\n"
+    "                         (lossless animation), .gif (animation, one 256-colour palette,\n"
+    "                         no dithering), .mp4 (H.264 through ffmpeg, which must be on\n"
+    "                         PATH); the animations need --frames\n"
     "  --size WxH             the window size rendered, pixels (default 1600x900)\n"
     "  --state FILE           start from this state file (the window's --state-out format)\n"
     "  --alpha A              α in [0, 1] (overrides the state's)\n"
@@ -45,7 +51,13 @@ constexpr const char* kCaptureUsage =
     "                         euler:A1,A2,A3 (XYZ, degrees)\n"
     "  --pane all|matrix|euler|quat   crop to one pane (its 3D view and its numbers)\n"
     "  --font-size PX         the UI font size (10..48)\n"
-    "  --frames N             N frames, α = 0 .. 1 evenly, to OUT_000.png ... OUT_{N-1}.png\n"
+    "  --frames N             N frames, α = 0 .. 1 evenly (1..10000), to OUT_000.png ...\n"
+    "                         OUT_{N-1}.png or one animation\n"
+    "  --ping-pong            then back: α = 0 .. 1 .. 0, 2N-2 frames (the ends once each)\n"
+    "  --fps F                animation frames per second, 0.01..100 (default 30); stored\n"
+    "                         as round(1000/F) ms (WebP) or round(100/F) cs (GIF)\n"
+    "  --loop K               WebP/GIF: play K times, 0 = forever (default 0), 0..65535\n"
+    "  --caption TEXT         one line of text on every picture, bottom left of the pane(s)\n"
     "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them,\n"
     "                         each cell a --pane crop labelled with its α\n"
     "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y\n"
@@ -59,6 +71,8 @@ constexpr int kDefaultHeight = 900;
 constexpr int kMaxSequenceFrames = 10000;
 constexpr int kMaxSheetCells = 400;
 constexpr int kMaxSheetSide = 32768;  // pixels per side of a contact sheet
+constexpr double kMinFps = 0.01;
+constexpr std::size_t kMaxCaptionBytes = 200;
 
 enum class PaneCrop { All, Matrix, Euler, Quat };
 
@@ -79,6 +93,11 @@ struct CaptureOptions {
     std::optional<Size> sheet;  // columns × rows
     std::optional<std::string> inputFile;
     std::optional<std::string> stateOut;
+    OutputFormat format = OutputFormat::Png;
+    std::optional<double> fps;
+    std::optional<int> loop;
+    bool pingPong = false;
+    std::optional<std::string> caption;
     bool help = false;
 };
 
@@ -170,6 +189,36 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
             options.inputFile = value();
         } else if (flag == "--state-out") {
             options.stateOut = value();
+        } else if (flag == "--fps") {
+            const std::string& text = value();
+            const double fps = parseNumber("capture --fps", text);
+            if (fps < kMinFps || fps > kMaxFps) {
+                throw UsageError("capture --fps: expected frames per second in [0.01, 100], got '" +
+                                 text + "'");
+            }
+            options.fps = fps;
+        } else if (flag == "--loop") {
+            const std::string& text = value();
+            int loop = 0;
+            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), loop);
+            if (error != std::errc{} || end != text.data() + text.size() || loop < 0 ||
+                loop > kMaxLoop) {
+                throw UsageError("capture --loop: expected a whole number in 0.." +
+                                 std::to_string(kMaxLoop) + " (0 = forever), got '" + text + "'");
+            }
+            options.loop = loop;
+        } else if (flag == "--ping-pong") {
+            options.pingPong = true;
+        } else if (flag == "--caption") {
+            const std::string& text = value();
+            if (text.size() > kMaxCaptionBytes ||
+                std::any_of(text.begin(), text.end(),
+                            [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+                throw UsageError("capture --caption: expected one line of at most " +
+                                 std::to_string(kMaxCaptionBytes) +
+                                 " bytes without control characters");
+            }
+            options.caption = text;
         } else {
             throw UsageError("capture: unknown option '" + flag + "' (see rotlab capture --help)");
         }
@@ -178,6 +227,28 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
     if (options.output.empty()) throw UsageError("capture: -o OUT.png is required");
     if (options.frames && options.sheet) {
         throw UsageError("capture: --frames and --sheet exclude each other");
+    }
+    std::error_code error;
+    if (std::filesystem::is_directory(options.output, error)) {  // before its "extension"
+        throw UsageError("capture -o: '" + options.output + "' is a folder");
+    }
+    options.format = outputFormatOf(options.output);
+    const bool animation = options.format != OutputFormat::Png;
+    if (animation && options.sheet) {
+        throw UsageError("capture --sheet: writes one PNG; use -o NAME.png");
+    }
+    if (animation && !options.frames) {
+        throw UsageError(std::string("capture -o: a ") + extensionOf(options.format) +
+                         " animation needs --frames N");
+    }
+    if (options.pingPong && !options.frames) {
+        throw UsageError("capture --ping-pong: needs --frames N");
+    }
+    if (options.fps && !animation) {
+        throw UsageError("capture --fps: only for .webp, .gif and .mp4 outputs");
+    }
+    if (options.loop && options.format != OutputFormat::WebP && options.format != OutputFormat::Gif) {
+        throw UsageError("capture --loop: only for .webp and .gif outputs");
     }
     return options;
 }
@@ -255,6 +326,7 @@ public:
     // One frame with this frame's scripted events (possibly none).
     void runFrame(ui::AppState& state, const std::vector<ui::MouseEvent>& events) {
         ui::FrameInput input;
+        input.captions = captions_;
         input.dtSeconds = kFrameSeconds;
         input.windowSize = {static_cast<double>(size_.width), static_cast<double>(size_.height)};
         input.framebufferWidth = size_.width;
@@ -283,6 +355,9 @@ public:
         frame_.run(state, input);
     }
 
+    // The text drawn over every following frame (ui/caption.h).
+    void setCaptions(std::vector<ui::Caption> captions) { captions_ = std::move(captions); }
+
     // The last frame's pixels, in the host's buffer (valid until the next frame).
     render::RgbaView pixels() const { return host_.finishedPixels(); }
 
@@ -295,6 +370,7 @@ private:
     bool hasPointer_ = false;
     std::array<bool, 3> buttonsDown_{};
     ui::ArcballMouseRouter arcballRouter_;  // the window's rule for what reaches the arcball
+    std::vector<ui::Caption> captions_;
 };
 
 // The part of the frame `pane` names, in image pixels (top-left origin): the pane's 3D view
@@ -318,119 +394,65 @@ render::ImageRect cropRect(PaneCrop pane, Size size, float fontSize) {
             std::clamp(y1, top + 1, size.height) - top};
 }
 
-// [SECTION] Sheet labels ----------------------------------------------------------------
+// [SECTION] Captions --------------------------------------------------------------------
 
-constexpr const char* kLabelFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
+// "α = 0.25" (up to three decimals, trailing zeros dropped)
+std::string alphaLabel(double alpha) {
+    char digits[32];
+    std::snprintf(digits, sizeof digits, "%.3f", alpha);
+    std::string number = digits;
+    while (number.size() > 1 && number.back() == '0') number.pop_back();
+    if (number.back() == '.') number.pop_back();
+    return "\u03b1 = " + number;
+}
 
-// A font atlas of its own (not the frame's), rasterized without oversampling so each glyph's
-// atlas rectangle maps 1:1 onto pixels; drawn on the CPU into the finished sheet.
-class LabelFont {
-public:
-    explicit LabelFont(float pixelHeight) {
-        ImFontConfig config;
-        config.OversampleH = 1;
-        config.OversampleV = 1;
-        config.PixelSnapH = true;
-        static constexpr ImWchar kRanges[] = {0x0020, 0x007E, 0x03B1, 0x03B1, 0};
-        if (std::filesystem::exists(kLabelFontPath)) {
-            font_ = atlas_.AddFontFromFileTTF(kLabelFontPath, pixelHeight, &config, kRanges);
-            hasAlpha_ = true;
-        }
-        if (font_ == nullptr) {  // fonts-dejavu-core missing: ImGui's built-in font, ASCII only
-            config.SizePixels = pixelHeight;
-            font_ = atlas_.AddFontDefault(&config);
-        }
-        atlas_.GetTexDataAsAlpha8(&pixels_, &atlasWidth_, &atlasHeight_);
-    }
+// The frame's caption margin: 0.3 of the title font (round(1.25 · font size), ui/frame.cpp).
+double captionMargin(float fontSize) { return std::round(0.3 * std::round(1.25 * fontSize)); }
 
-    float lineHeight() const { return font_->FontSize; }
-
-    // "α = 0.25" (or "alpha = 0.25" without the Greek glyph)
-    std::u32string alphaLabel(double alpha) const {
-        char digits[32];
-        std::snprintf(digits, sizeof digits, "%.3f", alpha);
-        std::string number = digits;
-        while (number.size() > 1 && number.back() == '0') number.pop_back();
-        if (number.back() == '.') number.pop_back();
-        std::u32string text = hasAlpha_ ? U"\u03b1 = " : U"alpha = ";
-        text.append(number.begin(), number.end());
-        return text;
-    }
-
-    float width(const std::u32string& text) const {
-        float w = 0.0f;
-        for (char32_t c : text) {
-            if (const ImFontGlyph* g = font_->FindGlyph(static_cast<ImWchar>(c))) w += g->AdvanceX;
-        }
-        return w;
-    }
-
-    // Draws `text` with its line's top-left at (x, y).
-    void draw(render::RgbaImage& image, const std::u32string& text, int x, int y,
-              render::Rgba color) const {
-        float pen = static_cast<float>(x);
-        for (char32_t c : text) {
-            const ImFontGlyph* g = font_->FindGlyph(static_cast<ImWchar>(c));
-            if (g == nullptr) continue;
-            const int u0 = static_cast<int>(std::lround(double(g->U0) * atlasWidth_));
-            const int v0 = static_cast<int>(std::lround(double(g->V0) * atlasHeight_));
-            const int u1 = static_cast<int>(std::lround(double(g->U1) * atlasWidth_));
-            const int v1 = static_cast<int>(std::lround(double(g->V1) * atlasHeight_));
-            if (g->Visible && u1 > u0 && v1 > v0) {
-                render::blendMask(image, pixels_ + static_cast<std::ptrdiff_t>(v0) * atlasWidth_ + u0,
-                                  u1 - u0, v1 - v0, atlasWidth_,
-                                  static_cast<int>(std::lround(pen + g->X0)),
-                                  y + static_cast<int>(std::lround(g->Y0)), color);
-            }
-            pen += g->AdvanceX;
-        }
-    }
-
-private:
-    ImFontAtlas atlas_;
-    ImFont* font_ = nullptr;
-    bool hasAlpha_ = false;
-    unsigned char* pixels_ = nullptr;
-    int atlasWidth_ = 0, atlasHeight_ = 0;
-};
-
-// Where a cell's label goes, relative to the cell: right-aligned at `rightEdge`, its top at
-// `top` — in the last (or only) pane shown, just under its title line (ui draws the title
-// 0.3 font sizes from the pane's top, 1.25 font sizes tall).
-struct LabelAnchor {
-    int rightEdge = 0;
-    int top = 0;
-};
-
-LabelAnchor labelAnchor(PaneCrop pane, Size size, float fontSize, const render::ImageRect& crop) {
+// A sheet cell's α label: its box's top-right corner a margin in from the crop's right edge
+// (the last pane's, uncropped), just under the pane's title line (ui draws the title 0.3 font
+// sizes from the pane's top, 1.25 font sizes tall).
+ui::Caption alphaCaption(double alpha, PaneCrop pane, Size size, float fontSize,
+                         const render::ImageRect& crop) {
     const ui::Layout layout = ui::computeLayout(
         {static_cast<double>(size.width), static_cast<double>(size.height)}, fontSize);
     const Viewport& lastPane = layout.panes[ui::kPaneCount - 1];
-    const int rightEdge = pane == PaneCrop::All
-                              ? static_cast<int>(std::lround(lastPane.x + lastPane.width))
-                              : crop.width;
-    const int top = static_cast<int>(std::lround(lastPane.y + 1.8 * fontSize)) - crop.y;
-    return {rightEdge, top};
+    const double rightEdge = pane == PaneCrop::All ? std::round(lastPane.x + lastPane.width)
+                                                   : static_cast<double>(crop.x + crop.width);
+    return {alphaLabel(alpha),
+            {rightEdge - captionMargin(fontSize), std::round(lastPane.y + 1.8 * fontSize)},
+            ui::Caption::Corner::TopRight};
 }
 
-// Light text on a dark box at the cell's anchor.
-void labelCell(render::RgbaImage& sheet, const LabelFont& font, const render::ImageRect& cell,
-               const LabelAnchor& anchor, double alpha) {
-    const std::u32string text = font.alphaLabel(alpha);
-    const int pad = static_cast<int>(std::lround(0.3f * font.lineHeight()));
-    const int textWidth = static_cast<int>(std::ceil(font.width(text)));
-    const int boxWidth = textWidth + 2 * pad;
-    const int boxHeight = static_cast<int>(std::ceil(font.lineHeight())) + 2 * pad;
-    const int boxX = cell.x + anchor.rightEdge - boxWidth - pad;
-    const int boxY = cell.y + anchor.top;
-    render::fillRect(sheet, {boxX, boxY, boxWidth, boxHeight}, {12, 12, 16, 255});
-    font.draw(sheet, text, boxX + pad, boxY + pad, {255, 214, 64, 255});
+// --caption: its box's bottom-left corner a margin in from the bottom-left of the (first)
+// 3D view the crop shows.
+ui::Caption userCaption(const std::string& text, PaneCrop pane, Size size, float fontSize) {
+    const ui::Layout layout = ui::computeLayout(
+        {static_cast<double>(size.width), static_cast<double>(size.height)}, fontSize);
+    const ui::PaneKind kind = pane == PaneCrop::Euler  ? ui::PaneKind::EulerLerp
+                              : pane == PaneCrop::Quat ? ui::PaneKind::QuatPower
+                                                       : ui::PaneKind::MatrixLerp;
+    const Viewport& view = layout.panes[ui::paneIndex(kind)];
+    const double margin = captionMargin(fontSize);
+    return {text, {std::round(view.x) + margin, std::round(view.y + view.height) - margin},
+            ui::Caption::Corner::BottomLeft};
 }
 
 // [SECTION] runCapture ------------------------------------------------------------------
 
 // α for picture i of n, evenly from 0 to 1 (a single picture: 0).
 double sequenceAlpha(int i, int n) { return n > 1 ? static_cast<double>(i) / (n - 1) : 0.0; }
+
+// The α of each frame of --frames N: i/(N−1) for i = 0 .. N−1, then with --ping-pong back
+// down for i = N−2 .. 1 (the ends once each, so a looped animation does not stall on them).
+std::vector<double> frameAlphas(int n, bool pingPong) {
+    std::vector<double> alphas;
+    for (int i = 0; i < n; ++i) alphas.push_back(sequenceAlpha(i, n));
+    if (pingPong) {
+        for (int i = n - 2; i >= 1; --i) alphas.push_back(sequenceAlpha(i, n));
+    }
+    return alphas;
+}
 
 void writePng(const std::string& path, const render::RgbaView& pixels) {
     writeFileAtomically(path, render::encodePngRgb(pixels, render::PngCompression::Fast));
@@ -467,6 +489,10 @@ int runCapture(const std::vector<std::string>& args) {
         options.inputFile ? loadInputScript(*options.inputFile) : std::vector<ScriptedMouseEvent>{};
     checkWritable("-o", options.output);
     if (options.stateOut) checkWritable("--state-out", *options.stateOut);
+    if (options.format == OutputFormat::Mp4 && !ffmpegOnPath()) {
+        throw UsageError("capture -o " + quotedForMessage(options.output) +
+                         ": MP4 needs ffmpeg, which is not on PATH (Debian: apt install ffmpeg)");
+    }
 
     std::optional<OsMesaHost> host;
     try {
@@ -490,6 +516,11 @@ int runCapture(const std::vector<std::string>& args) {
     host->resize(options.size.width, options.size.height);
 
     CaptureSession session(*host, options.size);
+    std::vector<ui::Caption> captions;
+    if (options.caption) {
+        captions.push_back(userCaption(*options.caption, options.pane, options.size, state.fontSize));
+    }
+    session.setCaptions(captions);
     // The replay: frame k gets the script's frame-k events; then the frames settle.
     for (const std::vector<ui::MouseEvent>& events : eventsByFrame(script)) {
         session.runFrame(state, events);
@@ -506,22 +537,52 @@ int runCapture(const std::vector<std::string>& args) {
         session.runFrame(state, {});
         return render::crop(session.pixels(), crop);
     };
-    if (options.frames) {
-        for (int i = 0; i < *options.frames; ++i) {
-            writePng(sequencePath(options.output, i, *options.frames),
-                     pictureAt(sequenceAlpha(i, *options.frames)));
+    if (options.frames && options.format == OutputFormat::Png) {
+        const std::vector<double> alphas = frameAlphas(*options.frames, options.pingPong);
+        const int count = static_cast<int>(alphas.size());
+        for (int i = 0; i < count; ++i) {
+            writePng(sequencePath(options.output, i, count), pictureAt(alphas[i]));
+        }
+    } else if (options.frames) {
+        AnimationSettings settings;
+        settings.width = crop.width;
+        settings.height = crop.height;
+        settings.fps = options.fps.value_or(30.0);
+        settings.loop = options.loop.value_or(0);
+        const std::unique_ptr<AnimationWriter> writer =
+            makeAnimationWriter(options.format, options.output, settings);
+        // ROTLAB_CAPTURE_TIMES=1: one stderr line, rendering vs encoding (bench-animation.sh).
+        using Clock = std::chrono::steady_clock;
+        Clock::duration rendering{}, encoding{};
+        const std::vector<double> alphas = frameAlphas(*options.frames, options.pingPong);
+        for (const double alpha : alphas) {
+            const Clock::time_point start = Clock::now();
+            const render::RgbaView picture = pictureAt(alpha);
+            const Clock::time_point rendered = Clock::now();
+            writer->addFrame(picture);
+            rendering += rendered - start;
+            encoding += Clock::now() - rendered;
+        }
+        const Clock::time_point finishing = Clock::now();
+        writer->finish();
+        encoding += Clock::now() - finishing;
+        if (std::getenv("ROTLAB_CAPTURE_TIMES") != nullptr) {
+            using Seconds = std::chrono::duration<double>;
+            std::fprintf(stderr, "capture: %zu frames %dx%d: render %.3f s, encode %.3f s\n",
+                         alphas.size(), crop.width, crop.height, Seconds(rendering).count(),
+                         Seconds(encoding).count());
         }
     } else if (options.sheet) {
         const int columns = options.sheet->width, rows = options.sheet->height;
         render::RgbaImage sheet(crop.width * columns, crop.height * rows);
-        const LabelFont font(std::round(state.fontSize * 1.2f));
-        const LabelAnchor anchor = labelAnchor(options.pane, options.size, state.fontSize, crop);
         for (int i = 0; i < columns * rows; ++i) {
             const double alpha = sequenceAlpha(i, columns * rows);
-            const render::ImageRect cell{(i % columns) * crop.width, (i / columns) * crop.height,
-                                         crop.width, crop.height};
-            render::paste(sheet, pictureAt(alpha), cell.x, cell.y);
-            labelCell(sheet, font, cell, anchor, alpha);
+            // The cell's α label is drawn by the frame itself, over the user's caption list.
+            std::vector<ui::Caption> cellCaptions = captions;
+            cellCaptions.push_back(alphaCaption(alpha, options.pane, options.size, state.fontSize, crop));
+            session.setCaptions(cellCaptions);
+            render::paste(sheet, pictureAt(alpha), (i % columns) * crop.width,
+                          (i / columns) * crop.height);
         }
         writePng(options.output, render::view(sheet));
     } else {

@@ -14,12 +14,6 @@ std::size_t offsetOf(int width, int x, int y) {
                 static_cast<std::size_t>(x));
 }
 
-std::uint8_t blendChannel(std::uint8_t over, std::uint8_t under, unsigned weight255) {
-    // (over·k + under·(255 − k)) / 255, rounded to nearest
-    const unsigned mixed = over * weight255 + under * (255u - weight255);
-    return static_cast<std::uint8_t>((mixed + 127u) / 255u);
-}
-
 }  // namespace
 
 RgbaImage::RgbaImage(int width_, int height_, Rgba fill) : width(width_), height(height_) {
@@ -96,28 +90,6 @@ void fillRect(RgbaImage& image, const ImageRect& rect, Rgba color) {
     const int y0 = std::max(rect.y, 0), y1 = std::min(rect.y + rect.height, image.height);
     for (int row = y0; row < y1; ++row) {
         for (int column = x0; column < x1; ++column) image.setPixel(column, row, color);
-    }
-}
-
-void blendMask(RgbaImage& image, const std::uint8_t* mask, int width, int height, int stride,
-               int x, int y, Rgba color) {
-    for (int row = 0; row < height; ++row) {
-        const int targetY = y + row;
-        if (targetY < 0 || targetY >= image.height) continue;
-        for (int column = 0; column < width; ++column) {
-            const int targetX = x + column;
-            if (targetX < 0 || targetX >= image.width) continue;
-            const unsigned coverage = mask[static_cast<std::size_t>(row) *
-                                               static_cast<std::size_t>(stride) +
-                                           static_cast<std::size_t>(column)];
-            const unsigned weight = (coverage * color.a + 127u) / 255u;
-            if (weight == 0) continue;
-            const Rgba under = image.pixel(targetX, targetY);
-            image.setPixel(targetX, targetY,
-                           {blendChannel(color.r, under.r, weight),
-                            blendChannel(color.g, under.g, weight),
-                            blendChannel(color.b, under.b, weight), under.a});
-        }
     }
 }
 

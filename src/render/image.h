@@ -1,5 +1,5 @@
 // RgbaImage: 8-bit RGBA pixels in memory, rows top-down (the PNG order), and the few CPU
-// operations capture needs on them (crop, paste, fill, a coverage mask for text). No GL.
+// operations capture needs on them (crop, paste, fill). No GL.
 #pragma once
 
 #include <cstddef>
@@ -62,10 +62,5 @@ inline void paste(RgbaImage& target, const RgbaImage& source, int x, int y) {
 }
 // Sets every pixel of `rect` (clipped to `image`) to `color`.
 void fillRect(RgbaImage& image, const ImageRect& rect, Rgba color);
-// Blends `color` over `image` through an 8-bit coverage mask (a glyph): at each pixel,
-// out = c·k + out·(1 − k) with k = coverage/255 · color.a/255. The mask is `width` × `height`
-// bytes, rows `stride` bytes apart, placed with its top-left at (x, y), clipped to `image`.
-void blendMask(RgbaImage& image, const std::uint8_t* mask, int width, int height, int stride,
-               int x, int y, Rgba color);
 
 }  // namespace rotlab::render

@@ -4,6 +4,7 @@
 
 #include "render/gl.h"
 #include "render/scene.h"
+#include "ui/caption.h"
 #include "ui/input.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
@@ -150,6 +151,7 @@ void Frame::run(AppState& state, const FrameInput& input) {
     drawNumbers(state, layout, impl_->fonts);
     drawHelp(state, impl_->fonts);
     drawOverlay(state, layout, impl_->fonts);
+    drawCaptions(input.captions, *impl_->fonts.title);
     ImGui::Render();
 
     glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);

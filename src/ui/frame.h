@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ui/app_state.h"
+#include "ui/caption.h"
 
 #include <functional>
 #include <memory>
@@ -40,6 +41,9 @@ struct FrameInput {
     // Arcball events, in order. The host passes only those not taken by a Dear ImGui widget.
     std::vector<MouseEvent> mouse;
     double scrollY = 0.0;  // wheel clicks over a pane this frame (zooms the eye)
+    // Text the host lays over the frame (capture's --caption and sheet labels; none in the
+    // window), drawn after the panels in the title font (ui/caption.h).
+    std::vector<Caption> captions;
 };
 
 // Advance the state by the input without drawing anything: playback of α, arcball drags

@@ -54,3 +54,12 @@ target_link_libraries(rotlab_window_parity_tests
 target_compile_definitions(rotlab_window_parity_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_window_parity_tests rotlab)
 gtest_discover_tests(rotlab_window_parity_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}" RUN_SERIAL TRUE)
+
+# Animated outputs read back with Pillow (python3-pil), ImageMagick and ffprobe: frames against
+# the PNG sequence, durations, loops, determinism, bad input. One ctest per test class.
+set(ROTLAB_ANIMATION_TEST /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/capture_animation_test.py
+  $<TARGET_FILE:rotlab>)
+foreach(case Animation BadInput)
+  add_test(NAME capture_animation.${case} COMMAND ${ROTLAB_ANIMATION_TEST} ${case})
+  set_tests_properties(capture_animation.${case} PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
+endforeach()

@@ -45,16 +45,6 @@ TEST(Paste, ClipsToTheTarget) {
     EXPECT_EQ(target.pixel(3, 0), (Rgba{0, 0, 0, 255}));
 }
 
-TEST(BlendMask, FullCoverageGivesTheColourAndZeroLeavesThePixel) {
-    RgbaImage image(3, 1, {10, 20, 30, 255});
-    const std::uint8_t mask[3] = {255, 0, 128};
-    blendMask(image, mask, 3, 1, 3, 0, 0, {250, 250, 250, 255});
-    EXPECT_EQ(image.pixel(0, 0), (Rgba{250, 250, 250, 255}));
-    EXPECT_EQ(image.pixel(1, 0), (Rgba{10, 20, 30, 255}));
-    // 128/255 of the way: 10 + (250 − 10)·128/255 ≈ 130.5
-    EXPECT_NEAR(image.pixel(2, 0).r, 130, 1);
-}
-
 TEST(Png, RoundTripsEveryPixelAtBothCompressions) {
     const RgbaImage image = gradient(37, 23);
     for (PngCompression compression : {PngCompression::Fast, PngCompression::Small}) {

@@ -1,0 +1,56 @@
+// Animated outputs of `rotlab capture`: one small interface, one class per format (lossless
+// WebP through libwebp's WebPAnimEncoder, GIF through giflib with one libimagequant palette,
+// H.264 MP4 through a piped ffmpeg). Every file is written whole or not at all: a temporary
+// file beside it, renamed on success, removed on failure.
+#pragma once
+
+#include "render/image.h"
+
+#include <memory>
+#include <string>
+
+namespace rotlab::app {
+
+enum class OutputFormat { Png, WebP, Gif, Mp4 };
+
+// The format the extension of `path` names (.png .webp .gif .mp4, any case); UsageError
+// naming the extension otherwise.
+OutputFormat outputFormatOf(const std::string& path);
+// ".webp" etc., for messages.
+const char* extensionOf(OutputFormat format);
+
+struct AnimationSettings {
+    int width = 0, height = 0;  // every frame's size, pixels
+    double fps = 30.0;          // frames per second, (0, kMaxFps]
+    int loop = 0;               // times played, 0 = forever (WebP, GIF; MP4 plays once)
+};
+
+constexpr double kMaxFps = 100.0;  // GIF's delay unit is 1/100 s
+constexpr int kMaxLoop = 65535;    // both formats store the loop count in 16 bits
+// A GIF's one palette is computed from all frames, so they are kept until the end: at most
+// this many bytes of RGBA (2 GiB: 60 frames of 1600x900 need 0.35 GiB).
+constexpr long long kMaxGifFrameBytes = 2LL << 30;
+
+// A frame's duration as the format stores it, in milliseconds: round(1000 / fps) for WebP
+// (whole ms), 10·round(100 / fps) for GIF (whole 1/100 s), 1000 / fps for MP4 (a rate).
+double storedFrameMilliseconds(OutputFormat format, double fps);
+
+// Frames in, one file out. addFrame takes a copy (its alpha is ignored: frames are opaque);
+// finish() writes the file; a writer destroyed before finish() leaves no file behind.
+class AnimationWriter {
+public:
+    virtual ~AnimationWriter() = default;
+    virtual void addFrame(const render::RgbaView& frame) = 0;
+    virtual void finish() = 0;
+};
+
+// The writer for `format` (not Png) writing `path`. For Mp4 it starts ffmpeg at once:
+// UsageError when ffmpeg is not on PATH. Errors while encoding or writing: UsageError naming
+// the path.
+std::unique_ptr<AnimationWriter> makeAnimationWriter(OutputFormat format, const std::string& path,
+                                                     const AnimationSettings& settings);
+
+// True when an executable `ffmpeg` is on PATH (MP4 needs it; checked before rendering).
+bool ffmpegOnPath();
+
+}  // namespace rotlab::app

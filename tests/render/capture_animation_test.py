@@ -1,0 +1,242 @@
+#!/usr/bin/python3
+"""`rotlab capture` animations read back with Pillow (Debian's python3-pil), a decoder other
+than the encoders': frames against the PNG sequence, durations, loop counts, byte-identical
+reruns, and bad input (exit 2, one stderr line, no file left).
+
+    /usr/bin/python3 capture_animation_test.py ROTLAB [unittest names...]
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+from PIL import Image, ImageChops, ImageStat
+
+ROTLAB = None
+# Small frames, few of them: each run is well under a second of rendering.
+SMALL = ["--size", "480x270", "--font-size", "10", "--pane", "quat",
+         "--from", "1,0,0,0", "--to", "aa:0.3,1,0.6,160"]
+# The GIF's stated error (README, capture --help): RMS over a frame's channels, 0..255 units.
+GIF_MAX_RMS = 2.0
+
+
+def run(args, env=None):
+    environment = dict(os.environ)
+    environment.pop("DISPLAY", None)
+    if env:
+        environment.update(env)
+    return subprocess.run([ROTLAB, "capture"] + args, capture_output=True, text=True,
+                          env=environment)
+
+
+def rgb(image):
+    return image.convert("RGB")
+
+
+def frames(path):
+    """Every frame of the animation at `path` as (RGB image, duration ms), and its info."""
+    image = Image.open(path)
+    result = []
+    for i in range(image.n_frames):
+        image.seek(i)
+        image.load()
+        result.append((rgb(image), image.info.get("duration")))
+    image.seek(0)
+    return result, image.info
+
+
+def rms_error(a, b):
+    stat = ImageStat.Stat(ImageChops.difference(a, b))
+    return math.sqrt(sum(channel * channel for channel in stat.rms) / 3)
+
+
+class Folder(unittest.TestCase):
+    def setUp(self):
+        self.folder = tempfile.mkdtemp(prefix="rotlab-animation-")
+
+    def tearDown(self):
+        shutil.rmtree(self.folder)
+
+    def path(self, name):
+        return os.path.join(self.folder, name)
+
+    def capture(self, name, *args):
+        done = run(["-o", self.path(name)] + SMALL + list(args))
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertEqual(done.stderr, "")
+        return self.path(name)
+
+    def sequence(self, *args):
+        """The PNG sequence's frames for the same arguments, in order."""
+        self.capture("seq.png", *args)
+        names = sorted(n for n in os.listdir(self.folder) if n.startswith("seq_"))
+        return [rgb(Image.open(self.path(n))) for n in names]
+
+
+class Animation(Folder):
+    def test_webp_frames_equal_the_png_sequence_exactly(self):
+        args = ["--frames", "4", "--ping-pong", "--caption", "constant speed"]
+        expected = self.sequence(*args)
+        self.assertEqual(len(expected), 6)  # 0, ⅓, ⅔, 1, ⅔, ⅓
+        got, info = frames(self.capture("anim.webp", *args, "--fps", "20", "--loop", "3"))
+        self.assertEqual(len(got), len(expected))
+        for i, ((frame, duration), png) in enumerate(zip(got, expected)):
+            self.assertEqual(frame.size, png.size)
+            self.assertTrue(frame.tobytes() == png.tobytes(), f"frame {i} differs")
+            self.assertEqual(duration, 50)  # 1000/20 ms
+        self.assertEqual(info.get("loop"), 3)  # WebP stores the number of plays
+
+    def test_gif_frames_equal_the_png_sequence_within_the_stated_error(self):
+        args = ["--frames", "5"]
+        expected = self.sequence(*args)
+        got, info = frames(self.capture("anim.gif", *args))
+        self.assertEqual(len(got), 5)
+        for i, ((frame, duration), png) in enumerate(zip(got, expected)):
+            self.assertEqual(frame.size, png.size)
+            self.assertLessEqual(rms_error(frame, png), GIF_MAX_RMS, f"frame {i}")
+            self.assertEqual(duration, 30)  # 1000/30 ms as whole 1/100 s: 3 cs
+        self.assertEqual(info.get("loop"), 0)  # default: forever
+
+    def test_gif_has_one_global_palette_and_no_local_ones(self):
+        path = self.capture("anim.gif", "--frames", "3")
+        with open(path, "rb") as file:
+            data = file.read()
+        self.assertEqual(data[:6], b"GIF89a")
+        self.assertTrue(data[10] & 0x80, "no global colour table")
+        # Every image descriptor (0x2C) has its local-colour-table bit clear.
+        offset = 13 + 3 * (2 << (data[10] & 0x07))
+        descriptors = 0
+        while offset < len(data) and data[offset] != 0x3B:
+            block = data[offset]
+            if block == 0x21:  # extension: label, then sub-blocks
+                offset += 2
+                while data[offset] != 0:
+                    offset += data[offset] + 1
+                offset += 1
+            elif block == 0x2C:
+                descriptors += 1
+                self.assertFalse(data[offset + 9] & 0x80, "a local colour table")
+                offset += 10 + 1  # descriptor, LZW minimum code size
+                while data[offset] != 0:
+                    offset += data[offset] + 1
+                offset += 1
+            else:
+                self.fail(f"unexpected GIF block 0x{block:02x}")
+        self.assertEqual(descriptors, 3)
+
+    def test_gif_loop_count_is_what_was_asked(self):
+        # GIF's NETSCAPE2.0 block stores the repeats after the first play: K plays → K − 1.
+        _, info = frames(self.capture("twice.gif", "--frames", "2", "--loop", "2"))
+        self.assertEqual(info.get("loop"), 1)
+        _, info = frames(self.capture("once.gif", "--frames", "2", "--loop", "1"))
+        self.assertNotIn("loop", info)  # no block: played once
+
+    def test_fps_sets_the_stored_duration_as_each_format_rounds_it(self):
+        for fps, webp_ms, gif_ms in [("30", 33, 30), ("24", 42, 40), ("7", 143, 140)]:
+            got, _ = frames(self.capture(f"r{fps}.webp", "--frames", "2", "--fps", fps))
+            self.assertEqual([d for _, d in got], [webp_ms, webp_ms])
+            got, _ = frames(self.capture(f"r{fps}.gif", "--frames", "2", "--fps", fps))
+            self.assertEqual([d for _, d in got], [gif_ms, gif_ms])
+
+    def test_webp_played_out_is_the_sequence_even_when_frames_repeat(self):
+        # WebPAnimEncoder stores a run of identical frames as one frame of their summed
+        # duration (and frames all alike as one still image): played out at 1000/fps ms a
+        # frame, the WebP is still the PNG sequence. At 320x180 the quaternion pane shows no
+        # numbers, so --from = --to repeats every frame; at 480x270 its α marker moves.
+        for size, stored in [("480x270", 4), ("320x180", 1)]:
+            args = ["--frames", "4", "--to", "1,0,0,0", "--size", size]
+            expected = [png.tobytes() for png in self.sequence(*args)]
+            got, _ = frames(self.capture(f"still{size}.webp", *args))
+            self.assertEqual(len(got), stored, size)
+            if stored == 1:
+                self.assertTrue(all(png == got[0][0].tobytes() for png in expected), size)
+            else:
+                played = []
+                for frame, duration in got:
+                    self.assertEqual(duration % 33, 0)
+                    played += [frame.tobytes()] * (duration // 33)
+                self.assertTrue(played == expected, size)  # (no byte dump on failure)
+            for name in os.listdir(self.folder):
+                if name.startswith("seq_"):
+                    os.remove(self.path(name))
+
+    def test_same_command_gives_byte_identical_files(self):
+        for extension in ["webp", "gif"]:
+            args = ["--frames", "3", "--caption", "again"]
+            with open(self.capture("a." + extension, *args), "rb") as a, \
+                    open(self.capture("b." + extension, *args), "rb") as b:
+                self.assertTrue(a.read() == b.read(), extension + " files differ")
+
+    def test_imagemagick_identify_reads_the_frames(self):
+        if shutil.which("identify") is None:
+            self.skipTest("ImageMagick's identify is not installed")
+        path = self.capture("anim.gif", "--frames", "3")
+        out = subprocess.run(["identify", "-format", "%W %H %T\n", path], capture_output=True,
+                             text=True, check=True).stdout.split("\n")
+        width, height = Image.open(path).size
+        self.assertEqual([line for line in out if line], [f"{width} {height} 3"] * 3)  # 3 cs
+
+    def test_mp4_has_the_frames_and_rate_asked(self):
+        if shutil.which("ffmpeg") is None or shutil.which("ffprobe") is None:
+            self.skipTest("ffmpeg is not installed")
+        path = self.capture("anim.mp4", "--frames", "4", "--fps", "25")
+        probe = subprocess.run(
+            ["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+             "-show_entries", "stream=codec_name,nb_read_frames,r_frame_rate,width,height",
+             "-of", "default=noprint_wrappers=1", path],
+            capture_output=True, text=True, check=True).stdout.split()
+        fields = dict(line.split("=") for line in probe)
+        self.assertEqual(fields["codec_name"], "h264")
+        self.assertEqual(fields["nb_read_frames"], "4")
+        self.assertEqual(fields["r_frame_rate"], "25/1")
+        png = self.sequence("--frames", "1")[0]
+        self.assertEqual(int(fields["width"]), png.size[0] + png.size[0] % 2)
+        self.assertEqual(int(fields["height"]), png.size[1] + png.size[1] % 2)
+        self.assertEqual([n for n in os.listdir(self.folder) if n.startswith(".")], [])
+
+
+class BadInput(Folder):
+    def expect_bad(self, phrase, args, env=None, kept=()):
+        done = run(args + SMALL, env)
+        self.assertEqual(done.returncode, 2, done.stderr)
+        self.assertIn(phrase, done.stderr)
+        self.assertEqual(done.stderr.count("\n"), 1, done.stderr)
+        self.assertEqual(sorted(os.listdir(self.folder)), sorted(kept), "a file was left behind")
+
+    def test_every_bad_animation_option_is_one_line_exit_2_and_no_file(self):
+        out = self.path("anim.webp")
+        self.expect_bad("unknown extension", ["-o", self.path("anim.avi"), "--frames", "2"])
+        self.expect_bad("unknown extension", ["-o", self.path("anim"), "--frames", "2"])
+        for fps in ["0", "-5", "1000", "nan", "inf", "x"]:
+            self.expect_bad("--fps", ["-o", out, "--frames", "2", "--fps", fps])
+        for loop in ["-1", "65536", "1.5"]:
+            self.expect_bad("--loop", ["-o", out, "--frames", "2", "--loop", loop])
+        self.expect_bad("--frames", ["-o", out, "--frames", "10001"])
+        self.expect_bad("needs --frames", ["-o", out])
+        self.expect_bad("--loop: only", ["-o", self.path("a.png"), "--frames", "2", "--loop", "1"])
+        self.expect_bad("--loop: only", ["-o", self.path("a.mp4"), "--frames", "2", "--loop", "1"])
+        self.expect_bad("--fps: only", ["-o", self.path("a.png"), "--fps", "10"])
+        self.expect_bad("--ping-pong", ["-o", self.path("a.png"), "--ping-pong"])
+        self.expect_bad("--caption", ["-o", out, "--frames", "2", "--caption", "two\nlines"])
+        self.expect_bad("--caption", ["-o", out, "--frames", "2", "--caption", "x" * 201])
+        self.expect_bad("--sheet", ["-o", self.path("s.gif"), "--sheet", "2x1"])
+
+    def test_unwritable_path(self):
+        self.expect_bad("no folder", ["-o", self.path("missing/anim.gif"), "--frames", "2"])
+        open(self.path("file"), "w").close()
+        self.expect_bad("-o", ["-o", self.path("file/anim.webp"), "--frames", "2"], kept=["file"])
+        os.mkdir(self.path("dir.gif"))
+        self.expect_bad("is a folder", ["-o", self.path("dir.gif"), "--frames", "2"],
+                        kept=["file", "dir.gif"])
+
+    def test_mp4_without_ffmpeg_names_it(self):
+        self.expect_bad("ffmpeg", ["-o", self.path("anim.mp4"), "--frames", "2"],
+                        env={"PATH": "/nonexistent"})
+
+
+if __name__ == "__main__":
+    ROTLAB = sys.argv[1]
+    unittest.main(argv=[sys.argv[0]] + sys.argv[2:], verbosity=2)
