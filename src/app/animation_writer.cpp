@@ -18,6 +18,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -25,6 +26,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -177,15 +180,49 @@ struct LiqHistogram {
     explicit LiqHistogram(const liq_attr* attr) : p(liq_histogram_create(attr)) {}
     ~LiqHistogram() { if (p) liq_histogram_destroy(p); }
 };
-struct LiqImage {
-    liq_image* p;
-    LiqImage(const liq_attr* attr, const render::RgbaImage& image)
-        : p(liq_image_create_rgba(attr, image.rgba.data(), image.width, image.height, 0.0)) {}
-    ~LiqImage() { if (p) liq_image_destroy(p); }
-};
 struct LiqResult {
     liq_result* p = nullptr;
     ~LiqResult() { if (p) liq_result_destroy(p); }
+};
+
+// 0xRRGGBB of the RGBA pixel at `p`.
+std::uint32_t rgbKey(const std::uint8_t* p) {
+    return (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
+}
+
+// The palette index nearest to an RGB colour, min over i of |c − pᵢ|² (ties: the lowest i),
+// memoized per colour: a frame has few distinct colours, so each is searched once.
+class NearestColor {
+public:
+    explicit NearestColor(const liq_palette& palette)
+        : palette_(palette), index_(std::size_t{1} << 24), known_((std::size_t{1} << 24) / 64) {}
+
+    GifByteType operator()(std::uint32_t key) {  // 0xRRGGBB
+        const long r = key >> 16, g = (key >> 8) & 0xff, b = key & 0xff;
+        std::uint64_t& word = known_[key / 64];
+        const std::uint64_t bit = std::uint64_t{1} << (key % 64);
+        if ((word & bit) == 0) {
+            int best = 0;
+            long bestDistance = -1;
+            for (unsigned i = 0; i < palette_.count; ++i) {
+                const liq_color& p = palette_.entries[i];
+                const long dr = r - p.r, dg = g - p.g, db = b - p.b;
+                const long distance = dr * dr + dg * dg + db * db;
+                if (bestDistance < 0 || distance < bestDistance) {
+                    best = static_cast<int>(i);
+                    bestDistance = distance;
+                }
+            }
+            index_[key] = static_cast<GifByteType>(best);
+            word |= bit;
+        }
+        return index_[key];
+    }
+
+private:
+    const liq_palette& palette_;
+    std::vector<GifByteType> index_;    // by 0xRRGGBB
+    std::vector<std::uint64_t> known_;  // one bit per colour: index_ is filled
 };
 
 int appendToString(GifFileType* gif, const GifByteType* bytes, int length) {
@@ -218,18 +255,48 @@ public:
         if (attr.p == nullptr) fail("out of memory");
         liq_set_max_colors(attr.p, 256);
         liq_set_speed(attr.p, kQuantizeSpeed);
-        LiqHistogram histogram(attr.p);
+        // The histogram is counted here, one pass over the pixels, runs of one colour at once:
+        // libimagequant's own (liq_histogram_add_image per frame) cost as much CPU as the
+        // rendering, its OpenMP threads competing with llvmpipe's.
+        std::vector<std::uint32_t> counts(std::size_t{1} << 24);  // by 0xRRGGBB
+        auto addRun = [&counts](std::uint32_t key, std::uint32_t run) {
+            std::uint32_t& count = counts[key];
+            count = run > UINT32_MAX - count ? UINT32_MAX : count + run;
+        };
         for (const render::RgbaImage& frame : frames_) {
-            LiqImage image(attr.p, frame);
-            if (image.p == nullptr || liq_histogram_add_image(histogram.p, attr.p, image.p) != LIQ_OK) {
-                fail("cannot build the palette's histogram");
+            std::uint32_t runKey = rgbKey(frame.rgba.data()), run = 0;
+            for (std::size_t i = 0; i < frame.rgba.size(); i += 4) {
+                const std::uint32_t key = rgbKey(frame.rgba.data() + i);
+                if (key != runKey) {
+                    addRun(runKey, run);
+                    runKey = key;
+                    run = 0;
+                }
+                ++run;
             }
+            addRun(runKey, run);
+        }
+        std::vector<liq_histogram_entry> entries;
+        for (std::uint32_t key = 0; key < counts.size(); ++key) {
+            if (counts[key] == 0) continue;
+            entries.push_back({{static_cast<unsigned char>(key >> 16),
+                                static_cast<unsigned char>((key >> 8) & 0xff),
+                                static_cast<unsigned char>(key & 0xff), 255},
+                               counts[key]});
+        }
+        counts = {};
+        LiqHistogram histogram(attr.p);
+        if (histogram.p == nullptr ||
+            liq_histogram_add_colors(histogram.p, attr.p, entries.data(),
+                                     static_cast<int>(entries.size()), 0.0) != LIQ_OK) {
+            fail("cannot build the palette's histogram");
         }
         LiqResult result;
         if (liq_histogram_quantize(histogram.p, attr.p, &result.p) != LIQ_OK) {
             fail("cannot quantize the palette");
         }
-        liq_set_dithering_level(result.p, 0.0f);  // flat UI colours: no dither noise
+        // No dithering (flat UI colours, no noise): writeGif maps each pixel to its nearest
+        // palette colour itself (NearestColor), without libimagequant's OpenMP remapping.
         const liq_palette* palette = liq_get_palette(result.p);
 
         std::string bytes;
@@ -237,7 +304,7 @@ public:
         GifFileType* gif = EGifOpen(&bytes, appendToString, &error);
         if (gif == nullptr) fail(GifErrorString(error));
         try {
-            writeGif(gif, attr.p, result.p, *palette);
+            writeGif(gif, *palette);
         } catch (...) {
             EGifCloseFile(gif, &error);
             throw;
@@ -249,8 +316,7 @@ public:
 private:
     static constexpr int kQuantizeSpeed = 6;  // libimagequant 1 (best) .. 10 (fastest)
 
-    void writeGif(GifFileType* gif, const liq_attr* attr, liq_result* result,
-                  const liq_palette& palette) {
+    void writeGif(GifFileType* gif, const liq_palette& palette) {
         // Global colour table: a power of two ≥ 2 entries, unused ones black.
         int tableSize = 2;
         while (tableSize < static_cast<int>(palette.count)) tableSize *= 2;
@@ -275,13 +341,17 @@ private:
         control.TransparentColor = NO_TRANSPARENT_COLOR;
         GifByteType extension[4];
         const int extensionSize = static_cast<int>(EGifGCBToExtension(&control, extension));
+        NearestColor nearest(palette);
         for (render::RgbaImage& frame : frames_) {
-            {
-                LiqImage image(attr, frame);
-                if (image.p == nullptr ||
-                    liq_write_remapped_image(result, image.p, indices.data(), indices.size()) != LIQ_OK) {
-                    fail("cannot map a frame to the palette");
+            std::uint32_t lastKey = UINT32_MAX;  // no colour: the first pixel looks up
+            GifByteType lastIndex = 0;
+            for (std::size_t i = 0; i < pixels; ++i) {
+                const std::uint32_t key = rgbKey(frame.rgba.data() + 4 * i);
+                if (key != lastKey) {
+                    lastKey = key;
+                    lastIndex = nearest(key);
                 }
+                indices[i] = lastIndex;
             }
             frame = {};  // its pixels are no longer needed
             const render::ImageRect rect = changedRect(previous, indices);
@@ -457,6 +527,46 @@ private:
 };
 
 }  // namespace
+
+void writeAnimation(AnimationWriter& writer, const std::vector<double>& alphas,
+                    const std::function<render::RgbaView(double alpha)>& render) {
+    struct Times {
+        double wall = 0.0, cpu = 0.0;
+    };
+    const auto now = [] {
+        timespec wall{}, cpu{};
+        ::clock_gettime(CLOCK_MONOTONIC, &wall);
+        ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu);
+        return Times{double(wall.tv_sec) + 1e-9 * double(wall.tv_nsec),
+                     double(cpu.tv_sec) + 1e-9 * double(cpu.tv_nsec)};
+    };
+    const auto add = [](Times& sum, const Times& from, const Times& to) {
+        sum.wall += to.wall - from.wall;
+        sum.cpu += to.cpu - from.cpu;
+    };
+    Times rendering, encoding;
+    int width = 0, height = 0;
+    for (const double alpha : alphas) {
+        const Times start = now();
+        const render::RgbaView picture = render(alpha);
+        const Times rendered = now();
+        writer.addFrame(picture);
+        add(rendering, start, rendered);
+        add(encoding, rendered, now());
+        width = picture.width;
+        height = picture.height;
+    }
+    const Times finishing = now();
+    writer.finish();
+    add(encoding, finishing, now());
+    if (std::getenv("ROTLAB_CAPTURE_TIMES") != nullptr) {
+        std::fprintf(stderr,
+                     "capture: %zu frames %dx%d: render %.3f s (cpu %.3f s), encode %.3f s "
+                     "(cpu %.3f s)\n",
+                     alphas.size(), width, height, rendering.wall, rendering.cpu, encoding.wall,
+                     encoding.cpu);
+    }
+}
 
 bool ffmpegOnPath() {
     const char* path = std::getenv("PATH");

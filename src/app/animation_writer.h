@@ -6,8 +6,10 @@
 
 #include "render/image.h"
 
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace rotlab::app {
 
@@ -49,6 +51,12 @@ public:
 // the path.
 std::unique_ptr<AnimationWriter> makeAnimationWriter(OutputFormat format, const std::string& path,
                                                      const AnimationSettings& settings);
+
+// Feeds `writer` the picture `render(α)` for each α in order, then finishes it. With
+// ROTLAB_CAPTURE_TIMES set, prints one stderr line: rendering vs encoding time, wall and
+// the process's CPU (all threads) (scripts/bench-animation.sh reads it).
+void writeAnimation(AnimationWriter& writer, const std::vector<double>& alphas,
+                    const std::function<render::RgbaView(double alpha)>& render);
 
 // True when an executable `ffmpeg` is on PATH (MP4 needs it; checked before rendering).
 bool ffmpegOnPath();

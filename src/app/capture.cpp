@@ -23,8 +23,6 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <chrono>
-#include <cstdlib>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -551,27 +549,7 @@ int runCapture(const std::vector<std::string>& args) {
         settings.loop = options.loop.value_or(0);
         const std::unique_ptr<AnimationWriter> writer =
             makeAnimationWriter(options.format, options.output, settings);
-        // ROTLAB_CAPTURE_TIMES=1: one stderr line, rendering vs encoding (bench-animation.sh).
-        using Clock = std::chrono::steady_clock;
-        Clock::duration rendering{}, encoding{};
-        const std::vector<double> alphas = frameAlphas(*options.frames, options.pingPong);
-        for (const double alpha : alphas) {
-            const Clock::time_point start = Clock::now();
-            const render::RgbaView picture = pictureAt(alpha);
-            const Clock::time_point rendered = Clock::now();
-            writer->addFrame(picture);
-            rendering += rendered - start;
-            encoding += Clock::now() - rendered;
-        }
-        const Clock::time_point finishing = Clock::now();
-        writer->finish();
-        encoding += Clock::now() - finishing;
-        if (std::getenv("ROTLAB_CAPTURE_TIMES") != nullptr) {
-            using Seconds = std::chrono::duration<double>;
-            std::fprintf(stderr, "capture: %zu frames %dx%d: render %.3f s, encode %.3f s\n",
-                         alphas.size(), crop.width, crop.height, Seconds(rendering).count(),
-                         Seconds(encoding).count());
-        }
+        writeAnimation(*writer, frameAlphas(*options.frames, options.pingPong), pictureAt);
     } else if (options.sheet) {
         const int columns = options.sheet->width, rows = options.sheet->height;
         render::RgbaImage sheet(crop.width * columns, crop.height * rows);
