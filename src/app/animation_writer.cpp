@@ -246,27 +246,18 @@ public:
                              std::to_string(settings_.width) + "x" +
                              std::to_string(settings_.height) + " exceed 2 GiB");
         }
-        frames_.push_back(opaqueCopy(frame));
-    }
-
-    void finish() override {
-        // One palette from the histogram of every frame: colours never flicker between frames.
-        LiqAttr attr;
-        if (attr.p == nullptr) fail("out of memory");
-        liq_set_max_colors(attr.p, 256);
-        liq_set_speed(attr.p, kQuantizeSpeed);
-        // The histogram is counted here, one pass over the pixels, runs of one colour at once:
-        // libimagequant's own (liq_histogram_add_image per frame) cost as much CPU as the
-        // rendering, its OpenMP threads competing with llvmpipe's.
-        std::vector<std::uint32_t> counts(std::size_t{1} << 24);  // by 0xRRGGBB
-        auto addRun = [&counts](std::uint32_t key, std::uint32_t run) {
-            std::uint32_t& count = counts[key];
-            count = run > UINT32_MAX - count ? UINT32_MAX : count + run;
-        };
-        for (const render::RgbaImage& frame : frames_) {
-            std::uint32_t runKey = rgbKey(frame.rgba.data()), run = 0;
-            for (std::size_t i = 0; i < frame.rgba.size(); i += 4) {
-                const std::uint32_t key = rgbKey(frame.rgba.data() + i);
+        // Each pixel kept as 0xRRGGBB and counted for the histogram in the same pass, runs of
+        // one colour (the flat UI is mostly runs) at once.
+        std::vector<std::uint32_t>& keys = frames_.emplace_back(
+            static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
+        if (counts_.empty()) counts_.resize(std::size_t{1} << 24);
+        std::uint32_t* out = keys.data();
+        std::uint32_t runKey = rgbKey(frame.row(0)), run = 0;
+        for (int y = 0; y < frame.height; ++y) {
+            const std::uint8_t* row = frame.row(y);
+            for (int x = 0; x < frame.width; ++x) {
+                const std::uint32_t key = rgbKey(row + 4 * x);
+                *out++ = key;
                 if (key != runKey) {
                     addRun(runKey, run);
                     runKey = key;
@@ -274,17 +265,28 @@ public:
                 }
                 ++run;
             }
-            addRun(runKey, run);
         }
+        addRun(runKey, run);
+    }
+
+    void finish() override {
+        // One palette from the histogram of every frame: colours never flicker between frames.
+        // The histogram is the one addFrame counted: libimagequant's own
+        // (liq_histogram_add_image per frame) cost as much CPU as the rendering, its OpenMP
+        // threads competing with llvmpipe's.
+        LiqAttr attr;
+        if (attr.p == nullptr) fail("out of memory");
+        liq_set_max_colors(attr.p, 256);
+        liq_set_speed(attr.p, kQuantizeSpeed);
         std::vector<liq_histogram_entry> entries;
-        for (std::uint32_t key = 0; key < counts.size(); ++key) {
-            if (counts[key] == 0) continue;
+        for (std::uint32_t key = 0; key < counts_.size(); ++key) {
+            if (counts_[key] == 0) continue;
             entries.push_back({{static_cast<unsigned char>(key >> 16),
                                 static_cast<unsigned char>((key >> 8) & 0xff),
                                 static_cast<unsigned char>(key & 0xff), 255},
-                               counts[key]});
+                               counts_[key]});
         }
-        counts = {};
+        counts_ = {};
         LiqHistogram histogram(attr.p);
         if (histogram.p == nullptr ||
             liq_histogram_add_colors(histogram.p, attr.p, entries.data(),
@@ -342,14 +344,13 @@ private:
         GifByteType extension[4];
         const int extensionSize = static_cast<int>(EGifGCBToExtension(&control, extension));
         NearestColor nearest(palette);
-        for (render::RgbaImage& frame : frames_) {
+        for (std::vector<std::uint32_t>& frame : frames_) {
             std::uint32_t lastKey = UINT32_MAX;  // no colour: the first pixel looks up
             GifByteType lastIndex = 0;
             for (std::size_t i = 0; i < pixels; ++i) {
-                const std::uint32_t key = rgbKey(frame.rgba.data() + 4 * i);
-                if (key != lastKey) {
-                    lastKey = key;
-                    lastIndex = nearest(key);
+                if (frame[i] != lastKey) {
+                    lastKey = frame[i];
+                    lastIndex = nearest(lastKey);
                 }
                 indices[i] = lastIndex;
             }
@@ -413,7 +414,13 @@ private:
 
     std::string path_;
     AnimationSettings settings_;
-    std::vector<render::RgbaImage> frames_;
+    void addRun(std::uint32_t key, std::uint32_t run) {
+        std::uint32_t& count = counts_[key];
+        count = run > UINT32_MAX - count ? UINT32_MAX : count + run;
+    }
+
+    std::vector<std::vector<std::uint32_t>> frames_;  // every frame's pixels, 0xRRGGBB
+    std::vector<std::uint32_t> counts_;               // the histogram, by 0xRRGGBB
 };
 
 // [SECTION] MP4 -------------------------------------------------------------------------
