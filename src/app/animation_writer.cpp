@@ -83,6 +83,16 @@ void checkFrameSize(const render::RgbaView& frame, const AnimationSettings& sett
 
 }  // namespace
 
+void checkAnimationFits(OutputFormat format, const AnimationSettings& settings, long long frames) {
+    if (format == OutputFormat::Gif &&
+        4LL * settings.width * settings.height * frames > kMaxGifFrameBytes) {
+        throw UsageError("capture: a GIF keeps every frame until its palette is made; " +
+                         std::to_string(frames) + " frames of " + std::to_string(settings.width) +
+                         "x" + std::to_string(settings.height) +
+                         " exceed 2 GiB (use fewer frames, --pane or a smaller --size)");
+    }
+}
+
 double storedFrameMilliseconds(OutputFormat format, double fps) {
     switch (format) {
         case OutputFormat::WebP: return webpDurationMs(fps);

@@ -37,6 +37,10 @@ constexpr long long kMaxGifFrameBytes = 2LL << 30;
 // (whole ms), 10·round(100 / fps) for GIF (whole 1/100 s), 1000 / fps for MP4 (a rate).
 double storedFrameMilliseconds(OutputFormat format, double fps);
 
+// UsageError when `frames` frames of `settings` cannot be written as `format` (a GIF over
+// kMaxGifFrameBytes); checked before rendering.
+void checkAnimationFits(OutputFormat format, const AnimationSettings& settings, long long frames);
+
 // Frames in, one file out. addFrame takes a copy (its alpha is ignored: frames are opaque);
 // finish() writes the file; a writer destroyed before finish() leaves no file behind.
 class AnimationWriter {

@@ -511,6 +511,15 @@ int runCapture(const std::vector<std::string>& args) {
         throw UsageError("capture --sheet: the sheet would exceed " +
                          std::to_string(kMaxSheetSide) + " pixels a side; use a smaller --size");
     }
+    AnimationSettings animation;
+    animation.width = crop.width;
+    animation.height = crop.height;
+    animation.fps = options.fps.value_or(30.0);
+    animation.loop = options.loop.value_or(0);
+    if (options.frames && options.format != OutputFormat::Png) {
+        checkAnimationFits(options.format, animation,
+                           static_cast<long long>(frameAlphas(*options.frames, options.pingPong).size()));
+    }
     host->resize(options.size.width, options.size.height);
 
     CaptureSession session(*host, options.size);
@@ -542,13 +551,8 @@ int runCapture(const std::vector<std::string>& args) {
             writePng(sequencePath(options.output, i, count), pictureAt(alphas[i]));
         }
     } else if (options.frames) {
-        AnimationSettings settings;
-        settings.width = crop.width;
-        settings.height = crop.height;
-        settings.fps = options.fps.value_or(30.0);
-        settings.loop = options.loop.value_or(0);
         const std::unique_ptr<AnimationWriter> writer =
-            makeAnimationWriter(options.format, options.output, settings);
+            makeAnimationWriter(options.format, options.output, animation);
         writeAnimation(*writer, frameAlphas(*options.frames, options.pingPong), pictureAt);
     } else if (options.sheet) {
         const int columns = options.sheet->width, rows = options.sheet->height;

@@ -232,6 +232,14 @@ class BadInput(Folder):
         self.expect_bad("is a folder", ["-o", self.path("dir.gif"), "--frames", "2"],
                         kept=["file", "dir.gif"])
 
+    def test_gif_beyond_its_memory_maximum_is_refused_before_rendering(self):
+        # 400 frames of 1600x900 RGBA are 2.3 GB: over the GIF's 2 GiB of kept frames.
+        done = run(["-o", self.path("big.gif"), "--size", "1600x900", "--frames", "400"])
+        self.assertEqual(done.returncode, 2, done.stderr)
+        self.assertIn("exceed 2 GiB", done.stderr)
+        self.assertEqual(done.stderr.count("\n"), 1, done.stderr)
+        self.assertEqual(os.listdir(self.folder), [])
+
     def test_mp4_without_ffmpeg_names_it(self):
         self.expect_bad("ffmpeg", ["-o", self.path("anim.mp4"), "--frames", "2"],
                         env={"PATH": "/nonexistent"})
