@@ -42,3 +42,8 @@ if(ROTLAB_SANITIZE)
     ui_window_shortcuts_and_clipboard_copy_paste
     PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
+
+# ui::drawCaptions on Dear ImGui's draw list (CPU only: a font atlas, no GL).
+add_executable(rotlab_ui_caption_tests caption_test.cpp)
+target_link_libraries(rotlab_ui_caption_tests PRIVATE rotlab_ui GTest::gtest_main rotlab_warnings)
+gtest_discover_tests(rotlab_ui_caption_tests DISCOVERY_TIMEOUT 60)
