@@ -135,7 +135,7 @@ class Animation(Folder):
         self.assertNotIn("loop", info)  # no block: played once
 
     def test_fps_sets_the_stored_duration_as_each_format_rounds_it(self):
-        for fps, webp_ms, gif_ms in [("30", 33, 30), ("24", 42, 40), ("7", 143, 140)]:
+        for fps, webp_ms, gif_ms in [("24", 42, 40), ("7", 143, 140)]:  # 30: the other tests
             got, _ = frames(self.capture(f"r{fps}.webp", "--frames", "2", "--fps", fps))
             self.assertEqual([d for _, d in got], [webp_ms, webp_ms])
             got, _ = frames(self.capture(f"r{fps}.gif", "--frames", "2", "--fps", fps))
@@ -171,8 +171,6 @@ class Animation(Folder):
                 self.assertTrue(a.read() == b.read(), extension + " files differ")
 
     def test_imagemagick_identify_reads_the_frames(self):
-        if shutil.which("identify") is None:
-            self.skipTest("ImageMagick's identify is not installed")
         path = self.capture("anim.gif", "--frames", "3")
         out = subprocess.run(["identify", "-format", "%W %H %T\n", path], capture_output=True,
                              text=True, check=True).stdout.split("\n")
@@ -180,8 +178,6 @@ class Animation(Folder):
         self.assertEqual([line for line in out if line], [f"{width} {height} 3"] * 3)  # 3 cs
 
     def test_mp4_has_the_frames_and_rate_asked(self):
-        if shutil.which("ffmpeg") is None or shutil.which("ffprobe") is None:
-            self.skipTest("ffmpeg is not installed")
         path = self.capture("anim.mp4", "--frames", "4", "--fps", "25")
         probe = subprocess.run(
             ["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
