@@ -50,6 +50,8 @@ ArcballSetup arcballSetup(const AppState& state) {
     return setup;
 }
 
+bool arcballFrameApplies(const AppState& state) { return state.target != DragTarget::Eye; }
+
 std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& vp) {
     const ArcballSetup setup = arcballSetup(state);
     const PaneCamera camera = paneCamera(state.eye, vp);

@@ -49,6 +49,9 @@ struct ArcballSetup {
     Rbt auxiliaryFrame;  // A in "do Q to O wrt A"
 };
 ArcballSetup arcballSetup(const AppState& state);
+// Whether the object-eye / world-eye choice changes the drag: only when a key is the target
+// (the eye always orbits the origin with the swapped order). The toolbar greys it otherwise.
+bool arcballFrameApplies(const AppState& state);
 // The sphere's screen circle in this pane: math's screenCircle(centre, radius, E⁻¹, P, vp).
 std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& paneViewport);
 

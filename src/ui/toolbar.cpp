@@ -2,6 +2,7 @@
 // the drag target and frame, font size, Help and Inspector — in the groups of
 // ui::kToolbarGroups, which wrap where the layout says (ui/layout.h).
 #include "ui/input.h"
+#include "ui/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
@@ -97,7 +98,7 @@ std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, cons
         flow.begin(ToolbarGroup::Frame);
         // The frame is the auxiliary frame for moving a key; the eye always orbits the origin
         // with the swapped order, so while it is the target the choice does not apply.
-        const bool frameApplies = state.target != DragTarget::Eye;
+        const bool frameApplies = arcballFrameApplies(state);
         if (!frameApplies) ImGui::BeginDisabled();
         ImGui::TextUnformatted("frame:");
         ImGui::SameLine();

@@ -6,6 +6,15 @@ add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp
 target_link_libraries(rotlab_ui_tests PRIVATE rotlab_ui_core GTest::gtest_main rotlab_warnings)
 gtest_discover_tests(rotlab_ui_tests DISCOVERY_TIMEOUT 60)
 
+# The inspector's Formulas against the `rotlab calc` binary on the same inputs.
+find_package(nlohmann_json REQUIRED)
+add_executable(rotlab_ui_formulas_tests formulas_test.cpp ../app/run_process.cpp)
+target_link_libraries(rotlab_ui_formulas_tests
+  PRIVATE rotlab_ui_core nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
+target_compile_definitions(rotlab_ui_formulas_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
+add_dependencies(rotlab_ui_formulas_tests rotlab)
+gtest_discover_tests(rotlab_ui_formulas_tests DISCOVERY_TIMEOUT 60)
+
 # ui::Frame in process under OSMesa: what the frame lays out fits (no clipped panel).
 add_executable(rotlab_ui_frame_tests frame_fit_test.cpp)
 target_link_libraries(rotlab_ui_frame_tests PRIVATE rotlab_hosts rotlab_ui GTest::gtest_main rotlab_warnings)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <random>
 
@@ -240,6 +241,162 @@ TEST(ArcballInput, DragInAnyPaneUsesThatPanesCircle) {
     const Quat q = arcballRotation(lift(c, p0), lift(c, p1), ArcballMode::Object);
     expectRbtNear(s.keyB, doQtoOwrtA(Rbt::fromRotation(q), before, makeMixedFrame(before, s.eye)),
                   kTight);
+}
+
+TEST(ArcballInput, AClickWithoutMotionLeavesTheKeysBitIdentical) {
+    // Press, a move to the same pixel, release: Q = [1, 0, 0, 0] and nothing is multiplied in
+    // (A Q A⁻¹ O would put rounding noise into the key, and move the Euler readout).
+    for (const ArcballFrame frame : {ArcballFrame::ObjectEye, ArcballFrame::WorldEye}) {
+        for (const DragTarget target : {DragTarget::KeyA, DragTarget::KeyB, DragTarget::Eye}) {
+            AppState s = sampleState();
+            s.frame = frame;
+            s.target = target;
+            const AppState before = s;
+            const Viewport vp = quatPane(s);
+            const Vec2 pixel{vp.x + 0.55 * vp.width, vp.y + 0.45 * vp.height};
+            applyInput(s, dragInput({pixel, pixel, pixel}));
+            EXPECT_EQ(s.keyA.r, before.keyA.r);
+            EXPECT_EQ(s.keyA.t, before.keyA.t);
+            EXPECT_EQ(s.keyB.r, before.keyB.r);
+            EXPECT_EQ(s.keyB.t, before.keyB.t);
+            EXPECT_EQ(s.eye.r, before.eye.r);
+            EXPECT_EQ(s.eye.t, before.eye.t);
+            ASSERT_TRUE(s.lastDrag);
+            EXPECT_EQ(s.lastDrag->quat, Quat::identity());
+        }
+    }
+}
+
+TEST(ArcballInput, ADragBackToItsPressPixelRestoresTheKeyExactly) {
+    AppState s = sampleState();
+    const Rbt before = s.keyB;
+    const ScreenCircle c = expectedCircle(s, before.t, kObjectSphereRadius);
+    const Vec2 press = c.center + Vec2{0.1, -0.2} * c.radius;
+    applyInput(s, dragInput({press, c.center + Vec2{0.5, 0.3} * c.radius,
+                             c.center + Vec2{-0.4, 0.6} * c.radius, press}));
+    EXPECT_EQ(s.keyB.r, before.r);
+    EXPECT_EQ(s.keyB.t, before.t);
+}
+
+TEST(ArcballInput, WhileAKeyIsDraggedEveryPaneShowsThatKey) {
+    for (const DragTarget target : {DragTarget::KeyA, DragTarget::KeyB}) {
+        AppState s = sampleState();
+        s.alpha = 0.37;
+        s.target = target;
+        const ScreenCircle c = expectedCircle(s, targetRbt(s, target).t, kObjectSphereRadius);
+        FrameInput input = dragInput({c.center, c.center + Vec2{0.4, 0.1} * c.radius});
+        input.mouse.pop_back();  // still dragging
+        applyInput(s, input);
+        ASSERT_TRUE(s.drag);
+        EXPECT_EQ(shownAlpha(s), target == DragTarget::KeyA ? 0.0 : 1.0);
+        const Mat4 key = targetRbt(s, target).matrix();
+        for (const PaneKind pane : kAllPanes) {
+            const Mat4 shown = paneObjectMatrix(s, pane, shownAlpha(s));
+            for (int col = 0; col < 4; ++col)
+                for (int row = 0; row < 4; ++row)
+                    EXPECT_NEAR(shown[col][row], key[col][row], 1e-12) << paneTitle(pane);
+        }
+        // Released: back to α.
+        FrameInput release;
+        release.dtSeconds = 0.0;
+        release.windowSize = kWindow;
+        release.mouse.push_back(event(MouseEvent::Kind::Release, c.center));
+        applyInput(s, release);
+        EXPECT_EQ(shownAlpha(s), 0.37);
+    }
+    // Dragging the eye leaves α alone.
+    AppState s = sampleState();
+    s.alpha = 0.37;
+    s.target = DragTarget::Eye;
+    const ScreenCircle c = expectedCircle(s, Vec3{0.0}, kWorldSphereRadius);
+    FrameInput input = dragInput({c.center, c.center + Vec2{0.2, 0.1} * c.radius});
+    input.mouse.pop_back();
+    applyInput(s, input);
+    ASSERT_TRUE(s.drag);
+    EXPECT_EQ(shownAlpha(s), 0.37);
+}
+
+TEST(ArcballInput, TheDragRecordsThePointersPathOnTheSphereBounded) {
+    AppState s = sampleState();
+    const ScreenCircle c = expectedCircle(s, s.keyB.t, kObjectSphereRadius);
+    // Across the hemisphere: from just outside the left rim, over the top, to just outside the
+    // right rim (still in the quaternion pane).
+    std::vector<Vec2> path;
+    for (int i = 0; i <= 20; ++i) {
+        const double t = i / 20.0;
+        path.push_back(c.center + Vec2{-1.04 + 2.08 * t, -0.5 * std::sin(3.14159 * t)} * c.radius);
+    }
+    FrameInput input = dragInput(path);
+    input.mouse.pop_back();
+    applyInput(s, input);
+    ASSERT_TRUE(s.drag);
+    const std::vector<Vec3>& recorded = s.drag->pointerPath;
+    ASSERT_GE(recorded.size(), 15u);
+    EXPECT_EQ(recorded.front(), s.drag->arcball.v0());
+    EXPECT_EQ(recorded.back(), s.drag->arcball.v1());
+    int onTheCap = 0;  // points the pointer lifted over the hemisphere (z > 0), not the rim
+    for (const Vec3& v : recorded) {
+        EXPECT_NEAR(glm::length(v), 1.0, 1e-12);
+        onTheCap += v.z > 0.1;
+    }
+    EXPECT_GE(onTheCap, 8);
+    // However long the drag, the path stays bounded.
+    std::vector<Vec2> wiggle{c.center};
+    for (int i = 0; i < 3000; ++i) wiggle.push_back(c.center + Vec2{0.3 * std::cos(i * 0.01), 0.3 * std::sin(i * 0.013)} * c.radius);
+    FrameInput longDrag = dragInput(wiggle);
+    longDrag.mouse.pop_back();
+    AppState t = sampleState();
+    applyInput(t, longDrag);
+    ASSERT_TRUE(t.drag);
+    EXPECT_LE(t.drag->pointerPath.size(), kMaxPointerPathPoints);
+    EXPECT_GE(t.drag->pointerPath.size(), kMaxPointerPathPoints / 2);
+}
+
+TEST(ArcballInput, LastDragNamesTheOrderThatMadeItEvenWithoutMotion) {
+    // A zero drag gives the same Q in both orders; the label must still say which one applied.
+    for (const DragTarget target : {DragTarget::KeyB, DragTarget::Eye}) {
+        AppState s = sampleState();
+        s.target = target;
+        const Viewport vp = quatPane(s);
+        const Vec2 pixel{vp.x + 0.5 * vp.width, vp.y + 0.5 * vp.height};
+        applyInput(s, dragInput({pixel, pixel}));
+        ASSERT_TRUE(s.lastDrag);
+        EXPECT_EQ(s.lastDrag->mode, target == DragTarget::Eye ? ArcballMode::Eye : ArcballMode::Object);
+    }
+}
+
+TEST(DefaultState, KeyBIsFarFromEveryXyzBranchCut) {
+    // The first thing a student sees must not flip between equivalent Euler readouts: key B's
+    // XYZ angles stay 20° from a1, a3 = ±180° and a2 = ±90°, and a rounding-level nudge of
+    // the quaternion reads the same angles.
+    const AppState s;
+    const EulerAngles e = toEuler(s.keyB.r, EulerOrder::XYZ);
+    constexpr double k20 = 20.0 * 3.14159265358979323846 / 180.0;
+    EXPECT_LT(std::abs(e.angles.x), 3.14159265358979323846 - k20);
+    EXPECT_LT(std::abs(e.angles.z), 3.14159265358979323846 - k20);
+    EXPECT_LT(std::abs(e.angles.y), 3.14159265358979323846 / 2.0 - k20);
+    const Quat nudged = normalize(Quat{s.keyB.r.w, s.keyB.r.x - 8.75e-18, s.keyB.r.y, s.keyB.r.z});
+    const EulerAngles n = toEuler(nudged, EulerOrder::XYZ);
+    EXPECT_NEAR(n.angles.x, e.angles.x, 1e-12);
+    EXPECT_NEAR(n.angles.y, e.angles.y, 1e-12);
+    EXPECT_NEAR(n.angles.z, e.angles.z, 1e-12);
+}
+
+TEST(ArcballFrameChoice, AppliesOnlyToKeysTheEyeAlwaysOrbitsTheOrigin) {
+    // The toolbar greys the frame radio while the eye is the target: it changes nothing then.
+    AppState objectEye = sampleState(), worldEye = sampleState();
+    objectEye.target = worldEye.target = DragTarget::Eye;
+    objectEye.frame = ArcballFrame::ObjectEye;
+    worldEye.frame = ArcballFrame::WorldEye;
+    const ArcballSetup a = arcballSetup(objectEye), b = arcballSetup(worldEye);
+    EXPECT_EQ(a.centerWorld, b.centerWorld);
+    EXPECT_EQ(a.radius, b.radius);
+    EXPECT_EQ(a.mode, b.mode);
+    EXPECT_EQ(a.auxiliaryFrame.r, b.auxiliaryFrame.r);
+    EXPECT_EQ(a.auxiliaryFrame.t, b.auxiliaryFrame.t);
+    EXPECT_FALSE(arcballFrameApplies(objectEye));
+    objectEye.target = DragTarget::KeyA;
+    EXPECT_TRUE(arcballFrameApplies(objectEye));
 }
 
 TEST(Playback, AdvancesBySpeedTimesDt) {

@@ -90,6 +90,43 @@ TEST(PaneView, MatrixLerpSpeedOfAnExactFlipIsUndefinedAtHalfNotZero) {
     EXPECT_EQ(defined, static_cast<int>(curve.omega.size()) - 2);
 }
 
+TEST(PaneView, QuatPaneAxisStaysContinuousOverAlphaInLongMode) {
+    // A 170° pair the long way turns 190°: past 180° the folded axis-angle would flip â and
+    // show 170° again; the pane's reading keeps â and lets θ grow to 190°.
+    AppState s;
+    s.keyA.r = Quat::identity();
+    s.keyB.r = fromAxisAngle({0.0, 1.0, 0.0}, 170.0 * std::numbers::pi / 180.0);
+    s.path = PowerPath::Long;
+    AxisAngle previous = quatPaneAxisAngle(s, 0.01);
+    for (int i = 2; i <= 100; ++i) {
+        const AxisAngle now = quatPaneAxisAngle(s, i / 100.0);
+        ASSERT_TRUE(now.hasAxis);
+        EXPECT_GT(glm::dot(now.axis, previous.axis), 0.999) << "α = " << i / 100.0;
+        EXPECT_GT(now.angle, previous.angle);
+        previous = now;
+    }
+    EXPECT_NEAR(previous.angle, 190.0 * std::numbers::pi / 180.0, 1e-12);
+    EXPECT_NEAR(previous.axis.y, -1.0, 1e-12);
+    // The short way reads 170° about +y at α = 1.
+    s.path = PowerPath::Short;
+    const AxisAngle shortWay = quatPaneAxisAngle(s, 1.0);
+    EXPECT_NEAR(shortWay.angle, 170.0 * std::numbers::pi / 180.0, 1e-12);
+    EXPECT_NEAR(shortWay.axis.y, 1.0, 1e-12);
+}
+
+TEST(PaneView, LongAtAnExactFlipTurnsTheOtherWayInThePane) {
+    // R_b R_a⁻¹ a flip (w = 0): the toggle changes the motion, 180° about +v̂ or −v̂.
+    AppState s;
+    s.keyA.r = Quat::identity();
+    s.keyB.r = Quat{0.0, 0.0, 0.0, 1.0};
+    const Quat shortHalf = slerp(s.keyA.r, s.keyB.r, 0.5, PowerPath::Short);
+    s.path = PowerPath::Long;
+    const AxisAngle longHalf = quatPaneAxisAngle(s, 0.5);
+    EXPECT_GT(shortHalf.z, 0.7);
+    EXPECT_NEAR(longHalf.axis.z, -1.0, 1e-12);
+    EXPECT_NEAR(longHalf.angle, std::numbers::pi / 2.0, 1e-12);
+}
+
 TEST(PaneView, SlerpTrailStaysOnTheSphereAndMatrixTrailCutsInside) {
     const AppState s = halfTurnPair();
     const std::vector<Vec3> slerpTrail = paneTrail(s, PaneKind::QuatPower);
