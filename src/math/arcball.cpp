@@ -27,18 +27,33 @@ std::optional<ScreenCircle> screenCircle(const Vec3& originWorld, double sphereR
 }
 
 Vec3 lift(const ScreenCircle& circle, const Vec2& p) {
-    if (!(circle.radius > 0.0)) throw MathError("arcball radius must be positive");
-    const double x = (p.x - circle.center.x) / circle.radius;
-    const double y = (circle.center.y - p.y) / circle.radius;  // pixels grow down, eye y up
-    const double r2 = x * x + y * y;
-    if (r2 >= 1.0) {
-        const double r = std::sqrt(r2);
-        return {x / r, y / r, 0.0};  // outside the circle: the nearest point on the rim
+    if (!(circle.radius > 0.0) || !std::isfinite(circle.radius))
+        throw MathError("arcball radius must be positive and finite");
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(circle.center.x) ||
+        !std::isfinite(circle.center.y))
+        throw MathError("arcball pixel or centre has a NaN or infinite coordinate");
+    // The offset from the centre in pixels (eye y up). For pixels near ±1.8e308 the
+    // difference itself can overflow; then both are halved first (exact), which keeps the
+    // direction, and a point that far out is on the rim whatever the radius.
+    double dx = p.x - circle.center.x, dy = circle.center.y - p.y;
+    if (!std::isfinite(dx) || !std::isfinite(dy)) {
+        dx = 0.5 * p.x - 0.5 * circle.center.x;
+        dy = 0.5 * circle.center.y - 0.5 * p.y;
+        return unitVector(Vec3{dx, dy, 0.0});
     }
-    return glm::normalize(Vec3{x, y, std::sqrt(1.0 - r2)});
+    // Outside the circle (|d| ≥ r): the nearest point on the rim, (dx, dy, 0)/|d|. The test
+    // and the direction use the scaled length, so 1e300 pixels lift to the rim, not 0/0.
+    if (vectorLength(Vec3{dx, dy, 0.0}) >= circle.radius) return unitVector(Vec3{dx, dy, 0.0});
+    const double x = dx / circle.radius, y = dy / circle.radius;
+    const double r2 = x * x + y * y;
+    if (r2 >= 1.0) return unitVector(Vec3{x, y, 0.0});  // rounding put it just on the rim
+    return unitVector(Vec3{x, y, std::sqrt(1.0 - r2)});
 }
 
 Quat arcballRotation(const Vec3& v0, const Vec3& v1, ArcballMode mode) {
+    // The same point (a path back to its press pixel lifts to the very v0): no rotation,
+    // exactly. [v0·v0, 0] normalized would be 1 only up to rounding.
+    if (v0 == v1) return Quat::identity();
     const Vec3 axis = mode == ArcballMode::Object ? glm::cross(v0, v1) : glm::cross(v1, v0);
     // |[v0·v1, v0×v1]| = |v0||v1| = 1 up to rounding; renormalize so long drags stay unit.
     return normalize(Quat::fromScalarVector(glm::dot(v0, v1), axis));

@@ -39,7 +39,9 @@ std::optional<ScreenCircle> screenCircle(const Vec3& originWorld, double sphereR
 
 // Lift pixel p onto the hemisphere over `circle`: x = (px − cx)/r, y = (cy − py)/r,
 // z = sqrt(1 − x² − y²); outside the circle, the nearest rim point (x, y, 0)/|(x, y)|.
-// Exactly at the centre: (0, 0, 1). Throws MathError for a non-positive radius.
+// Exactly at the centre: (0, 0, 1). Any finite pixel outside (1e300 too) lifts to the rim: the
+// offset is measured with vectorLength, never squared raw. Throws MathError for a
+// non-positive or infinite radius, or a NaN/inf pixel.
 Vec3 lift(const ScreenCircle& circle, const Vec2& pixel);
 
 enum class ArcballMode {
@@ -48,7 +50,7 @@ enum class ArcballMode {
 };
 
 // The rotation a drag from unit v0 to unit v1 asks for, [v0·v1, v0×v1] (object) or
-// [v0·v1, v1×v0] (eye); renormalized.
+// [v0·v1, v1×v0] (eye); renormalized. v0 == v1 gives the identity exactly.
 Quat arcballRotation(const Vec3& v0, const Vec3& v1, ArcballMode mode);
 
 // One drag: begin(px) on press, drag(px) on every move, rotation() at any time.

@@ -40,10 +40,33 @@ TwoTerm twoProduct(double a, double b) {
     const double cb = kSplit * b, bh = cb - (cb - b), bl = b - bh;
     return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
 }
-// α·h with its rounding error, for the angle of a power: the error is only carried while the
-// split cannot overflow (|α| < 2^900; beyond, the angle is meaningless to the last ulp anyway).
+// α·h exactly, as value + error (the angle of a power; h ∈ [0, π/2]). Veltkamp's split
+// overflows for |α| ≥ 2^996, so a large α is first scaled by 2^−200 (exact) and both terms
+// scaled back (exact unless the angle itself exceeds the largest double, which is refused:
+// no double α makes α·h overflow unless |α| > 1.1e308).
 TwoTerm angleProduct(double alpha, double h) {
-    return std::abs(alpha) < 0x1p900 ? twoProduct(alpha, h) : TwoTerm{alpha * h, 0.0};
+    if (std::abs(alpha) < 0x1p900) return twoProduct(alpha, h);
+    const TwoTerm scaled = twoProduct(0x1p-200 * alpha, h);
+    const TwoTerm product{0x1p200 * scaled.value, 0x1p200 * scaled.error};
+    if (!std::isfinite(product.value))
+        throw MathError("alpha is too large: the power's angle alpha*theta/2 exceeds the largest double");
+    return product;
+}
+// (cos, sin) of the exact angle p + e. Both terms are reduced mod 2π by the library (exactly,
+// for any double), then combined by the sum formulas; for a small e this is the first-order
+// correction cos p − e sin p, and for a huge α (e up to half an ulp of α·h, itself ≫ 2π) it
+// is still a point on the unit circle: cos² + sin² = 1 to rounding, however large α is.
+void cosSinOfSum(const TwoTerm& angle, double& cosOut, double& sinOut) {
+    const double cp = std::cos(angle.value), sp = std::sin(angle.value);
+    if (std::abs(angle.error) < 0x1p-30) {
+        // cos e = 1 − e²/2 rounds to 1 here: the first-order form, bit for bit the same.
+        cosOut = cp - angle.error * sp;
+        sinOut = sp + angle.error * cp;
+        return;
+    }
+    const double ce = std::cos(angle.error), se = std::sin(angle.error);
+    cosOut = cp * ce - sp * se;
+    sinOut = sp * ce + cp * se;
 }
 // (sin πα, cos πα) to ~1 ulp for every α. sin(α·π) would round α·π first, an error of up to
 // half an ulp of a number as large as |α|π (4.4e-16 at α = 1.5); here α is reduced exactly
@@ -70,12 +93,8 @@ void sinCosPi(double alpha, double& sinOut, double& cosOut) {
 }  // namespace
 
 Quat pow(const Quat& q, double alpha) {
-    double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);  // |v| = sin(θ/2)·|Q|
-    if (s < 0x1p-500) {
-        // |v|² may have underflowed (|v| < 1e-154): measure |v| at an exact scale of 2^600.
-        const double x = 0x1p600 * q.x, y = 0x1p600 * q.y, z = 0x1p600 * q.z;
-        s = 0x1p-600 * std::sqrt(x * x + y * y + z * z);
-    }
+    // |v| = sin(θ/2)·|Q|, scaled first: |v|² underflows below |v| ~ 1e-154.
+    const double s = vectorLength(q.vec());
     if (s == 0.0) {
         // No axis. w > 0: the identity, every power of it is itself. w < 0: −1, a full turn
         // (θ = 2π) about an axis nobody chose; we turn about x so the path is still a rotation.
@@ -91,18 +110,16 @@ Quat pow(const Quat& q, double alpha) {
         const double h = std::atan2(s, q.w);
         const TwoTerm halfAngle = angleProduct(alpha, h);  // αθ/2 = value + error, exactly
         // Carry the product's rounding (half an ulp of αθ/2: 2.2e-16 at 2) through the sine
-        // and cosine: cos(p + e) = cos p − e sin p, sin(p + e) = sin p + e cos p.
-        const double c = std::cos(halfAngle.value), sn = std::sin(halfAngle.value);
-        cosH = c - halfAngle.error * sn;
-        sinH = sn + halfAngle.error * c;
+        // and cosine: cos(p + e), sin(p + e) by the sum formulas.
+        cosSinOfSum(halfAngle, cosH, sinH);
     } else {
         // The long way: θ/2 = π − h with h = atan2(|v|, −w) ∈ [0, π/2). Rounding αθ/2 itself
         // (up to 1.5π at α = 1.5) would cost half an ulp of it, 4.4e-16, twice over in the
         // angle; instead expand cos and sin of απ − αh by the difference formulas, with
         // (sin πα, cos πα) computed exactly reduced.
         const TwoTerm h = angleProduct(alpha, std::atan2(s, -q.w));  // αh, rounding kept
-        const double c = std::cos(h.value), sn = std::sin(h.value);
-        const double ch = c - h.error * sn, sh = sn + h.error * c;
+        double ch, sh;
+        cosSinOfSum(h, ch, sh);
         double sinA, cosA;
         sinCosPi(alpha, sinA, cosA);
         cosH = cosA * ch + sinA * sh;  // cos(απ − αh)

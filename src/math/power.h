@@ -64,8 +64,11 @@ inline Quat slerp(const Quat& unitA, const Quat& unitB, double alpha) {
     const Quat b = sign * unitB;
     const Quat u{b.w - w * unitA.w, b.x - w * unitA.x, b.y - w * unitA.y, b.z - w * unitA.z};
     const double s2 = norm2(u);  // |v|² = sin²(θ/2)
-    if (!(s2 >= 0x1p-1000)) {
-        // No axis (b = ±a), or |v|² near underflow: pow's general code has the limits.
+    if (!(s2 >= 0x1p-1000) || !(std::abs(alpha) <= 2.0)) {
+        // No axis (b = ±a), or |v|² near underflow: pow's general code has the limits. So
+        // does a large |α|: here u's rounding (~ε absolute) is scaled by sin(αθ/2)/|v|, which
+        // is ~α ε for |α| ≤ 2 but up to ε/|v| beyond (not unit); pow divides v by its own
+        // length and reduces αθ/2 exactly, so every finite α stays unit.
         return powShortWay(unitB * conjugate(unitA), alpha) * unitA;
     }
     const double s = std::sqrt(s2);

@@ -9,16 +9,34 @@
 namespace rotlab {
 namespace {
 
-// |v| without overflow or underflow in the squares: divide by the largest |component|
-// first (sqrt(x²+y²+z²) is 0 below ~1e-154 and inf above ~1e154).
-double scaledLength(const Vec3& v) {
+// v · 2^−e with 2^e near v's largest |component| (exact: a power of two), so the largest
+// scaled component is in [1, 2) and the sum of squares is in [1, 12). A component 2^1000
+// smaller than the largest may underflow to 0 here; it is below the sum's rounding anyway.
+// `e` is returned for scaling back. Precondition: v finite and non-zero.
+Vec3 scaledNearOne(const Vec3& v, int& e) {
     const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-    if (m == 0.0 || !std::isfinite(m)) return m;
-    const Vec3 u = v / m;
-    return m * std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+    e = std::ilogb(m);
+    return {std::scalbn(v.x, -e), std::scalbn(v.y, -e), std::scalbn(v.z, -e)};
 }
 
 }  // namespace
+
+double vectorLength(const Vec3& v) {
+    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (m == 0.0 || !std::isfinite(m)) return std::isnan(v.x + v.y + v.z) ? NAN : m;
+    int e = 0;
+    const Vec3 u = scaledNearOne(v, e);
+    return std::scalbn(std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z), e);
+}
+
+Vec3 unitVector(const Vec3& v) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw MathError("vector has a NaN or infinite component");
+    if (v == Vec3{0.0}) throw MathError("vector is the zero vector");
+    int e = 0;
+    const Vec3 u = scaledNearOne(v, e);
+    return u / std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+}
 
 double norm(const Quat& q) { return std::sqrt(norm2(q)); }
 
@@ -99,15 +117,15 @@ Quat fromAxisAngle(const Vec3& axis, double angle) {
     if (!std::isfinite(axis.x) || !std::isfinite(axis.y) || !std::isfinite(axis.z))
         throw MathError("axis has a NaN or infinite component");
     if (!std::isfinite(angle)) throw MathError("angle is NaN or infinite");
-    const double len = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
-    if (!(len > 0.0)) throw MathError("axis is the zero vector");
-    const double s = std::sin(0.5 * angle) / len;
-    return {std::cos(0.5 * angle), s * axis.x, s * axis.y, s * axis.z};
+    if (axis == Vec3{0.0}) throw MathError("axis is the zero vector");
+    const Vec3 unitAxis = unitVector(axis);  // any finite length: 1e200 and 1e-160 too
+    const double s = std::sin(0.5 * angle);
+    return {std::cos(0.5 * angle), s * unitAxis.x, s * unitAxis.y, s * unitAxis.z};
 }
 
 AxisAngle toAxisAngle(const Quat& unitQ) {
     const Quat q = shortWayRepresentative(unitQ);
-    const double s = scaledLength(q.vec());  // sin(θ/2), exact even for |v| < 1e-154
+    const double s = vectorLength(q.vec());  // sin(θ/2), exact even for |v| < 1e-154
     if (s == 0.0) return {Vec3{1.0, 0.0, 0.0}, 0.0, false};  // identity: no axis
     return {q.vec() / s, 2.0 * std::atan2(s, q.w), true};
 }
@@ -117,9 +135,8 @@ Quat fromTwoVectors(const Vec3& u, const Vec3& v) {
         return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
     };
     if (!finite(u) || !finite(v)) throw MathError("vector has a NaN or infinite component");
-    const double lu = scaledLength(u), lv = scaledLength(v);  // no overflow at 1e200
-    if (!(lu > 0.0) || !(lv > 0.0)) throw MathError("vector is the zero vector");
-    const Vec3 a = u / lu, b = v / lv;
+    if (u == Vec3{0.0} || v == Vec3{0.0}) throw MathError("vector is the zero vector");
+    const Vec3 a = unitVector(u), b = unitVector(v);  // no overflow at 1e200
     const double d = glm::dot(a, b);  // cos φ
     // The axis a×b. Its rounding (~ε absolute) may lean it toward a by ε/|a×b|, which for
     // nearly opposite vectors tips the image of a off by ~2ε/|a×b|; removing the component
@@ -138,7 +155,7 @@ Quat fromTwoVectors(const Vec3& u, const Vec3& v) {
         const Vec3 other = (absA.x <= absA.y && absA.x <= absA.z) ? Vec3{1, 0, 0}
                            : (absA.y <= absA.z)                    ? Vec3{0, 1, 0}
                                                                    : Vec3{0, 0, 1};
-        return Quat::pure(glm::normalize(glm::cross(a, other)));
+        return Quat::pure(unitVector(glm::cross(a, other)));
     }
     // [cos(φ/2), â sin(φ/2)] with φ = atan2(|a×b|, a·b): the same quaternion as
     // [1 + a·b, a×b] normalized, without that form's cancellation in 1 + a·b as φ → π
@@ -149,7 +166,7 @@ Quat fromTwoVectors(const Vec3& u, const Vec3& v) {
 
 double angleBetween(const Quat& unitA, const Quat& unitB) {
     const Quat r = conjugate(unitA) * unitB;  // a⁻¹ b
-    return 2.0 * std::atan2(scaledLength(r.vec()), std::abs(r.w));
+    return 2.0 * std::atan2(vectorLength(r.vec()), std::abs(r.w));
 }
 
 std::string toString(const Quat& q) {

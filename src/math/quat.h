@@ -98,6 +98,15 @@ inline constexpr double kRotationMatrixTolerance = 1e-6;
 // kRotationMatrixTolerance (‖MᵀM − I‖ entrywise, det) or has NaN/inf entries.
 Quat fromMat3(const Mat3& m);
 
+// |v| = sqrt(x² + y² + z²) for every finite v: v is scaled by an exact power of two near
+// its largest |component| first, so the squares neither overflow (|v| > 1e154) nor underflow
+// (|v| < 1e-154). 0 for the zero vector; inf or NaN for a non-finite v.
+double vectorLength(const Vec3& v);
+// v / |v| for every finite non-zero v, scaled first as vectorLength does (1e300 and 1e-320
+// work). Throws MathError for the zero vector or a NaN/inf component. Every direction rotlab
+// normalizes (axes, arcball points, from-two-vectors) goes through here.
+Vec3 unitVector(const Vec3& v);
+
 // Axis-angle: a rotation of `angle` radians about the unit `axis`.
 struct AxisAngle {
     Vec3 axis{1.0, 0.0, 0.0};  // unit; meaningless when !hasAxis

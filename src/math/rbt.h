@@ -27,7 +27,7 @@ Vec3 transformPoint(const Rbt& m, const Vec3& p);
 // M v = r v   (a vector, w = 0: translation does not apply)
 Vec3 transformVector(const Rbt& m, const Vec3& v);
 
-// "Do Q to O with respect to A":  O' = A Q A⁻¹ O
+// "Do Q to O with respect to A":  O' = A Q A⁻¹ O   (Q = I gives O bit for bit)
 Rbt doQtoOwrtA(const Rbt& q, const Rbt& o, const Rbt& a);
 // The auxiliary frame A = T(O) R(E): O's origin, E's axes (for moving O relative to the eye).
 Rbt makeMixedFrame(const Rbt& o, const Rbt& e);
