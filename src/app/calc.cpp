@@ -36,7 +36,9 @@ CalcResult quatResult(const Quat& q) {
 CalcResult rbtResult(const Rbt& m) {
     CalcResult r;
     r.translation = m.t;
-    r.quat = m.r;
+    // r1 r2 (or r⁻¹ = conj(r)/|r|²) of unit inputs is unit only to a few ε; renormalized, as
+    // the UI renormalizes every key, so every quaternion calc prints is unit to 4e-16.
+    r.quat = normalize(m.r);
     return r;
 }
 
@@ -270,6 +272,8 @@ const Subcommand* findSubcommand(std::string_view name) {
 }
 
 }  // namespace
+
+std::span<const calc::Subcommand> calcSubcommands() { return kSubcommands; }
 
 int runCalc(const std::vector<std::string>& args) {
     // Global switches may come before the subcommand (rotlab calc --json mul ...): move them

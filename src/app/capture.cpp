@@ -10,6 +10,7 @@
 #include "app/cli_args.h"
 #include "app/host_osmesa.h"
 #include "app/input_script.h"
+#include "app/limits.h"
 #include "app/state_codec.h"
 #include "app/state_file.h"
 #include "render/image.h"
@@ -37,7 +38,9 @@ namespace {
 
 constexpr const char* kCaptureUsage =
     "usage: rotlab capture -o OUT.png [options]\n"
-    "  -o, --output OUT.png   the PNG to write (sequences: OUT_000.png, OUT_001.png, ...)\n"
+    "  -o, --output OUT.png   the PNG to write (sequences: OUT_000.png, OUT_001.png, ...);\n"
+    "                         - for standard output. A symlink is written through; a device\n"
+    "                         or FIFO in place. On failure every file this run made is removed\n"
     "  --size WxH             the window size rendered, pixels (default 1600x900)\n"
     "  --state FILE           start from this state file (the window's --state-out format)\n"
     "  --alpha A              α in [0, 1] (overrides the state's)\n"
@@ -45,18 +48,18 @@ constexpr const char* kCaptureUsage =
     "                         euler:A1,A2,A3 (XYZ, degrees)\n"
     "  --pane all|matrix|euler|quat   crop to one pane (its 3D view and its numbers)\n"
     "  --font-size PX         the UI font size (10..48)\n"
-    "  --frames N             N frames, α = 0 .. 1 evenly, to OUT_000.png ... OUT_{N-1}.png\n"
+    "  --frames N             N frames (1..10000), α = 0 .. 1 evenly, to OUT_000.png ...\n"
     "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them,\n"
     "                         each cell a --pane crop labelled with its α\n"
     "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y\n"
-    "                         (left|right|middle, press|move|release, # comments)\n"
+    "                         (left|right|middle, press|move|release, # comments;\n"
+    "                         FRAME 0..100000, at most 4 MiB; only frames with events render)\n"
     "  --state-out FILE       write the state after the replay (the window's format)\n"
     "Works without a display (OSMesa, llvmpipe). ROTLAB_OSMESA_LIBRARY overrides the\n"
     "library loaded (default libOSMesa.so.8).\n";
 
 constexpr int kDefaultWidth = 1600;
 constexpr int kDefaultHeight = 900;
-constexpr int kMaxSequenceFrames = 10000;
 constexpr int kMaxSheetCells = 400;
 constexpr int kMaxSheetSide = 32768;  // pixels per side of a contact sheet
 
@@ -154,9 +157,9 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
             int frames = 0;
             const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), frames);
             if (error != std::errc{} || end != text.data() + text.size() || frames < 1 ||
-                frames > kMaxSequenceFrames) {
+                frames > kMaxFrames) {
                 throw UsageError("capture --frames: expected a whole number in 1.." +
-                                 std::to_string(kMaxSequenceFrames) + ", got '" + text + "'");
+                                 std::to_string(kMaxFrames) + ", got '" + text + "'");
             }
             options.frames = frames;
         } else if (flag == "--sheet") {
@@ -179,6 +182,9 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
     if (options.frames && options.sheet) {
         throw UsageError("capture: --frames and --sheet exclude each other");
     }
+    if (options.frames && options.output == "-") {
+        throw UsageError("capture -o -: standard output takes one PNG, --frames writes many files");
+    }
     return options;
 }
 
@@ -196,6 +202,7 @@ std::string sequencePath(const std::string& output, int index, int count) {
 // Fails before any rendering when OUT's folder is missing or not writable (the atomic write
 // would fail the same way later; this saves the render and names the reason at once).
 void checkWritable(const std::string& flag, const std::string& path) {
+    if (path == "-") return;  // standard output
     const std::filesystem::path target(path);
     if (!target.has_filename()) throw UsageError("capture " + flag + ": '" + path + "' is a folder");
     const std::filesystem::path folder =
@@ -436,13 +443,15 @@ void writePng(const std::string& path, const render::RgbaView& pixels) {
     writeFileAtomically(path, render::encodePngRgb(pixels, render::PngCompression::Fast));
 }
 
-// Per-frame event lists for frames 0 .. last scripted frame.
+// The event lists of the frames that have events, in frame order (the script's frames never
+// decrease). A frame with no event is not replayed: nothing in it could change the state,
+// so the cost follows the events, not the largest frame number.
 std::vector<std::vector<ui::MouseEvent>> eventsByFrame(
     const std::vector<ScriptedMouseEvent>& script) {
     std::vector<std::vector<ui::MouseEvent>> frames;
-    if (!script.empty()) frames.resize(static_cast<std::size_t>(script.back().frame) + 1);
-    for (const ScriptedMouseEvent& scripted : script) {
-        frames[static_cast<std::size_t>(scripted.frame)].push_back(scripted.event);
+    for (std::size_t i = 0; i < script.size(); ++i) {
+        if (i == 0 || script[i].frame != script[i - 1].frame) frames.emplace_back();
+        frames.back().push_back(script[i].event);
     }
     return frames;
 }
@@ -490,16 +499,16 @@ int runCapture(const std::vector<std::string>& args) {
     host->resize(options.size.width, options.size.height);
 
     CaptureSession session(*host, options.size);
-    // The replay: frame k gets the script's frame-k events; then the frames settle.
+    // The replay: each frame with events gets them; then the frames settle. Each replayed
+    // frame waits for llvmpipe (finishedPixels), so its queued work cannot pile up: memory
+    // stays that of one frame however long the script.
     for (const std::vector<ui::MouseEvent>& events : eventsByFrame(script)) {
         session.runFrame(state, events);
+        (void)session.pixels();
     }
     for (int i = 0; i < kSettleFrames; ++i) session.runFrame(state, {});
-    if (options.stateOut) {
-        ui::AppState saved = state;
-        saved.drag.reset();
-        saveStateFile(*options.stateOut, saved);
-    }
+    ui::AppState saved = state;  // written last, after the pictures (see below)
+    saved.drag.reset();
 
     auto pictureAt = [&](double alpha) {
         state.alpha = alpha;
@@ -527,6 +536,9 @@ int runCapture(const std::vector<std::string>& args) {
     } else {
         writePng(options.output, render::crop(session.pixels(), crop));
     }
+    // The state after the pictures: a failed picture then never leaves a new state behind
+    // (and a failure here removes the pictures this run made: app/output_files.h).
+    if (options.stateOut) saveStateFile(*options.stateOut, saved);
     return 0;
 }
 

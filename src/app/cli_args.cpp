@@ -3,6 +3,7 @@
 #include "math/euler.h"
 
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -39,10 +40,54 @@ double parseFinite(const std::string& what, std::string_view item) {
 
 }  // namespace
 
+std::string escapedForTerminal(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    const auto escape = [&](unsigned char byte) {
+        static constexpr char kHex[] = "0123456789abcdef";
+        out += "\\x";
+        out += kHex[byte >> 4];
+        out += kHex[byte & 0xf];
+    };
+    const auto byteAt = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+    for (std::size_t i = 0; i < text.size();) {
+        const unsigned char lead = byteAt(i);
+        if (lead < 0x80) {
+            if (lead < 0x20 || lead == 0x7f) escape(lead);
+            else out += static_cast<char>(lead);
+            ++i;
+            continue;
+        }
+        // A well-formed UTF-8 sequence (RFC 3629: no overlongs, no surrogates, ≤ U+10FFFF).
+        std::size_t length = lead >= 0xc2 && lead <= 0xdf ? 2 : lead >= 0xe0 && lead <= 0xef ? 3
+                             : lead >= 0xf0 && lead <= 0xf4 ? 4 : 0;
+        std::uint32_t code = lead & (length == 2 ? 0x1f : length == 3 ? 0x0f : 0x07);
+        for (std::size_t k = 1; k < length; ++k) {
+            if (i + k >= text.size() || (byteAt(i + k) & 0xc0) != 0x80) {
+                length = 0;
+                break;
+            }
+            code = (code << 6) | (byteAt(i + k) & 0x3f);
+        }
+        const bool wellFormed = length != 0 && !(length == 3 && (code < 0x800 || (code >= 0xd800 && code <= 0xdfff))) &&
+                                !(length == 4 && (code < 0x10000 || code > 0x10ffff));
+        if (!wellFormed) {
+            escape(lead);
+            ++i;
+            continue;
+        }
+        const bool c1Control = code >= 0x80 && code <= 0x9f;
+        for (std::size_t k = 0; k < length; ++k) {
+            if (c1Control) escape(byteAt(i + k));
+            else out += text[i + k];
+        }
+        i += length;
+    }
+    return out;
+}
+
 std::string quotedForMessage(std::string_view text) {
-    std::string out = "'";
-    for (char c : text) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-    return out + "'";
+    return "'" + escapedForTerminal(text) + "'";
 }
 
 std::vector<double> parseNumbers(std::string_view name, std::string_view text, std::size_t count) {

@@ -12,14 +12,21 @@
 
 namespace rotlab::app {
 
+// `text` with every byte a terminal would act on or could not show written as \xNN: ASCII
+// control bytes (newline, ESC, form feed, DEL, ...), C1 controls (U+0080..U+009F, e.g. the
+// one-byte CSI) and bytes that are not well-formed UTF-8. Printable UTF-8 (α, θ) is kept.
+// Idempotent (a backslash is kept as is), so a message escaped twice reads the same.
+std::string escapedForTerminal(std::string_view text);
+
 // Bad input on the command line or in a file: main() prints "rotlab: <what>" on stderr,
-// one line, and exits 2.
+// one line, and exits 2. The message is escaped (escapedForTerminal) when built, so input
+// echoed into it can neither break the line nor drive the terminal, wherever it is shown.
 class UsageError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit UsageError(std::string_view what) : std::runtime_error(escapedForTerminal(what)) {}
 };
 
-// 'text' in single quotes, control characters shown as '?': user input inside a one-line
+// 'text' in single quotes, escaped as escapedForTerminal does: user input inside a one-line
 // error message stays one line.
 std::string quotedForMessage(std::string_view text);
 

@@ -103,12 +103,18 @@ std::vector<ScriptedMouseEvent> parseInputScript(std::string_view text,
 std::vector<ScriptedMouseEvent> loadInputScript(const std::string& path) {
     std::ifstream file(path, std::ios::binary);
     if (!file) {
-        throw UsageError("--input " + path + ": cannot read (" + std::strerror(errno) + ")");
+        throw UsageError("--input " + quotedForMessage(path) + ": cannot read (" + std::strerror(errno) + ")");
     }
-    std::ostringstream text;
-    text << file.rdbuf();
+    // At most one byte past the cap is read, so a huge file (or /dev/zero) costs nothing.
+    std::string text(kMaxScriptBytes + 1, '\0');
+    file.read(text.data(), static_cast<std::streamsize>(text.size()));
     if (file.bad()) throw UsageError("--input " + path + ": read error");
-    return parseInputScript(text.str(), "--input " + path);
+    text.resize(static_cast<std::size_t>(file.gcount()));
+    if (text.size() > kMaxScriptBytes) {
+        throw UsageError("--input " + path + ": too large (a script is at most " +
+                         std::to_string(kMaxScriptBytes) + " bytes)");
+    }
+    return parseInputScript(text, "--input " + path);
 }
 
 }  // namespace rotlab::app

@@ -5,6 +5,7 @@
 // separated by whitespace; `#` starts a comment; blank lines are skipped.
 #pragma once
 
+#include "app/limits.h"
 #include "ui/frame.h"
 
 #include <string>
@@ -13,7 +14,6 @@
 
 namespace rotlab::app {
 
-inline constexpr int kMaxScriptFrame = 100000;
 
 struct ScriptedMouseEvent {
     int frame = 0;

@@ -5,12 +5,14 @@
 // Every failure a user can cause ends here as one line on stderr and a non-zero exit.
 #include "app/calc.h"
 #include "app/cli_args.h"
+#include "app/output_files.h"
 #include "math/quat.h"
 #ifdef ROTLAB_HAS_GUI
 #include "app/capture.h"
 #include "app/window.h"
 #endif
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -24,9 +26,23 @@ constexpr const char* kUsage =
     "       rotlab capture -o OUT.png [options]   (rotlab capture --help)\n"
     "       rotlab calc SUBCOMMAND ...            (rotlab calc --help)\n";
 
+// Every failure ends here: the files this run created are removed (all or nothing, see
+// app/output_files.h), and the message is printed on one line with control bytes escaped
+// (whatever built it: a UsageError is escaped already, a MathError or a library's message
+// may not be).
+int fail(const char* message, int exitCode) {
+    rotlab::app::removeFilesCreatedThisRun();
+    std::fprintf(stderr, "rotlab: %s\n", rotlab::app::escapedForTerminal(message).c_str());
+    return exitCode;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    // A write past a file-size limit (ulimit -f) or into a closed pipe (`-o - | head`) fails
+    // with EFBIG / EPIPE and one line, instead of a signal killing the run half-way.
+    std::signal(SIGXFSZ, SIG_IGN);
+    std::signal(SIGPIPE, SIG_IGN);
     std::vector<std::string> args(argv + 1, argv + argc);
     try {
         if (!args.empty() && args[0] == "calc") {
@@ -46,13 +62,10 @@ int main(int argc, char** argv) {
         return 1;
 #endif
     } catch (const rotlab::app::UsageError& e) {
-        std::fprintf(stderr, "rotlab: %s\n", e.what());
-        return 2;
+        return fail(e.what(), 2);
     } catch (const rotlab::MathError& e) {
-        std::fprintf(stderr, "rotlab: %s\n", e.what());
-        return 2;
+        return fail(e.what(), 2);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "rotlab: %s\n", e.what());
-        return 1;
+        return fail(e.what(), 1);
     }
 }

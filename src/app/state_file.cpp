@@ -1,6 +1,7 @@
 #include "app/state_file.h"
 
 #include "app/cli_args.h"
+#include "app/output_files.h"
 
 #include <atomic>
 #include <cerrno>
@@ -15,6 +16,7 @@
 #include <string_view>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace rotlab::app {
@@ -67,6 +69,46 @@ Vec3 readVec3(const json& j, const std::string& field) {
     return {v[0], v[1], v[2]};
 }
 
+// A bound for a message: "0", "48", "1000000" (whole numbers as such), else shortest form.
+std::string boundText(double v) {
+    if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+    return json(v).dump();
+}
+
+// A number in [low, high]; the message names the range.
+double readNumberIn(const json& j, const std::string& field, double low, double high,
+                    const std::string& what) {
+    const double value = readNumber(j, field);
+    if (!(value >= low && value <= high)) {
+        fail(field, "expected " + what + " in [" + boundText(low) + ", " + boundText(high) +
+                        "], got " + j.dump());
+    }
+    return value;
+}
+
+// A translation: 3 numbers, each within ±kMaxStateTranslation (far beyond what the eye can
+// see; a larger one overflows the view's matrices into inf and NaN).
+Vec3 readTranslation(const json& j, const std::string& field) {
+    const Vec3 t = readVec3(j, field);
+    for (int i = 0; i < 3; ++i) {
+        if (!(std::abs(t[i]) <= kMaxStateTranslation)) {
+            fail(field, "expected each coordinate in [-" + boundText(kMaxStateTranslation) + ", " +
+                            boundText(kMaxStateTranslation) + "], got " + j.dump());
+        }
+    }
+    return t;
+}
+
+// A direction (the arcball's v0, v1): non-zero, returned unit. One already unit to rounding
+// (| |v|² − 1 | ≤ 4 ε) is kept bit for bit, so saving and loading round-trips exactly.
+Vec3 readDirection(const json& j, const std::string& field) {
+    const Vec3 v = readVec3(j, field);
+    if (v == Vec3{0.0}) fail(field, "expected a non-zero vector (a direction), got " + j.dump());
+    const double n2 = v.x * v.x + v.y * v.y + v.z * v.z;
+    if (std::abs(n2 - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon()) return v;
+    return unitVector(v);
+}
+
 // [w, x, y, z], normalized. A quaternion already unit to rounding (| |Q|² − 1 | ≤ 4 ε) is
 // kept bit for bit, so saving and loading round-trips exactly.
 Quat readQuat(const json& j, const std::string& field) {
@@ -95,7 +137,7 @@ void requireObject(const json& j, const std::string& field) {
 Rbt readRbt(const json& j, const std::string& field, const Rbt& fallback) {
     requireObject(j, field);
     Rbt m = fallback;
-    if (const json* t = member(j, "t")) m.t = readVec3(*t, field + ".t");
+    if (const json* t = member(j, "t")) m.t = readTranslation(*t, field + ".t");
     if (const json* q = member(j, "q")) m.r = readQuat(*q, field + ".q");
     return m;
 }
@@ -147,8 +189,8 @@ ui::LastDrag readLastDrag(const json& j) {
         if (m == nullptr) fail(std::string("last_drag.") + key, "missing");
         return *m;
     };
-    drag.v0 = readVec3(required("v0"), "last_drag.v0");
-    drag.v1 = readVec3(required("v1"), "last_drag.v1");
+    drag.v0 = readDirection(required("v0"), "last_drag.v0");
+    drag.v1 = readDirection(required("v1"), "last_drag.v1");
     drag.quat = readQuat(required("quat"), "last_drag.quat");
     return drag;
 }
@@ -163,8 +205,17 @@ void readVersion(const json& root) {
 }
 
 // Every member but "version" is optional: a missing one keeps `defaults`' value; a present
-// one must be well formed. Unknown members are ignored.
+// one must be well formed and in its range. Unknown members are ignored. This is the one
+// validation every way a state comes in goes through (--state, the window's paste, a link).
 ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults) {
+    if (jsonText.size() > kMaxStateBytes) {
+        fail("(text)", "too large: " + std::to_string(jsonText.size()) + " bytes (a state is at most " +
+                           std::to_string(kMaxStateBytes) + ")");
+    }
+    // nlohmann would stop at a NUL and ignore what follows; a state is text, so refuse it as
+    // any other trailing garbage.
+    if (const std::size_t nul = jsonText.find('\0'); nul != std::string::npos)
+        fail("(text)", "a NUL byte at offset " + std::to_string(nul) + " (a state is text)");
     json root;
     try {
         root = json::parse(jsonText);
@@ -180,7 +231,8 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
         if (const json* b = member(*keys, "b")) s.keyB = readRbt(*b, "keys.b", s.keyB);
     }
     if (const json* eye = member(root, "eye")) s.eye = readRbt(*eye, "eye", s.eye);
-    if (const json* alpha = member(root, "alpha")) s.alpha = readNumber(*alpha, "alpha");
+    if (const json* alpha = member(root, "alpha"))
+        s.alpha = readNumberIn(*alpha, "alpha", 0.0, 1.0, "a number");
     if (const json* target = member(root, "target"))
         s.target = readEnum<ui::DragTarget>(*target, "target", kTargets);
     if (const json* frame = member(root, "frame"))
@@ -193,10 +245,8 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
         else s.lastDrag = readLastDrag(*drag);
     }
     if (const json* font = member(root, "font_size")) {
-        const double size = readNumber(*font, "font_size");
-        if (!(size > 0.0 && size <= 1000.0))
-            fail("font_size", "expected a size in pixels in (0, 1000], got " + font->dump());
-        s.fontSize = static_cast<float>(size);
+        s.fontSize = static_cast<float>(
+            readNumberIn(*font, "font_size", kMinStateFontSize, kMaxStateFontSize, "pixels"));
     }
     return s;
 }
@@ -232,8 +282,15 @@ ui::AppState loadStateFile(const std::string& path, const ui::AppState& defaults
     if (std::filesystem::is_directory(path, ec)) throw UsageError(name + ": is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw UsageError("cannot read " + name + ": " + errnoText(errno));
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // At most one byte past the cap is read, so a huge file (or /dev/zero) costs nothing.
+    std::string text(kMaxStateBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
     if (in.bad()) throw UsageError("cannot read " + name + ": " + errnoText(errno));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxStateBytes) {
+        throw UsageError(name + ": too large (a state file is at most " +
+                         std::to_string(kMaxStateBytes) + " bytes)");
+    }
     try {
         return readState(text, defaults);
     } catch (const FieldError& e) {
@@ -268,11 +325,74 @@ void saveStateFile(const std::string& path, const ui::AppState& state) {
     writeFileAtomically(path, serializeState(state) + "\n");
 }
 
+namespace {
+
+// Writes all of `bytes` to `fd`; false with errno set on failure.
+bool writeAll(int fd, const std::string& bytes) {
+    for (std::size_t written = 0; written < bytes.size();) {
+        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return false;
+        if (n == 0) {  // a device that takes nothing more
+            errno = ENOSPC;
+            return false;
+        }
+        written += static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+// The path a write to `path` lands on: `path` itself, or, when it is a symbolic link, the
+// end of its chain of links (relative targets are relative to the link's folder). A link
+// pointing nowhere yet resolves to the file it names, which the write then creates.
+std::string resolveLinks(const std::string& path, const std::string& name) {
+    std::filesystem::path current(path);
+    for (int hop = 0; hop < 40; ++hop) {
+        struct stat info {};
+        if (::lstat(current.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return current.string();
+        std::error_code ec;
+        const std::filesystem::path target = std::filesystem::read_symlink(current, ec);
+        if (ec) throw UsageError("cannot write " + name + ": " + ec.message());
+        current = target.is_absolute() ? target : current.parent_path() / target;
+    }
+    throw UsageError("cannot write " + name + ": " + errnoText(ELOOP));
+}
+
+// A path that exists and is not a regular file or a folder (a device such as /dev/null, a
+// FIFO): written in place, as a shell's `>` would; it is never replaced by a regular file.
+void writeInPlace(const std::string& path, const std::string& name, const std::string& bytes) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) throw UsageError("cannot write " + name + ": " + errnoText(errno));
+    if (!writeAll(fd, bytes)) {
+        const int error = errno;
+        ::close(fd);
+        throw UsageError("cannot write " + name + ": " + errnoText(error));
+    }
+    if (::close(fd) != 0 && errno != EINTR)
+        throw UsageError("cannot write " + name + ": " + errnoText(errno));
+}
+
+}  // namespace
+
 void writeFileAtomically(const std::string& path, const std::string& bytes) {
     const std::string name = quotedForMessage(path);
-    const std::filesystem::path target(path);
-    if (path.empty() || !target.has_filename())
+    if (path == "-") {  // standard output
+        if (!writeAll(STDOUT_FILENO, bytes))
+            throw UsageError("cannot write to standard output: " + errnoText(errno));
+        return;
+    }
+    if (path.empty() || !std::filesystem::path(path).has_filename())
         throw UsageError("cannot write " + name + ": not a file name");
+    // Through symbolic links: the file a link points to gets the bytes (atomically, beside
+    // it); the link itself stays a link.
+    const std::string resolved = resolveLinks(path, name);
+    struct stat info {};
+    const bool exists = ::stat(resolved.c_str(), &info) == 0;
+    if (exists && S_ISDIR(info.st_mode)) throw UsageError("cannot write " + name + ": is a directory");
+    if (exists && !S_ISREG(info.st_mode)) return writeInPlace(resolved, name, bytes);
+    const std::filesystem::path target(resolved);
+    if (!target.has_filename()) throw UsageError("cannot write " + name + ": not a file name");
+
     std::string temporary;
     int fd = -1;
     for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
@@ -288,17 +408,13 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
         ::unlink(temporary.c_str());
         throw UsageError("cannot write " + name + ": " + errnoText(error));
     };
-    for (std::size_t written = 0; written < bytes.size();) {
-        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) abandon(errno);
-        written += static_cast<std::size_t>(n);
-    }
+    if (!writeAll(fd, bytes)) abandon(errno);
     if (::fsync(fd) != 0) abandon(errno);
     const int closed = ::close(fd);
     fd = -1;
     if (closed != 0) abandon(errno);
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) abandon(errno);
+    if (std::rename(temporary.c_str(), resolved.c_str()) != 0) abandon(errno);
+    if (!exists) recordCreatedFile(resolved);
 }
 
 }  // namespace rotlab::app

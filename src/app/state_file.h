@@ -14,11 +14,21 @@
 
 #include "ui/app_state.h"
 
+#include <cstddef>
 #include <string>
 
 namespace rotlab::app {
 
-// Parses the JSON text; throws UsageError naming the field ("state: keys.a.q: expected 4
+// The state's ranges, checked at load (the names are the JSON members):
+inline constexpr std::size_t kMaxStateBytes = 1 << 20;  // a state file or a pasted state
+inline constexpr double kMinStateFontSize = 10.0;       // font_size, as --font-size and the
+inline constexpr double kMaxStateFontSize = 48.0;       //   window's +/- (ui kMin/kMaxFontSize)
+inline constexpr double kMaxStateTranslation = 1e6;     // |each coordinate| of keys.*.t, eye.t
+// alpha ∈ [0, 1] (as --alpha); quaternions non-zero (normalized); last_drag.v0/v1 non-zero
+// (normalized); every number finite.
+
+// Parses the JSON text and validates the whole state (one place for --state, the window's
+// Ctrl+V and any other way a state comes in); throws UsageError naming the field ("state: keys.a.q: expected 4
 // numbers") for anything malformed. Quaternions are normalized; a zero one is an error.
 ui::AppState parseState(const std::string& jsonText, const ui::AppState& defaults = {});
 // Reads and parses FILE; UsageError names the file when it cannot be read.

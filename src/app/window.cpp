@@ -5,10 +5,12 @@
 
 #include "app/cli_args.h"
 #include "app/host_glfw.h"
+#include "app/limits.h"
 #include "app/state_codec.h"
 #include "app/state_file.h"
 #include "render/png.h"
 #include "render/readback.h"
+#include "ui/panels.h"
 #include "ui/frame.h"
 
 #include <csignal>
@@ -31,6 +33,8 @@ extern "C" void requestStop(int) { gStopRequested = 1; }
 constexpr int kDefaultWidth = 1600;
 constexpr int kDefaultHeight = 900;
 constexpr float kBaseFontSize = 18.0f;
+// The state file's font_size range is the window's (+/− and the toolbar clamp to it).
+static_assert(kMinStateFontSize == ui::kMinFontSize && kMaxStateFontSize == ui::kMaxFontSize);
 
 struct WindowOptions {
     std::optional<std::string> statePath;
@@ -56,8 +60,9 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
         } else if (flag == "--frames") {
             const std::string& text = value();
             const double n = parseNumber("--frames", text);
-            if (!(n >= 1.0) || n != std::floor(n) || n > 1e9) {
-                throw UsageError("--frames: expected a whole number ≥ 1, got " + text);
+            if (!(n >= 1.0) || n != std::floor(n) || n > kMaxFrames) {
+                throw UsageError("--frames: expected a whole number in 1.." +
+                                 std::to_string(kMaxFrames) + ", got " + quotedForMessage(text));
             }
             options.frames = static_cast<int>(n);
         } else {

@@ -72,7 +72,7 @@ TEST(ParseNumbers, MessageStaysOnOneLineWhateverTheInput) {
     const std::string message = usageErrorOf([] { parseNumbers("Q", "1,\n2", 3); });
     EXPECT_FALSE(message.empty());
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_EQ(quotedForMessage("a\tb\nc"), "'a?b?c'");
+    EXPECT_EQ(quotedForMessage("a\tb\nc"), "'a\\x09b\\x0ac'");
 }
 
 TEST(ParseQuat, KeepsTheQuaternionAsGiven) {

@@ -53,18 +53,20 @@ AppState randomState(std::mt19937_64& rng) {
     const auto unitQuat = [&] {
         return rotlab::normalize(Quat{normal(rng), normal(rng), normal(rng), normal(rng)});
     };
-    const auto vec = [&] { return Vec3{uniform(rng), uniform(rng) * 1e-9, uniform(rng) * 1e9}; };
+    // Awkward magnitudes within the state's ranges (|t| ≤ 1e6 per coordinate).
+    const auto vec = [&] { return Vec3{uniform(rng), uniform(rng) * 1e-9, uniform(rng) * 1e3}; };
+    const auto direction = [&] { return rotlab::unitVector(Vec3{normal(rng), normal(rng), normal(rng)}); };
     AppState s;
     s.keyA = {vec(), unitQuat()};
     s.keyB = {vec(), unitQuat()};
     s.eye = {vec(), unitQuat()};
-    s.alpha = normal(rng);
+    s.alpha = std::uniform_real_distribution<double>(0, 1)(rng);
     s.target = static_cast<rotlab::ui::DragTarget>(rng() % 3);
     s.frame = static_cast<rotlab::ui::ArcballFrame>(rng() % 2);
     s.path = static_cast<rotlab::PowerPath>(rng() % 3);
     s.eulerOrder = rotlab::kAllEulerOrders[rng() % 6];
-    if (rng() % 2) s.lastDrag = rotlab::ui::LastDrag{vec(), vec(), unitQuat()};
-    s.fontSize = static_cast<float>(8.0 + 40.0 * std::uniform_real_distribution<double>(0, 1)(rng));
+    if (rng() % 2) s.lastDrag = rotlab::ui::LastDrag{direction(), direction(), unitQuat()};
+    s.fontSize = static_cast<float>(10.0 + 38.0 * std::uniform_real_distribution<double>(0, 1)(rng));
     return s;
 }
 
@@ -141,7 +143,7 @@ TEST(StateFile, UnknownMembersAreIgnored) {
 
 struct BadState {
     const char* property;
-    const char* json;
+    std::string_view json;  // a string_view, so a NUL inside it is kept
     const char* message;  // the whole expected message
 };
 
@@ -150,7 +152,7 @@ void PrintTo(const BadState& c, std::ostream* os) { *os << c.property; }
 class StateFileBadInput : public ::testing::TestWithParam<BadState> {};
 
 TEST_P(StateFileBadInput, ThrowsOneLineNamingTheField) {
-    const std::string message = usageErrorOf([] { rotlab::app::parseState(GetParam().json); });
+    const std::string message = usageErrorOf([] { rotlab::app::parseState(std::string(GetParam().json)); });
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     EXPECT_EQ(message.rfind(GetParam().message, 0), 0u) << message;
 }
@@ -179,7 +181,19 @@ const BadState kBadStates[] = {
     {"LastDragMissingV1", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "quat": [1, 0, 0, 0]}})", "state: last_drag.v1: missing"},
     {"LastDragZeroQuat", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "v1": [0, 0, 1], "quat": [0, 0, 0, 0]}})", "state: last_drag.quat: the zero quaternion"},
     {"LastDragNotObject", R"({"version": 1, "last_drag": true})", "state: last_drag: expected an object, got a boolean"},
-    {"NegativeFontSize", R"({"version": 1, "font_size": -1})", "state: font_size: expected a size in pixels in (0, 1000]"},
+    {"NegativeFontSize", R"({"version": 1, "font_size": -1})", "state: font_size: expected pixels in [10, 48], got -1"},
+    // Issue 14: the state is validated whole, with the ranges its flags have.
+    {"FontSizeAboveTheWindowsRange", R"({"version": 1, "font_size": 1000})", "state: font_size: expected pixels in [10, 48], got 1000"},
+    {"FontSizeBelowTheWindowsRange", R"({"version": 1, "font_size": 9.5})", "state: font_size: expected pixels in [10, 48], got 9.5"},
+    {"AlphaHuge", R"({"version": 1, "alpha": 1e308})", "state: alpha: expected a number in [0, 1], got 1e+308"},
+    {"AlphaBelowZero", R"({"version": 1, "alpha": -5})", "state: alpha: expected a number in [0, 1], got -5"},
+    {"AlphaAboveOne", R"({"version": 1, "alpha": 2})", "state: alpha: expected a number in [0, 1], got 2"},
+    {"LastDragZeroV0", R"({"version": 1, "last_drag": {"v0": [0, 0, 0], "v1": [0, 0, 1], "quat": [1, 0, 0, 0]}})", "state: last_drag.v0: expected a non-zero vector (a direction), got [0,0,0]"},
+    {"LastDragZeroV1", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "v1": [0, -0.0, 0], "quat": [1, 0, 0, 0]}})", "state: last_drag.v1: expected a non-zero vector (a direction)"},
+    {"EyeFarBeyondTheView", R"({"version": 1, "eye": {"t": [0, 0, 1e300]}})", "state: eye.t: expected each coordinate in [-1000000, 1000000], got [0,0,1e+300]"},
+    {"KeyTranslationHuge", R"({"version": 1, "keys": {"a": {"t": [-2e6, 0, 0]}}})", "state: keys.a.t: expected each coordinate in [-1000000, 1000000]"},
+    {"BytesAfterANul", std::string_view("{\"version\": 1}\0garbage", 22), "state: (text): a NUL byte at offset 14 (a state is text)"},
+    {"ControlBytesAreEscaped", "{\"version\": 1, \"target\": \"\\u001b[2J\\u000c\"}", "state: target: unknown value '\\x1b[2J\\x0c'"},
 };
 
 INSTANTIATE_TEST_SUITE_P(AllFields, StateFileBadInput, ::testing::ValuesIn(kBadStates),

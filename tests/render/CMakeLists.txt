@@ -31,6 +31,15 @@ target_compile_definitions(rotlab_capture_cli_tests PRIVATE
 add_dependencies(rotlab_capture_cli_tests rotlab)
 gtest_discover_tests(rotlab_capture_cli_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
 
+# Issue 14: outputs (symlink, device, FIFO, stdout, all or nothing), limits, state at load.
+add_executable(rotlab_capture_outputs_tests capture_outputs_test.cpp)
+target_link_libraries(rotlab_capture_outputs_tests
+  PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)
+target_compile_definitions(rotlab_capture_outputs_tests PRIVATE
+  ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
+add_dependencies(rotlab_capture_outputs_tests rotlab)
+gtest_discover_tests(rotlab_capture_outputs_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
+
 # The full frame through `rotlab capture`: pixels the math predicts.
 add_executable(rotlab_frame_pixel_tests frame_pixels_test.cpp)
 target_link_libraries(rotlab_frame_pixel_tests

@@ -1,0 +1,261 @@
+// Issue 14 through `rotlab capture` as a user runs it: outputs never replace what is not ours
+// (symlink written through, device and FIFO in place, `-o -` to standard output), a failing
+// run removes every file it created, the replay's cost follows the events, the state is
+// validated whole at load, and messages show control bytes escaped.
+#include "run_rotlab.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <thread>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
+
+namespace rotlab::testing {
+namespace {
+
+const std::vector<std::string> kSmall = {"--size", "480x270", "--font-size", "10"};
+
+std::vector<std::string> small(std::vector<std::string> args) {
+    args.insert(args.end(), kSmall.begin(), kSmall.end());
+    return args;
+}
+
+struct CapturedRun {
+    int exitCode = -1;  // -1: killed by the test after the time limit
+    std::string out, err;
+};
+
+// ROTLAB_BINARY with `args`, stdout and stderr to files; killed after `limitSeconds` (a hang
+// guard far above the real cost, not a speed assertion: the figures are in
+// scripts/bench-replay.sh).
+CapturedRun runCaptured(const std::vector<std::string>& args, const TempFolder& folder, int limitSeconds = 120) {
+    std::vector<std::string> storage{ROTLAB_BINARY};
+    storage.insert(storage.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : storage) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const std::string outPath = (folder.path().parent_path() / (folder.path().filename().string() + ".out")).string();
+    const std::string errPath = outPath + ".err";
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::vector<std::string> envStorage;
+    for (char** e = environ; *e != nullptr; ++e)
+        if (!std::string_view(*e).starts_with("DISPLAY=")) envStorage.emplace_back(*e);
+    std::vector<char*> envp;
+    for (std::string& e : envStorage) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    CapturedRun run;
+    pid_t pid = 0;
+    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data()) == 0) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(limitSeconds);
+        int status = 0;
+        for (;;) {
+            if (::waitpid(pid, &status, WNOHANG) == pid) {
+                run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+                break;
+            }
+            if (std::chrono::steady_clock::now() > deadline) {
+                ::kill(pid, SIGKILL);
+                ::waitpid(pid, &status, 0);
+                break;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+    }
+    posix_spawn_file_actions_destroy(&actions);
+    run.out = readFile(outPath);
+    run.err = readFile(errPath);
+    std::filesystem::remove(outPath);
+    std::filesystem::remove(errPath);
+    return run;
+}
+
+void expectOneLineFailure(const CapturedRun& run, const std::string& phrase) {
+    EXPECT_EQ(run.exitCode, 2) << run.err;
+    EXPECT_NE(run.err.find(phrase), std::string::npos) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
+bool isPng(const std::string& bytes) { return bytes.starts_with("\x89PNG\r\n\x1a\n"); }
+
+// --- item 1: never replace what is not ours ------------------------------------------
+
+TEST(CaptureOutputs, ASymlinkIsWrittenThroughAndStaysALink) {
+    TempFolder folder;
+    writeFile(folder / "real.png", "old");
+    std::filesystem::create_symlink("real.png", folder.path() / "link.png");
+    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "link.png"}), folder);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(std::filesystem::is_symlink(std::filesystem::symlink_status(folder.path() / "link.png")));
+    EXPECT_EQ(readPng(folder / "real.png").width, 480);
+    EXPECT_EQ(folder.files(), (std::vector<std::string>{"link.png", "real.png"}));
+}
+
+TEST(CaptureOutputs, ADeviceIsWrittenInPlaceNeverReplaced) {
+    TempFolder folder;
+    const std::string null = folder / "null";
+    ASSERT_EQ(::mknod(null.c_str(), S_IFCHR | 0666, ::makedev(1, 3)), 0)
+        << "mknod needs root (CAP_MKNOD), as the issue's scenario: " << std::strerror(errno);
+    const CapturedRun run = runCaptured(small({"capture", "-o", null}), folder);
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(std::filesystem::is_character_file(std::filesystem::symlink_status(null)));
+    EXPECT_EQ(folder.files(), std::vector<std::string>{"null"});
+}
+
+TEST(CaptureOutputs, AFifoGetsThePngInPlace) {
+    TempFolder folder;
+    const std::string fifo = folder / "pipe";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    std::string received;
+    std::thread reader([&] {  // a reader, as `rotlab capture -o pipe & viewer < pipe` has
+        const int fd = ::open(fifo.c_str(), O_RDONLY);
+        char buffer[65536];
+        for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;) received.append(buffer, static_cast<std::size_t>(n));
+        ::close(fd);
+    });
+    const CapturedRun run = runCaptured(small({"capture", "-o", fifo}), folder);
+    reader.join();
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(isPng(received));
+    EXPECT_EQ(render::decodePng(received).width, 480);
+    EXPECT_TRUE(std::filesystem::is_fifo(std::filesystem::symlink_status(fifo)));
+}
+
+TEST(CaptureOutputs, DashWritesThePngToStandardOutput) {
+    TempFolder folder;
+    const CapturedRun run = runCaptured(small({"capture", "-o", "-"}), folder);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(isPng(run.out));
+    EXPECT_EQ(render::decodePng(run.out).height, 270);
+    EXPECT_TRUE(folder.files().empty());
+    expectOneLineFailure(runCaptured(small({"capture", "-o", "-", "--frames", "2"}), folder),
+                         "standard output takes one PNG");
+}
+
+TEST(CaptureOutputs, ADirectoryIsRefused) {
+    TempFolder folder;
+    std::filesystem::create_directory(folder.path() / "dir");
+    std::filesystem::create_symlink("dir", folder.path() / "link");
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "link"}), folder), "folder");
+    EXPECT_EQ(folder.files(), (std::vector<std::string>{"dir", "link"}));
+}
+
+// --- item 2: all or nothing -------------------------------------------------------------
+
+// The PNG fails (a 4 KB file-size limit, `ulimit -f`): the state that would have been written
+// beside it is not left behind, and the message names the reason.
+TEST(CaptureOutputs, AFailedPngLeavesNoStateOut) {
+    TempFolder folder;
+    std::signal(SIGXFSZ, SIG_IGN);  // inherited: even a rotlab that did not ignore it gets EFBIG
+    rlimit saved{};
+    ::getrlimit(RLIMIT_FSIZE, &saved);
+    const rlimit limit{4096, saved.rlim_max};
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limit), 0);
+    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "out.png", "--state-out",
+                                       folder / "state.json"}),
+                                folder);
+    ::setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, SIG_DFL);
+    expectOneLineFailure(run, std::strerror(EFBIG));
+    EXPECT_TRUE(folder.files().empty());
+}
+
+// Frame 1 of 3 cannot be written (its name is taken by a folder): frame 0 is removed again.
+TEST(CaptureOutputs, AFailedSequenceFrameRemovesTheFramesBeforeIt) {
+    TempFolder folder;
+    std::filesystem::create_directory(folder.path() / "seq_001.png");
+    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "seq.png", "--frames", "3"}), folder);
+    expectOneLineFailure(run, "is a directory");
+    EXPECT_EQ(folder.files(), std::vector<std::string>{"seq_001.png"});
+}
+
+// --state-out fails last (a full device, like /dev/full): the PNGs this run made go too, a
+// file that was there before the run stays.
+TEST(CaptureOutputs, AFailedStateOutRemovesThePicturesThisRunMade) {
+    TempFolder folder;
+    const std::string full = folder / "full";
+    ASSERT_EQ(::mknod(full.c_str(), S_IFCHR | 0666, ::makedev(1, 7)), 0)
+        << "mknod needs root (CAP_MKNOD): " << std::strerror(errno);
+    writeFile(folder / "seq_000.png", "mine");
+    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "seq.png", "--frames", "2",
+                                       "--state-out", full}),
+                                folder);
+    expectOneLineFailure(run, std::strerror(ENOSPC));
+    EXPECT_EQ(folder.files(), (std::vector<std::string>{"full", "seq_000.png"}));
+}
+
+// --- item 3: limits ---------------------------------------------------------------------
+
+// `100000 left move 10 10` replayed 100,001 frames (~11 minutes, 2.4 GB); frames without
+// events are not rendered now (the figure: scripts/bench-replay.sh).
+TEST(CaptureLimits, AFarFrameNumberCostsOneFrame) {
+    TempFolder folder;
+    writeFile(folder / "far.txt", "100000 left move 10 10\n");
+    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "x.png", "--input", folder / "far.txt"}),
+                                folder, 60);
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    writeFile(folder / "far.txt", "100001 left move 10 10\n");
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "y.png", "--input", folder / "far.txt"}),
+                                     folder),
+                         "FRAME must be a whole number in 0..100000");
+}
+
+TEST(CaptureLimits, TheWindowAndCaptureShareOneFrameLimit) {
+    TempFolder folder;
+    expectOneLineFailure(runCaptured({"--frames", "1e9"}, folder), "--frames: expected a whole number in 1..10000");
+    expectOneLineFailure(runCaptured({"--frames", "10001"}, folder), "1..10000");
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--frames", "10001"}), folder),
+                         "--frames: expected a whole number in 1..10000");
+}
+
+TEST(CaptureLimits, AHugeStateFileOrScriptIsRefusedWithoutReadingIt) {
+    TempFolder folder;
+    writeFile(folder / "big.json", "{\"version\": 1, \"x\": [" + std::string(2 << 20, '1') + "]}");
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", folder / "big.json"}), folder),
+                         "too large");
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", "/dev/zero"}), folder),
+                         "too large");
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--input", "/dev/zero"}), folder),
+                         "too large");
+    EXPECT_EQ(folder.files(), std::vector<std::string>{"big.json"});
+}
+
+// --- items 4 and 6 at the process level ---------------------------------------------------
+
+TEST(CaptureState, AStateTheFrameCannotDrawIsRefusedAtLoadNamingTheMember) {
+    TempFolder folder;
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {R"({"version": 1, "alpha": 1e308})", "alpha: expected a number in [0, 1]"},
+        {R"({"version": 1, "font_size": 1000})", "font_size: expected pixels in [10, 48]"},
+        {R"({"version": 1, "last_drag": {"v0": [0, 0, 0], "v1": [0, 0, 1], "quat": [1, 0, 0, 0]}})",
+         "last_drag.v0: expected a non-zero vector"},
+    };
+    for (const auto& [text, phrase] : cases) {
+        writeFile(folder / "s.json", text);
+        expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", folder / "s.json"}), folder),
+                             phrase);
+    }
+    EXPECT_EQ(folder.files(), std::vector<std::string>{"s.json"});
+}
+
+TEST(CaptureState, ControlBytesInAMessageAreShownEscaped) {
+    TempFolder folder;
+    const CapturedRun run = runCaptured({"capture", "-o", folder / "x.png", "--pane", "\x1b[31mred\x0c"}, folder);
+    expectOneLineFailure(run, "\\x1b[31mred\\x0c");
+    EXPECT_EQ(run.err.find('\x1b'), std::string::npos);
+    EXPECT_EQ(run.err.find('\x0c'), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rotlab::testing
