@@ -18,6 +18,7 @@ option(ROTLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(ROTLAB_BUILD_TESTS "Build the test suite" ON)
 option(ROTLAB_BUILD_BENCH "Build the benchmarks" ON)
 option(ROTLAB_BUILD_GUI "Build the render/ui layers and the window/capture hosts" ON)
+option(ROTLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; -fsanitize=fuzzer,address,undefined)" OFF)
 
 # Warnings for our own targets only (applied per target via rotlab_warnings).
 add_library(rotlab_warnings INTERFACE)
@@ -33,6 +34,13 @@ if(ROTLAB_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
+if(ROTLAB_FUZZ)
+  # Every object instrumented for coverage and checked by ASan/UBSan; the fuzz binaries add
+  # libFuzzer's main at link time (tests/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
 
@@ -43,7 +51,10 @@ if(ROTLAB_BUILD_GUI)
 endif()
 add_subdirectory(src/app)
 
-if(ROTLAB_BUILD_TESTS)
+if(ROTLAB_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+elseif(ROTLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -10,6 +10,8 @@ packages=(
   # tests and benchmarks
   libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath
   xvfb xauth xdotool imagemagick
+  # fuzzing (tests/fuzz): clang with libFuzzer's runtime
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

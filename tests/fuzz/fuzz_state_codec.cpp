@@ -1,0 +1,40 @@
+// libFuzzer target: the state codec (app/state_file.h parseState), the one way every state
+// comes in (--state, Ctrl+V, a link). An accepted state is within every documented range and
+// round-trips exactly through serializeState; a refused one is one clean line.
+#include "app/state_file.h"
+#include "app/cli_args.h"
+#include "fuzz_checks.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace rotlab;
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    ui::AppState state;
+    try {
+        state = app::parseState(text);
+    } catch (const app::UsageError& e) {
+        fuzz::checkMessage(e.what());
+        return 0;
+    }
+    if (!(state.alpha >= 0.0 && state.alpha <= 1.0)) fuzz::violated("alpha out of [0, 1]");
+    if (!(state.fontSize >= app::kMinStateFontSize && state.fontSize <= app::kMaxStateFontSize))
+        fuzz::violated("font_size out of range");
+    for (const Rbt* m : {&state.keyA, &state.keyB, &state.eye}) {
+        fuzz::checkUnit(m->r, "a key or eye rotation");
+        for (int i = 0; i < 3; ++i)
+            if (!(std::abs(m->t[i]) <= app::kMaxStateTranslation)) fuzz::violated("translation out of range");
+    }
+    if (state.lastDrag) {
+        fuzz::checkUnit(state.lastDrag->quat, "last_drag.quat");
+        fuzz::checkUnit(state.lastDrag->v0, "last_drag.v0");
+        fuzz::checkUnit(state.lastDrag->v1, "last_drag.v1");
+    }
+    // Saving and loading again gives the same text (the state round-trips exactly).
+    const std::string saved = app::serializeState(state);
+    const std::string again = app::serializeState(app::parseState(saved));
+    if (saved != again) fuzz::violated("serialize(parse(serialize(s))) != serialize(s)", saved);
+    return 0;
+}
