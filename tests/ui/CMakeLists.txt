@@ -6,6 +6,13 @@ add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp
 target_link_libraries(rotlab_ui_tests PRIVATE rotlab_ui_core GTest::gtest_main rotlab_warnings)
 gtest_discover_tests(rotlab_ui_tests DISCOVERY_TIMEOUT 60)
 
+# Pasting a state (issue 14): the panels' pasteState over the app's state codec, in-process
+# (a Dear ImGui context for the clipboard; no GL).
+add_executable(rotlab_paste_state_tests paste_state_test.cpp)
+target_link_libraries(rotlab_paste_state_tests
+  PRIVATE rotlab_ui rotlab_app_core GTest::gtest_main rotlab_warnings)
+gtest_discover_tests(rotlab_paste_state_tests DISCOVERY_TIMEOUT 60)
+
 # The layout and arcball circles the window uses, as JSON, for the window tests to aim with.
 add_executable(ui_layout_probe layout_probe.cpp)
 target_link_libraries(ui_layout_probe PRIVATE rotlab_ui_core rotlab_app_core rotlab_warnings)
