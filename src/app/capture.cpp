@@ -40,7 +40,7 @@ constexpr const char* kCaptureUsage =
     "usage: rotlab capture -o OUT.png [options]\n"
     "  -o, --output OUT.png   the PNG to write (sequences: OUT_000.png, OUT_001.png, ...);\n"
     "                         - for standard output. A symlink is written through; a device\n"
-    "                         or FIFO in place. On failure every file this run made is removed\n"
+    "                         or FIFO in place. On failure every file this run made is removed.\n"
     "  --size WxH             the window size rendered, pixels (default 1600x900)\n"
     "  --state FILE           start from this state file (the window's --state-out format)\n"
     "  --alpha A              α in [0, 1] (overrides the state's)\n"
