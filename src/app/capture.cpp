@@ -11,6 +11,7 @@
 #include "app/host_osmesa.h"
 #include "app/input_script.h"
 #include "app/limits.h"
+#include "app/output_files.h"
 #include "app/state_codec.h"
 #include "app/state_file.h"
 #include "render/image.h"
@@ -498,6 +499,8 @@ int runCapture(const std::vector<std::string>& args) {
     }
     host->resize(options.size.width, options.size.height);
 
+    // All or nothing: every file below is staged and renamed into place only at the end.
+    OutputTransaction outputs;
     CaptureSession session(*host, options.size);
     // The replay: each frame with events gets them; then the frames settle. Each replayed
     // frame waits for llvmpipe (finishedPixels), so its queued work cannot pile up: memory
@@ -536,9 +539,10 @@ int runCapture(const std::vector<std::string>& args) {
     } else {
         writePng(options.output, render::crop(session.pixels(), crop));
     }
-    // The state after the pictures: a failed picture then never leaves a new state behind
-    // (and a failure here removes the pictures this run made: app/output_files.h).
+    // The state after the pictures; all of them are only staged until `outputs.commit()`, so
+    // a failure anywhere replaces no file and leaves none behind (app/output_files.h).
     if (options.stateOut) saveStateFile(*options.stateOut, saved);
+    outputs.commit();
     return 0;
 }
 

@@ -413,6 +413,8 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
     const int closed = ::close(fd);
     fd = -1;
     if (closed != 0) abandon(errno);
+    // Inside an OutputTransaction the rename waits for the whole run to succeed.
+    if (stageForCommit(temporary, resolved, exists)) return;
     if (std::rename(temporary.c_str(), resolved.c_str()) != 0) abandon(errno);
     if (!exists) recordCreatedFile(resolved);
 }

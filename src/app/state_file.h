@@ -40,6 +40,10 @@ void saveStateFile(const std::string& path, const ui::AppState& state);
 
 // Writes `bytes` to `path` atomically: a temporary file in the same folder, then rename.
 // Nothing appears at `path` on failure. UsageError naming the path and the reason.
+// Through symlinks (the file a link names is replaced, beside itself); a device or FIFO is
+// written in place; a directory is refused; "-" is standard output. Files it creates are
+// recorded for removal on a failing exit, and inside an OutputTransaction the rename waits
+// for its commit (app/output_files.h).
 void writeFileAtomically(const std::string& path, const std::string& bytes);
 
 }  // namespace rotlab::app

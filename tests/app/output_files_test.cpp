@@ -170,6 +170,29 @@ TEST_F(OutputFiles, TheLedgerHoldsOnlyFilesThisRunCreatedAndRemovesThem) {
     EXPECT_TRUE(rotlab::app::filesCreatedThisRun().empty());
 }
 
+TEST_F(OutputFiles, ATransactionReplacesNothingUntilItCommits) {
+    std::ofstream(dir_ / "kept.txt") << "mine";
+    {
+        rotlab::app::OutputTransaction outputs;
+        writeFileAtomically(at("kept.txt"), "new");
+        writeFileAtomically(at("made.txt"), "new");
+        EXPECT_EQ(read(dir_ / "kept.txt"), "mine");
+        EXPECT_FALSE(fs::exists(dir_ / "made.txt"));
+    }  // no commit: an exception left the run
+    EXPECT_EQ(filesInDir(), std::vector<std::string>{"kept.txt"});  // no temporary either
+    EXPECT_EQ(read(dir_ / "kept.txt"), "mine");
+    {
+        rotlab::app::OutputTransaction outputs;
+        writeFileAtomically(at("kept.txt"), "new");
+        writeFileAtomically(at("made.txt"), "made");
+        outputs.commit();
+    }
+    EXPECT_EQ(read(dir_ / "kept.txt"), "new");
+    EXPECT_EQ(read(dir_ / "made.txt"), "made");
+    EXPECT_EQ(rotlab::app::filesCreatedThisRun(), std::vector<std::string>{at("made.txt")});
+    EXPECT_EQ(filesInDir(), (std::vector<std::string>{"kept.txt", "made.txt"}));
+}
+
 // A file-size limit (ulimit -f) in a child process: the write fails with EFBIG, the message
 // names it, and neither the temporary nor the target is left.
 TEST_F(OutputFiles, AFileSizeLimitFailsCleanlyNamingTheReason) {

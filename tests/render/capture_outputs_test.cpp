@@ -175,13 +175,15 @@ TEST(CaptureOutputs, AFailedPngLeavesNoStateOut) {
 TEST(CaptureOutputs, AFailedSequenceFrameRemovesTheFramesBeforeIt) {
     TempFolder folder;
     std::filesystem::create_directory(folder.path() / "seq_001.png");
+    writeFile(folder / "seq_002.png", "an earlier run's");
     const CapturedRun run = runCaptured(small({"capture", "-o", folder / "seq.png", "--frames", "3"}), folder);
     expectOneLineFailure(run, "is a directory");
-    EXPECT_EQ(folder.files(), std::vector<std::string>{"seq_001.png"});
+    EXPECT_EQ(folder.files(), (std::vector<std::string>{"seq_001.png", "seq_002.png"}));
+    EXPECT_EQ(readFile(folder / "seq_002.png"), "an earlier run's");
 }
 
-// --state-out fails last (a full device, like /dev/full): the PNGs this run made go too, a
-// file that was there before the run stays.
+// --state-out fails last (a full device, like /dev/full): the PNGs this run made go too, and
+// a file that was there before the run is not even replaced (the run is all or nothing).
 TEST(CaptureOutputs, AFailedStateOutRemovesThePicturesThisRunMade) {
     TempFolder folder;
     const std::string full = folder / "full";
@@ -193,6 +195,7 @@ TEST(CaptureOutputs, AFailedStateOutRemovesThePicturesThisRunMade) {
                                 folder);
     expectOneLineFailure(run, std::strerror(ENOSPC));
     EXPECT_EQ(folder.files(), (std::vector<std::string>{"full", "seq_000.png"}));
+    EXPECT_EQ(readFile(folder / "seq_000.png"), "mine");  // staged, never renamed over it
 }
 
 // --- item 3: limits ---------------------------------------------------------------------
