@@ -13,6 +13,8 @@ packages=(
   libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath
   xvfb xauth xdotool imagemagick
   python3-pil ffmpeg
+  # fuzzing (tests/fuzz): clang with libFuzzer's runtime
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -39,7 +39,15 @@ namespace rotlab::app {
 // [SECTION] Formats ---------------------------------------------------------------------
 
 OutputFormat outputFormatOf(const std::string& path) {
+    if (path == "-") return OutputFormat::Png;  // standard output: one PNG
     std::string extension = std::filesystem::path(path).extension().string();
+    // A device or FIFO (/dev/null, a pipe) has no extension to go by: it takes one PNG.
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (extension.empty() && std::filesystem::exists(status) &&
+        !std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status)) {
+        return OutputFormat::Png;
+    }
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (extension == ".png") return OutputFormat::Png;

@@ -10,6 +10,8 @@
 #include "app/cli_args.h"
 #include "app/host_osmesa.h"
 #include "app/input_script.h"
+#include "app/limits.h"
+#include "app/output_files.h"
 #include "app/state_codec.h"
 #include "app/state_file.h"
 #include "render/image.h"
@@ -41,7 +43,9 @@ constexpr const char* kCaptureUsage =
     "                         picture; with --frames OUT_000.png, OUT_001.png, ...), .webp\n"
     "                         (lossless animation), .gif (animation, one 256-colour palette,\n"
     "                         no dithering), .mp4 (H.264 through ffmpeg, which must be on\n"
-    "                         PATH); the animations need --frames\n"
+    "                         PATH); the animations need --frames. - writes one PNG to\n"
+    "                         standard output. A symlink is written through; a device or\n"
+    "                         FIFO in place. On failure every file this run made is removed.\n"
     "  --size WxH             the window size rendered, pixels (default 1600x900)\n"
     "  --state FILE           start from this state file (the window's --state-out format)\n"
     "  --alpha A              α in [0, 1] (overrides the state's)\n"
@@ -60,14 +64,14 @@ constexpr const char* kCaptureUsage =
     "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them,\n"
     "                         each cell a --pane crop labelled with its α\n"
     "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y\n"
-    "                         (left|right|middle, press|move|release, # comments)\n"
+    "                         (left|right|middle, press|move|release, # comments;\n"
+    "                         FRAME 0..100000, at most 4 MiB; only frames with events render)\n"
     "  --state-out FILE       write the state after the replay (the window's format)\n"
     "Works without a display (OSMesa, llvmpipe). ROTLAB_OSMESA_LIBRARY overrides the\n"
     "library loaded (default libOSMesa.so.8).\n";
 
 constexpr int kDefaultWidth = 1600;
 constexpr int kDefaultHeight = 900;
-constexpr int kMaxSequenceFrames = 10000;
 constexpr int kMaxSheetCells = 400;
 constexpr int kMaxSheetSide = 32768;  // pixels per side of a contact sheet
 constexpr double kMinFps = 0.01;
@@ -175,9 +179,9 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
             int frames = 0;
             const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), frames);
             if (error != std::errc{} || end != text.data() + text.size() || frames < 1 ||
-                frames > kMaxSequenceFrames) {
+                frames > kMaxFrames) {
                 throw UsageError("capture --frames: expected a whole number in 1.." +
-                                 std::to_string(kMaxSequenceFrames) + ", got '" + text + "'");
+                                 std::to_string(kMaxFrames) + ", got '" + text + "'");
             }
             options.frames = frames;
         } else if (flag == "--sheet") {
@@ -230,6 +234,9 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
     if (options.frames && options.sheet) {
         throw UsageError("capture: --frames and --sheet exclude each other");
     }
+    if (options.frames && options.output == "-") {
+        throw UsageError("capture -o -: standard output takes one PNG, --frames writes many files");
+    }
     std::error_code error;
     if (std::filesystem::is_directory(options.output, error)) {  // before its "extension"
         throw UsageError("capture -o: '" + options.output + "' is a folder");
@@ -269,6 +276,7 @@ std::string sequencePath(const std::string& output, int index, int count) {
 // Fails before any rendering when OUT's folder is missing or not writable (the atomic write
 // would fail the same way later; this saves the render and names the reason at once).
 void checkWritable(const std::string& flag, const std::string& path) {
+    if (path == "-") return;  // standard output
     const std::filesystem::path target(path);
     if (!target.has_filename()) throw UsageError("capture " + flag + ": '" + path + "' is a folder");
     const std::filesystem::path folder =
@@ -465,13 +473,15 @@ void writePng(const std::string& path, const render::RgbaView& pixels) {
     writeFileAtomically(path, render::encodePngRgb(pixels, render::PngCompression::Fast));
 }
 
-// Per-frame event lists for frames 0 .. last scripted frame.
+// The event lists of the frames that have events, in frame order (the script's frames never
+// decrease). A frame with no event is not replayed: nothing in it could change the state,
+// so the cost follows the events, not the largest frame number.
 std::vector<std::vector<ui::MouseEvent>> eventsByFrame(
     const std::vector<ScriptedMouseEvent>& script) {
     std::vector<std::vector<ui::MouseEvent>> frames;
-    if (!script.empty()) frames.resize(static_cast<std::size_t>(script.back().frame) + 1);
-    for (const ScriptedMouseEvent& scripted : script) {
-        frames[static_cast<std::size_t>(scripted.frame)].push_back(scripted.event);
+    for (std::size_t i = 0; i < script.size(); ++i) {
+        if (i == 0 || script[i].frame != script[i - 1].frame) frames.emplace_back();
+        frames.back().push_back(script[i].event);
     }
     return frames;
 }
@@ -533,6 +543,8 @@ int runCapture(const std::vector<std::string>& args) {
     }
     host->resize(options.size.width, options.size.height);
 
+    // All or nothing: every file below is staged and renamed into place only at the end.
+    OutputTransaction outputs;
     CaptureSession session(*host, options.size);
     std::vector<ui::Caption> captions;
     if (options.caption) {
@@ -540,15 +552,16 @@ int runCapture(const std::vector<std::string>& args) {
     }
     session.setCaptions(captions);
     // The replay: frame k gets the script's frame-k events; then the frames settle.
+    // The replay: each frame with events gets them; then the frames settle. Each replayed
+    // frame waits for llvmpipe (finishedPixels), so its queued work cannot pile up: memory
+    // stays that of one frame however long the script.
     for (const std::vector<ui::MouseEvent>& events : eventsByFrame(script)) {
         session.runFrame(state, events);
+        (void)session.pixels();
     }
     for (int i = 0; i < kSettleFrames; ++i) session.runFrame(state, {});
-    if (options.stateOut) {
-        ui::AppState saved = state;
-        saved.drag.reset();
-        saveStateFile(*options.stateOut, saved);
-    }
+    ui::AppState saved = state;  // written last, after the pictures (see below)
+    saved.drag.reset();
 
     auto pictureAt = [&](double alpha) {
         state.alpha = alpha;
@@ -586,6 +599,10 @@ int runCapture(const std::vector<std::string>& args) {
     } else {
         writePng(options.output, render::crop(session.pixels(), crop));
     }
+    // The state after the pictures; all of them are only staged until `outputs.commit()`, so
+    // a failure anywhere replaces no file and leaves none behind (app/output_files.h).
+    if (options.stateOut) saveStateFile(*options.stateOut, saved);
+    outputs.commit();
     return 0;
 }
 
