@@ -26,13 +26,17 @@ MatrixLerp lerpMatrix(const Quat& a, const Quat& b, double alpha) {
     return out;
 }
 
-EulerLerp lerpEuler(const Quat& a, const Quat& b, double alpha, EulerOrder order) {
+EulerLerp lerpEuler(const Quat& a, const Quat& b, double alpha, EulerConvention convention) {
     EulerLerp out;
-    out.a = toEuler(a, order);
-    out.b = toEuler(b, order);
+    out.a = toEuler(a, convention);
+    out.b = toEuler(b, convention);
     out.angles = (1.0 - alpha) * out.a.angles + alpha * out.b.angles;
-    out.q = fromEuler(out.angles, order);
+    out.q = fromEuler(out.angles, convention);
     return out;
+}
+
+EulerLerp lerpEuler(const Quat& a, const Quat& b, double alpha, EulerOrder order) {
+    return lerpEuler(a, b, alpha, intrinsic(order));
 }
 
 }  // namespace rotlab

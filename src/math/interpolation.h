@@ -27,8 +27,9 @@ struct EulerLerp {
     Vec3 angles;      // (1−α) a + α b
 };
 // e(α) = (1−α) euler(A) + α euler(B);  R(α) = R_first(e1) R_second(e2) R_third(e3)
+EulerLerp lerpEuler(const Quat& unitA, const Quat& unitB, double alpha, EulerConvention convention);
 EulerLerp lerpEuler(const Quat& unitA, const Quat& unitB, double alpha,
-                    EulerOrder order = EulerOrder::XYZ);
+                    EulerOrder order = EulerOrder::XYZ);  // intrinsic
 
 // ‖MᵀM − I‖_F
 double orthogonalityError(const Mat3& m);
