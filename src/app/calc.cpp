@@ -52,7 +52,41 @@ const Option kPathShort = {"--path", ValueKind::PowerPath, "short",
                            "which way round: the transition b a^-1 as given (direct), its antipode with\n"
                            "                            w >= 0 (short) or with w <= 0 (long)"};
 const Option kOrder = {"--order", ValueKind::EulerOrder, "XYZ",
-                       "intrinsic order: XYZ means R = Rx(a1) Ry(a2) Rz(a3)"};
+                       "the axis sequence, a1 about its first letter (any of the 12 below)"};
+const Option kExtrinsic = {"--extrinsic", ValueKind::Switch, "",
+                           "fixed axes, XYZ: R = Rz(a3) Ry(a2) Rx(a1) (default: moving, Rx(a1) Ry(a2) Rz(a3))"};
+
+EulerConvention conventionOf(const Inputs& in) {
+    return {in.get<EulerOrder>("--order"),
+            in.get<bool>("--extrinsic") ? EulerFrame::Extrinsic : EulerFrame::Intrinsic};
+}
+
+// The 24 conventions' formulas, one order a line, for the three Euler subcommands' --help.
+std::string conventionTable() {
+    std::string out =
+        "  conventions (a1 about the order's first letter; Rx(t) turns t about x):\n"
+        "    order  intrinsic (--order O)      extrinsic (--order O --extrinsic)\n";
+    for (EulerOrder o : kAllEulerOrders) {
+        const std::string in = eulerFormula(intrinsic(o)), ex = eulerFormula(extrinsic(o));
+        out += "    " + std::string(toString(o)) + "    " + in + std::string(27 - in.size(), ' ') +
+               ex + "\n";
+    }
+    out += "  XYZ ... ZYX are Tait-Bryan (a2 in [-90, 90]); XYX ... ZYZ are proper Euler (a2 in\n"
+           "  [0, 180]). Extrinsic O with (a1, a2, a3) is intrinsic reversed(O) with (a3, a2, a1).";
+    return out;
+}
+
+const std::string kLerpEulerHelp =
+    "  quat: the recomposed rotation; euler: the lerped angles [a1, a2, a3]; order: the order;\n"
+    "  extrinsic: true for turns about the fixed axes\n" + conventionTable();
+const std::string kToEulerHelp =
+    "  euler: [a1, a2, a3], a1 and a3 in (-180, 180], a2 in [-90, 90] (Tait-Bryan) or\n"
+    "  [0, 180] (proper Euler) degrees; order; extrinsic;\n"
+    "  gimbal_lock: true when a2 = +-90 (Tait-Bryan) or 0, 180 (proper), then a3 = 0 and a1\n"
+    "  carries the combined turn (intrinsic and extrinsic alike)\n" + conventionTable();
+const std::string kFromEulerHelp =
+    "  quat: the rotation; order: the order used; extrinsic: true for the fixed axes\n" +
+    conventionTable();
 
 const std::vector<Subcommand> kSubcommands = {
     {"mul", "Q1 Q2 = [w1 w2 - v1.v2, w1 v2 + w2 v1 + v1 x v2] (represents R1 R2)",
@@ -112,16 +146,17 @@ const std::vector<Subcommand> kSubcommands = {
          return r;
      }},
 
-    {"lerp-euler", "e(alpha) = (1 - alpha) euler(A) + alpha euler(B), recomposed in the order",
-     kTwoKeysAndAlpha, {kOrder}, {"quat", "euler", "order"},
-     "  quat: the recomposed rotation; euler: the lerped angles [a1, a2, a3]; order: the order",
+    {"lerp-euler", "e(alpha) = (1 - alpha) euler(A) + alpha euler(B), recomposed in the convention",
+     kTwoKeysAndAlpha, {kOrder, kExtrinsic}, {"quat", "euler", "order", "extrinsic"},
+     kLerpEulerHelp,
      [](const Inputs& in) {
          const EulerLerp lerp = lerpEuler(in.get<Quat>("QA"), in.get<Quat>("QB"),
-                                          in.get<double>("ALPHA"), in.get<EulerOrder>("--order"));
+                                          in.get<double>("ALPHA"), conventionOf(in));
          CalcResult r;
          r.quat = lerp.q;
          r.euler = lerp.angles;
          r.order = lerp.a.order;
+         r.extrinsic = lerp.a.frame == EulerFrame::Extrinsic;
          return r;
      }},
 
@@ -171,27 +206,28 @@ const std::vector<Subcommand> kSubcommands = {
      {}, {"quat"}, "  quat: the rotation",
      [](const Inputs& in) { return quatResult(in.get<Quat>("AX,AY,AZ,ANGLE")); }},
 
-    {"to-euler", "the intrinsic angles: Q = Q_first(a1) Q_second(a2) Q_third(a3)",
+    {"to-euler", "the angles: Q = Q_1(a1) Q_2(a2) Q_3(a3) (intrinsic) or Q_3(a3) Q_2(a2) Q_1(a1) (--extrinsic)",
      {{"Q", ValueKind::UnitQuat, "the rotation (normalized first)"}},
-     {kOrder}, {"euler", "order", "gimbal_lock"},
-     "  euler: [a1, a2, a3], a1 and a3 in (-180, 180], a2 in [-90, 90] degrees; order;\n"
-     "  gimbal_lock: true when a2 = +-90 deg, then a3 = 0 and a1 carries the combined turn",
+     {kOrder, kExtrinsic}, {"euler", "order", "extrinsic", "gimbal_lock"},
+     kToEulerHelp,
      [](const Inputs& in) {
-         const EulerAngles e = toEuler(in.get<Quat>("Q"), in.get<EulerOrder>("--order"));
+         const EulerAngles e = toEuler(in.get<Quat>("Q"), conventionOf(in));
          CalcResult r;
          r.euler = e.angles;
          r.order = e.order;
+         r.extrinsic = e.frame == EulerFrame::Extrinsic;
          r.gimbalLock = e.gimbalLock;
          return r;
      }},
 
-    {"from-euler", "Q = Q_first(a1) Q_second(a2) Q_third(a3) (a1 about the order's first axis)",
-     {{"A1,A2,A3", ValueKind::EulerAngles, "the three angles"}},
-     {kOrder}, {"quat", "order"}, "  quat: the rotation; order: the order used",
+    {"from-euler", "Q = Q_1(a1) Q_2(a2) Q_3(a3) (intrinsic) or Q_3(a3) Q_2(a2) Q_1(a1) (--extrinsic)",
+     {{"A1,A2,A3", ValueKind::EulerAngles, "the three angles (a1 about the order's first axis)"}},
+     {kOrder, kExtrinsic}, {"quat", "order", "extrinsic"}, kFromEulerHelp,
      [](const Inputs& in) {
          CalcResult r;
-         r.quat = fromEuler(in.get<Vec3>("A1,A2,A3"), in.get<EulerOrder>("--order"));
+         r.quat = fromEuler(in.get<Vec3>("A1,A2,A3"), conventionOf(in));
          r.order = in.get<EulerOrder>("--order");
+         r.extrinsic = in.get<bool>("--extrinsic");
          return r;
      }},
 

@@ -23,7 +23,7 @@ std::string_view metavar(ValueKind kind) {
         case ValueKind::AxisAngle: return "AX,AY,AZ,ANGLE";
         case ValueKind::EulerAngles: return "A1,A2,A3";
         case ValueKind::PowerPath: return "direct|short|long";
-        case ValueKind::EulerOrder: return "XYZ|XZY|YXZ|YZX|ZXY|ZYX";
+        case ValueKind::EulerOrder: return "XYZ|XZY|YXZ|YZX|ZXY|ZYX|XYX|XZX|YXY|YZY|ZXZ|ZYZ";
     }
     return "?";
 }
@@ -74,7 +74,7 @@ Value parseTypedValue(ValueKind kind, const std::string& name, std::string_view 
         case ValueKind::EulerOrder:
             if (const auto order = parseEulerOrder(text)) return *order;
             throw UsageError(name + ": unknown order " + quotedForMessage(text) +
-                             " (expected XYZ, XZY, YXZ, YZX, ZXY or ZYX)");
+                             " (expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)");
     }
     throw UsageError(name + ": unsupported value kind");
 }

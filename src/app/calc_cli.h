@@ -30,7 +30,7 @@ enum class ValueKind {
     AxisAngle,       // AX,AY,AZ,ANGLE (axis not zero) → the quaternion
     EulerAngles,     // A1,A2,A3 → the angles, in radians
     PowerPath,       // direct | short | long
-    EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX
+    EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX | XYX | XZX | YXY | YZY | ZXZ | ZYZ
 };
 
 using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder>;

@@ -48,6 +48,7 @@ std::vector<Field> fieldsOf(const CalcResult& r, AngleUnit unit) {
     if (r.angle) f.push_back({"angle", "angle" + unitName, *r.angle * perRadian});
     if (r.euler) f.push_back({"euler", "euler [a1, a2, a3]" + unitName, numbers(*r.euler * perRadian)});
     if (r.order) f.push_back({"order", "order", std::string(toString(*r.order))});
+    if (r.extrinsic) f.push_back({"extrinsic", "extrinsic", *r.extrinsic});
     if (r.gimbalLock) f.push_back({"gimbal_lock", "gimbal lock", *r.gimbalLock});
     if (r.translation) f.push_back({"translation", "translation", numbers(*r.translation)});
     if (r.v0) f.push_back({"v0", "v0 (eye coords)", numbers(*r.v0)});

@@ -29,6 +29,7 @@ struct CalcResult {
     std::optional<double> angle;                // "angle" (radians inside)
     std::optional<Vec3> euler;                  // "euler": [a1, a2, a3] (radians inside)
     std::optional<EulerOrder> order;            // "order": "XYZ", ...
+    std::optional<bool> extrinsic;              // "extrinsic": turns about the fixed axes
     std::optional<bool> gimbalLock;             // "gimbal_lock"
     std::optional<Vec3> translation;            // "translation": [x, y, z]
     std::optional<Vec3> v0;                     // "v0": lifted start, eye coordinates

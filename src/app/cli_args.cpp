@@ -88,9 +88,27 @@ Vec3 parseVec3(std::string_view name, std::string_view text) {
     return {v[0], v[1], v[2]};
 }
 
+// "euler:[ORDER:]A1,A2,A3" (intrinsic) or "euler-ext:[ORDER:]A1,A2,A3" (extrinsic), after
+// the prefix; ORDER defaults to XYZ. Degrees.
+static Quat parseEulerRotation(std::string_view name, std::string_view text, EulerFrame frame) {
+    EulerConvention convention{EulerOrder::XYZ, frame};
+    if (const std::size_t colon = text.find(':'); colon != std::string_view::npos) {
+        const auto order = parseEulerOrder(text.substr(0, colon));
+        if (!order)
+            throw UsageError(std::string(name) + ": unknown Euler order " +
+                             quotedForMessage(text.substr(0, colon)) +
+                             " (expected XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)");
+        convention.order = *order;
+        text = text.substr(colon + 1);
+    }
+    const Vec3 angles = parseVec3(name, text);
+    return normalize(fromEuler(angles * (std::numbers::pi / 180.0), convention));
+}
+
 Quat parseRotation(std::string_view name, std::string_view text) {
     constexpr std::string_view kAxisAngle = "aa:";
     constexpr std::string_view kEuler = "euler:";
+    constexpr std::string_view kEulerExtrinsic = "euler-ext:";
     constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
     if (text.starts_with(kAxisAngle)) {
         const std::vector<double> v = parseNumbers(name, text.substr(kAxisAngle.size()), 4);
@@ -99,10 +117,10 @@ Quat parseRotation(std::string_view name, std::string_view text) {
             throw UsageError(std::string(name) + ": the axis is the zero vector");
         return normalize(fromAxisAngle(axis, v[3] * kRadiansPerDegree));
     }
-    if (text.starts_with(kEuler)) {
-        const Vec3 angles = parseVec3(name, text.substr(kEuler.size()));
-        return normalize(fromEuler(angles * kRadiansPerDegree, EulerOrder::XYZ));
-    }
+    if (text.starts_with(kEuler))
+        return parseEulerRotation(name, text.substr(kEuler.size()), EulerFrame::Intrinsic);
+    if (text.starts_with(kEulerExtrinsic))
+        return parseEulerRotation(name, text.substr(kEulerExtrinsic.size()), EulerFrame::Extrinsic);
     try {
         return normalize(parseQuat(name, text));
     } catch (const MathError& e) {

@@ -32,7 +32,9 @@ Quat parseQuat(std::string_view name, std::string_view text);
 // "X,Y,Z"
 Vec3 parseVec3(std::string_view name, std::string_view text);
 // A rotation in any of the forms the capture command accepts:
-//   "W,X,Y,Z" | "aa:AX,AY,AZ,DEG" | "euler:A1,A2,A3" (XYZ, degrees). Returned normalized.
+//   "W,X,Y,Z" | "aa:AX,AY,AZ,DEG" | "euler:A1,A2,A3" (intrinsic XYZ, degrees) |
+//   "euler:ORDER:A1,A2,A3" (intrinsic, any of the 12 orders) | "euler-ext:[ORDER:]A1,A2,A3"
+//   (extrinsic: XYZ means R = Rz(a3) Ry(a2) Rx(a1)). Returned normalized.
 Quat parseRotation(std::string_view name, std::string_view text);
 
 }  // namespace rotlab::app

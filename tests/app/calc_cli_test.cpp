@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -218,6 +219,64 @@ TEST(CalcEuler, MiddleAngleOfNinetyDegreesIsFlaggedAsGimbalLock) {
     EXPECT_EQ(text.out.substr(text.out.find('\n', line) - 3, 3), "yes") << text.out;
 }
 
+TEST(CalcEuler, ExtrinsicXyzIsIntrinsicZyxWithTheAnglesReversed) {
+    const json ex = calcJson({"from-euler", "10,20,30", "--extrinsic"});
+    const json in = calcJson({"from-euler", "30,20,10", "--order", "ZYX"});
+    EXPECT_EQ(ex["extrinsic"], true);
+    EXPECT_EQ(in["extrinsic"], false);
+    EXPECT_EQ(ex["order"], "XYZ");
+    expectNumbers(ex["quat"], in["quat"].get<std::vector<double>>(), 1e-15);
+    // SciPy's Rotation.from_euler('xyz', [10, 20, 30], degrees=True).as_quat(), scalar last.
+    expectNumbers(ex["quat"], {0.95154852464378847, 0.038134576474850149, 0.18930785741200001,
+                               0.23929833774473031}, 1e-15);
+}
+
+TEST(CalcEuler, ProperEulerOrderRoundTripsInItsRange) {
+    // ZXZ (40, 120, -70): a2 in [0, 180].
+    const json q = calcJson({"from-euler", "40,120,-70", "--order", "zxz"})["quat"];
+    const std::string qText = q[0].dump() + "," + q[1].dump() + "," + q[2].dump() + "," + q[3].dump();
+    expectNumbers(calcJson({"to-euler", qText, "--order", "ZXZ"})["euler"], {40, 120, -70}, 1e-12);
+    const json ex = calcJson({"to-euler", qText, "--order", "ZXZ", "--extrinsic"});
+    // Extrinsic ZXZ reads the reversed product: the same angles reversed.
+    expectNumbers(ex["euler"], {-70, 120, 40}, 1e-12);
+    EXPECT_EQ(ex["extrinsic"], true);
+}
+
+TEST(CalcEuler, ProperEulerLockAtZeroPutsTheTurnInA1) {
+    const json e = calcJson({"to-euler", kQuarterZ, "--order", "ZYZ"});
+    EXPECT_EQ(e["gimbal_lock"], true);
+    expectNumbers(e["euler"], {90, 0, 0}, 1e-12);
+    const json ex = calcJson({"to-euler", kQuarterZ, "--order", "ZYZ", "--extrinsic"});
+    EXPECT_EQ(ex["gimbal_lock"], true);
+    expectNumbers(ex["euler"], {90, 0, 0}, 1e-12);
+}
+
+TEST(CalcEuler, LerpEulerTakesTheConvention) {
+    const json j = calcJson({"lerp-euler", "1,0,0,0", kQuarterZ, "0.5", "--order", "XZX", "--extrinsic"});
+    EXPECT_EQ(j["order"], "XZX");
+    EXPECT_EQ(j["extrinsic"], true);
+}
+
+TEST(CalcEuler, HelpStatesEveryConventionsFormula) {
+    for (const char* sub : {"from-euler", "to-euler", "lerp-euler"}) {
+        const ProcessResult r = calc({sub, "--help"});
+        ASSERT_EQ(r.exitCode, 0);
+        for (const char* line : {"XYZ    R = Rx(a1) Ry(a2) Rz(a3)   R = Rz(a3) Ry(a2) Rx(a1)",
+                                 "ZYX    R = Rz(a1) Ry(a2) Rx(a3)   R = Rx(a3) Ry(a2) Rz(a1)",
+                                 "ZXZ    R = Rz(a1) Rx(a2) Rz(a3)   R = Rz(a3) Rx(a2) Rz(a1)",
+                                 "XYX    R = Rx(a1) Ry(a2) Rx(a3)   R = Rx(a3) Ry(a2) Rx(a1)"})
+            EXPECT_NE(r.out.find(line), std::string::npos) << sub << ": " << line;
+        EXPECT_NE(r.out.find("--extrinsic"), std::string::npos) << sub;
+    }
+}
+
+TEST(CalcEuler, UnknownOrderIsOneLineAndExitTwo) {
+    const ProcessResult r = calc({"to-euler", "1,0,0,0", "--order", "XXY"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("ZYZ"), std::string::npos) << r.err;
+}
+
 TEST(CalcFromTwoVectors, XToYIsAQuarterTurnAboutZ) {
     expectNumbers(calcJson({"from-two-vectors", "2,0,0", "0,3,0"})["quat"], {kC45, 0, 0, kS45}, 1e-15);
 }
@@ -320,14 +379,14 @@ const std::vector<SubcommandCase> kEverySubcommand = {
     {{"slerp", "1,0,0,0", "0,1,0,0", "0.3"}, {"quat"}},
     {{"nlerp", "1,0,0,0", "0,1,0,0", "0.3"}, {"quat"}},
     {{"lerp-matrix", "1,0,0,0", "0,1,0,0", "0.3"}, {"matrix", "det", "orthogonality_error"}},
-    {{"lerp-euler", "1,0,0,0", "0,1,0,0", "0.3"}, {"quat", "euler", "order"}},
+    {{"lerp-euler", "1,0,0,0", "0,1,0,0", "0.3"}, {"quat", "euler", "order", "extrinsic"}},
     {{"rotate", "1,2,3,4", "1,0,0"}, {"vector"}},
     {{"to-matrix", "1,2,3,4"}, {"matrix"}},
     {{"from-matrix", "1,0,0,0,1,0,0,0,1"}, {"quat"}},
     {{"to-axis-angle", "1,2,3,4"}, {"axis", "angle"}},
     {{"from-axis-angle", "1,1,0,30"}, {"quat"}},
-    {{"to-euler", "1,2,3,4"}, {"euler", "order", "gimbal_lock"}},
-    {{"from-euler", "10,20,30"}, {"quat", "order"}},
+    {{"to-euler", "1,2,3,4"}, {"euler", "order", "extrinsic", "gimbal_lock"}},
+    {{"from-euler", "10,20,30"}, {"quat", "order", "extrinsic"}},
     {{"from-two-vectors", "1,0,0", "0,0,1"}, {"quat"}},
     {{"angle-between", "1,0,0,0", "1,2,3,4"}, {"angle"}},
     {{"rbt-compose", "1,2,3", "1,0,0,0", "4,5,6", "0,1,0,0"}, {"quat", "translation"}},
@@ -424,7 +483,7 @@ const BadInput kBadInputs[] = {
     {"ZeroQuaternionToBeNormalizedNamesQB", {"slerp", "1,0,0,0", "0,-0,0,0", "0.5"}, "QB: the zero quaternion"},
     {"ZeroAxisNamesTheAxisAngle", {"from-axis-angle", "0,0,0,90"}, "AX,AY,AZ,ANGLE: the axis is the zero vector"},
     {"ZeroVectorNamesU", {"from-two-vectors", "0,0,0", "1,0,0"}, "U: the zero vector"},
-    {"UnknownOrderNamesOrder", {"to-euler", "1,0,0,0", "--order", "XYX"}, "--order: unknown order 'XYX'"},
+    {"UnknownOrderNamesOrder", {"to-euler", "1,0,0,0", "--order", "XXY"}, "--order: unknown order 'XXY'"},
     {"UnknownPathNamesPath", {"pow", "1,0,0,0", "0.5", "--path", "sideways"}, "--path: unknown path 'sideways'"},
     {"NonRotationMatrixNamesM", {"from-matrix", "1,2,3,4,5,6,7,8,9"}, "M: matrix is not a rotation"},
     {"ReflectionIsNotARotation", {"from-matrix", "-1,0,0,0,1,0,0,0,1"}, "M: matrix is not a rotation"},

@@ -107,6 +107,27 @@ TEST(ParseRotation, EulerFormIsXYZInDegrees) {
     EXPECT_NEAR(q.y, std::sqrt(0.5), 2.3e-16);  // 2 ulp
 }
 
+TEST(ParseRotation, EulerFormNamesItsConvention) {
+    // euler:ZYX:a,b,c is intrinsic ZYX = Rz(a) Ry(b) Rx(c); euler-ext:XYZ:c,b,a = Rz(a) Ry(b) Rx(c).
+    const Quat zyx = parseRotation("R", "euler:ZYX:30,20,10");
+    const Quat ext = parseRotation("R", "euler-ext:XYZ:10,20,30");
+    const Quat extDefault = parseRotation("R", "euler-ext:10,20,30");
+    EXPECT_NEAR(zyx.w, ext.w, 1e-15);
+    EXPECT_NEAR(zyx.x, ext.x, 1e-15);
+    EXPECT_NEAR(zyx.y, ext.y, 1e-15);
+    EXPECT_NEAR(zyx.z, ext.z, 1e-15);
+    EXPECT_EQ(ext.w, extDefault.w);
+    EXPECT_EQ(ext.z, extDefault.z);
+    // ... and differs from intrinsic XYZ with the same numbers.
+    EXPECT_GT(std::abs(parseRotation("R", "euler:10,20,30").x - ext.x), 1e-3);
+    // Proper Euler: ZXZ (90, 0, 0) is a quarter turn about z.
+    const Quat zxz = parseRotation("R", "euler:zxz:90,0,0");
+    EXPECT_NEAR(zxz.z, std::sqrt(0.5), 2.3e-16);
+    EXPECT_NE(usageErrorOf([] { parseRotation("--from", "euler:XQZ:1,2,3"); })
+                  .find("--from: unknown Euler order 'XQZ'"),
+              std::string::npos);
+}
+
 TEST(ParseRotation, ErrorsNameTheArgument) {
     EXPECT_EQ(usageErrorOf([] { parseRotation("--key-a", "aa:0,0,0,90"); }),
               "--key-a: the axis is the zero vector");
