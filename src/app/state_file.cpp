@@ -133,7 +133,8 @@ const char* nameOf(Enum value, std::span<const EnumName<Enum>> names) {
 }
 
 EulerOrder readEulerOrder(const json& j, const std::string& field) {
-    const char* expected = "expected one of \"XYZ\", \"XZY\", \"YXZ\", \"YZX\", \"ZXY\", \"ZYX\"";
+    const char* expected = "expected one of \"XYZ\", \"XZY\", \"YXZ\", \"YZX\", \"ZXY\", \"ZYX\", "
+                           "\"XYX\", \"XZX\", \"YXY\", \"YZY\", \"ZXZ\", \"ZYZ\"";
     if (!j.is_string()) fail(field, std::string(expected) + ", got " + kindOf(j));
     if (const auto order = parseEulerOrder(j.get<std::string>())) return *order;
     fail(field, "unknown order " + quotedForMessage(j.get<std::string>()) + " (" + expected + ")");
@@ -187,7 +188,13 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
         s.frame = readEnum<ui::ArcballFrame>(*frame, "frame", kFrames);
     if (const json* path = member(root, "path")) s.path = readEnum<PowerPath>(*path, "path", kPaths);
     if (const json* order = member(root, "euler_order"))
-        s.eulerOrder = readEulerOrder(*order, "euler_order");
+        s.euler.order = readEulerOrder(*order, "euler_order");
+    // Optional (older files lack it: intrinsic, as before).
+    if (const json* extrinsic = member(root, "euler_extrinsic")) {
+        if (!extrinsic->is_boolean())
+            fail("euler_extrinsic", "expected true or false, got " + kindOf(*extrinsic));
+        s.euler.frame = extrinsic->get<bool>() ? EulerFrame::Extrinsic : EulerFrame::Intrinsic;
+    }
     if (const json* drag = member(root, "last_drag")) {
         if (drag->is_null()) s.lastDrag.reset();
         else s.lastDrag = readLastDrag(*drag);
@@ -252,7 +259,8 @@ std::string serializeState(const ui::AppState& state) {
     j["target"] = nameOf<ui::DragTarget>(state.target, kTargets);
     j["frame"] = nameOf<ui::ArcballFrame>(state.frame, kFrames);
     j["path"] = nameOf<PowerPath>(state.path, kPaths);
-    j["euler_order"] = std::string(toString(state.eulerOrder));
+    j["euler_order"] = std::string(toString(state.euler.order));
+    j["euler_extrinsic"] = state.euler.frame == EulerFrame::Extrinsic;
     if (state.lastDrag) {
         j["last_drag"] = ordered_json{{"v0", toJson(state.lastDrag->v0)},
                                       {"v1", toJson(state.lastDrag->v1)},

@@ -5,7 +5,8 @@
 //    "keys": {"a": {"t": [x,y,z], "q": [w,x,y,z]}, "b": {...}},
 //    "eye": {"t": [...], "q": [...]},
 //    "alpha": 0.5, "target": "a"|"b"|"eye", "frame": "object-eye"|"world-eye",
-//    "path": "short"|"long", "euler_order": "XYZ",
+//    "path": "short"|"long", "euler_order": "XYZ" (any of the 12 orders),
+//    "euler_extrinsic": false (optional: true for turns about the fixed axes),
 //    "last_drag": {"v0": [...], "v1": [...], "quat": [w,x,y,z]} | null,
 //    "font_size": 18}
 // Only "version" (1) is required: a missing member keeps the `defaults` value, a present one

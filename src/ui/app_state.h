@@ -78,7 +78,8 @@ struct AppState {
     DragTarget target = DragTarget::KeyB;
     ArcballFrame frame = ArcballFrame::ObjectEye;
     PowerPath path = PowerPath::Short;  // the quaternion pane's way round
-    EulerOrder eulerOrder = EulerOrder::XYZ;
+    // The Euler pane's convention: order and intrinsic/extrinsic (intrinsic XYZ by default).
+    EulerConvention euler;
     std::optional<LastDrag> lastDrag;
     std::optional<ActiveDrag> drag;
     Playback playback;

@@ -58,8 +58,8 @@ void matrixNumbers(const AppState& state) {
 }
 
 void eulerNumbers(const AppState& state) {
-    const EulerLerp e = lerpEuler(state.keyA.r, state.keyB.r, state.alpha, state.eulerOrder);
-    const EulerAngles now = toEuler(e.q, state.eulerOrder);
+    const EulerLerp e = lerpEuler(state.keyA.r, state.keyB.r, state.alpha, state.euler);
+    const EulerAngles now = toEuler(e.q, state.euler);
     ImGui::TextColored(kDimText, "e = (1−α) e_A + α e_B  (deg)");
     auto row = [](const char* label, const Vec3& radians) {
         const Vec3 d = radians * kDegPerRad;

@@ -71,7 +71,7 @@ Mat3 paneRotationPart(const AppState& state, PaneKind pane, double alpha) {
     switch (pane) {
         case PaneKind::MatrixLerp: return lerpMatrix(state.keyA.r, state.keyB.r, alpha).m;
         case PaneKind::EulerLerp:
-            return toMat3(lerpEuler(state.keyA.r, state.keyB.r, alpha, state.eulerOrder).q);
+            return toMat3(lerpEuler(state.keyA.r, state.keyB.r, alpha, state.euler).q);
         case PaneKind::QuatPower: break;
     }
     return toMat3(slerp(state.keyA.r, state.keyB.r, alpha, state.path));
@@ -137,7 +137,7 @@ std::vector<double> angularSpeedCurve(const AppState& state, PaneKind pane, int 
             return nearestRotation(paneRotationPart(state, pane, alpha));
         }
         if (pane == PaneKind::EulerLerp) {
-            return lerpEuler(state.keyA.r, state.keyB.r, alpha, state.eulerOrder).q;
+            return lerpEuler(state.keyA.r, state.keyB.r, alpha, state.euler).q;
         }
         return slerp(state.keyA.r, state.keyB.r, alpha, state.path);
     };

@@ -36,7 +36,7 @@ void expectSameSavedFields(const AppState& a, const AppState& b) {
     EXPECT_EQ(a.target, b.target);
     EXPECT_EQ(a.frame, b.frame);
     EXPECT_EQ(a.path, b.path);
-    EXPECT_EQ(a.eulerOrder, b.eulerOrder);
+    EXPECT_EQ(a.euler, b.euler);
     ASSERT_EQ(a.lastDrag.has_value(), b.lastDrag.has_value());
     if (a.lastDrag) {
         EXPECT_EQ(a.lastDrag->v0, b.lastDrag->v0);
@@ -62,7 +62,8 @@ AppState randomState(std::mt19937_64& rng) {
     s.target = static_cast<rotlab::ui::DragTarget>(rng() % 3);
     s.frame = static_cast<rotlab::ui::ArcballFrame>(rng() % 2);
     s.path = static_cast<rotlab::PowerPath>(rng() % 3);
-    s.eulerOrder = rotlab::kAllEulerOrders[rng() % 6];
+    s.euler = {rotlab::kAllEulerOrders[rng() % 12],
+               rng() % 2 ? rotlab::EulerFrame::Extrinsic : rotlab::EulerFrame::Intrinsic};
     if (rng() % 2) s.lastDrag = rotlab::ui::LastDrag{vec(), vec(), unitQuat()};
     s.fontSize = static_cast<float>(8.0 + 40.0 * std::uniform_real_distribution<double>(0, 1)(rng));
     return s;
@@ -85,8 +86,17 @@ TEST(StateFile, SerializedTextHasEveryDocumentedMemberOnOneLine) {
     EXPECT_EQ(text.find('\n'), std::string::npos);
     for (const char* key : {"\"version\":1", "\"keys\"", "\"a\"", "\"b\"", "\"eye\"", "\"alpha\"",
                             "\"target\":\"b\"", "\"frame\":\"object-eye\"", "\"path\":\"short\"",
-                            "\"euler_order\":\"XYZ\"", "\"last_drag\":null", "\"font_size\""})
+                            "\"euler_order\":\"XYZ\"", "\"euler_extrinsic\":false",
+                            "\"last_drag\":null", "\"font_size\""})
         EXPECT_NE(text.find(key), std::string::npos) << key << " in " << text;
+}
+
+TEST(StateFile, ReadsTheEulerConventionWithItsOptionalFrame) {
+    const AppState s = rotlab::app::parseState(
+        R"({"version": 1, "euler_order": "ZXZ", "euler_extrinsic": true})");
+    EXPECT_EQ(s.euler, rotlab::extrinsic(rotlab::EulerOrder::ZXZ));
+    AppState back = rotlab::app::parseState(rotlab::app::serializeState(s));
+    EXPECT_EQ(back.euler, s.euler);
 }
 
 TEST(StateFile, MissingMembersKeepTheDefaults) {
@@ -114,7 +124,8 @@ TEST(StateFile, ReadsEveryMember) {
     EXPECT_EQ(s.target, rotlab::ui::DragTarget::Eye);
     EXPECT_EQ(s.frame, rotlab::ui::ArcballFrame::WorldEye);
     EXPECT_EQ(s.path, rotlab::PowerPath::Long);
-    EXPECT_EQ(s.eulerOrder, rotlab::EulerOrder::ZYX);
+    EXPECT_EQ(s.euler.order, rotlab::EulerOrder::ZYX);
+    EXPECT_EQ(s.euler.frame, rotlab::EulerFrame::Intrinsic);  // no euler_extrinsic: as before
     ASSERT_TRUE(s.lastDrag.has_value());
     EXPECT_EQ(s.lastDrag->v1, (Vec3{1, 0, 0}));
     EXPECT_EQ(s.lastDrag->quat, (Quat{0, 0, 1, 0}));
@@ -175,7 +186,8 @@ const BadState kBadStates[] = {
     {"UnknownTarget", R"({"version": 1, "target": "c"})", "state: target: unknown value 'c' (expected one of \"a\", \"b\", \"eye\")"},
     {"FrameNotString", R"({"version": 1, "frame": 3})", "state: frame: expected one of \"object-eye\", \"world-eye\", got a number"},
     {"UnknownPath", R"({"version": 1, "path": "sideways"})", "state: path: unknown value 'sideways'"},
-    {"UnknownEulerOrder", R"({"version": 1, "euler_order": "XYX"})", "state: euler_order: unknown order 'XYX'"},
+    {"UnknownEulerOrder", R"({"version": 1, "euler_order": "XXY"})", "state: euler_order: unknown order 'XXY'"},
+    {"EulerExtrinsicNotABool", R"({"version": 1, "euler_extrinsic": 1})", "state: euler_extrinsic: expected true or false"},
     {"LastDragMissingV1", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "quat": [1, 0, 0, 0]}})", "state: last_drag.v1: missing"},
     {"LastDragZeroQuat", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "v1": [0, 0, 1], "quat": [0, 0, 0, 0]}})", "state: last_drag.quat: the zero quaternion"},
     {"LastDragNotObject", R"({"version": 1, "last_drag": true})", "state: last_drag: expected an object, got a boolean"},
