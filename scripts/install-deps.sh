@@ -8,7 +8,7 @@ packages=(
   libglm-dev libimgui-dev libglfw3-dev libosmesa6-dev libpng-dev nlohmann-json3-dev
   python3 python3-glad fonts-dejavu-core
   # tests and benchmarks
-  libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath
+  libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath python3-scipy
   xvfb xauth xdotool imagemagick
 )
 missing=()

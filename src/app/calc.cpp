@@ -6,6 +6,7 @@
 #include "app/calc_output.h"
 #include "app/cli_args.h"
 #include "math/arcball.h"
+#include "math/code_snippet.h"
 #include "math/euler.h"
 #include "math/interpolation.h"
 #include "math/power.h"
@@ -228,6 +229,21 @@ const std::vector<Subcommand> kSubcommands = {
          r.quat = fromEuler(in.get<Vec3>("A1,A2,A3"), conventionOf(in));
          r.order = in.get<EulerOrder>("--order");
          r.extrinsic = in.get<bool>("--extrinsic");
+         return r;
+     }},
+
+    {"snippet", "the rotation as code: GLM, Eigen, SciPy or three.js (quaternion and intrinsic XYZ Euler)",
+     {{"Q", ValueKind::UnitQuat, "the rotation (normalized first)"}},
+     {{"--lang", ValueKind::SnippetLanguage, "", "the library: glm, eigen, scipy or threejs"}},
+     {"snippet"},
+     "  snippet: the code (the text output is the code alone). Each states its conventions:\n"
+     "  glm::dquat(w, x, y, z); Eigen::Quaterniond(w, x, y, z) (stored x, y, z, w);\n"
+     "  Rotation.from_quat([x, y, z, w]) and from_euler('XYZ', ...) (upper case = intrinsic);\n"
+     "  new THREE.Quaternion(x, y, z, w) and new THREE.Euler(a1, a2, a3, 'XYZ') (intrinsic).\n"
+     "  Euler angles in radians, intrinsic XYZ: R = Rx(a1) Ry(a2) Rz(a3)",
+     [](const Inputs& in) {
+         CalcResult r;
+         r.snippet = codeSnippet(in.get<Quat>("Q"), in.get<SnippetLanguage>("--lang"));
          return r;
      }},
 

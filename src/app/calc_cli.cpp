@@ -24,6 +24,7 @@ std::string_view metavar(ValueKind kind) {
         case ValueKind::EulerAngles: return "A1,A2,A3";
         case ValueKind::PowerPath: return "direct|short|long";
         case ValueKind::EulerOrder: return "XYZ|XZY|YXZ|YZX|ZXY|ZYX|XYX|XZX|YXY|YZY|ZXZ|ZYZ";
+        case ValueKind::SnippetLanguage: return "glm|eigen|scipy|threejs";
     }
     return "?";
 }
@@ -75,6 +76,10 @@ Value parseTypedValue(ValueKind kind, const std::string& name, std::string_view 
             if (const auto order = parseEulerOrder(text)) return *order;
             throw UsageError(name + ": unknown order " + quotedForMessage(text) +
                              " (expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)");
+        case ValueKind::SnippetLanguage:
+            if (const auto language = parseSnippetLanguage(text)) return *language;
+            throw UsageError(name + ": unknown language " + quotedForMessage(text) +
+                             " (expected glm, eigen, scipy or threejs)");
     }
     throw UsageError(name + ": unsupported value kind");
 }

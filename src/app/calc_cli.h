@@ -5,6 +5,7 @@
 
 #include "app/calc_output.h"
 #include "math/arcball.h"
+#include "math/code_snippet.h"
 #include "math/power.h"
 
 #include <map>
@@ -31,9 +32,10 @@ enum class ValueKind {
     EulerAngles,     // A1,A2,A3 → the angles, in radians
     PowerPath,       // direct | short | long
     EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX | XYX | XZX | YXY | YZY | ZXZ | ZYZ
+    SnippetLanguage, // glm | eigen | scipy | threejs
 };
 
-using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder>;
+using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder, SnippetLanguage>;
 
 struct Positional {
     std::string_view name;     // in usage and errors: "QA"

@@ -53,6 +53,7 @@ std::vector<Field> fieldsOf(const CalcResult& r, AngleUnit unit) {
     if (r.translation) f.push_back({"translation", "translation", numbers(*r.translation)});
     if (r.v0) f.push_back({"v0", "v0 (eye coords)", numbers(*r.v0)});
     if (r.v1) f.push_back({"v1", "v1 (eye coords)", numbers(*r.v1)});
+    if (r.snippet) f.push_back({"snippet", "snippet", *r.snippet});
     return f;
 }
 
@@ -73,7 +74,19 @@ struct JsonValue {
     std::string operator()(Null) const { return "null"; }
     std::string operator()(bool b) const { return b ? "true" : "false"; }
     std::string operator()(double d) const { return formatNumber(d); }
-    std::string operator()(const std::string& s) const { return "\"" + s + "\""; }  // no escapes needed: keys and orders only
+    std::string operator()(const std::string& s) const {
+        std::string out = "\"";
+        for (const char c : s) {
+            if (c == '"' || c == '\\') out += std::string("\\") + c;
+            else if (c == '\n') out += "\\n";
+            else if (static_cast<unsigned char>(c) < 0x20) {
+                char u[8];
+                std::snprintf(u, sizeof u, "\\u%04x", c);
+                out += u;
+            } else out += c;
+        }
+        return out + "\"";
+    }
     std::string operator()(const Numbers& n) const { return "[" + joined(n, ",") + "]"; }
     std::string operator()(const MatrixRows& m) const {
         std::string out = "[";
@@ -149,6 +162,7 @@ std::vector<std::string_view> jsonKeys(const CalcResult& result) {
 }
 
 std::string formatText(const CalcResult& result, AngleUnit unit) {
+    if (result.snippet) return *result.snippet;  // code to paste: nothing around it
     const std::vector<Field> fields = fieldsOf(result, unit);
     std::size_t width = 0;
     for (const Field& f : fields) width = std::max(width, f.label.size());

@@ -34,6 +34,7 @@ struct CalcResult {
     std::optional<Vec3> translation;            // "translation": [x, y, z]
     std::optional<Vec3> v0;                     // "v0": lifted start, eye coordinates
     std::optional<Vec3> v1;                     // "v1": lifted end, eye coordinates
+    std::optional<std::string> snippet;         // "snippet": code text (the text output is it, verbatim)
     std::vector<std::string> notes;             // text only: remarks under the numbers
 };
 

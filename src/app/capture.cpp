@@ -50,6 +50,10 @@ constexpr const char* kCaptureUsage =
     "  --frames N             N frames, α = 0 .. 1 evenly, to OUT_000.png ... OUT_{N-1}.png\n"
     "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them,\n"
     "                         each cell a --pane crop labelled with its α\n"
+    "  --euler [ext:]ORDER    the Euler pane's convention (default intrinsic XYZ; ext: extrinsic)\n"
+    "  --no-rings             hide the Euler pane's gimbal rings (key G in the window)\n"
+    "  --turns STEP|sweep     the Euler pane's three turns one by one, STEP in [0, 3] turns applied;\n"
+    "                         sweep: --frames/--sheet run STEP 0 .. 3 instead of α (cells say \"turns\")\n"
     "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y\n"
     "                         (left|right|middle, press|move|release, # comments)\n"
     "  --state-out FILE       write the state after the replay (the window's format)\n"
@@ -81,8 +85,12 @@ struct CaptureOptions {
     std::optional<Size> sheet;  // columns × rows
     std::optional<std::string> inputFile;
     std::optional<std::string> stateOut;
+    std::optional<EulerConvention> euler;
+    bool noRings = false;
+    std::optional<double> turns;  // the step, or kTurnsSweep
     bool help = false;
 };
+constexpr double kTurnsSweep = -1.0;
 
 // "WxH" with W, H whole numbers ≥ 1 (`what` names the flag in messages).
 Size parseSize(const std::string& flag, const std::string& text, const char* what) {
@@ -172,6 +180,29 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
             options.inputFile = value();
         } else if (flag == "--state-out") {
             options.stateOut = value();
+        } else if (flag == "--euler") {
+            std::string text = value();
+            EulerConvention c;
+            if (text.rfind("ext:", 0) == 0) {
+                c.frame = EulerFrame::Extrinsic;
+                text = text.substr(4);
+            }
+            const auto order = parseEulerOrder(text);
+            if (!order) throw UsageError("capture --euler: unknown order '" + text + "' (expected [ext:]XYZ ... ZYZ)");
+            c.order = *order;
+            options.euler = c;
+        } else if (flag == "--no-rings") {
+            options.noRings = true;
+        } else if (flag == "--turns") {
+            const std::string text = value();
+            if (text == "sweep") {
+                options.turns = kTurnsSweep;
+            } else {
+                const double step = parseNumber("capture --turns", text);
+                if (step < 0.0 || step > 3.0)
+                    throw UsageError("capture --turns: expected a number in [0, 3] or sweep, got '" + text + "'");
+                options.turns = step;
+            }
         } else {
             throw UsageError("capture: unknown option '" + flag + "' (see rotlab capture --help)");
         }
@@ -348,13 +379,13 @@ public:
     float lineHeight() const { return font_->FontSize; }
 
     // "α = 0.25" (or "alpha = 0.25" without the Greek glyph)
-    std::u32string alphaLabel(double alpha) const {
+    std::u32string alphaLabel(double alpha, const std::u32string& name = U"") const {
         char digits[32];
         std::snprintf(digits, sizeof digits, "%.3f", alpha);
         std::string number = digits;
         while (number.size() > 1 && number.back() == '0') number.pop_back();
         if (number.back() == '.') number.pop_back();
-        std::u32string text = hasAlpha_ ? U"\u03b1 = " : U"alpha = ";
+        std::u32string text = !name.empty() ? name : hasAlpha_ ? U"\u03b1 = " : U"alpha = ";
         text.append(number.begin(), number.end());
         return text;
     }
@@ -417,8 +448,8 @@ LabelAnchor labelAnchor(PaneCrop pane, Size size, float fontSize, const render::
 
 // Light text on a dark box at the cell's anchor.
 void labelCell(render::RgbaImage& sheet, const LabelFont& font, const render::ImageRect& cell,
-               const LabelAnchor& anchor, double alpha) {
-    const std::u32string text = font.alphaLabel(alpha);
+               const LabelAnchor& anchor, double alpha, const std::u32string& name = U"") {
+    const std::u32string text = font.alphaLabel(alpha, name);
     const int pad = static_cast<int>(std::lround(0.3f * font.lineHeight()));
     const int textWidth = static_cast<int>(std::ceil(font.width(text)));
     const int boxWidth = textWidth + 2 * pad;
@@ -464,6 +495,13 @@ int runCapture(const std::vector<std::string>& args) {
     if (options.from) state.keyA.r = *options.from;
     if (options.to) state.keyB.r = *options.to;
     if (options.fontSize) state.fontSize = *options.fontSize;
+    if (options.euler) state.euler = *options.euler;
+    if (options.noRings) state.showGimbalRings = false;
+    const bool sweepTurns = options.turns == kTurnsSweep;
+    if (options.turns) {
+        state.turns.shown = true;
+        state.turns.step = sweepTurns ? 3.0 : *options.turns;
+    }
     state.playback.playing = false;  // a picture is of one α: playback never runs here
     const std::vector<ScriptedMouseEvent> script =
         options.inputFile ? loadInputScript(*options.inputFile) : std::vector<ScriptedMouseEvent>{};
@@ -504,7 +542,8 @@ int runCapture(const std::vector<std::string>& args) {
     }
 
     auto pictureAt = [&](double alpha) {
-        state.alpha = alpha;
+        if (sweepTurns) state.turns.step = 3.0 * alpha;  // the sweep runs the turns, not α
+        else state.alpha = alpha;
         session.runFrame(state, {});
         return render::crop(session.pixels(), crop);
     };
@@ -523,7 +562,8 @@ int runCapture(const std::vector<std::string>& args) {
             const render::ImageRect cell{(i % columns) * crop.width, (i / columns) * crop.height,
                                          crop.width, crop.height};
             render::paste(sheet, pictureAt(alpha), cell.x, cell.y);
-            labelCell(sheet, font, cell, anchor, alpha);
+            labelCell(sheet, font, cell, anchor, sweepTurns ? 3.0 * alpha : alpha,
+                      sweepTurns ? U"turns = " : U"");
         }
         writePng(options.output, render::view(sheet));
     } else {

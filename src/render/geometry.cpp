@@ -157,6 +157,18 @@ std::vector<WideLineVertex> wideLineQuads(const std::vector<LineVertex>& segment
     return corners;
 }
 
+std::vector<LineVertex> ringCircle(int segments, const glm::vec4& color) {
+    std::vector<LineVertex> out;
+    out.reserve(static_cast<std::size_t>(2 * segments));
+    const double step = 2.0 * 3.14159265358979323846 / segments;
+    for (int i = 0; i < segments; ++i) {
+        const double t0 = i * step, t1 = (i + 1) * step;
+        out.push_back({glm::vec3(std::cos(t0), std::sin(t0), 0.0), color});
+        out.push_back({glm::vec3(std::cos(t1), std::sin(t1), 0.0), color});
+    }
+    return out;
+}
+
 std::vector<LineVertex> polylineSegments(const std::vector<glm::vec3>& points,
                                          const glm::vec4& color) {
     std::vector<LineVertex> segments;

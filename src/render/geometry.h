@@ -73,6 +73,10 @@ std::vector<LineVertex> triadLines(float length, float opacity);
 std::vector<LineVertex> groundGrid(float radius, float step, float height,
                                    const glm::vec4& color);
 
+// A gimbal ring: the unit circle in the plane z = 0 (about the z axis), `segments` chords
+// in `color`; GL_LINES. The scene turns it onto each ring's axis and scales it.
+std::vector<LineVertex> ringCircle(int segments, const glm::vec4& color);
+
 // Each GL_LINES pair (p0, p1) of `segments` as the 4 corners of its quad, in the order
 // p0 (−1, +1), p0 (−1, −1), p1 (+1, +1), p1 (+1, −1). Throws std::invalid_argument for an
 // odd count.

@@ -33,6 +33,20 @@ constexpr float kGridStep = 0.5f;
 const glm::vec4 kObjectEdgeColor{0.04f, 0.04f, 0.05f, 1.0f};
 const glm::vec4 kGhostEdgeColor{0.92f, 0.92f, 0.95f, 0.45f};
 const glm::vec4 kGridColor{0.62f, 0.64f, 0.68f, 0.55f};
+constexpr int kRingSegments = 72;
+constexpr float kRingWidthPixels = 3.0f;
+constexpr float kRingHighlightWidthPixels = 5.0f;
+constexpr float kRingHaloWidthPixels = 11.0f;
+const glm::vec4 kRingHaloColor{1.0f, 0.95f, 0.55f, 0.45f};
+constexpr float kTurnAxisWidthPixels = 2.5f;
+constexpr double kTurnAxisHalfLength = 1.9;
+
+// The rotation taking the circle's z = 0 plane (normal z) to the plane normal to `axis`.
+glm::dmat4 ringBasis(int axis) {
+    if (axis == 0) return glm::dmat4(glm::dvec4(0, 1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(1, 0, 0, 0), glm::dvec4(0, 0, 0, 1));
+    if (axis == 1) return glm::dmat4(glm::dvec4(0, 0, 1, 0), glm::dvec4(1, 0, 0, 0), glm::dvec4(0, 1, 0, 0), glm::dvec4(0, 0, 0, 1));
+    return glm::dmat4(1.0);
+}
 
 // cof(M) = det(M) M⁻ᵀ, columns (c1 × c2, c2 × c0, c0 × c1): the normal matrix without the
 // division by det, so it stays finite when a matrix lerp is singular. Its sign flips with
@@ -54,6 +68,11 @@ struct SceneRenderer::Impl {
     GpuMesh ghostTriad{wideLineQuads(triadLines(kTriadLength, kGhostTriadOpacity))};
     GpuMesh grid{wideLineQuads(groundGrid(kGridRadius, kGridStep, kGroundHeight, kGridColor))};
     GpuMesh trail{std::vector<WideLineVertex>{}};
+    std::array<GpuMesh, 3> rings{GpuMesh{wideLineQuads(ringCircle(kRingSegments, glm::vec4(triadColor(0), 1.0f)))},
+                                 GpuMesh{wideLineQuads(ringCircle(kRingSegments, glm::vec4(triadColor(1), 1.0f)))},
+                                 GpuMesh{wideLineQuads(ringCircle(kRingSegments, glm::vec4(triadColor(2), 1.0f)))}};
+    GpuMesh ringHalo{wideLineQuads(ringCircle(kRingSegments, kRingHaloColor))};
+    GpuMesh turnAxis{std::vector<WideLineVertex>{}};
     std::vector<glm::vec3> trailPoints;  // this frame's trail, reused from frame to frame
 
     // Draws `mesh` with the lit program: model M, opacity, optional solid colour, lighting.
@@ -121,6 +140,22 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
     impl_->drawLit(impl_->triad, pane, pane.object, 1.0f, vertexColors);
     impl_->drawLines(impl_->objectEdges, pane, pane.object, kEdgeWidthPixels);
 
+    // The gimbal rings, opaque, around the object; a highlighted ring's translucent halo
+    // first, depth-tested but not written, so the ring itself draws over it (at the same
+    // depth the halo would z-fight the ring drawn first).
+    for (int n = 0; n < pane.ringCount; ++n) {
+        const GimbalRingDraw& ring = pane.rings[static_cast<std::size_t>(n)];
+        const glm::dmat4 model = ring.frame * ringBasis(ring.axis) *
+                                 glm::scale(glm::dmat4(1.0), glm::dvec3(ring.radius));
+        if (ring.highlighted) {
+            glDepthMask(GL_FALSE);
+            impl_->drawLines(impl_->ringHalo, pane, model, kRingHaloWidthPixels);
+            glDepthMask(GL_TRUE);
+        }
+        impl_->drawLines(impl_->rings[static_cast<std::size_t>(ring.axis)], pane, model,
+                         ring.highlighted ? kRingHighlightWidthPixels : kRingWidthPixels);
+    }
+
     // The trail and the marker at its current point.
     if (pane.trail.size() >= 2) {
         impl_->trailPoints.assign(pane.trail.begin(), pane.trail.end());
@@ -146,6 +181,20 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
             impl_->drawLines(impl_->ghostEdges, pane, *ghost, kEdgeWidthPixels);
             impl_->drawLines(impl_->ghostTriad, pane, *ghost, kGhostTriadWidthPixels);
         }
+    }
+
+    // The one-by-one ghosts and the turn's axis.
+    for (int n = 0; n < pane.extraGhostCount; ++n) {
+        const glm::dmat4& ghost = pane.extraGhosts[static_cast<std::size_t>(n)];
+        impl_->drawLines(impl_->ghostEdges, pane, ghost, kEdgeWidthPixels);
+        impl_->drawLines(impl_->ghostTriad, pane, ghost, kGhostTriadWidthPixels);
+    }
+    if (pane.drawTurnAxis) {
+        const glm::vec3 centre(pane.object[3]);
+        const glm::vec3 half(pane.turnAxis * kTurnAxisHalfLength);
+        impl_->trailPoints.assign({centre - half, centre + half});
+        impl_->turnAxis.upload(wideLineQuads(polylineSegments(impl_->trailPoints, pane.turnAxisColor)));
+        impl_->drawLines(impl_->turnAxis, pane, glm::dmat4(1.0), kTurnAxisWidthPixels);
     }
 
     // Leave GL as Dear ImGui's backend expects to find it.

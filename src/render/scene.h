@@ -6,6 +6,7 @@
 #include "math/quat.h"
 #include "render/geometry.h"  // the cube's colours and sizes (kTriadLength for the trail)
 
+#include <array>
 #include <glm/vec4.hpp>
 #include <memory>
 #include <vector>
@@ -26,6 +27,16 @@ inline constexpr glm::vec4 kSceneBackground{0.11f, 0.12f, 0.14f, 1.0f};
 // than the fill it does for both.
 void clearColorDepthStencil(const glm::vec4& color);
 
+// One gimbal ring (the Euler pane): a circle of `radius` about its turn's `axis` (0 x, 1 y,
+// 2 z; coloured as the triad), in the world frame `frame`; highlighted rings are drawn wider
+// with a light halo (the two that fall into one plane near gimbal lock).
+struct GimbalRingDraw {
+    Mat4 frame{1.0};
+    int axis = 0;
+    float radius = 1.3f;
+    bool highlighted = false;
+};
+
 // Everything one pane shows, in world coordinates.
 struct PaneScene {
     PixelRect viewport;             // where in the framebuffer (also the scissor)
@@ -43,6 +54,16 @@ struct PaneScene {
     bool clearViewport = true;
     bool drawGrid = true;
     bool drawGhosts = true;
+    // Gimbal rings (outermost first), drawn when ringCount > 0.
+    std::array<GimbalRingDraw, 3> rings{};
+    int ringCount = 0;
+    // Extra ghost frames (the three turns one by one), drawn as the key ghosts are.
+    std::array<Mat4, 3> extraGhosts{};
+    int extraGhostCount = 0;
+    // An axis drawn as a line through the object's centre (the turn in progress), when set.
+    bool drawTurnAxis = false;
+    Vec3 turnAxis{0.0};
+    glm::vec4 turnAxisColor{1.0f, 1.0f, 1.0f, 0.9f};
 };
 
 class SceneRenderer {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "math/arcball.h"
+#include "math/code_snippet.h"
 #include "math/euler.h"
 #include "math/power.h"
 #include "math/rbt.h"
@@ -67,6 +68,9 @@ inline Rbt defaultEye() {
                fromAxisAngle({1.0, 0.0, 0.0}, -e)};
 }
 
+// What the inspector's "Copy as code" shows: key A, key B or slerp's q(α).
+enum class SnippetSource { KeyA, KeyB, Interpolant };
+
 struct AppState {
     // Key A and key B: the two frames interpolated between. Translations are shared by the
     // panes (each pane draws its object at the origin of its own viewport's scene).
@@ -86,6 +90,15 @@ struct AppState {
     float fontSize = 18.0f;  // pixels; the projector setting raises it
 
     // UI-only (not in the state file): panels shown, the last copy/paste message.
+    bool showGimbalRings = true;  // the Euler pane's gimbal rings (key G)
+    struct {
+        SnippetLanguage language = SnippetLanguage::Glm;
+        SnippetSource source = SnippetSource::KeyB;
+    } snippet;  // the inspector's "Copy as code"
+    struct {
+        bool shown = false;  // the Euler pane shows the three turns one by one
+        double step = 3.0;   // 0 … 3: turns applied (a fraction of the one in progress)
+    } turns;
     bool showHelp = false;
     InspectorVisibility inspector = InspectorVisibility::Shown;
     std::string statusMessage;

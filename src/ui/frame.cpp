@@ -4,6 +4,7 @@
 
 #include "render/gl.h"
 #include "render/scene.h"
+#include "ui/euler_scene.h"
 #include "ui/input.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
@@ -110,6 +111,7 @@ struct Frame::Impl {
         Vec3 tip{0.0};
         tip[trailAxis(state)] = kTrailAxisLength;
         s.trailCurrent = Vec3(s.object * glm::dvec4(tip, 1.0));
+        if (pane == PaneKind::EulerLerp) addEulerPaneExtras(state, s);
         return s;
     }
 };

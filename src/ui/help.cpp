@@ -87,6 +87,7 @@ void handleShortcuts(AppState& state, const StateCodec& codec) {
             case '-': case '_': state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f); break;
             case 'h': case 'H': case '?': state.showHelp = !state.showHelp; break;
             case 'i': case 'I': toggleInspector(state); break;
+            case 'g': case 'G': state.showGimbalRings = !state.showGimbalRings; break;
             default: break;
         }
     }

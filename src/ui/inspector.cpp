@@ -1,5 +1,6 @@
 // The inspector column: the arcball drag readout, key A and key B editors, and the state's
 // copy/paste and reset.
+#include "ui/code_panel.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
@@ -95,6 +96,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
         if (ImGui::CollapsingHeader("Key B", ImGuiTreeNodeFlags_DefaultOpen)) {
             keyEditor("B", state.keyB, state);
         }
+        drawCodeSection(state);
         if (ImGui::CollapsingHeader("State", ImGuiTreeNodeFlags_DefaultOpen)) {
             const bool canCopy = static_cast<bool>(codec.serialize) && static_cast<bool>(codec.parse);
             if (!canCopy) ImGui::BeginDisabled();

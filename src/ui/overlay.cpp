@@ -68,7 +68,7 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
         // The title, and the matrix pane's warning, large enough for the back of the room.
         ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
         const float titleSize = fonts.title ? fonts.title->FontSize : font;
-        const std::string_view title = paneTitle(pane);
+        const std::string title = paneTitle(pane, state);
         draw->AddText(titleFont, titleSize, {topLeft.x + 0.5f * font, topLeft.y + 0.3f * font},
                       IM_COL32(235, 235, 240, 255), title.data(), title.data() + title.size());
         if (pane == PaneKind::MatrixLerp && !matrix.isRotation()) {

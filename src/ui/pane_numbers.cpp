@@ -1,6 +1,7 @@
 // Under each pane its live numbers: the lerped matrix with det M and ‖MᵀM − I‖, the Euler
 // angles, the quaternion with its transition and way; and each method's angular-speed plot.
 #include "math/interpolation.h"
+#include "ui/euler_view.h"
 #include "ui/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <glm/geometric.hpp>
 #include <vector>
 
@@ -57,9 +59,39 @@ void matrixNumbers(const AppState& state) {
     }
 }
 
-void eulerNumbers(const AppState& state) {
-    const EulerLerp e = lerpEuler(state.keyA.r, state.keyB.r, state.alpha, state.euler);
-    const EulerAngles now = toEuler(e.q, state.euler);
+// The Euler pane's header: the order (combo), intrinsic/extrinsic (toggle) and the three
+// turns one by one (toggle and slider), then the convention's formula. (The rings: key G.)
+void eulerHeader(AppState& state) {
+    const float font = ImGui::GetFontSize();
+    ImGui::SetNextItemWidth(4.2f * font);
+    if (ImGui::BeginCombo("##eulerorder", std::string(toString(state.euler.order)).c_str())) {
+        for (EulerOrder o : kAllEulerOrders) {
+            const bool selected = o == state.euler.order;
+            if (ImGui::Selectable(std::string(toString(o)).c_str(), selected)) state.euler.order = o;
+            if (selected) ImGui::SetItemDefaultFocus();
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    bool extrinsicFrame = state.euler.frame == EulerFrame::Extrinsic;
+    if (ImGui::Checkbox("extrinsic", &extrinsicFrame))
+        state.euler.frame = extrinsicFrame ? EulerFrame::Extrinsic : EulerFrame::Intrinsic;
+    sameLineIfFits(5.0f * font);
+    ImGui::Checkbox("1 by 1", &state.turns.shown);
+    if (state.turns.shown) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(std::max(3.0f * font, ImGui::GetContentRegionAvail().x));
+        float step = toFloat(state.turns.step);
+        if (ImGui::SliderFloat("##turnstep", &step, 0.0f, 3.0f, "turns %.2f"))
+            state.turns.step = step;
+    }
+    ImGui::TextColored(kDimText, "%s", eulerFormula(state.euler).c_str());
+}
+
+void eulerNumbers(AppState& state) {
+    eulerHeader(state);
+    const EulerReadout readout = eulerReadout(state);
+    const EulerLerp& e = readout.lerp;
     ImGui::TextColored(kDimText, "e = (1−α) e_A + α e_B  (deg)");
     auto row = [](const char* label, const Vec3& radians) {
         const Vec3 d = radians * kDegPerRad;
@@ -69,12 +101,23 @@ void eulerNumbers(const AppState& state) {
     row("e_A", e.a.angles);
     row("e_B", e.b.angles);
     row("e  ", e.angles);
-    const bool locked = now.gimbalLock || e.a.gimbalLock || e.b.gimbalLock;
-    const double middleDeg = std::abs(e.angles.y) * kDegPerRad;
-    if (locked) {
-        ImGui::TextColored(kRedText, "GIMBAL LOCK (middle angle ±90°)");
+    // About the angles shown now, e(α): not keys A and B.
+    const double singularDeg = readout.singular * kDegPerRad;
+    const double distanceDeg = readout.distance * kDegPerRad;
+    char ratio[48] = "ω = 0";
+    if (readout.ratio) std::snprintf(ratio, sizeof ratio, "‖de/dα‖/ω = %.1f", *readout.ratio);
+    if (readout.locked) {
+        ImGui::TextColored(kRedText, "GIMBAL LOCK (a2 = %.0f°)", singularDeg);
+    } else if (readout.nearLock) {
+        ImGui::TextColored(kRedText, "near gimbal lock: a2 %.1f° from %.0f°", distanceDeg, singularDeg);
     } else {
-        ImGui::Text("gimbal lock: no (|a2| = %.1f°)", middleDeg);
+        ImGui::Text("gimbal lock: no (a2 %.1f° from %.0f°)", distanceDeg, singularDeg);
+    }
+    if (readout.nearLock) {
+        ImGui::TextColored(kRedText, "%s", ratio);
+        ImGui::TextColored(kRedText, "%s", lostAxisText(state.euler, e.angles).c_str());
+    } else {
+        ImGui::TextColored(kDimText, "%s", ratio);
     }
 }
 

@@ -12,10 +12,15 @@ namespace rotlab::ui {
 std::string_view paneTitle(PaneKind pane) {
     switch (pane) {
         case PaneKind::MatrixLerp: return "Matrix lerp";
-        case PaneKind::EulerLerp: return "Euler lerp (XYZ)";
+        case PaneKind::EulerLerp: return "Euler lerp";
         case PaneKind::QuatPower: return "Quaternion power";
     }
     return "";
+}
+
+std::string paneTitle(PaneKind pane, const AppState& state) {
+    if (pane == PaneKind::EulerLerp) return "Euler lerp (" + toString(state.euler) + ")";
+    return std::string(paneTitle(pane));
 }
 
 PaneCamera paneCamera(const Rbt& eye, const Viewport& vp) {

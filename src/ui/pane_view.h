@@ -27,7 +27,9 @@ inline constexpr double kTrailAxisLength = 1.0;
 inline constexpr int kTrailSamples = 65;
 inline constexpr int kSpeedSamples = 64;
 
-std::string_view paneTitle(PaneKind pane);  // "Matrix lerp", "Euler lerp (XYZ)", ...
+std::string_view paneTitle(PaneKind pane);  // "Matrix lerp", "Euler lerp", ...
+// The title a pane shows: the Euler pane names its convention, "Euler lerp (intrinsic XYZ)".
+std::string paneTitle(PaneKind pane, const AppState& state);
 
 struct PaneCamera {
     Mat4 view{1.0};        // world → eye: E⁻¹

@@ -387,6 +387,7 @@ const std::vector<SubcommandCase> kEverySubcommand = {
     {{"from-axis-angle", "1,1,0,30"}, {"quat"}},
     {{"to-euler", "1,2,3,4"}, {"euler", "order", "extrinsic", "gimbal_lock"}},
     {{"from-euler", "10,20,30"}, {"quat", "order", "extrinsic"}},
+    {{"snippet", "1,2,3,4", "--lang", "eigen"}, {"snippet"}},
     {{"from-two-vectors", "1,0,0", "0,0,1"}, {"quat"}},
     {{"angle-between", "1,0,0,0", "1,2,3,4"}, {"angle"}},
     {{"rbt-compose", "1,2,3", "1,0,0,0", "4,5,6", "0,1,0,0"}, {"quat", "translation"}},

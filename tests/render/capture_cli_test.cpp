@@ -130,6 +130,69 @@ TEST(CaptureCli, StateOutRecordsTheReplayedDrag) {
     EXPECT_EQ(again.exitCode, 0) << again.stderrText;
 }
 
+// Pixels where `a` and `b` differ by more than 40 in some channel.
+int differingPixels(const render::RgbaImage& a, const render::RgbaImage& b) {
+    int n = 0;
+    for (std::size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4) {
+        int d = 0;
+        for (std::size_t c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.rgba[i + c]) - int(b.rgba[i + c])));
+        if (d > 40) ++n;
+    }
+    return n;
+}
+
+TEST(CaptureCli, GimbalRingsAreDrawnInTheEulerPaneAndNoRingsHidesThem) {
+    TempFolder folder;
+    const std::vector<std::string> pose = {"--pane", "euler", "--from", "1,0,0,0", "--to",
+                                           "euler:40,30,60", "--alpha", "1"};
+    auto capture = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args = {"capture", "-o", folder / name};
+        args.insert(args.end(), pose.begin(), pose.end());
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult run = runRotlab(with(args, kMedium));
+        EXPECT_EQ(run.exitCode, 0) << run.stderrText;
+        return readPng(folder / name);
+    };
+    const render::RgbaImage rings = capture("rings.png", {});
+    const render::RgbaImage none = capture("none.png", {"--no-rings"});
+    // Three rings of radius ≥ 1 around the cube: hundreds of pixels, at this size.
+    EXPECT_GT(differingPixels(rings, none), 300);
+    // Near the lock (a2 = 87°) the two rings that share a plane are highlighted: the picture
+    // differs from the one at a generic pose with the same rings off... and from its own
+    // rings-off picture.
+    const render::RgbaImage lock = capture("lock.png", {"--to", "euler:40,87,60"});
+    const render::RgbaImage lockNone = capture("locknone.png", {"--to", "euler:40,87,60", "--no-rings"});
+    EXPECT_GT(differingPixels(lock, lockNone), 300);
+}
+
+TEST(CaptureCli, TurnsOneByOneEndsAtTheRotationAndStartsAtTheIdentity) {
+    TempFolder folder;
+    auto capture = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args = {"capture", "-o", folder / name, "--pane", "euler",
+                                         "--no-rings", "--from", "1,0,0,0", "--alpha", "1"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult run = runRotlab(with(args, kMedium));
+        EXPECT_EQ(run.exitCode, 0) << run.stderrText;
+        return readPng(folder / name);
+    };
+    // Intrinsic XYZ (50, 40, 30) and extrinsic ZYX (30, 40, 50): the same rotation, so after
+    // all three turns the cube is the same; only the title, the intermediate ghosts' thin
+    // lines and the numbers differ (the numbers are cropped off).
+    const render::RgbaImage in = capture("in.png", {"--to", "euler:50,40,30", "--turns", "3"});
+    const render::RgbaImage ex = capture("ex.png", {"--to", "euler:50,40,30", "--euler", "ext:ZYX", "--turns", "3"});
+    const render::RgbaImage start = capture("start.png", {"--to", "euler:50,40,30", "--turns", "0"});
+    const int rows = in.height / 2;  // the 3D view is the top half of the crop, at least
+    auto top = [&](const render::RgbaImage& image) {
+        render::RgbaImage t = image;
+        t.rgba.resize(static_cast<std::size_t>(4 * image.width * rows));
+        return t;
+    };
+    const int sameRotation = differingPixels(top(in), top(ex));
+    const int fromIdentity = differingPixels(top(in), top(start));
+    EXPECT_GT(fromIdentity, 2000);
+    EXPECT_LT(3 * sameRotation, fromIdentity) << sameRotation << " vs " << fromIdentity;
+}
+
 TEST(CaptureCli, HelpPrintsUsageAndExitsZero) {
     const RunResult run = runRotlab({"capture", "--help"});
     EXPECT_EQ(run.exitCode, 0);
@@ -214,6 +277,8 @@ TEST(CaptureBadInput, BadValuesOfEveryOption) {
         {{"--sheet", "3"}, "--sheet"},          {{"--sheet", "0x2"}, "--sheet"},
         {{"--frames", "2", "--sheet", "2x1"}, "exclude"}, {{"--bogus"}, "unknown option"},
         {{"--size"}, "--size: expected a value"},
+        {{"--euler", "XXY"}, "--euler"},        {{"--turns", "4"}, "--turns"},
+        {{"--turns", "half"}, "--turns"},       {{"--from", "euler:QQQ:1,2,3"}, "--from"},
     };
     for (const auto& [extra, phrase] : cases) {
         std::vector<std::string> args = {"capture", "-o", folder / "x.png"};

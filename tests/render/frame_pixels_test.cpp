@@ -95,7 +95,9 @@ TEST_P(EveryPaneShowsTheKey, SameFaceAtTheSamePixelInEachPane) {
     state.keyA.r = fromAxisAngle(glm::normalize(Vec3(1.0, 1.0, 0.0)), glm::radians(40.0));
     state.keyB.r = fromAxisAngle(glm::normalize(Vec3(0.0, 1.0, 1.0)), glm::radians(160.0));
     state.alpha = GetParam();
-    const render::RgbaImage image = capture(folder, state);
+    // The Euler pane's gimbal rings (CaptureCli.GimbalRings...) would cover face pixels there
+    // that the other panes show: this compares the objects alone.
+    const render::RgbaImage image = capture(folder, state, {"--no-rings"});
     std::array<std::vector<Vec2>, ui::kPaneCount> trails;
     for (int pane = 0; pane < ui::kPaneCount; ++pane) trails[std::size_t(pane)] = trailPixels(state, pane);
     const render::ImageRect first = paneRect(0);
@@ -173,7 +175,9 @@ int ringDirections(const render::RgbaImage& image, const Vec2& center, double ra
 TEST(FramePixels, ArcballCircleIsWhereScreenCirclePutsItInEachPane) {
     TempFolder folder;
     const ui::AppState state;
-    const render::RgbaImage image = capture(folder, state);
+    // The Euler pane's gimbal rings are circles too (of radius 1.06–1.36): off, so only the
+    // overlay's circle is looked for.
+    const render::RgbaImage image = capture(folder, state, {"--no-rings"});
     const ui::ArcballSetup sphere = ui::arcballSetup(state);
     for (int pane = 0; pane < ui::kPaneCount; ++pane) {
         const Viewport& viewport = layout().panes[static_cast<std::size_t>(pane)];
