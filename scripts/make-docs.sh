@@ -5,6 +5,8 @@
 #   docs/contact-sheet.png      the quaternion pane from α = 0 to 1, eight cells
 #   docs/matrix-lerp-sheet.png  the matrix pane across a 170° turn: the cube squashes
 #   docs/arcball-drag.png       an arcball drag in progress (docs/arcball-drag.input)
+#   docs/euler-turns.png        the three turns one by one: intrinsic XYZ (top) and extrinsic
+#                               ZYX (below), the same rotation (needs imagemagick's convert)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-build}
@@ -21,4 +23,11 @@ capture -o "$docs/matrix-lerp-sheet.png" --size 1600x900 --pane matrix --sheet 5
   --from 1,0,0,0 --to aa:0,1,0,170
 capture -o "$docs/arcball-drag.png" --size 1600x900 --alpha 0.5 \
   --input "$docs/arcball-drag.input"
+tmp=$(mktemp -d)
+capture -o "$tmp/in.png" --size 1600x900 --pane euler --euler XYZ --sheet 4x1 \
+  --from 1,0,0,0 --to euler:50,40,30 --alpha 1 --turns sweep
+capture -o "$tmp/ex.png" --size 1600x900 --pane euler --euler ext:ZYX --sheet 4x1 \
+  --from 1,0,0,0 --to euler:50,40,30 --alpha 1 --turns sweep
+convert "$tmp/in.png" "$tmp/ex.png" -append "$docs/euler-turns.png"
+rm -r "$tmp"
 ls -l "$docs"/*.png
