@@ -26,7 +26,8 @@ Vec3 unit(int axis) {
 
 EulerReadout eulerReadout(const AppState& state) {
     EulerReadout r;
-    r.lerp = lerpEuler(state.keyA.r, state.keyB.r, state.alpha, state.euler);
+    const double alpha = shownAlpha(state);
+    r.lerp = lerpEuler(state.keyA.r, state.keyB.r, alpha, state.euler);
     const double a2 = r.lerp.angles[1];
     r.singular = singularMiddleAngle(state.euler.order, a2);
     r.distance = std::abs(a2 - r.singular);
@@ -34,7 +35,7 @@ EulerReadout eulerReadout(const AppState& state) {
     r.nearLock = r.distance < kNearLockDegrees * std::numbers::pi / 180.0;
     r.angleRate = glm::length(r.lerp.b.angles - r.lerp.a.angles);
     constexpr double h = 1e-4;
-    const double lo = std::max(0.0, state.alpha - h), hi = std::min(1.0, state.alpha + h);
+    const double lo = std::max(0.0, alpha - h), hi = std::min(1.0, alpha + h);
     if (hi > lo) {
         const Quat qLo = lerpEuler(state.keyA.r, state.keyB.r, lo, state.euler).q;
         const Quat qHi = lerpEuler(state.keyA.r, state.keyB.r, hi, state.euler).q;

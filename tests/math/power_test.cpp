@@ -136,9 +136,9 @@ TEST(Pow, DirectMatchesShortOrLongBySignOfW) {
     }
 }
 
-TEST(Pow, FlipTurnsCcwAboutTheGivenAxisOnEveryPath) {
-    // w = 0 (θ = π): no short way; every path keeps v's sign and turns ccw about v̂.
-    for (PowerPath path : kAllPaths) {
+TEST(Pow, ShortAndDirectAtAnExactFlipTurnCcwAboutTheGivenAxis) {
+    // w = ±0 (θ = π): both antipodes have w ≥ 0; short (and direct) keep v's sign.
+    for (PowerPath path : {PowerPath::Direct, PowerPath::Short}) {
         EXPECT_LE(maxDiff(pow(Quat{0, 0, 0, 1}, 0.5, path), Quat{kSqrtHalf, 0, 0, kSqrtHalf}),
                   kFewUlps);
         EXPECT_LE(maxDiff(pow(Quat{0, 0, 0, -1}, 0.5, path), Quat{kSqrtHalf, 0, 0, -kSqrtHalf}),
@@ -146,6 +146,29 @@ TEST(Pow, FlipTurnsCcwAboutTheGivenAxisOnEveryPath) {
         EXPECT_LE(maxDiff(pow(Quat{-0.0, 0, 1, 0}, 0.5, path), Quat{kSqrtHalf, 0, kSqrtHalf, 0}),
                   kFewUlps);
     }
+}
+
+TEST(Pow, LongAtAnExactFlipTurnsTheOtherWay) {
+    // Q and −Q power opposite ways; at θ = π both turn 180°, so the long way takes −Q and turns
+    // about −v̂: the short/long toggle changes the motion at a flip too.
+    EXPECT_LE(maxDiff(powLongWay(Quat{0, 0, 0, 1}, 0.5), Quat{kSqrtHalf, 0, 0, -kSqrtHalf}),
+              kFewUlps);
+    EXPECT_LE(maxDiff(powLongWay(Quat{0, 0, 0, -1}, 0.5), Quat{kSqrtHalf, 0, 0, kSqrtHalf}),
+              kFewUlps);
+    EXPECT_LE(maxDiff(powLongWay(Quat{-0.0, 0, 1, 0}, 0.5), Quat{kSqrtHalf, 0, -kSqrtHalf, 0}),
+              kFewUlps);
+    EXPECT_EQ(poweredRepresentative(Quat{0, 0.6, 0, 0.8}, PowerPath::Long),
+              (Quat{-0.0, -0.6, -0.0, -0.8}));
+    EXPECT_EQ(poweredRepresentative(Quat{0, 0.6, 0, 0.8}, PowerPath::Short),
+              (Quat{0, 0.6, 0, 0.8}));
+    // The same through slerp: a = 1, b = a flip about z; long turns about −z.
+    const Quat flipZ{0, 0, 0, 1};
+    EXPECT_LE(maxDiff(slerp(Quat::identity(), flipZ, 0.5, PowerPath::Long),
+                      Quat{kSqrtHalf, 0, 0, -kSqrtHalf}),
+              kFewUlps);
+    EXPECT_LE(maxDiff(slerp(Quat::identity(), flipZ, 0.5, PowerPath::Short),
+                      Quat{kSqrtHalf, 0, 0, kSqrtHalf}),
+              kFewUlps);
 }
 
 TEST(Pow, IdentityAndMinusOne) {
@@ -390,6 +413,45 @@ TEST(Nlerp, ThrowsWhenTheBlendIsZero) {
     const Quat a = normalize(Quat{1, 2, 3, 4});
     EXPECT_THROW(nlerp(a, a, 0.5, PowerPath::Long), MathError);
     EXPECT_NO_THROW(nlerp(a, -a, 0.5, PowerPath::Short));
+}
+
+// ---- log and exp (the pieces of squad) ------------------------------------------------------
+
+TEST(QuatLog, IsHalfTheAngleAlongTheAxisAsGlmLogSays) {
+    Random rnd;
+    for (int n = 0; n < 1000; ++n) {
+        const Quat q = rnd.unitQuat();  // either sign: log takes Q as given
+        const glm::dquat expected = glm::log(toGlm(q));
+        const Quat l = quatLog(q);
+        EXPECT_EQ(l.w, 0.0);
+        EXPECT_LT(maxDiff(l, {0.0, expected.x, expected.y, expected.z}), kChain);
+    }
+}
+
+TEST(QuatLog, ExpUndoesLogAndPowIsExpOfAlphaLog) {
+    Random rnd;
+    for (int n = 0; n < 1000; ++n) {
+        const Quat q = rnd.unitQuat();
+        EXPECT_LT(maxDiff(quatExp(quatLog(q)), q), kChain);
+        const double alpha = rnd.uniform(-2, 2);
+        EXPECT_LT(maxDiff(quatExp(alpha * quatLog(q)), pow(q, alpha)), kChain);
+    }
+}
+
+TEST(QuatLog, NearAndAtTheIdentityHasNoNaN) {
+    EXPECT_EQ(quatLog(Quat::identity()), (Quat{0, 0, 0, 0}));
+    EXPECT_EQ(quatExp(Quat{0, 0, 0, 0}), Quat::identity());
+    const Quat tiny = fromAxisAngle({0, 1, 0}, 1e-300);
+    EXPECT_NEAR(quatLog(tiny).y, 0.5e-300, 1e-315);
+    EXPECT_NEAR(quatExp(Quat::pure({0, 0.5e-300, 0})).y, 0.5e-300, 1e-315);
+    // −1: a full turn about an axis nobody chose; x, as pow turns it.
+    EXPECT_EQ(quatLog(Quat{-1, 0, 0, 0}), (Quat{0, kPi, 0, 0}));
+    EXPECT_LT(maxDiff(quatExp(0.3 * quatLog(Quat{-1, 0, 0, 0})), pow(Quat{-1, 0, 0, 0}, 0.3)), kFewUlps);
+}
+
+TEST(QuatExp, ScalesByEToTheScalarPart) {
+    const Quat e = quatExp({1.0, 0.0, 0.0, kPi / 2});
+    EXPECT_LT(maxDiff(e, {0.0, 0.0, 0.0, std::exp(1.0)}), 1e-15);
 }
 
 }  // namespace
