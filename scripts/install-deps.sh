@@ -10,7 +10,7 @@ packages=(
   # capture's animations: WebP, GIF and its palette (MP4 runs ffmpeg, below, when installed)
   libwebp-dev libgif-dev libimagequant-dev
   # tests and benchmarks
-  libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath
+  libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath python3-scipy
   xvfb xauth xdotool imagemagick
   python3-pil ffmpeg
   # fuzzing (tests/fuzz): clang with libFuzzer's runtime

@@ -25,7 +25,8 @@ std::string_view metavar(ValueKind kind) {
         case ValueKind::AxisAngle: return "AX,AY,AZ,ANGLE";
         case ValueKind::EulerAngles: return "A1,A2,A3";
         case ValueKind::PowerPath: return "direct|short|long";
-        case ValueKind::EulerOrder: return "XYZ|XZY|YXZ|YZX|ZXY|ZYX";
+        case ValueKind::EulerOrder: return "XYZ|XZY|YXZ|YZX|ZXY|ZYX|XYX|XZX|YXY|YZY|ZXZ|ZYZ";
+        case ValueKind::SnippetLanguage: return "glm|eigen|scipy|threejs";
         case ValueKind::SplineScheme: return "slerp|catmull-rom|squad";
         case ValueKind::SampleCount: return "K";
         case ValueKind::Angle: return "ANGLE";
@@ -80,7 +81,11 @@ Value parseTypedValue(ValueKind kind, const std::string& name, std::string_view 
         case ValueKind::EulerOrder:
             if (const auto order = parseEulerOrder(text)) return *order;
             throw UsageError(name + ": unknown order " + quotedForMessage(text) +
-                             " (expected XYZ, XZY, YXZ, YZX, ZXY or ZYX)");
+                             " (expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)");
+        case ValueKind::SnippetLanguage:
+            if (const auto language = parseSnippetLanguage(text)) return *language;
+            throw UsageError(name + ": unknown language " + quotedForMessage(text) +
+                             " (expected glm, eigen, scipy or threejs)");
         case ValueKind::SplineScheme:
             if (const auto scheme = parseSplineScheme(text)) return *scheme;
             throw UsageError(name + ": unknown scheme " + quotedForMessage(text) +

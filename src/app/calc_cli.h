@@ -5,6 +5,7 @@
 
 #include "app/calc_output.h"
 #include "math/arcball.h"
+#include "math/code_snippet.h"
 #include "math/power.h"
 #include "math/spline.h"
 
@@ -33,7 +34,8 @@ enum class ValueKind {
     AxisAngle,       // AX,AY,AZ,ANGLE (axis not zero) → the quaternion
     EulerAngles,     // A1,A2,A3 → the angles, in radians
     PowerPath,       // direct | short | long
-    EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX
+    EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX | XYX | XZX | YXY | YZY | ZXZ | ZYZ
+    SnippetLanguage, // glm | eigen | scipy | threejs
     SplineScheme,    // slerp | catmull-rom | squad
     SampleCount,     // a whole number in [kMinSampleCount, kMaxSampleCount]
     Angle,           // one finite angle in the chosen unit → radians
@@ -45,7 +47,7 @@ inline constexpr std::size_t kMinSampleCount = 2;
 inline constexpr std::size_t kMaxSampleCount = 10000;
 
 using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder, SplineScheme,
-                           std::size_t, std::string, std::vector<Quat>>;
+                           std::size_t, std::string, std::vector<Quat>, SnippetLanguage>;
 
 struct Positional {
     std::string_view name;     // in usage and errors: "QA"

@@ -37,11 +37,13 @@ struct CalcResult {
     std::optional<double> angle;                // "angle" (radians inside)
     std::optional<Vec3> euler;                  // "euler": [a1, a2, a3] (radians inside)
     std::optional<EulerOrder> order;            // "order": "XYZ", ...
+    std::optional<bool> extrinsic;              // "extrinsic": turns about the fixed axes
     std::optional<bool> gimbalLock;             // "gimbal_lock"
     std::optional<Vec3> translation;            // "translation": [x, y, z]
     std::optional<Vec3> v0;                     // "v0": lifted start, eye coordinates
     std::optional<Vec3> v1;                     // "v1": lifted end, eye coordinates
     std::optional<std::vector<MotionSample>> samples;  // "samples": [{t, quat, omega, omega_dot}]
+    std::optional<std::string> snippet;         // "snippet": code text (the text output is it, verbatim)
     std::vector<std::string> notes;             // text only: remarks under the numbers
     std::vector<std::string> warnings;          // stderr, one line each, in both formats
 };

@@ -50,7 +50,9 @@ constexpr const char* kCaptureUsage =
     "  --state FILE           start from this state file (the window's --state-out format)\n"
     "  --alpha A              α in [0, 1] (overrides the state's)\n"
     "  --from Q, --to Q       key A / key B rotation: W,X,Y,Z | aa:AX,AY,AZ,DEG |\n"
-    "                         euler:A1,A2,A3 (XYZ, degrees)\n"
+    "                         euler:A1,A2,A3 (intrinsic XYZ, degrees: Rx(a1) Ry(a2) Rz(a3)),\n"
+    "                         euler:ORDER:A1,A2,A3 (intrinsic, any of the 12 orders, e.g. ZYX, ZXZ),\n"
+    "                         euler-ext:[ORDER:]A1,A2,A3 (extrinsic: XYZ = Rz(a3) Ry(a2) Rx(a1))\n"
     "  --pane all|matrix|euler|quat   crop to one pane (its 3D view and its numbers)\n"
     "  --font-size PX         the UI font size (10..48)\n"
     "  --no-inspector         hide the inspector column (the projector layout, key I)\n"
@@ -63,6 +65,10 @@ constexpr const char* kCaptureUsage =
     "  --caption TEXT         one line of text on every picture, bottom left of the pane(s)\n"
     "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them,\n"
     "                         each cell a --pane crop labelled with its α\n"
+    "  --euler [ext:]ORDER    the Euler pane's convention (default intrinsic XYZ; ext: extrinsic)\n"
+    "  --no-rings             hide the Euler pane's gimbal rings (key G in the window)\n"
+    "  --turns STEP|sweep     the Euler pane's three turns one by one, STEP in [0, 3] turns applied;\n"
+    "                         sweep: --frames/--sheet run STEP 0 .. 3 instead of α (cells say \"turns\")\n"
     "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y\n"
     "                         (left|right|middle, press|move|release, # comments;\n"
     "                         FRAME 0..100000, at most 4 MiB; only frames with events render)\n"
@@ -102,8 +108,12 @@ struct CaptureOptions {
     std::optional<int> loop;
     bool pingPong = false;
     std::optional<std::string> caption;
+    std::optional<EulerConvention> euler;
+    bool noRings = false;
+    std::optional<double> turns;  // the step, or kTurnsSweep
     bool help = false;
 };
+constexpr double kTurnsSweep = -1.0;
 
 // "WxH" with W, H whole numbers ≥ 1 (`what` names the flag in messages).
 Size parseSize(const std::string& flag, const std::string& text, const char* what) {
@@ -225,6 +235,29 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
                                  " bytes without control characters");
             }
             options.caption = text;
+        } else if (flag == "--euler") {
+            std::string text = value();
+            EulerConvention c;
+            if (text.rfind("ext:", 0) == 0) {
+                c.frame = EulerFrame::Extrinsic;
+                text = text.substr(4);
+            }
+            const auto order = parseEulerOrder(text);
+            if (!order) throw UsageError("capture --euler: unknown order '" + text + "' (expected [ext:]XYZ ... ZYZ)");
+            c.order = *order;
+            options.euler = c;
+        } else if (flag == "--no-rings") {
+            options.noRings = true;
+        } else if (flag == "--turns") {
+            const std::string text = value();
+            if (text == "sweep") {
+                options.turns = kTurnsSweep;
+            } else {
+                const double step = parseNumber("capture --turns", text);
+                if (step < 0.0 || step > 3.0)
+                    throw UsageError("capture --turns: expected a number in [0, 3] or sweep, got '" + text + "'");
+                options.turns = step;
+            }
         } else {
             throw UsageError("capture: unknown option '" + flag + "' (see rotlab capture --help)");
         }
@@ -414,14 +447,14 @@ render::ImageRect cropRect(PaneCrop pane, Size size, const ui::Layout& layout) {
 
 // [SECTION] Captions --------------------------------------------------------------------
 
-// "α = 0.25" (up to three decimals, trailing zeros dropped)
-std::string alphaLabel(double alpha) {
+// "α = 0.25" (up to three decimals, trailing zeros dropped), or `name` in place of "α = ".
+std::string alphaLabel(double alpha, const std::string& name = "") {
     char digits[32];
     std::snprintf(digits, sizeof digits, "%.3f", alpha);
     std::string number = digits;
     while (number.size() > 1 && number.back() == '0') number.pop_back();
     if (number.back() == '.') number.pop_back();
-    return "\u03b1 = " + number;
+    return (name.empty() ? std::string("\u03b1 = ") : name) + number;
 }
 
 // The frame's caption margin: 0.3 of the title font (round(1.25 · font size), ui/frame.cpp).
@@ -431,11 +464,11 @@ double captionMargin(float fontSize) { return std::round(0.3 * std::round(1.25 *
 // (the last pane's, uncropped), just under the pane's title line (ui draws the title 0.3 font
 // sizes from the pane's top, 1.25 font sizes tall).
 ui::Caption alphaCaption(double alpha, PaneCrop pane, const ui::Layout& layout, float fontSize,
-                         const render::ImageRect& crop) {
+                         const render::ImageRect& crop, const std::string& name = "") {
     const Viewport& lastPane = layout.panes[ui::kPaneCount - 1];
     const double rightEdge = pane == PaneCrop::All ? std::round(lastPane.x + lastPane.width)
                                                    : static_cast<double>(crop.x + crop.width);
-    return {alphaLabel(alpha),
+    return {alphaLabel(alpha, name),
             {rightEdge - captionMargin(fontSize), std::round(lastPane.y + 1.8 * fontSize)},
             ui::Caption::Corner::TopRight};
 }
@@ -501,6 +534,13 @@ int runCapture(const std::vector<std::string>& args) {
     if (options.from) state.keyA.r = *options.from;
     if (options.to) state.keyB.r = *options.to;
     if (options.fontSize) state.fontSize = *options.fontSize;
+    if (options.euler) state.euler = *options.euler;
+    if (options.noRings) state.showGimbalRings = false;
+    const bool sweepTurns = options.turns == kTurnsSweep;
+    if (options.turns) {
+        state.turns.shown = true;
+        state.turns.step = sweepTurns ? 3.0 : *options.turns;
+    }
     if (options.noInspector) state.inspector = ui::InspectorVisibility::Hidden;
     state.playback.playing = false;  // a picture is of one α: playback never runs here
     const std::vector<ScriptedMouseEvent> script =
@@ -564,7 +604,8 @@ int runCapture(const std::vector<std::string>& args) {
     saved.drag.reset();
 
     auto pictureAt = [&](double alpha) {
-        state.alpha = alpha;
+        if (sweepTurns) state.turns.step = 3.0 * alpha;  // the sweep runs the turns, not α
+        else state.alpha = alpha;
         session.runFrame(state, {});
         // A new α that changes a panel's content (a line grows, a scrollbar comes) takes Dear
         // ImGui another frame to lay out steadily; the picture is the steady one.
@@ -590,7 +631,8 @@ int runCapture(const std::vector<std::string>& args) {
             const double alpha = sequenceAlpha(i, columns * rows);
             // The cell's α label is drawn by the frame itself, over the user's caption list.
             std::vector<ui::Caption> cellCaptions = captions;
-            cellCaptions.push_back(alphaCaption(alpha, options.pane, layout, state.fontSize, crop));
+            cellCaptions.push_back(alphaCaption(sweepTurns ? 3.0 * alpha : alpha, options.pane, layout,
+                                                state.fontSize, crop, sweepTurns ? "turns = " : ""));
             session.setCaptions(cellCaptions);
             render::paste(sheet, pictureAt(alpha), (i % columns) * crop.width,
                           (i / columns) * crop.height);

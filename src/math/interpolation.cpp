@@ -26,13 +26,21 @@ MatrixLerp lerpMatrix(const Quat& a, const Quat& b, double alpha) {
     return out;
 }
 
-EulerLerp lerpEuler(const Quat& a, const Quat& b, double alpha, EulerOrder order) {
+EulerLerp lerpEuler(const Quat& a, const Quat& b, double alpha, EulerConvention convention) {
     EulerLerp out;
-    out.a = toEuler(a, order);
-    out.b = toEuler(b, order);
+    out.a = toEuler(a, convention);
+    out.b = toEuler(b, convention);
     out.angles = (1.0 - alpha) * out.a.angles + alpha * out.b.angles;
-    out.q = fromEuler(out.angles, order);
+    // A huge α (|α| ≳ 1e308 / π) overflows the lerped angles: there is no rotation to name.
+    if (!std::isfinite(out.angles.x) || !std::isfinite(out.angles.y) || !std::isfinite(out.angles.z)) {
+        throw MathError("alpha is too large: the lerped Euler angles overflow");
+    }
+    out.q = fromEuler(out.angles, convention);
     return out;
+}
+
+EulerLerp lerpEuler(const Quat& a, const Quat& b, double alpha, EulerOrder order) {
+    return lerpEuler(a, b, alpha, intrinsic(order));
 }
 
 }  // namespace rotlab

@@ -27,8 +27,10 @@ struct EulerLerp {
     Vec3 angles;      // (1−α) a + α b
 };
 // e(α) = (1−α) euler(A) + α euler(B);  R(α) = R_first(e1) R_second(e2) R_third(e3)
+// Throws MathError when α is so large that e(α) overflows.
+EulerLerp lerpEuler(const Quat& unitA, const Quat& unitB, double alpha, EulerConvention convention);
 EulerLerp lerpEuler(const Quat& unitA, const Quat& unitB, double alpha,
-                    EulerOrder order = EulerOrder::XYZ);
+                    EulerOrder order = EulerOrder::XYZ);  // intrinsic
 
 // ‖MᵀM − I‖_F
 double orthogonalityError(const Mat3& m);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "math/arcball.h"
+#include "math/code_snippet.h"
 #include "math/euler.h"
 #include "math/power.h"
 #include "math/rbt.h"
@@ -75,6 +76,9 @@ inline Rbt defaultEye() {
                fromAxisAngle({1.0, 0.0, 0.0}, -e)};
 }
 
+// What the inspector's "Copy as code" shows: key A, key B or slerp's q(α).
+enum class SnippetSource { KeyA, KeyB, Interpolant };
+
 // The default key B: 140° about (−0.3, 1, 0.4). Its XYZ Euler angles (−126.2°, 23.9°, 134.3°)
 // are far from every branch cut (a1, a3 = ±180°, a2 = ±90°), so rounding noise cannot move the
 // Euler pane's first picture; the turn is large enough that matrix lerp is visibly no rotation.
@@ -92,7 +96,8 @@ struct AppState {
     DragTarget target = DragTarget::KeyB;
     ArcballFrame frame = ArcballFrame::ObjectEye;
     PowerPath path = PowerPath::Short;  // the quaternion pane's way round
-    EulerOrder eulerOrder = EulerOrder::XYZ;
+    // The Euler pane's convention: order and intrinsic/extrinsic (intrinsic XYZ by default).
+    EulerConvention euler;
     std::optional<LastDrag> lastDrag;
     std::optional<ActiveDrag> drag;
     Playback playback;
@@ -101,6 +106,15 @@ struct AppState {
     bool showFormulas = false;  // the inspector's Formulas section is open
 
     // UI-only (not in the state file): panels shown, the last copy/paste message.
+    bool showGimbalRings = true;  // the Euler pane's gimbal rings (key G)
+    struct {
+        SnippetLanguage language = SnippetLanguage::Glm;
+        SnippetSource source = SnippetSource::KeyB;
+    } snippet;  // the inspector's "Copy as code"
+    struct {
+        bool shown = false;  // the Euler pane shows the three turns one by one
+        double step = 3.0;   // 0 … 3: turns applied (a fraction of the one in progress)
+    } turns;
     bool showHelp = false;
     InspectorVisibility inspector = InspectorVisibility::Shown;
     std::string statusMessage;

@@ -156,7 +156,7 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
         // shrunk to fit a narrow pane (never clipped).
         float y = topLeft.y + 0.3f * font;
         fittedText(draw, titleFont, titleSize, font, {topLeft.x + 0.5f * font, y}, textWidth,
-                   kTitleColor, paneTitle(pane));
+                   kTitleColor, paneTitle(pane, state));
         y += titleSize + 0.1f * font;
         if (pane == PaneKind::MatrixLerp && !matrix.isRotation()) {
             fittedText(draw, titleFont, titleSize, font, {topLeft.x + 0.5f * font, y}, textWidth,

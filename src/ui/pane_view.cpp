@@ -14,10 +14,15 @@ namespace rotlab::ui {
 std::string_view paneTitle(PaneKind pane) {
     switch (pane) {
         case PaneKind::MatrixLerp: return "Matrix lerp";
-        case PaneKind::EulerLerp: return "Euler lerp (XYZ)";
+        case PaneKind::EulerLerp: return "Euler lerp";
         case PaneKind::QuatPower: return "Quaternion power";
     }
     return "";
+}
+
+std::string paneTitle(PaneKind pane, const AppState& state) {
+    if (pane == PaneKind::EulerLerp) return "Euler lerp (" + toString(state.euler) + ")";
+    return std::string(paneTitle(pane));
 }
 
 PaneCamera paneCamera(const Rbt& eye, const Viewport& vp) {
@@ -85,7 +90,7 @@ Mat3 paneRotationPart(const AppState& state, PaneKind pane, double alpha) {
     switch (pane) {
         case PaneKind::MatrixLerp: return lerpMatrix(state.keyA.r, state.keyB.r, alpha).m;
         case PaneKind::EulerLerp:
-            return toMat3(lerpEuler(state.keyA.r, state.keyB.r, alpha, state.eulerOrder).q);
+            return toMat3(lerpEuler(state.keyA.r, state.keyB.r, alpha, state.euler).q);
         case PaneKind::QuatPower: break;
     }
     return toMat3(slerp(state.keyA.r, state.keyB.r, alpha, state.path));
@@ -174,7 +179,7 @@ SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples) 
             return r;
         }
         if (pane == PaneKind::EulerLerp) {
-            return lerpEuler(state.keyA.r, state.keyB.r, alpha, state.eulerOrder).q;
+            return lerpEuler(state.keyA.r, state.keyB.r, alpha, state.euler).q;
         }
         return slerp(state.keyA.r, state.keyB.r, alpha, state.path);
     };

@@ -108,6 +108,8 @@ public:
             case ValueKind::SampleCount: return pick(2) ? std::to_string(2 + pick(20)) : text(number());
             case ValueKind::Angle: return text(number());
             case ValueKind::File: return "/nonexistent/keys.csv";
+            case ValueKind::SnippetLanguage:
+                return std::vector<std::string>{"glm", "eigen", "scipy", "threejs"}[pick(4)];
         }
         return "";
     }
