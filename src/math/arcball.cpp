@@ -3,6 +3,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
+#include <numbers>
 
 namespace rotlab {
 
@@ -44,19 +45,146 @@ Quat arcballRotation(const Vec3& v0, const Vec3& v1, ArcballMode mode) {
     return normalize(Quat::fromScalarVector(glm::dot(v0, v1), axis));
 }
 
+Vec3 perpendicularTo(const Vec3& a) {
+    // Crossing with the coordinate axis of a's smallest component keeps |a × e| ≥ √(2/3).
+    const Vec3 m = glm::abs(a);
+    const Vec3 e = m.x <= m.y && m.x <= m.z ? Vec3{1, 0, 0} : (m.y <= m.z ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
+    return glm::normalize(glm::cross(a, e));
+}
+
+Quat trackballRotation(const Vec3& a, const Vec3& b) {
+    // [1 + a·b, a×b] = 2 cos(φ/2) [cos(φ/2), sin(φ/2) n̂]: the half-way vector's quaternion,
+    // accurate down to φ = 0 (no acos). Near φ = π its norm 2cos(φ/2) vanishes and the
+    // direction of a×b is noise: below 1e-12 the axis is any perpendicular (a half turn).
+    const Quat q = Quat::fromScalarVector(1.0 + glm::dot(a, b), glm::cross(a, b));
+    if (!(norm2(q) > 1e-24)) return Quat::pure(perpendicularTo(a));
+    return normalize(q);
+}
+
+Vec3 projectOntoPlane(const Vec3& v, const Vec3& axis, const Vec3& fallback) {
+    const Vec3 p = v - glm::dot(v, axis) * axis;
+    const double n = glm::length(p);
+    // On the axis the projection has no direction: keep the caller's (no NaN, no jump).
+    if (!(n > 1e-12)) return fallback;
+    return p / n;
+}
+
+Vec3 nearestAxis(std::span<const Vec3> candidates, const Vec3& wanted) {
+    Vec3 best = candidates.front();
+    double bestDot = -1.0;
+    for (const Vec3& c : candidates) {
+        const double d = std::abs(glm::dot(c, wanted));
+        if (d > bestDot) {
+            bestDot = d;
+            best = c;
+        }
+    }
+    return glm::dot(best, wanted) < 0.0 ? -best : best;
+}
+
+double sphericalTriangleArea(const Vec3& a, const Vec3& b, const Vec3& c) {
+    return 2.0 * std::atan2(glm::dot(a, glm::cross(b, c)),
+                            1.0 + glm::dot(a, b) + glm::dot(b, c) + glm::dot(c, a));
+}
+
+double signedAngleAbout(const Quat& q, const Vec3& axis) {
+    double angle = 2.0 * std::atan2(glm::dot(q.vec(), axis), q.w);  // (−2π, 2π]
+    if (angle > std::numbers::pi) angle -= 2.0 * std::numbers::pi;
+    if (angle <= -std::numbers::pi) angle += 2.0 * std::numbers::pi;
+    return angle;
+}
+
+AxisConstraint AxisConstraint::fixed(const Vec3& axis) {
+    const double n = glm::length(axis);
+    if (!(n > 0.0) || !std::isfinite(n)) throw MathError("constraint axis must be a non-zero vector");
+    AxisConstraint c;
+    c.candidates[0] = axis / n;
+    c.count = 1;
+    return c;
+}
+
+AxisConstraint AxisConstraint::nearestOf(const Mat3& frame) {
+    AxisConstraint c;
+    for (int i = 0; i < 3; ++i) c.candidates[static_cast<std::size_t>(i)] = glm::normalize(frame[i]);
+    c.count = 3;
+    return c;
+}
+
 void ArcballDrag::begin(const Vec2& pixel) {
     v0_ = v1_ = lift(circle_, pixel);
+    pressPixel_ = pixel_ = pixel;
+    trackball_ = Quat::identity();
+    area_ = 0.0;
+    moved_ = false;
+    axis_.reset();
+    if (constraint_.count == 1) {
+        axis_ = constraint_.candidates[0];
+        c0_ = c1_ = projectOntoPlane(v0_, *axis_, perpendicularTo(*axis_));
+    }
     active_ = true;
 }
+
+double ArcballDrag::distanceFromPress() const { return glm::length(pixel_ - pressPixel_); }
 
 Quat ArcballDrag::drag(const Vec2& pixel) {
     const Vec3 previous = v1_;
     v1_ = lift(circle_, pixel);
-    // Object mode: increments left-concatenate, inc₂ inc₁ = rotation(v0, v2).
-    // Eye mode: they right-concatenate, inc₁ inc₂ = rotation(v0, v2).
-    return arcballRotation(previous, v1_, mode_);
+    pixel_ = pixel;
+    moved_ = true;
+    area_ += sphericalTriangleArea(v0_, previous, v1_);
+    if (constraint_.isFree()) {
+        if (style_ == DragStyle::Arcball) {
+            // Object mode: increments left-concatenate, inc₂ inc₁ = rotation(v0, v2).
+            // Eye mode: they right-concatenate, inc₁ inc₂ = rotation(v0, v2).
+            return arcballRotation(previous, v1_, mode_);
+        }
+        const Quat step = trackballRotation(previous, v1_);
+        trackball_ = normalize(step * trackball_);
+        return mode_ == ArcballMode::Object ? step : conjugate(step);
+    }
+    if (!axis_) {
+        // Pick the candidate nearest the rotation the initial motion asks for, v0 × v1.
+        const Vec3 wanted = glm::cross(v0_, v1_);
+        if (distanceFromPress() < kConstraintPickPixels || !(glm::length(wanted) > 1e-12)) {
+            return Quat::identity();
+        }
+        axis_ = nearestAxis(constraint_.axes(), glm::normalize(wanted));
+        c0_ = c1_ = projectOntoPlane(v0_, *axis_, perpendicularTo(*axis_));
+    }
+    const Vec3 previousOnPlane = c1_;
+    c1_ = projectOntoPlane(v1_, *axis_, previousOnPlane);
+    if (style_ == DragStyle::Arcball) return arcballRotation(previousOnPlane, c1_, mode_);
+    const Quat step = trackballRotation(previousOnPlane, c1_);
+    trackball_ = normalize(step * trackball_);
+    return mode_ == ArcballMode::Object ? step : conjugate(step);
 }
 
-Quat ArcballDrag::rotation() const { return arcballRotation(v0_, v1_, mode_); }
+Quat ArcballDrag::rotation() const {
+    if (style_ == DragStyle::Trackball) {
+        return mode_ == ArcballMode::Object ? trackball_ : conjugate(trackball_);
+    }
+    if (constraint_.isFree()) return arcballRotation(v0_, v1_, mode_);
+    if (!axis_) return Quat::identity();
+    return arcballRotation(c0_, c1_, mode_);
+}
+
+DragPathResult composeDragPath(const ScreenCircle& circle, std::span<const Vec2> pixels,
+                               ArcballMode mode, DragStyle style, const AxisConstraint& constraint) {
+    if (pixels.empty()) throw MathError("a drag path needs at least one point");
+    if (!(circle.radius > 0.0)) throw MathError("arcball radius must be positive");
+    ArcballDrag drag(circle, mode, style, constraint);
+    drag.begin(pixels.front());
+    for (std::size_t i = 1; i < pixels.size(); ++i) drag.drag(pixels[i]);
+    DragPathResult r;
+    r.rotation = drag.rotation();
+    r.angle = 2.0 * std::atan2(glm::length(r.rotation.vec()), r.rotation.w);
+    r.v0 = drag.v0();
+    r.v1 = drag.v1();
+    r.axis = drag.axis();
+    r.closed = pixels.size() > 1 && glm::length(pixels.back() - pixels.front()) <= kLoopClosedPixels;
+    r.residualAngle = r.closed ? signedAngleAbout(r.rotation, drag.v0()) : 0.0;
+    r.enclosedArea = drag.enclosedArea();
+    return r;
+}
 
 }  // namespace rotlab

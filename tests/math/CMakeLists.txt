@@ -6,7 +6,9 @@ set(ROTLAB_MATH_TEST_SOURCES
   rbt_test.cpp
   euler_test.cpp
   interpolation_test.cpp
-  arcball_test.cpp)
+  arcball_test.cpp
+  drag_style_test.cpp
+  stereographic_test.cpp)
 add_executable(rotlab_math_tests ${ROTLAB_MATH_TEST_SOURCES})
 target_link_libraries(rotlab_math_tests PRIVATE rotlab_math glm::glm GTest::gtest_main rotlab_warnings)
 gtest_discover_tests(rotlab_math_tests PROPERTIES LABELS math)
