@@ -261,6 +261,54 @@ const std::vector<Subcommand> kSubcommands = {
          r.notes.push_back("angle: theta = 2 phi, phi the arc from v0 to v1 (cos phi = v0.v1)");
          return r;
      }},
+    {"arcball-path",
+     "a whole pointer path composed as the window does: arcball [v0.v1, v0 x v1] or trackball Q_{n-1}...Q_0",
+     {},
+     {{"--center", ValueKind::Pixel, "", "the circle's centre in window pixels (y down)"},
+      {"--radius", ValueKind::PositiveNumber, "", "the circle's radius in pixels"},
+      {"--points", ValueKind::PixelList, "", "the press pixel, then one pixel per mouse move"},
+      {"--style", ValueKind::DragStyle, "arcball",
+       "arcball: from the press point, theta = 2 phi; trackball: each move's p_k to p_k+1, theta = phi"},
+      {"--constrain", ValueKind::AxisConstraint, "none",
+       "Shoemake's constraint to an axis in eye coordinates (x right, y up, z to the viewer)"},
+      {"--eye", ValueKind::Switch, "", "moving the eye: the swapped order (the conjugate)"}},
+     {"quat", "angle", "v0", "v1", "residual_angle"},
+     "  quat: the composed rotation; angle: its theta; v0, v1: the first and last pixel lifted\n"
+     "  (eye coordinates). residual_angle, only for a closed path (last point within 1 px of\n"
+     "  the first): the signed turn about v0 left behind: 0 for the arcball, the loop's\n"
+     "  enclosed spherical area (positive counter-clockwise on screen) for the trackball.\n"
+     "  Constrained, v0 and v1 are projected onto the plane perpendicular to the axis first.",
+     [](const Inputs& in) {
+         const bool eye = in.get<bool>("--eye");
+         const DragStyle style = in.get<DragStyle>("--style");
+         const AxisConstraint& constraint = in.get<AxisConstraint>("--constrain");
+         const std::vector<Vec2>& points = in.get<std::vector<Vec2>>("--points");
+         const DragPathResult path =
+             composeDragPath({in.get<Vec2>("--center"), in.get<double>("--radius")}, points,
+                             eye ? ArcballMode::Eye : ArcballMode::Object, style, constraint);
+         CalcResult r;
+         r.quat = path.rotation;
+         r.angle = path.angle;
+         r.v0 = path.v0;
+         r.v1 = path.v1;
+         if (path.closed) r.residualAngle = path.residualAngle;
+         r.notes.push_back(std::to_string(points.size() - 1) + " moves, " +
+                           (style == DragStyle::Arcball ? "arcball: only the first and last point count"
+                                                        : "trackball: every move counts"));
+         if (path.axis) {
+             r.notes.push_back("constrained to the eye axis " +
+                               calc::formatList({path.axis->x, path.axis->y, path.axis->z}));
+         } else if (!constraint.isFree()) {
+             r.notes.push_back("constrained, but the pointer never left the axis: no turn");
+         }
+         if (path.closed) {
+             r.notes.push_back("closed path: enclosed spherical area " +
+                               calc::formatNumber(path.enclosedArea) + " sr = " +
+                               calc::formatNumber(path.enclosedArea * 180.0 / 3.14159265358979323846) +
+                               " deg");
+         }
+         return r;
+     }},
 };
 
 const Subcommand* findSubcommand(std::string_view name) {

@@ -24,6 +24,9 @@ std::string_view metavar(ValueKind kind) {
         case ValueKind::EulerAngles: return "A1,A2,A3";
         case ValueKind::PowerPath: return "direct|short|long";
         case ValueKind::EulerOrder: return "XYZ|XZY|YXZ|YZX|ZXY|ZYX";
+        case ValueKind::PixelList: return "X0,Y0 X1,Y1 ...";
+        case ValueKind::DragStyle: return "arcball|trackball";
+        case ValueKind::AxisConstraint: return "x|y|z|AX,AY,AZ";
     }
     return "?";
 }
@@ -75,6 +78,34 @@ Value parseTypedValue(ValueKind kind, const std::string& name, std::string_view 
             if (const auto order = parseEulerOrder(text)) return *order;
             throw UsageError(name + ": unknown order " + quotedForMessage(text) +
                              " (expected XYZ, XZY, YXZ, YZX, ZXY or ZYX)");
+        case ValueKind::PixelList: {
+            // The pixels arrive joined by single spaces (parseRequest collects the tokens).
+            std::vector<Vec2> pixels;
+            std::size_t start = 0;
+            while (start <= text.size()) {
+                std::size_t end = text.find(' ', start);
+                if (end == std::string_view::npos) end = text.size();
+                const std::string point = name + " point " + std::to_string(pixels.size());
+                const std::vector<double> n = parseNumbers(point, text.substr(start, end - start), 2);
+                pixels.push_back({n[0], n[1]});
+                start = end + 1;
+            }
+            return pixels;
+        }
+        case ValueKind::DragStyle:
+            if (text == "arcball") return rotlab::DragStyle::Arcball;
+            if (text == "trackball") return rotlab::DragStyle::Trackball;
+            throw UsageError(name + ": unknown style " + quotedForMessage(text) +
+                             " (expected arcball or trackball)");
+        case ValueKind::AxisConstraint:
+            if (text == "none") return rotlab::AxisConstraint::free();
+            if (text == "x") return rotlab::AxisConstraint::fixed({1.0, 0.0, 0.0});
+            if (text == "y") return rotlab::AxisConstraint::fixed({0.0, 1.0, 0.0});
+            if (text == "z") return rotlab::AxisConstraint::fixed({0.0, 0.0, 1.0});
+            if (text.find(',') == std::string_view::npos)
+                throw UsageError(name + ": unknown axis " + quotedForMessage(text) +
+                                 " (expected x, y, z or AX,AY,AZ)");
+            return rotlab::AxisConstraint::fixed(parseVec3(name, text));  // zero: MathError
     }
     throw UsageError(name + ": unsupported value kind");
 }
@@ -142,7 +173,7 @@ Request parseRequest(const Subcommand& sub, std::span<const std::string> args) {
     }
     const auto usage = [&] { return " (usage: " + usageLine(sub) + ")"; };
     std::vector<std::string_view> positionalTexts;
-    std::map<std::string_view, std::string_view> optionTexts;  // flag → its text as given
+    std::map<std::string_view, std::string> optionTexts;  // flag → its text as given
     bool onlyValuesFollow = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view token = args[i];
@@ -178,6 +209,11 @@ Request parseRequest(const Subcommand& sub, std::span<const std::string> args) {
             optionTexts[flag] = args[++i];
         } else {
             throw UsageError(flagText + ": missing value " + std::string(metavar(option->kind)));
+        }
+        // A list takes every value up to the next flag, joined by single spaces.
+        while (takesValue && option->kind == ValueKind::PixelList && i + 1 < args.size() &&
+               !std::string_view(args[i + 1]).starts_with("--")) {
+            optionTexts[flag] += " " + args[++i];
         }
     }
     if (positionalTexts.size() < sub.positionals.size()) {
@@ -258,7 +294,7 @@ std::string overviewHelp(std::span<const Subcommand> subs) {
     out +=
         "\n--json keys (where they apply): quat [w,x,y,z], vector, matrix (row-major 3x3), det,\n"
         "orthogonality_error, axis (null: no axis), angle, euler [a1,a2,a3], order, gimbal_lock,\n"
-        "translation, v0, v1.\n";
+        "translation, v0, v1, residual_angle.\n";
     return out;
 }
 

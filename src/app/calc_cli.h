@@ -31,9 +31,13 @@ enum class ValueKind {
     EulerAngles,     // A1,A2,A3 → the angles, in radians
     PowerPath,       // direct | short | long
     EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX
+    PixelList,       // X,Y X,Y ...: one or more pixels, each its own token (an option only)
+    DragStyle,       // arcball | trackball
+    AxisConstraint,  // none | x | y | z | AX,AY,AZ (an eye axis, not zero)
 };
 
-using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder>;
+using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder,
+                           std::vector<Vec2>, rotlab::DragStyle, rotlab::AxisConstraint>;
 
 struct Positional {
     std::string_view name;     // in usage and errors: "QA"

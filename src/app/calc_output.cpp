@@ -52,6 +52,8 @@ std::vector<Field> fieldsOf(const CalcResult& r, AngleUnit unit) {
     if (r.translation) f.push_back({"translation", "translation", numbers(*r.translation)});
     if (r.v0) f.push_back({"v0", "v0 (eye coords)", numbers(*r.v0)});
     if (r.v1) f.push_back({"v1", "v1 (eye coords)", numbers(*r.v1)});
+    if (r.residualAngle)
+        f.push_back({"residual_angle", "residual angle about v0" + unitName, *r.residualAngle * perRadian});
     return f;
 }
 

@@ -33,6 +33,7 @@ struct CalcResult {
     std::optional<Vec3> translation;            // "translation": [x, y, z]
     std::optional<Vec3> v0;                     // "v0": lifted start, eye coordinates
     std::optional<Vec3> v1;                     // "v1": lifted end, eye coordinates
+    std::optional<double> residualAngle;        // "residual_angle" (radians inside)
     std::vector<std::string> notes;             // text only: remarks under the numbers
 };
 

@@ -7,7 +7,7 @@ target_link_libraries(rotlab_app_tests PRIVATE rotlab_app_core GTest::gtest_main
 gtest_discover_tests(rotlab_app_tests DISCOVERY_TIMEOUT 60)
 
 find_package(nlohmann_json REQUIRED)
-add_executable(rotlab_calc_cli_tests calc_cli_test.cpp run_process.cpp)
+add_executable(rotlab_calc_cli_tests calc_cli_test.cpp calc_arcball_path_test.cpp run_process.cpp)
 target_link_libraries(rotlab_calc_cli_tests
   PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_calc_cli_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")

@@ -334,6 +334,8 @@ const std::vector<SubcommandCase> kEverySubcommand = {
     {{"rbt-inv", "1,2,3", "1,2,3,4"}, {"quat", "translation"}},
     {{"arcball", "--center", "5,5", "--radius", "4", "--from", "4,4", "--to", "7,6"},
      {"quat", "angle", "v0", "v1"}},
+    {{"arcball-path", "--center", "5,5", "--radius", "4", "--points", "4,4", "7,6", "4,4"},
+     {"quat", "angle", "v0", "v1", "residual_angle"}},
 };
 
 TEST(CalcEverySubcommand, JsonHasExactlyTheKeysItsHelpDocumentsInThatOrder) {
