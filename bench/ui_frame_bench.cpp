@@ -4,7 +4,8 @@
 // context, the bare Dear ImGui demo window (ImGui::ShowDemoWindow) for comparison. Each frame
 // is timed twice (vsync off): rendered (from input to glFinish) and presented (to after
 // glfwSwapBuffers, which under Xvfb copies the 1600x900 frame to the X server); prints medians.
-//   ui_frame_bench [FRAMES]   (default 200 measured frames per case, after 20 warm-up frames)
+//   ui_frame_bench [FRAMES] [s3]   (default 200 measured frames per case, after 20 warm-up
+//   frames; "s3": the S³ view in the quaternion pane's place, the drag turning it)
 #include "app/host_glfw.h"
 #include "render/gl.h"
 #include "ui/frame.h"
@@ -22,6 +23,7 @@
 #include <cstdlib>
 #include <exception>
 #include <functional>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
         ui::Frame uiFrame;
         ui::AppState state;
         state.playback.playing = true;
+        state.showS3 = argc > 2 && std::string_view(argv[2]) == "s3";
 
         // The full UI, dragging in the quaternion pane the whole time (the overlay drawn).
         const ui::Layout layout = ui::computeLayout({1600.0, 900.0}, state.fontSize);
@@ -131,8 +134,8 @@ int main(int argc, char** argv) {
         std::printf("font atlas %dx%d\n", ImGui::GetIO().Fonts->TexWidth, ImGui::GetIO().Fonts->TexHeight);
         std::printf("%d frames each, 1600x900   rendered: median (p90)  presented  CPU (all threads)\n",
                     frames);
-        std::printf("full rotlab UI              %8.2f ms (%6.2f)   %8.2f ms  %8.2f ms   %d ImGui vertices\n",
-                    full.renderMedianMs, full.renderP90Ms, full.presentMedianMs, full.cpuMedianMs,
+        std::printf("%s %8.2f ms (%6.2f)   %8.2f ms  %8.2f ms   %d ImGui vertices\n",
+                    state.showS3 ? "full UI, S3 view shown     " : "full rotlab UI             ", full.renderMedianMs, full.renderP90Ms, full.presentMedianMs, full.cpuMedianMs,
                     fullVertices);
         std::printf("ImGui::ShowDemoWindow only  %8.2f ms (%6.2f)   %8.2f ms  %8.2f ms   %d ImGui vertices\n",
                     demo.renderMedianMs, demo.renderP90Ms, demo.presentMedianMs, demo.cpuMedianMs,

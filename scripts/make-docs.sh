@@ -5,6 +5,10 @@
 #   docs/contact-sheet.png      the quaternion pane from α = 0 to 1, eight cells
 #   docs/matrix-lerp-sheet.png  the matrix pane across a 170° turn: the cube squashes
 #   docs/arcball-drag.png       an arcball drag in progress (docs/arcball-drag.input)
+#   docs/drag-styles.png        one closed loop (docs/loop.input), arcball left, trackball right
+#   docs/constrained-drag.png   a Shift-constrained drag (docs/constrained-drag.input)
+#   docs/s3-small-turn.png      the S³ view of a 60° turn
+#   docs/s3-near-half-turn.png  the S³ view of a 170° turn, the short way and the long way
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-build}
@@ -21,4 +25,19 @@ capture -o "$docs/matrix-lerp-sheet.png" --size 1600x900 --pane matrix --sheet 5
   --from 1,0,0,0 --to aa:0,1,0,170
 capture -o "$docs/arcball-drag.png" --size 1600x900 --alpha 0.5 \
   --input "$docs/arcball-drag.input"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+# The loop demo: the quaternion pane and the inspector (x from 827) of both styles, side by side.
+capture -o "$tmp/arcball.png" --size 1600x900 --input "$docs/loop.input"
+capture -o "$tmp/trackball.png" --size 1600x900 --input "$docs/loop.input" \
+  --state "$docs/trackball.state.json"
+convert "$tmp/arcball.png" -crop 773x900+827+0 +repage "$tmp/a.png"
+convert "$tmp/trackball.png" -crop 773x900+827+0 +repage "$tmp/t.png"
+convert "$tmp/a.png" "$tmp/t.png" +append "$docs/drag-styles.png"
+capture -o "$docs/constrained-drag.png" --size 1600x900 --input "$docs/constrained-drag.input"
+capture -o "$docs/s3-small-turn.png" --size 1600x900 --pane s3 --from 1,0,0,0 --to aa:0.3,1,0.6,60
+capture -o "$tmp/short.png" --size 1600x900 --pane s3 --from 1,0,0,0 --to aa:0.3,1,0.6,170
+capture -o "$tmp/long.png" --size 1600x900 --pane s3 --from 1,0,0,0 --to aa:0.3,1,0.6,170 \
+  --state "$docs/long-way.state.json"
+convert "$tmp/short.png" "$tmp/long.png" +append "$docs/s3-near-half-turn.png"
 ls -l "$docs"/*.png

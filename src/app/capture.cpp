@@ -44,12 +44,14 @@ constexpr const char* kCaptureUsage =
     "  --from Q, --to Q       key A / key B rotation: W,X,Y,Z | aa:AX,AY,AZ,DEG |\n"
     "                         euler:A1,A2,A3 (XYZ, degrees)\n"
     "  --pane all|matrix|euler|quat   crop to one pane (its 3D view and its numbers)\n"
+    "  --pane s3              the S³ view (in the quaternion pane's place) and its numbers\n"
     "  --font-size PX         the UI font size (10..48)\n"
     "  --frames N             N frames, α = 0 .. 1 evenly, to OUT_000.png ... OUT_{N-1}.png\n"
     "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them,\n"
     "                         each cell a --pane crop labelled with its α\n"
-    "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y\n"
-    "                         (left|right|middle, press|move|release, # comments)\n"
+    "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y [MODS]\n"
+    "                         (left|right|middle, press|move|release, shift|ctrl|shift+ctrl,\n"
+    "                         # comments)\n"
     "  --state-out FILE       write the state after the replay (the window's format)\n"
     "Works without a display (OSMesa, llvmpipe). ROTLAB_OSMESA_LIBRARY overrides the\n"
     "library loaded (default libOSMesa.so.8).\n";
@@ -60,7 +62,7 @@ constexpr int kMaxSequenceFrames = 10000;
 constexpr int kMaxSheetCells = 400;
 constexpr int kMaxSheetSide = 32768;  // pixels per side of a contact sheet
 
-enum class PaneCrop { All, Matrix, Euler, Quat };
+enum class PaneCrop { All, Matrix, Euler, Quat, S3 };  // S3: the quaternion pane showing S³
 
 struct Size {
     int width = 0;
@@ -108,7 +110,8 @@ PaneCrop parsePane(const std::string& text) {
     if (text == "matrix") return PaneCrop::Matrix;
     if (text == "euler") return PaneCrop::Euler;
     if (text == "quat") return PaneCrop::Quat;
-    throw UsageError("capture --pane: expected all, matrix, euler or quat, got '" + text + "'");
+    if (text == "s3") return PaneCrop::S3;
+    throw UsageError("capture --pane: expected all, matrix, euler, quat or s3, got '" + text + "'");
 }
 
 CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
@@ -462,6 +465,7 @@ int runCapture(const std::vector<std::string>& args) {
     if (options.from) state.keyA.r = *options.from;
     if (options.to) state.keyB.r = *options.to;
     if (options.fontSize) state.fontSize = *options.fontSize;
+    if (options.pane == PaneCrop::S3) state.showS3 = true;
     state.playback.playing = false;  // a picture is of one α: playback never runs here
     const std::vector<ScriptedMouseEvent> script =
         options.inputFile ? loadInputScript(*options.inputFile) : std::vector<ScriptedMouseEvent>{};

@@ -15,8 +15,8 @@ GlfwHost* hostOf(GLFWwindow* window) {
     return static_cast<GlfwHost*>(glfwGetWindowUserPointer(window));
 }
 
-void mouseButtonCallback(GLFWwindow* w, int button, int action, int) {
-    hostOf(w)->onMouseButton(button, action);
+void mouseButtonCallback(GLFWwindow* w, int button, int action, int mods) {
+    hostOf(w)->onMouseButton(button, action, mods);
 }
 void cursorPosCallback(GLFWwindow* w, double x, double y) { hostOf(w)->onCursorPos(x, y); }
 void scrollCallback(GLFWwindow* w, double, double y) { hostOf(w)->onScroll(y); }
@@ -138,13 +138,15 @@ bool GlfwHost::shouldClose() const { return glfwWindowShouldClose(window_) == GL
 void GlfwHost::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void GlfwHost::setSwapInterval(int interval) { glfwSwapInterval(interval); }
 
-void GlfwHost::onMouseButton(int button, int action) {
+void GlfwHost::onMouseButton(int button, int action, int mods) {
     if (button < 0 || button > 2) return;
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(window_, &x, &y);
     ui::MouseEvent event;
     event.button = button;
     event.position = {x, y};
+    event.shift = (mods & GLFW_MOD_SHIFT) != 0;
+    event.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
     if (action == GLFW_PRESS) {
         event.kind = ui::MouseEvent::Kind::Press;
     } else if (action == GLFW_RELEASE) {

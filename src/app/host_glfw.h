@@ -59,7 +59,7 @@ public:
     GLFWwindow* window() const { return window_; }
 
     // GLFW callbacks (chained by Dear ImGui's backend); public only for the C callbacks.
-    void onMouseButton(int button, int action);
+    void onMouseButton(int button, int action, int mods = 0);
     void onCursorPos(double x, double y);
     void onScroll(double yOffset);
     void onKey(int key, int scancode, int action, int mods);

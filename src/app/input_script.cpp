@@ -58,10 +58,11 @@ std::vector<ScriptedMouseEvent> parseInputScript(std::string_view text,
         auto fail = [&](const std::string& what, std::string_view got) {
             throw UsageError(where + what + ", got '" + std::string(got) + "'");
         };
-        if (fields.size() != 5) {
+        if (fields.size() != 5 && fields.size() != 6) {
             const std::size_t first = line.find_first_not_of(" \t\r");
             const std::size_t last = line.find_last_not_of(" \t\r");
-            fail("expected 5 fields FRAME BUTTON ACTION X Y", line.substr(first, last - first + 1));
+            fail("expected 5 fields FRAME BUTTON ACTION X Y (and optional MODS)",
+                 line.substr(first, last - first + 1));
         }
         ScriptedMouseEvent scripted;
         scripted.line = lineNumber;
@@ -95,6 +96,17 @@ std::vector<ScriptedMouseEvent> parseInputScript(std::string_view text,
         }
         if (!parseFinite(fields[3], scripted.event.position.x)) fail("X must be a number", fields[3]);
         if (!parseFinite(fields[4], scripted.event.position.y)) fail("Y must be a number", fields[4]);
+        if (fields.size() == 6) {
+            if (fields[5] == "shift" || fields[5] == "shift+ctrl" || fields[5] == "ctrl+shift") {
+                scripted.event.shift = true;
+            }
+            if (fields[5] == "ctrl" || fields[5] == "shift+ctrl" || fields[5] == "ctrl+shift") {
+                scripted.event.ctrl = true;
+            }
+            if (!scripted.event.shift && !scripted.event.ctrl) {
+                fail("MODS must be shift, ctrl or shift+ctrl", fields[5]);
+            }
+        }
         events.push_back(scripted);
     }
     return events;

@@ -1,8 +1,10 @@
 // The mouse script `rotlab capture --input FILE` replays: one event per line,
-//   FRAME BUTTON ACTION X Y      e.g.  "3 left move 812 455"
+//   FRAME BUTTON ACTION X Y [MODS]      e.g.  "3 left move 812 455"
 // FRAME the frame it happens in (0, 1, ...; never decreasing), BUTTON left|right|middle,
-// ACTION press|move|release, X Y window pixels (origin top-left, y down). Fields are
-// separated by whitespace; `#` starts a comment; blank lines are skipped.
+// ACTION press|move|release, X Y window pixels (origin top-left, y down), and optionally
+// MODS, the modifier keys held: shift, ctrl or shift+ctrl (a press with them constrains the
+// drag to an axis). Fields are separated by whitespace; `#` starts a comment; blank lines
+// are skipped. A five-field line is exactly what it always was.
 #pragma once
 
 #include "ui/frame.h"

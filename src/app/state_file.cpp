@@ -112,6 +112,15 @@ constexpr EnumName<ui::ArcballFrame> kFrames[] = {
     {"object-eye", ui::ArcballFrame::ObjectEye}, {"world-eye", ui::ArcballFrame::WorldEye}};
 constexpr EnumName<PowerPath> kPaths[] = {
     {"short", PowerPath::Short}, {"long", PowerPath::Long}, {"direct", PowerPath::Direct}};
+// Optional members (issue 12; the version is unchanged: a reader without them ignores them,
+// and they are written only when not the default, so older files and outputs are unchanged).
+constexpr EnumName<DragStyle> kDragStyles[] = {{"arcball", DragStyle::Arcball}, {"trackball", DragStyle::Trackball}};
+constexpr EnumName<ui::ConstraintAxes> kConstraintAxes[] = {
+    {"free", ui::ConstraintAxes::Free}, {"eye", ui::ConstraintAxes::Eye}, {"object", ui::ConstraintAxes::Object}};
+constexpr EnumName<ui::ConstraintPick> kConstraintPicks[] = {{"nearest", ui::ConstraintPick::Nearest},
+                                                             {"x", ui::ConstraintPick::X},
+                                                             {"y", ui::ConstraintPick::Y},
+                                                             {"z", ui::ConstraintPick::Z}};
 
 template <class Enum>
 Enum readEnum(const json& j, const std::string& field, std::span<const EnumName<Enum>> names) {
@@ -192,6 +201,16 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
         if (drag->is_null()) s.lastDrag.reset();
         else s.lastDrag = readLastDrag(*drag);
     }
+    if (const json* style = member(root, "drag_style"))
+        s.dragStyle = readEnum<DragStyle>(*style, "drag_style", kDragStyles);
+    if (const json* axes = member(root, "constraint_axes"))
+        s.constraintAxes = readEnum<ui::ConstraintAxes>(*axes, "constraint_axes", kConstraintAxes);
+    if (const json* pick = member(root, "constraint_pick"))
+        s.constraintPick = readEnum<ui::ConstraintPick>(*pick, "constraint_pick", kConstraintPicks);
+    if (const json* s3 = member(root, "s3_view")) {
+        if (!s3->is_boolean()) fail("s3_view", "expected true or false, got " + kindOf(*s3));
+        s.showS3 = s3->get<bool>();
+    }
     if (const json* font = member(root, "font_size")) {
         const double size = readNumber(*font, "font_size");
         if (!(size > 0.0 && size <= 1000.0))
@@ -261,6 +280,12 @@ std::string serializeState(const ui::AppState& state) {
         j["last_drag"] = nullptr;
     }
     j["font_size"] = static_cast<double>(state.fontSize);
+    if (state.dragStyle != DragStyle::Arcball) j["drag_style"] = nameOf<DragStyle>(state.dragStyle, kDragStyles);
+    if (state.constraintAxes != ui::ConstraintAxes::Free)
+        j["constraint_axes"] = nameOf<ui::ConstraintAxes>(state.constraintAxes, kConstraintAxes);
+    if (state.constraintPick != ui::ConstraintPick::Nearest)
+        j["constraint_pick"] = nameOf<ui::ConstraintPick>(state.constraintPick, kConstraintPicks);
+    if (state.showS3) j["s3_view"] = true;
     return j.dump();
 }
 

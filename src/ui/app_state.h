@@ -26,6 +26,12 @@ enum class ArcballFrame { ObjectEye, WorldEye };
 enum class InspectorVisibility { Shown, Hidden };
 // The three panes, left to right.
 enum class PaneKind { MatrixLerp, EulerLerp, QuatPower };
+// Shoemake's axis constraints for a drag: free, the eye's axes x, y, z, or the dragged
+// object's own axes (in eye coordinates). Holding Shift (eye) or Ctrl (object) at the press
+// constrains that one drag.
+enum class ConstraintAxes { Free, Eye, Object };
+// Which of those axes: the one nearest the drag's initial motion, or x, y or z explicitly.
+enum class ConstraintPick { Nearest, X, Y, Z };
 
 // The last completed (or in-progress) drag, in eye coordinates: v0, v1 and [v0·v1, v0×v1]
 // (or [v0·v1, v1×v0] for the eye).
@@ -81,6 +87,15 @@ struct AppState {
     EulerOrder eulerOrder = EulerOrder::XYZ;
     std::optional<LastDrag> lastDrag;
     std::optional<ActiveDrag> drag;
+    DragStyle dragStyle = DragStyle::Arcball;  // key T toggles (math/arcball.h)
+    ConstraintAxes constraintAxes = ConstraintAxes::Free;
+    ConstraintPick constraintPick = ConstraintPick::Nearest;
+    // The S³ view (key S) in place of the quaternion pane's 3D view, turned by its own arcball:
+    // s3View rotates the projected ball (ui/s3_view.h).
+    bool showS3 = false;
+    Quat s3View = normalize(fromAxisAngle({1.0, 0.0, 0.0}, 0.35) * fromAxisAngle({0.0, 1.0, 0.0}, -0.5));
+    std::optional<ArcballDrag> s3Drag;
+    Quat s3ViewAtPress = Quat::identity();
     Playback playback;
     float fontSize = 18.0f;  // pixels; the projector setting raises it
 

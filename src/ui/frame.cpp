@@ -158,6 +158,7 @@ void Frame::run(AppState& state, const FrameInput& input) {
     // drawOverlay's separator lines part them): cheaper under llvmpipe than one per pane.
     render::clearColorDepthStencil(render::kSceneBackground);
     for (const PaneKind pane : kAllPanes) {
+        if (state.showS3 && pane == PaneKind::QuatPower) continue;  // the S³ view is drawn there
         impl_->scene.drawPane(impl_->paneScene(state, pane, layout, input));
     }
     glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);

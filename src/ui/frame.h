@@ -18,6 +18,9 @@ struct MouseEvent {
     Kind kind = Kind::Move;
     int button = 0;  // 0 left, 1 right, 2 middle
     Vec2 position{0.0};
+    // Modifier keys held; at a press they constrain the drag (Shift: eye axes, Ctrl: object).
+    bool shift = false;
+    bool ctrl = false;
 };
 
 // Which mouse events reach the arcball — the one rule both hosts follow: a press only when no

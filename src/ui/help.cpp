@@ -1,5 +1,6 @@
 // The Help window (every shortcut of kShortcuts), the shortcuts themselves, and the state's
 // copy/paste through the clipboard that Ctrl+C / Ctrl+V and the inspector's buttons share.
+#include "ui/drag_style_ui.h"
 #include "ui/input.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
@@ -25,13 +26,17 @@ void drawHelp(AppState& state, const UiFonts& fonts) {
         if (fonts.title) ImGui::PopFont();
         if (ImGui::BeginTable("##shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                                     ImGuiTableFlags_SizingFixedFit)) {
-            for (const Shortcut& s : kShortcuts) {
-                ImGui::TableNextRow();
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(s.keys.data(), s.keys.data() + s.keys.size());
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(s.action.data(), s.action.data() + s.action.size());
-            }
+            auto rows = [](const auto& shortcuts) {
+                for (const Shortcut& s : shortcuts) {
+                    ImGui::TableNextRow();
+                    ImGui::TableNextColumn();
+                    ImGui::TextUnformatted(s.keys.data(), s.keys.data() + s.keys.size());
+                    ImGui::TableNextColumn();
+                    ImGui::TextUnformatted(s.action.data(), s.action.data() + s.action.size());
+                }
+            };
+            rows(kShortcuts);
+            rows(kDragStyleShortcuts);
             ImGui::EndTable();
         }
     }
@@ -87,6 +92,8 @@ void handleShortcuts(AppState& state, const StateCodec& codec) {
             case '-': case '_': state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f); break;
             case 'h': case 'H': case '?': state.showHelp = !state.showHelp; break;
             case 'i': case 'I': toggleInspector(state); break;
+            case 't': case 'T': toggleDragStyle(state); break;
+            case 's': case 'S': state.showS3 = !state.showS3; break;
             default: break;
         }
     }

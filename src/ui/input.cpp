@@ -1,6 +1,7 @@
 #include "ui/input.h"
 
 #include "ui/pane_view.h"
+#include "ui/s3_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -62,13 +63,18 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             if (event.button != 0 || state.drag) return;
             const std::optional<PaneKind> pane = paneAt(layout, event.position);
             if (!pane) return;
+            if (state.showS3 && *pane == PaneKind::QuatPower) {  // the S³ view turns itself
+                if (!state.s3Drag) beginS3Drag(state, layout.panes[paneIndex(*pane)], event.position);
+                return;
+            }
             const std::optional<ScreenCircle> circle =
                 arcballCircle(state, layout.panes[paneIndex(*pane)]);
             if (!circle || !(circle->radius > 0.0)) return;  // the sphere is behind the eye
             const ArcballSetup setup = arcballSetup(state);
             ActiveDrag drag;
             drag.pane = *pane;
-            drag.arcball = ArcballDrag(*circle, setup.mode);
+            drag.arcball = ArcballDrag(*circle, setup.mode, state.dragStyle,
+                                       dragConstraint(state, event.shift, event.ctrl));
             drag.arcball.begin(event.position);
             drag.target = state.target;
             drag.targetAtPress = targetRbt(state, state.target);
@@ -78,6 +84,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             return;
         }
         case MouseEvent::Kind::Move: {
+            if (state.s3Drag) return moveS3Drag(state, event.position);
             if (!state.drag) return;
             ActiveDrag& drag = *state.drag;
             drag.arcball.drag(event.position);
@@ -91,6 +98,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             return;
         }
         case MouseEvent::Kind::Release:
+            if (event.button == 0 && state.s3Drag) return endS3Drag(state);
             if (event.button != 0 || !state.drag) return;
             state.drag->arcball.end();
             state.drag.reset();

@@ -1,5 +1,6 @@
 // The inspector column: the arcball drag readout, key A and key B editors, and the state's
 // copy/paste and reset.
+#include "ui/drag_style_ui.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
@@ -64,6 +65,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
         if (fonts.title) ImGui::PopFont();
 
         if (ImGui::CollapsingHeader("Arcball drag", ImGuiTreeNodeFlags_DefaultOpen)) {
+            drawConstraintControls(state);
             if (state.lastDrag) {
                 const LastDrag& d = *state.lastDrag;
                 if (fonts.mono) ImGui::PushFont(fonts.mono);
@@ -71,6 +73,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 const double phi = std::acos(cosPhi);
                 ImGui::TextColored(state.drag ? kGreenText : kDimText,
                                    state.drag ? "dragging" : "last drag");
+                drawLoopReadout(state);
                 vecText("v0 ", d.v0);
                 vecText("v1 ", d.v1);
                 ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", phi * kDegPerRad, 2.0 * phi * kDegPerRad);

@@ -4,6 +4,8 @@
 #include "ui/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
+#include "ui/drag_style_ui.h"
+#include "ui/s3_view.h"
 
 #include <algorithm>
 #include <cmath>
@@ -65,6 +67,11 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
         const Viewport& vp = layout.panes[paneIndex(pane)];
         const ImVec2 topLeft{toFloat(vp.x), toFloat(vp.y)};
         draw->PushClipRect(topLeft, {toFloat(vp.x + vp.width), toFloat(vp.y + vp.height)}, true);
+        if (state.showS3 && pane == PaneKind::QuatPower) {  // the S³ view instead of the pane
+            drawS3View(draw, state, vp, fonts);
+            draw->PopClipRect();
+            continue;
+        }
         // The title, and the matrix pane's warning, large enough for the back of the room.
         ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
         const float titleSize = fonts.title ? fonts.title->FontSize : font;
@@ -104,6 +111,9 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
                                           std::sin(phi)
                                     : v0;
                 points[i] = spherePixel(*circle, v);
+            }
+            if (const ArcballDrag& a = state.drag->arcball; a.axis()) {
+                drawConstraintCircle(draw, *circle, *a.axis(), a.constrainedV0(), a.constrainedV1());
             }
             draw->AddPolyline(points, kArcPoints + 1, IM_COL32(255, 215, 60, 255), 0, 3.0f);
             draw->AddText(titleFont, titleSize, {p0.x + 4.0f, p0.y}, IM_COL32(90, 200, 255, 255), "v0");

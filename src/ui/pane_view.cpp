@@ -48,6 +48,26 @@ ArcballSetup arcballSetup(const AppState& state) {
     return setup;
 }
 
+Mat3 constraintFrame(const AppState& state, ConstraintAxes axes) {
+    if (axes != ConstraintAxes::Object) return Mat3(1.0);
+    const Quat eyeInverse = conjugate(state.eye.r);
+    if (state.target == DragTarget::Eye) return toMat3(eyeInverse);
+    return toMat3(normalize(eyeInverse * targetRbt(state, state.target).r));
+}
+
+AxisConstraint dragConstraint(const AppState& state, bool shift, bool ctrl) {
+    const ConstraintAxes axes = ctrl ? ConstraintAxes::Object : shift ? ConstraintAxes::Eye : state.constraintAxes;
+    if (axes == ConstraintAxes::Free) return AxisConstraint::free();
+    const Mat3 frame = constraintFrame(state, axes);
+    switch (state.constraintPick) {
+        case ConstraintPick::Nearest: break;
+        case ConstraintPick::X: return AxisConstraint::fixed(frame[0]);
+        case ConstraintPick::Y: return AxisConstraint::fixed(frame[1]);
+        case ConstraintPick::Z: return AxisConstraint::fixed(frame[2]);
+    }
+    return AxisConstraint::nearestOf(frame);
+}
+
 std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& vp) {
     const ArcballSetup setup = arcballSetup(state);
     const PaneCamera camera = paneCamera(state.eye, vp);

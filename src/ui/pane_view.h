@@ -49,6 +49,14 @@ struct ArcballSetup {
     Rbt auxiliaryFrame;  // A in "do Q to O wrt A"
 };
 ArcballSetup arcballSetup(const AppState& state);
+// The axis constraint of a drag pressed now (Shoemake): Ctrl → the object's axes, Shift → the
+// eye's, else state.constraintAxes; then state.constraintPick (nearest, or x, y, z of them).
+// The axes in eye coordinates: the eye's are e_x, e_y, e_z; an object's the columns of
+// R(E)⁻¹ R(O) (for the eye target, the world's: R(E)⁻¹).
+AxisConstraint dragConstraint(const AppState& state, bool shift, bool ctrl);
+// The constraint's axis set as the columns of a frame in eye coordinates (see above).
+Mat3 constraintFrame(const AppState& state, ConstraintAxes axes);
+
 // The sphere's screen circle in this pane: math's screenCircle(centre, radius, E⁻¹, P, vp).
 std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& paneViewport);
 

@@ -1,5 +1,6 @@
 // The toolbar across the top: α (slider and typed entry), play/pause, speed, loop, ping-pong,
 // the drag target and frame, font size, Help and Inspector.
+#include "ui/drag_style_ui.h"
 #include "ui/input.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
@@ -34,6 +35,7 @@ void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
         ImGui::Checkbox("loop", &state.playback.loop);
         sameLineIfFits(6.0f * font);
         ImGui::Checkbox("ping-pong", &state.playback.pingPong);
+        drawDragStyleControls(state);
 
         ImGui::TextUnformatted("drag:");
         ImGui::SameLine();

@@ -135,6 +135,32 @@ TEST(StateFile, NonUnitQuaternionsAreNormalized) {
     EXPECT_DOUBLE_EQ(s.keyB.r.z, 0.8);
 }
 
+TEST(StateFile, DragStyleConstraintAndS3AreOptionalMembersWrittenOnlyWhenSet) {
+    // The defaults write exactly what version 1 always wrote.
+    const std::string plain = rotlab::app::serializeState(AppState{});
+    for (const char* key : {"drag_style", "constraint_axes", "constraint_pick", "s3_view"})
+        EXPECT_EQ(plain.find(key), std::string::npos) << key;
+    AppState s;
+    s.dragStyle = rotlab::DragStyle::Trackball;
+    s.constraintAxes = rotlab::ui::ConstraintAxes::Object;
+    s.constraintPick = rotlab::ui::ConstraintPick::Z;
+    s.showS3 = true;
+    const std::string text = rotlab::app::serializeState(s);
+    for (const char* key : {"\"drag_style\":\"trackball\"", "\"constraint_axes\":\"object\"",
+                            "\"constraint_pick\":\"z\"", "\"s3_view\":true"})
+        EXPECT_NE(text.find(key), std::string::npos) << key << " in " << text;
+    const AppState back = rotlab::app::parseState(text);
+    EXPECT_EQ(back.dragStyle, rotlab::DragStyle::Trackball);
+    EXPECT_EQ(back.constraintAxes, rotlab::ui::ConstraintAxes::Object);
+    EXPECT_EQ(back.constraintPick, rotlab::ui::ConstraintPick::Z);
+    EXPECT_TRUE(back.showS3);
+    EXPECT_NE(usageErrorOf([] { rotlab::app::parseState(R"({"version": 1, "drag_style": "spin"})"); })
+                  .find("drag_style"),
+              std::string::npos);
+    EXPECT_NE(usageErrorOf([] { rotlab::app::parseState(R"({"version": 1, "s3_view": 1})"); }).find("s3_view"),
+              std::string::npos);
+}
+
 TEST(StateFile, UnknownMembersAreIgnored) {
     EXPECT_NO_THROW(rotlab::app::parseState(R"({"version": 1, "comment": "hi", "keys": {"c": 3}})"));
 }

@@ -1,5 +1,6 @@
 // `rotlab capture` as a user runs it: outputs, determinism, and every bad input (exit 2, one
 // line on stderr naming the argument, no file left behind).
+#include "app/cli_args.h"
 #include "app/input_script.h"
 #include "app/state_file.h"
 #include "run_rotlab.h"
@@ -239,6 +240,27 @@ TEST(InputScript, ParsesEventsSkippingCommentsAndBlankLines) {
     EXPECT_EQ(events[2].event.kind, ui::MouseEvent::Kind::Release);
     EXPECT_EQ(events[2].event.button, 2);
     EXPECT_EQ(events[2].line, 5);
+}
+
+TEST(InputScript, OptionalSixthFieldIsTheModifierKeys) {
+    const auto events = app::parseInputScript(
+        "0 left press 10 20 shift\n1 left move 11 20\n2 left press 1 1 ctrl\n3 left press 1 1 shift+ctrl\n", "test");
+    ASSERT_EQ(events.size(), 4u);
+    EXPECT_TRUE(events[0].event.shift);
+    EXPECT_FALSE(events[0].event.ctrl);
+    EXPECT_FALSE(events[1].event.shift);
+    EXPECT_FALSE(events[1].event.ctrl);
+    EXPECT_TRUE(events[2].event.ctrl);
+    EXPECT_FALSE(events[2].event.shift);
+    EXPECT_TRUE(events[3].event.shift && events[3].event.ctrl);
+    try {
+        app::parseInputScript("0 left press 10 20 alt\n", "test");
+        ADD_FAILURE() << "alt accepted";
+    } catch (const app::UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("test:1: MODS must be shift, ctrl or shift+ctrl, got 'alt'"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 }  // namespace

@@ -1,0 +1,88 @@
+#include "ui/drag_style_ui.h"
+
+#include "ui/panel_style.h"
+
+#include <glm/geometric.hpp>
+
+namespace rotlab::ui {
+
+void toggleDragStyle(AppState& state) {
+    state.dragStyle = state.dragStyle == DragStyle::Arcball ? DragStyle::Trackball : DragStyle::Arcball;
+}
+
+void drawDragStyleControls(AppState& state) {
+    // Compact, so the toolbar's first row still fits at 64 font sizes (two checkboxes).
+    const float font = ImGui::GetFontSize();
+    sameLineIfFits(7.0f * font);
+    bool trackball = state.dragStyle == DragStyle::Trackball;
+    if (ImGui::Checkbox("trackball", &trackball)) {
+        state.dragStyle = trackball ? DragStyle::Trackball : DragStyle::Arcball;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("T: arcball (path independent) or trackball (path dependent)");
+    sameLineIfFits(3.5f * font);
+    ImGui::Checkbox("S³", &state.showS3);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("S: the unit quaternions, stereographically");
+}
+
+void drawConstraintControls(AppState& state) {
+    const float font = ImGui::GetFontSize();
+    ImGui::TextUnformatted("axis");
+    ImGui::SameLine();
+    static constexpr const char* kAxes[] = {"free", "eye", "object"};
+    static constexpr const char* kPicks[] = {"nearest", "x", "y", "z"};
+    int axes = static_cast<int>(state.constraintAxes);
+    ImGui::SetNextItemWidth(5.0f * font);
+    if (ImGui::Combo("##axes", &axes, kAxes, 3)) state.constraintAxes = static_cast<ConstraintAxes>(axes);
+    ImGui::SameLine();
+    int pick = static_cast<int>(state.constraintPick);
+    ImGui::SetNextItemWidth(5.5f * font);
+    if (ImGui::Combo("##pick", &pick, kPicks, 4)) state.constraintPick = static_cast<ConstraintPick>(pick);
+    ImGui::TextColored(kDimText, "Shift: eye axes, Ctrl: object");
+}
+
+void drawLoopReadout(const AppState& state) {
+    if (!state.drag) return;
+    const ArcballDrag& d = state.drag->arcball;
+    const bool arcball = d.style() == DragStyle::Arcball;
+    ImGui::Text("%s: %.1f px from press", arcball ? "arcball" : "trackball", d.distanceFromPress());
+    if (d.axis()) vecText("axis ", *d.axis());
+    if (!d.loopClosed()) return;
+    const double residual = signedAngleAbout(d.rotation(), d.v0());
+    ImGui::TextColored(kGreenText, "back at the press point:");
+    ImGui::Text("turn left about v0 %.3f°", shown(residual * kDegPerRad));
+    ImGui::Text("enclosed area %.4f sr = %.3f°", shown(d.enclosedArea(), 5e-5),
+                shown(d.enclosedArea() * kDegPerRad));
+    ImGui::PushStyleColor(ImGuiCol_Text, kDimText);
+    ImGui::TextWrapped(arcball ? "arcball: path independent, a closed loop leaves no turn"
+                               : "trackball: a closed loop leaves its enclosed area as a turn");
+    ImGui::PopStyleColor();
+}
+
+void drawConstraintCircle(ImDrawList* draw, const ScreenCircle& circle, const Vec3& axis, const Vec3& c0,
+                          const Vec3& c1) {
+    const Vec3 u = perpendicularTo(axis);
+    const Vec3 w = glm::cross(axis, u);
+    constexpr int kPoints = 64;
+    ImVec2 previous{};
+    bool previousFront = false;
+    for (int i = 0; i <= kPoints; ++i) {
+        const double t = 2.0 * std::numbers::pi * i / kPoints;
+        const Vec3 v = std::cos(t) * u + std::sin(t) * w;
+        const ImVec2 p = toImVec(circle.center + circle.radius * Vec2{v.x, -v.y});
+        const bool front = v.z >= 0.0;
+        if (i > 0) {
+            const bool bright = front && previousFront;
+            draw->AddLine(previous, p, bright ? IM_COL32(120, 255, 140, 255) : IM_COL32(120, 255, 140, 80),
+                          bright ? 3.0f : 1.5f);
+        }
+        previous = p;
+        previousFront = front;
+    }
+    // The projections c0, c1 of v0, v1: the points the constrained rotation carries.
+    for (const Vec3& c : {c0, c1}) {
+        draw->AddCircleFilled(toImVec(circle.center + circle.radius * Vec2{c.x, -c.y}), 5.0f,
+                              IM_COL32(120, 255, 140, 255), 12);
+    }
+}
+
+}  // namespace rotlab::ui

@@ -1,0 +1,41 @@
+// The drag styles and axis constraints in the window (math/arcball.h does the math): the
+// toolbar's controls, the inspector's loop readout, the constraint's great circle over the
+// pane, and their shortcuts. Used by toolbar.cpp, inspector.cpp, overlay.cpp and help.cpp.
+#pragma once
+
+#include "ui/app_state.h"
+#include "ui/panels.h"
+
+#include <array>
+
+struct ImDrawList;
+
+namespace rotlab::ui {
+
+inline constexpr std::array<Shortcut, 4> kDragStyleShortcuts = {{
+    {"T", "drag style: arcball ↔ trackball"},
+    {"Shift+drag", "constrain to the eye axis x, y or z nearest the motion"},
+    {"Ctrl+drag", "constrain to the object's own axes"},
+    {"S", "the S³ view in place of the quaternion pane"},
+}};
+
+// T: arcball ↔ trackball.
+void toggleDragStyle(AppState& state);
+
+// Toolbar widgets: the style (a "trackball" checkbox: off is the arcball) and the S³ toggle.
+void drawDragStyleControls(AppState& state);
+// Inspector widgets: the constraint axes (free | eye | object) and pick (nearest | x | y | z).
+void drawConstraintControls(AppState& state);
+
+// While dragging: the pointer's distance from its press point and, back within
+// kLoopClosedPixels of it, the residual rotation (0° for the arcball, the enclosed area for
+// the trackball) beside the enclosed area itself.
+void drawLoopReadout(const AppState& state);
+
+// The constraint's great circle on the sphere (the points ⟂ axis), front half bright, back
+// half faint, seen through the screen-space hack (v at c + r (v.x, −v.y)), with the
+// projections c0, c1 of v0, v1 on it as dots.
+void drawConstraintCircle(ImDrawList* draw, const ScreenCircle& circle, const Vec3& axis, const Vec3& c0,
+                          const Vec3& c1);
+
+}  // namespace rotlab::ui

@@ -1,0 +1,77 @@
+#include "ui/s3_scene.h"
+
+#include "math/interpolation.h"
+#include "ui/pane_view.h"
+
+#include <algorithm>
+
+namespace rotlab::ui {
+
+namespace {
+
+S3Polyline projected(const std::vector<Quat>& path) {
+    S3Polyline out;
+    out.reserve(path.size());
+    for (const Quat& q : path) out.push_back(stereographic(q));
+    return out;
+}
+
+}  // namespace
+
+S3Scene s3Scene(const AppState& state, int samples) {
+    const Quat a = state.keyA.r, b = state.keyB.r;
+    const int n = std::max(samples, 2);
+    S3Scene s;
+    s.keyA = stereographic(a);
+    s.keyB = stereographic(b);
+    s.minusA = stereographic(-a);
+    s.minusB = stereographic(-b);
+    const Quat q = slerp(a, b, state.alpha, state.path);
+    s.current = stereographic(q);
+    s.minusCurrent = stereographic(-q);
+    s.shortArc = projectedSlerpArc(a, b, PowerPath::Short, n);
+    s.longArc = projectedSlerpArc(a, b, PowerPath::Long, n);
+    s.longHighlighted = state.path == PowerPath::Long;
+    // The other panes' rotations at t, lifted to S³ starting at A's sign.
+    std::vector<Quat> matrix{a}, euler{a};
+    for (int i = 1; i < n; ++i) {
+        const double t = static_cast<double>(i) / (n - 1);
+        // Where M(t) is singular (no nearest rotation) the path breaks: keep the previous.
+        const std::optional<Quat> m = nearestRotation(lerpMatrix(a, b, t).m);
+        matrix.push_back(m ? *m : matrix.back());
+        euler.push_back(lerpEuler(a, b, t, state.eulerOrder).q);
+    }
+    alignSigns(matrix);
+    alignSigns(euler);
+    s.matrixPath = projected(matrix);
+    s.eulerPath = projected(euler);
+    return s;
+}
+
+ScreenCircle s3Circle(const Viewport& pane, double fontSize) {
+    const double top = pane.y + std::min(12.0 * fontSize, 0.4 * pane.height);
+    const double bottom = pane.y + pane.height - std::min(2.0 * fontSize, 0.1 * pane.height);
+    const double radius = std::min(0.45 * (bottom - top), 0.42 * pane.width);
+    return {{pane.x + 0.5 * pane.width, 0.5 * (top + bottom)}, std::max(radius, 1.0)};
+}
+
+Vec2 s3Pixel(const ScreenCircle& c, const Quat& view, const Vec3& p) {
+    const Vec3 q = rotate(view, p);
+    return c.center + c.radius * Vec2{q.x, -q.y};
+}
+
+void beginS3Drag(AppState& state, const Viewport& pane, const Vec2& pixel) {
+    state.s3Drag = ArcballDrag(s3Circle(pane, state.fontSize), ArcballMode::Object);
+    state.s3Drag->begin(pixel);
+    state.s3ViewAtPress = state.s3View;
+}
+
+void moveS3Drag(AppState& state, const Vec2& pixel) {
+    if (!state.s3Drag) return;
+    state.s3Drag->drag(pixel);
+    state.s3View = normalize(state.s3Drag->rotation() * state.s3ViewAtPress);
+}
+
+void endS3Drag(AppState& state) { state.s3Drag.reset(); }
+
+}  // namespace rotlab::ui

@@ -1,0 +1,153 @@
+// The drag styles, axis constraints and the S³ view through the window's own input path
+// (applyInput → applyMouseEvent): the style and constraint the state names reach the arcball,
+// Shift/Ctrl at the press constrain one drag, and a drag in the S³ view turns the view, not a key.
+#include "ui/frame.h"
+#include "ui/input.h"
+#include "ui/layout.h"
+#include "ui/pane_view.h"
+#include "ui/s3_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+namespace rotlab::ui {
+namespace {
+
+const Vec2 kWindow{1600.0, 900.0};
+
+MouseEvent event(MouseEvent::Kind kind, Vec2 position, bool shift = false, bool ctrl = false) {
+    MouseEvent e;
+    e.kind = kind;
+    e.position = position;
+    e.shift = shift;
+    e.ctrl = ctrl;
+    return e;
+}
+
+// Press at path[0] (with the modifiers), a move to each later point; released if `release`.
+FrameInput dragInput(const std::vector<Vec2>& path, bool shift = false, bool ctrl = false, bool release = true) {
+    FrameInput input;
+    input.dtSeconds = 0.0;
+    input.windowSize = kWindow;
+    input.mouse.push_back(event(MouseEvent::Kind::Press, path.front(), shift, ctrl));
+    for (std::size_t i = 1; i < path.size(); ++i) input.mouse.push_back(event(MouseEvent::Kind::Move, path[i]));
+    if (release) input.mouse.push_back(event(MouseEvent::Kind::Release, path.back()));
+    return input;
+}
+
+Viewport quatPane(const AppState& s) {
+    return computeLayout(kWindow, s.fontSize, s.inspector).panes[paneIndex(PaneKind::QuatPower)];
+}
+
+ScreenCircle circleOf(const AppState& s) { return *arcballCircle(s, quatPane(s)); }
+
+std::vector<Vec2> loopAround(const Vec2& centre, double radius, int n) {
+    std::vector<Vec2> loop;
+    for (int i = 0; i <= n; ++i) {
+        const double t = 2.0 * std::numbers::pi * (i % n) / n;
+        loop.push_back(centre + radius * Vec2{std::cos(t), -std::sin(t)});
+    }
+    return loop;
+}
+
+TEST(DragStyleInput, TrackballLoopInTheWindowLeavesWhatCalcComposes) {
+    AppState s;
+    s.frame = ArcballFrame::WorldEye;  // A = R(E): the key turns by A Q A⁻¹
+    s.dragStyle = DragStyle::Trackball;
+    const ScreenCircle c = circleOf(s);
+    const std::vector<Vec2> loop = loopAround(c.center + Vec2{10, -5}, 0.4 * c.radius, 200);
+    const Rbt before = s.keyB;
+    applyInput(s, dragInput(loop, false, false, /*release=*/false));
+    ASSERT_TRUE(s.drag);
+    EXPECT_TRUE(s.drag->arcball.loopClosed());
+    const DragPathResult expected =
+        composeDragPath(c, loop, ArcballMode::Object, DragStyle::Trackball, AxisConstraint::free());
+    EXPECT_EQ(s.drag->arcball.rotation(), expected.rotation);  // one function for both
+    EXPECT_GT(std::abs(expected.residualAngle), 0.05);
+    // The key turned by the residual: A Q A⁻¹ applied to its rotation.
+    const Quat turn = normalize(s.eye.r * expected.rotation * conjugate(s.eye.r));
+    const Quat want = normalize(turn * before.r);
+    EXPECT_NEAR(std::abs(dot(s.keyB.r, want)), 1.0, 1e-12);
+}
+
+TEST(DragStyleInput, ArcballLoopInTheWindowLeavesNoTurn) {
+    AppState s;
+    const ScreenCircle c = circleOf(s);
+    applyInput(s, dragInput(loopAround(c.center, 0.4 * c.radius, 120), false, false, false));
+    ASSERT_TRUE(s.drag);
+    EXPECT_EQ(s.drag->arcball.rotation(), Quat::identity());
+}
+
+TEST(DragStyleInput, ShiftAtThePressConstrainsToTheNearestEyeAxis) {
+    AppState s;
+    const ScreenCircle c = circleOf(s);
+    // Sideways from the centre: a turn about the eye's y.
+    applyInput(s, dragInput({c.center, c.center + Vec2{30, 2}, c.center + Vec2{60, 25}}, /*shift=*/true, false, false));
+    ASSERT_TRUE(s.drag && s.drag->arcball.axis());
+    EXPECT_EQ(*s.drag->arcball.axis(), Vec3(0, 1, 0));
+    const Quat q = s.drag->arcball.rotation();
+    EXPECT_LE(std::hypot(q.x, q.z), 1e-15);
+    // Without Shift (and the toolbar's "free"), the same drag is unconstrained.
+    AppState free;
+    applyInput(free, dragInput({c.center, c.center + Vec2{30, 2}, c.center + Vec2{60, 25}}, false, false, false));
+    ASSERT_TRUE(free.drag);
+    EXPECT_FALSE(free.drag->arcball.axis());
+}
+
+TEST(DragStyleInput, CtrlConstrainsToTheObjectsOwnAxesInEyeCoordinates) {
+    AppState s;
+    s.constraintPick = ConstraintPick::Y;
+    const ScreenCircle c = circleOf(s);
+    applyInput(s, dragInput({c.center, c.center + Vec2{40, 0}}, false, /*ctrl=*/true, false));
+    ASSERT_TRUE(s.drag && s.drag->arcball.axis());
+    // Key B's y axis, in eye coordinates: R(E)⁻¹ R(B) ŷ.
+    const Vec3 expected = rotate(conjugate(s.eye.r) * s.keyB.r, {0, 1, 0});
+    EXPECT_LE(glm::length(*s.drag->arcball.axis() - expected), 1e-12);
+}
+
+TEST(DragStyleInput, DragInTheS3ViewTurnsTheViewNotAKey) {
+    AppState s;
+    s.showS3 = true;
+    const Rbt before = s.keyB;
+    const Quat view0 = s.s3View;
+    const ScreenCircle c = s3Circle(quatPane(s), s.fontSize);
+    applyInput(s, dragInput({c.center, c.center + Vec2{0.5 * c.radius, 0}}));
+    EXPECT_EQ(s.keyB.r, before.r);
+    EXPECT_FALSE(s.drag);
+    EXPECT_FALSE(s.s3Drag);
+    // Half the radius sideways: φ = 30°, the view turned 60° about the eye's y, on the left.
+    const Quat turn{std::cos(std::numbers::pi / 6), 0.0, std::sin(std::numbers::pi / 6), 0.0};
+    const Quat expected = turn * view0;
+    EXPECT_NEAR(s.s3View.w, expected.w, 1e-12);
+    EXPECT_NEAR(s.s3View.x, expected.x, 1e-12);
+    EXPECT_NEAR(s.s3View.y, expected.y, 1e-12);
+    EXPECT_NEAR(s.s3View.z, expected.z, 1e-12);
+}
+
+TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
+    AppState s;
+    s.keyA.r = Quat::identity();
+    s.keyB.r = fromAxisAngle({0, 1, 0}, 170.0 * std::numbers::pi / 180.0);
+    const S3Scene scene = s3Scene(s);
+    double shortMax = 0.0, longMax = 0.0;
+    for (const auto& p : scene.shortArc) shortMax = std::max(shortMax, glm::length(*p));
+    for (const auto& p : scene.longArc) longMax = std::max(longMax, glm::length(*p));
+    EXPECT_LT(shortMax, 1.0);
+    EXPECT_GT(longMax, 1.0);
+    EXPECT_FALSE(scene.longHighlighted);
+    s.path = PowerPath::Long;
+    EXPECT_TRUE(s3Scene(s).longHighlighted);
+    // Q(α) and −Q(α) are inversions of each other.
+    const Vec3 p = *scene.current, m = *scene.minusCurrent;
+    EXPECT_LE(glm::length(m + p / glm::dot(p, p)), 1e-12);
+    // Every path starts at A's image (the centre) and the short arc ends at B's.
+    EXPECT_LE(glm::length(*scene.matrixPath.front()), 1e-15);
+    EXPECT_LE(glm::length(*scene.eulerPath.front()), 1e-15);
+    EXPECT_LE(glm::length(*scene.shortArc.back() - *scene.keyB), 1e-12);
+}
+
+}  // namespace
+}  // namespace rotlab::ui
