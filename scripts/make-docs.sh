@@ -9,6 +9,7 @@
 #   docs/constrained-drag.png   a Shift-constrained drag (docs/constrained-drag.input)
 #   docs/s3-small-turn.png      the S³ view of a 60° turn
 #   docs/s3-near-half-turn.png  the S³ view of a 170° turn, the short way and the long way
+#   docs/s3-full-turn.png       a drag across the hemisphere (θ ≈ 360°) with the S³ view
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-build}
@@ -33,11 +34,13 @@ capture -o "$tmp/trackball.png" --size 1600x900 --input "$docs/loop.input" \
   --state "$docs/trackball.state.json"
 convert "$tmp/arcball.png" -crop 773x900+827+0 +repage "$tmp/a.png"
 convert "$tmp/trackball.png" -crop 773x900+827+0 +repage "$tmp/t.png"
-convert "$tmp/a.png" "$tmp/t.png" +append "$docs/drag-styles.png"
+convert "$tmp/a.png" "$tmp/t.png" +append -define png:exclude-chunk=date,time "$docs/drag-styles.png"
 capture -o "$docs/constrained-drag.png" --size 1600x900 --input "$docs/constrained-drag.input"
 capture -o "$docs/s3-small-turn.png" --size 1600x900 --pane s3 --from 1,0,0,0 --to aa:0.3,1,0.6,60
 capture -o "$tmp/short.png" --size 1600x900 --pane s3 --from 1,0,0,0 --to aa:0.3,1,0.6,170
 capture -o "$tmp/long.png" --size 1600x900 --pane s3 --from 1,0,0,0 --to aa:0.3,1,0.6,170 \
   --state "$docs/long-way.state.json"
-convert "$tmp/short.png" "$tmp/long.png" +append "$docs/s3-near-half-turn.png"
+convert "$tmp/short.png" "$tmp/long.png" +append -define png:exclude-chunk=date,time "$docs/s3-near-half-turn.png"
+capture -o "$tmp/full.png" --size 1600x900 --input "$docs/full-turn.input" --state "$docs/s3.state.json"
+convert "$tmp/full.png" -crop 1240x900+0+0 +repage -define png:exclude-chunk=date,time "$docs/s3-full-turn.png"
 ls -l "$docs"/*.png

@@ -4,6 +4,8 @@
 #include "ui/pane_view.h"
 
 #include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
 
 namespace rotlab::ui {
 
@@ -45,11 +47,32 @@ S3Scene s3Scene(const AppState& state, int samples) {
     alignSigns(euler);
     s.matrixPath = projected(matrix);
     s.eulerPath = projected(euler);
+    if (state.drag && state.drag->target != DragTarget::Eye &&
+        state.drag->arcball.style() == DragStyle::Arcball) {
+        const ArcballDrag& d = state.drag->arcball;
+        const Vec3 c0 = d.constrainedV0(), c1 = d.constrainedV1();
+        // Q(t) = [cos tφ, sin tφ n̂] with n̂ = ±(c0 × c1)/|…| (the mode's order): the
+        // arcball's rotation at the point t of the arc from c0 to c1. At φ = π (c1 = −c0, the
+        // hemisphere crossed exactly) the cross product has no direction: any n̂ ⟂ c0 is an
+        // arc from c0 to c1, perpendicularTo(c0) is taken.
+        const Vec3 cross = glm::cross(c0, c1);
+        const double phi = std::atan2(glm::length(cross), glm::dot(c0, c1));
+        Vec3 axis = glm::length(cross) > 1e-12 ? glm::normalize(cross) : perpendicularTo(c0);
+        if (d.mode() == ArcballMode::Eye) axis = -axis;
+        const Quat e = state.eye.r, key0 = state.drag->targetAtPress.r;
+        std::vector<Quat> path;
+        for (int i = 0; i < n; ++i) {
+            const double t = static_cast<double>(i) / (n - 1);
+            const Quat turn = Quat::fromScalarVector(std::cos(t * phi), std::sin(t * phi) * axis);
+            path.push_back(normalize(e * turn * conjugate(e) * key0));
+        }
+        s.dragPath = projected(path);
+    }
     return s;
 }
 
 ScreenCircle s3Circle(const Viewport& pane, double fontSize) {
-    const double top = pane.y + std::min(12.0 * fontSize, 0.4 * pane.height);
+    const double top = pane.y + std::min(13.0 * fontSize, 0.4 * pane.height);
     const double bottom = pane.y + pane.height - std::min(2.0 * fontSize, 0.1 * pane.height);
     const double radius = std::min(0.45 * (bottom - top), 0.42 * pane.width);
     return {{pane.x + 0.5 * pane.width, 0.5 * (top + bottom)}, std::max(radius, 1.0)};

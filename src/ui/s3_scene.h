@@ -25,11 +25,16 @@ struct S3Scene {
     S3Polyline matrixPath;         // nearestRotation((1−t) R_A + t R_B), signs aligned from A
     S3Polyline eulerPath;          // lerpEuler(A, B, t), signs aligned from A
     bool longHighlighted = false;  // state.path == Long: the long arc is the pane's
+    // While an arcball drag moves a key: the key's quaternion along the drag so far,
+    // R(E) Q(s) R(E)⁻¹ key₀ with Q(s) = [cos sφ, sin sφ n̂], the arcball's rotation at the
+    // point s ∈ [0, 1] of the arc from c0 to c1 (the constrained ends; v0, v1 when free). Crossing the
+    // hemisphere (φ → π) carries the key to −key₀: the notes' 360°. Empty otherwise.
+    S3Polyline dragPath;
 };
 S3Scene s3Scene(const AppState& state, int samples = kS3ArcSamples);
 
 // Where the view sits in its pane: the unit sphere's circle, between the legend (the top
-// 12 font sizes) and the caption (the bottom 2): centred there, radius 0.45 × the height
+// 13 font sizes) and the caption (the bottom 2): centred there, radius 0.45 × the height
 // between them, at most 0.42 × the pane's width.
 ScreenCircle s3Circle(const Viewport& pane, double fontSize);
 // A point of the projected ball to pixels: q = R(view) p, pixel = c + r (q.x, −q.y)

@@ -15,6 +15,7 @@ constexpr ImU32 kSphereFaint = IM_COL32(200, 205, 215, 55);
 constexpr ImU32 kKeyA = IM_COL32(140, 235, 140, 255);
 constexpr ImU32 kKeyB = IM_COL32(255, 140, 225, 255);
 constexpr ImU32 kText = IM_COL32(235, 235, 240, 255);
+constexpr ImU32 kDragPath = IM_COL32(120, 255, 140, 255);
 constexpr ImU32 kDim = IM_COL32(180, 184, 194, 255);
 // Beyond this |p| a curve is off any pane: stop drawing it (and restart when it returns).
 constexpr double kDrawRadius = 40.0;
@@ -94,6 +95,7 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
     polyline(draw, c, view, s.eulerPath, kS3EulerColour, 2.0f);
     polyline(draw, c, view, s.longHighlighted ? s.shortArc : s.longArc, withAlpha(kS3QuatColour, 90), 1.5f);
     polyline(draw, c, view, s.longHighlighted ? s.longArc : s.shortArc, kS3QuatColour, 4.0f);
+    polyline(draw, c, view, s.dragPath, kDragPath, 3.0f);
     marker(draw, c, view, s.keyA, kKeyA, true, 6.0f, "A");
     marker(draw, c, view, s.keyB, kKeyB, true, 6.0f, "B");
     marker(draw, c, view, s.minusA, kKeyA, false, 6.0f, "−A");
@@ -118,12 +120,18 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
     };
     float y = topLeft.y + 0.6f * font + titleSize;
     // A backing under the legend, so curves and markers far out do not run through its text.
-    draw->AddRectFilled({topLeft.x, y - 0.2f * font}, {topLeft.x + 19.0f * font, y + 9.1f * font},
+    draw->AddRectFilled({topLeft.x, y - 0.2f * font}, {topLeft.x + 19.0f * font, y + (s.dragPath.empty() ? 9.1f : 10.25f) * font},
                         IM_COL32(28, 31, 36, 210));  // render::kSceneBackground
     for (const Entry& e : entries) {
         const float x = topLeft.x + 0.5f * font;
         draw->AddLine({x, y + 0.55f * font}, {x + 1.6f * font, y + 0.55f * font}, e.colour, 3.0f);
         draw->AddText({x + 2.0f * font, y}, kDim, e.text);
+        y += 1.15f * font;
+    }
+    if (!s.dragPath.empty()) {
+        const float x = topLeft.x + 0.5f * font;
+        draw->AddLine({x, y + 0.55f * font}, {x + 1.6f * font, y + 0.55f * font}, kDragPath, 3.0f);
+        draw->AddText({x + 2.0f * font, y}, kDim, "the dragged key, press → now");
         y += 1.15f * font;
     }
     draw->AddText({topLeft.x + 0.5f * font, y}, kDim, "dots A, B, Q(α); rings −A, −B, −Q(α)");

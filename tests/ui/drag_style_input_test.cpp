@@ -127,6 +127,29 @@ TEST(DragStyleInput, DragInTheS3ViewTurnsTheViewNotAKey) {
     EXPECT_NEAR(s.s3View.z, expected.z, 1e-12);
 }
 
+TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
+    // Key B dragged in the matrix pane from its circle's left rim to its right rim through the
+    // centre: φ = π, θ = 2φ = 360°, the rotation is B again but the quaternion is −B. The S³
+    // view's drag path runs from B to −B, through the outside of the ball.
+    AppState s;
+    s.showS3 = true;
+    const Layout layout = computeLayout(kWindow, s.fontSize, s.inspector);
+    const ScreenCircle c = *arcballCircle(s, layout.panes[paneIndex(PaneKind::MatrixLerp)]);
+    const Quat b0 = s.keyB.r;
+    std::vector<Vec2> path;
+    for (int i = 0; i <= 40; ++i) path.push_back(c.center + Vec2{c.radius * (-1.0 + i / 20.0), 0.0});
+    applyInput(s, dragInput(path, false, false, /*release=*/false));
+    ASSERT_TRUE(s.drag);
+    EXPECT_LE(std::abs(dot(s.keyB.r, -b0) - 1.0), 1e-12);  // −B: the same rotation
+    const S3Scene scene = s3Scene(s);
+    ASSERT_EQ(scene.dragPath.size(), static_cast<std::size_t>(kS3ArcSamples));
+    EXPECT_LE(glm::length(*scene.dragPath.front() - *stereographic(b0)), 1e-12);
+    EXPECT_LE(glm::length(*scene.dragPath.back() - *stereographic(-b0)), 1e-9);
+    double farthest = 0.0;
+    for (const auto& p : scene.dragPath) farthest = std::max(farthest, p ? glm::length(*p) : 1e9);
+    EXPECT_GT(farthest, 1.0);
+}
+
 TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
     AppState s;
     s.keyA.r = Quat::identity();
