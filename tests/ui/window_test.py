@@ -284,7 +284,10 @@ def run_keys(rotlab, workdir, name, keys):
 
 def test_keys(rotlab, workdir):
     # Shortcuts: E targets the eye, P switches to the long way, + rebuilds the fonts larger.
-    after = run_keys(rotlab, workdir, "keys", ["e", "p", "plus", "plus"])
+    # T toggles the drag style to the trackball, S shows the S³ view (optional state members).
+    after = run_keys(rotlab, workdir, "keys", ["e", "p", "plus", "plus", "t", "s"])
+    check(after.get("drag_style") == "trackball", "T switches the drag style to the trackball")
+    check(after.get("s3_view") is True, "S shows the S³ view")
     check(after["target"] == "eye", "E selects the eye as the arcball target")
     check(after["path"] == "long", "P switches the quaternion pane to the long way")
     check(after["font_size"] == 22, "+ twice raises the font from 18 to 22 (got %r)" % after["font_size"])
