@@ -11,15 +11,15 @@ void toggleDragStyle(AppState& state) {
 }
 
 void drawDragStyleControls(AppState& state) {
-    // Compact, so the toolbar's first row still fits at 64 font sizes (two checkboxes).
-    const float font = ImGui::GetFontSize();
-    sameLineIfFits(7.0f * font);
+    // Compact (one checkbox), a group of ui::kToolbarGroups.
     bool trackball = state.dragStyle == DragStyle::Trackball;
     if (ImGui::Checkbox("trackball", &trackball)) {
         state.dragStyle = trackball ? DragStyle::Trackball : DragStyle::Arcball;
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("T: arcball (path independent) or trackball (path dependent)");
-    sameLineIfFits(3.5f * font);
+}
+
+void drawS3Toggle(AppState& state) {
     ImGui::Checkbox("S³", &state.showS3);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("S: the unit quaternions, stereographically");
 }

@@ -22,8 +22,10 @@ inline constexpr std::array<Shortcut, 4> kDragStyleShortcuts = {{
 // T: arcball ↔ trackball.
 void toggleDragStyle(AppState& state);
 
-// Toolbar widgets: the style (a "trackball" checkbox: off is the arcball) and the S³ toggle.
+// Toolbar widgets (groups DragStyle and S3 of ui::kToolbarGroups): the style (a "trackball"
+// checkbox: off is the arcball) and the S³ view's toggle.
 void drawDragStyleControls(AppState& state);
+void drawS3Toggle(AppState& state);
 // Inspector widgets: the constraint axes (free | eye | object) and pick (nearest | x | y | z).
 void drawConstraintControls(AppState& state);
 

@@ -143,8 +143,11 @@ TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
     EXPECT_LE(std::abs(dot(s.keyB.r, -b0) - 1.0), 1e-12);  // −B: the same rotation
     const S3Scene scene = s3Scene(s);
     ASSERT_EQ(scene.dragPath.size(), static_cast<std::size_t>(kS3ArcSamples));
-    EXPECT_LE(glm::length(*scene.dragPath.front() - *stereographic(b0)), 1e-12);
-    EXPECT_LE(glm::length(*scene.dragPath.back() - *stereographic(-b0)), 1e-9);
+    // Compared as quaternions (the projection stretches errors by 1/(1 + w)² near −1).
+    const Quat first = inverseStereographic(*scene.dragPath.front());
+    const Quat last = inverseStereographic(*scene.dragPath.back());
+    EXPECT_NEAR(dot(first, b0), 1.0, 1e-12);
+    EXPECT_NEAR(dot(last, -b0), 1.0, 1e-12);
     double farthest = 0.0;
     for (const auto& p : scene.dragPath) farthest = std::max(farthest, p ? glm::length(*p) : 1e9);
     EXPECT_GT(farthest, 1.0);
