@@ -1,5 +1,5 @@
 #!/bin/sh
-# Regenerates every PNG in docs/ with `rotlab capture` (no display needed):
+# Regenerates every picture in docs/ with `rotlab capture` (no display needed):
 #   scripts/make-docs.sh [BUILD_DIR]        (default: build)
 #   docs/panes-alpha-half.png   the three panes at α = ½ of a 160° turn about a tilted axis
 #   docs/contact-sheet.png      the quaternion pane from α = 0 to 1, eight cells
@@ -10,6 +10,7 @@
 #   docs/s3-small-turn.png      the S³ view of a 60° turn
 #   docs/s3-near-half-turn.png  the S³ view of a 170° turn, the short way and the long way
 #   docs/s3-full-turn.png       a drag across the hemisphere (θ ≈ 360°) with the S³ view
+#   docs/quat-power.webp        the quaternion pane there and back, 3 s, captioned
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-build}
@@ -43,4 +44,6 @@ capture -o "$tmp/long.png" --size 1600x900 --pane s3 --from 1,0,0,0 --to aa:0.3,
 convert "$tmp/short.png" "$tmp/long.png" +append -define png:exclude-chunk=date,time "$docs/s3-near-half-turn.png"
 capture -o "$tmp/full.png" --size 1600x900 --input "$docs/full-turn.input" --state "$docs/s3.state.json"
 convert "$tmp/full.png" -crop 1240x900+0+0 +repage -define png:exclude-chunk=date,time "$docs/s3-full-turn.png"
-ls -l "$docs"/*.png
+capture -o "$docs/quat-power.webp" --size 1600x900 --pane quat --frames 46 --ping-pong \
+  --fps 30 --from 1,0,0,0 --to aa:0.3,1,0.6,160 --caption "quaternion power: constant speed"
+ls -l "$docs"/*.png "$docs"/*.webp
