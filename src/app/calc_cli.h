@@ -36,6 +36,9 @@ enum class ValueKind {
     PowerPath,       // direct | short | long
     EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX | XYX | XZX | YXY | YZY | ZXZ | ZYZ
     SnippetLanguage, // glm | eigen | scipy | threejs
+    PixelList,       // X,Y X,Y ...: one or more pixels, each its own token (an option only)
+    DragStyle,       // arcball | trackball
+    AxisConstraint,  // none | x | y | z | AX,AY,AZ (an eye axis, not zero)
     SplineScheme,    // slerp | catmull-rom | squad
     SampleCount,     // a whole number in [kMinSampleCount, kMaxSampleCount]
     Angle,           // one finite angle in the chosen unit → radians
@@ -47,7 +50,8 @@ inline constexpr std::size_t kMinSampleCount = 2;
 inline constexpr std::size_t kMaxSampleCount = 10000;
 
 using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder, SplineScheme,
-                           std::size_t, std::string, std::vector<Quat>, SnippetLanguage>;
+                           std::size_t, std::string, std::vector<Quat>, SnippetLanguage,
+                           std::vector<Vec2>, rotlab::DragStyle, rotlab::AxisConstraint>;
 
 struct Positional {
     std::string_view name;     // in usage and errors: "QA"

@@ -42,6 +42,7 @@ struct CalcResult {
     std::optional<Vec3> translation;            // "translation": [x, y, z]
     std::optional<Vec3> v0;                     // "v0": lifted start, eye coordinates
     std::optional<Vec3> v1;                     // "v1": lifted end, eye coordinates
+    std::optional<double> residualAngle;        // "residual_angle" (radians inside)
     std::optional<std::vector<MotionSample>> samples;  // "samples": [{t, quat, omega, omega_dot}]
     std::optional<std::string> snippet;         // "snippet": code text (the text output is it, verbatim)
     std::vector<std::string> notes;             // text only: remarks under the numbers

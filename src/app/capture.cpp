@@ -54,6 +54,7 @@ constexpr const char* kCaptureUsage =
     "                         euler:ORDER:A1,A2,A3 (intrinsic, any of the 12 orders, e.g. ZYX, ZXZ),\n"
     "                         euler-ext:[ORDER:]A1,A2,A3 (extrinsic: XYZ = Rz(a3) Ry(a2) Rx(a1))\n"
     "  --pane all|matrix|euler|quat   crop to one pane (its 3D view and its numbers)\n"
+    "  --pane s3              the S³ view (in the quaternion pane's place) and its numbers\n"
     "  --font-size PX         the UI font size (10..48)\n"
     "  --no-inspector         hide the inspector column (the projector layout, key I)\n"
     "  --frames N             N frames, α = 0 .. 1 evenly (1..10000), to OUT_000.png ...\n"
@@ -69,8 +70,9 @@ constexpr const char* kCaptureUsage =
     "  --no-rings             hide the Euler pane's gimbal rings (key G in the window)\n"
     "  --turns STEP|sweep     the Euler pane's three turns one by one, STEP in [0, 3] turns applied;\n"
     "                         sweep: --frames/--sheet run STEP 0 .. 3 instead of α (cells say \"turns\")\n"
-    "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y\n"
-    "                         (left|right|middle, press|move|release, # comments;\n"
+    "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y [MODS]\n"
+    "                         (left|right|middle, press|move|release, shift|ctrl|shift+ctrl,\n"
+    "                         # comments;\n"
     "                         FRAME 0..100000, at most 4 MiB; only frames with events render)\n"
     "  --state-out FILE       write the state after the replay (the window's format)\n"
     "Works without a display (OSMesa, llvmpipe). ROTLAB_OSMESA_LIBRARY overrides the\n"
@@ -83,7 +85,7 @@ constexpr int kMaxSheetSide = 32768;  // pixels per side of a contact sheet
 constexpr double kMinFps = 0.01;
 constexpr std::size_t kMaxCaptionBytes = 200;
 
-enum class PaneCrop { All, Matrix, Euler, Quat };
+enum class PaneCrop { All, Matrix, Euler, Quat, S3 };  // S3: the quaternion pane showing S³
 
 struct Size {
     int width = 0;
@@ -141,7 +143,8 @@ PaneCrop parsePane(const std::string& text) {
     if (text == "matrix") return PaneCrop::Matrix;
     if (text == "euler") return PaneCrop::Euler;
     if (text == "quat") return PaneCrop::Quat;
-    throw UsageError("capture --pane: expected all, matrix, euler or quat, got '" + text + "'");
+    if (text == "s3") return PaneCrop::S3;
+    throw UsageError("capture --pane: expected all, matrix, euler, quat or s3, got '" + text + "'");
 }
 
 CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
@@ -541,6 +544,7 @@ int runCapture(const std::vector<std::string>& args) {
         state.turns.shown = true;
         state.turns.step = sweepTurns ? 3.0 : *options.turns;
     }
+    if (options.pane == PaneCrop::S3) state.showS3 = true;
     if (options.noInspector) state.inspector = ui::InspectorVisibility::Hidden;
     state.playback.playing = false;  // a picture is of one α: playback never runs here
     const std::vector<ScriptedMouseEvent> script =

@@ -31,8 +31,11 @@ EulerLerp lerpEuler(const Quat& a, const Quat& b, double alpha, EulerConvention 
     out.a = toEuler(a, convention);
     out.b = toEuler(b, convention);
     out.angles = (1.0 - alpha) * out.a.angles + alpha * out.b.angles;
-    // A huge α (|α| ≳ 1e308 / π) overflows the lerped angles: there is no rotation to name.
-    if (!std::isfinite(out.angles.x) || !std::isfinite(out.angles.y) || !std::isfinite(out.angles.z)) {
+    // A huge α overflows the lerped angles (or their degrees, ×180/π): there is no rotation
+    // to name. 1e300 rad keeps every angle, and its value in degrees, finite.
+    constexpr double kMaxAngle = 1e300;
+    if (!(std::abs(out.angles.x) <= kMaxAngle && std::abs(out.angles.y) <= kMaxAngle &&
+          std::abs(out.angles.z) <= kMaxAngle)) {
         throw MathError("alpha is too large: the lerped Euler angles overflow");
     }
     out.q = fromEuler(out.angles, convention);

@@ -27,7 +27,7 @@ struct EulerLerp {
     Vec3 angles;      // (1−α) a + α b
 };
 // e(α) = (1−α) euler(A) + α euler(B);  R(α) = R_first(e1) R_second(e2) R_third(e3)
-// Throws MathError when α is so large that e(α) overflows.
+// Throws MathError when α is so large that an angle of e(α) exceeds 1e300 rad.
 EulerLerp lerpEuler(const Quat& unitA, const Quat& unitB, double alpha, EulerConvention convention);
 EulerLerp lerpEuler(const Quat& unitA, const Quat& unitB, double alpha,
                     EulerOrder order = EulerOrder::XYZ);  // intrinsic

@@ -1,6 +1,7 @@
 // The inspector column: the arcball drag readout, key A and key B editors, and the state's
 // copy/paste and reset.
 #include "ui/code_panel.h"
+#include "ui/drag_style_ui.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
@@ -81,6 +82,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
         if (fonts.title) ImGui::PopFont();
 
         if (ImGui::CollapsingHeader("Arcball drag", ImGuiTreeNodeFlags_DefaultOpen)) {
+            drawConstraintControls(state);
             if (state.lastDrag) {
                 const LastDrag& d = *state.lastDrag;
                 if (fonts.mono) ImGui::PushFont(fonts.mono);
@@ -88,6 +90,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 const double phi = std::acos(cosPhi);
                 ImGui::TextColored(state.drag ? kGreenText : kDimText,
                                    state.drag ? "dragging" : "last drag");
+                drawLoopReadout(state);
                 vecText("v0 ", d.v0);
                 vecText("v1 ", d.v1);
                 ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", phi * kDegPerRad, 2.0 * phi * kDegPerRad);

@@ -23,17 +23,19 @@ inline constexpr std::array<PaneKind, kPaneCount> kAllPanes = {
 // wraps by these same widths (toolbarLineStarts), so the layout knows how many lines the
 // toolbar takes at any window width and font size. A new toolbar control joins a group or
 // adds one here.
-enum class ToolbarGroup { Alpha, Speed, Loop, PingPong, Target, Frame, Font, Help, Inspector };
+enum class ToolbarGroup { Alpha, Speed, Loop, PingPong, DragStyle, S3, Target, Frame, Font, Help, Inspector };
 struct ToolbarGroupSpec {
     ToolbarGroup group;
     double widthFonts;  // at most this many font sizes wide
     bool startsRow;     // the first group of the second row starts a line whatever the room
 };
-inline constexpr std::array<ToolbarGroupSpec, 9> kToolbarGroups = {{
+inline constexpr std::array<ToolbarGroupSpec, 11> kToolbarGroups = {{
     {ToolbarGroup::Alpha, 27.0, true},
     {ToolbarGroup::Speed, 8.5, false},
     {ToolbarGroup::Loop, 4.0, false},
     {ToolbarGroup::PingPong, 6.5, false},
+    {ToolbarGroup::DragStyle, 6.5, false},  // the "trackball" checkbox (ui/drag_style_ui.h)
+    {ToolbarGroup::S3, 3.2, false},         // the "S³" checkbox
     {ToolbarGroup::Target, 12.5, true},
     {ToolbarGroup::Frame, 17.0, false},
     {ToolbarGroup::Font, 7.6, false},

@@ -4,6 +4,8 @@
 #include "ui/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
+#include "ui/drag_style_ui.h"
+#include "ui/s3_view.h"
 
 #include <algorithm>
 #include <cmath>
@@ -152,6 +154,11 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
         const ImVec2 topLeft{toFloat(vp.x), toFloat(vp.y)};
         const float textWidth = toFloat(vp.width) - font;
         draw->PushClipRect(topLeft, {toFloat(vp.x + vp.width), toFloat(vp.y + vp.height)}, true);
+        if (state.showS3 && pane == PaneKind::QuatPower) {  // the S³ view instead of the pane
+            drawS3View(draw, state, vp, fonts);
+            draw->PopClipRect();
+            continue;
+        }
         // The title, and the matrix pane's warning, large enough for the back of the room and
         // shrunk to fit a narrow pane (never clipped).
         float y = topLeft.y + 0.3f * font;
@@ -180,7 +187,12 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
                             IM_COL32(255, 255, 255, draggingHere ? 200 : 90),
                             circleSegments(circle->radius), 2.0f);
         }
-        if (draggingHere && circle) drawDrag(draw, *state.drag, *circle, vp, titleFont, titleSize);
+        if (draggingHere && circle) {
+            drawDrag(draw, *state.drag, *circle, vp, titleFont, titleSize);
+            if (const ArcballDrag& a = state.drag->arcball; a.axis()) {
+                drawConstraintCircle(draw, *circle, *a.axis(), a.constrainedV0(), a.constrainedV1());
+            }
+        }
         draw->PopClipRect();
     }
 }

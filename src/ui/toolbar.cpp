@@ -1,6 +1,7 @@
 // The toolbar across the top: α (slider and typed entry), play/pause, speed, loop, ping-pong,
 // the drag target and frame, font size, Help and Inspector — in the groups of
 // ui::kToolbarGroups, which wrap where the layout says (ui/layout.h).
+#include "ui/drag_style_ui.h"
 #include "ui/input.h"
 #include "ui/pane_view.h"
 #include "ui/panel_style.h"
@@ -83,6 +84,12 @@ std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, cons
         flow.end();
         flow.begin(ToolbarGroup::PingPong);
         ImGui::Checkbox("ping-pong", &state.playback.pingPong);
+        flow.end();
+        flow.begin(ToolbarGroup::DragStyle);
+        drawDragStyleControls(state);
+        flow.end();
+        flow.begin(ToolbarGroup::S3);
+        drawS3Toggle(state);
         flow.end();
 
         flow.begin(ToolbarGroup::Target);

@@ -108,6 +108,10 @@ public:
             case ValueKind::SampleCount: return pick(2) ? std::to_string(2 + pick(20)) : text(number());
             case ValueKind::Angle: return text(number());
             case ValueKind::File: return "/nonexistent/keys.csv";
+            case ValueKind::PixelList: return numbers(2) + " " + numbers(2) + " " + numbers(2);
+            case ValueKind::DragStyle: return pick(2) ? "arcball" : "trackball";
+            case ValueKind::AxisConstraint:
+                return pick(2) ? std::vector<std::string>{"none", "x", "y", "z"}[pick(4)] : numbers(3);
             case ValueKind::SnippetLanguage:
                 return std::vector<std::string>{"glm", "eigen", "scipy", "threejs"}[pick(4)];
         }
