@@ -14,6 +14,7 @@ target_link_libraries(rotlab_app_core
 
 # --- GL hosts: capture/OSMesa (capture work), window/GLFW (window work) ---
 if(ROTLAB_BUILD_GUI)
+  include(demos.cmake)
   include(hosts.cmake)
 endif()
 

@@ -8,6 +8,7 @@
 #include "app/capture.h"
 
 #include "app/cli_args.h"
+#include "app/demo.h"
 #include "app/host_osmesa.h"
 #include "app/input_script.h"
 #include "app/state_codec.h"
@@ -40,6 +41,7 @@ constexpr const char* kCaptureUsage =
     "  -o, --output OUT.png   the PNG to write (sequences: OUT_000.png, OUT_001.png, ...)\n"
     "  --size WxH             the window size rendered, pixels (default 1600x900)\n"
     "  --state FILE           start from this state file (the window's --state-out format)\n"
+    "  --demo NAME|FILE.json  start from a demo (rotlab --list-demos), its card shown\n"
     "  --alpha A              α in [0, 1] (overrides the state's)\n"
     "  --from Q, --to Q       key A / key B rotation: W,X,Y,Z | aa:AX,AY,AZ,DEG |\n"
     "                         euler:A1,A2,A3 (XYZ, degrees)\n"
@@ -71,6 +73,7 @@ struct CaptureOptions {
     std::string output;
     Size size{kDefaultWidth, kDefaultHeight};
     std::optional<std::string> stateFile;
+    std::optional<std::string> demo;
     std::optional<double> alpha;
     std::optional<Quat> from, to;
     PaneCrop pane = PaneCrop::All;
@@ -128,6 +131,8 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
             options.size = parseSize(flag, value(), "WIDTHxHEIGHT");
         } else if (flag == "--state") {
             options.stateFile = value();
+        } else if (flag == "--demo") {
+            options.demo = value();
         } else if (flag == "--alpha") {
             const std::string& text = value();
             const double alpha = parseNumber("capture --alpha", text);
@@ -176,6 +181,9 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
     }
     if (options.help) return options;
     if (options.output.empty()) throw UsageError("capture: -o OUT.png is required");
+    if (options.stateFile && options.demo) {
+        throw UsageError("capture: --state and --demo exclude each other (a demo is a whole state)");
+    }
     if (options.frames && options.sheet) {
         throw UsageError("capture: --frames and --sheet exclude each other");
     }
@@ -250,7 +258,8 @@ public:
 class CaptureSession {
 public:
     CaptureSession(OsMesaHost& host, Size size)
-        : host_(host), size_(size), imgui_((host.makeCurrent(), size)), frame_(stateFileCodec()) {}
+        : host_(host), size_(size), imgui_((host.makeCurrent(), size)),
+          frame_(stateFileCodec(), demoLibrary()) {}
 
     // One frame with this frame's scripted events (possibly none).
     void runFrame(ui::AppState& state, const std::vector<ui::MouseEvent>& events) {
@@ -457,7 +466,9 @@ int runCapture(const std::vector<std::string>& args) {
     }
 
     // Every input is read and checked before the (slow) context is made.
-    ui::AppState state = options.stateFile ? loadStateFile(*options.stateFile) : ui::AppState{};
+    ui::AppState state = options.stateFile ? loadStateFile(*options.stateFile)
+                         : options.demo    ? loadDemo(*options.demo).state
+                                           : ui::AppState{};
     if (options.alpha) state.alpha = *options.alpha;
     if (options.from) state.keyA.r = *options.from;
     if (options.to) state.keyB.r = *options.to;

@@ -1,5 +1,7 @@
 // rotlab: the entry point. Chooses the host and hands over:
 //   rotlab [--state FILE] [--state-out FILE] [...]   the window (app/window.h)
+//   rotlab --demo NAME|FILE.json                     the window on a demo (app/demo.h)
+//   rotlab --list-demos                              the demos: name and title, one a line
 //   rotlab capture ...                               headless capture (app/capture.h)
 //   rotlab calc ...                                  the calculator (app/calc.h)
 // Every failure a user can cause ends here as one line on stderr and a non-zero exit.
@@ -8,9 +10,11 @@
 #include "math/quat.h"
 #ifdef ROTLAB_HAS_GUI
 #include "app/capture.h"
+#include "app/demo.h"
 #include "app/window.h"
 #endif
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -20,7 +24,9 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: rotlab [--state FILE] [--state-out FILE] [--frames N --screenshot OUT.png]\n"
+    "usage: rotlab [--state FILE | --demo NAME|FILE.json] [--state-out FILE]\n"
+    "              [--frames N --screenshot OUT.png]\n"
+    "       rotlab --list-demos                   the demos (--demo NAME): name and title\n"
     "       rotlab capture -o OUT.png [options]   (rotlab capture --help)\n"
     "       rotlab calc SUBCOMMAND ...            (rotlab calc --help)\n";
 
@@ -37,6 +43,15 @@ int main(int argc, char** argv) {
             return 0;
         }
 #ifdef ROTLAB_HAS_GUI
+        if (args.size() == 1 && args[0] == "--list-demos") {
+            const std::vector<rotlab::app::DemoInfo> demos = rotlab::app::listDemos();
+            std::size_t width = 0;
+            for (const auto& d : demos) width = std::max(width, d.name.size());
+            for (const auto& d : demos) {
+                std::printf("%-*s  %s\n", static_cast<int>(width), d.name.c_str(), d.title.c_str());
+            }
+            return 0;
+        }
         if (!args.empty() && args[0] == "capture") {
             return rotlab::app::runCapture({args.begin() + 1, args.end()});
         }

@@ -153,6 +153,27 @@ ui::LastDrag readLastDrag(const json& j) {
     return drag;
 }
 
+// "card": {"title": "...", "text": "...", "claim": "..."}: a title is required, the rest
+// default to empty; plain UTF-8 strings (nlohmann rejects invalid UTF-8 as not valid JSON).
+ui::DemoCard readCard(const json& j) {
+    requireObject(j, "card");
+    ui::DemoCard card;
+    const auto text = [&](const char* key, bool required) -> std::string {
+        const json* m = member(j, key);
+        if (m == nullptr) {
+            if (required) fail(std::string("card.") + key, "missing");
+            return {};
+        }
+        if (!m->is_string()) fail(std::string("card.") + key, "expected a string, got " + kindOf(*m));
+        return m->get<std::string>();
+    };
+    card.title = text("title", true);
+    if (card.title.empty()) fail("card.title", "empty (a card needs a title)");
+    card.text = text("text", false);
+    card.claim = text("claim", false);
+    return card;
+}
+
 void readVersion(const json& root) {
     const json* version = member(root, "version");
     if (version == nullptr) fail("version", "missing (this rotlab reads version 1)");
@@ -198,6 +219,7 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
             fail("font_size", "expected a size in pixels in (0, 1000], got " + font->dump());
         s.fontSize = static_cast<float>(size);
     }
+    if (const json* card = member(root, "card")) s.card = readCard(*card);
     return s;
 }
 

@@ -7,9 +7,11 @@
 //    "alpha": 0.5, "target": "a"|"b"|"eye", "frame": "object-eye"|"world-eye",
 //    "path": "short"|"long", "euler_order": "XYZ",
 //    "last_drag": {"v0": [...], "v1": [...], "quat": [w,x,y,z]} | null,
-//    "font_size": 18}
+//    "font_size": 18,
+//    "card": {"title": "...", "text": "...", "claim": "..."}}   (read, never written)
 // Only "version" (1) is required: a missing member keeps the `defaults` value, a present one
 // must be well formed, unknown members are ignored. "path" also reads "direct" (PowerPath).
+// "card" is a demo's card (app/demo.h): read into AppState::card, not serialized.
 #pragma once
 
 #include "ui/app_state.h"

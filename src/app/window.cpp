@@ -4,6 +4,7 @@
 #include "app/window.h"
 
 #include "app/cli_args.h"
+#include "app/demo.h"
 #include "app/host_glfw.h"
 #include "app/state_codec.h"
 #include "app/state_file.h"
@@ -34,6 +35,7 @@ constexpr float kBaseFontSize = 18.0f;
 
 struct WindowOptions {
     std::optional<std::string> statePath;
+    std::optional<std::string> demo;  // a built-in demo's name or a demo file (app/demo.h)
     std::optional<std::string> stateOutPath;
     std::optional<std::string> screenshotPath;
     std::optional<int> frames;  // render this many frames, then exit 0
@@ -49,6 +51,8 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
         };
         if (flag == "--state") {
             options.statePath = value();
+        } else if (flag == "--demo") {
+            options.demo = value();
         } else if (flag == "--state-out") {
             options.stateOutPath = value();
         } else if (flag == "--screenshot") {
@@ -63,6 +67,9 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
         } else {
             throw UsageError("unknown option " + flag + " (see rotlab --help)");
         }
+    }
+    if (options.statePath && options.demo) {
+        throw UsageError("--state and --demo exclude each other (a demo is a whole state)");
     }
     return options;
 }
@@ -90,7 +97,9 @@ std::string iniFilePath() {
 int runWindow(const std::vector<std::string>& args) {
     const WindowOptions options = parseWindowOptions(args);
     // A bad state file is bad input: exit 2 before any window opens.
-    ui::AppState state = options.statePath ? loadStateFile(*options.statePath) : ui::AppState{};
+    ui::AppState state = options.statePath ? loadStateFile(*options.statePath)
+                         : options.demo    ? loadDemo(*options.demo).state
+                                           : ui::AppState{};
 
     std::optional<GlfwHost> host;
     try {
@@ -107,13 +116,13 @@ int runWindow(const std::vector<std::string>& args) {
         return 1;
     }
     // HiDPI: a fresh start scales the font with the monitor; a state file keeps its own.
-    if (!options.statePath) state.fontSize = std::round(kBaseFontSize * host->contentScale());
+    if (!options.statePath && !options.demo) state.fontSize = std::round(kBaseFontSize * host->contentScale());
     host->setIniFile(iniFilePath());
 
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
     {
-        ui::Frame frame(stateFileCodec());
+        ui::Frame frame(stateFileCodec(), demoLibrary());
         int rendered = 0;
         bool lastFrame = false;
         while (!lastFrame) {

@@ -1,6 +1,6 @@
 # rotlab_ui_core: the pure half of the ui layer (layout, pane cameras, arcball input,
 # playback). No GL, no ImGui: the ui tests and capture's --pane crop link only this.
-add_library(rotlab_ui_core STATIC layout.cpp pane_view.cpp input.cpp)
+add_library(rotlab_ui_core STATIC layout.cpp pane_view.cpp input.cpp demo_library.cpp)
 target_include_directories(rotlab_ui_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # render/scene.h is used for its PixelRect struct only (header, no GL calls).
 target_link_libraries(rotlab_ui_core PUBLIC rotlab_math PRIVATE rotlab_warnings)
@@ -18,7 +18,8 @@ target_include_directories(rotlab_imgui_opengl3 PRIVATE /usr/include/imgui/backe
 target_link_libraries(rotlab_imgui_opengl3 PUBLIC PkgConfig::IMGUI rotlab_glad)
 
 add_library(rotlab_ui STATIC
-  frame.cpp panel_style.cpp toolbar.cpp inspector.cpp pane_numbers.cpp overlay.cpp help.cpp)
+  frame.cpp panel_style.cpp toolbar.cpp inspector.cpp pane_numbers.cpp overlay.cpp help.cpp
+  demo_card.cpp)
 target_include_directories(rotlab_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotlab_ui
   PUBLIC rotlab_ui_core rotlab_render rotlab_imgui_opengl3 PkgConfig::IMGUI

@@ -67,6 +67,14 @@ inline Rbt defaultEye() {
                fromAxisAngle({1.0, 0.0, 0.0}, -e)};
 }
 
+// A demo's card (demos/*.json, app/demo.h): what to look at and which claim of the notes it
+// shows. Plain UTF-8 text; the window draws it in a small dismissible panel (ui/demo_card.cpp).
+struct DemoCard {
+    std::string title;
+    std::string text;   // two or three sentences: what to look at and why
+    std::string claim;  // the claim of the notes it shows
+};
+
 struct AppState {
     // Key A and key B: the two frames interpolated between. Translations are shared by the
     // panes (each pane draws its object at the origin of its own viewport's scene).
@@ -88,6 +96,11 @@ struct AppState {
     bool showHelp = false;
     InspectorVisibility inspector = InspectorVisibility::Shown;
     std::string statusMessage;
+    // The card shown (read from a state file's optional "card", never written: the card belongs
+    // to the lesson, not to the sandbox's state); closing it resets it. `demo` is the demo last
+    // opened (its name, or the path of a lecturer's file): the menu's position for ←/→.
+    std::optional<DemoCard> card;
+    std::string demo;
 };
 
 }  // namespace rotlab::ui

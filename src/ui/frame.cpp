@@ -4,6 +4,7 @@
 
 #include "render/gl.h"
 #include "render/scene.h"
+#include "ui/demo_card.h"
 #include "ui/input.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
@@ -55,6 +56,7 @@ ImFont* addFont(const char* path, float size) {
 struct Frame::Impl {
     render::SceneRenderer scene;
     StateCodec codec;
+    DemoLibrary demos;
     UiFonts fonts;
     float builtFontSize = 0.0f;
 
@@ -116,7 +118,9 @@ struct Frame::Impl {
 
 Frame::Frame() : Frame(StateCodec{}) {}
 
-Frame::Frame(StateCodec codec) {
+Frame::Frame(StateCodec codec) : Frame(std::move(codec), DemoLibrary{}) {}
+
+Frame::Frame(StateCodec codec, DemoLibrary demos) {
     if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
         throw std::runtime_error("Dear ImGui: the OpenGL3 backend did not initialize");
     }
@@ -127,6 +131,7 @@ Frame::Frame(StateCodec codec) {
         throw;
     }
     impl_->codec = std::move(codec);
+    impl_->demos = std::move(demos);
 }
 
 Frame::~Frame() {
@@ -142,12 +147,14 @@ void Frame::run(AppState& state, const FrameInput& input) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     handleShortcuts(state, impl_->codec);
+    handleDemoKeys(state, impl_->demos);
 
     // The panels first, so this frame's edits show in this frame's panes.
     const Layout layout = computeLayout(input.windowSize, state.fontSize, state.inspector);
-    drawToolbar(state, layout, impl_->fonts);
+    drawToolbar(state, layout, impl_->fonts, impl_->demos);
     drawInspector(state, layout, impl_->fonts, impl_->codec);
     drawNumbers(state, layout, impl_->fonts);
+    drawDemoCard(state, layout, impl_->fonts);
     drawHelp(state, impl_->fonts);
     drawOverlay(state, layout, impl_->fonts);
     ImGui::Render();

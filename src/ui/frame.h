@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ui/app_state.h"
+#include "ui/demo_library.h"
 
 #include <functional>
 #include <memory>
@@ -63,6 +64,7 @@ class Frame {
 public:
     Frame();                          // copy/paste disabled
     explicit Frame(StateCodec codec);  // copy/paste through `codec` (Ctrl+C / Ctrl+V, buttons)
+    Frame(StateCodec codec, DemoLibrary demos);  // and the Demos menu, ←/→ through `demos`
     ~Frame();
     Frame(const Frame&) = delete;
     Frame& operator=(const Frame&) = delete;

@@ -6,6 +6,7 @@
 //   drawNumbers   pane_numbers.cpp  each pane's live numbers and its angular-speed plot
 //   drawOverlay   overlay.cpp       separators, pane titles and the arcball (circle, v0, v1,
 //                                   the arc) over the panes
+//   drawDemoCard  demo_card.cpp     a demo's card; the Demos menu the toolbar shows
 //   drawHelp      help.cpp          every shortcut (kShortcuts); the shortcuts and the
 //                                   clipboard copy/paste of the state live there too
 #pragma once
@@ -51,7 +52,9 @@ inline constexpr std::array<Shortcut, 14> kShortcuts = {{
 inline constexpr float kMinFontSize = 10.0f;
 inline constexpr float kMaxFontSize = 48.0f;
 
-void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts);
+struct DemoLibrary;
+void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts,
+                 const DemoLibrary& demos);
 void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts);
 void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                    const StateCodec& codec);

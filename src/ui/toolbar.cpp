@@ -1,5 +1,6 @@
 // The toolbar across the top: α (slider and typed entry), play/pause, speed, loop, ping-pong,
-// the drag target and frame, font size, Help and Inspector.
+// the drag target and frame, font size, Help and Inspector, and the Demos menu.
+#include "ui/demo_card.h"
 #include "ui/input.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
@@ -8,7 +9,8 @@
 
 namespace rotlab::ui {
 
-void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
+void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts,
+                 const DemoLibrary& demos) {
     (void)fonts;
     if (beginPanel("##toolbar", layout.toolbar, ImGuiWindowFlags_NoScrollbar)) {
         const float font = ImGui::GetFontSize();
@@ -35,6 +37,10 @@ void drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
         sameLineIfFits(6.0f * font);
         ImGui::Checkbox("ping-pong", &state.playback.pingPong);
 
+        if (!demos.entries.empty()) {
+            drawDemosMenu(state, demos);
+            ImGui::SameLine();
+        }
         ImGui::TextUnformatted("drag:");
         ImGui::SameLine();
         if (ImGui::RadioButton("A", state.target == DragTarget::KeyA)) state.target = DragTarget::KeyA;

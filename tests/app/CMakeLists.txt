@@ -21,3 +21,10 @@ if(TARGET rotlab_hosts AND NOT ROTLAB_SANITIZE)
   target_link_libraries(rotlab_heap_tuning_tests PRIVATE rotlab_hosts GTest::gtest_main rotlab_warnings)
   gtest_discover_tests(rotlab_heap_tuning_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The demos (app/demo.h): every built-in demo loads, and its card's claim holds numerically.
+if(TARGET rotlab_demos)
+  add_executable(rotlab_demo_tests demo_test.cpp)
+  target_link_libraries(rotlab_demo_tests PRIVATE rotlab_demos GTest::gtest_main rotlab_warnings)
+  gtest_discover_tests(rotlab_demo_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -121,6 +121,20 @@ TEST(StateFile, ReadsEveryMember) {
     EXPECT_EQ(s.fontSize, 32.0f);
 }
 
+TEST(StateFile, ReadsADemosCardButNeverWritesIt) {
+    const AppState s = rotlab::app::parseState(R"({"version": 1,
+        "card": {"title": "Titre — α", "text": "Two sentences.", "claim": "θ = 2φ"}})");
+    ASSERT_TRUE(s.card.has_value());
+    EXPECT_EQ(s.card->title, "Titre — α");
+    EXPECT_EQ(s.card->text, "Two sentences.");
+    EXPECT_EQ(s.card->claim, "θ = 2φ");
+    EXPECT_EQ(rotlab::app::serializeState(s).find("card"), std::string::npos);
+    const AppState titleOnly = rotlab::app::parseState(R"({"version": 1, "card": {"title": "T"}})");
+    ASSERT_TRUE(titleOnly.card.has_value());
+    EXPECT_TRUE(titleOnly.card->text.empty());
+    EXPECT_FALSE(rotlab::app::parseState(R"({"version": 1})").card.has_value());
+}
+
 TEST(StateFile, NullLastDragMeansNoDragEvenIfTheDefaultHasOne) {
     AppState defaults;
     defaults.lastDrag = rotlab::ui::LastDrag{};
@@ -179,6 +193,11 @@ const BadState kBadStates[] = {
     {"LastDragMissingV1", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "quat": [1, 0, 0, 0]}})", "state: last_drag.v1: missing"},
     {"LastDragZeroQuat", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "v1": [0, 0, 1], "quat": [0, 0, 0, 0]}})", "state: last_drag.quat: the zero quaternion"},
     {"LastDragNotObject", R"({"version": 1, "last_drag": true})", "state: last_drag: expected an object, got a boolean"},
+    {"CardNotObject", R"({"version": 1, "card": "hello"})", "state: card: expected an object, got a string"},
+    {"CardWithoutTitle", R"({"version": 1, "card": {"text": "t"}})", "state: card.title: missing"},
+    {"CardEmptyTitle", R"({"version": 1, "card": {"title": ""}})", "state: card.title: empty (a card needs a title)"},
+    {"CardTextNotString", R"({"version": 1, "card": {"title": "t", "text": ["a"]}})", "state: card.text: expected a string, got an array"},
+    {"CardInvalidUtf8", "{\"version\": 1, \"card\": {\"title\": \"\xff\"}}", "state: (text): not valid JSON"},
     {"NegativeFontSize", R"({"version": 1, "font_size": -1})", "state: font_size: expected a size in pixels in (0, 1000]"},
 };
 

@@ -54,3 +54,11 @@ target_link_libraries(rotlab_window_parity_tests
 target_compile_definitions(rotlab_window_parity_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_window_parity_tests rotlab)
 gtest_discover_tests(rotlab_window_parity_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}" RUN_SERIAL TRUE)
+
+# `rotlab capture --demo` and `rotlab --list-demos`: every demo renders with its card.
+add_executable(rotlab_demo_capture_tests demo_capture_test.cpp)
+target_link_libraries(rotlab_demo_capture_tests
+  PRIVATE rotlab_demos rotlab_render GTest::gtest_main rotlab_warnings)
+target_compile_definitions(rotlab_demo_capture_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
+add_dependencies(rotlab_demo_capture_tests rotlab)
+gtest_discover_tests(rotlab_demo_capture_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")

@@ -2,13 +2,14 @@
 #   rotlab_ui_tests   the pure ui core (layout, pane cameras, arcball input, playback)
 #   ui_window_*       the window under Xvfb, driven by tests/ui/window_test.py
 
-add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp)
+add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp
+  demo_library_test.cpp)
 target_link_libraries(rotlab_ui_tests PRIVATE rotlab_ui_core GTest::gtest_main rotlab_warnings)
 gtest_discover_tests(rotlab_ui_tests DISCOVERY_TIMEOUT 60)
 
 # The layout and arcball circles the window uses, as JSON, for the window tests to aim with.
 add_executable(ui_layout_probe layout_probe.cpp)
-target_link_libraries(ui_layout_probe PRIVATE rotlab_ui_core rotlab_app_core rotlab_warnings)
+target_link_libraries(ui_layout_probe PRIVATE rotlab_ui_core rotlab_app_core rotlab_demos rotlab_warnings)
 
 # The window under Xvfb (real X input through xdotool), driven by window_test.py. They share
 # one lock: two xvfb-run -a started together can race for a display number.
@@ -25,12 +26,23 @@ add_test(NAME ui_window_shortcuts_and_clipboard_copy_paste
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} keys $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_bad_state_exits_2_before_opening
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} badstate $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
+add_test(NAME ui_window_every_demo_opens_with_its_card_and_the_loaders_state
+  COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} demos $<TARGET_FILE:rotlab>
+          $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
+add_test(NAME ui_window_arrow_and_page_keys_step_through_the_demos
+  COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} demokeys $<TARGET_FILE:rotlab>
+          $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_no_display_exits_1_suggesting_capture
   COMMAND ${ROTLAB_WINDOW_TEST} nodisplay $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
 set_tests_properties(
   ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
   ui_window_shortcuts_and_clipboard_copy_paste ui_window_bad_state_exits_2_before_opening
+  ui_window_every_demo_opens_with_its_card_and_the_loaders_state
+  ui_window_arrow_and_page_keys_step_through_the_demos
   PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+# Ten windows, one per demo: a few seconds each on a loaded machine.
+set_tests_properties(ui_window_every_demo_opens_with_its_card_and_the_loaders_state
+  PROPERTIES TIMEOUT 300)
 
 # Under -DROTLAB_SANITIZE=ON, LeakSanitizer finds 255 strdup'd strings (5323 bytes) that Mesa's
 # GLX driver leaks at exit from a module it has already unloaded, so no suppression can name
@@ -40,5 +52,7 @@ if(ROTLAB_SANITIZE)
   set_tests_properties(
     ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
     ui_window_shortcuts_and_clipboard_copy_paste
+    ui_window_every_demo_opens_with_its_card_and_the_loaders_state
+    ui_window_arrow_and_page_keys_step_through_the_demos
     PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()

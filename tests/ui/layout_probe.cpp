@@ -1,6 +1,8 @@
-// ui_layout_probe WIDTHxHEIGHT [STATE_FILE]: prints the window layout and each pane's arcball
-// circle for the state (the default state without a file) as one JSON object, so the window
-// tests (window_test.py) aim their xdotool drags with the very functions the window uses.
+// ui_layout_probe WIDTHxHEIGHT [STATE_FILE | --demo NAME]: prints the window layout and each
+// pane's arcball circle for the state (the default state without a file) as one JSON object, so
+// the window tests (window_test.py) aim their xdotool drags with the very functions the window
+// uses. With --demo, "state" is also the demo's state as app::loadDemo gives it (serialized).
+#include "app/demo.h"
 #include "app/state_file.h"
 #include "ui/layout.h"
 #include "ui/pane_view.h"
@@ -24,7 +26,10 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "ui_layout_probe: size: expected WIDTHxHEIGHT, got %s\n", argv[1]);
             return 2;
         }
-        const ui::AppState state = argc > 2 ? app::loadStateFile(argv[2]) : ui::AppState{};
+        const bool demo = argc > 3 && std::string(argv[2]) == "--demo";
+        const ui::AppState state = demo       ? app::loadDemo(argv[3]).state
+                                   : argc > 2 ? app::loadStateFile(argv[2])
+                                              : ui::AppState{};
         const Vec2 size{static_cast<double>(width), static_cast<double>(height)};
         const ui::Layout layout = ui::computeLayout(size, state.fontSize, state.inspector);
         auto rect = [](const Viewport& r) {
@@ -42,6 +47,7 @@ int main(int argc, char** argv) {
                                                                      circle->radius})
                                             : nlohmann::json());
         }
+        if (demo) out["state"] = nlohmann::json::parse(app::serializeState(state));
         std::cout << out.dump() << "\n";
         return 0;
     } catch (const std::exception& e) {

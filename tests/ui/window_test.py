@@ -7,6 +7,9 @@
   window_test.py keys       ROTLAB WORKDIR         shortcuts E, P and Ctrl+C / Ctrl+V through the clipboard
   window_test.py nodisplay  ROTLAB WORKDIR         no DISPLAY: one line suggesting capture, exit 1
   window_test.py badstate   ROTLAB WORKDIR         malformed --state: one line naming the field, exit 2
+  window_test.py demos      ROTLAB PROBE WORKDIR   every demo (--list-demos) opens with --demo, draws its
+                                                   card, and its state is the loader's; a bad demo exits 2
+  window_test.py demokeys   ROTLAB PROBE WORKDIR         Right / Left / Page Down / Page Up step through the menu
 
 Each prints what it checked and exits non-zero on the first failed check.
 """
@@ -99,8 +102,8 @@ def lift(cx, cy, r, px, py):
     return [x / n, y / n, z / n]
 
 
-def probe(probe_binary, size, state_path):
-    out = subprocess.run([probe_binary, size, state_path], check=True, capture_output=True,
+def probe(probe_binary, size, *state):
+    out = subprocess.run([probe_binary, size] + list(state), check=True, capture_output=True,
                          text=True).stdout
     return json.loads(out)
 
@@ -321,6 +324,93 @@ def test_badstate(rotlab, workdir):
     check(not os.path.exists(out), "no --state-out file is written")
 
 
+# --- demos ----------------------------------------------------------------------------------
+def demo_names(rotlab):
+    run = subprocess.run([rotlab, "--list-demos"], capture_output=True, text=True, timeout=30)
+    check(run.returncode == 0, "rotlab --list-demos exits 0")
+    return [line.split()[0] for line in run.stdout.splitlines()]
+
+
+def saved_fields(state):
+    """What a state file holds, minus the font (the window may scale it with the monitor)."""
+    return {k: v for k, v in state.items() if k != "font_size"}
+
+
+def loader_state(probe_binary, name):
+    """The demo's state as app::loadDemo gives it (capture's is checked against the same in
+    tests/render/demo_capture_test.cpp)."""
+    return probe(probe_binary, "1600x900", "--demo", name)["state"]
+
+
+def test_demos(rotlab, probe_binary, workdir):
+    names = demo_names(rotlab)
+    check(len(names) >= 8, "at least eight demos (%d)" % len(names))
+    clear = (28, 31, 36)
+    for name in names:
+        png = os.path.join(workdir, "demo_%s.png" % name)
+        out = os.path.join(workdir, "demo_%s.json" % name)
+        for path in (png, out):
+            if os.path.exists(path):
+                os.remove(path)
+        run = subprocess.run([rotlab, "--demo", name, "--frames", "3", "--screenshot", png, "--state-out", out],
+                             env=window_env(workdir), capture_output=True, text=True, timeout=60)
+        check(run.returncode == 0 and run.stderr == "",
+              "%s: the window opens the demo and exits 0 (stderr: %r)" % (name, run.stderr))
+        state = json.load(open(out))
+        check(saved_fields(state) == saved_fields(loader_state(probe_binary, name)),
+              "%s: the window's state is the demo loader's" % name)
+        # The card: over the bottom-left of the panes, half a font size above their foot; its
+        # opaque background differs from the scene's along a row just inside it.
+        width, height, pixel = read_png(png)
+        x, y, w, h = probe(probe_binary, "%dx%d" % (width, height), out)["panes"][0]
+        row = int(y + h) - int(0.5 * state["font_size"]) - 4
+        covered = sum(1 for px in range(20, int(w) - 20, 10)
+                      if any(abs(a - b) > 3 for a, b in zip(pixel(px, row), clear)))
+        samples = len(range(20, int(w) - 20, 10))
+        check(covered == samples, "%s: the card is drawn (row %d: %d/%d samples)" % (name, row, covered, samples))
+    # A lecturer's file with a bad member: the state file's one line naming it, exit 2.
+    bad = os.path.join(workdir, "bad_demo.json")
+    with open(bad, "w") as f:
+        json.dump({"version": 1, "card": {"title": "mine", "text": 3}}, f)
+    out = os.path.join(workdir, "bad_demo_out.json")
+    if os.path.exists(out):
+        os.remove(out)
+    run = subprocess.run([rotlab, "--demo", bad, "--state-out", out], env=window_env(workdir),
+                         capture_output=True, text=True, timeout=30)
+    check(run.returncode == 2, "bad demo file: exit 2 (got %d)" % run.returncode)
+    check(run.stderr == "rotlab: demo file '%s': card.text: expected a string, got a number\n" % bad,
+          "one line naming the file and card.text: %r" % run.stderr)
+    check(not os.path.exists(out), "no --state-out file is written")
+
+
+def test_demokeys(rotlab, probe_binary, workdir):
+    names = demo_names(rotlab)
+    out = os.path.join(workdir, "demokeys_out.json")
+    if os.path.exists(out):
+        os.remove(out)
+    window = subprocess.Popen([rotlab, "--demo", names[0], "--state-out", out], env=window_env(workdir))
+    try:
+        wid = xdotool("search", "--sync", "--onlyvisible", "--name", "^rotlab$").split()[0]
+        time.sleep(1.0)
+        xdotool("mousemove", "--window", wid, 5, 300)  # over a pane, not a widget
+        xdotool("windowfocus", "--sync", wid)
+        # 0 → 1 → 2 → 1 → 2 → 3 → 2: Right, Right, Left, Page Down, Page Down, Page Up.
+        for key in ["Right", "Right", "Left", "Next", "Next", "Prior"]:
+            xdotool("key", key)
+            time.sleep(0.3)
+        xdotool("key", "Escape")
+        window.wait(timeout=10)
+    finally:
+        if window.poll() is None:
+            window.kill()
+            fail("the window did not quit on Escape")
+    check(window.returncode == 0, "demokeys: the window exits 0 after Escape")
+    got = saved_fields(json.load(open(out)))
+    check(got == saved_fields(loader_state(probe_binary, names[2])),
+          "the keys stepped to the third demo, %s" % names[2])
+    check(got != saved_fields(loader_state(probe_binary, names[1])), "not the second, %s" % names[1])
+
+
 def main():
     if len(sys.argv) < 3:
         fail(__doc__)
@@ -334,6 +424,10 @@ def main():
         test_keys(sys.argv[2], sys.argv[3])
     elif which == "nodisplay":
         test_nodisplay(sys.argv[2], sys.argv[3])
+    elif which == "demos":
+        test_demos(sys.argv[2], sys.argv[3], sys.argv[4])
+    elif which == "demokeys":
+        test_demokeys(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "badstate":
         test_badstate(sys.argv[2], sys.argv[3])
     else:

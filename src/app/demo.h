@@ -1,0 +1,59 @@
+// Demos: the lessons a lecturer opens in one click. Each is one readable JSON file under
+// demos/, listed in menu order in demos/demos.txt and embedded into the binary at build time
+// (src/app/embed_demos.cmake), so `--demo NAME` works from any folder with no files beside it.
+//
+// A demo file is a state file (app/state_file.h, with its own "version") carrying a "card"
+// (title, text, claim) and, optionally, "input": the pointer events of a replayed drag, one
+// line of the input-script format (app/input_script.h) per string:
+//   "input": ["0 left press 896 390", "1 left move 1034 390", ...]
+// Its pixels are those of the reference window, kDemoWindowSize at the demo's font size with
+// the inspector shown (what `rotlab capture` renders by default). The loader replays them
+// with ui::applyInput and releases the button at the end, so the demo's state (the keys, the
+// eye, last_drag) is the same whatever window later shows it.
+//
+// Any host calls loadDemo: the window (--demo, the Demos menu), capture (--demo) and the web
+// page (#demo=NAME). A bad member is the state file's own one-line error naming the demo.
+#pragma once
+
+#include "app/input_script.h"
+#include "ui/app_state.h"
+#include "ui/demo_library.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rotlab::app {
+
+inline constexpr Vec2 kDemoWindowSize{1600.0, 900.0};
+
+struct DemoInfo {
+    std::string name;   // "matrix-squash": what --demo takes
+    std::string title;  // the card's title
+};
+
+struct Demo {
+    std::string name;    // the built-in name, or the path as given
+    ui::AppState state;  // the whole state: card set, input replayed, state.demo = name
+};
+
+// The built-in demos in menu order (demos/demos.txt).
+std::vector<DemoInfo> listDemos();
+
+// A path rather than a built-in name: it contains '/' or ends in ".json".
+bool isDemoPath(std::string_view nameOrPath);
+
+// The demo NAME (built in) or the demo file at a path. UsageError, one line: "unknown demo
+// 'x' (rotlab --list-demos lists them)", "cannot read demo file 'x': ...", or the state
+// file's own error naming it: "demo file 'x.json': card.title: expected a string, got a
+// number". A demo must have a card.
+Demo loadDemo(const std::string& nameOrPath);
+
+// The demo in `jsonText`; `sourceName` names it in messages ("demo file 'x.json'").
+Demo parseDemo(const std::string& jsonText, const std::string& name, const std::string& sourceName);
+
+// The Demos menu for ui::Frame: listDemos() and a loader that keeps the presenter's settings
+// (font size, inspector, help) from the current state.
+ui::DemoLibrary demoLibrary();
+
+}  // namespace rotlab::app

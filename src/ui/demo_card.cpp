@@ -1,0 +1,82 @@
+// The Demos menu (in the toolbar), the demo's card over the panes, and the keys that step
+// through the demos (a presenter's remote sends Page Up / Page Down).
+#include "ui/demo_card.h"
+
+#include "ui/panel_style.h"
+
+#include <algorithm>
+#include <string>
+
+namespace rotlab::ui {
+
+void drawDemosMenu(AppState& state, const DemoLibrary& demos) {
+    if (demos.entries.empty()) return;
+    if (ImGui::Button("Demos ▾")) ImGui::OpenPopup("##demos");
+    if (ImGui::BeginPopup("##demos")) {
+        for (std::size_t i = 0; i < demos.entries.size(); ++i) {
+            const DemoMenuEntry& entry = demos.entries[i];
+            ImGui::PushID(static_cast<int>(i));
+            if (ImGui::Selectable(entry.title.c_str(), entry.name == state.demo)) {
+                openDemo(state, demos, entry.name);
+            }
+            ImGui::PopID();
+        }
+        ImGui::Separator();
+        ImGui::TextColored(kDimText, "← / → or Page Up / Page Down: previous / next");
+        ImGui::EndPopup();
+    }
+}
+
+void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts) {
+    if (!state.card) return;
+    const float font = ImGui::GetFontSize();
+    const Viewport& first = layout.panes.front();
+    const Viewport& last = layout.panes.back();
+    const float panesWidth = toFloat(last.x + last.width - first.x);
+    // Wide and short: it sits under the arcball circles, over the ground grid.
+    const float wrap = std::max(8.0f * font, std::min(44.0f * font, 0.62f * panesWidth));
+    ImGui::SetNextWindowPos({toFloat(first.x) + 0.5f * font, toFloat(first.y + first.height) - 0.5f * font},
+                            ImGuiCond_Always, {0.0f, 1.0f});
+    bool open = true;
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoFocusOnAppearing;
+    if (ImGui::Begin("##demo_card", nullptr, flags)) {
+        const ImVec2 start = ImGui::GetCursorPos();
+        // The close box at the top right; the title wraps short of it.
+        const float close = ImGui::GetFrameHeight();
+        ImGui::SetCursorPos({start.x + wrap - close, start.y});
+        if (ImGui::SmallButton("×")) open = false;
+        ImGui::SetCursorPos(start);
+        ImGui::PushTextWrapPos(start.x + wrap - close - ImGui::GetStyle().ItemSpacing.x);
+        if (fonts.title) ImGui::PushFont(fonts.title);
+        ImGui::TextUnformatted(state.card->title.c_str());
+        if (fonts.title) ImGui::PopFont();
+        ImGui::PopTextWrapPos();
+        ImGui::PushTextWrapPos(start.x + wrap);
+        if (!state.card->text.empty()) ImGui::TextUnformatted(state.card->text.c_str());
+        if (!state.card->claim.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, kGreenText);
+            ImGui::TextUnformatted(("Shows: " + state.card->claim).c_str());
+            ImGui::PopStyleColor();
+        }
+        ImGui::PopTextWrapPos();
+    }
+    ImGui::End();
+    if (!open) state.card.reset();
+}
+
+void handleDemoKeys(AppState& state, const DemoLibrary& demos) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeyShift || io.KeySuper) return;
+    const auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false); };
+    int step = 0;
+    if (pressed(ImGuiKey_RightArrow) || pressed(ImGuiKey_PageDown)) ++step;
+    if (pressed(ImGuiKey_LeftArrow) || pressed(ImGuiKey_PageUp)) --step;
+    if (const auto next = steppedDemo(demos.entries, state.demo, step)) {
+        openDemo(state, demos, demos.entries[*next].name);
+    }
+}
+
+}  // namespace rotlab::ui

@@ -1,0 +1,37 @@
+// The Demos menu's contract between ui/ and the hosts: the demo files belong to the app layer
+// (app/demo.h), which ui/ must not include, so the host hands down the list and a loader, the
+// way it hands down ui::StateCodec. The pure helpers below step through the menu's order.
+#pragma once
+
+#include "ui/app_state.h"
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rotlab::ui {
+
+struct DemoMenuEntry {
+    std::string name;   // what `rotlab --demo` takes
+    std::string title;  // what the menu shows
+};
+
+struct DemoLibrary {
+    std::vector<DemoMenuEntry> entries;  // the menu's order
+    // The whole state of demo `name` (its card set), keeping the presenter's settings from
+    // `current`; throws a std::exception whose what() is one line.
+    std::function<AppState(const std::string& name, const AppState& current)> load;
+};
+
+// The entry `step` places after `current` in the menu (step < 0: before), clamped to the
+// menu's ends; from a demo not in the menu (or none), Right starts at the first and Left at the
+// last. nullopt when the menu is empty or the step stays where it is.
+std::optional<std::size_t> steppedDemo(const std::vector<DemoMenuEntry>& entries,
+                                       const std::string& current, int step);
+
+// Loads demo `name` into `state`; a failure leaves the state and says why in statusMessage.
+void openDemo(AppState& state, const DemoLibrary& demos, const std::string& name);
+
+}  // namespace rotlab::ui

@@ -1,0 +1,114 @@
+// `rotlab capture --demo`, `rotlab --list-demos` as a user runs them: every demo renders
+// headless with its card, its state is the loader's, and a bad demo file is one line, exit 2.
+#include "app/demo.h"
+#include "app/state_file.h"
+#include "ui/layout.h"
+#include "run_rotlab.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace rotlab::app {
+// gtest prints a parameter by its name.
+inline void PrintTo(const DemoInfo& info, std::ostream* os) { *os << info.name; }
+}  // namespace rotlab::app
+
+namespace rotlab::testing {
+namespace {
+
+// The scene's background (render::kSceneBackground) as the PNG holds it.
+bool isBackground(const render::RgbaImage& image, int x, int y) {
+    const render::Rgba p = image.pixel(x, y);
+    return std::abs(p.r - 28) <= 3 && std::abs(p.g - 31) <= 3 && std::abs(p.b - 36) <= 3;
+}
+
+// One test per built-in demo (ctest runs them in parallel).
+class EveryDemo : public ::testing::TestWithParam<app::DemoInfo> {};
+
+TEST_P(EveryDemo, RendersHeadlessWithItsCardAndTheLoadersState) {
+    const TempFolder folder;
+    {
+        const app::DemoInfo& info = GetParam();
+        const std::string png = folder / (info.name + ".png");
+        const std::string state = folder / (info.name + ".json");
+        // Small and at font 10, so ten captures stay quick (the demo's replay does not depend
+        // on the size: the loader replays it in its reference window).
+        const RunResult run = runRotlab({"capture", "--demo", info.name, "-o", png, "--state-out",
+                                         state, "--size", "800x450", "--font-size", "10"});
+        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+        EXPECT_EQ(run.stderrText, "");
+        const render::RgbaImage image = readPng(png);
+        ASSERT_EQ(image.width, 800);
+        ASSERT_EQ(image.height, 450);
+        // The card sits over the bottom-left of the panes, half a font size above their foot:
+        // its opaque background is darker than the scene's along a row just inside it (a bare
+        // grid row would be mostly background).
+        const ui::Layout layout = ui::computeLayout({800.0, 450.0}, 10.0f);
+        const Viewport& pane = layout.panes.front();
+        const int row = static_cast<int>(pane.y + pane.height) - 5 - 4;
+        int card = 0;
+        for (int x = 20; x < 200; x += 10) card += isBackground(image, x, row) ? 0 : 1;
+        EXPECT_EQ(card, 18) << "the card is drawn along row " << row;
+        // The capture's state is the loader's: the hosts share loadDemo.
+        const ui::AppState saved = app::loadStateFile(state);
+        const ui::AppState loaded = app::loadDemo(info.name).state;
+        EXPECT_EQ(saved.keyA.r, loaded.keyA.r);
+        EXPECT_EQ(saved.keyB.r, loaded.keyB.r);
+        EXPECT_EQ(saved.keyB.t, loaded.keyB.t);
+        EXPECT_EQ(saved.eye.r, loaded.eye.r);
+        EXPECT_EQ(saved.eye.t, loaded.eye.t);
+        EXPECT_EQ(saved.alpha, loaded.alpha);
+        EXPECT_EQ(saved.path, loaded.path);
+        EXPECT_EQ(saved.lastDrag.has_value(), loaded.lastDrag.has_value());
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Capture, EveryDemo, ::testing::ValuesIn(app::listDemos()),
+                         [](const ::testing::TestParamInfo<app::DemoInfo>& param) {
+                             std::string name = param.param.name;
+                             for (char& c : name) c = c == '-' ? '_' : c;
+                             return name;
+                         });
+
+TEST(DemoCapture, ListDemosPrintsEachNameAndTitleOnALine) {
+    const TempFolder folder;
+    const std::string out = folder / "list.txt";
+    // runProcess keeps stdout; a shell redirects it to a file for the check.
+    const RunResult run = runProcess({"/bin/sh", "-c", std::string("'") + ROTLAB_BINARY +
+                                                           "' --list-demos > '" + out + "'"});
+    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    std::istringstream lines(readFile(out));
+    std::string line;
+    for (const app::DemoInfo& info : app::listDemos()) {
+        ASSERT_TRUE(std::getline(lines, line));
+        EXPECT_EQ(line.rfind(info.name + " ", 0), 0u) << line;
+        EXPECT_EQ(line.substr(line.size() - info.title.size()), info.title) << line;
+    }
+    EXPECT_FALSE(std::getline(lines, line)) << "one line per demo";
+}
+
+TEST(DemoCapture, ABadDemoFileIsOneLineNamingTheFileAndNoPng) {
+    const TempFolder folder;
+    const std::string demo = folder / "bad.json";
+    writeFile(demo, R"({"version": 1, "card": {"title": "x", "claim": 7}})");
+    const RunResult run = runRotlab({"capture", "--demo", demo, "-o", folder / "out.png"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_EQ(run.stderrText,
+              "rotlab: demo file '" + demo + "': card.claim: expected a string, got a number\n");
+    EXPECT_EQ(folder.files(), std::vector<std::string>{"bad.json"});
+}
+
+TEST(DemoCapture, AnUnknownDemoOrDemoWithStateIsOneLineExit2) {
+    const TempFolder folder;
+    RunResult run = runRotlab({"capture", "--demo", "nope", "-o", folder / "out.png"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_EQ(run.stderrText.rfind("rotlab: unknown demo 'nope'", 0), 0u) << run.stderrText;
+    run = runRotlab({"capture", "--demo", "long-way", "--state", "x.json", "-o", folder / "out.png"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.stderrText.find("exclude each other"), std::string::npos) << run.stderrText;
+    EXPECT_TRUE(folder.files().empty());
+}
+
+}  // namespace
+}  // namespace rotlab::testing
