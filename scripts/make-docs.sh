@@ -5,6 +5,8 @@
 #   docs/contact-sheet.png      the quaternion pane from α = 0 to 1, eight cells
 #   docs/matrix-lerp-sheet.png  the matrix pane across a 170° turn: the cube squashes
 #   docs/arcball-drag.png       an arcball drag in progress (docs/arcball-drag.input)
+#   docs/demos/NAME.png         every demo of `rotlab --list-demos`, with its card
+#                               (docs/lecture-guide.md shows them)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-build}
@@ -21,4 +23,9 @@ capture -o "$docs/matrix-lerp-sheet.png" --size 1600x900 --pane matrix --sheet 5
   --from 1,0,0,0 --to aa:0,1,0,170
 capture -o "$docs/arcball-drag.png" --size 1600x900 --alpha 0.5 \
   --input "$docs/arcball-drag.input"
-ls -l "$docs"/*.png
+mkdir -p "$docs/demos"
+rm -f "$docs"/demos/*.png
+"$rotlab" --list-demos | while read -r name title; do
+  capture -o "$docs/demos/$name.png" --size 1600x900 --demo "$name"
+done
+ls -l "$docs"/*.png "$docs"/demos/*.png
