@@ -33,16 +33,15 @@ using nlohmann::json;
 
 // "input": an array of strings, each one line of the input script, joined for its parser
 // (so its messages say "input:3" for the third string).
-std::vector<ScriptedMouseEvent> readInput(const std::string& jsonText,
-                                          const std::string& sourceName) {
-    const json root = json::parse(jsonText);  // parseState has accepted the text already
-    const auto it = root.find("input");
-    if (it == root.end()) return {};
+std::vector<ScriptedMouseEvent> readInput(const json& input, const std::string& sourceName) {
+    if (input.is_null()) return {};  // absent
     const std::string field = sourceName + ": input";
-    if (!it->is_array()) throw UsageError(field + ": expected an array of strings, one event each");
+    if (!input.is_array()) {
+        throw UsageError(field + ": expected an array of strings, one event each");
+    }
     std::string script;
-    for (std::size_t i = 0; i < it->size(); ++i) {
-        const json& line = (*it)[i];
+    for (std::size_t i = 0; i < input.size(); ++i) {
+        const json& line = input[i];
         if (!line.is_string()) {
             throw UsageError(field + ":" + std::to_string(i + 1) + ": expected a string, got " +
                              std::string(line.type_name()));
@@ -67,7 +66,8 @@ void replay(ui::AppState& state, const std::vector<ScriptedMouseEvent>& script) 
     for (std::size_t i = 0; i < script.size();) {
         input.mouse.clear();
         const int frame = script[i].frame;
-        for (; i < script.size() && script[i].frame == frame; ++i) input.mouse.push_back(script[i].event);
+        for (; i < script.size() && script[i].frame == frame; ++i)
+            input.mouse.push_back(script[i].event);
         ui::applyInput(state, input);
     }
     if (state.drag) {
@@ -95,8 +95,9 @@ std::vector<DemoInfo> listDemos() {
     std::vector<DemoInfo> demos;
     for (const EmbeddedDemo& d : embeddedDemos()) {
         const std::string name(d.name);
-        demos.push_back({name, parseDemo(std::string(d.text), name, "demo " + quotedForMessage(name))
-                                   .state.card->title});
+        demos.push_back(
+            {name, parseDemo(std::string(d.text), name, "demo " + quotedForMessage(name))
+                       .state.card->title});
     }
     return demos;
 }
@@ -105,16 +106,23 @@ bool isDemoPath(std::string_view nameOrPath) {
     return nameOrPath.find('/') != std::string_view::npos || nameOrPath.ends_with(".json");
 }
 
-Demo parseDemo(const std::string& jsonText, const std::string& name, const std::string& sourceName) {
+Demo parseDemo(const std::string& jsonText, const std::string& name,
+               const std::string& sourceName) {
     Demo demo;
     demo.name = name;
+    // "input" is the demo's own member, not the state's: the state codec sees the text without
+    // it (text that is not a JSON object goes to it as it is, for its own message).
+    json root = json::parse(jsonText, nullptr, /*allow_exceptions=*/false);
+    const bool object = root.is_object();
+    const json input = object && root.contains("input") ? root["input"] : json();
+    if (object) root.erase("input");
     try {
-        demo.state = parseState(jsonText, ui::AppState{});
+        demo.state = parseState(object ? root.dump() : jsonText, ui::AppState{});
     } catch (const UsageError& e) {
         rethrowNamed(e, sourceName);
     }
     if (!demo.state.card) throw UsageError(sourceName + ": card: missing (a demo needs a card)");
-    replay(demo.state, readInput(jsonText, sourceName));
+    replay(demo.state, readInput(input, sourceName));
     demo.state.demo = name;
     demo.state.playback.playing = false;
     return demo;
@@ -127,8 +135,9 @@ Demo loadDemo(const std::string& nameOrPath) {
     }
     for (const EmbeddedDemo& d : embeddedDemos()) {
         if (d.name == nameOrPath) {
-            return parseDemo(std::string(d.text), nameOrPath,
-                             "demo " + quotedForMessage(nameOrPath) + " (demos/" + nameOrPath + ".json)");
+            return parseDemo(
+                std::string(d.text), nameOrPath,
+                "demo " + quotedForMessage(nameOrPath) + " (demos/" + nameOrPath + ".json)");
         }
     }
     throw UsageError("unknown demo " + quotedForMessage(nameOrPath) +

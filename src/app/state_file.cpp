@@ -164,7 +164,9 @@ ui::DemoCard readCard(const json& j) {
             if (required) fail(std::string("card.") + key, "missing");
             return {};
         }
-        if (!m->is_string()) fail(std::string("card.") + key, "expected a string, got " + kindOf(*m));
+        if (!m->is_string()) {
+            fail(std::string("card.") + key, "expected a string, got " + kindOf(*m));
+        }
         return m->get<std::string>();
     };
     card.title = text("title", true);

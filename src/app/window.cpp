@@ -115,8 +115,9 @@ int runWindow(const std::vector<std::string>& args) {
         std::fputs("rotlab: the window's OpenGL context is not 3.3 core\n", stderr);
         return 1;
     }
-    // HiDPI: a fresh start scales the font with the monitor; a state file keeps its own.
-    if (!options.statePath && !options.demo) state.fontSize = std::round(kBaseFontSize * host->contentScale());
+    // HiDPI: a fresh start or a demo scales the font with the monitor (a demo's replayed drag
+    // is already done, in its reference window); a state file keeps its own.
+    if (!options.statePath) state.fontSize = std::round(kBaseFontSize * host->contentScale());
     host->setIniFile(iniFilePath());
 
     std::signal(SIGINT, requestStop);

@@ -35,13 +35,13 @@ void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts) {
     const float panesWidth = toFloat(last.x + last.width - first.x);
     // Wide and short: it sits under the arcball circles, over the ground grid.
     const float wrap = std::max(8.0f * font, std::min(44.0f * font, 0.62f * panesWidth));
-    ImGui::SetNextWindowPos({toFloat(first.x) + 0.5f * font, toFloat(first.y + first.height) - 0.5f * font},
-                            ImGuiCond_Always, {0.0f, 1.0f});
+    ImGui::SetNextWindowPos(
+        {toFloat(first.x) + 0.5f * font, toFloat(first.y + first.height) - 0.5f * font},
+        ImGuiCond_Always, {0.0f, 1.0f});
     bool open = true;
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove |
-                                   ImGuiWindowFlags_NoSavedSettings |
-                                   ImGuiWindowFlags_AlwaysAutoResize |
-                                   ImGuiWindowFlags_NoFocusOnAppearing;
+    const ImGuiWindowFlags flags =
+        ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+        ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing;
     if (ImGui::Begin("##demo_card", nullptr, flags)) {
         const ImVec2 start = ImGui::GetCursorPos();
         // The close box at the top right; the title wraps short of it.
@@ -70,7 +70,9 @@ void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts) {
 void handleDemoKeys(AppState& state, const DemoLibrary& demos) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeyShift || io.KeySuper) return;
-    const auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false); };
+    const auto pressed = [](ImGuiKey key) {
+        return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false);
+    };
     int step = 0;
     if (pressed(ImGuiKey_RightArrow) || pressed(ImGuiKey_PageDown)) ++step;
     if (pressed(ImGuiKey_LeftArrow) || pressed(ImGuiKey_PageUp)) --step;

@@ -32,7 +32,7 @@ struct Shortcut {
     std::string_view keys;
     std::string_view action;
 };
-inline constexpr std::array<Shortcut, 14> kShortcuts = {{
+inline constexpr std::array<Shortcut, 15> kShortcuts = {{
     {"Space", "play / pause α"},
     {"A / B / E", "arcball target: key A, key B, the eye"},
     {"F", "arcball frame: object-eye ↔ world-eye"},
@@ -42,6 +42,7 @@ inline constexpr std::array<Shortcut, 14> kShortcuts = {{
     {"+ / −", "font size up / down"},
     {"H or ?", "this help"},
     {"I", "show / hide the inspector (wider panes)"},
+    {"→ / ← or Page Down / Up", "next / previous demo (the Demos menu's order)"},
     {"Ctrl+C", "copy the state as one line of JSON"},
     {"Ctrl+V", "paste a state (JSON) from the clipboard"},
     {"Ctrl+click a slider", "type a value"},

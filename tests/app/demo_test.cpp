@@ -1,7 +1,7 @@
 // The demos (app/demo.h): every built-in demo loads with its card, and each card's claim of
 // the notes holds in the demo's own state, computed with the functions the panes draw from.
-#include "app/cli_args.h"
 #include "app/demo.h"
+#include "app/cli_args.h"
 #include "math/interpolation.h"
 #include "math/rbt.h"
 #include "ui/pane_view.h"
@@ -27,7 +27,9 @@ using rotlab::testing::usageErrorOf;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-ui::AppState demo(const std::string& name) { return app::loadDemo(name).state; }
+ui::AppState demo(const std::string& name) {
+    return app::loadDemo(name).state;
+}
 
 // The angle a pane turns through as α runs 0 → 1: its angular-speed curve's integral (the
 // plot's own numbers), sampled finely.
@@ -181,7 +183,8 @@ TEST(Demos, EyeOrderMovesTheEyeSoTheViewIsTheWorldEyeDragsView) {
     const ui::AppState eye = demo("eye-order");
     const ui::AppState world = demo("world-eye");
     ASSERT_TRUE(eye.lastDrag.has_value());
-    EXPECT_EQ(eye.lastDrag->quat, arcballRotation(eye.lastDrag->v0, eye.lastDrag->v1, ArcballMode::Eye));
+    EXPECT_EQ(eye.lastDrag->quat,
+              arcballRotation(eye.lastDrag->v0, eye.lastDrag->v1, ArcballMode::Eye));
     EXPECT_GT(dragAngle(*eye.lastDrag), 60.0 * kDeg);
     EXPECT_EQ(eye.keyB.t, world.keyA.t) << "the keys did not move";
     EXPECT_NEAR(glm::length(eye.eye.t), glm::length(ui::defaultEye().t), 1e-12) << "the eye orbits";
@@ -194,7 +197,7 @@ TEST(Demos, EyeOrderMovesTheEyeSoTheViewIsTheWorldEyeDragsView) {
 // --- a lecturer's own file ---------------------------------------------------------------
 
 class DemoFile : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         char name[] = "/tmp/rotlab-demo-test-XXXXXX";
         ASSERT_NE(::mkdtemp(name), nullptr);
@@ -260,7 +263,9 @@ TEST_F(DemoFile, AMissingFileAndAnUnknownNameAreOneLineErrors) {
     const std::string missing = dir_ + "/none.json";
     EXPECT_EQ(usageErrorOf([&] { app::loadDemo(missing); }),
               "cannot read demo file '" + missing + "': No such file or directory");
-    EXPECT_EQ(usageErrorOf([] { app::loadDemo("no-such-demo"); }).rfind("unknown demo 'no-such-demo'", 0), 0u);
+    EXPECT_EQ(
+        usageErrorOf([] { app::loadDemo("no-such-demo"); }).rfind("unknown demo 'no-such-demo'", 0),
+        0u);
 }
 
 }  // namespace

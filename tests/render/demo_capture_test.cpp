@@ -2,8 +2,8 @@
 // headless with its card, its state is the loader's, and a bad demo file is one line, exit 2.
 #include "app/demo.h"
 #include "app/state_file.h"
-#include "ui/layout.h"
 #include "run_rotlab.h"
+#include "ui/layout.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,9 @@
 
 namespace rotlab::app {
 // gtest prints a parameter by its name.
-inline void PrintTo(const DemoInfo& info, std::ostream* os) { *os << info.name; }
+inline void PrintTo(const DemoInfo& info, std::ostream* os) {
+    *os << info.name;
+}
 }  // namespace rotlab::app
 
 namespace rotlab::testing {
@@ -75,8 +77,8 @@ TEST(DemoCapture, ListDemosPrintsEachNameAndTitleOnALine) {
     const TempFolder folder;
     const std::string out = folder / "list.txt";
     // runProcess keeps stdout; a shell redirects it to a file for the check.
-    const RunResult run = runProcess({"/bin/sh", "-c", std::string("'") + ROTLAB_BINARY +
-                                                           "' --list-demos > '" + out + "'"});
+    const RunResult run = runProcess(
+        {"/bin/sh", "-c", std::string("'") + ROTLAB_BINARY + "' --list-demos > '" + out + "'"});
     ASSERT_EQ(run.exitCode, 0) << run.stderrText;
     std::istringstream lines(readFile(out));
     std::string line;
@@ -104,7 +106,8 @@ TEST(DemoCapture, AnUnknownDemoOrDemoWithStateIsOneLineExit2) {
     RunResult run = runRotlab({"capture", "--demo", "nope", "-o", folder / "out.png"});
     EXPECT_EQ(run.exitCode, 2);
     EXPECT_EQ(run.stderrText.rfind("rotlab: unknown demo 'nope'", 0), 0u) << run.stderrText;
-    run = runRotlab({"capture", "--demo", "long-way", "--state", "x.json", "-o", folder / "out.png"});
+    run =
+        runRotlab({"capture", "--demo", "long-way", "--state", "x.json", "-o", folder / "out.png"});
     EXPECT_EQ(run.exitCode, 2);
     EXPECT_NE(run.stderrText.find("exclude each other"), std::string::npos) << run.stderrText;
     EXPECT_TRUE(folder.files().empty());
