@@ -34,9 +34,12 @@ ui::AppState demo(const std::string& name) {
 // The angle a pane turns through as α runs 0 → 1: its angular-speed curve's integral (the
 // plot's own numbers), sampled finely.
 double turned(const ui::AppState& state, ui::PaneKind pane) {
-    const std::vector<double> speed = ui::angularSpeedCurve(state, pane, 512);
+    const ui::SpeedCurve curve = ui::angularSpeedCurve(state, pane, 512);
     double total = 0.0;
-    for (double w : speed) total += w / static_cast<double>(speed.size());
+    for (const std::optional<double>& w : curve.omega) {
+        EXPECT_TRUE(w.has_value()) << "a rotation all along";
+        total += w.value_or(0.0) / static_cast<double>(curve.omega.size());
+    }
     return total;
 }
 
