@@ -10,6 +10,8 @@
 #   docs/s3-small-turn.png      the S³ view of a 60° turn
 #   docs/s3-near-half-turn.png  the S³ view of a 170° turn, the short way and the long way
 #   docs/s3-full-turn.png       a drag across the hemisphere (θ ≈ 360°) with the S³ view
+#   docs/demos/NAME.png         every demo of `rotlab --list-demos`, with its card
+#                               (docs/lecture-guide.md shows them)
 #   docs/quat-power.webp        the quaternion pane there and back, 3 s, captioned
 #   docs/euler-turns.png        the three turns one by one: intrinsic XYZ (top) and extrinsic
 #                               ZYX (below), the same rotation (needs imagemagick's convert)
@@ -55,4 +57,9 @@ capture -o "$tmp/ex.png" --size 1600x900 --pane euler --euler ext:ZYX --sheet 4x
   --from 1,0,0,0 --to euler:50,40,30 --alpha 1 --turns sweep
 convert "$tmp/in.png" "$tmp/ex.png" -append "$docs/euler-turns.png"
 rm -r "$tmp"
-ls -l "$docs"/*.png "$docs"/*.webp
+mkdir -p "$docs/demos"
+rm -f "$docs"/demos/*.png
+"$rotlab" --list-demos | while read -r name title; do
+  capture -o "$docs/demos/$name.png" --size 1600x900 --demo "$name"
+done
+ls -l "$docs"/*.png "$docs"/*.webp "$docs"/demos/*.png

@@ -8,6 +8,7 @@
 
 #include "app/animation_writer.h"
 #include "app/cli_args.h"
+#include "app/demo.h"
 #include "app/host_osmesa.h"
 #include "app/input_script.h"
 #include "app/limits.h"
@@ -48,6 +49,7 @@ constexpr const char* kCaptureUsage =
     "                         FIFO in place. On failure every file this run made is removed.\n"
     "  --size WxH             the window size rendered, pixels (default 1600x900)\n"
     "  --state FILE           start from this state file (the window's --state-out format)\n"
+    "  --demo NAME|FILE.json  start from a demo (rotlab --list-demos), its card shown\n"
     "  --alpha A              α in [0, 1] (overrides the state's)\n"
     "  --from Q, --to Q       key A / key B rotation: W,X,Y,Z | aa:AX,AY,AZ,DEG |\n"
     "                         euler:A1,A2,A3 (intrinsic XYZ, degrees: Rx(a1) Ry(a2) Rz(a3)),\n"
@@ -96,6 +98,7 @@ struct CaptureOptions {
     std::string output;
     Size size{kDefaultWidth, kDefaultHeight};
     std::optional<std::string> stateFile;
+    std::optional<std::string> demo;
     std::optional<double> alpha;
     std::optional<Quat> from, to;
     PaneCrop pane = PaneCrop::All;
@@ -164,6 +167,8 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
             options.size = parseSize(flag, value(), "WIDTHxHEIGHT");
         } else if (flag == "--state") {
             options.stateFile = value();
+        } else if (flag == "--demo") {
+            options.demo = value();
         } else if (flag == "--alpha") {
             const std::string& text = value();
             const double alpha = parseNumber("capture --alpha", text);
@@ -267,6 +272,9 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
     }
     if (options.help) return options;
     if (options.output.empty()) throw UsageError("capture: -o OUT.png is required");
+    if (options.stateFile && options.demo) {
+        throw UsageError("capture: --state and --demo exclude each other (a demo is a whole state)");
+    }
     if (options.frames && options.sheet) {
         throw UsageError("capture: --frames and --sheet exclude each other");
     }
@@ -368,7 +376,8 @@ public:
 class CaptureSession {
 public:
     CaptureSession(OsMesaHost& host, Size size)
-        : host_(host), size_(size), imgui_((host.makeCurrent(), size)), frame_(stateFileCodec()) {}
+        : host_(host), size_(size), imgui_((host.makeCurrent(), size)),
+          frame_(stateFileCodec(), demoLibrary()) {}
 
     // One frame with this frame's scripted events (possibly none).
     void runFrame(ui::AppState& state, const std::vector<ui::MouseEvent>& events) {
@@ -532,7 +541,9 @@ int runCapture(const std::vector<std::string>& args) {
     }
 
     // Every input is read and checked before the (slow) context is made.
-    ui::AppState state = options.stateFile ? loadStateFile(*options.stateFile) : ui::AppState{};
+    ui::AppState state = options.stateFile ? loadStateFile(*options.stateFile)
+                         : options.demo    ? loadDemo(*options.demo).state
+                                           : ui::AppState{};
     if (options.alpha) state.alpha = *options.alpha;
     if (options.from) state.keyA.r = *options.from;
     if (options.to) state.keyB.r = *options.to;

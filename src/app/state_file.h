@@ -8,9 +8,11 @@
 //    "path": "short"|"long", "euler_order": "XYZ" (any of the 12 orders),
 //    "euler_extrinsic": false (optional: true for turns about the fixed axes),
 //    "last_drag": {"v0": [...], "v1": [...], "quat": [w,x,y,z], "mode": "object"|"eye"} | null,
-//    "font_size": 18, "show_formulas": false}
+//    "font_size": 18, "show_formulas": false,
+//    "card": {"title": "...", "text": "...", "claim": "..."}}   (read, never written)
 // Only "version" (1) is required: a missing member keeps the `defaults` value, a present one
 // must be well formed, unknown members are ignored. "path" also reads "direct" (PowerPath).
+// "card" is a demo's card (app/demo.h): read into AppState::card, not serialized.
 #pragma once
 
 #include "ui/app_state.h"

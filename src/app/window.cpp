@@ -4,6 +4,7 @@
 #include "app/window.h"
 
 #include "app/cli_args.h"
+#include "app/demo.h"
 #include "app/host_glfw.h"
 #include "app/limits.h"
 #include "app/state_codec.h"
@@ -38,6 +39,7 @@ static_assert(kMinStateFontSize == ui::kMinFontSize && kMaxStateFontSize == ui::
 
 struct WindowOptions {
     std::optional<std::string> statePath;
+    std::optional<std::string> demo;  // a built-in demo's name or a demo file (app/demo.h)
     std::optional<std::string> stateOutPath;
     std::optional<std::string> screenshotPath;
     std::optional<int> frames;  // render this many frames, then exit 0
@@ -53,6 +55,8 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
         };
         if (flag == "--state") {
             options.statePath = value();
+        } else if (flag == "--demo") {
+            options.demo = value();
         } else if (flag == "--state-out") {
             options.stateOutPath = value();
         } else if (flag == "--screenshot") {
@@ -68,6 +72,9 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
         } else {
             throw UsageError("unknown option " + flag + " (see rotlab --help)");
         }
+    }
+    if (options.statePath && options.demo) {
+        throw UsageError("--state and --demo exclude each other (a demo is a whole state)");
     }
     return options;
 }
@@ -95,7 +102,9 @@ std::string iniFilePath() {
 int runWindow(const std::vector<std::string>& args) {
     const WindowOptions options = parseWindowOptions(args);
     // A bad state file is bad input: exit 2 before any window opens.
-    ui::AppState state = options.statePath ? loadStateFile(*options.statePath) : ui::AppState{};
+    ui::AppState state = options.statePath ? loadStateFile(*options.statePath)
+                         : options.demo    ? loadDemo(*options.demo).state
+                                           : ui::AppState{};
 
     std::optional<GlfwHost> host;
     try {
@@ -111,14 +120,15 @@ int runWindow(const std::vector<std::string>& args) {
         std::fputs("rotlab: the window's OpenGL context is not 3.3 core\n", stderr);
         return 1;
     }
-    // HiDPI: a fresh start scales the font with the monitor; a state file keeps its own.
+    // HiDPI: a fresh start or a demo scales the font with the monitor (a demo's replayed drag
+    // is already done, in its reference window); a state file keeps its own.
     if (!options.statePath) state.fontSize = std::round(kBaseFontSize * host->contentScale());
     host->setIniFile(iniFilePath());
 
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
     {
-        ui::Frame frame(stateFileCodec());
+        ui::Frame frame(stateFileCodec(), demoLibrary());
         int rendered = 0;
         bool lastFrame = false;
         while (!lastFrame) {

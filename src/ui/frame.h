@@ -5,6 +5,7 @@
 
 #include "ui/app_state.h"
 #include "ui/caption.h"
+#include "ui/demo_library.h"
 
 #include <functional>
 #include <memory>
@@ -70,6 +71,7 @@ class Frame {
 public:
     Frame();                          // copy/paste disabled
     explicit Frame(StateCodec codec);  // copy/paste through `codec` (Ctrl+C / Ctrl+V, buttons)
+    Frame(StateCodec codec, DemoLibrary demos);  // and the Demos menu, ←/→ through `demos`
     ~Frame();
     Frame(const Frame&) = delete;
     Frame& operator=(const Frame&) = delete;

@@ -23,13 +23,15 @@ inline constexpr std::array<PaneKind, kPaneCount> kAllPanes = {
 // wraps by these same widths (toolbarLineStarts), so the layout knows how many lines the
 // toolbar takes at any window width and font size. A new toolbar control joins a group or
 // adds one here.
-enum class ToolbarGroup { Alpha, Speed, Loop, PingPong, DragStyle, S3, Target, Frame, Font, Help, Inspector };
+enum class ToolbarGroup {
+    Alpha, Speed, Loop, PingPong, DragStyle, S3, Target, Frame, Font, Help, Inspector, Demos
+};
 struct ToolbarGroupSpec {
     ToolbarGroup group;
     double widthFonts;  // at most this many font sizes wide
     bool startsRow;     // the first group of the second row starts a line whatever the room
 };
-inline constexpr std::array<ToolbarGroupSpec, 11> kToolbarGroups = {{
+inline constexpr std::array<ToolbarGroupSpec, 12> kToolbarGroups = {{
     {ToolbarGroup::Alpha, 27.0, true},
     {ToolbarGroup::Speed, 8.5, false},
     {ToolbarGroup::Loop, 4.0, false},
@@ -41,6 +43,7 @@ inline constexpr std::array<ToolbarGroupSpec, 11> kToolbarGroups = {{
     {ToolbarGroup::Font, 7.6, false},
     {ToolbarGroup::Help, 2.8, false},
     {ToolbarGroup::Inspector, 4.8, false},
+    {ToolbarGroup::Demos, 5.5, false},  // the Demos menu's button (ui/demo_card.h)
 }};
 // Which groups start a line when the toolbar has `roomFonts` font sizes of width inside its
 // padding: a row's groups packed left to right, parted by the item spacing.

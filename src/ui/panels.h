@@ -7,6 +7,7 @@
 //   drawNumbers   pane_numbers.cpp  each pane's live numbers and its angular-speed plot
 //   drawOverlay   overlay.cpp       separators, pane titles and the arcball (circle, v0, v1,
 //                                   the arc) over the panes
+//   drawDemoCard  demo_card.cpp     a demo's card; the Demos menu the toolbar shows
 //   drawHelp      help.cpp          every shortcut (kShortcuts); the shortcuts and the
 //                                   clipboard copy/paste of the state live there too
 #pragma once
@@ -34,7 +35,7 @@ struct Shortcut {
     std::string_view keys;
     std::string_view action;
 };
-inline constexpr std::array<Shortcut, 14> kShortcuts = {{
+inline constexpr std::array<Shortcut, 15> kShortcuts = {{
     {"Space", "play / pause α"},
     {"A / B / E", "arcball target: key A, key B, the eye"},
     {"F", "arcball frame: object-eye ↔ world-eye"},
@@ -44,6 +45,7 @@ inline constexpr std::array<Shortcut, 14> kShortcuts = {{
     {"+ / −", "font size up / down"},
     {"H or ?", "this help"},
     {"I", "show / hide the inspector (wider panes)"},
+    {"→ / ← or Page Down / Up", "next / previous demo (the Demos menu's order)"},
     {"Ctrl+C", "copy the state as one line of JSON"},
     {"Ctrl+V", "paste a state (JSON) from the clipboard"},
     {"Ctrl+click a slider", "type a value"},
@@ -55,8 +57,10 @@ inline constexpr float kMinFontSize = 10.0f;
 inline constexpr float kMaxFontSize = 48.0f;
 
 // Returns the toolbar groups drawn wider than kToolbarGroups says (empty unless a label grew):
-// Frame::clippedPanels reports them.
-std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts);
+// Frame::clippedPanels reports them. `demos` fills its Demos menu (ui/demo_card.h).
+struct DemoLibrary;
+std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts,
+                                     const DemoLibrary& demos);
 void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts);
 void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                    const StateCodec& codec);

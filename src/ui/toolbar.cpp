@@ -1,7 +1,8 @@
 // The toolbar across the top: α (slider and typed entry), play/pause, speed, loop, ping-pong,
-// the drag target and frame, font size, Help and Inspector — in the groups of
+// the drag target and frame, font size, Help, Inspector and the Demos menu — in the groups of
 // ui::kToolbarGroups, which wrap where the layout says (ui/layout.h).
 #include "ui/drag_style_ui.h"
+#include "ui/demo_card.h"
 #include "ui/input.h"
 #include "ui/pane_view.h"
 #include "ui/panel_style.h"
@@ -48,7 +49,8 @@ private:
 
 }  // namespace
 
-std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts) {
+std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts,
+                                     const DemoLibrary& demos) {
     (void)fonts;
     std::vector<std::string> overwide;
     // The layout makes the toolbar as tall as its lines, up to 40% of the window; past that
@@ -134,6 +136,9 @@ std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, cons
         flow.end();
         flow.begin(ToolbarGroup::Inspector);
         if (ImGui::Button("Inspector")) toggleInspector(state);
+        flow.end();
+        flow.begin(ToolbarGroup::Demos);
+        drawDemosMenu(state, demos);
         flow.end();
     }
     ImGui::End();

@@ -46,3 +46,10 @@ target_link_libraries(rotlab_snippet_run_tests
 gtest_discover_tests(rotlab_snippet_run_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME calc_snippet_scipy_builds_the_same_rotation
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/snippet_scipy_test.py $<TARGET_FILE:rotlab>)
+
+# The demos (app/demo.h): every built-in demo loads, and its card's claim holds numerically.
+if(TARGET rotlab_demos)
+  add_executable(rotlab_demo_tests demo_test.cpp)
+  target_link_libraries(rotlab_demo_tests PRIVATE rotlab_demos GTest::gtest_main rotlab_warnings)
+  gtest_discover_tests(rotlab_demo_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -134,6 +134,20 @@ TEST(StateFile, ReadsEveryMember) {
     EXPECT_EQ(s.fontSize, 32.0f);
 }
 
+TEST(StateFile, ReadsADemosCardButNeverWritesIt) {
+    const AppState s = rotlab::app::parseState(R"({"version": 1,
+        "card": {"title": "Titre — α", "text": "Two sentences.", "claim": "θ = 2φ"}})");
+    ASSERT_TRUE(s.card.has_value());
+    EXPECT_EQ(s.card->title, "Titre — α");
+    EXPECT_EQ(s.card->text, "Two sentences.");
+    EXPECT_EQ(s.card->claim, "θ = 2φ");
+    EXPECT_EQ(rotlab::app::serializeState(s).find("card"), std::string::npos);
+    const AppState titleOnly = rotlab::app::parseState(R"({"version": 1, "card": {"title": "T"}})");
+    ASSERT_TRUE(titleOnly.card.has_value());
+    EXPECT_TRUE(titleOnly.card->text.empty());
+    EXPECT_FALSE(rotlab::app::parseState(R"({"version": 1})").card.has_value());
+}
+
 TEST(StateFile, NullLastDragMeansNoDragEvenIfTheDefaultHasOne) {
     AppState defaults;
     defaults.lastDrag = rotlab::ui::LastDrag{};
@@ -232,6 +246,11 @@ const BadState kBadStates[] = {
     {"KeyTranslationHuge", R"({"version": 1, "keys": {"a": {"t": [-2e6, 0, 0]}}})", "state: keys.a.t: expected each coordinate in [-1000000, 1000000]"},
     {"BytesAfterANul", std::string_view("{\"version\": 1}\0garbage", 22), "state: (text): a NUL byte at offset 14 (a state is text)"},
     {"ControlBytesAreEscaped", "{\"version\": 1, \"target\": \"\\u001b[2J\\u000c\"}", "state: target: unknown value '\\x1b[2J\\x0c'"},
+    {"CardNotObject", R"({"version": 1, "card": "hello"})", "state: card: expected an object, got a string"},
+    {"CardWithoutTitle", R"({"version": 1, "card": {"text": "t"}})", "state: card.title: missing"},
+    {"CardEmptyTitle", R"({"version": 1, "card": {"title": ""}})", "state: card.title: empty (a card needs a title)"},
+    {"CardTextNotString", R"({"version": 1, "card": {"title": "t", "text": ["a"]}})", "state: card.text: expected a string, got an array"},
+    {"CardInvalidUtf8", "{\"version\": 1, \"card\": {\"title\": \"\xff\"}}", "state: (text): not valid JSON"},
 };
 
 INSTANTIATE_TEST_SUITE_P(AllFields, StateFileBadInput, ::testing::ValuesIn(kBadStates),
