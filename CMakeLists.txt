@@ -33,6 +33,12 @@ if(ROTLAB_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
+# The web page (emscripten: scripts/build-web.sh) builds its own set of targets.
+if(EMSCRIPTEN)
+  include(src/app/web.cmake)
+  return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
 

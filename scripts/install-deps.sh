@@ -10,6 +10,10 @@ packages=(
   # tests and benchmarks
   libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath
   xvfb xauth xdotool imagemagick
+  # the web page (scripts/build-web.sh, tests/web): Debian's emscripten 3.1.6, dpkg-dev for
+  # `apt-get source imgui` (third_party/fetch-imgui.sh), fonttools to subset the fonts,
+  # Chromium for the page's tests (node and npm come with the machine, not from Debian)
+  emscripten dpkg-dev python3-fonttools chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite, twice: a normal build (build/) and an ASan+UBSan build
-# (build-asan/, -fsanitize=address,undefined -fno-sanitize-recover). Both must pass.
+# The whole test suite: a normal build (build/), the web page built with emscripten
+# (build-web/) and driven in headless Chromium (tests/web), and an ASan+UBSan build
+# (build-asan/, -fsanitize=address,undefined -fno-sanitize-recover). All must pass.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ $(id -u) -eq 0 ]]; then scripts/install-deps.sh; fi
@@ -10,6 +11,12 @@ echo "== normal build =="
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+echo "== web page (emscripten build, headless Chromium) =="
+web_start=$(date +%s)
+scripts/build-web.sh build-web
+tests/web/run.sh build-web build
+echo "web build + tests: $(( $(date +%s) - web_start )) s"
 
 echo "== sanitizer build (address, undefined) =="
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DROTLAB_SANITIZE=ON -DROTLAB_BUILD_BENCH=OFF

@@ -7,7 +7,8 @@ add_library(rotlab_app_core STATIC
   calc.cpp
   calc_cli.cpp
   calc_output.cpp
-  state_file.cpp)
+  state_file.cpp
+  web_link.cpp)  # the web page's link codec (web work); pure, tested natively
 target_link_libraries(rotlab_app_core
   PUBLIC rotlab_math nlohmann_json::nlohmann_json
   PRIVATE rotlab_warnings)

@@ -2,7 +2,9 @@
 
 #include "math/euler.h"
 
+#include <cerrno>
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -27,7 +29,22 @@ double parseFinite(const std::string& what, std::string_view item) {
     if (digits.starts_with('+') && digits.size() > 1 && digits[1] != '-') digits.remove_prefix(1);
     double value = 0.0;
     const char* end = digits.data() + digits.size();
+#if defined(__cpp_lib_to_chars)
     const auto [stop, error] = std::from_chars(digits.data(), end, value);
+#else
+    // libc++ 14 (emscripten's, the web build) has no floating-point from_chars: strtod in the
+    // C locale, with from_chars's rules kept (no hex, no inf/nan words, no leading space).
+    const std::string copy(digits);
+    const bool plainDecimal =
+        copy.find_first_not_of("0123456789+-.eE") == std::string::npos && !copy.empty();
+    errno = 0;
+    char* parsedEnd = nullptr;
+    value = plainDecimal ? std::strtod(copy.c_str(), &parsedEnd) : 0.0;
+    const char* stop = plainDecimal ? digits.data() + (parsedEnd - copy.c_str()) : digits.data();
+    const std::errc error = !plainDecimal || stop == digits.data() ? std::errc::invalid_argument
+                            : errno == ERANGE && std::isinf(value) ? std::errc::result_out_of_range
+                                                                   : std::errc{};
+#endif
     if (error == std::errc::result_out_of_range)
         throw UsageError(what + ": " + quotedForMessage(item) + " is out of the range of a double");
     if (error != std::errc{} || stop != end)

@@ -64,7 +64,9 @@ void GpuMesh::upload(const std::vector<WideLineVertex>& corners) {
     const std::size_t quads = corners.size() / 4;
     glBindBuffer(GL_ARRAY_BUFFER, buffer_);
     if (quads <= capacityQuads_) {
-        glBufferSubData(GL_ARRAY_BUFFER, 0, bytes(corners), corners.data());
+        // Nothing to write for no corners; and WebGL 2 reads a zero length as "to the end of
+        // the source", which emscripten's source is its whole heap (a buffer overflow error).
+        if (!corners.empty()) glBufferSubData(GL_ARRAY_BUFFER, 0, bytes(corners), corners.data());
     } else {
         glBufferData(GL_ARRAY_BUFFER, bytes(corners), corners.data(), GL_DYNAMIC_DRAW);
         const std::vector<std::uint32_t> indices = wideLineIndices(quads);

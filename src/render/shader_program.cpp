@@ -13,7 +13,9 @@ namespace {
 
 GLenum stageOf(std::string_view fileName) {
     if (fileName.ends_with(".vert")) return GL_VERTEX_SHADER;
+#ifdef GL_GEOMETRY_SHADER  // not in OpenGL ES 3.0 (the web build)
     if (fileName.ends_with(".geom")) return GL_GEOMETRY_SHADER;
+#endif
     if (fileName.ends_with(".frag")) return GL_FRAGMENT_SHADER;
     throw std::runtime_error("shader " + std::string(fileName) + ": unknown stage");
 }

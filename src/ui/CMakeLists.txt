@@ -17,7 +17,7 @@ target_compile_options(rotlab_imgui_opengl3 PRIVATE -include ${ROTLAB_GLAD_HEADE
 target_include_directories(rotlab_imgui_opengl3 PRIVATE /usr/include/imgui/backends)
 target_link_libraries(rotlab_imgui_opengl3 PUBLIC PkgConfig::IMGUI rotlab_glad)
 
-add_library(rotlab_ui STATIC frame.cpp panels.cpp)
+add_library(rotlab_ui STATIC frame.cpp panels.cpp copy_link.cpp)
 target_include_directories(rotlab_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotlab_ui
   PUBLIC rotlab_ui_core rotlab_render rotlab_imgui_opengl3 PkgConfig::IMGUI

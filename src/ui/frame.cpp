@@ -4,6 +4,7 @@
 
 #include "render/gl.h"
 #include "render/scene.h"
+#include "ui/copy_link.h"
 #include "ui/input.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
@@ -117,7 +118,7 @@ struct Frame::Impl {
 Frame::Frame() : Frame(StateCodec{}) {}
 
 Frame::Frame(StateCodec codec) {
-    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    if (!ImGui_ImplOpenGL3_Init(render::kGlslVersion)) {
         throw std::runtime_error("Dear ImGui: the OpenGL3 backend did not initialize");
     }
     try {
@@ -147,6 +148,7 @@ void Frame::run(AppState& state, const FrameInput& input) {
     const Layout layout = computeLayout(input.windowSize, state.fontSize, state.inspector);
     drawToolbar(state, layout, impl_->fonts);
     drawInspector(state, layout, impl_->fonts, impl_->codec);
+    drawCopyLinkButton(state, impl_->codec);
     drawNumbers(state, layout, impl_->fonts);
     drawHelp(state, impl_->fonts);
     drawOverlay(state, layout, impl_->fonts);

@@ -54,6 +54,9 @@ struct StateCodec {
     // Parses JSON over `current` (fields it leaves out keep their values); throws a
     // std::exception whose what() is a one-line message naming the bad field.
     std::function<AppState(const std::string& json, const AppState& current)> parse;
+    // Optional, set by a host that has an address to share (the web page): puts a link that
+    // carries `state` on the clipboard — the inspector's "Copy link" (ui/copy_link.h).
+    std::function<void(const AppState&)> copyLink;
 };
 
 // The drawing half. Needs a current GL context loaded with render::loadGl and a current

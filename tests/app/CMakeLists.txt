@@ -2,7 +2,8 @@
 #   rotlab_app_tests       unit tests of the shared CLI value parsers and the state file
 #   rotlab_calc_cli_tests  runs the built `rotlab calc` binary on good and bad input
 
-add_executable(rotlab_app_tests cli_args_test.cpp state_file_test.cpp calc_output_test.cpp)
+add_executable(rotlab_app_tests cli_args_test.cpp state_file_test.cpp calc_output_test.cpp
+  web_link_test.cpp)
 target_link_libraries(rotlab_app_tests PRIVATE rotlab_app_core GTest::gtest_main rotlab_warnings)
 gtest_discover_tests(rotlab_app_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,0 +1,203 @@
+#include "app/host_web.h"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <emscripten.h>
+#include <emscripten/html5.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace rotlab::app {
+
+namespace {
+
+WebHost* gHost = nullptr;  // GLFW's callbacks carry no user pointer we can rely on here
+
+void mouseButtonCallback(GLFWwindow*, int button, int action, int) {
+    gHost->onMouseButton(button, action);
+}
+void cursorPosCallback(GLFWwindow*, double x, double y) { gHost->onCursorPos(x, y); }
+void scrollCallback(GLFWwindow*, double, double y) { gHost->onScroll(y); }
+void keyCallback(GLFWwindow*, int key, int scancode, int action, int mods) {
+    gHost->onKey(key, scancode, action, mods);
+}
+
+// Emscripten's GLFW has no resize call that leaves fullscreen alone (glfwSetWindowSize
+// requests fullscreen when the size equals the screen's): size the canvas through the same
+// Browser.setCanvasSize GLFW listens to.
+// clang-format off
+EM_JS(void, rotlab_set_canvas_size, (int width, int height), {
+    Browser.setCanvasSize(width, height);
+});
+EM_JS(char*, rotlab_location_hash, (), {
+    return allocateUTF8(window.location.hash);
+});
+EM_JS(void, rotlab_replace_hash, (const char* hash), {
+    history.replaceState(null, "", UTF8ToString(hash));
+});
+EM_JS(void, rotlab_copy_link, (), {
+    var link = window.location.href;
+    var fallback = function() {
+        var area = document.createElement("textarea");
+        area.value = link;
+        document.body.appendChild(area);
+        area.select();
+        document.execCommand("copy");
+        document.body.removeChild(area);
+    };
+    if (navigator.clipboard && window.isSecureContext) {
+        navigator.clipboard.writeText(link).catch(fallback);
+    } else {
+        fallback();
+    }
+});
+EM_JS(void, rotlab_show_message, (const char* text), {
+    var box = document.getElementById("message");
+    if (!box) return;
+    var line = UTF8ToString(text);
+    box.textContent = line;
+    box.style.display = line ? "block" : "none";
+});
+// The page's load-to-first-frame time, for the tests and scripts/bench-web.sh.
+EM_JS(void, rotlab_mark_first_frame, (), {
+    if (Module.firstFrameMs === undefined) Module.firstFrameMs = performance.now();
+});
+// clang-format on
+
+}  // namespace
+
+WebHost::WebHost() {
+    gHost = this;
+    if (glfwInit() != GLFW_TRUE) throw std::runtime_error("GLFW did not initialize");
+    glfwWindowHint(GLFW_ALPHA_BITS, 0);  // an opaque canvas, as a window's framebuffer
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_STENCIL_BITS, 8);
+    glfwWindowHint(GLFW_SAMPLES, 0);
+    double cssWidth = 0.0, cssHeight = 0.0;
+    emscripten_get_element_css_size("#canvas", &cssWidth, &cssHeight);
+    const double ratio = pixelRatio();
+    window_ = glfwCreateWindow(std::max(1, static_cast<int>(std::lround(cssWidth * ratio))),
+                               std::max(1, static_cast<int>(std::lround(cssHeight * ratio))),
+                               "rotlab", nullptr, nullptr);
+    if (window_ == nullptr) {
+        glfwTerminate();
+        throw std::runtime_error("this browser gave no WebGL 2 context");
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSetMouseButtonCallback(window_, mouseButtonCallback);
+    glfwSetCursorPosCallback(window_, cursorPosCallback);
+    glfwSetScrollCallback(window_, scrollCallback);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; a page keeps no files
+    imguiGlfwInitialized_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    glfwSetKeyCallback(window_, keyCallback);
+    lastTime_ = glfwGetTime();
+}
+
+WebHost::~WebHost() {
+    if (imguiGlfwInitialized_) ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    gHost = nullptr;
+}
+
+double WebHost::pixelRatio() const {
+    const double ratio = emscripten_get_device_pixel_ratio();
+    return ratio > 0.0 ? ratio : 1.0;
+}
+
+void WebHost::fitCanvas() {
+    double cssWidth = 0.0, cssHeight = 0.0;
+    emscripten_get_element_css_size("#canvas", &cssWidth, &cssHeight);
+    const double ratio = pixelRatio();
+    const int width = std::max(1, static_cast<int>(std::lround(cssWidth * ratio)));
+    const int height = std::max(1, static_cast<int>(std::lround(cssHeight * ratio)));
+    int current[2] = {0, 0};
+    glfwGetWindowSize(window_, &current[0], &current[1]);
+    if (current[0] != width || current[1] != height) rotlab_set_canvas_size(width, height);
+}
+
+ui::FrameInput WebHost::beginFrame() {
+    for (const KeyRelease& r : deferredReleases_) {
+        ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
+    }
+    deferredReleases_.clear();
+    fitCanvas();
+    ImGui_ImplGlfw_NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    // Two animation frames with one timestamp (headless Chromium's virtual time) give dt = 0,
+    // which Dear ImGui asserts against.
+    io.DeltaTime = std::max(io.DeltaTime, 1e-4f);
+    ui::FrameInput input;
+    const double now = glfwGetTime();
+    input.dtSeconds = std::clamp(now - lastTime_, 0.0, 0.1);
+    lastTime_ = now;
+    int width = 0, height = 0;
+    glfwGetWindowSize(window_, &width, &height);
+    input.windowSize = {static_cast<double>(width), static_cast<double>(height)};
+    glfwGetFramebufferSize(window_, &input.framebufferWidth, &input.framebufferHeight);
+    input.mouse.swap(pendingMouse_);
+    pendingMouse_.clear();
+    input.scrollY = pendingScroll_;
+    pendingScroll_ = 0.0;
+    return input;
+}
+
+void WebHost::onMouseButton(int button, int action) {
+    if (button < 0 || button > 2) return;
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window_, &x, &y);
+    ui::MouseEvent event;
+    event.button = button;
+    event.position = {x, y};
+    if (action == GLFW_PRESS) {
+        event.kind = ui::MouseEvent::Kind::Press;
+    } else if (action == GLFW_RELEASE) {
+        event.kind = ui::MouseEvent::Kind::Release;
+    } else {
+        return;
+    }
+    if (arcballRouter_.accept(event, ImGui::GetIO().WantCaptureMouse)) pendingMouse_.push_back(event);
+}
+
+void WebHost::onCursorPos(double x, double y) {
+    ui::MouseEvent event;
+    event.kind = ui::MouseEvent::Kind::Move;
+    event.position = {x, y};
+    if (arcballRouter_.accept(event, ImGui::GetIO().WantCaptureMouse)) pendingMouse_.push_back(event);
+}
+
+void WebHost::onScroll(double yOffset) {
+    if (ImGui::GetIO().WantCaptureMouse) return;
+    pendingScroll_ += yOffset;
+}
+
+void WebHost::onKey(int key, int scancode, int action, int mods) {
+    // No quitting: a page is closed by its browser (Esc and Ctrl+Q do nothing here).
+    if (action == GLFW_RELEASE) {
+        deferredReleases_.push_back({key, scancode, mods});
+        return;
+    }
+    ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);
+}
+
+std::string pageLocationHash() {
+    char* text = rotlab_location_hash();
+    std::string hash = text ? text : "";
+    std::free(text);
+    return hash;
+}
+
+void replacePageHash(const std::string& hash) { rotlab_replace_hash(hash.c_str()); }
+void copyPageLinkToClipboard() { rotlab_copy_link(); }
+void showPageMessage(const std::string& message) { rotlab_show_message(message.c_str()); }
+void markPageFirstFrame() { rotlab_mark_first_frame(); }
+
+}  // namespace rotlab::app

@@ -1,0 +1,67 @@
+// The web host: the page's canvas as a GLFW window (emscripten's built-in GLFW, WebGL 2),
+// Dear ImGui's GLFW platform backend, and the arcball's mouse events queued for
+// ui::FrameInput. Thin like the window host: the frame is ui::Frame. What differs: the canvas
+// follows the browser window's CSS size × devicePixelRatio, nothing quits (Esc and Ctrl+Q do
+// nothing here), and the state comes from and goes to the page's address (app/web_link.h).
+#pragma once
+
+#include "ui/frame.h"
+
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace rotlab::app {
+
+class WebHost {
+public:
+    // Makes the canvas (#canvas) a WebGL 2 context sized to its CSS box × devicePixelRatio,
+    // with a Dear ImGui context and its GLFW backend. Throws std::runtime_error without WebGL 2.
+    WebHost();
+    ~WebHost();
+    WebHost(const WebHost&) = delete;
+    WebHost& operator=(const WebHost&) = delete;
+
+    // devicePixelRatio (2 on a HiDPI laptop): the page's pixels are the canvas's, so a fresh
+    // start scales the font by it, as the window host scales by the monitor.
+    double pixelRatio() const;
+    // Dear ImGui's platform NewFrame plus this frame's FrameInput: the canvas resized to its
+    // CSS box × devicePixelRatio when that changed, dt since the last frame in (0, 0.1] s
+    // (headless browsers can give two frames one timestamp; Dear ImGui needs dt > 0), the
+    // queued mouse events and scroll, which are consumed.
+    ui::FrameInput beginFrame();
+
+    // GLFW callbacks (chained by Dear ImGui's backend); public only for the C callbacks.
+    void onMouseButton(int button, int action);
+    void onCursorPos(double x, double y);
+    void onScroll(double yOffset);
+    void onKey(int key, int scancode, int action, int mods);
+
+private:
+    void fitCanvas();
+
+    GLFWwindow* window_ = nullptr;
+    std::vector<ui::MouseEvent> pendingMouse_;
+    double pendingScroll_ = 0.0;
+    ui::ArcballMouseRouter arcballRouter_;
+    double lastTime_ = 0.0;
+    bool imguiGlfwInitialized_ = false;
+    // As in the window host: Dear ImGui 1.86 reads keys as up/down state at NewFrame, so a
+    // release waits one NewFrame (a key pressed and released within one frame is still seen).
+    struct KeyRelease {
+        int key, scancode, mods;
+    };
+    std::vector<KeyRelease> deferredReleases_;
+};
+
+// The page's side of the link (location.hash, history.replaceState, the clipboard, the
+// one-line message), for web_main.cpp.
+std::string pageLocationHash();
+void replacePageHash(const std::string& hash);
+void copyPageLinkToClipboard();
+void showPageMessage(const std::string& message);
+// Sets Module.firstFrameMs = performance.now() once: when the first frame has been drawn.
+void markPageFirstFrame();
+
+}  // namespace rotlab::app

@@ -1,0 +1,125 @@
+// The link codec: percent-encoding as JavaScript's encodeURIComponent, over the state file.
+#include "app/web_link.h"
+
+#include "app/state_file.h"
+
+#include <exception>
+
+namespace rotlab::app {
+namespace {
+
+bool isUnreserved(unsigned char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+           c == '-' || c == '_' || c == '.' || c == '!' || c == '~' || c == '*' || c == '\'' ||
+           c == '(' || c == ')';
+}
+
+int hexValue(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    return -1;
+}
+
+// Well-formed UTF-8 (RFC 3629: no overlongs, no surrogates, ≤ U+10FFFF).
+bool isUtf8(std::string_view s) {
+    std::size_t i = 0;
+    while (i < s.size()) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        std::size_t extra = 0;
+        unsigned long codepoint = 0;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        } else if (c >= 0xC2 && c <= 0xDF) {
+            extra = 1, codepoint = c & 0x1Fu;
+        } else if (c >= 0xE0 && c <= 0xEF) {
+            extra = 2, codepoint = c & 0x0Fu;
+        } else if (c >= 0xF0 && c <= 0xF4) {
+            extra = 3, codepoint = c & 0x07u;
+        } else {
+            return false;
+        }
+        if (s.size() - i <= extra) return false;  // the sequence runs past the end
+        for (std::size_t k = 1; k <= extra; ++k) {
+            const auto next = static_cast<unsigned char>(s[i + k]);
+            if ((next & 0xC0u) != 0x80u) return false;
+            codepoint = (codepoint << 6) | (next & 0x3Fu);
+        }
+        const unsigned long minimum = extra == 1 ? 0x80 : extra == 2 ? 0x800 : 0x10000;
+        if (codepoint < minimum || codepoint > 0x10FFFF ||
+            (codepoint >= 0xD800 && codepoint <= 0xDFFF)) {
+            return false;
+        }
+        i += extra + 1;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string encodeUriComponent(std::string_view text) {
+    static constexpr char kHex[] = "0123456789ABCDEF";
+    std::string out;
+    out.reserve(text.size() * 3);
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (isUnreserved(c)) {
+            out.push_back(ch);
+        } else {
+            out.push_back('%');
+            out.push_back(kHex[c >> 4]);
+            out.push_back(kHex[c & 0x0Fu]);
+        }
+    }
+    return out;
+}
+
+std::optional<std::string> decodeUriComponent(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] != '%') {
+            out.push_back(text[i]);
+            continue;
+        }
+        if (text.size() - i < 3) return std::nullopt;  // "%" or "%7" at the end: cut off
+        const int high = hexValue(text[i + 1]);
+        const int low = hexValue(text[i + 2]);
+        if (high < 0 || low < 0) return std::nullopt;
+        out.push_back(static_cast<char>(high * 16 + low));
+        i += 2;
+    }
+    if (!isUtf8(out)) return std::nullopt;
+    return out;
+}
+
+std::string stateLinkHash(const ui::AppState& state) {
+    return std::string(kStateLinkPrefix) + encodeUriComponent(serializeState(state));
+}
+
+LinkedState stateFromLinkHash(std::string_view hash, const ui::AppState& defaults) {
+    constexpr std::string_view kFallback = "; showing the default state instead";
+    LinkedState linked{defaults, {}};
+    if (hash.empty() || hash == "#") return linked;
+    if (!hash.starts_with(kStateLinkPrefix)) {
+        linked.message = "this link's address does not end in #state=…" + std::string(kFallback);
+        return linked;
+    }
+    const std::optional<std::string> json = decodeUriComponent(hash.substr(kStateLinkPrefix.size()));
+    if (!json) {
+        linked.message =
+            "this link's state is cut off or mangled (a broken %-escape)" + std::string(kFallback);
+        return linked;
+    }
+    try {
+        linked.state = parseState(*json, defaults);
+    } catch (const std::exception& e) {
+        linked.state = defaults;
+        linked.message = "this link's state was not read (" + std::string(e.what()) + ")" +
+                         std::string(kFallback);
+    }
+    return linked;
+}
+
+}  // namespace rotlab::app

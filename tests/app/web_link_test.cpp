@@ -1,0 +1,95 @@
+// The web page's link codec (app/web_link.h): encodeURIComponent's bytes, its inverse, and the
+// state a page address starts from.
+#include "app/state_file.h"
+#include "app/web_link.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+namespace {
+
+using rotlab::app::decodeUriComponent;
+using rotlab::app::encodeUriComponent;
+using rotlab::app::serializeState;
+using rotlab::app::stateFromLinkHash;
+using rotlab::app::stateLinkHash;
+using rotlab::ui::AppState;
+using rotlab::ui::DragTarget;
+
+TEST(WebLink, EncodesLikeJavaScriptsEncodeURIComponent) {
+    // encodeURIComponent('{"a": [1.5, -2]} α~*\'()!_.') in any browser:
+    EXPECT_EQ(encodeUriComponent("{\"a\": [1.5, -2]} \xCE\xB1~*'()!_."),
+              "%7B%22a%22%3A%20%5B1.5%2C%20-2%5D%7D%20%CE%B1~*'()!_.");
+    EXPECT_EQ(encodeUriComponent("#state=&?/+%"), "%23state%3D%26%3F%2F%2B%25");
+}
+
+TEST(WebLink, DecodeInvertsEncodeForEveryByteString) {
+    std::mt19937 random(9);
+    std::uniform_int_distribution<int> byte(0, 127);
+    for (int trial = 0; trial < 200; ++trial) {
+        std::string text;
+        for (int i = 0; i < trial % 40; ++i) text.push_back(static_cast<char>(byte(random)));
+        text += "\xE2\x80\x96";  // ‖, three UTF-8 bytes
+        EXPECT_EQ(decodeUriComponent(encodeUriComponent(text)), text);
+    }
+}
+
+TEST(WebLink, DecodeRejectsCutOffEscapesAndNonUtf8) {
+    EXPECT_FALSE(decodeUriComponent("%7B%2"));
+    EXPECT_FALSE(decodeUriComponent("%"));
+    EXPECT_FALSE(decodeUriComponent("%G0"));
+    EXPECT_FALSE(decodeUriComponent("%CE"));      // the first byte of α without its second
+    EXPECT_FALSE(decodeUriComponent("%C0%80"));   // an overlong NUL
+    EXPECT_FALSE(decodeUriComponent("%ED%A0%80"));  // a surrogate
+    EXPECT_EQ(decodeUriComponent("a%20b"), "a b");
+}
+
+TEST(WebLink, StateSurvivesTheLinkRoundTrip) {
+    AppState state;
+    state.alpha = 0.125;
+    state.target = DragTarget::Eye;
+    state.keyB = rotlab::Rbt::fromRotation(rotlab::fromAxisAngle({0.3, 1.0, 0.6}, 2.0));
+    const rotlab::app::LinkedState linked = stateFromLinkHash(stateLinkHash(state));
+    EXPECT_EQ(linked.message, "");
+    EXPECT_EQ(serializeState(linked.state), serializeState(state));
+}
+
+TEST(WebLink, NoHashIsTheDefaultStateWithoutAMessage) {
+    AppState defaults;
+    defaults.alpha = 0.75;
+    for (const char* hash : {"", "#"}) {
+        const rotlab::app::LinkedState linked = stateFromLinkHash(hash, defaults);
+        EXPECT_EQ(linked.message, "") << hash;
+        EXPECT_EQ(linked.state.alpha, 0.75) << hash;
+    }
+}
+
+TEST(WebLink, BadOrTruncatedHashGivesTheDefaultStateAndOneLineSayingWhy) {
+    AppState changed;
+    changed.alpha = 0.9;
+    const std::string good = stateLinkHash(changed);
+    const AppState defaults;
+    struct Case {
+        std::string hash;
+        std::string mentions;
+    };
+    const Case cases[] = {
+        {good.substr(0, good.size() / 2), "link's state"},  // truncated mid-escape or mid-JSON
+        {good.substr(0, good.size() - 1), "link's state"},
+        {"#state=" + encodeUriComponent(R"({"version": 1, "alpha": "half"})"), "alpha"},
+        {"#state=" + encodeUriComponent(R"({"version": 7})"), "version"},
+        {"#state=", "link's state"},
+        {"#elsewhere", "#state="},
+    };
+    for (const Case& c : cases) {
+        const rotlab::app::LinkedState linked = stateFromLinkHash(c.hash, defaults);
+        EXPECT_NE(linked.message.find(c.mentions), std::string::npos) << c.hash << ": " << linked.message;
+        EXPECT_NE(linked.message.find("default state"), std::string::npos) << linked.message;
+        EXPECT_EQ(linked.message.find('\n'), std::string::npos) << linked.message;
+        EXPECT_EQ(serializeState(linked.state), serializeState(defaults)) << c.hash;
+    }
+}
+
+}  // namespace

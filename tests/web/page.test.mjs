@@ -1,0 +1,313 @@
+// The web page (build-web/, scripts/build-web.sh) in Debian's headless Chromium, driven by
+// puppeteer-core: it loads clean and draws, matches `rotlab capture` of the same state, a real
+// mouse drag gives what `rotlab calc arcball` gives, the keys work, and a bad link says so.
+//   ROTLAB_WEB_DIR=build-web ROTLAB_BIN=build/rotlab node --test tests/web/page.test.mjs
+// (tests/web/run.sh sets these up.)
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync, spawn } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import puppeteer from 'puppeteer-core';
+
+const webDir = process.env.ROTLAB_WEB_DIR ?? 'build-web';
+const rotlab = process.env.ROTLAB_BIN ?? 'build/rotlab';
+const here = path.dirname(new URL(import.meta.url).pathname);
+const demoStateText = readFileSync(path.join(here, 'demo-state.json'), 'utf8');
+const work = mkdtempSync(path.join(tmpdir(), 'rotlab-web-test-'));
+
+let server;
+let baseUrl;
+let browser;
+
+before(async () => {
+  // python3 -m http.server on a free port (0: the OS picks; it prints the one it got).
+  server = spawn('/usr/bin/python3', ['-u', '-m', 'http.server', '0', '--bind', '127.0.0.1'],
+                 { cwd: webDir, stdio: ['ignore', 'pipe', 'pipe'] });
+  const port = await new Promise((resolve, reject) => {
+    let seen = '';
+    const timer = setTimeout(() => reject(new Error(`http.server did not start: ${seen}`)), 10000);
+    server.stdout.on('data', (chunk) => {
+      seen += chunk;
+      const match = /port (\d+)/.exec(seen);
+      if (match) { clearTimeout(timer); resolve(Number(match[1])); }
+    });
+    server.on('exit', (code) => reject(new Error(`http.server exited ${code}: ${seen}`)));
+  });
+  baseUrl = `http://127.0.0.1:${port}/index.html`;
+  browser = await puppeteer.launch({
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    userDataDir: path.join(work, 'profile'),
+    args: ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+           '--disable-background-networking', '--disable-component-update', '--disable-sync',
+           '--no-first-run'],
+  });
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) server.kill();
+  rmSync(work, { recursive: true, force: true });
+});
+
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+const stateHash = (jsonText) => '#state=' + encodeURIComponent(jsonText);
+
+// A page at 1600x900 CSS px, devicePixelRatio 1, with its console errors collected.
+async function openPage(hash = '') {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.setViewport({ width: 1600, height: 900, deviceScaleFactor: 1 });
+  const start = Date.now();
+  await page.goto(baseUrl + hash);
+  await page.waitForFunction(() => window.Module && Module.firstFrameMs !== undefined,
+                             { timeout: 20000 });
+  return { page, errors, loadMs: Date.now() - start };
+}
+
+// The state the page's address carries now.
+async function hashState(page) {
+  const hash = await page.evaluate(() => location.hash);
+  assert.ok(hash.startsWith('#state='), `hash is ${hash.slice(0, 40)}`);
+  return JSON.parse(decodeURIComponent(hash.slice('#state='.length)));
+}
+
+// Waits until the address carries a state for which `predicate` holds (≤ 5 s: the page
+// writes it within 0.25 s plus a frame, but a loaded machine can stall a frame).
+async function waitForHashState(page, predicate, what) {
+  const deadline = Date.now() + 5000;
+  for (;;) {
+    const hash = await page.evaluate(() => location.hash);
+    if (hash.startsWith('#state=')) {
+      const state = JSON.parse(decodeURIComponent(hash.slice('#state='.length)));
+      if (predicate(state)) return state;
+    }
+    if (Date.now() > deadline) assert.fail(`the hash never showed ${what}: ${decodeURIComponent(hash)}`);
+    await sleep(50);
+  }
+}
+
+// Pixels of a PNG (ImageMagick's `convert` to raw RGB).
+function rgbOf(pngPath) {
+  return execFileSync('convert', [pngPath, '-alpha', 'off', '-depth', '8', 'rgb:-'],
+                      { maxBuffer: 64 << 20 });
+}
+
+test('the page loads with no console errors and draws its first frame within 3 s', async () => {
+  // Navigation start → first frame drawn (performance.now() at the end of the first
+  // ui::Frame::run), from a fresh browser context (no HTTP or compiled-code cache). The best
+  // of three loads: the machine is shared, and one load can lose the CPU to another process.
+  const firstFrames = [];
+  for (let i = 0; i < 3; ++i) {
+    const context = await browser.createBrowserContext();
+    const page = await context.newPage();
+    const errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.setViewport({ width: 1600, height: 900, deviceScaleFactor: 1 });
+    await page.goto(baseUrl);
+    await page.waitForFunction(() => window.Module && Module.firstFrameMs !== undefined, { timeout: 20000 });
+    firstFrames.push(await page.evaluate(() => Module.firstFrameMs));
+    if (i === 0) {
+      await sleep(300);
+      const shot = path.join(work, 'first.png');
+      await page.screenshot({ path: shot });
+      const rgb = rgbOf(shot);
+      // Drawn: the background (28, 31, 36), the cube's faces and the text make far more than
+      // a few distinct colours.
+      const colours = new Set();
+      for (let k = 0; k < rgb.length; k += 3 * 97) colours.add((rgb[k] << 16) | (rgb[k + 1] << 8) | rgb[k + 2]);
+      assert.ok(colours.size > 50, `only ${colours.size} colours: the page did not draw`);
+    }
+    assert.deepEqual(errors, []);
+    await context.close();
+    if (firstFrames[i] < 3000) break;
+  }
+  console.log(`first frame at ${firstFrames.map((t) => t.toFixed(0)).join(', ')} ms after navigation start`);
+  assert.ok(Math.min(...firstFrames) < 3000, `first frame at ${firstFrames} ms`);
+});
+
+test('at 1600x900, devicePixelRatio 1, the page shows the picture `rotlab capture` makes of the same state', async () => {
+  const { page, errors } = await openPage(stateHash(demoStateText));
+  await sleep(500);
+  const webPng = path.join(work, 'web.png');
+  await page.screenshot({ path: webPng });
+  await page.close();
+  const statePath = path.join(work, 'demo-state.json');
+  writeFileSync(statePath, demoStateText);
+  const capturePng = path.join(work, 'capture.png');
+  execFileSync(rotlab, ['capture', '--size', '1600x900', '--state', statePath, '-o', capturePng],
+               { env: { ...process.env, DISPLAY: '' } });
+  const web = rgbOf(webPng);
+  const native = rgbOf(capturePng);
+  assert.equal(web.length, native.length);
+  // Tolerance: SwiftShader and llvmpipe rasterize triangle edges and line ends differently
+  // (which pixel centres a slanted edge covers) and round the lit faces' colours apart by a few
+  // levels, so a pixel counts as different only past 24 levels (of 255) in some channel, and
+  // those may be at most 0.2% of the picture (2880 pixels; measured: ~330, all on the cube's
+  // and the lines' edges). The text comes from the same font atlas and the panels from the
+  // same layout, so one moved word (an 18 px word is ~500 pixels, a line of numbers ~3000) or
+  // a shifted pane fails. The page's one extra widget, the inspector's "Copy link" button, is
+  // left out by its rectangle.
+  const [bx, by, bw, bh] = copyLinkButtonRect;
+  let different = 0;
+  let largest = 0;
+  for (let p = 0, i = 0; i < web.length; ++p, i += 3) {
+    const x = p % 1600, y = Math.floor(p / 1600);
+    if (x >= bx && x < bx + bw && y >= by && y < by + bh) continue;
+    const d = Math.max(Math.abs(web[i] - native[i]), Math.abs(web[i + 1] - native[i + 1]),
+                       Math.abs(web[i + 2] - native[i + 2]));
+    largest = Math.max(largest, d);
+    if (d > 24) ++different;
+  }
+  const fraction = different / (1600 * 900);
+  console.log(`pixels differing by > 24 levels: ${different} (${(100 * fraction).toFixed(3)}%), largest ${largest}`);
+  assert.ok(fraction <= 0.002, `${(100 * fraction).toFixed(3)}% of the pixels differ`);
+  assert.deepEqual(errors, []);
+});
+
+// Where the page's "Copy link" button sits at 1600x900, font 18 (below "Reset eye").
+const copyLinkButtonRect = [1245, 628, 100, 32];
+
+test('a real mouse drag in the quaternion pane gives the last_drag and key that `rotlab calc arcball` and the capture replay give', async () => {
+  const { page, errors } = await openPage(stateHash(demoStateText));
+  await sleep(300);
+  const circle = await page.evaluate(() => Module.ccall('rotlab_quat_pane_arcball_circle', 'string'));
+  const [cx, cy, r] = circle.split(' ').map(Number);
+  assert.ok(r > 20, `circle ${circle}`);
+  const from = [Math.round(cx + 0.2 * r), Math.round(cy - 0.1 * r)];
+  const to = [Math.round(cx + 0.55 * r), Math.round(cy + 0.3 * r)];
+  await page.mouse.move(...from);
+  await page.mouse.down();
+  await page.mouse.move(...to, { steps: 6 });
+  await page.mouse.up();
+  const state = await waitForHashState(page, (s) => s.last_drag, 'a last_drag');
+  await page.close();
+
+  const calc = JSON.parse(execFileSync(rotlab, ['calc', 'arcball', '--center', `${cx},${cy}`,
+    '--radius', `${r}`, '--from', from.join(','), '--to', to.join(','), '--json'], { encoding: 'utf8' }));
+  const close = (a, b, what) => {
+    assert.equal(a.length, b.length, what);
+    a.forEach((v, i) => assert.ok(Math.abs(v - b[i]) < 1e-9, `${what}: ${a} vs ${b}`));
+  };
+  close(state.last_drag.v0, calc.v0, 'v0');
+  close(state.last_drag.v1, calc.v1, 'v1');
+  close(state.last_drag.quat, calc.quat, 'quat');
+
+  // The key the drag moved: the capture host replaying the same pixels from the same state.
+  const statePath = path.join(work, 'drag-state.json');
+  writeFileSync(statePath, demoStateText);
+  const inputPath = path.join(work, 'drag.input');
+  writeFileSync(inputPath, `0 left press ${from[0]} ${from[1]}\n1 left move ${to[0]} ${to[1]}\n` +
+                           `2 left release ${to[0]} ${to[1]}\n`);
+  const outPath = path.join(work, 'drag-out.json');
+  execFileSync(rotlab, ['capture', '--size', '1600x900', '--state', statePath, '--input', inputPath,
+    '--frames', '3', '--state-out', outPath, '-o', path.join(work, 'drag.png')],
+    { env: { ...process.env, DISPLAY: '' } });
+  const replay = JSON.parse(readFileSync(outPath, 'utf8'));
+  close(state.keys.b.q, replay.keys.b.q, 'key b');
+  close(state.keys.a.q, replay.keys.a.q, 'key a');
+  close(state.last_drag.quat, replay.last_drag.quat, 'replayed last_drag');
+  assert.deepEqual(errors, []);
+});
+
+test('keys I, A, P and Space do what they do in the window', async () => {
+  const { page, errors } = await openPage(stateHash(demoStateText));
+  await sleep(300);
+  // I hides the inspector: its column (right of the panes) turns into the quaternion pane.
+  const inspectorColumn = async () => {
+    const shot = path.join(work, 'keys.png');
+    await page.screenshot({ path: shot, clip: { x: 1250, y: 80, width: 340, height: 120 } });
+    return rgbOf(shot);
+  };
+  const shown = await inspectorColumn();
+  await page.keyboard.press('i');
+  await sleep(300);
+  const hidden = await inspectorColumn();
+  let changed = 0;
+  for (let i = 0; i < shown.length; i += 3) if (shown[i] !== hidden[i] || shown[i + 2] !== hidden[i + 2]) ++changed;
+  assert.ok(changed > shown.length / 3 / 20, `I changed only ${changed} pixels of the inspector`);
+
+  await page.keyboard.press('a');
+  await waitForHashState(page, (s) => s.target === 'a', 'target a');
+  await page.keyboard.press('p');
+  await waitForHashState(page, (s) => s.path === 'long', 'path long');
+  const before = (await hashState(page)).alpha;
+  await page.keyboard.press(' ');
+  const playing = await waitForHashState(page, (s) => s.alpha !== before, 'α moving');
+  await page.keyboard.press(' ');
+  await sleep(600);
+  const paused = (await hashState(page)).alpha;
+  await sleep(600);
+  assert.equal((await hashState(page)).alpha, paused, 'α still moves after the second Space');
+  assert.notEqual(playing.alpha, before);
+  // Esc and Ctrl+Q: nothing harmful; the page still runs and answers keys.
+  await page.keyboard.press('Escape');
+  await page.keyboard.down('Control');
+  await page.keyboard.press('q');
+  await page.keyboard.up('Control');
+  await page.keyboard.press('a');  // (already a) then b: the page still reads keys
+  await page.keyboard.press('b');
+  await waitForHashState(page, (s) => s.target === 'b', 'target b after Esc and Ctrl+Q');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a bad or truncated link starts from the default state and says what was wrong in one line', async () => {
+  const truncated = stateHash(demoStateText).slice(0, 60);  // cut inside a %-escape or the JSON
+  for (const [hash, expected] of [[truncated, /link's state/],
+                                  [stateHash('{"version": 1, "alpha": "half"}'), /alpha/],
+                                  [stateHash('{"version": 1, "keys": {"a": {"q": [0, 0, 0, 0]}}}'), /keys\.a\.q/],
+                                  ['#nonsense', /#state=/]]) {
+    const { page, errors } = await openPage(hash);
+    const message = await page.$eval('#message', (box) => ({
+      text: box.textContent, shown: getComputedStyle(box).display !== 'none',
+      height: box.getBoundingClientRect().height }));
+    assert.ok(message.shown, `no message for ${hash}`);
+    assert.match(message.text, expected);
+    assert.match(message.text, /default state/);
+    assert.ok(!message.text.includes('\n') && message.height < 40, 'the message is one line');
+    const state = await waitForHashState(page, () => true, 'a state');
+    assert.equal(state.alpha, 0.5, 'the default state');
+    assert.deepEqual(errors, []);
+    await page.close();
+  }
+});
+
+test('the canvas follows the window size and devicePixelRatio (crisp on HiDPI)', async () => {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1000, height: 600, deviceScaleFactor: 2 });
+  await page.goto(baseUrl);
+  await page.waitForFunction(() => window.Module && Module.firstFrameMs !== undefined, { timeout: 20000 });
+  const size = () => page.evaluate(() => [Module.canvas.width, Module.canvas.height]);
+  await page.waitForFunction(() => Module.canvas.width === 2000, { timeout: 5000 });
+  assert.deepEqual(await size(), [2000, 1200]);
+  // A fresh start scales the font with the ratio, as the window host does with the monitor.
+  assert.equal((await waitForHashState(page, () => true, 'a state')).font_size, 36);
+  await page.setViewport({ width: 1200, height: 700, deviceScaleFactor: 2 });
+  await page.waitForFunction(() => Module.canvas.width === 2400, { timeout: 5000 });
+  assert.deepEqual(await size(), [2400, 1400]);
+  await page.close();
+});
+
+test('"Copy link" puts the address that carries the state on the clipboard', async () => {
+  const { page, errors } = await openPage(stateHash(demoStateText));
+  await browser.defaultBrowserContext().overridePermissions(new URL(baseUrl).origin,
+                                                            ['clipboard-read', 'clipboard-write']);
+  await sleep(300);
+  await page.keyboard.press('a');  // a change the link must carry at once
+  const [bx, by, bw, bh] = copyLinkButtonRect;
+  await page.mouse.click(bx + bw / 2, by + bh / 2);
+  await sleep(300);
+  const copied = await page.evaluate(() => navigator.clipboard.readText());
+  assert.ok(copied.startsWith(baseUrl + '#state='), copied.slice(0, 80));
+  const state = JSON.parse(decodeURIComponent(copied.slice(copied.indexOf('#state=') + 7)));
+  assert.equal(state.target, 'a');
+  assert.equal(state.alpha, 0.3);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
