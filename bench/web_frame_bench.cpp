@@ -2,7 +2,8 @@
 // headless Chromium): the full rotlab UI at the canvas's size, mid-drag in the quaternion pane
 // with α playing, and in the same run, context, fonts and backend, the bare Dear ImGui demo
 // window. Each frame is timed from input to glFinish (WebGL's, which waits for SwiftShader);
-// the medians land in Module.benchResult as {"full_ms", "demo_ms", "frames", "width", ...}.
+// the medians land in Module.benchResult as {full_ms, demo_ms, ...}, and beside them the part
+// up to the last GL call (full_submit_ms, demo_submit_ms: the CPU's side, WASM and WebGL calls).
 #include "app/host_web.h"
 #include "app/state_codec.h"
 #include "render/gl.h"
@@ -31,11 +32,20 @@ struct Bench {
     ui::AppState state;
     ui::Frame frame{app::stateFileCodec()};
     int index = 0;  // frames run so far, both cases
-    std::vector<double> fullMs, demoMs;
+    std::vector<double> fullMs, demoMs;              // input to glFinish
+    std::vector<double> fullSubmitMs, demoSubmitMs;  // input to the last GL call (the CPU's part)
     bool showDemo = true;
     int width = 0, height = 0;  // the framebuffer's, in the last frame
 };
 Bench* gBench = nullptr;
+
+// clang-format off
+EM_JS(void, publishResult, (double fullMs, double demoMs, double fullSubmitMs, double demoSubmitMs,
+                            int frames, int width, int height), {
+    Module.benchResult = {full_ms: fullMs, demo_ms: demoMs, full_submit_ms: fullSubmitMs,
+                          demo_submit_ms: demoSubmitMs, frames: frames, width: width, height: height};
+});
+// clang-format on
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -81,15 +91,16 @@ void step(void*) {
     } else {
         demoFrame(b);
     }
+    const double submittedMs = emscripten_get_now() - start;
     glFinish();
     const double ms = emscripten_get_now() - start;
-    if (i >= kWarmup && i < perCase) b.fullMs.push_back(ms);
-    if (i >= perCase + kWarmup) b.demoMs.push_back(ms);
+    if (i >= kWarmup && i < perCase) b.fullMs.push_back(ms), b.fullSubmitMs.push_back(submittedMs);
+    if (i >= perCase + kWarmup) b.demoMs.push_back(ms), b.demoSubmitMs.push_back(submittedMs);
     if (i == 0) app::markPageFirstFrame();
     if (b.index == 2 * perCase) {
         emscripten_cancel_main_loop();
-        EM_ASM({ Module.benchResult = {full_ms: $0, demo_ms: $1, frames: $2, width: $3, height: $4}; },
-               median(b.fullMs), median(b.demoMs), kFrames, b.width, b.height);
+        publishResult(median(b.fullMs), median(b.demoMs), median(b.fullSubmitMs),
+                      median(b.demoSubmitMs), kFrames, b.width, b.height);
     }
 }
 

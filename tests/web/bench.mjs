@@ -47,6 +47,8 @@ try {
   console.log(`frame ${r.width}x${r.height}, input to glFinish, median of ${r.frames}: full rotlab UI ` +
               `${r.full_ms.toFixed(2)} ms, Dear ImGui demo window ${r.demo_ms.toFixed(2)} ms, ` +
               `ratio ${(r.full_ms / r.demo_ms).toFixed(2)}x   (goal ≤ 2.5x)`);
+  console.log(`  of which up to the last GL call (CPU: WASM + WebGL calls): full ${r.full_submit_ms.toFixed(2)} ms, ` +
+              `demo ${r.demo_submit_ms.toFixed(2)} ms, ratio ${(r.full_submit_ms / r.demo_submit_ms).toFixed(2)}x`);
 } finally {
   await browser.close();
   server.kill();
