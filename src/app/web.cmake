@@ -48,11 +48,11 @@ add_library(rotlab_render STATIC
 target_include_directories(rotlab_render PUBLIC ${ROTLAB_ROOT}/src)
 target_link_libraries(rotlab_render PUBLIC rotlab_math PRIVATE rotlab_warnings)
 
-# --- ui: the same files as the native rotlab_ui_core + rotlab_ui ---
+# --- ui: every file of the native rotlab_ui_core + rotlab_ui (a panel is a file: a new
+# panel joins the web build without an edit here) ---
 set(ROTLAB_UI_DIR ${ROTLAB_ROOT}/src/ui)
-add_library(rotlab_ui STATIC
-  ${ROTLAB_UI_DIR}/layout.cpp ${ROTLAB_UI_DIR}/pane_view.cpp ${ROTLAB_UI_DIR}/input.cpp
-  ${ROTLAB_UI_DIR}/frame.cpp ${ROTLAB_UI_DIR}/panels.cpp ${ROTLAB_UI_DIR}/copy_link.cpp)
+file(GLOB ROTLAB_UI_SOURCES CONFIGURE_DEPENDS ${ROTLAB_UI_DIR}/*.cpp)
+add_library(rotlab_ui STATIC ${ROTLAB_UI_SOURCES})
 target_include_directories(rotlab_ui PUBLIC ${ROTLAB_ROOT}/src)
 target_link_libraries(rotlab_ui PUBLIC rotlab_render rotlab_imgui_web PRIVATE rotlab_warnings)
 
