@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 namespace rotlab::app {
 
@@ -39,18 +40,24 @@ EM_JS(char*, rotlab_location_hash, (), {
 EM_JS(void, rotlab_replace_hash, (const char* hash), {
     history.replaceState(null, "", UTF8ToString(hash));
 });
-EM_JS(void, rotlab_copy_link, (), {
-    var link = window.location.href;
+EM_JS(char*, rotlab_location_href, (), {
+    return allocateUTF8(window.location.href);
+});
+// Onto the system clipboard: the async Clipboard API where the page is a secure context
+// (https, or 127.0.0.1), else — or when it refuses — a selected textarea and execCommand.
+EM_JS(void, rotlab_copy_text, (const char* chars), {
+    var text = UTF8ToString(chars);
     var fallback = function() {
         var area = document.createElement("textarea");
-        area.value = link;
+        area.value = text;
         document.body.appendChild(area);
         area.select();
         document.execCommand("copy");
         document.body.removeChild(area);
+        Module.canvas.focus();
     };
     if (navigator.clipboard && window.isSecureContext) {
-        navigator.clipboard.writeText(link).catch(fallback);
+        navigator.clipboard.writeText(text).catch(fallback);
     } else {
         fallback();
     }
@@ -62,11 +69,40 @@ EM_JS(void, rotlab_show_message, (const char* text), {
     box.textContent = line;
     box.style.display = line ? "block" : "none";
 });
+// The clipboard: emscripten's GLFW keeps none. Dear ImGui's copy goes to the system clipboard
+// (and a page-side copy); its paste reads the page-side copy, which a browser paste (Ctrl+V:
+// the paste event comes right after the key, before the next frame) fills from the system's.
+EM_JS(void, rotlab_install_clipboard, (), {
+    Module.clipboardText = "";
+    document.addEventListener("paste", function(event) {
+        var text = event.clipboardData ? event.clipboardData.getData("text") : "";
+        if (text) Module.clipboardText = text;
+    });
+});
+EM_JS(void, rotlab_set_page_clipboard, (const char* text), {
+    Module.clipboardText = UTF8ToString(text);
+});
+EM_JS(char*, rotlab_get_clipboard, (), {
+    return allocateUTF8(Module.clipboardText || "");
+});
 // The page's load-to-first-frame time, for the tests and scripts/bench-web.sh.
 EM_JS(void, rotlab_mark_first_frame, (), {
     if (Module.firstFrameMs === undefined) Module.firstFrameMs = performance.now();
 });
 // clang-format on
+
+std::string gClipboard;  // what rotlab_get_clipboard returned last, alive for Dear ImGui
+
+void setClipboardText(void*, const char* text) {
+    rotlab_set_page_clipboard(text);
+    rotlab_copy_text(text);
+}
+const char* getClipboardText(void*) {
+    char* text = rotlab_get_clipboard();
+    gClipboard = text ? text : "";
+    std::free(text);
+    return gClipboard.c_str();
+}
 
 }  // namespace
 
@@ -96,6 +132,9 @@ WebHost::WebHost() {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; a page keeps no files
     imguiGlfwInitialized_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    rotlab_install_clipboard();
+    ImGui::GetIO().SetClipboardTextFn = setClipboardText;  // after the backend's own
+    ImGui::GetIO().GetClipboardTextFn = getClipboardText;
     glfwSetKeyCallback(window_, keyCallback);
     lastTime_ = glfwGetTime();
 }
@@ -196,7 +235,11 @@ std::string pageLocationHash() {
 }
 
 void replacePageHash(const std::string& hash) { rotlab_replace_hash(hash.c_str()); }
-void copyPageLinkToClipboard() { rotlab_copy_link(); }
+void copyPageLinkToClipboard() {
+    char* href = rotlab_location_href();
+    rotlab_copy_text(href ? href : "");
+    std::free(href);
+}
 void showPageMessage(const std::string& message) { rotlab_show_message(message.c_str()); }
 void markPageFirstFrame() { rotlab_mark_first_frame(); }
 

@@ -100,9 +100,10 @@ function rgbOf(pngPath) {
 test('the page loads with no console errors and draws its first frame within 3 s', async () => {
   // Navigation start → first frame drawn (performance.now() at the end of the first
   // ui::Frame::run), from a fresh browser context (no HTTP or compiled-code cache). The best
-  // of three loads: the machine is shared, and one load can lose the CPU to another process.
+  // of up to five loads: the machine is shared, and one load can lose the CPU to another
+  // process (the first also starts Chromium's renderer and GPU processes).
   const firstFrames = [];
-  for (let i = 0; i < 3; ++i) {
+  for (let i = 0; i < 5; ++i) {
     const context = await browser.createBrowserContext();
     const page = await context.newPage();
     const errors = [];
@@ -294,7 +295,7 @@ test('the canvas follows the window size and devicePixelRatio (crisp on HiDPI)',
   await page.close();
 });
 
-test('"Copy link" puts the address that carries the state on the clipboard', async () => {
+test('"Copy link" puts the address that carries the state on the clipboard, Ctrl+C the JSON', async () => {
   const { page, errors } = await openPage(stateHash(demoStateText));
   await browser.defaultBrowserContext().overridePermissions(new URL(baseUrl).origin,
                                                             ['clipboard-read', 'clipboard-write']);
@@ -308,6 +309,14 @@ test('"Copy link" puts the address that carries the state on the clipboard', asy
   const state = JSON.parse(decodeURIComponent(copied.slice(copied.indexOf('#state=') + 7)));
   assert.equal(state.target, 'a');
   assert.equal(state.alpha, 0.3);
+  // Ctrl+C puts the state's JSON itself on the system clipboard, as in the window.
+  await page.keyboard.down('Control');
+  await page.keyboard.press('c');
+  await page.keyboard.up('Control');
+  await sleep(300);
+  const json = JSON.parse(await page.evaluate(() => navigator.clipboard.readText()));
+  assert.equal(json.target, 'a');
+  assert.equal(json.version, 1);
   assert.deepEqual(errors, []);
   await page.close();
 });
