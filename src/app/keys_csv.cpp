@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <numbers>
 
 namespace rotlab::app {
 namespace {

@@ -10,8 +10,14 @@
 //    "last_drag": {"v0": [...], "v1": [...], "quat": [w,x,y,z], "mode": "object"|"eye"} | null,
 //    "font_size": 18, "show_formulas": false,
 //    "card": {"title": "...", "text": "...", "claim": "..."}}   (read, never written)
+//    (optional, written only when not the default: "drag_style", "constraint_axes",
+//    "constraint_pick", "s3_view")
 // Only "version" (1) is required: a missing member keeps the `defaults` value, a present one
 // must be well formed, unknown members are ignored. "path" also reads "direct" (PowerPath).
+// Versioning: a member added as optional, with a default that means what older files meant,
+// keeps version 1 (older files load unchanged, and older rotlabs read newer files, ignoring
+// what they do not know; tests/app/data has such a file). A change that old readers would
+// misread (issue 11's list of keys and "time") is version 2.
 // "card" is a demo's card (app/demo.h): read into AppState::card, not serialized.
 #pragma once
 

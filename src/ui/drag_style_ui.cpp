@@ -3,6 +3,7 @@
 #include "ui/panel_style.h"
 
 #include <glm/geometric.hpp>
+#include <numbers>
 
 namespace rotlab::ui {
 

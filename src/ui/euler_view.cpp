@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
+#include <numbers>
 
 namespace rotlab::ui {
 namespace {

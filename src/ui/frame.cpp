@@ -128,7 +128,7 @@ Frame::Frame() : Frame(StateCodec{}) {}
 Frame::Frame(StateCodec codec) : Frame(std::move(codec), DemoLibrary{}) {}
 
 Frame::Frame(StateCodec codec, DemoLibrary demos) {
-    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    if (!ImGui_ImplOpenGL3_Init(render::kGlslVersion)) {
         throw std::runtime_error("Dear ImGui: the OpenGL3 backend did not initialize");
     }
     try {

@@ -137,6 +137,14 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 state.statusMessage = "reset keys, eye and α";
             }
             if (ImGui::Button("Reset eye")) state.eye = AppState{}.eye;
+            // A host with a link to share (the web page): the address that carries the state.
+            if (codec.copyLink) {
+                ImGui::SameLine();
+                if (ImGui::Button("Copy link")) {
+                    codec.copyLink(state);
+                    state.statusMessage = "copied a link to this state";
+                }
+            }
             if (!state.statusMessage.empty()) ImGui::TextWrapped("%s", state.statusMessage.c_str());
         }
     }

@@ -81,7 +81,7 @@ void matrixNumbers(const AppState& state) {
         ImGui::Text("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
                     shown(m.m[2][row]));
     }
-    ImGui::Text("det M      = % .4f", m.det);
+    ImGui::Text("det M      = % .4f", shown(m.det, 5e-5));  // no "-0.0000"
     ImGui::Text("‖MᵀM − I‖ = % .4f", m.orthogonalityError);
     if (m.isRotation()) {
         ImGui::TextColored(kGreenText, "a rotation");
@@ -171,9 +171,9 @@ void quatNumbers(AppState& state) {
     const double shortAngle = 2.0 * std::atan2(glm::length(shortWay.vec()), shortWay.w);
     const bool flip = transition.w == 0.0;
     char shortLabel[48], longLabel[48];
-    std::snprintf(shortLabel, sizeof shortLabel, flip ? "short %.1f° +v̂" : "short %.1f°",
+    std::snprintf(shortLabel, sizeof shortLabel, flip ? "short %.1f° +v" : "short %.1f°",
                   shortAngle * kDegPerRad);
-    std::snprintf(longLabel, sizeof longLabel, flip ? "long %.1f° −v̂ (P)" : "long %.1f° (P)",
+    std::snprintf(longLabel, sizeof longLabel, flip ? "long %.1f° −v (P)" : "long %.1f° (P)",
                   (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
     if (ImGui::RadioButton(shortLabel, state.path != PowerPath::Long)) state.path = PowerPath::Short;
     ImGui::SameLine();
@@ -182,11 +182,11 @@ void quatNumbers(AppState& state) {
     const Quat powered = poweredRepresentative(transition, state.path);
     const bool negated = powered != transition;
     if (state.path == PowerPath::Long) {
-        ImGui::TextColored(kRedText, flip ? "powers −T (flip: about −v̂), long:"
+        ImGui::TextColored(kRedText, flip ? "powers −T (flip: about −v), long:"
                                           : negated ? "powers −T (w ≤ 0), long:"
                                                     : "powers T (w ≤ 0), long:");
     } else {
-        ImGui::TextColored(kDimText, flip ? "powers T (flip: about +v̂), short:"
+        ImGui::TextColored(kDimText, flip ? "powers T (flip: about +v), short:"
                                           : negated ? "powers −T (w ≥ 0), short:"
                                                     : "powers T (w ≥ 0), short:");
     }

@@ -35,11 +35,15 @@ struct Shortcut {
     std::string_view keys;
     std::string_view action;
 };
-inline constexpr std::array<Shortcut, 15> kShortcuts = {{
+inline constexpr std::array<Shortcut, 19> kShortcuts = {{
     {"Space", "play / pause α"},
     {"A / B / E", "arcball target: key A, key B, the eye"},
     {"F", "arcball frame: object-eye ↔ world-eye"},
     {"P", "quaternion pane: short way ↔ long way"},
+    {"G", "Euler pane: gimbal rings on / off"},
+    {"T", "drag style: arcball ↔ trackball"},
+    {"S", "the S³ view in place of the quaternion pane"},
+    {"Shift / Ctrl + drag", "constrain to the nearest eye / object axis"},
     {"Left-drag in a pane", "arcball: rotate the target"},
     {"Wheel over a pane", "zoom the eye"},
     {"+ / −", "font size up / down"},
