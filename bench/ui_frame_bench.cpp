@@ -4,7 +4,7 @@
 // context, the bare Dear ImGui demo window (ImGui::ShowDemoWindow) for comparison. Each frame
 // is timed twice (vsync off): rendered (from input to glFinish) and presented (to after
 // glfwSwapBuffers, which under Xvfb copies the 1600x900 frame to the X server); prints medians.
-//   ui_frame_bench [FRAMES] [s3]   (default 200 measured frames per case, after 20 warm-up
+//   ui_frame_bench [FRAMES] [s3|no-rings]   (default 200 measured frames per case, after 20 warm-up
 //   frames; "s3": the S³ view in the quaternion pane's place, the drag turning it)
 #include "app/host_glfw.h"
 #include "render/gl.h"
@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
         ui::AppState state;
         state.playback.playing = true;
         state.showS3 = argc > 2 && std::string_view(argv[2]) == "s3";
+        // "no-rings": the Euler pane without its gimbal rings, to see what they cost.
+        if (argc > 2 && std::string_view(argv[2]) == "no-rings") state.showGimbalRings = false;
 
         // The full UI, dragging in the quaternion pane the whole time (the overlay drawn).
         const ui::Layout layout = ui::computeLayout({1600.0, 900.0}, state.fontSize);
