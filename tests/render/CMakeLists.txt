@@ -38,7 +38,10 @@ target_link_libraries(rotlab_capture_outputs_tests
 target_compile_definitions(rotlab_capture_outputs_tests PRIVATE
   ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_capture_outputs_tests rotlab)
-gtest_discover_tests(rotlab_capture_outputs_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
+# A FIFO test blocks on its reader if capture exits before opening the FIFO: bounded, so a
+# regression fails in two minutes instead of hanging the suite.
+gtest_discover_tests(rotlab_capture_outputs_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}"
+  TIMEOUT 120)
 
 # The full frame through `rotlab capture`: pixels the math predicts.
 add_executable(rotlab_frame_pixel_tests frame_pixels_test.cpp)
