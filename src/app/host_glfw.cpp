@@ -60,7 +60,7 @@ GlfwHost::GlfwHost(int width, int height, const char* title, WindowVisibility vi
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // until setIniFile
     imguiGlfwInitialized_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
-    // Keys after: ours replaces the backend's and forwards to it (see deferredReleases_).
+    // Keys after: ours replaces the backend's and forwards to it (see GlfwInputQueue).
     glfwSetKeyCallback(window_, keyCallback);
     lastTime_ = glfwGetTime();
 }
@@ -110,10 +110,7 @@ void GlfwHost::setIniFile(std::string path) {
 
 void GlfwHost::pollEvents() {
     // The previous NewFrame has seen these keys down; now let Dear ImGui see them go up.
-    for (const KeyRelease& r : deferredReleases_) {
-        ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
-    }
-    deferredReleases_.clear();
+    input_.releaseDeferredKeys(window_);
     glfwPollEvents();
 }
 
@@ -126,10 +123,7 @@ ui::FrameInput GlfwHost::beginFrame() {
     lastTime_ = now;
     input.windowSize = windowSize();
     glfwGetFramebufferSize(window_, &input.framebufferWidth, &input.framebufferHeight);
-    input.mouse.swap(pendingMouse_);
-    pendingMouse_.clear();
-    input.scrollY = pendingScroll_;
-    pendingScroll_ = 0.0;
+    input_.takeInto(input);
     return input;
 }
 
@@ -139,35 +133,12 @@ void GlfwHost::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void GlfwHost::setSwapInterval(int interval) { glfwSwapInterval(interval); }
 
 void GlfwHost::onMouseButton(int button, int action, int mods) {
-    if (button < 0 || button > 2) return;
-    double x = 0.0, y = 0.0;
-    glfwGetCursorPos(window_, &x, &y);
-    ui::MouseEvent event;
-    event.button = button;
-    event.position = {x, y};
-    event.shift = (mods & GLFW_MOD_SHIFT) != 0;
-    event.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
-    if (action == GLFW_PRESS) {
-        event.kind = ui::MouseEvent::Kind::Press;
-    } else if (action == GLFW_RELEASE) {
-        event.kind = ui::MouseEvent::Kind::Release;
-    } else {
-        return;
-    }
-    if (arcballRouter_.accept(event, ImGui::GetIO().WantCaptureMouse)) pendingMouse_.push_back(event);
+    input_.mouseButton(window_, button, action, mods);
 }
 
-void GlfwHost::onCursorPos(double x, double y) {
-    ui::MouseEvent event;
-    event.kind = ui::MouseEvent::Kind::Move;
-    event.position = {x, y};
-    if (arcballRouter_.accept(event, ImGui::GetIO().WantCaptureMouse)) pendingMouse_.push_back(event);
-}
+void GlfwHost::onCursorPos(double x, double y) { input_.cursorPos(x, y); }
 
-void GlfwHost::onScroll(double yOffset) {
-    if (ImGui::GetIO().WantCaptureMouse) return;
-    pendingScroll_ += yOffset;
-}
+void GlfwHost::onScroll(double yOffset) { input_.scroll(yOffset); }
 
 void GlfwHost::onKey(int key, int scancode, int action, int mods) {
     if (action == GLFW_PRESS) {
@@ -177,7 +148,7 @@ void GlfwHost::onKey(int key, int scancode, int action, int mods) {
     } else if (action == GLFW_RELEASE) {
         // Every release waits one NewFrame: a chord (Ctrl+C) typed within one frame, or
         // split over two, is still seen whole.
-        deferredReleases_.push_back({key, scancode, mods});
+        input_.deferKeyRelease(key, scancode, mods);
         return;
     }
     ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);

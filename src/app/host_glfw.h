@@ -3,6 +3,7 @@
 // frame itself is ui::Frame, shared with the headless capture host.
 #pragma once
 
+#include "app/glfw_input.h"
 #include "render/gl_context.h"
 #include "ui/frame.h"
 
@@ -66,19 +67,10 @@ public:
 
 private:
     GLFWwindow* window_ = nullptr;
-    std::vector<ui::MouseEvent> pendingMouse_;
-    double pendingScroll_ = 0.0;
-    ui::ArcballMouseRouter arcballRouter_;
+    GlfwInputQueue input_;  // mouse, scroll and held-back key releases (app/glfw_input.h)
     double lastTime_ = 0.0;
     bool imguiGlfwInitialized_ = false;
     std::string iniPath_;  // outlives ImGui::DestroyContext in ~GlfwHost
-    // Dear ImGui 1.86 reads keys as up/down state at NewFrame, so a key pressed and released
-    // within one frame (xdotool, a fast typist) would never be seen: releases are held back
-    // and handed to Dear ImGui after the next NewFrame.
-    struct KeyRelease {
-        int key, scancode, mods;
-    };
-    std::vector<KeyRelease> deferredReleases_;
 };
 
 }  // namespace rotlab::app

@@ -18,8 +18,8 @@ namespace {
 
 WebHost* gHost = nullptr;  // GLFW's callbacks carry no user pointer we can rely on here
 
-void mouseButtonCallback(GLFWwindow*, int button, int action, int) {
-    gHost->onMouseButton(button, action);
+void mouseButtonCallback(GLFWwindow*, int button, int action, int mods) {
+    gHost->onMouseButton(button, action, mods);
 }
 void cursorPosCallback(GLFWwindow*, double x, double y) { gHost->onCursorPos(x, y); }
 void scrollCallback(GLFWwindow*, double, double y) { gHost->onScroll(y); }
@@ -164,10 +164,7 @@ void WebHost::fitCanvas() {
 }
 
 ui::FrameInput WebHost::beginFrame() {
-    for (const KeyRelease& r : deferredReleases_) {
-        ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
-    }
-    deferredReleases_.clear();
+    input_.releaseDeferredKeys(window_);
     fitCanvas();
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
@@ -182,46 +179,22 @@ ui::FrameInput WebHost::beginFrame() {
     glfwGetWindowSize(window_, &width, &height);
     input.windowSize = {static_cast<double>(width), static_cast<double>(height)};
     glfwGetFramebufferSize(window_, &input.framebufferWidth, &input.framebufferHeight);
-    input.mouse.swap(pendingMouse_);
-    pendingMouse_.clear();
-    input.scrollY = pendingScroll_;
-    pendingScroll_ = 0.0;
+    input_.takeInto(input);
     return input;
 }
 
-void WebHost::onMouseButton(int button, int action) {
-    if (button < 0 || button > 2) return;
-    double x = 0.0, y = 0.0;
-    glfwGetCursorPos(window_, &x, &y);
-    ui::MouseEvent event;
-    event.button = button;
-    event.position = {x, y};
-    if (action == GLFW_PRESS) {
-        event.kind = ui::MouseEvent::Kind::Press;
-    } else if (action == GLFW_RELEASE) {
-        event.kind = ui::MouseEvent::Kind::Release;
-    } else {
-        return;
-    }
-    if (arcballRouter_.accept(event, ImGui::GetIO().WantCaptureMouse)) pendingMouse_.push_back(event);
+void WebHost::onMouseButton(int button, int action, int mods) {
+    input_.mouseButton(window_, button, action, mods);
 }
 
-void WebHost::onCursorPos(double x, double y) {
-    ui::MouseEvent event;
-    event.kind = ui::MouseEvent::Kind::Move;
-    event.position = {x, y};
-    if (arcballRouter_.accept(event, ImGui::GetIO().WantCaptureMouse)) pendingMouse_.push_back(event);
-}
+void WebHost::onCursorPos(double x, double y) { input_.cursorPos(x, y); }
 
-void WebHost::onScroll(double yOffset) {
-    if (ImGui::GetIO().WantCaptureMouse) return;
-    pendingScroll_ += yOffset;
-}
+void WebHost::onScroll(double yOffset) { input_.scroll(yOffset); }
 
 void WebHost::onKey(int key, int scancode, int action, int mods) {
     // No quitting: a page is closed by its browser (Esc and Ctrl+Q do nothing here).
     if (action == GLFW_RELEASE) {
-        deferredReleases_.push_back({key, scancode, mods});
+        input_.deferKeyRelease(key, scancode, mods);
         return;
     }
     ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);

@@ -5,6 +5,7 @@
 // nothing here), and the state comes from and goes to the page's address (app/web_link.h).
 #pragma once
 
+#include "app/glfw_input.h"
 #include "ui/frame.h"
 
 #include <string>
@@ -33,7 +34,7 @@ public:
     ui::FrameInput beginFrame();
 
     // GLFW callbacks (chained by Dear ImGui's backend); public only for the C callbacks.
-    void onMouseButton(int button, int action);
+    void onMouseButton(int button, int action, int mods);
     void onCursorPos(double x, double y);
     void onScroll(double yOffset);
     void onKey(int key, int scancode, int action, int mods);
@@ -42,17 +43,9 @@ private:
     void fitCanvas();
 
     GLFWwindow* window_ = nullptr;
-    std::vector<ui::MouseEvent> pendingMouse_;
-    double pendingScroll_ = 0.0;
-    ui::ArcballMouseRouter arcballRouter_;
+    GlfwInputQueue input_;  // as in the window host (app/glfw_input.h)
     double lastTime_ = 0.0;
     bool imguiGlfwInitialized_ = false;
-    // As in the window host: Dear ImGui 1.86 reads keys as up/down state at NewFrame, so a
-    // release waits one NewFrame (a key pressed and released within one frame is still seen).
-    struct KeyRelease {
-        int key, scancode, mods;
-    };
-    std::vector<KeyRelease> deferredReleases_;
 };
 
 // The page's side of the link (location.hash, history.replaceState, the clipboard, the

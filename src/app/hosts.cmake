@@ -5,6 +5,7 @@ add_library(rotlab_hosts STATIC
   ${CMAKE_CURRENT_LIST_DIR}/host_osmesa.cpp
   ${CMAKE_CURRENT_LIST_DIR}/window.cpp
   ${CMAKE_CURRENT_LIST_DIR}/host_glfw.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/glfw_input.cpp
   ${CMAKE_CURRENT_LIST_DIR}/heap_tuning.cpp
   ${CMAKE_CURRENT_LIST_DIR}/animation_writer.cpp)
 target_link_libraries(rotlab_hosts PUBLIC rotlab_ui rotlab_app_core rotlab_demos PRIVATE rotlab_warnings)

@@ -88,7 +88,8 @@ set(ROTLAB_WEB_LINK_OPTIONS
   -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
   --shell-file ${ROTLAB_WEB_SHELL})
 
-add_executable(rotlab_web ${ROTLAB_APP_DIR}/host_web.cpp ${ROTLAB_APP_DIR}/web_main.cpp)
+add_executable(rotlab_web ${ROTLAB_APP_DIR}/host_web.cpp ${ROTLAB_APP_DIR}/glfw_input.cpp
+  ${ROTLAB_APP_DIR}/web_main.cpp)
 target_link_libraries(rotlab_web PRIVATE rotlab_ui rotlab_web_core rotlab_warnings)
 add_dependencies(rotlab_web rotlab_web_fonts)
 target_link_options(rotlab_web PRIVATE ${ROTLAB_WEB_LINK_OPTIONS}
@@ -104,7 +105,8 @@ add_custom_command(TARGET rotlab_web POST_BUILD
 
 # scripts/bench-web.sh's page: build-web/bench/rotlab_bench.html, the full UI beside Dear
 # ImGui's demo window in one run (bench/web_frame_bench.cpp). Not part of the hosted page.
-add_executable(rotlab_web_bench ${ROTLAB_APP_DIR}/host_web.cpp ${ROTLAB_ROOT}/bench/web_frame_bench.cpp)
+add_executable(rotlab_web_bench ${ROTLAB_APP_DIR}/host_web.cpp ${ROTLAB_APP_DIR}/glfw_input.cpp
+  ${ROTLAB_ROOT}/bench/web_frame_bench.cpp)
 target_link_libraries(rotlab_web_bench PRIVATE rotlab_ui rotlab_web_core rotlab_imgui_web_demo rotlab_warnings)
 add_dependencies(rotlab_web_bench rotlab_web_fonts)
 target_link_options(rotlab_web_bench PRIVATE ${ROTLAB_WEB_LINK_OPTIONS}

@@ -1,0 +1,58 @@
+#include "app/glfw_input.h"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
+
+namespace rotlab::app {
+
+void GlfwInputQueue::mouseButton(GLFWwindow* window, int button, int action, int mods) {
+    if (button < 0 || button > 2) return;
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window, &x, &y);
+    ui::MouseEvent event;
+    event.button = button;
+    event.position = {x, y};
+    event.shift = (mods & GLFW_MOD_SHIFT) != 0;
+    event.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+    if (action == GLFW_PRESS) {
+        event.kind = ui::MouseEvent::Kind::Press;
+    } else if (action == GLFW_RELEASE) {
+        event.kind = ui::MouseEvent::Kind::Release;
+    } else {
+        return;
+    }
+    if (router_.accept(event, ImGui::GetIO().WantCaptureMouse)) mouse_.push_back(event);
+}
+
+void GlfwInputQueue::cursorPos(double x, double y) {
+    ui::MouseEvent event;
+    event.kind = ui::MouseEvent::Kind::Move;
+    event.position = {x, y};
+    if (router_.accept(event, ImGui::GetIO().WantCaptureMouse)) mouse_.push_back(event);
+}
+
+void GlfwInputQueue::scroll(double yOffset) {
+    if (ImGui::GetIO().WantCaptureMouse) return;
+    scroll_ += yOffset;
+}
+
+void GlfwInputQueue::deferKeyRelease(int key, int scancode, int mods) {
+    releases_.push_back({key, scancode, mods});
+}
+
+void GlfwInputQueue::releaseDeferredKeys(GLFWwindow* window) {
+    for (const KeyRelease& r : releases_) {
+        ImGui_ImplGlfw_KeyCallback(window, r.key, r.scancode, GLFW_RELEASE, r.mods);
+    }
+    releases_.clear();
+}
+
+void GlfwInputQueue::takeInto(ui::FrameInput& input) {
+    input.mouse.swap(mouse_);
+    mouse_.clear();
+    input.scrollY = scroll_;
+    scroll_ = 0.0;
+}
+
+}  // namespace rotlab::app
