@@ -103,7 +103,9 @@ int main(int argc, char** argv) {
         const Vec2 centre = circle ? circle->center : Vec2{1000.0, 300.0};
         const double radius = circle ? circle->radius : 100.0;
         int fullVertices = 0, demoVertices = 0;
-        const Figures full = timeFrames(kWarmup, frames, host, [&](int i) {
+        const bool onlyDemo = getenv("BENCH_ONLY") && std::string_view(getenv("BENCH_ONLY")) == "demo";
+        const bool onlyFull = getenv("BENCH_ONLY") && std::string_view(getenv("BENCH_ONLY")) == "full";
+        const Figures full = onlyDemo ? Figures{} : timeFrames(kWarmup, frames, host, [&](int i) {
             host.pollEvents();
             ui::FrameInput input = host.beginFrame();
             input.dtSeconds = 1.0 / 60.0;
@@ -119,7 +121,7 @@ int main(int argc, char** argv) {
 
         // The bare demo window: same context, fonts and backend.
         bool showDemo = true;
-        const Figures demo = timeFrames(kWarmup, frames, host, [&](int i) {
+        const Figures demo = onlyFull ? Figures{} : timeFrames(kWarmup, frames, host, [&](int i) {
             host.pollEvents();
             const ui::FrameInput input = host.beginFrame();
             ImGui_ImplOpenGL3_NewFrame();

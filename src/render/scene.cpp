@@ -50,7 +50,7 @@ glm::dmat4 ringBasis(int axis) {
 
 // cof(M) = det(M) M⁻ᵀ, columns (c1 × c2, c2 × c0, c0 × c1): the normal matrix without the
 // division by det, so it stays finite when a matrix lerp is singular. Its sign flips with
-// det; lit.frag normalizes and turns normals toward the eye.
+// det; lit.vert normalizes and turns normals toward the eye.
 glm::mat3 cofactor(const glm::dmat3& m) {
     return glm::mat3(glm::dmat3(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]),
                                 glm::cross(m[0], m[1])));
