@@ -8,28 +8,31 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ $(id -u) -eq 0 ]]; then scripts/install-deps.sh; fi
 jobs="$(nproc)"
+# Each stage says how long it took (CI's budget for the whole suite is 15 minutes).
+stage_start=$SECONDS
+stage() { echo "== $* (the stage before took $(( SECONDS - stage_start )) s) =="; stage_start=$SECONDS; }
 
-echo "== normal build =="
+stage "normal build"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-echo "== web page (emscripten build, headless Chromium) =="
-web_start=$(date +%s)
+stage "web page (emscripten build, headless Chromium)"
 scripts/build-web.sh build-web
 tests/web/run.sh build-web build
-echo "web build + tests: $(( $(date +%s) - web_start )) s"
 
-echo "== sanitizer build (address, undefined) =="
+stage "sanitizer build (address, undefined)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DROTLAB_SANITIZE=ON -DROTLAB_BUILD_BENCH=OFF
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE bench
 
-echo "== fuzz targets (libFuzzer, ${ROTLAB_FUZZ_SECONDS:-30} s each) =="
+stage "fuzz targets (libFuzzer, ${ROTLAB_FUZZ_SECONDS:-30} s each)"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DROTLAB_FUZZ=ON -DROTLAB_BUILD_GUI=OFF -DROTLAB_BUILD_BENCH=OFF \
   -DROTLAB_FUZZ_SECONDS="${ROTLAB_FUZZ_SECONDS:-30}"
-cmake --build build-fuzz -j"$jobs"
+# Only the fuzz binaries: the rest of this build is tested above.
+cmake --build build-fuzz -j"$jobs" --target rotlab_fuzz_state_codec rotlab_fuzz_input_script rotlab_fuzz_cli_values
 ctest --test-dir build-fuzz --output-on-failure -j"$jobs" -L fuzz
+stage "done: all stages passed"
