@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 if [[ $(id -u) -eq 0 ]]; then scripts/install-deps.sh; fi
 jobs="$(nproc)"
 # Each stage says how long it took (CI's budget for the whole suite is 15 minutes).
-stage_start=$SECONDS
+stage_start=0  # the first stage reports the installation
 stage() { echo "== $* (the stage before took $(( SECONDS - stage_start )) s) =="; stage_start=$SECONDS; }
 
 stage "normal build"
