@@ -128,8 +128,10 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     // Blend colour only; keep the framebuffer's alpha (1 after the clear) for the ImGui pass.
-    glEnable(GL_BLEND);
+    // The opaque part below (alpha 1 everywhere) draws unblended: the same pixels, without
+    // reading the framebuffer back under every fragment.
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glDisable(GL_BLEND);
     const glm::vec4 vertexColors{0.0f};
 
     // Opaque: the object (faces pushed back so its edges win the depth test), triad, edges.
@@ -149,7 +151,9 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
                                  glm::scale(glm::dmat4(1.0), glm::dvec3(ring.radius));
         if (ring.highlighted) {
             glDepthMask(GL_FALSE);
+            glEnable(GL_BLEND);
             impl_->drawLines(impl_->ringHalo, pane, model, kRingHaloWidthPixels);
+            glDisable(GL_BLEND);
             glDepthMask(GL_TRUE);
         }
         impl_->drawLines(impl_->rings[static_cast<std::size_t>(ring.axis)], pane, model,
@@ -171,6 +175,7 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
 
     // Translucent, after everything opaque, without writing depth.
     glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
     if (pane.drawGrid) {
         impl_->drawLines(impl_->grid, pane, glm::dmat4(1.0), kGridWidthPixels, kGridRadius);
     }
