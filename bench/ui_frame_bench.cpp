@@ -6,6 +6,8 @@
 // glfwSwapBuffers, which under Xvfb copies the 1600x900 frame to the X server); prints medians.
 //   ui_frame_bench [FRAMES] [s3|no-rings]   (default 200 measured frames per case, after 20 warm-up
 //   frames; "s3": the S³ view in the quaternion pane's place, the drag turning it)
+// BENCH_ONLY=full or BENCH_ONLY=demo runs one case only (scripts/bench-frame-instructions.sh
+// counts a case's instructions per frame under callgrind: a figure a busy machine can't blur).
 #include "app/host_glfw.h"
 #include "render/gl.h"
 #include "ui/frame.h"
@@ -103,8 +105,9 @@ int main(int argc, char** argv) {
         const Vec2 centre = circle ? circle->center : Vec2{1000.0, 300.0};
         const double radius = circle ? circle->radius : 100.0;
         int fullVertices = 0, demoVertices = 0;
-        const bool onlyDemo = getenv("BENCH_ONLY") && std::string_view(getenv("BENCH_ONLY")) == "demo";
-        const bool onlyFull = getenv("BENCH_ONLY") && std::string_view(getenv("BENCH_ONLY")) == "full";
+        const char* only = std::getenv("BENCH_ONLY");
+        const bool onlyDemo = only && std::string_view(only) == "demo";
+        const bool onlyFull = only && std::string_view(only) == "full";
         const Figures full = onlyDemo ? Figures{} : timeFrames(kWarmup, frames, host, [&](int i) {
             host.pollEvents();
             ui::FrameInput input = host.beginFrame();
