@@ -93,17 +93,14 @@ void drawDrag(ImDrawList* draw, const ActiveDrag& drag, const ScreenCircle& circ
     const ImVec2 p1 = spherePixel(circle, v1);
     draw->AddLine(c, p0, kV0Color, 3.0f);
     draw->AddLine(c, p1, kV1Color, 3.0f);
-    // The great-circle arc: v(t) = (sin((1−t)φ) v0 + sin(tφ) v1) / sin φ, thin.
-    const double phi = std::acos(std::clamp(glm::dot(v0, v1), -1.0, 1.0));
-    if (phi > 1e-9 && std::sin(phi) > 1e-9) {
-        constexpr int kArcPoints = 48;
-        ImVec2 points[kArcPoints + 1];
-        for (int i = 0; i <= kArcPoints; ++i) {
-            const double t = static_cast<double>(i) / kArcPoints;
-            points[i] = spherePixel(
-                circle, (std::sin((1.0 - t) * phi) * v0 + std::sin(t * phi) * v1) / std::sin(phi));
-        }
-        draw->AddPolyline(points, kArcPoints + 1, kGreatArcColor, 0, 1.5f);
+    // The great-circle arc from c0 to c1 (v0 → v1; constrained, along the constraint's
+    // circle), thin.
+    const std::vector<Vec3> arc = dragArc(drag.arcball, 49);
+    if (!arc.empty()) {
+        std::vector<ImVec2> points;
+        points.reserve(arc.size());
+        for (const Vec3& v : arc) points.push_back(spherePixel(circle, v));
+        draw->AddPolyline(points.data(), static_cast<int>(points.size()), kGreatArcColor, 0, 1.5f);
     }
     // The path the pointer took, lifted onto the sphere (outside the circle: along the rim).
     std::vector<ImVec2> path;
@@ -127,7 +124,8 @@ void drawDrag(ImDrawList* draw, const ActiveDrag& drag, const ScreenCircle& circ
     const Entry entries[] = {{kV0Color, "v0: the press point"},
                              {kV1Color, "v1: the pointer now"},
                              {kPointerPathColor, "the pointer's path on the sphere"},
-                             {kGreatArcColor, "great circle v0 → v1: φ, θ = 2φ"}};
+                             {kGreatArcColor, drag.arcball.axis() ? "constrained arc c0 → c1"
+                                                                  : "great circle v0 → v1: φ, θ = 2φ"}};
     const float line = 1.2f * font;
     float y = toFloat(vp.y + vp.height) - line * static_cast<float>(std::size(entries)) - 0.4f * font;
     const float x = toFloat(vp.x) + 0.5f * font;

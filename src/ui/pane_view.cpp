@@ -83,6 +83,30 @@ std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport&
     return screenCircle(setup.centerWorld, setup.radius, camera.view, camera.projection, vp);
 }
 
+std::vector<Vec3> dragArc(const ArcballDrag& drag, int points) {
+    const Vec3 c0 = drag.constrainedV0(), c1 = drag.constrainedV1();
+    const Vec3 cross = glm::cross(c0, c1);
+    Vec3 axis{0.0};
+    double psi = 0.0;
+    if (drag.axis()) {
+        axis = *drag.axis();
+        psi = std::atan2(glm::dot(axis, cross), glm::dot(c0, c1));
+    } else {
+        const double sine = glm::length(cross);
+        if (!(sine > 1e-12)) return {};
+        axis = cross / sine;
+        psi = std::atan2(sine, glm::dot(c0, c1));
+    }
+    if (!(std::abs(psi) > 1e-9) || points < 2) return {};
+    std::vector<Vec3> arc;
+    arc.reserve(static_cast<std::size_t>(points));
+    for (int i = 0; i < points; ++i) {
+        const double t = static_cast<double>(i) / (points - 1);
+        arc.push_back(rotate(fromAxisAngle(axis, t * psi), c0));
+    }
+    return arc;
+}
+
 double shownAlpha(const AppState& state) {
     if (!state.drag) return state.alpha;
     switch (state.drag->target) {

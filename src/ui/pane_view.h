@@ -65,6 +65,14 @@ Mat3 constraintFrame(const AppState& state, ConstraintAxes axes);
 // The sphere's screen circle in this pane: math's screenCircle(centre, radius, E⁻¹, P, vp).
 std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& paneViewport);
 
+// The great-circle arc the overlay draws for a drag, from c0 to c1, the ends its rotation
+// carries (v0, v1 free; constrained, their projections onto the plane ⟂ the axis, so the arc
+// runs along the constraint's circle): `points` points v(t) = R(n̂, tψ) c0, t = i/(points−1),
+// with n̂ ψ the turn from c0 to c1 (constrained: about the axis, ψ = atan2(n̂·(c0×c1), c0·c1);
+// free: n̂ = (c0×c1)/|c0×c1|, ψ = φ). Empty when the ends meet, or are antipodal with no
+// constraint (no single arc).
+std::vector<Vec3> dragArc(const ArcballDrag& drag, int points);
+
 // The α every pane shows: 0 while key A is dragged, 1 while key B is (each pane then shows the
 // dragged key itself, solid, so the cube follows the mouse at any α), else state.alpha.
 double shownAlpha(const AppState& state);

@@ -28,7 +28,8 @@ S3Scene s3Scene(const AppState& state, int samples) {
     s.keyB = stereographic(b);
     s.minusA = stereographic(-a);
     s.minusB = stereographic(-b);
-    const Quat q = slerp(a, b, state.alpha, state.path);
+    // The α the panes show (0 or 1 while a key is dragged), so Q(α) is the panes' object.
+    const Quat q = slerp(a, b, shownAlpha(state), state.path);
     s.current = stereographic(q);
     s.minusCurrent = stereographic(-q);
     s.shortArc = projectedSlerpArc(a, b, PowerPath::Short, n);

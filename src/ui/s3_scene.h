@@ -20,7 +20,7 @@ using S3Polyline = std::vector<std::optional<Vec3>>;  // nullopt: the curve pass
 
 struct S3Scene {
     std::optional<Vec3> keyA, keyB, minusA, minusB;  // images of A, B, −A, −B
-    std::optional<Vec3> current, minusCurrent;       // Q(α) along state.path, and −Q(α)
+    std::optional<Vec3> current, minusCurrent;       // Q(α) along state.path at α = shownAlpha, and −Q(α)
     S3Polyline shortArc, longArc;  // slerp(A, B, t, Short / Long), t ∈ [0, 1]
     S3Polyline matrixPath;         // nearestRotation((1−t) R_A + t R_B), signs aligned from A
     S3Polyline eulerPath;          // lerpEuler(A, B, t), signs aligned from A

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
@@ -97,6 +98,37 @@ TEST(DragStyleInput, ShiftAtThePressConstrainsToTheNearestEyeAxis) {
     EXPECT_FALSE(free.drag->arcball.axis());
 }
 
+TEST(DragStyleInput, TheOverlaysArcOfAConstrainedDragRunsOnTheConstraintCircleFromC0ToC1) {
+    AppState s;
+    const ScreenCircle c = circleOf(s);
+    // Up and to the right, Shift: constrained to the eye's y (the nearest axis), so v0, v1 are
+    // off the plane ⟂ y and the unconstrained arc v0 → v1 would leave it.
+    const std::vector<Vec2> path{c.center + Vec2{-20, -50}, c.center + Vec2{10, -52}, c.center + Vec2{70, -40}};
+    applyInput(s, dragInput(path, /*shift=*/true, false, false));
+    ASSERT_TRUE(s.drag && s.drag->arcball.axis());
+    const ArcballDrag& d = s.drag->arcball;
+    const Vec3 axis = *d.axis();
+    ASSERT_GT(std::abs(glm::dot(d.v0(), axis)), 0.2) << "v0 is off the constraint plane";
+    const std::vector<Vec3> arc = dragArc(d, 49);
+    ASSERT_EQ(arc.size(), 49u);
+    EXPECT_LE(glm::length(arc.front() - d.constrainedV0()), 1e-12);
+    EXPECT_LE(glm::length(arc.back() - d.constrainedV1()), 1e-12);
+    for (const Vec3& v : arc) {
+        EXPECT_LE(std::abs(glm::dot(v, axis)), 1e-12) << "on the constraint's great circle";
+        EXPECT_NEAR(glm::length(v), 1.0, 1e-12);
+    }
+    // Its angle is the one the rotation turns by, halved: θ = 2 ∠(c0, c1).
+    const double psi = std::acos(std::clamp(glm::dot(arc.front(), arc.back()), -1.0, 1.0));
+    EXPECT_NEAR(2.0 * psi, 2.0 * std::acos(std::clamp(d.rotation().w, -1.0, 1.0)), 1e-9);
+    // Free, the arc is v0 → v1 itself.
+    AppState free;
+    applyInput(free, dragInput(path, false, false, false));
+    const std::vector<Vec3> freeArc = dragArc(free.drag->arcball, 49);
+    ASSERT_EQ(freeArc.size(), 49u);
+    EXPECT_LE(glm::length(freeArc.front() - free.drag->arcball.v0()), 1e-12);
+    EXPECT_LE(glm::length(freeArc.back() - free.drag->arcball.v1()), 1e-12);
+}
+
 TEST(DragStyleInput, CtrlConstrainsToTheObjectsOwnAxesInEyeCoordinates) {
     AppState s;
     s.constraintPick = ConstraintPick::Y;
@@ -151,6 +183,32 @@ TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
     double farthest = 0.0;
     for (const auto& p : scene.dragPath) farthest = std::max(farthest, p ? glm::length(*p) : 1e9);
     EXPECT_GT(farthest, 1.0);
+}
+
+TEST(S3Scene, CurrentQuaternionIsTheDraggedKeyWhileAKeyIsDragged) {
+    // While key B is dragged every pane shows it at α = 1 (shownAlpha): so does the S³ view's
+    // Q(α), not slerp at state.alpha = ½; key A's drag shows α = 0.
+    for (const DragTarget target : {DragTarget::KeyB, DragTarget::KeyA}) {
+        AppState s;
+        s.target = target;
+        s.alpha = 0.5;
+        const Layout layout = computeLayout(kWindow, s.fontSize, s.inspector);
+        const ScreenCircle c = *arcballCircle(s, layout.panes[paneIndex(PaneKind::MatrixLerp)]);
+        applyInput(s, dragInput({c.center, c.center + Vec2{0.4 * c.radius, 0.1 * c.radius}}, false, false,
+                                /*release=*/false));
+        ASSERT_TRUE(s.drag);
+        const Quat key = target == DragTarget::KeyB ? s.keyB.r : s.keyA.r;
+        const Quat shown = inverseStereographic(*s3Scene(s).current);
+        EXPECT_NEAR(std::abs(dot(shown, key)), 1.0, 1e-12) << "Q(α) is the dragged key";
+        // Released, the view is back at α.
+        FrameInput release;
+        release.dtSeconds = 0.0;
+        release.mouse.push_back(event(MouseEvent::Kind::Release, c.center));
+        applyInput(s, release);
+        ASSERT_FALSE(s.drag);
+        const Quat atAlpha = slerp(s.keyA.r, s.keyB.r, 0.5, s.path);
+        EXPECT_NEAR(dot(inverseStereographic(*s3Scene(s).current), atAlpha), 1.0, 1e-12);
+    }
 }
 
 TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
