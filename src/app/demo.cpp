@@ -6,14 +6,21 @@
 #include "app/state_file.h"
 #include "ui/frame.h"
 #include "ui/layout.h"
+#include "ui/pane_view.h"
+#include "ui/s3_scene.h"
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <utility>
 
 namespace rotlab::app {
 namespace {
@@ -31,46 +38,131 @@ using nlohmann::json;
     throw UsageError(sourceName + ": " + std::string(what));
 }
 
-// "input": an array of strings, each one line of the input script, joined for its parser
-// (so its messages say "input:3" for the third string).
-std::vector<ScriptedMouseEvent> readInput(const json& input, const std::string& sourceName) {
+// One event of a demo's "input": the script's event and, in the circle form, the pane whose
+// arcball circle it is measured from and its offset in radii (x right, y up).
+struct DemoEvent {
+    ScriptedMouseEvent scripted;
+    std::optional<ui::PaneKind> pane;  // nullopt: pixels of the reference window
+    Vec2 offset{0.0};
+};
+
+constexpr std::pair<std::string_view, ui::PaneKind> kPaneNames[] = {
+    {"matrix", ui::PaneKind::MatrixLerp}, {"euler", ui::PaneKind::EulerLerp}, {"quat", ui::PaneKind::QuatPower}};
+
+std::optional<ui::PaneKind> paneNamed(std::string_view name) {
+    for (const auto& [n, pane] : kPaneNames)
+        if (n == name) return pane;
+    return std::nullopt;
+}
+
+std::vector<std::string_view> fieldsOf(std::string_view line) {
+    std::vector<std::string_view> fields;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        if (i > start) fields.push_back(line.substr(start, i - start));
+    }
+    return fields;
+}
+
+// A circle-form offset: a finite number within ±kMaxDemoOffsetRadii.
+bool parseOffset(std::string_view text, double& value) {
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return error == std::errc{} && end == text.data() + text.size() && std::isfinite(value) &&
+           std::abs(value) <= kMaxDemoOffsetRadii;
+}
+
+// "input": an array of strings, each one event (app/demo.h: the circle form
+// "FRAME BUTTON ACTION PANE X Y [MODS]", or the script's pixel form), joined for the input
+// script's parser (so its messages say "input:3" for the third string). A circle-form line
+// goes to it with its pane and offset read here and 0 0 in their place.
+std::vector<DemoEvent> readInput(const json& input, const std::string& sourceName) {
     if (input.is_null()) return {};  // absent
     const std::string field = sourceName + ": input";
     if (!input.is_array()) {
         throw UsageError(field + ": expected an array of strings, one event each");
     }
     std::string script;
+    std::vector<std::optional<std::pair<ui::PaneKind, Vec2>>> circleForm(input.size() + 1);
     for (std::size_t i = 0; i < input.size(); ++i) {
         const json& line = input[i];
+        const std::string where = field + ":" + std::to_string(i + 1) + ": ";
         if (!line.is_string()) {
-            throw UsageError(field + ":" + std::to_string(i + 1) + ": expected a string, got " +
-                             std::string(line.type_name()));
+            throw UsageError(where + "expected a string, got " + std::string(line.type_name()));
         }
-        const std::string text = line.get<std::string>();
-        if (text.find('\n') != std::string::npos) {
-            throw UsageError(field + ":" + std::to_string(i + 1) + ": one event per string");
+        std::string text = line.get<std::string>();
+        if (text.find('\n') != std::string::npos) throw UsageError(where + "one event per string");
+        const std::vector<std::string_view> fields =
+            fieldsOf(std::string_view(text).substr(0, text.find('#')));
+        if (fields.size() >= 4 && paneNamed(fields[3])) {
+            if (fields.size() != 6 && fields.size() != 7) {
+                throw UsageError(where + "expected FRAME BUTTON ACTION PANE X Y (and optional MODS), got '" +
+                                 text + "'");
+            }
+            Vec2 offset{0.0};
+            if (!parseOffset(fields[4], offset.x))
+                throw UsageError(where + "X must be a number of radii in [-100, 100], got '" + std::string(fields[4]) + "'");
+            if (!parseOffset(fields[5], offset.y))
+                throw UsageError(where + "Y must be a number of radii in [-100, 100], got '" + std::string(fields[5]) + "'");
+            circleForm[i + 1] = std::pair{*paneNamed(fields[3]), offset};
+            std::string rewritten = std::string(fields[0]) + " " + std::string(fields[1]) + " " +
+                                    std::string(fields[2]) + " 0 0";
+            if (fields.size() == 7) rewritten += " " + std::string(fields[6]);
+            text = rewritten;
         }
         script += text + "\n";
     }
-    return parseInputScript(script, field);
+    std::vector<DemoEvent> events;
+    for (const ScriptedMouseEvent& scripted : parseInputScript(script, field)) {
+        DemoEvent event{scripted, std::nullopt, {}};
+        if (const auto& circle = circleForm[static_cast<std::size_t>(scripted.line)]) {
+            event.pane = circle->first;
+            event.offset = circle->second;
+        }
+        events.push_back(event);
+    }
+    return events;
 }
 
-// The events, frame by frame, through ui::applyInput in the reference window (dt = 0: no
-// playback); a button still down at the end is released where it is.
-void replay(ui::AppState& state, const std::vector<ScriptedMouseEvent>& script) {
+// The circle a circle-form event in `pane` is measured from: the drag's own (fixed at its
+// press) while one runs in that pane, else the pane's arcball circle now (the S³ view's ball
+// in the quaternion pane when it is shown).
+std::optional<ScreenCircle> replayCircle(const ui::AppState& state, const ui::Layout& layout,
+                                         ui::PaneKind pane) {
+    const Viewport& viewport = layout.panes[ui::paneIndex(pane)];
+    const bool s3 = state.showS3 && pane == ui::PaneKind::QuatPower;
+    if (s3) return state.s3Drag ? state.s3Drag->circle() : ui::s3Circle(viewport, state.fontSize);
+    if (state.drag && state.drag->pane == pane) return state.drag->arcball.circle();
+    return ui::arcballCircle(state, viewport);
+}
+
+// The events one by one through ui::applyInput in the reference window (dt = 0: no
+// playback), a circle-form event placed at centre + r (X, −Y) of its circle just before it is
+// applied; a button still down at the end is released where it is.
+void replay(ui::AppState& state, const std::vector<DemoEvent>& script, const std::string& sourceName) {
     if (script.empty()) return;
     state.inspector = ui::InspectorVisibility::Shown;
     ui::FrameInput input;
     input.dtSeconds = 0.0;
     input.windowSize = kDemoWindowSize;
-    for (std::size_t i = 0; i < script.size();) {
-        input.mouse.clear();
-        const int frame = script[i].frame;
-        for (; i < script.size() && script[i].frame == frame; ++i)
-            input.mouse.push_back(script[i].event);
+    for (const DemoEvent& e : script) {
+        ui::MouseEvent event = e.scripted.event;
+        if (e.pane) {
+            const ui::Layout layout = ui::computeLayout(kDemoWindowSize, state.fontSize, state.inspector);
+            const std::optional<ScreenCircle> circle = replayCircle(state, layout, *e.pane);
+            if (!circle || !(circle->radius > 0.0)) {
+                throw UsageError(sourceName + ": input:" + std::to_string(e.scripted.line) +
+                                 ": the pane's arcball sphere is behind the eye");
+            }
+            event.position = {circle->center.x + circle->radius * e.offset.x,
+                              circle->center.y - circle->radius * e.offset.y};
+        }
+        input.mouse = {event};
         ui::applyInput(state, input);
     }
-    if (state.drag) {
+    if (state.drag || state.s3Drag) {
         ui::MouseEvent release;
         release.kind = ui::MouseEvent::Kind::Release;
         release.button = 0;
@@ -122,7 +214,7 @@ Demo parseDemo(const std::string& jsonText, const std::string& name,
         rethrowNamed(e, sourceName);
     }
     if (!demo.state.card) throw UsageError(sourceName + ": card: missing (a demo needs a card)");
-    replay(demo.state, readInput(input, sourceName));
+    replay(demo.state, readInput(input, sourceName), sourceName);
     demo.state.demo = name;
     demo.state.playback.playing = false;
     return demo;

@@ -4,12 +4,19 @@
 //
 // A demo file is a state file (app/state_file.h, with its own "version") carrying a "card"
 // (title, text, claim) and, optionally, "input": the pointer events of a replayed drag, one
-// line of the input-script format (app/input_script.h) per string:
-//   "input": ["0 left press 896 390", "1 left move 1034 390", ...]
-// Its pixels are those of the reference window, kDemoWindowSize at the demo's font size with
-// the inspector shown (what `rotlab capture` renders by default). The loader replays them
-// with ui::applyInput and releases the button at the end, so the demo's state (the keys, the
-// eye, last_drag) is the same whatever window later shows it.
+// event per string, measured from a pane's arcball circle (the circle form):
+//   "input": ["0 left press quat -0.95 0.02", "1 left move quat -0.7 0.03", ...]
+//   FRAME BUTTON ACTION PANE X Y [MODS]   PANE matrix|euler|quat; X, Y the pointer's offset
+//   from the circle's centre in units of its radius, x right, y up (the arcball's own lift:
+//   v = (X, Y, √(1 − X² − Y²)) inside), so a layout change (a taller toolbar, another font)
+//   leaves the replay as it was. The circle is the drag's own from its press on (the S³
+//   ball's in the quaternion pane while the S³ view is shown). FRAME, BUTTON, ACTION and MODS
+//   are the input script's (app/input_script.h). A line in the script's pixel form
+//   ("0 left press 896 390") is still read, in pixels of the reference window kDemoWindowSize
+//   at the demo's font size with the inspector shown, but it moves with the layout.
+// The loader replays the events with ui::applyInput in that window and releases the button at
+// the end, so the demo's state (the keys, the eye, last_drag) is the same whatever window
+// later shows it.
 //
 // Any host calls loadDemo: the window (--demo, the Demos menu), capture (--demo) and the web
 // page (#demo=NAME). A bad member is the state file's own one-line error naming the demo.
@@ -26,6 +33,8 @@
 namespace rotlab::app {
 
 inline constexpr Vec2 kDemoWindowSize{1600.0, 900.0};
+// A circle-form offset is at most this many radii from the centre.
+inline constexpr double kMaxDemoOffsetRadii = 100.0;
 
 struct DemoInfo {
     std::string name;   // "matrix-squash": what --demo takes

@@ -291,6 +291,12 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
             fail("euler_extrinsic", "expected true or false, got " + kindOf(*extrinsic));
         s.euler.frame = extrinsic->get<bool>() ? EulerFrame::Extrinsic : EulerFrame::Intrinsic;
     }
+    // Optional (issue 15; older files lack it: the lerp, not the turns): the Euler pane's
+    // three turns one by one, shown at this step in [0, 3]; null hides them.
+    if (const json* turns = member(root, "euler_turns")) {
+        s.turns.shown = !turns->is_null();
+        if (s.turns.shown) s.turns.step = readNumberIn(*turns, "euler_turns", 0.0, 3.0, "a step");
+    }
     if (const json* drag = member(root, "last_drag")) {
         if (drag->is_null()) s.lastDrag.reset();
         else s.lastDrag = readLastDrag(*drag);
@@ -392,6 +398,7 @@ std::string serializeState(const ui::AppState& state) {
         j["constraint_axes"] = nameOf<ui::ConstraintAxes>(state.constraintAxes, kConstraintAxes);
     if (state.constraintPick != ui::ConstraintPick::Nearest)
         j["constraint_pick"] = nameOf<ui::ConstraintPick>(state.constraintPick, kConstraintPicks);
+    if (state.turns.shown) j["euler_turns"] = state.turns.step;
     if (state.showS3) j["s3_view"] = true;
     j["show_formulas"] = state.showFormulas;
     return j.dump();

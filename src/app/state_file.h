@@ -11,7 +11,8 @@
 //    "font_size": 18, "show_formulas": false,
 //    "card": {"title": "...", "text": "...", "claim": "..."}}   (read, never written)
 //    (optional, written only when not the default: "drag_style", "constraint_axes",
-//    "constraint_pick", "s3_view")
+//    "constraint_pick", "s3_view", "euler_turns": 0 … 3 — the Euler pane's 1-by-1 turns shown
+//    at that step; absent or null: hidden)
 // Only "version" (1) is required: a missing member keeps the `defaults` value, a present one
 // must be well formed, unknown members are ignored. "path" also reads "direct" (PowerPath).
 // Versioning: a member added as optional, with a default that means what older files meant,

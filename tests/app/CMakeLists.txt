@@ -53,5 +53,6 @@ add_test(NAME calc_snippet_scipy_builds_the_same_rotation
 if(TARGET rotlab_demos)
   add_executable(rotlab_demo_tests demo_test.cpp)
   target_link_libraries(rotlab_demo_tests PRIVATE rotlab_demos GTest::gtest_main rotlab_warnings)
+  target_compile_definitions(rotlab_demo_tests PRIVATE ROTLAB_DEMO_DIR="${PROJECT_SOURCE_DIR}/demos")
   gtest_discover_tests(rotlab_demo_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -4,7 +4,10 @@
 #include "app/cli_args.h"
 #include "math/interpolation.h"
 #include "math/rbt.h"
+#include "math/stereographic.h"
+#include "ui/euler_view.h"
 #include "ui/pane_view.h"
+#include "ui/s3_scene.h"
 
 #include "error_message.h"
 
@@ -18,6 +21,9 @@
 #include <fstream>
 #include <numbers>
 #include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -197,6 +203,152 @@ TEST(Demos, EyeOrderMovesTheEyeSoTheViewIsTheWorldEyeDragsView) {
     EXPECT_LT(maxAbs(viewedByMovedEye - movedObjectViewed), 1e-12);
 }
 
+double maxAbs(const Mat3& m) {
+    double worst = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(m[c][r]));
+    return worst;
+}
+
+TEST(Demos, GimbalRingsAtTheLockPutTheFirstAndThirdRingInOnePlane) {
+    const ui::AppState s = demo("gimbal-rings");
+    EXPECT_EQ(s.euler, intrinsic(EulerOrder::XYZ));
+    EXPECT_TRUE(s.showGimbalRings);
+    const ui::EulerReadout readout = ui::eulerReadout(s);
+    EXPECT_TRUE(readout.nearLock);
+    EXPECT_LT(readout.distance, 1e-6) << "the middle angle at its singular 90°";
+    EXPECT_NEAR(readout.singular, kPi / 2.0, 1e-15);
+    const Vec3 angles = readout.lerp.angles;
+    const std::array<ui::GimbalRing, 3> rings = ui::gimbalRings(s.euler, angles, readout.nearLock);
+    // The outer (x) and inner (z) rings turn about one line: their planes coincide.
+    const Vec3 outer = ui::ringAxis(rings[0]), middle = ui::ringAxis(rings[1]), inner = ui::ringAxis(rings[2]);
+    EXPECT_LT(glm::length(glm::cross(outer, inner)), 1e-6);
+    EXPECT_GT(glm::length(glm::cross(outer, middle)), 0.999) << "the middle ring stays apart";
+    EXPECT_TRUE(rings[0].highlighted);
+    EXPECT_FALSE(rings[1].highlighted);
+    EXPECT_TRUE(rings[2].highlighted);
+    // The lost axis is ⟂ both remaining axes, x and the turned y: R_x(a1) e_z.
+    const Vec3 lost = ui::lostAxis(s.euler, angles);
+    EXPECT_LT(std::abs(glm::dot(lost, outer)), 1e-6);
+    EXPECT_LT(std::abs(glm::dot(lost, middle)), 1e-6);
+    EXPECT_NEAR(std::abs(glm::dot(lost, rotate(fromAxisAngle({1, 0, 0}, angles.x), Vec3{0, 0, 1}))), 1.0, 1e-6);
+    // At the lock only a1 + a3 matters: moving a1 up and a3 down by 30° is the same rotation.
+    const Quat moved = fromEuler(angles + Vec3{30.0 * kDeg, 0.0, -30.0 * kDeg}, s.euler);
+    EXPECT_LT(angleBetween(moved, fromEuler(angles, s.euler)), 1e-6);
+    // Key A (α = 0) is far from the lock.
+    ui::AppState atA = s;
+    atA.alpha = 0.0;
+    EXPECT_FALSE(ui::eulerReadout(atA).nearLock);
+}
+
+TEST(Demos, IntrinsicXyzEqualsExtrinsicZyxWithTheAnglesReversed) {
+    const ui::AppState s = demo("intrinsic-extrinsic");
+    EXPECT_EQ(s.euler, extrinsic(EulerOrder::ZYX));
+    EXPECT_TRUE(s.turns.shown) << "the 1-by-1 turns";
+    EXPECT_EQ(s.turns.step, 2.5);
+    const Vec3 abc{50.0 * kDeg, 40.0 * kDeg, 30.0 * kDeg};
+    const Vec3 cba{abc.z, abc.y, abc.x};
+    const Quat intrinsicXyz = fromEuler(abc, intrinsic(EulerOrder::XYZ));
+    EXPECT_LT(angleBetween(s.keyB.r, intrinsicXyz), 1e-12) << "key B is intrinsic XYZ (50°, 40°, 30°)";
+    // One matrix: Rx(a) Ry(b) Rz(c), both ways.
+    const Mat3 both = toMat3(fromAxisAngle({1, 0, 0}, abc.x)) * toMat3(fromAxisAngle({0, 1, 0}, abc.y)) *
+                      toMat3(fromAxisAngle({0, 0, 1}, abc.z));
+    EXPECT_LT(maxAbs(toMat3(intrinsicXyz) - both), 1e-15);
+    EXPECT_LT(maxAbs(toMat3(fromEuler(cba, extrinsic(EulerOrder::ZYX))) - both), 1e-15);
+    // The pane reads key B in its convention as (30°, 40°, 50°).
+    const EulerAngles read = toEuler(s.keyB.r, s.euler);
+    EXPECT_LT(glm::length(read.angles - cba), 1e-12);
+    // The turns one by one end at key B, each about a fixed axis (z, y, x in turn).
+    const ui::TurnStep done = ui::turnsOneByOne(s.euler, read.angles, 3.0);
+    EXPECT_LT(angleBetween(done.rotation, s.keyB.r), 1e-12);
+    const Vec3 fixedAxes[3] = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}};
+    for (int turn = 0; turn < 3; ++turn) {
+        const ui::TurnStep t = ui::turnsOneByOne(s.euler, read.angles, turn + 0.5);
+        EXPECT_EQ(t.current, turn);
+        EXPECT_LT(glm::length(t.axis - fixedAxes[turn]), 1e-12) << "turn " << turn;
+    }
+}
+
+// The area of the spherical polygon v_0 … v_{n−1} (closed), as a fan of triangles from v_0,
+// each by Van Oosterom and Strackee: tan(E/2) = a·(b×c) / (1 + a·b + b·c + c·a).
+double sphericalPolygonArea(const std::vector<Vec3>& v) {
+    double area = 0.0;
+    for (std::size_t k = 1; k + 1 < v.size(); ++k) {
+        const Vec3 &a = v[0], &b = v[k], &c = v[k + 1];
+        area += 2.0 * std::atan2(glm::dot(a, glm::cross(b, c)),
+                                 1.0 + glm::dot(a, b) + glm::dot(b, c) + glm::dot(c, a));
+    }
+    return area;
+}
+
+// The demo file's "input" offsets (X, Y) lifted onto the unit sphere: (X, Y, √(1 − X² − Y²)).
+std::vector<Vec3> liftedInput(const std::string& name) {
+    std::ifstream in(std::string(ROTLAB_DEMO_DIR) + "/" + name + ".json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    std::vector<Vec3> points;
+    for (const auto& line : j.at("input")) {
+        std::istringstream fields(line.get<std::string>());
+        std::string frame, button, action, pane;
+        double x = 0.0, y = 0.0;
+        fields >> frame >> button >> action >> pane >> x >> y;
+        points.push_back({x, y, std::sqrt(1.0 - x * x - y * y)});
+    }
+    return points;
+}
+
+TEST(Demos, AClosedLoopLeavesTheArcballNothingAndTheTrackballItsEnclosedArea) {
+    const ui::AppState trackball = demo("arcball-trackball-loop");
+    EXPECT_EQ(trackball.dragStyle, DragStyle::Trackball);
+    ASSERT_TRUE(trackball.lastDrag.has_value());
+    const std::vector<Vec3> loop = liftedInput("arcball-trackball-loop");
+    ASSERT_GE(loop.size(), 40u);
+    EXPECT_EQ(loop.front(), loop.back()) << "the loop comes back onto the pixel pressed";
+    EXPECT_EQ(trackball.lastDrag->v0, trackball.lastDrag->v1);
+    // The area enclosed: a 48-gon inscribed in the cap of angular radius asin ½ = 30°.
+    const double area = sphericalPolygonArea(loop);
+    const double cap = 2.0 * kPi * (1.0 - std::cos(30.0 * kDeg));
+    EXPECT_LT(area, cap);
+    EXPECT_GT(area, 0.99 * cap);
+    // The trackball leaves key B turned by that area about the press point (in world
+    // coordinates R(E) v0); key A is where B started.
+    const Quat residual = trackball.keyB.r * inverse(trackball.keyA.r);
+    EXPECT_NEAR(angleBetween(trackball.keyA.r, trackball.keyB.r), area, 1e-9);
+    const Vec3 pressWorld = rotate(trackball.eye.r, trackball.lastDrag->v0);
+    EXPECT_NEAR(std::abs(signedAngleAbout(residual, pressWorld)), area, 1e-9);
+    // The same demo in the arcball style: the loop leaves key B as it was, bit for bit.
+    std::ifstream in(std::string(ROTLAB_DEMO_DIR) + "/arcball-trackball-loop.json");
+    nlohmann::json j = nlohmann::json::parse(in);
+    j["drag_style"] = "arcball";
+    const ui::AppState arcball = app::parseDemo(j.dump(), "loop", "demo 'loop'").state;
+    EXPECT_EQ(arcball.dragStyle, DragStyle::Arcball);
+    EXPECT_EQ(arcball.keyB.r, arcball.keyA.r) << "residual 0°";
+    EXPECT_EQ(arcball.keyB.r, Quat::identity());
+}
+
+TEST(Demos, S3ViewDrawsQAndMinusQAtInversePointsAndTheLongWayEndsAtMinusB) {
+    const ui::AppState s = demo("s3-double-cover");
+    EXPECT_TRUE(s.showS3);
+    EXPECT_EQ(s.path, PowerPath::Long);
+    const Quat b = s.keyB.r;
+    // One rotation, two quaternions.
+    EXPECT_LT(maxAbs(toMat3(b) - toMat3(-b)), 1e-15);
+    const ui::S3Scene scene = ui::s3Scene(s);
+    const Vec3 pb = *scene.keyB, pmb = *scene.minusB;
+    EXPECT_LT(glm::length(pb), 1.0) << "B (w > 0) inside the ball";
+    EXPECT_GT(glm::length(pmb), 1.0) << "−B outside it";
+    EXPECT_LT(glm::length(pmb + pb / glm::dot(pb, pb)), 1e-12) << "−B at the inversion −p/|p|²";
+    const Vec3 q = *scene.current, mq = *scene.minusCurrent;
+    EXPECT_LT(glm::length(mq + q / glm::dot(q, q)), 1e-12) << "−Q(α) at the inversion of Q(α)";
+    // The short arc stays in the ball and ends at B; the long one (the pane's) ends at −B,
+    // leaving the ball through the sphere w = 0.
+    for (const auto& p : scene.shortArc) EXPECT_LE(glm::length(*p), 1.0 + 1e-12);
+    EXPECT_LT(glm::length(*scene.shortArc.back() - pb), 1e-12);
+    EXPECT_TRUE(scene.longHighlighted);
+    EXPECT_LT(glm::length(*scene.longArc.back() - pmb), 1e-9);
+    EXPECT_NEAR(dot(slerp(s.keyA.r, b, 1.0, s.path), -b), 1.0, 1e-12) << "the long way arrives at −B";
+    EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), 2.0 * kPi - angleBetween(s.keyA.r, b), 1e-9);
+}
+
 // --- a lecturer's own file ---------------------------------------------------------------
 
 class DemoFile : public ::testing::Test {
@@ -229,6 +381,42 @@ TEST_F(DemoFile, LoadsByPathWithItsCardAndReplay) {
     ASSERT_TRUE(d.state.lastDrag.has_value()) << "the input was replayed";
     EXPECT_FALSE(d.state.drag.has_value()) << "and its button released";
     EXPECT_GT(dragAngle(*d.state.lastDrag), 10.0 * kDeg);
+}
+
+TEST_F(DemoFile, CircleFormInputGivesTheSameDragWhateverTheLayout) {
+    // The same events at font 18 and at font 30 (a taller toolbar, other panes): measured from
+    // the pane's arcball circle they lift to the same sphere points; in pixels they do not.
+    const auto drag = [&](const std::string& font, const std::string& events) {
+        const std::string path = write("f" + font + std::to_string(events.size()) + ".json",
+                                       R"({"version": 1, "card": {"title": "x"}, "font_size": )" + font +
+                                           R"(, "input": [)" + events + "]}");
+        return *app::loadDemo(path).state.lastDrag;
+    };
+    const std::string circle = R"("0 left press quat -0.4 0.1", "1 left move quat 0.3 -0.2", "2 left move quat 0.55 0.25")";
+    const ui::LastDrag at18 = drag("18", circle), at30 = drag("30", circle);
+    EXPECT_LT(glm::length(at18.v0 - Vec3(-0.4, 0.1, std::sqrt(1.0 - 0.17))), 1e-12);
+    EXPECT_LT(glm::length(at18.v1 - Vec3(0.55, 0.25, std::sqrt(1.0 - 0.365))), 1e-12);
+    EXPECT_LT(glm::length(at30.v0 - at18.v0), 1e-12);
+    EXPECT_LT(glm::length(at30.v1 - at18.v1), 1e-12);
+    const std::string pixels = R"("0 left press 1000 330", "1 left move 1080 360")";
+    EXPECT_GT(glm::length(drag("30", pixels).v1 - drag("18", pixels).v1), 1e-3) << "pixels move with the layout";
+}
+
+TEST_F(DemoFile, ABadCircleFormLineNamesTheFileTheLineAndTheField) {
+    const auto message = [&](const std::string& line) {
+        const std::string path = write("c.json", R"({"version": 1, "card": {"title": "x"}, "input": ["0 left press quat 0 0", ")" +
+                                                     line + R"("]})");
+        const std::string text = usageErrorOf([&] { app::loadDemo(path); });
+        const std::string prefix = "demo file '" + path + "': ";
+        EXPECT_EQ(text.rfind(prefix, 0), 0u) << text;
+        EXPECT_EQ(text.find('\n'), std::string::npos);
+        return text.substr(prefix.size());
+    };
+    EXPECT_EQ(message("1 left move quat x 0"), "input:2: X must be a number of radii in [-100, 100], got 'x'");
+    EXPECT_EQ(message("1 left move quat 0 1e300"), "input:2: Y must be a number of radii in [-100, 100], got '1e300'");
+    EXPECT_EQ(message("1 left move quat 0"), "input:2: expected FRAME BUTTON ACTION PANE X Y (and optional MODS), got '1 left move quat 0'");
+    EXPECT_EQ(message("1 left wiggle quat 0 0").rfind("input:2: ACTION must be press, move or release", 0), 0u);
+    EXPECT_EQ(message("1 left move quat 0 0 alt").rfind("input:2: MODS must be", 0), 0u);
 }
 
 TEST_F(DemoFile, ABadStateMemberIsTheStateFilesOneLineErrorNamingTheFile) {

@@ -188,6 +188,19 @@ TEST(StateFile, DragStyleConstraintAndS3AreOptionalMembersWrittenOnlyWhenSet) {
               std::string::npos);
 }
 
+TEST(StateFile, EulerTurnsIsAnOptionalMemberShowingTheOneByOneTurnsAtItsStep) {
+    // Absent (older files) or null: the lerp, as before; the default writes nothing new.
+    EXPECT_FALSE(rotlab::app::parseState(R"({"version": 1})").turns.shown);
+    EXPECT_FALSE(rotlab::app::parseState(R"({"version": 1, "euler_turns": null})").turns.shown);
+    EXPECT_EQ(rotlab::app::serializeState(AppState{}).find("euler_turns"), std::string::npos);
+    const AppState s = rotlab::app::parseState(R"({"version": 1, "euler_turns": 1.5})");
+    EXPECT_TRUE(s.turns.shown);
+    EXPECT_EQ(s.turns.step, 1.5);
+    const AppState back = rotlab::app::parseState(rotlab::app::serializeState(s));
+    EXPECT_TRUE(back.turns.shown);
+    EXPECT_EQ(back.turns.step, 1.5);
+}
+
 TEST(StateFile, UnknownMembersAreIgnored) {
     EXPECT_NO_THROW(rotlab::app::parseState(R"({"version": 1, "comment": "hi", "keys": {"c": 3}})"));
 }
@@ -230,6 +243,8 @@ const BadState kBadStates[] = {
     {"UnknownPath", R"({"version": 1, "path": "sideways"})", "state: path: unknown value 'sideways'"},
     {"UnknownEulerOrder", R"({"version": 1, "euler_order": "XXY"})", "state: euler_order: unknown order 'XXY'"},
     {"EulerExtrinsicNotABool", R"({"version": 1, "euler_extrinsic": 1})", "state: euler_extrinsic: expected true or false"},
+    {"EulerTurnsPastThree", R"({"version": 1, "euler_turns": 4})", "state: euler_turns: expected a step in [0, 3], got 4"},
+    {"EulerTurnsNotANumber", R"({"version": 1, "euler_turns": true})", "state: euler_turns: expected a number, got a boolean"},
     {"LastDragMissingV1", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "quat": [1, 0, 0, 0]}})", "state: last_drag.v1: missing"},
     {"LastDragZeroQuat", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "v1": [0, 0, 1], "quat": [0, 0, 0, 0]}})", "state: last_drag.quat: the zero quaternion"},
     {"LastDragNotObject", R"({"version": 1, "last_drag": true})", "state: last_drag: expected an object, got a boolean"},
