@@ -69,9 +69,18 @@ std::vector<std::string_view> fieldsOf(std::string_view line) {
 
 // A circle-form offset: a finite number within ±kMaxDemoOffsetRadii.
 bool parseOffset(std::string_view text, double& value) {
+#if defined(__cpp_lib_to_chars)
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    return error == std::errc{} && end == text.data() + text.size() && std::isfinite(value) &&
-           std::abs(value) <= kMaxDemoOffsetRadii;
+    if (error != std::errc{} || end != text.data() + text.size()) return false;
+#else
+    // libc++ 14 (the web build) has no floating-point from_chars: cli_args' parser.
+    try {
+        value = parseNumber("X", text);
+    } catch (const UsageError&) {
+        return false;
+    }
+#endif
+    return std::isfinite(value) && std::abs(value) <= kMaxDemoOffsetRadii;
 }
 
 // "input": an array of strings, each one event (app/demo.h: the circle form

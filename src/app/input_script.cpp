@@ -32,8 +32,19 @@ bool parseWhole(std::string_view text, int& value) {
 }
 
 bool parseFinite(std::string_view text, double& value) {
+#if defined(__cpp_lib_to_chars)
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     return error == std::errc{} && end == text.data() + text.size() && std::isfinite(value);
+#else
+    // libc++ 14 (emscripten's, the web build: the demos replay there too) has no
+    // floating-point from_chars: cli_args' number parser (strtod with from_chars's rules).
+    try {
+        value = parseNumber("X", text);
+        return true;
+    } catch (const UsageError&) {
+        return false;
+    }
+#endif
 }
 
 }  // namespace

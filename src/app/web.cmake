@@ -64,6 +64,22 @@ add_library(rotlab_web_core STATIC
 target_include_directories(rotlab_web_core PUBLIC ${ROTLAB_ROOT}/src ${ROTLAB_WEB_INCLUDE})
 target_link_libraries(rotlab_web_core PUBLIC rotlab_math PRIVATE rotlab_warnings)
 
+# The demos (app/demo.h), embedded as in the native build (demos.cmake): the Demos menu and
+# `#demo=NAME`.
+set(ROTLAB_DEMO_DIR ${ROTLAB_ROOT}/demos)
+file(GLOB ROTLAB_DEMO_FILES CONFIGURE_DEPENDS ${ROTLAB_DEMO_DIR}/*.json)
+set(ROTLAB_EMBEDDED_DEMOS ${PROJECT_BINARY_DIR}/embedded_demos.cpp)
+add_custom_command(
+  OUTPUT ${ROTLAB_EMBEDDED_DEMOS}
+  COMMAND ${CMAKE_COMMAND} -DDEMO_DIR=${ROTLAB_DEMO_DIR} -DOUTPUT=${ROTLAB_EMBEDDED_DEMOS}
+          -P ${ROTLAB_APP_DIR}/embed_demos.cmake
+  DEPENDS ${ROTLAB_DEMO_FILES} ${ROTLAB_DEMO_DIR}/demos.txt ${ROTLAB_APP_DIR}/embed_demos.cmake
+  COMMENT "Embedding demos/"
+  VERBATIM)
+add_library(rotlab_web_demos STATIC
+  ${ROTLAB_APP_DIR}/demo.cpp ${ROTLAB_APP_DIR}/input_script.cpp ${ROTLAB_EMBEDDED_DEMOS})
+target_link_libraries(rotlab_web_demos PUBLIC rotlab_ui rotlab_web_core PRIVATE rotlab_warnings)
+
 # The three DejaVu faces, subset at build time to the ranges the atlas loads (frame.cpp's
 # kGlyphRanges), embedded at the paths frame.cpp opens.
 find_program(ROTLAB_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
@@ -90,7 +106,7 @@ set(ROTLAB_WEB_LINK_OPTIONS
 
 add_executable(rotlab_web ${ROTLAB_APP_DIR}/host_web.cpp ${ROTLAB_APP_DIR}/glfw_input.cpp
   ${ROTLAB_APP_DIR}/web_main.cpp)
-target_link_libraries(rotlab_web PRIVATE rotlab_ui rotlab_web_core rotlab_warnings)
+target_link_libraries(rotlab_web PRIVATE rotlab_web_demos rotlab_ui rotlab_web_core rotlab_warnings)
 add_dependencies(rotlab_web rotlab_web_fonts)
 target_link_options(rotlab_web PRIVATE ${ROTLAB_WEB_LINK_OPTIONS}
   -sEXPORTED_FUNCTIONS=_main,_rotlab_quat_pane_arcball_circle

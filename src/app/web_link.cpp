@@ -98,12 +98,32 @@ std::string stateLinkHash(const ui::AppState& state) {
     return std::string(kStateLinkPrefix) + encodeUriComponent(serializeState(state));
 }
 
-LinkedState stateFromLinkHash(std::string_view hash, const ui::AppState& defaults) {
+LinkedState stateFromLinkHash(std::string_view hash, const ui::AppState& defaults,
+                              const LinkDemoLoader& loadDemo) {
     constexpr std::string_view kFallback = "; showing the default state instead";
     LinkedState linked{defaults, {}};
     if (hash.empty() || hash == "#") return linked;
+    if (hash.starts_with(kDemoLinkPrefix)) {
+        const std::optional<std::string> name = decodeUriComponent(hash.substr(kDemoLinkPrefix.size()));
+        if (!name) {
+            linked.message = "this link's demo name is cut off or mangled (a broken %-escape)" +
+                             std::string(kFallback);
+        } else if (!loadDemo) {
+            linked.message = "this page has no demos" + std::string(kFallback);
+        } else {
+            try {
+                linked.state = loadDemo(*name);
+            } catch (const std::exception& e) {
+                linked.state = defaults;
+                linked.message = "this link's demo was not opened (" + std::string(e.what()) + ")" +
+                                 std::string(kFallback);
+            }
+        }
+        return linked;
+    }
     if (!hash.starts_with(kStateLinkPrefix)) {
-        linked.message = "this link's address does not end in #state=…" + std::string(kFallback);
+        linked.message =
+            "this link's address does not end in #state=… or #demo=…" + std::string(kFallback);
         return linked;
     }
     const std::optional<std::string> json = decodeUriComponent(hash.substr(kStateLinkPrefix.size()));

@@ -6,6 +6,7 @@
 
 #include "ui/app_state.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,6 +14,8 @@
 namespace rotlab::app {
 
 inline constexpr std::string_view kStateLinkPrefix = "#state=";
+// `#demo=NAME`: the page opens the built-in demo NAME (encodeURIComponent), its card shown.
+inline constexpr std::string_view kDemoLinkPrefix = "#demo=";
 
 // JavaScript's encodeURIComponent over UTF-8 bytes: A–Z a–z 0–9 - _ . ! ~ * ' ( ) stay, every
 // other byte becomes %XX (upper-case hex).
@@ -30,10 +33,16 @@ struct LinkedState {
     // wrong and that the default state is shown.
     std::string message;
 };
+// A demo for a link: the whole state of the demo named, or a std::exception whose what() is
+// one line (the web page passes app::loadDemo's built-in demos; app/demo.h).
+using LinkDemoLoader = std::function<ui::AppState(const std::string& name)>;
 // The state a page address's fragment `hash` (location.hash, with its '#') starts from:
 //   ""  or "#"             → `defaults`, no message
 //   "#state=" + encoded    → parseState(decoded, defaults)
-//   anything else, a bad escape or a state parseState rejects → `defaults` and the message.
-LinkedState stateFromLinkHash(std::string_view hash, const ui::AppState& defaults = {});
+//   "#demo=" + encoded     → loadDemo(decoded)
+//   anything else, a bad escape, a state parseState rejects or a demo loadDemo refuses (or no
+//   loader) → `defaults` and the message.
+LinkedState stateFromLinkHash(std::string_view hash, const ui::AppState& defaults = {},
+                              const LinkDemoLoader& loadDemo = {});
 
 }  // namespace rotlab::app

@@ -1,6 +1,8 @@
 // The web page's entry point (emscripten): set up (the state from the page's address, the
 // canvas host, the frame), then one ui::Frame::run per animation frame, and after each frame
 // that left the state settled and changed, the address rewritten to carry it (app/web_link.h).
+#include "app/cli_args.h"
+#include "app/demo.h"
 #include "app/host_web.h"
 #include "app/state_codec.h"
 #include "app/web_link.h"
@@ -33,7 +35,7 @@ struct WebApp {
     ui::FrameInput lastInput;
 
     WebApp(ui::AppState initial, ui::StateCodec codec)
-        : state(std::move(initial)), frame(std::move(codec)) {}
+        : state(std::move(initial)), frame(std::move(codec), demoLibrary()) {}
 };
 
 WebApp* gApp = nullptr;
@@ -66,9 +68,18 @@ void runFrame(void*) {
     }
 }
 
+// `#demo=NAME`: a built-in demo only (the page has no files to open).
+ui::AppState builtInDemo(const std::string& name) {
+    for (const DemoInfo& d : listDemos())
+        if (d.name == name) return loadDemo(name).state;
+    throw UsageError("unknown demo " + quotedForMessage(name) + ", the toolbar's Demos menu lists them");
+}
+
 int runPage() {
-    LinkedState linked = stateFromLinkHash(pageLocationHash());
-    const bool fromLink = linked.message.empty() && !pageLocationHash().empty();
+    const std::string hash = pageLocationHash();
+    LinkedState linked = stateFromLinkHash(hash, ui::AppState{}, builtInDemo);
+    // A state link keeps its own font; a fresh start or a demo gets the page's.
+    const bool fromLink = linked.message.empty() && hash.starts_with(kStateLinkPrefix);
     if (!linked.message.empty()) {
         showPageMessage(linked.message);
         std::fprintf(stderr, "rotlab: %s\n", linked.message.c_str());  // console.warn

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <random>
 #include <string>
 
@@ -90,6 +92,39 @@ TEST(WebLink, BadOrTruncatedHashGivesTheDefaultStateAndOneLineSayingWhy) {
         EXPECT_EQ(linked.message.find('\n'), std::string::npos) << linked.message;
         EXPECT_EQ(serializeState(linked.state), serializeState(defaults)) << c.hash;
     }
+}
+
+TEST(WebLink, DemoHashOpensTheDemoTheLoaderGivesOrSaysWhyNotInOneLine) {
+    AppState demo;
+    demo.alpha = 0.25;
+    demo.card = rotlab::ui::DemoCard{"Title", "text", "claim"};
+    std::string asked;
+    const rotlab::app::LinkDemoLoader loader = [&](const std::string& name) {
+        asked = name;
+        if (name != "long-way") throw std::runtime_error("unknown demo '" + name + "'");
+        return demo;
+    };
+    const AppState defaults;
+    rotlab::app::LinkedState linked = stateFromLinkHash("#demo=long-way", defaults, loader);
+    EXPECT_EQ(linked.message, "");
+    EXPECT_EQ(linked.state.alpha, 0.25);
+    ASSERT_TRUE(linked.state.card.has_value());
+    EXPECT_EQ(linked.state.card->title, "Title");
+    // The name is %-decoded; a bad one is the default state and the loader's own line.
+    linked = stateFromLinkHash("#demo=no%20such", defaults, loader);
+    EXPECT_EQ(asked, "no such");
+    EXPECT_EQ(linked.message,
+              "this link's demo was not opened (unknown demo 'no such'); showing the default state instead");
+    EXPECT_EQ(serializeState(linked.state), serializeState(defaults));
+    EXPECT_FALSE(linked.state.card.has_value());
+    for (const char* hash : {"#demo=%4", "#demo=%FF"}) {
+        linked = stateFromLinkHash(hash, defaults, loader);
+        EXPECT_NE(linked.message.find("demo name is cut off"), std::string::npos) << hash;
+        EXPECT_EQ(serializeState(linked.state), serializeState(defaults));
+    }
+    // Without a loader (a page built without demos) it says so.
+    EXPECT_EQ(stateFromLinkHash("#demo=long-way", defaults).message,
+              "this page has no demos; showing the default state instead");
 }
 
 }  // namespace

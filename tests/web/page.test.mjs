@@ -143,23 +143,33 @@ test('at 1600x900, devicePixelRatio 1, the page shows the picture `rotlab captur
   const capturePng = path.join(work, 'capture.png');
   execFileSync(rotlab, ['capture', '--size', '1600x900', '--state', statePath, '-o', capturePng],
                { env: { ...process.env, DISPLAY: '' } });
+  assertSamePicture(webPng, capturePng);
+  assert.deepEqual(errors, []);
+});
+
+// Where the page's "Copy link" button sits at 1600x900, font 18 (beside "Reset eye", in the
+// inspector's State section).
+const copyLinkButtonRect = [1348, 782, 88, 32];
+
+// The page's screenshot and the capture's PNG show one picture. Tolerance: SwiftShader and
+// llvmpipe rasterize triangle edges and line ends differently (which pixel centres a slanted
+// edge covers) and round the lit faces' colours apart by a few levels, so a pixel counts as
+// different only past 24 levels (of 255) in some channel, and those may be at most 0.2% of the
+// picture (2880 pixels; measured: ~330, all on the cube's and the lines' edges). The text comes
+// from the same font atlas and the panels from the same layout, so one moved word (an 18 px
+// word is ~500 pixels, a line of numbers ~3000) or a shifted pane fails. The page's one extra
+// widget, the inspector's "Copy link" button, is left out by its rectangle (the toolbar's Demos
+// menu is in both: the page carries the demos too).
+function assertSamePicture(webPng, capturePng) {
   const web = rgbOf(webPng);
   const native = rgbOf(capturePng);
   assert.equal(web.length, native.length);
-  // Tolerance: SwiftShader and llvmpipe rasterize triangle edges and line ends differently
-  // (which pixel centres a slanted edge covers) and round the lit faces' colours apart by a few
-  // levels, so a pixel counts as different only past 24 levels (of 255) in some channel, and
-  // those may be at most 0.2% of the picture (2880 pixels; measured: ~330, all on the cube's
-  // and the lines' edges). The text comes from the same font atlas and the panels from the
-  // same layout, so one moved word (an 18 px word is ~500 pixels, a line of numbers ~3000) or
-  // a shifted pane fails. The page's one extra widget, the inspector's "Copy link" button, and
-  // the capture's one, the toolbar's Demos menu, are left out by their rectangles.
   const inside = ([bx, by, bw, bh], x, y) => x >= bx && x < bx + bw && y >= by && y < by + bh;
   let different = 0;
   let largest = 0;
   for (let p = 0, i = 0; i < web.length; ++p, i += 3) {
     const x = p % 1600, y = Math.floor(p / 1600);
-    if (inside(copyLinkButtonRect, x, y) || inside(demosButtonRect, x, y)) continue;
+    if (inside(copyLinkButtonRect, x, y)) continue;
     const d = Math.max(Math.abs(web[i] - native[i]), Math.abs(web[i + 1] - native[i + 1]),
                        Math.abs(web[i + 2] - native[i + 2]));
     largest = Math.max(largest, d);
@@ -168,15 +178,48 @@ test('at 1600x900, devicePixelRatio 1, the page shows the picture `rotlab captur
   const fraction = different / (1600 * 900);
   console.log(`pixels differing by > 24 levels: ${different} (${(100 * fraction).toFixed(3)}%), largest ${largest}`);
   assert.ok(fraction <= 0.002, `${(100 * fraction).toFixed(3)}% of the pixels differ`);
+}
+
+test('#demo=NAME opens the demo: its state and card, the picture `rotlab capture --demo` makes', async () => {
+  // hemisphere-crossing replays a drag: the page's replay (wasm) must land where the native one does.
+  const name = 'hemisphere-crossing';
+  const { page, errors } = await openPage('#demo=' + name);
+  await sleep(500);
+  const webPng = path.join(work, 'web-demo.png');
+  await page.screenshot({ path: webPng });
+  const message = await page.$eval('#message', (box) => getComputedStyle(box).display !== 'none');
+  assert.ok(!message, 'no message for a good demo');
+  const state = await waitForHashState(page, () => true, 'a state');
+  await page.close();
+  const capturePng = path.join(work, 'capture-demo.png');
+  const statePath = path.join(work, 'capture-demo.json');
+  execFileSync(rotlab, ['capture', '--size', '1600x900', '--demo', name, '-o', capturePng,
+                        '--state-out', statePath], { env: { ...process.env, DISPLAY: '' } });
+  const native = JSON.parse(readFileSync(statePath, 'utf8'));
+  const close = (a, b, what) => a.forEach((v, i) => assert.ok(Math.abs(v - b[i]) < 1e-12, `${what}: ${a} vs ${b}`));
+  close(state.keys.b.q, native.keys.b.q, 'key b');
+  close(state.last_drag.quat, native.last_drag.quat, 'last_drag');
+  assert.equal(state.path, 'long');
+  // The card is in the picture (the capture draws it): the two pictures agree.
+  assertSamePicture(webPng, capturePng);
   assert.deepEqual(errors, []);
 });
 
-// Where the page's "Copy link" button sits at 1600x900, font 18 (beside "Reset eye", in the
-// inspector's State section).
-const copyLinkButtonRect = [1348, 782, 88, 32];
-// The native build's toolbar ends with the Demos menu (the demos are embedded in the binary);
-// the page does not carry the demos yet, so that button is the capture's alone.
-const demosButtonRect = [830, 38, 100, 34];
+test('#demo= with a name the page does not know shows one line and the default state', async () => {
+  const { page, errors } = await openPage('#demo=no-such-demo');
+  const message = await page.$eval('#message', (box) => ({
+    text: box.textContent, shown: getComputedStyle(box).display !== 'none',
+    height: box.getBoundingClientRect().height }));
+  assert.ok(message.shown, 'a message');
+  assert.match(message.text, /unknown demo 'no-such-demo'/);
+  assert.match(message.text, /default state/);
+  assert.ok(!message.text.includes('\n') && message.height < 40, 'the message is one line');
+  const state = await waitForHashState(page, () => true, 'a state');
+  assert.equal(state.alpha, 0.5, 'the default state');
+  assert.equal(state.keys.a.q.join(), '1,0,0,0');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
 
 test('a real mouse drag in the quaternion pane gives the last_drag and key that `rotlab calc arcball` and the capture replay give', async () => {
   const { page, errors } = await openPage(stateHash(demoStateText));
