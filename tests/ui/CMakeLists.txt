@@ -53,6 +53,9 @@ add_test(NAME ui_window_screenshot_shows_three_panes
 add_test(NAME ui_window_xdotool_drag_turns_key_by_arcball_rotation
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} drag $<TARGET_FILE:rotlab>
           $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
+add_test(NAME ui_window_shift_drag_is_constrained_to_the_eye_axis
+  COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} shiftdrag $<TARGET_FILE:rotlab>
+          $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_shortcuts_and_clipboard_copy_paste
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} keys $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_bad_state_exits_2_before_opening
@@ -67,6 +70,7 @@ add_test(NAME ui_window_no_display_exits_1_suggesting_capture
   COMMAND ${ROTLAB_WINDOW_TEST} nodisplay $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
 set_tests_properties(
   ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
+  ui_window_shift_drag_is_constrained_to_the_eye_axis
   ui_window_shortcuts_and_clipboard_copy_paste ui_window_bad_state_exits_2_before_opening
   ui_window_every_demo_opens_with_its_card_and_the_loaders_state
   ui_window_arrow_and_page_keys_step_through_the_demos
@@ -82,6 +86,7 @@ set_tests_properties(ui_window_every_demo_opens_with_its_card_and_the_loaders_st
 if(ROTLAB_SANITIZE)
   set_tests_properties(
     ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
+  ui_window_shift_drag_is_constrained_to_the_eye_axis
     ui_window_shortcuts_and_clipboard_copy_paste
     ui_window_every_demo_opens_with_its_card_and_the_loaders_state
     ui_window_arrow_and_page_keys_step_through_the_demos

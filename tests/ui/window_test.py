@@ -4,6 +4,7 @@
   window_test.py screenshot ROTLAB PROBE WORKDIR   --frames/--screenshot writes a PNG of three panes
   window_test.py drag       ROTLAB PROBE WORKDIR   an xdotool drag in the quaternion pane moves key B
                                                    by exactly the arcball rotation of last_drag
+  window_test.py shiftdrag  ROTLAB PROBE WORKDIR   a Shift-drag (xdotool) is constrained to the eye's y
   window_test.py keys       ROTLAB WORKDIR         shortcuts E, P and Ctrl+C / Ctrl+V through the clipboard
   window_test.py nodisplay  ROTLAB WORKDIR         no DISPLAY: one line suggesting capture, exit 1
   window_test.py badstate   ROTLAB WORKDIR         malformed --state: one line naming the field, exit 2
@@ -257,6 +258,71 @@ def test_drag(rotlab, probe_binary, workdir):
     check(angle > 20.0, "the drag was a real rotation (θ = %.1f°)" % angle)
 
 
+def test_shiftdrag(rotlab, probe_binary, workdir):
+    """Shift held at the press constrains the drag to the eye axis nearest its initial motion
+    (sideways: the eye's y), through real X input: v0, v1 projected onto the plane ⟂ y."""
+    state_path = os.path.join(workdir, "shiftdrag_state.json")
+    out_path = os.path.join(workdir, "shiftdrag_state_out.json")
+    if os.path.exists(out_path):
+        os.remove(out_path)
+    before = default_state(state_path, target="b", frame="object-eye")
+    layout = probe(probe_binary, "1600x900", state_path)
+    cx, cy, r = layout["circles"][2]  # the quaternion pane
+    px0, py0 = round(cx - 0.30 * r), round(cy - 0.35 * r)
+    pxm, pym = round(cx - 0.10 * r), round(cy - 0.33 * r)  # the initial motion: sideways
+    px1, py1 = round(cx + 0.40 * r), round(cy + 0.10 * r)
+    window = subprocess.Popen([rotlab, "--state", state_path, "--state-out", out_path],
+                              env=window_env(workdir), stderr=subprocess.PIPE, text=True)
+    try:
+        wid = xdotool("search", "--sync", "--onlyvisible", "--name", "^rotlab$").split()[0]
+        time.sleep(1.0)
+        xdotool("mousemove", "--window", wid, px0, py0)
+        time.sleep(0.4)
+        xdotool("windowfocus", "--sync", wid)
+        xdotool("keydown", "shift")
+        time.sleep(0.3)
+        xdotool("mousedown", 1)
+        time.sleep(0.3)
+        xdotool("keyup", "shift")  # the constraint is the press's: Shift may go
+        xdotool("mousemove", "--window", wid, pxm, pym)
+        time.sleep(0.3)
+        xdotool("mousemove", "--window", wid, px1, py1)
+        time.sleep(0.3)
+        xdotool("mouseup", 1)
+        time.sleep(0.4)
+        xdotool("key", "Escape")
+        window.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        window.terminate()
+        window.wait(timeout=10)
+        fail("the window did not quit on Escape")
+    finally:
+        if window.poll() is None:
+            window.kill()
+    check(window.returncode == 0, "shiftdrag: the window exits 0 after Escape (stderr: %r)" % window.stderr.read())
+    after = json.load(open(out_path))
+    drag = after["last_drag"]
+    check(drag is not None, "--state-out records last_drag")
+    v0 = lift(cx, cy, r, px0, py0)
+    v1 = lift(cx, cy, r, px1, py1)
+    close = lambda a, b, tol=1e-9: all(abs(p - q) <= tol for p, q in zip(a, b))
+    check(close(drag["v0"], v0) and close(drag["v1"], v1), "v0, v1 are the pixels lifted onto the circle")
+    # Projected onto the plane ⟂ the eye's y and normalized: c = (x, 0, z) / |(x, 0, z)|.
+    def onto(v):
+        n = math.hypot(v[0], v[2])
+        return [v[0] / n, 0.0, v[2] / n]
+    c0, c1 = onto(v0), onto(v1)
+    dot = sum(a * b for a, b in zip(c0, c1))
+    cross = [c0[1] * c1[2] - c0[2] * c1[1], c0[2] * c1[0] - c0[0] * c1[2], c0[0] * c1[1] - c0[1] * c1[0]]
+    check(close(drag["quat"], [dot] + cross), "last_drag.quat = [c0·c1, c0×c1], about the eye's y: %r" % (drag["quat"],))
+    check(abs(drag["quat"][1]) < 1e-12 and abs(drag["quat"][3]) < 1e-12 and abs(drag["quat"][2]) > 0.1,
+          "a turn about the eye's y alone")
+    eye_q = after["eye"]["q"]
+    expected = qmul(qmul(qmul(eye_q, drag["quat"]), qinv(eye_q)), before["keys"]["b"]["q"])
+    got = after["keys"]["b"]["q"]
+    check(close(got, expected) or close(got, [-c for c in expected]), "key B turned by R(E) Q R(E)⁻¹")
+
+
 def run_keys(rotlab, workdir, name, keys):
     """Opens the window on the default state, types `keys` (xdotool key names), quits with
     Escape and returns the --state-out JSON."""
@@ -423,6 +489,8 @@ def main():
         test_screenshot(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "drag":
         test_drag(sys.argv[2], sys.argv[3], sys.argv[4])
+    elif which == "shiftdrag":
+        test_shiftdrag(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "keys":
         test_keys(sys.argv[2], sys.argv[3])
     elif which == "nodisplay":
