@@ -78,6 +78,19 @@ def read_png(path):
     return width, height, lambda x, y: tuple(rows[y][x * channels:x * channels + 3])
 
 
+def read_png_row(path, y):
+    """(width, height, row): one row of a PNG as RGB triples, through ImageMagick's convert (a
+    tenth of a second, where read_png decodes the whole picture in Python in 1.5 s)."""
+    size = subprocess.run(["convert", path, "-format", "%w %h", "info:"], check=True,
+                          capture_output=True, text=True, timeout=30).stdout.split()
+    width, height = int(size[0]), int(size[1])
+    raw = subprocess.run(["convert", path, "-crop", "%dx1+0+%d" % (width, y), "+repage", "-alpha", "off",
+                          "-depth", "8", "rgb:-"], check=True, capture_output=True, timeout=30).stdout
+    if len(raw) != 3 * width:
+        fail("%s: row %d is %d bytes, expected %d" % (path, y, len(raw), 3 * width))
+    return width, height, [tuple(raw[3 * x:3 * x + 3]) for x in range(width)]
+
+
 # --- quaternions [w, x, y, z] as the notes write them ------------------------------------
 def qmul(a, b):
     w1, x1, y1, z1 = a
@@ -430,11 +443,12 @@ def test_demos(rotlab, probe_binary, workdir):
               "%s: the window's state is the demo loader's" % name)
         # The card: over the bottom-left of the panes, half a font size above their foot; its
         # opaque background differs from the scene's along a row just inside it.
-        width, height, pixel = read_png(png)
-        x, y, w, h = probe(probe_binary, "%dx%d" % (width, height), out)["panes"][0]
+        x, y, w, h = probe(probe_binary, "1600x900", out)["panes"][0]
         row = int(y + h) - int(0.5 * state["font_size"]) - 4
+        width, height, pixels = read_png_row(png, row)
+        check((width, height) == (1600, 900), "%s: the screenshot is the 1600x900 window" % name)
         covered = sum(1 for px in range(20, int(w) - 20, 10)
-                      if any(abs(a - b) > 3 for a, b in zip(pixel(px, row), clear)))
+                      if any(abs(a - b) > 3 for a, b in zip(pixels[px], clear)))
         samples = len(range(20, int(w) - 20, 10))
         check(covered == samples, "%s: the card is drawn (row %d: %d/%d samples)" % (name, row, covered, samples))
     # A lecturer's file with a bad member: the state file's one line naming it, exit 2.
