@@ -190,6 +190,9 @@ test('#demo=NAME opens the demo: its state and card, the picture `rotlab capture
   const message = await page.$eval('#message', (box) => getComputedStyle(box).display !== 'none');
   assert.ok(!message, 'no message for a good demo');
   const state = await waitForHashState(page, () => true, 'a state');
+  // The page's Demos menu is the window's: → steps to the next demo in the menu's order.
+  await page.keyboard.press('ArrowRight');
+  await waitForHashState(page, (s) => s.drag_style === 'trackball', 'the next demo, arcball-trackball-loop');
   await page.close();
   const capturePng = path.join(work, 'capture-demo.png');
   const statePath = path.join(work, 'capture-demo.json');
