@@ -150,9 +150,17 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
         const glm::dmat4 model = ring.frame * ringBasis(ring.axis) *
                                  glm::scale(glm::dmat4(1.0), glm::dvec3(ring.radius));
         if (ring.highlighted) {
+            // Each pixel of the halo blends once: its segments' square caps overlap at every
+            // joint, and blended twice there the halo would be beaded with darker dots. The
+            // stencil marks this ring's pixels (the frame's clear zeroed it).
             glDepthMask(GL_FALSE);
             glEnable(GL_BLEND);
+            glEnable(GL_STENCIL_TEST);
+            glStencilMask(0xFF);
+            glStencilFunc(GL_NOTEQUAL, n + 1, 0xFF);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
             impl_->drawLines(impl_->ringHalo, pane, model, kRingHaloWidthPixels);
+            glDisable(GL_STENCIL_TEST);
             glDisable(GL_BLEND);
             glDepthMask(GL_TRUE);
         }
