@@ -544,9 +544,9 @@ int runCapture(const std::vector<std::string>& args) {
     ui::AppState state = options.stateFile ? loadStateFile(*options.stateFile)
                          : options.demo    ? loadDemo(*options.demo).state
                                            : ui::AppState{};
-    if (options.alpha) state.alpha = *options.alpha;
-    if (options.from) state.keyA.r = *options.from;
-    if (options.to) state.keyB.r = *options.to;
+    if (options.alpha) state.time = *options.alpha;
+    if (options.from) state.keys.front().r = *options.from;
+    if (options.to) state.keys.back().r = *options.to;
     if (options.fontSize) state.fontSize = *options.fontSize;
     if (options.euler) state.euler = *options.euler;
     if (options.noRings) state.showGimbalRings = false;
@@ -620,7 +620,7 @@ int runCapture(const std::vector<std::string>& args) {
 
     auto pictureAt = [&](double alpha) {
         if (sweepTurns) state.turns.step = 3.0 * alpha;  // the sweep runs the turns, not α
-        else state.alpha = alpha;
+        else state.time = alpha;
         session.runFrame(state, {});
         // A new α that changes a panel's content (a line grows, a scrollbar comes) takes Dear
         // ImGui another frame to lay out steadily; the picture is the steady one.

@@ -3,6 +3,7 @@
 #include "app/cli_args.h"
 #include "app/output_files.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -25,7 +26,8 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-constexpr int kStateVersion = 1;
+// Written: 2 (a list of keys and "time"); read: 1 (two keys "a", "b" and "alpha") and 2.
+constexpr int kStateVersion = 2;
 
 // Thrown inside the parser; parseState and loadStateFile turn it into one UsageError line.
 struct FieldError {
@@ -148,8 +150,11 @@ struct EnumName {
     const char* name;
     Enum value;
 };
-constexpr EnumName<ui::DragTarget> kTargets[] = {
-    {"a", ui::DragTarget::KeyA}, {"b", ui::DragTarget::KeyB}, {"eye", ui::DragTarget::Eye}};
+// Version 2: a key (the selected one, "selected") or the eye. Version 1 named the key: "a" is
+// key 0 and "b" key 1 (readTargetV1).
+constexpr EnumName<ui::DragTarget> kTargets[] = {{"key", ui::DragTarget::Key}, {"eye", ui::DragTarget::Eye}};
+enum class TargetV1 { A, B, Eye };
+constexpr EnumName<TargetV1> kTargetsV1[] = {{"a", TargetV1::A}, {"b", TargetV1::B}, {"eye", TargetV1::Eye}};
 constexpr EnumName<ui::ArcballFrame> kFrames[] = {
     {"object-eye", ui::ArcballFrame::ObjectEye}, {"world-eye", ui::ArcballFrame::WorldEye}};
 constexpr EnumName<ArcballMode> kDragModes[] = {
@@ -240,13 +245,52 @@ ui::DemoCard readCard(const json& j) {
     return card;
 }
 
-void readVersion(const json& root) {
+// 1 or 2.
+int readVersion(const json& root) {
     const json* version = member(root, "version");
-    if (version == nullptr) fail("version", "missing (this rotlab reads version 1)");
+    if (version == nullptr) fail("version", "missing (this rotlab reads versions 1 and 2)");
     if (!version->is_number())
-        fail("version", "expected the number 1, got " + kindOf(*version));
-    if (version->get<double>() != kStateVersion)
-        fail("version", "unsupported version " + version->dump() + " (this rotlab reads version 1)");
+        fail("version", "expected the number 1 or 2, got " + kindOf(*version));
+    const double v = version->get<double>();
+    if (v != 1.0 && v != 2.0)
+        fail("version", "unsupported version " + version->dump() + " (this rotlab reads versions 1 and 2)");
+    return static_cast<int>(v);
+}
+
+// Version 1's keys: {"a": Rbt, "b": Rbt}, always two (a missing one keeps the defaults' first
+// or second key).
+void readKeysV1(const json* keys, ui::AppState& s, const ui::AppState& defaults) {
+    const std::vector<Rbt> fallback = defaults.keys.size() >= 2 ? defaults.keys : ui::defaultKeys();
+    s.keys = {fallback[0], fallback[1]};
+    if (keys == nullptr) return;
+    requireObject(*keys, "keys");
+    if (const json* a = member(*keys, "a")) s.keys[0] = readRbt(*a, "keys.a", s.keys[0]);
+    if (const json* b = member(*keys, "b")) s.keys[1] = readRbt(*b, "keys.b", s.keys[1]);
+}
+
+// Version 2's keys: [Rbt, …], 2 … 64 of them at times 0 … N−1 (a key's missing "t" or "q" is
+// the identity's).
+void readKeysV2(const json& keys, ui::AppState& s) {
+    const std::string expected = "expected a list of " + std::to_string(ui::kMinKeys) + " to " +
+                                 std::to_string(ui::kMaxKeys) + " keys";
+    if (!keys.is_array()) fail("keys", expected + ", got " + kindOf(keys));
+    if (keys.size() < ui::kMinKeys || keys.size() > ui::kMaxKeys)
+        fail("keys", expected + ", got " + std::to_string(keys.size()));
+    s.keys.clear();
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        s.keys.push_back(readRbt(keys[i], "keys[" + std::to_string(i) + "]", Rbt::identity()));
+    }
+}
+
+// A whole number in [low, high].
+std::size_t readIndexIn(const json& j, const std::string& field, std::size_t low, std::size_t high) {
+    const std::string what = "expected a whole number in [" + std::to_string(low) + ", " +
+                             std::to_string(high) + "]";
+    if (!j.is_number()) fail(field, what + ", got " + kindOf(j));
+    const double v = j.get<double>();
+    if (!(v >= static_cast<double>(low) && v <= static_cast<double>(high)) || v != std::floor(v))
+        fail(field, what + ", got " + j.dump());
+    return static_cast<std::size_t>(v);
 }
 
 // Every member but "version" is optional: a missing one keeps `defaults`' value; a present
@@ -268,18 +312,34 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
         fail("(text)", std::string("not valid JSON: ") + e.what());
     }
     requireObject(root, "(top level)");
-    readVersion(root);
+    const int version = readVersion(root);
     ui::AppState s = defaults;
-    if (const json* keys = member(root, "keys")) {
-        requireObject(*keys, "keys");
-        if (const json* a = member(*keys, "a")) s.keyA = readRbt(*a, "keys.a", s.keyA);
-        if (const json* b = member(*keys, "b")) s.keyB = readRbt(*b, "keys.b", s.keyB);
+    if (version == 1) {
+        // Two keys, "alpha" their α = T, "target" naming the key.
+        readKeysV1(member(root, "keys"), s, defaults);
+        if (const json* alpha = member(root, "alpha"))
+            s.time = readNumberIn(*alpha, "alpha", 0.0, 1.0, "a number");
+        if (const json* target = member(root, "target")) {
+            const TargetV1 t = readEnum<TargetV1>(*target, "target", kTargetsV1);
+            s.target = t == TargetV1::Eye ? ui::DragTarget::Eye : ui::DragTarget::Key;
+            if (t != TargetV1::Eye) s.selectedKey = t == TargetV1::A ? 0 : 1;
+        }
+    } else {
+        if (const json* keys = member(root, "keys")) readKeysV2(*keys, s);
+        const std::size_t last = s.keys.size() - 1;
+        if (const json* time = member(root, "time"))
+            s.time = readNumberIn(*time, "time", 0.0, static_cast<double>(last), "a number (0 to N−1)");
+        if (const json* target = member(root, "target"))
+            s.target = readEnum<ui::DragTarget>(*target, "target", kTargets);
+        if (const json* selected = member(root, "selected"))
+            s.selectedKey = readIndexIn(*selected, "selected", 0, last);
     }
+    // A member left out keeps the defaults' value, brought into the (possibly shorter) list's
+    // range.
+    s.time = std::clamp(s.time, 0.0, static_cast<double>(s.keys.size() - 1));
+    s.selectedKey = std::min(s.selectedKey, s.keys.size() - 1);
+    s.snippet.key = std::min(s.snippet.key, s.keys.size() - 1);
     if (const json* eye = member(root, "eye")) s.eye = readRbt(*eye, "eye", s.eye);
-    if (const json* alpha = member(root, "alpha"))
-        s.alpha = readNumberIn(*alpha, "alpha", 0.0, 1.0, "a number");
-    if (const json* target = member(root, "target"))
-        s.target = readEnum<ui::DragTarget>(*target, "target", kTargets);
     if (const json* frame = member(root, "frame"))
         s.frame = readEnum<ui::ArcballFrame>(*frame, "frame", kFrames);
     if (const json* path = member(root, "path")) s.path = readEnum<PowerPath>(*path, "path", kPaths);
@@ -370,10 +430,13 @@ std::string serializeState(const ui::AppState& state) {
     // (at most 17 significant digits), so serialize → parse is exact.
     ordered_json j;
     j["version"] = kStateVersion;
-    j["keys"] = ordered_json{{"a", toJson(state.keyA)}, {"b", toJson(state.keyB)}};
+    ordered_json keys = ordered_json::array();
+    for (const Rbt& key : state.keys) keys.push_back(toJson(key));
+    j["keys"] = std::move(keys);
     j["eye"] = toJson(state.eye);
-    j["alpha"] = state.alpha;
+    j["time"] = state.time;
     j["target"] = nameOf<ui::DragTarget>(state.target, kTargets);
+    j["selected"] = state.selectedKey;
     j["frame"] = nameOf<ui::ArcballFrame>(state.frame, kFrames);
     j["path"] = nameOf<PowerPath>(state.path, kPaths);
     j["euler_order"] = std::string(toString(state.euler.order));

@@ -1,10 +1,11 @@
 // The state file: AppState as one versioned JSON object, shared by the window (--state,
 // --state-out) and capture (the calc work owns the implementation).
 //
-//   {"version": 1,
-//    "keys": {"a": {"t": [x,y,z], "q": [w,x,y,z]}, "b": {...}},
+//   {"version": 2,
+//    "keys": [{"t": [x,y,z], "q": [w,x,y,z]}, …]   (2 … 64 keys, at times 0 … N−1),
 //    "eye": {"t": [...], "q": [...]},
-//    "alpha": 0.5, "target": "a"|"b"|"eye", "frame": "object-eye"|"world-eye",
+//    "time": 0.5 (T ∈ [0, N−1]), "target": "key"|"eye", "selected": 1 (the key, 0 … N−1),
+//    "frame": "object-eye"|"world-eye",
 //    "path": "short"|"long", "euler_order": "XYZ" (any of the 12 orders),
 //    "euler_extrinsic": false (optional: true for turns about the fixed axes),
 //    "last_drag": {"v0": [...], "v1": [...], "quat": [w,x,y,z], "mode": "object"|"eye"} | null,
@@ -12,8 +13,11 @@
 //    "card": {"title": "...", "text": "...", "claim": "..."}}   (read, never written)
 //    (optional, written only when not the default: "drag_style", "constraint_axes",
 //    "constraint_pick", "s3_view")
-// Only "version" (1) is required: a missing member keeps the `defaults` value, a present one
-// must be well formed, unknown members are ignored. "path" also reads "direct" (PowerPath).
+// Only "version" is required: a missing member keeps the `defaults` value (time and selected
+// clamped into the keys' range), a present one must be well formed, unknown members are
+// ignored. "path" also reads "direct" (PowerPath).
+// Version 1 (still read, as two keys): "keys": {"a": Rbt, "b": Rbt}, "alpha" ∈ [0, 1] for
+// "time", "target": "a"|"b"|"eye" (a: key 0 selected, b: key 1).
 // Versioning: a member added as optional, with a default that means what older files meant,
 // keeps version 1 (older files load unchanged, and older rotlabs read newer files, ignoring
 // what they do not know; tests/app/data has such a file). A change that old readers would
@@ -33,8 +37,9 @@ inline constexpr std::size_t kMaxStateBytes = 1 << 20;  // a state file or a pas
 inline constexpr double kMinStateFontSize = 10.0;       // font_size, as --font-size and the
 inline constexpr double kMaxStateFontSize = 48.0;       //   window's +/- (ui kMin/kMaxFontSize)
 inline constexpr double kMaxStateTranslation = 1e6;     // |each coordinate| of keys.*.t, eye.t
-// alpha ∈ [0, 1] (as --alpha); quaternions non-zero (normalized); last_drag.v0/v1 non-zero
-// (normalized); every number finite.
+// keys: 2 … 64 (ui::kMinKeys, kMaxKeys); time ∈ [0, N−1] (version 1's alpha ∈ [0, 1], as
+// --alpha); selected a whole number in [0, N−1]; quaternions non-zero (normalized);
+// last_drag.v0/v1 non-zero (normalized); every number finite.
 
 // Parses the JSON text and validates the whole state (one place for --state, the window's
 // Ctrl+V and any other way a state comes in); throws UsageError naming the field ("state: keys.a.q: expected 4

@@ -10,14 +10,15 @@
 #include "math/rbt.h"
 
 #include <cmath>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace rotlab::ui {
 
-// What a left-drag rotates.
-enum class DragTarget { KeyA, KeyB, Eye };
+// What a left-drag rotates: the selected key (AppState::selectedKey) or the eye.
+enum class DragTarget { Key, Eye };
 // Which auxiliary frame the arcball uses for an object (the notes' frames):
 //   ObjectEye: sphere on the object, A = T(O) R(E)     ("object-eye")
 //   WorldEye:  sphere at the world origin, A = R(E)     ("world-eye")
@@ -44,10 +45,11 @@ struct LastDrag {
     ArcballMode mode = ArcballMode::Object;  // which order made quat: object or the eye's
 };
 
-// α playback: α advances by speed·dt while playing; at 1 it loops to 0, ping-pongs, or stops.
+// Playback of the time T: T advances by speed·dt while playing; at the last key (T = N−1; α = 1
+// with two keys) it loops to 0, ping-pongs, or stops.
 struct Playback {
     bool playing = false;
-    double speed = 0.25;  // α per second
+    double speed = 0.25;  // keys per second (α per second with two keys)
     bool loop = true;
     bool pingPong = false;
     int direction = +1;  // ping-pong's current direction
@@ -59,7 +61,8 @@ struct Playback {
 struct ActiveDrag {
     PaneKind pane = PaneKind::QuatPower;
     ArcballDrag arcball;
-    DragTarget target = DragTarget::KeyB;
+    DragTarget target = DragTarget::Key;
+    std::size_t key = 1;  // which key, when target is Key (the selected key at press)
     Rbt targetAtPress;
     Rbt auxiliaryFrame;  // A: T(O) R(E) (object-eye) or R(E) (world-eye, and the eye)
     ArcballFrame frame = ArcballFrame::ObjectEye;  // the frame chosen at the press
@@ -82,8 +85,8 @@ inline Rbt defaultEye() {
                fromAxisAngle({1.0, 0.0, 0.0}, -e)};
 }
 
-// What the inspector's "Copy as code" shows: key A, key B or slerp's q(α).
-enum class SnippetSource { KeyA, KeyB, Interpolant };
+// What the inspector's "Copy as code" shows: a key (AppState::snippet.key) or q(T).
+enum class SnippetSource { Key, Interpolant };
 
 // The default key B: 140° about (−0.3, 1, 0.4). Its XYZ Euler angles (−126.2°, 23.9°, 134.3°)
 // are far from every branch cut (a1, a3 = ±180°, a2 = ±90°), so rounding noise cannot move the
@@ -99,15 +102,25 @@ struct DemoCard {
     std::string claim;  // the claim of the notes it shows
 };
 
+// The keys a new state starts with: key A = the identity, key B = the default above.
+inline std::vector<Rbt> defaultKeys() {
+    return {Rbt::identity(),
+            Rbt::fromRotation(fromAxisAngle(kDefaultKeyBAxis, kDefaultKeyBAngleRadians))};
+}
+// How many keys a state holds (math/spline.h's kMinSplineKeys … kMaxSplineKeys).
+inline constexpr std::size_t kMinKeys = 2;
+inline constexpr std::size_t kMaxKeys = 64;
+
 struct AppState {
-    // Key A and key B: the two frames interpolated between. Translations are shared by the
-    // panes (each pane draws its object at the origin of its own viewport's scene).
-    Rbt keyA = Rbt::identity();
-    Rbt keyB = Rbt::fromRotation(fromAxisAngle(kDefaultKeyBAxis, kDefaultKeyBAngleRadians));
+    // The keys c_0 … c_{N−1} (2 ≤ N ≤ 64) at times 0 … N−1; with two keys they are key A and
+    // key B. Translations are shared by the panes (each pane draws its object at the origin of
+    // its own viewport's scene).
+    std::vector<Rbt> keys = defaultKeys();
+    std::size_t selectedKey = 1;  // the key the arcball and the inspector act on (< N)
     // The eye (sky camera) frame, world coordinates; it looks down its own −z.
     Rbt eye = defaultEye();
-    double alpha = 0.5;
-    DragTarget target = DragTarget::KeyB;
+    double time = 0.5;  // T ∈ [0, N−1]; with two keys T is α
+    DragTarget target = DragTarget::Key;
     ArcballFrame frame = ArcballFrame::ObjectEye;
     PowerPath path = PowerPath::Short;  // the quaternion pane's way round
     // The Euler pane's convention: order and intrinsic/extrinsic (intrinsic XYZ by default).
@@ -132,7 +145,8 @@ struct AppState {
     bool showGimbalRings = true;  // the Euler pane's gimbal rings (key G)
     struct {
         SnippetLanguage language = SnippetLanguage::Glm;
-        SnippetSource source = SnippetSource::KeyB;
+        SnippetSource source = SnippetSource::Key;
+        std::size_t key = 1;  // with two keys, key A (0) or key B (1); else the selected key
     } snippet;  // the inspector's "Copy as code"
     struct {
         bool shown = false;  // the Euler pane shows the three turns one by one

@@ -2,19 +2,20 @@
 
 #include "math/code_snippet.h"
 #include "math/power.h"
+#include "ui/keyframes.h"
+#include "ui/pane_view.h"
 #include "ui/panel_style.h"
 
+#include <algorithm>
 #include <string>
 
 namespace rotlab::ui {
 
 Quat snippetRotation(const AppState& state) {
-    switch (state.snippet.source) {
-        case SnippetSource::KeyA: return state.keyA.r;
-        case SnippetSource::KeyB: return state.keyB.r;
-        case SnippetSource::Interpolant: break;
+    if (state.snippet.source == SnippetSource::Key) {
+        return state.keys[std::min(state.snippet.key, state.keys.size() - 1)].r;
     }
-    return slerp(state.keyA.r, state.keyB.r, state.alpha, state.path);
+    return paneQuatAt(state, clampTime(state, state.time));
 }
 
 void drawCodeSection(AppState& state) {
@@ -27,13 +28,27 @@ void drawCodeSection(AppState& state) {
         if (ImGui::RadioButton(kNames[i], state.snippet.language == kLanguages[i]))
             state.snippet.language = kLanguages[i];
     }
-    int source = static_cast<int>(state.snippet.source);
-    ImGui::RadioButton("key A", &source, 0);
-    ImGui::SameLine();
-    ImGui::RadioButton("key B", &source, 1);
-    ImGui::SameLine();
-    ImGui::RadioButton("q(α)", &source, 2);
-    state.snippet.source = static_cast<SnippetSource>(source);
+    // Two keys: key A, key B or q(α). More: the selected key or q(T).
+    const bool key = state.snippet.source == SnippetSource::Key;
+    if (state.keys.size() == 2) {
+        if (ImGui::RadioButton("key A", key && state.snippet.key == 0)) {
+            state.snippet = {state.snippet.language, SnippetSource::Key, 0};
+        }
+        ImGui::SameLine();
+        if (ImGui::RadioButton("key B", key && state.snippet.key == 1)) {
+            state.snippet = {state.snippet.language, SnippetSource::Key, 1};
+        }
+        ImGui::SameLine();
+        if (ImGui::RadioButton("q(α)", !key)) state.snippet.source = SnippetSource::Interpolant;
+    } else {
+        if (key) state.snippet.key = state.selectedKey;
+        const std::string label = "key " + keyName(state.selectedKey);
+        if (ImGui::RadioButton(label.c_str(), key)) {
+            state.snippet = {state.snippet.language, SnippetSource::Key, state.selectedKey};
+        }
+        ImGui::SameLine();
+        if (ImGui::RadioButton("q(T)", !key)) state.snippet.source = SnippetSource::Interpolant;
+    }
     const std::string text = codeSnippet(snippetRotation(state), state.snippet.language);
     if (ImGui::Button("Copy code")) {
         ImGui::SetClipboardText(text.c_str());

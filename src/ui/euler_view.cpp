@@ -1,5 +1,6 @@
 #include "ui/euler_view.h"
 
+#include "ui/keyframes.h"
 #include "ui/pane_view.h"
 
 #include <algorithm>
@@ -27,8 +28,8 @@ Vec3 unit(int axis) {
 
 EulerReadout eulerReadout(const AppState& state) {
     EulerReadout r;
-    const double alpha = shownAlpha(state);
-    r.lerp = lerpEuler(state.keyA.r, state.keyB.r, alpha, state.euler);
+    const double time = shownTime(state);
+    r.lerp = paneEulerAt(state, time);
     const double a2 = r.lerp.angles[1];
     r.singular = singularMiddleAngle(state.euler.order, a2);
     r.distance = std::abs(a2 - r.singular);
@@ -36,10 +37,12 @@ EulerReadout eulerReadout(const AppState& state) {
     r.nearLock = r.distance < kNearLockDegrees * std::numbers::pi / 180.0;
     r.angleRate = glm::length(r.lerp.b.angles - r.lerp.a.angles);
     constexpr double h = 1e-4;
-    const double lo = std::max(0.0, alpha - h), hi = std::min(1.0, alpha + h);
+    // Within T's segment (the readout's rate is the segment's): [i, i+1] ∩ [T − h, T + h].
+    const double segmentStart = static_cast<double>(keySegment(state, time).index);
+    const double lo = std::max(segmentStart, time - h), hi = std::min(segmentStart + 1.0, time + h);
     if (hi > lo) {
-        const Quat qLo = lerpEuler(state.keyA.r, state.keyB.r, lo, state.euler).q;
-        const Quat qHi = lerpEuler(state.keyA.r, state.keyB.r, hi, state.euler).q;
+        const Quat qLo = paneEulerAt(state, lo).q;
+        const Quat qHi = paneEulerAt(state, hi).q;
         r.omega = angleBetween(normalize(qLo), normalize(qHi)) / (hi - lo);
     }
     if (r.omega > 1e-9) r.ratio = r.angleRate / r.omega;

@@ -6,13 +6,14 @@ namespace rotlab::ui {
 
 FormulaTerms formulaTerms(const AppState& state) {
     FormulaTerms f;
-    f.q = slerp(state.keyA.r, state.keyB.r, shownAlpha(state), state.path);
+    f.q = paneQuatAt(state, shownTime(state));
     f.qInverse = inverse(f.q);
     f.c[trailAxis(state)] = kTrailAxisLength;
     f.cBySandwich = rotate(f.q, f.c);
     f.cByMatrix = rotateByMatrix(f.q, f.c);
     f.keyShown = state.target;
-    f.key = targetRbt(state, state.target);
+    f.keyIndex = state.selectedKey;
+    f.key = currentTargetRbt(state);
     f.keyMatrix = f.key.matrix();
     if (state.drag) {
         const ActiveDrag& d = *state.drag;

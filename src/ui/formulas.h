@@ -28,13 +28,14 @@ struct FormulaTerms {
     Vec3 c{0.0};             // an axis tip of the object: the trail's, kTrailAxisLength long
     Vec3 cBySandwich{0.0};   // c' from [0, c'] = q [0, c] q⁻¹
     Vec3 cByMatrix{0.0};     // c' = R(q) c
-    DragTarget keyShown = DragTarget::KeyB;  // the drag target's Rbt (key A, key B or the eye)
+    DragTarget keyShown = DragTarget::Key;  // the drag target's Rbt (a key or the eye)
+    std::size_t keyIndex = 1;                // which key, when keyShown is Key
     Rbt key;                 // (t, r)
     Mat4 keyMatrix{1.0};     // T(t) R(r)
     std::optional<DragProductTerms> drag;  // while a drag is in progress
 };
 
-// Every term above for the state at shownAlpha(state).
+// Every term above for the state at shownTime(state).
 FormulaTerms formulaTerms(const AppState& state);
 
 }  // namespace rotlab::ui

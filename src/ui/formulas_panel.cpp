@@ -3,22 +3,20 @@
 // 4x4 T(t)R(r), and during a drag "do Q to O with respect to A", O' = A Q A⁻¹ O, term by term.
 // The numbers are ui::formulaTerms' (ui/formulas.h).
 #include "ui/formulas.h"
+#include "ui/keyframes.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
 #include <cstdio>
+#include <string>
 
 namespace rotlab::ui {
 
 namespace {
 
-const char* targetName(DragTarget target) {
-    switch (target) {
-        case DragTarget::KeyA: return "key A";
-        case DragTarget::KeyB: return "key B";
-        case DragTarget::Eye: break;
-    }
-    return "the eye E";
+std::string targetName(DragTarget target, std::size_t key) {
+    if (target == DragTarget::Eye) return "the eye E";
+    return "key " + keyName(key);
 }
 
 // An Rbt as two lines under its name: its translation t and its rotation r.
@@ -47,7 +45,7 @@ void drawFormulas(AppState& state, const UiFonts& fonts) {
     ImGui::TextColored(kDimText, "c' = R(q) c");
     vecText("c' ", f.cByMatrix);
 
-    ImGui::TextColored(kDimText, "%s as an Rbt (t, r), matrix T(t) R(r):", targetName(f.keyShown));
+    ImGui::TextColored(kDimText, "%s as an Rbt (t, r), matrix T(t) R(r):", targetName(f.keyShown, f.keyIndex).c_str());
     vecText("t ", f.key.t);
     quatText("r ", f.key.r);
     for (int row = 0; row < 4; ++row) {

@@ -111,9 +111,9 @@ struct Frame::Impl {
         s.clearViewport = false;  // run() has cleared the whole window
         s.view = camera.view;
         s.projection = camera.projection;
-        s.object = paneObjectMatrix(state, pane, shownAlpha(state));
-        s.ghostA = state.keyA.matrix();
-        s.ghostB = state.keyB.matrix();
+        s.object = paneObjectMatrix(state, pane, shownTime(state));
+        s.ghostA = state.keys.front().matrix();
+        s.ghostB = state.keys.back().matrix();
         s.trail = paneTrail(state, pane);
         Vec3 tip{0.0};
         tip[trailAxis(state)] = kTrailAxisLength;

@@ -3,6 +3,7 @@
 #include "ui/drag_style_ui.h"
 #include "ui/input.h"
 #include "ui/panel_style.h"
+#include "ui/keyframes.h"
 #include "ui/panels.h"
 
 #include <algorithm>
@@ -78,8 +79,8 @@ void handleShortcuts(AppState& state, const StateCodec& codec) {
     for (const ImWchar c : io.InputQueueCharacters) {
         switch (c) {
             case ' ': togglePlayback(state); break;
-            case 'a': case 'A': state.target = DragTarget::KeyA; break;
-            case 'b': case 'B': state.target = DragTarget::KeyB; break;
+            case 'a': case 'A': selectKeyTarget(state, 0); break;
+            case 'b': case 'B': selectKeyTarget(state, 1); break;
             case 'e': case 'E': state.target = DragTarget::Eye; break;
             case 'f': case 'F':
                 state.frame = state.frame == ArcballFrame::ObjectEye ? ArcballFrame::WorldEye

@@ -1,5 +1,6 @@
 #include "ui/input.h"
 
+#include "ui/keyframes.h"
 #include "ui/pane_view.h"
 #include "ui/s3_scene.h"
 
@@ -13,34 +14,36 @@ void advancePlayback(AppState& state, double dt) {
     Playback& p = state.playback;
     if (!p.playing || !(dt > 0.0)) return;
     const double step = std::max(p.speed, 0.0) * dt;
+    const double end = endTime(state);  // N − 1: 1 with two keys (T = α)
+    const double time = clampTime(state, state.time);
     if (p.pingPong) {
-        // Phase φ ∈ [0, 2): going up α = φ, coming down α = 2 − φ.
-        double phase = p.direction > 0 ? state.alpha : 2.0 - state.alpha;
+        // Phase φ ∈ [0, 2E): going up T = φ, coming down T = 2E − φ (E = N − 1).
+        double phase = p.direction > 0 ? time : 2.0 * end - time;
         phase += step;
-        if (phase >= 2.0) {
+        if (phase >= 2.0 * end) {
             if (p.loop) {
-                phase = std::fmod(phase, 2.0);
+                phase = std::fmod(phase, 2.0 * end);
             } else {
-                state.alpha = 0.0;
+                state.time = 0.0;
                 p.direction = +1;
                 p.playing = false;
                 return;
             }
         }
-        p.direction = phase < 1.0 ? +1 : -1;
-        state.alpha = phase < 1.0 ? phase : 2.0 - phase;
+        p.direction = phase < end ? +1 : -1;
+        state.time = phase < end ? phase : 2.0 * end - phase;
         return;
     }
-    double alpha = state.alpha + step;
-    if (alpha > 1.0) {
+    double next = time + step;
+    if (next > end) {
         if (p.loop) {
-            alpha = std::fmod(alpha, 1.0);
+            next = std::fmod(next, end);
         } else {
-            alpha = 1.0;
+            next = end;
             p.playing = false;
         }
     }
-    state.alpha = alpha;
+    state.time = next;
 }
 
 void togglePlayback(AppState& state) {
@@ -49,9 +52,10 @@ void togglePlayback(AppState& state) {
         p.playing = false;
         return;
     }
-    const bool atEnd = p.pingPong ? (state.alpha <= 0.0 && p.direction < 0) : state.alpha >= 1.0;
+    const bool atEnd =
+        p.pingPong ? (state.time <= 0.0 && p.direction < 0) : state.time >= endTime(state);
     if (!p.loop && atEnd) {
-        state.alpha = 0.0;
+        state.time = 0.0;
         p.direction = +1;
     }
     p.playing = true;
@@ -95,7 +99,8 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
                                        dragConstraint(state, event.shift, event.ctrl));
             drag.arcball.begin(event.position);
             drag.target = state.target;
-            drag.targetAtPress = targetRbt(state, state.target);
+            drag.key = std::min(state.selectedKey, state.keys.size() - 1);
+            drag.targetAtPress = targetRbt(state, drag.target, drag.key);
             drag.auxiliaryFrame = setup.auxiliaryFrame;
             drag.frame = state.frame;
             drag.pointerPath.push_back(drag.arcball.v0());
@@ -113,7 +118,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             // Q is already renormalized by arcballRotation; the result's rotation is
             // renormalized too, so |r| = 1 however long the drag.
             const Quat q = drag.arcball.rotation();
-            Rbt& target = targetRbt(state, drag.target);
+            Rbt& target = targetRbt(state, drag.target, drag.key);
             if (q == Quat::identity()) {
                 // Back where it was pressed (v1 = v0): the target as it was, bit for bit. A Q A⁻¹ O
                 // with Q = 1 is O only up to rounding, and rounding noise can move an Euler

@@ -2,6 +2,7 @@
 // copy/paste and reset.
 #include "ui/code_panel.h"
 #include "ui/drag_style_ui.h"
+#include "ui/keyframes.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
@@ -109,11 +110,20 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 ImGui::TextColored(kDimText, "left-drag in a pane");
             }
         }
-        if (ImGui::CollapsingHeader("Key A", ImGuiTreeNodeFlags_DefaultOpen)) {
-            keyEditor("A", state.keyA, state);
-        }
-        if (ImGui::CollapsingHeader("Key B", ImGuiTreeNodeFlags_DefaultOpen)) {
-            keyEditor("B", state.keyB, state);
+        // Two keys: an editor for each (key A, key B). More: the selected key's.
+        if (state.keys.size() == 2) {
+            if (ImGui::CollapsingHeader("Key A", ImGuiTreeNodeFlags_DefaultOpen)) {
+                keyEditor("A", state.keys[0], state);
+            }
+            if (ImGui::CollapsingHeader("Key B", ImGuiTreeNodeFlags_DefaultOpen)) {
+                keyEditor("B", state.keys[1], state);
+            }
+        } else {
+            const std::string name = keyName(std::min(state.selectedKey, state.keys.size() - 1));
+            const std::string header = "Key " + name + " (selected)###selectedkey";
+            if (ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+                keyEditor(name.c_str(), selectedKeyRbt(state), state);
+            }
         }
         drawFormulas(state, fonts);
         drawCodeSection(state);
@@ -127,10 +137,10 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
             ImGui::SameLine();
             if (ImGui::Button("Reset")) {
                 const AppState defaults;
-                state.keyA = defaults.keyA;
-                state.keyB = defaults.keyB;
+                state.keys = defaults.keys;
+                state.selectedKey = defaults.selectedKey;
                 state.eye = defaults.eye;
-                state.alpha = defaults.alpha;
+                state.time = defaults.time;
                 state.path = defaults.path;
                 state.drag.reset();
                 state.lastDrag.reset();

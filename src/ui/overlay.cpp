@@ -1,6 +1,7 @@
 // Over the 3D panes: the separator lines between the regions, each pane's title (and the
 // matrix pane's NOT A ROTATION), and the arcball's circle, v0, v1 and arc.
 #include "math/interpolation.h"
+#include "ui/keyframes.h"
 #include "ui/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
@@ -146,7 +147,7 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     drawSeparators(draw, layout);
     const float font = ImGui::GetFontSize();
-    const MatrixLerp matrix = lerpMatrix(state.keyA.r, state.keyB.r, shownAlpha(state));
+    const MatrixLerp matrix = paneMatrixAt(state, shownTime(state));
     ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
     const float titleSize = fonts.title ? fonts.title->FontSize : font;
     for (const PaneKind pane : kAllPanes) {
@@ -170,12 +171,10 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
                        kRed, "NOT A ROTATION");
             y += titleSize + 0.1f * font;
         }
-        // While a key is dragged every pane shows that key (shownAlpha): say so.
+        // While a key is dragged every pane shows that key (shownTime): say so.
         if (state.drag && state.drag->target != DragTarget::Eye) {
             fittedText(draw, ImGui::GetFont(), font, 0.75f * font, {topLeft.x + 0.5f * font, y},
-                       textWidth, kGreenTextU32,
-                       state.drag->target == DragTarget::KeyA ? "showing key A (dragging; α = 0)"
-                                                              : "showing key B (dragging; α = 1)");
+                       textWidth, kGreenTextU32, draggedKeyText(state, state.drag->key));
         }
         // The arcball sphere's circle; while dragging in this pane, v0, v1 and the arc.
         const bool draggingHere = state.drag && state.drag->pane == pane;

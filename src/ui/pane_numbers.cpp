@@ -2,6 +2,7 @@
 // angles, the quaternion with its transition and way; and each method's angular-speed plot.
 #include "math/interpolation.h"
 #include "ui/euler_view.h"
+#include "ui/keyframes.h"
 #include "ui/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
@@ -48,7 +49,8 @@ void speedPlot(const AppState& state, PaneKind pane) {
     const float top = lo.y + pad, bottom = hi.y - pad;
     const double scale = std::max(1.1 * peak, 1e-3);
     const std::size_t n = curve.omega.size();
-    auto xAt = [&](double alpha) { return lo.x + toFloat(alpha) * size.x; };
+    const double end = endTime(state);  // the plot spans [0, N−1] (α ∈ [0, 1] with two keys)
+    auto xAt = [&](double time) { return lo.x + toFloat(time / end) * size.x; };
     auto yAt = [&](double w) { return bottom - toFloat(w / scale) * (bottom - top); };
     // Each interval's speed at its middle; a run of defined intervals is one polyline, an
     // undefined interval is a shaded gap.
@@ -58,8 +60,8 @@ void speedPlot(const AppState& state, PaneKind pane) {
         run.clear();
     };
     for (std::size_t i = 0; i < n; ++i) {
-        const double a0 = static_cast<double>(i) / static_cast<double>(n);
-        const double a1 = static_cast<double>(i + 1) / static_cast<double>(n);
+        const double a0 = end * static_cast<double>(i) / static_cast<double>(n);
+        const double a1 = end * static_cast<double>(i + 1) / static_cast<double>(n);
         if (const std::optional<double>& w = curve.omega[i]) {
             if (run.empty()) run.push_back({xAt(a0), yAt(*w)});
             run.push_back({xAt(0.5 * (a0 + a1)), yAt(*w)});
@@ -70,12 +72,12 @@ void speedPlot(const AppState& state, PaneKind pane) {
         }
     }
     flush();
-    const float x = xAt(shownAlpha(state));
+    const float x = xAt(shownTime(state));
     draw->AddLine({x, lo.y}, {x, hi.y}, kAlphaCursor, 2.0f);
 }
 
 void matrixNumbers(const AppState& state) {
-    const MatrixLerp m = lerpMatrix(state.keyA.r, state.keyB.r, shownAlpha(state));
+    const MatrixLerp m = paneMatrixAt(state, shownTime(state));
     ImGui::TextColored(kDimText, "M = (1−α) R_A + α R_B");
     for (int row = 0; row < 3; ++row) {
         ImGui::Text("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
@@ -153,17 +155,20 @@ void eulerNumbers(AppState& state) {
 }
 
 void quatNumbers(AppState& state) {
-    const double alpha = shownAlpha(state);
+    const double time = shownTime(state);
     ImGui::TextColored(kDimText, "q(α) = (R_b R_a⁻¹)^α R_a");
-    quatText("q ", slerp(state.keyA.r, state.keyB.r, alpha, state.path));
-    const AxisAngle aa = quatPaneAxisAngle(state, alpha);
+    quatText("q ", paneQuatAt(state, time));
+    const AxisAngle aa = quatPaneAxisAngle(state, time);
     if (aa.hasAxis) {
         ImGui::Text("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
                     shown(aa.axis.z), aa.angle * kDegPerRad);
     } else {
         ImGui::Text("θ = %.0f°, no axis", aa.angle * kDegPerRad);
     }
-    const Quat transition = normalize(state.keyB.r * inverse(state.keyA.r));
+    // The transition of the segment at T (A → B with two keys).
+    const KeySegment segment = keySegment(state, time);
+    const Quat transition =
+        normalize(state.keys[segment.index + 1].r * inverse(state.keys[segment.index].r));
     quatText("T ", transition);
     // The two ways of T = R_b R_a⁻¹: the short one turns θ ≤ 180°, the long one 360° − θ the
     // other way; the radio buttons carry the angles, the one in use is marked.

@@ -1,6 +1,7 @@
 #include "ui/pane_view.h"
 
 #include "math/interpolation.h"
+#include "ui/keyframes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,7 +43,7 @@ ArcballSetup arcballSetup(const AppState& state) {
     setup.mode = movingEye ? ArcballMode::Eye : ArcballMode::Object;
     if (!movingEye && state.frame == ArcballFrame::ObjectEye) {
         // Sphere on the object, A = T(O) R(E).
-        const Rbt& key = targetRbt(state, state.target);
+        const Rbt& key = currentTargetRbt(state);
         setup.centerWorld = key.t;
         setup.radius = kObjectSphereRadius;
         setup.auxiliaryFrame = makeMixedFrame(key, state.eye);
@@ -61,7 +62,7 @@ Mat3 constraintFrame(const AppState& state, ConstraintAxes axes) {
     if (axes != ConstraintAxes::Object) return Mat3(1.0);
     const Quat eyeInverse = conjugate(state.eye.r);
     if (state.target == DragTarget::Eye) return toMat3(eyeInverse);
-    return toMat3(normalize(eyeInverse * targetRbt(state, state.target).r));
+    return toMat3(normalize(eyeInverse * currentTargetRbt(state).r));
 }
 
 AxisConstraint dragConstraint(const AppState& state, bool shift, bool ctrl) {
@@ -83,49 +84,64 @@ std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport&
     return screenCircle(setup.centerWorld, setup.radius, camera.view, camera.projection, vp);
 }
 
-double shownAlpha(const AppState& state) {
-    if (!state.drag) return state.alpha;
-    switch (state.drag->target) {
-        case DragTarget::KeyA: return 0.0;
-        case DragTarget::KeyB: return 1.0;
-        case DragTarget::Eye: break;
+double shownTime(const AppState& state) {
+    if (state.drag && state.drag->target == DragTarget::Key) {
+        return clampTime(state, static_cast<double>(state.drag->key));
     }
-    return state.alpha;
+    return clampTime(state, state.time);
 }
 
-Rbt& targetRbt(AppState& state, DragTarget target) {
-    switch (target) {
-        case DragTarget::KeyA: return state.keyA;
-        case DragTarget::KeyB: return state.keyB;
-        case DragTarget::Eye: break;
-    }
-    return state.eye;
+Rbt& targetRbt(AppState& state, DragTarget target, std::size_t key) {
+    if (target == DragTarget::Eye) return state.eye;
+    return state.keys[std::min(key, state.keys.size() - 1)];
 }
 
-const Rbt& targetRbt(const AppState& state, DragTarget target) {
-    return targetRbt(const_cast<AppState&>(state), target);
+const Rbt& targetRbt(const AppState& state, DragTarget target, std::size_t key) {
+    return targetRbt(const_cast<AppState&>(state), target, key);
 }
 
-Mat3 paneRotationPart(const AppState& state, PaneKind pane, double alpha) {
+const Rbt& currentTargetRbt(const AppState& state) {
+    return targetRbt(state, state.target, state.selectedKey);
+}
+
+MatrixLerp paneMatrixAt(const AppState& state, double time) {
+    const KeySegment s = keySegment(state, time);
+    return lerpMatrix(state.keys[s.index].r, state.keys[s.index + 1].r, s.u);
+}
+
+EulerLerp paneEulerAt(const AppState& state, double time) {
+    const KeySegment s = keySegment(state, time);
+    return lerpEuler(state.keys[s.index].r, state.keys[s.index + 1].r, s.u, state.euler);
+}
+
+Quat paneQuatAt(const AppState& state, double time) {
+    const KeySegment s = keySegment(state, time);
+    return slerp(state.keys[s.index].r, state.keys[s.index + 1].r, s.u, state.path);
+}
+
+Vec3 paneTranslationAt(const AppState& state, double time) {
+    const KeySegment s = keySegment(state, time);
+    return (1.0 - s.u) * state.keys[s.index].t + s.u * state.keys[s.index + 1].t;
+}
+
+Mat3 paneRotationPart(const AppState& state, PaneKind pane, double time) {
     switch (pane) {
-        case PaneKind::MatrixLerp: return lerpMatrix(state.keyA.r, state.keyB.r, alpha).m;
-        case PaneKind::EulerLerp:
-            return toMat3(lerpEuler(state.keyA.r, state.keyB.r, alpha, state.euler).q);
+        case PaneKind::MatrixLerp: return paneMatrixAt(state, time).m;
+        case PaneKind::EulerLerp: return toMat3(paneEulerAt(state, time).q);
         case PaneKind::QuatPower: break;
     }
-    return toMat3(slerp(state.keyA.r, state.keyB.r, alpha, state.path));
+    return toMat3(paneQuatAt(state, time));
 }
 
-Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double alpha) {
-    Mat4 m(paneRotationPart(state, pane, alpha));
-    const Vec3 t = (1.0 - alpha) * state.keyA.t + alpha * state.keyB.t;
-    m[3] = glm::dvec4(t, 1.0);
+Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double time) {
+    Mat4 m(paneRotationPart(state, pane, time));
+    m[3] = glm::dvec4(paneTranslationAt(state, time), 1.0);
     return m;
 }
 
-AxisAngle quatPaneAxisAngle(const AppState& state, double alpha) {
-    const Quat q = slerp(state.keyA.r, state.keyB.r, alpha, state.path);
-    const Quat followed = state.keyA.r.w < 0.0 ? -q : q;  // q(0) = R_a, started at w ≥ 0
+AxisAngle quatPaneAxisAngle(const AppState& state, double time) {
+    const Quat q = paneQuatAt(state, time);
+    const Quat followed = state.keys.front().r.w < 0.0 ? -q : q;  // q(0) = R_a, started at w ≥ 0
     const double s = glm::length(followed.vec());
     AxisAngle aa;
     if (!(s > 0.0)) {
@@ -141,7 +157,7 @@ AxisAngle quatPaneAxisAngle(const AppState& state, double alpha) {
 int trailAxis(const AppState& state) {
     // The transition R_a⁻¹ R_b in A's own frame turns about â; the axis e_i with the smallest
     // |e_i · â| sweeps the widest circle.
-    const AxisAngle aa = toAxisAngle(normalize(inverse(state.keyA.r) * state.keyB.r));
+    const AxisAngle aa = toAxisAngle(normalize(inverse(state.keys.front().r) * state.keys.back().r));
     if (!aa.hasAxis) return 0;
     int best = 0;
     for (int i = 1; i < 3; ++i) {
@@ -150,15 +166,21 @@ int trailAxis(const AppState& state) {
     return best;
 }
 
+int timelineSamples(const AppState& state, int perTwoKeys) {
+    const int segments = static_cast<int>(std::max<std::size_t>(state.keys.size(), 2) - 1);
+    return segments == 1 ? perTwoKeys : std::max(perTwoKeys, 16 * segments);
+}
+
 std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples) {
-    const int n = std::max(samples, 2);
+    const int n = std::max(timelineSamples(state, samples), 2);
+    const double end = endTime(state);
     Vec3 tip{0.0};
     tip[trailAxis(state)] = kTrailAxisLength;
     std::vector<Vec3> points;
     points.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
-        const double alpha = static_cast<double>(i) / (n - 1);
-        const Mat4 m = paneObjectMatrix(state, pane, alpha);
+        const double time = end * static_cast<double>(i) / (n - 1);
+        const Mat4 m = paneObjectMatrix(state, pane, time);
         points.emplace_back(m * glm::dvec4(tip, 1.0));
     }
     return points;
@@ -184,8 +206,8 @@ std::optional<Quat> nearestRotation(const Mat3& m) {
 }
 
 SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples) {
-    const int n = std::max(samples, 1);
-    const double step = 1.0 / n;
+    const int n = std::max(timelineSamples(state, samples), 1);
+    const double step = endTime(state) / n;
     SpeedCurve curve;
     auto rotationAt = [&](double alpha) -> std::optional<Quat> {
         if (pane == PaneKind::MatrixLerp) {
@@ -198,10 +220,8 @@ SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples) 
             }
             return r;
         }
-        if (pane == PaneKind::EulerLerp) {
-            return lerpEuler(state.keyA.r, state.keyB.r, alpha, state.euler).q;
-        }
-        return slerp(state.keyA.r, state.keyB.r, alpha, state.path);
+        if (pane == PaneKind::EulerLerp) return paneEulerAt(state, alpha).q;
+        return paneQuatAt(state, alpha);
     };
     curve.omega.assign(static_cast<std::size_t>(n), std::nullopt);
     std::optional<Quat> previous = rotationAt(0.0);

@@ -4,8 +4,10 @@
 #pragma once
 
 #include "math/arcball.h"
+#include "math/interpolation.h"
 #include "math/rbt.h"
 #include "ui/app_state.h"
+#include "ui/keyframes.h"
 
 #include <optional>
 #include <string_view>
@@ -65,36 +67,53 @@ Mat3 constraintFrame(const AppState& state, ConstraintAxes axes);
 // The sphere's screen circle in this pane: math's screenCircle(centre, radius, E⁻¹, P, vp).
 std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& paneViewport);
 
-// The α every pane shows: 0 while key A is dragged, 1 while key B is (each pane then shows the
-// dragged key itself, solid, so the cube follows the mouse at any α), else state.alpha.
-double shownAlpha(const AppState& state);
+// The time T every pane shows: k while key k is dragged (each pane then shows the dragged key
+// itself, solid, so the cube follows the mouse at any T; with two keys α = 0 for A, 1 for B),
+// else state.time clamped to [0, N−1].
+double shownTime(const AppState& state);
 
-// The Rbt a drag with this target moves: key A, key B or the eye.
-Rbt& targetRbt(AppState& state, DragTarget target);
-const Rbt& targetRbt(const AppState& state, DragTarget target);
+// The Rbt a drag with this target moves: keys[key] (clamped to the last key) or the eye.
+Rbt& targetRbt(AppState& state, DragTarget target, std::size_t key);
+const Rbt& targetRbt(const AppState& state, DragTarget target, std::size_t key);
+// The Rbt a drag pressed now would move: the selected key or the eye.
+const Rbt& currentTargetRbt(const AppState& state);
 
-// The pane's rotation part at α (a 3x3 that is not a rotation for matrix lerp):
-//   MatrixLerp: (1−α) R(A) + α R(B);  EulerLerp: R(lerp of the Euler angles);
-//   QuatPower:  R((R_b R_a⁻¹)^α R_a) along state.path.
-Mat3 paneRotationPart(const AppState& state, PaneKind pane, double alpha);
-// T((1−α) t_A + α t_B) with paneRotationPart as the 3x3 block.
-Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double alpha);
+// Each pane's interpolant at time T on segment i = keys i, i+1 at u = T − i (two keys: α = T):
+//   matrix:  (1−u) R(c_i) + u R(c_{i+1});  Euler: the lerp of the Euler angles, recomposed;
+//   quat:    (R_{i+1} R_i⁻¹)^u R_i along state.path.
+MatrixLerp paneMatrixAt(const AppState& state, double time);
+EulerLerp paneEulerAt(const AppState& state, double time);
+Quat paneQuatAt(const AppState& state, double time);
+// (1−u) t_i + u t_{i+1}.
+Vec3 paneTranslationAt(const AppState& state, double time);
+
+// The pane's rotation part at T (a 3x3 that is not a rotation for matrix lerp):
+//   MatrixLerp: paneMatrixAt;  EulerLerp: R(paneEulerAt);  QuatPower: R(paneQuatAt).
+Mat3 paneRotationPart(const AppState& state, PaneKind pane, double time);
+// T(paneTranslationAt) with paneRotationPart as the 3x3 block.
+Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double time);
 
 // The quaternion pane's q(α) = (R_b R_a⁻¹)^α R_a as an angle and axis that follow the path
 // continuously: q(α) with the sign that starts it at w ≥ 0 (q(0) = ±R_a), read without folding
 // to w ≥ 0, so θ = 2 atan2(|v|, w) ∈ [0, 2π] about â = v/|v|. Past θ = π the long way shows
 // θ growing about the same axis (the same rotation as 2π − θ about −â) instead of a flip of the
 // axis mid-motion. The identity (v = 0) has no axis.
-AxisAngle quatPaneAxisAngle(const AppState& state, double alpha);
+// (With more keys, q(T) on its segment, signed as above against the first key.)
+AxisAngle quatPaneAxisAngle(const AppState& state, double time);
 
-// The object axis (0: x, 1: y, 2: z) whose tip moves the most from A to B: the one farthest
-// from the axis of the transition R_b R_a⁻¹ expressed in A's frame.
+// The object axis (0: x, 1: y, 2: z) whose tip moves the most from the first key to the last
+// (A to B): the one farthest from the axis of the transition R_b R_a⁻¹ expressed in A's frame.
 int trailAxis(const AppState& state);
-// World points p(α) = t(α) + M(α) (kTrailAxisLength e_axis) for α = i/(samples−1).
+// The samples a trail or speed curve takes over the whole timeline: `perTwoKeys` with two keys
+// (the default counts), at least 16 per segment with more.
+int timelineSamples(const AppState& state, int perTwoKeys);
+// World points p(T) = t(T) + M(T) (kTrailAxisLength e_axis) for T = i (N−1)/(n−1), n =
+// timelineSamples(state, samples).
 std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples = kTrailSamples);
 
-// Angular speed ω(α) ≈ angle(R(α_i), R(α_i+1)) / Δα in radians per unit α, at `samples`
-// intervals of [0, 1]. For matrix lerp R is the polar (nearest) rotation of M; an interval
+// Angular speed ω(T) ≈ angle(R(T_i), R(T_i+1)) / ΔT in radians per unit T (per unit α with two
+// keys), at timelineSamples(state, samples) intervals of [0, N−1]. For matrix lerp R is the
+// polar (nearest) rotation of M; an interval
 // with an end where M has no nearest rotation (det M ≤ 1e-12, as a half-turn pair at α = ½)
 // has no speed: nullopt, never a made-up number. Slerp's curve is constant: the transition's
 // angle.

@@ -1,6 +1,7 @@
 #include "ui/s3_scene.h"
 
 #include "math/interpolation.h"
+#include "ui/keyframes.h"
 #include "ui/pane_view.h"
 
 #include <algorithm>
@@ -21,14 +22,16 @@ S3Polyline projected(const std::vector<Quat>& path) {
 }  // namespace
 
 S3Scene s3Scene(const AppState& state, int samples) {
-    const Quat a = state.keyA.r, b = state.keyB.r;
+    // The segment at T (with two keys, A and B): its keys, arcs and the other panes' paths.
+    const KeySegment segment = keySegment(state, state.time);
+    const Quat a = state.keys[segment.index].r, b = state.keys[segment.index + 1].r;
     const int n = std::max(samples, 2);
     S3Scene s;
     s.keyA = stereographic(a);
     s.keyB = stereographic(b);
     s.minusA = stereographic(-a);
     s.minusB = stereographic(-b);
-    const Quat q = slerp(a, b, state.alpha, state.path);
+    const Quat q = slerp(a, b, segment.u, state.path);
     s.current = stereographic(q);
     s.minusCurrent = stereographic(-q);
     s.shortArc = projectedSlerpArc(a, b, PowerPath::Short, n);

@@ -1,5 +1,6 @@
 // The S³ view's content as pure functions of the state (the frame draws it, the tests check
 // it): the stereographic images (math/stereographic.h) of key A, key B, Q(α) and their
+// (with more keys: the segment at T, its two keys as A and B, u as α)
 // antipodes; the quaternion pane's short and long arcs; the rotations of the matrix lerp
 // (its nearest rotation) and of the Euler lerp, lifted to S³ sign-continuously from A; and
 // the view's own arcball, which turns the projected ball (it is a 3D picture of S³).

@@ -4,12 +4,14 @@
 #include "ui/drag_style_ui.h"
 #include "ui/demo_card.h"
 #include "ui/input.h"
+#include "ui/keyframes.h"
 #include "ui/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 namespace rotlab::ui {
 
@@ -66,12 +68,15 @@ std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, cons
         }
         ImGui::SameLine();
         ImGui::SetNextItemWidth(14.0f * font);
-        ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &state.alpha, &zero, &one,
-                            "α = %.3f");
+        // α with two keys; the time T ∈ [0, N−1] with more (the same slider).
+        const double end = endTime(state);
+        const bool twoKeys = state.keys.size() == 2;
+        ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &state.time, &zero, twoKeys ? &one : &end,
+                            twoKeys ? "α = %.3f" : "T = %.3f");
         ImGui::SameLine();
         ImGui::SetNextItemWidth(5.0f * font);
-        if (ImGui::InputDouble("α##typed", &state.alpha, 0.0, 0.0, "%.4f")) {
-            state.alpha = std::clamp(state.alpha, 0.0, 1.0);
+        if (ImGui::InputDouble(twoKeys ? "α##typed" : "T##typed", &state.time, 0.0, 0.0, "%.4f")) {
+            state.time = clampTime(state, state.time);
         }
         flow.end();
 
@@ -97,9 +102,15 @@ std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, cons
         flow.begin(ToolbarGroup::Target);
         ImGui::TextUnformatted("drag:");
         ImGui::SameLine();
-        if (ImGui::RadioButton("A", state.target == DragTarget::KeyA)) state.target = DragTarget::KeyA;
-        ImGui::SameLine();
-        if (ImGui::RadioButton("B", state.target == DragTarget::KeyB)) state.target = DragTarget::KeyB;
+        const bool keyTarget = state.target == DragTarget::Key;
+        if (state.keys.size() == 2) {
+            if (ImGui::RadioButton("A", keyTarget && state.selectedKey == 0)) selectKeyTarget(state, 0);
+            ImGui::SameLine();
+            if (ImGui::RadioButton("B", keyTarget && state.selectedKey == 1)) selectKeyTarget(state, 1);
+        } else {  // the timeline selects which key
+            const std::string label = "key " + keyName(state.selectedKey);
+            if (ImGui::RadioButton(label.c_str(), keyTarget)) selectKeyTarget(state, state.selectedKey);
+        }
         ImGui::SameLine();
         if (ImGui::RadioButton("Eye", state.target == DragTarget::Eye)) state.target = DragTarget::Eye;
         flow.end();

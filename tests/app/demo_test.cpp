@@ -91,30 +91,30 @@ TEST(Demos, MenuLoaderKeepsThePresentersFontAndInspector) {
 
 TEST(Demos, MatrixSquashHasZeroDeterminantAtAlphaHalf) {
     const ui::AppState s = demo("matrix-squash");
-    EXPECT_EQ(s.alpha, 0.5);
-    EXPECT_NEAR(angleBetween(s.keyA.r, s.keyB.r), kPi, 1e-12) << "a half-turn pair";
-    const MatrixLerp m = lerpMatrix(s.keyA.r, s.keyB.r, s.alpha);
+    EXPECT_EQ(s.time, 0.5);
+    EXPECT_NEAR(angleBetween(s.keys[0].r, s.keys[1].r), kPi, 1e-12) << "a half-turn pair";
+    const MatrixLerp m = lerpMatrix(s.keys[0].r, s.keys[1].r, s.time);
     EXPECT_LT(std::abs(m.det), 1e-12);
     EXPECT_FALSE(m.isRotation());
-    EXPECT_GT(lerpMatrix(s.keyA.r, s.keyB.r, 0.25).det, 0.2) << "only ½ collapses it";
+    EXPECT_GT(lerpMatrix(s.keys[0].r, s.keys[1].r, 0.25).det, 0.2) << "only ½ collapses it";
 }
 
 TEST(Demos, EulerLerpTurnsFarMoreThanTheArcBetweenTheKeys) {
     const ui::AppState s = demo("euler-odd-path");
-    const double arc = angleBetween(s.keyA.r, s.keyB.r);
+    const double arc = angleBetween(s.keys[0].r, s.keys[1].r);
     EXPECT_LT(arc, 60.0 * kDeg);
     EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), arc, 1e-9) << "slerp takes the arc";
     EXPECT_GT(turned(s, ui::PaneKind::EulerLerp), 4.0 * arc);
     // Its midpoint is nowhere near the arc's.
-    const EulerLerp e = lerpEuler(s.keyA.r, s.keyB.r, 0.5, s.euler);
-    EXPECT_GT(angleBetween(e.q, slerp(s.keyA.r, s.keyB.r, 0.5)), 150.0 * kDeg);
+    const EulerLerp e = lerpEuler(s.keys[0].r, s.keys[1].r, 0.5, s.euler);
+    EXPECT_GT(angleBetween(e.q, slerp(s.keys[0].r, s.keys[1].r, 0.5)), 150.0 * kDeg);
 }
 
 TEST(Demos, ShortWayTurnsLessThanHalfATurnAndLongWayMoreWithTheSameKeys) {
     const ui::AppState shortWay = demo("short-way");
     const ui::AppState longWay = demo("long-way");
-    EXPECT_EQ(shortWay.keyA.r, longWay.keyA.r);
-    EXPECT_EQ(shortWay.keyB.r, longWay.keyB.r);
+    EXPECT_EQ(shortWay.keys[0].r, longWay.keys[0].r);
+    EXPECT_EQ(shortWay.keys[1].r, longWay.keys[1].r);
     EXPECT_EQ(shortWay.path, PowerPath::Short);
     EXPECT_EQ(longWay.path, PowerPath::Long);
     const double shortTurn = turned(shortWay, ui::PaneKind::QuatPower);
@@ -123,15 +123,15 @@ TEST(Demos, ShortWayTurnsLessThanHalfATurnAndLongWayMoreWithTheSameKeys) {
     EXPECT_GT(longTurn, kPi);
     EXPECT_NEAR(shortTurn + longTurn, 2.0 * kPi, 1e-9);
     // Both end at the same rotation: Q and −Q.
-    const Quat endShort = slerp(shortWay.keyA.r, shortWay.keyB.r, 1.0, shortWay.path);
-    const Quat endLong = slerp(longWay.keyA.r, longWay.keyB.r, 1.0, longWay.path);
+    const Quat endShort = slerp(shortWay.keys[0].r, shortWay.keys[1].r, 1.0, shortWay.path);
+    const Quat endLong = slerp(longWay.keys[0].r, longWay.keys[1].r, 1.0, longWay.path);
     EXPECT_NEAR(angleBetween(endShort, endLong), 0.0, 1e-7);
     EXPECT_LT(dot(endShort, endLong), 0.0) << "the long way arrives at −Q";
 }
 
 TEST(Demos, ExactFlipHasWZeroAndBothWaysTurnHalfATurn) {
     ui::AppState s = demo("exact-flip");
-    const Quat transition = s.keyB.r * inverse(s.keyA.r);
+    const Quat transition = s.keys[1].r * inverse(s.keys[0].r);
     EXPECT_EQ(transition.w, 0.0);
     s.path = PowerPath::Short;
     EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), kPi, 1e-9);
@@ -141,9 +141,9 @@ TEST(Demos, ExactFlipHasWZeroAndBothWaysTurnHalfATurn) {
 
 TEST(Demos, NearGimbalLockASmallTurnSwingsTheAnglesHugely) {
     const ui::AppState s = demo("gimbal-lock");
-    EXPECT_LT(angleBetween(s.keyA.r, s.keyB.r), 10.0 * kDeg);
-    const EulerAngles a = toEuler(s.keyA.r, s.euler);
-    const EulerAngles b = toEuler(s.keyB.r, s.euler);
+    EXPECT_LT(angleBetween(s.keys[0].r, s.keys[1].r), 10.0 * kDeg);
+    const EulerAngles a = toEuler(s.keys[0].r, s.euler);
+    const EulerAngles b = toEuler(s.keys[1].r, s.euler);
     EXPECT_GT(std::abs(a.angles.y), 80.0 * kDeg) << "near the middle angle's lock";
     EXPECT_GT(std::abs(b.angles.y), 80.0 * kDeg);
     EXPECT_GT(std::abs(b.angles.x - a.angles.x), 150.0 * kDeg);
@@ -156,30 +156,30 @@ TEST(Demos, HemisphereCrossingReplayRequestsANearlyFullTurn) {
     EXPECT_GE(dragAngle(*s.lastDrag), 350.0 * kDeg);
     EXPECT_LT(s.lastDrag->quat.w, 0.0) << "θ/2 past 90°";
     // Key B is the drag's rotation; the pane powers it the long way, the whole request.
-    EXPECT_LT(angleBetween(s.keyA.r, s.keyB.r), 10.0 * kDeg);
+    EXPECT_LT(angleBetween(s.keys[0].r, s.keys[1].r), 10.0 * kDeg);
     EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), dragAngle(*s.lastDrag), 1e-9);
 }
 
 TEST(Demos, ObjectEyeTurnsTheCubeAboutItsOwnCentre) {
     const ui::AppState s = demo("object-eye");
     ASSERT_TRUE(s.lastDrag.has_value());
-    EXPECT_GT(glm::length(s.keyA.t), 0.5) << "the key is off the world origin";
-    EXPECT_LT(glm::length(s.keyB.t - s.keyA.t), 1e-12) << "the centre stays";
-    EXPECT_GT(angleBetween(s.keyA.r, s.keyB.r), 60.0 * kDeg) << "the cube turned";
+    EXPECT_GT(glm::length(s.keys[0].t), 0.5) << "the key is off the world origin";
+    EXPECT_LT(glm::length(s.keys[1].t - s.keys[0].t), 1e-12) << "the centre stays";
+    EXPECT_GT(angleBetween(s.keys[0].r, s.keys[1].r), 60.0 * kDeg) << "the cube turned";
     // B = R(E) Q R(E)⁻¹ A, the rotation part of A Q A⁻¹ O with A = T(O) R(E).
     const Quat conjugated = s.eye.r * s.lastDrag->quat * inverse(s.eye.r);
-    EXPECT_NEAR(angleBetween(s.keyB.r, conjugated * s.keyA.r), 0.0, 1e-7);
+    EXPECT_NEAR(angleBetween(s.keys[1].r, conjugated * s.keys[0].r), 0.0, 1e-7);
 }
 
 TEST(Demos, WorldEyeCarriesTheCubesCentreRoundTheOrigin) {
     const ui::AppState s = demo("world-eye");
     ASSERT_TRUE(s.lastDrag.has_value());
-    EXPECT_NEAR(glm::length(s.keyB.t), glm::length(s.keyA.t), 1e-12) << "the same distance";
-    EXPECT_GT(glm::length(s.keyB.t - s.keyA.t), 0.5) << "the centre moved";
+    EXPECT_NEAR(glm::length(s.keys[1].t), glm::length(s.keys[0].t), 1e-12) << "the same distance";
+    EXPECT_GT(glm::length(s.keys[1].t - s.keys[0].t), 0.5) << "the centre moved";
     // O' = A Q A⁻¹ O with A = R(E): t' = R(E) Q R(E)⁻¹ t.
     const Quat conjugated = s.eye.r * s.lastDrag->quat * inverse(s.eye.r);
-    EXPECT_LT(glm::length(s.keyB.t - rotate(conjugated, s.keyA.t)), 1e-12);
-    EXPECT_NEAR(angleBetween(s.keyB.r, conjugated * s.keyA.r), 0.0, 1e-7);
+    EXPECT_LT(glm::length(s.keys[1].t - rotate(conjugated, s.keys[0].t)), 1e-12);
+    EXPECT_NEAR(angleBetween(s.keys[1].r, conjugated * s.keys[0].r), 0.0, 1e-7);
 }
 
 TEST(Demos, EyeOrderMovesTheEyeSoTheViewIsTheWorldEyeDragsView) {
@@ -189,11 +189,11 @@ TEST(Demos, EyeOrderMovesTheEyeSoTheViewIsTheWorldEyeDragsView) {
     EXPECT_EQ(eye.lastDrag->quat,
               arcballRotation(eye.lastDrag->v0, eye.lastDrag->v1, ArcballMode::Eye));
     EXPECT_GT(dragAngle(*eye.lastDrag), 60.0 * kDeg);
-    EXPECT_EQ(eye.keyB.t, world.keyA.t) << "the keys did not move";
+    EXPECT_EQ(eye.keys[1].t, world.keys[0].t) << "the keys did not move";
     EXPECT_NEAR(glm::length(eye.eye.t), glm::length(ui::defaultEye().t), 1e-12) << "the eye orbits";
     // E'⁻¹ O = E⁻¹ O': moving the eye (swapped order) shows what moving the object showed.
-    const Mat4 viewedByMovedEye = inverse(eye.eye).matrix() * eye.keyB.matrix();
-    const Mat4 movedObjectViewed = inverse(world.eye).matrix() * world.keyB.matrix();
+    const Mat4 viewedByMovedEye = inverse(eye.eye).matrix() * eye.keys[1].matrix();
+    const Mat4 movedObjectViewed = inverse(world.eye).matrix() * world.keys[1].matrix();
     EXPECT_LT(maxAbs(viewedByMovedEye - movedObjectViewed), 1e-12);
 }
 
@@ -225,7 +225,7 @@ TEST_F(DemoFile, LoadsByPathWithItsCardAndReplay) {
     EXPECT_EQ(d.state.demo, path);
     ASSERT_TRUE(d.state.card.has_value());
     EXPECT_EQ(d.state.card->title, "Mine");
-    EXPECT_EQ(d.state.alpha, 0.25);
+    EXPECT_EQ(d.state.time, 0.25);
     ASSERT_TRUE(d.state.lastDrag.has_value()) << "the input was replayed";
     EXPECT_FALSE(d.state.drag.has_value()) << "and its button released";
     EXPECT_GT(dragAngle(*d.state.lastDrag), 10.0 * kDeg);

@@ -29,11 +29,12 @@ using rotlab::testing::usageErrorOf;
 // Bitwise comparison of every field the state file holds (not playback or a live drag).
 void expectSameSavedFields(const AppState& a, const AppState& b) {
     const auto sameRbt = [](const Rbt& x, const Rbt& y) { return x.t == y.t && x.r == y.r; };
-    EXPECT_TRUE(sameRbt(a.keyA, b.keyA));
-    EXPECT_TRUE(sameRbt(a.keyB, b.keyB));
+    ASSERT_EQ(a.keys.size(), b.keys.size());
+    for (std::size_t i = 0; i < a.keys.size(); ++i) EXPECT_TRUE(sameRbt(a.keys[i], b.keys[i])) << i;
     EXPECT_TRUE(sameRbt(a.eye, b.eye));
-    EXPECT_EQ(a.alpha, b.alpha);
+    EXPECT_EQ(a.time, b.time);
     EXPECT_EQ(a.target, b.target);
+    EXPECT_EQ(a.selectedKey, b.selectedKey);
     EXPECT_EQ(a.frame, b.frame);
     EXPECT_EQ(a.path, b.path);
     EXPECT_EQ(a.euler, b.euler);
@@ -57,11 +58,13 @@ AppState randomState(std::mt19937_64& rng) {
     const auto vec = [&] { return Vec3{uniform(rng), uniform(rng) * 1e-9, uniform(rng) * 1e3}; };
     const auto direction = [&] { return rotlab::unitVector(Vec3{normal(rng), normal(rng), normal(rng)}); };
     AppState s;
-    s.keyA = {vec(), unitQuat()};
-    s.keyB = {vec(), unitQuat()};
+    s.keys.resize(2 + rng() % 63);  // 2 … 64 keys
+    for (Rbt& key : s.keys) key = {vec(), unitQuat()};
     s.eye = {vec(), unitQuat()};
-    s.alpha = std::uniform_real_distribution<double>(0, 1)(rng);
-    s.target = static_cast<rotlab::ui::DragTarget>(rng() % 3);
+    const double end = static_cast<double>(s.keys.size() - 1);
+    s.time = std::uniform_real_distribution<double>(0, end)(rng);
+    s.selectedKey = rng() % s.keys.size();
+    s.target = static_cast<rotlab::ui::DragTarget>(rng() % 2);
     s.frame = static_cast<rotlab::ui::ArcballFrame>(rng() % 2);
     s.path = static_cast<rotlab::PowerPath>(rng() % 3);
     s.euler = {rotlab::kAllEulerOrders[rng() % 12],
@@ -86,8 +89,8 @@ TEST(StateFile, SerializeThenParseIsExactOverARandomSweep) {
 TEST(StateFile, SerializedTextHasEveryDocumentedMemberOnOneLine) {
     const std::string text = rotlab::app::serializeState(AppState{});
     EXPECT_EQ(text.find('\n'), std::string::npos);
-    for (const char* key : {"\"version\":1", "\"keys\"", "\"a\"", "\"b\"", "\"eye\"", "\"alpha\"",
-                            "\"target\":\"b\"", "\"frame\":\"object-eye\"", "\"path\":\"short\"",
+    for (const char* key : {"\"version\":2", "\"keys\":[{\"t\":", "\"eye\"", "\"time\":0.5",
+                            "\"target\":\"key\"", "\"selected\":1", "\"frame\":\"object-eye\"", "\"path\":\"short\"",
                             "\"euler_order\":\"XYZ\"", "\"euler_extrinsic\":false",
                             "\"last_drag\":null", "\"font_size\""})
         EXPECT_NE(text.find(key), std::string::npos) << key << " in " << text;
@@ -103,13 +106,13 @@ TEST(StateFile, ReadsTheEulerConventionWithItsOptionalFrame) {
 
 TEST(StateFile, MissingMembersKeepTheDefaults) {
     AppState defaults;
-    defaults.alpha = 0.25;
+    defaults.time = 0.25;
     defaults.target = rotlab::ui::DragTarget::Eye;
     const AppState s = rotlab::app::parseState(R"({"version": 1, "keys": {"a": {"t": [1, 2, 3]}}})", defaults);
-    EXPECT_EQ(s.keyA.t, (Vec3{1, 2, 3}));
-    EXPECT_EQ(s.keyA.r, defaults.keyA.r);
-    EXPECT_EQ(s.keyB.r, defaults.keyB.r);
-    EXPECT_EQ(s.alpha, 0.25);
+    EXPECT_EQ(s.keys[0].t, (Vec3{1, 2, 3}));
+    EXPECT_EQ(s.keys[0].r, defaults.keys[0].r);
+    EXPECT_EQ(s.keys[1].r, defaults.keys[1].r);
+    EXPECT_EQ(s.time, 0.25);
     EXPECT_EQ(s.target, rotlab::ui::DragTarget::Eye);
 }
 
@@ -119,10 +122,10 @@ TEST(StateFile, ReadsEveryMember) {
         "eye": {"t": [0, 0, 5], "q": [1, 0, 0, 0]}, "alpha": 0.75, "target": "eye",
         "frame": "world-eye", "path": "long", "euler_order": "zyx",
         "last_drag": {"v0": [0, 0, 1], "v1": [1, 0, 0], "quat": [0, 0, 1, 0]}, "font_size": 32})");
-    EXPECT_EQ(s.keyA.r, (Quat{0, 0, 0, 1}));
-    EXPECT_EQ(s.keyB.t, (Vec3{0, 1, 0}));
+    EXPECT_EQ(s.keys[0].r, (Quat{0, 0, 0, 1}));
+    EXPECT_EQ(s.keys[1].t, (Vec3{0, 1, 0}));
     EXPECT_EQ(s.eye.t, (Vec3{0, 0, 5}));
-    EXPECT_EQ(s.alpha, 0.75);
+    EXPECT_EQ(s.time, 0.75);
     EXPECT_EQ(s.target, rotlab::ui::DragTarget::Eye);
     EXPECT_EQ(s.frame, rotlab::ui::ArcballFrame::WorldEye);
     EXPECT_EQ(s.path, rotlab::PowerPath::Long);
@@ -156,10 +159,10 @@ TEST(StateFile, NullLastDragMeansNoDragEvenIfTheDefaultHasOne) {
 
 TEST(StateFile, NonUnitQuaternionsAreNormalized) {
     const AppState s = rotlab::app::parseState(R"({"version": 1, "keys": {"b": {"q": [0, 0, 3, 4]}}})");
-    EXPECT_EQ(s.keyB.r.w, 0.0);
-    EXPECT_EQ(s.keyB.r.x, 0.0);
-    EXPECT_DOUBLE_EQ(s.keyB.r.y, 0.6);
-    EXPECT_DOUBLE_EQ(s.keyB.r.z, 0.8);
+    EXPECT_EQ(s.keys[1].r.w, 0.0);
+    EXPECT_EQ(s.keys[1].r.x, 0.0);
+    EXPECT_DOUBLE_EQ(s.keys[1].r.y, 0.6);
+    EXPECT_DOUBLE_EQ(s.keys[1].r.z, 0.8);
 }
 
 TEST(StateFile, DragStyleConstraintAndS3AreOptionalMembersWrittenOnlyWhenSet) {
@@ -213,9 +216,19 @@ const BadState kBadStates[] = {
     {"NanLiteralIsNotJson", R"({"version": 1, "alpha": NaN})", "state: (text): not valid JSON"},
     {"OverflowingNumber", R"({"version": 1, "alpha": 1e999})", "state: (text): not valid JSON"},
     {"TopLevelArray", "[1]", "state: (top level): expected an object, got an array"},
-    {"MissingVersion", R"({"alpha": 0.5})", "state: version: missing (this rotlab reads version 1)"},
-    {"UnknownVersion", R"({"version": 2})", "state: version: unsupported version 2 (this rotlab reads version 1)"},
-    {"VersionAsString", R"({"version": "1"})", "state: version: expected the number 1, got a string"},
+    {"MissingVersion", R"({"alpha": 0.5})", "state: version: missing (this rotlab reads versions 1 and 2)"},
+    {"UnknownVersion", R"({"version": 3})", "state: version: unsupported version 3 (this rotlab reads versions 1 and 2)"},
+    {"VersionAsString", R"({"version": "1"})", "state: version: expected the number 1 or 2, got a string"},
+    // Version 2: the list of keys, the time and the selected key, each named with its range.
+    {"V2KeysNotAList", R"({"version": 2, "keys": {"a": {}}})", "state: keys: expected a list of 2 to 64 keys, got an object"},
+    {"V2OneKey", R"({"version": 2, "keys": [{"q": [1, 0, 0, 0]}]})", "state: keys: expected a list of 2 to 64 keys, got 1"},
+    {"V2KeyZeroQuaternion", R"({"version": 2, "keys": [{}, {}, {"q": [0, 0, 0, 0]}]})", "state: keys[2].q: the zero quaternion is not a rotation"},
+    {"V2KeyNotAnObject", R"({"version": 2, "keys": [{}, 3]})", "state: keys[1]: expected an object, got a number"},
+    {"V2TimePastTheLastKey", R"({"version": 2, "keys": [{}, {}, {}], "time": 2.5})", "state: time: expected a number (0 to N−1) in [0, 2], got 2.5"},
+    {"V2TimeNegative", R"({"version": 2, "time": -0.5})", "state: time: expected a number (0 to N−1) in [0, 1], got -0.5"},
+    {"V2SelectedPastTheLastKey", R"({"version": 2, "keys": [{}, {}, {}], "selected": 3})", "state: selected: expected a whole number in [0, 2], got 3"},
+    {"V2SelectedNotWhole", R"({"version": 2, "selected": 0.5})", "state: selected: expected a whole number in [0, 1], got 0.5"},
+    {"V2TargetIsKeyOrEye", R"({"version": 2, "target": "a"})", "state: target: unknown value 'a' (expected one of \"key\", \"eye\")"},
     {"QuatWithThreeNumbers", R"({"version": 1, "keys": {"a": {"q": [1, 0, 0]}}})", "state: keys.a.q: expected 4 numbers, got 3"},
     {"QuatAsString", R"({"version": 1, "keys": {"a": {"q": "1,0,0,0"}}})", "state: keys.a.q: expected 4 numbers, got a string"},
     {"NanAsStringInQuat", R"({"version": 1, "keys": {"b": {"q": [1, "NaN", 0, 0]}}})", "state: keys.b.q: expected 4 numbers, item 2 is a string"},
@@ -347,3 +360,62 @@ TEST_F(StateFileOnDisk, LoadingADirectoryIsAnError) {
 }
 
 }  // namespace
+
+// ---- version 2: a list of keys (issue 11) -------------------------------------------------
+
+TEST(StateFileV2, AVersion1FileLoadsAsTwoKeysWithAlphaAsTheTime) {
+    AppState fiveKeys;
+    fiveKeys.keys.resize(5);
+    fiveKeys.selectedKey = 4;
+    fiveKeys.time = 3.5;
+    const AppState s = rotlab::app::parseState(R"({"version": 1,
+        "keys": {"a": {"t": [1, 0, 0], "q": [0, 0, 0, 1]}, "b": {"t": [0, 1, 0], "q": [0, 1, 0, 0]}},
+        "alpha": 0.75, "target": "a"})", fiveKeys);
+    ASSERT_EQ(s.keys.size(), 2u);
+    EXPECT_EQ(s.keys[0].r, (Quat{0, 0, 0, 1}));
+    EXPECT_EQ(s.keys[1].t, (Vec3{0, 1, 0}));
+    EXPECT_EQ(s.time, 0.75);
+    EXPECT_EQ(s.target, rotlab::ui::DragTarget::Key);
+    EXPECT_EQ(s.selectedKey, 0u);
+    // "b" selects key 1; a v1 file without alpha keeps the default time, brought into [0, 1].
+    const AppState b = rotlab::app::parseState(R"({"version": 1, "target": "b"})", fiveKeys);
+    ASSERT_EQ(b.keys.size(), 2u);
+    EXPECT_EQ(b.selectedKey, 1u);
+    EXPECT_EQ(b.time, 1.0);
+}
+
+TEST(StateFileV2, TheCheckedInVersion1FileLoadsAsTwoKeys) {
+    const AppState s = rotlab::app::loadStateFile(ROTLAB_TEST_DATA "/state-v1-before-optional-members.json");
+    ASSERT_EQ(s.keys.size(), 2u);
+    EXPECT_EQ(s.keys[0].t, (Vec3{0.25, 0, -0.5}));
+    EXPECT_EQ(s.keys[1].r, (Quat{0.7071067811865476, 0, 0.7071067811865475, 0}));
+    EXPECT_EQ(s.time, 0.25);
+    EXPECT_EQ(s.target, rotlab::ui::DragTarget::Eye);
+}
+
+TEST(StateFileV2, ListOfKeysTimeAndSelectedRoundTrip) {
+    AppState s;
+    s.keys = {Rbt::identity(), Rbt{{1, 2, 3}, rotlab::fromAxisAngle({0, 1, 0}, 1.0)},
+              Rbt{{0, 0, 0}, rotlab::fromAxisAngle({1, 0, 0}, 2.0)},
+              Rbt{{-1, 0, 0.5}, rotlab::fromAxisAngle({0.3, 0.4, 1.0}, 2.5)}};
+    s.time = 2.25;
+    s.selectedKey = 3;
+    const std::string text = rotlab::app::serializeState(s);
+    EXPECT_NE(text.find("\"version\":2"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"time\":2.25"), std::string::npos) << text;
+    EXPECT_EQ(text.find("\"alpha\""), std::string::npos) << text;
+    const AppState back = rotlab::app::parseState(text);
+    expectSameSavedFields(s, back);
+    EXPECT_EQ(rotlab::app::serializeState(back), text);
+}
+
+TEST(StateFileV2, AShorterListBringsTheDefaultTimeAndSelectionIntoRange) {
+    AppState defaults;
+    defaults.keys.resize(6);
+    defaults.time = 4.5;
+    defaults.selectedKey = 5;
+    const AppState s = rotlab::app::parseState(R"({"version": 2, "keys": [{}, {}, {}]})", defaults);
+    ASSERT_EQ(s.keys.size(), 3u);
+    EXPECT_EQ(s.time, 2.0);
+    EXPECT_EQ(s.selectedKey, 2u);
+}

@@ -48,9 +48,9 @@ TEST(WebLink, DecodeRejectsCutOffEscapesAndNonUtf8) {
 
 TEST(WebLink, StateSurvivesTheLinkRoundTrip) {
     AppState state;
-    state.alpha = 0.125;
+    state.time = 0.125;
     state.target = DragTarget::Eye;
-    state.keyB = rotlab::Rbt::fromRotation(rotlab::fromAxisAngle({0.3, 1.0, 0.6}, 2.0));
+    state.keys[1] = rotlab::Rbt::fromRotation(rotlab::fromAxisAngle({0.3, 1.0, 0.6}, 2.0));
     const rotlab::app::LinkedState linked = stateFromLinkHash(stateLinkHash(state));
     EXPECT_EQ(linked.message, "");
     EXPECT_EQ(serializeState(linked.state), serializeState(state));
@@ -58,17 +58,17 @@ TEST(WebLink, StateSurvivesTheLinkRoundTrip) {
 
 TEST(WebLink, NoHashIsTheDefaultStateWithoutAMessage) {
     AppState defaults;
-    defaults.alpha = 0.75;
+    defaults.time = 0.75;
     for (const char* hash : {"", "#"}) {
         const rotlab::app::LinkedState linked = stateFromLinkHash(hash, defaults);
         EXPECT_EQ(linked.message, "") << hash;
-        EXPECT_EQ(linked.state.alpha, 0.75) << hash;
+        EXPECT_EQ(linked.state.time, 0.75) << hash;
     }
 }
 
 TEST(WebLink, BadOrTruncatedHashGivesTheDefaultStateAndOneLineSayingWhy) {
     AppState changed;
-    changed.alpha = 0.9;
+    changed.time = 0.9;
     const std::string good = stateLinkHash(changed);
     const AppState defaults;
     struct Case {

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace rotlab;
@@ -19,10 +20,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fuzz::checkMessage(e.what());
         return 0;
     }
-    if (!(state.alpha >= 0.0 && state.alpha <= 1.0)) fuzz::violated("alpha out of [0, 1]");
+    if (state.keys.size() < ui::kMinKeys || state.keys.size() > ui::kMaxKeys) fuzz::violated("key count out of [2, 64]");
+    if (!(state.time >= 0.0 && state.time <= static_cast<double>(state.keys.size() - 1)))
+        fuzz::violated("time out of [0, N-1]");
+    if (state.selectedKey >= state.keys.size()) fuzz::violated("selected key out of range");
     if (!(state.fontSize >= app::kMinStateFontSize && state.fontSize <= app::kMaxStateFontSize))
         fuzz::violated("font_size out of range");
-    for (const Rbt* m : {&state.keyA, &state.keyB, &state.eye}) {
+    std::vector<const Rbt*> rbts{&state.eye};
+    for (const Rbt& key : state.keys) rbts.push_back(&key);
+    for (const Rbt* m : rbts) {
         fuzz::checkUnit(m->r, "a key or eye rotation");
         for (int i = 0; i < 3; ++i)
             if (!(std::abs(m->t[i]) <= app::kMaxStateTranslation)) fuzz::violated("translation out of range");

@@ -55,12 +55,12 @@ TEST_P(EveryDemo, RendersHeadlessWithItsCardAndTheLoadersState) {
         // The capture's state is the loader's: the hosts share loadDemo.
         const ui::AppState saved = app::loadStateFile(state);
         const ui::AppState loaded = app::loadDemo(info.name).state;
-        EXPECT_EQ(saved.keyA.r, loaded.keyA.r);
-        EXPECT_EQ(saved.keyB.r, loaded.keyB.r);
-        EXPECT_EQ(saved.keyB.t, loaded.keyB.t);
+        EXPECT_EQ(saved.keys[0].r, loaded.keys[0].r);
+        EXPECT_EQ(saved.keys[1].r, loaded.keys[1].r);
+        EXPECT_EQ(saved.keys[1].t, loaded.keys[1].t);
         EXPECT_EQ(saved.eye.r, loaded.eye.r);
         EXPECT_EQ(saved.eye.t, loaded.eye.t);
-        EXPECT_EQ(saved.alpha, loaded.alpha);
+        EXPECT_EQ(saved.time, loaded.time);
         EXPECT_EQ(saved.path, loaded.path);
         EXPECT_EQ(saved.lastDrag.has_value(), loaded.lastDrag.has_value());
     }

@@ -92,9 +92,9 @@ class EveryPaneShowsTheKey : public ::testing::TestWithParam<double> {};
 TEST_P(EveryPaneShowsTheKey, SameFaceAtTheSamePixelInEachPane) {
     TempFolder folder;
     ui::AppState state;
-    state.keyA.r = fromAxisAngle(glm::normalize(Vec3(1.0, 1.0, 0.0)), glm::radians(40.0));
-    state.keyB.r = fromAxisAngle(glm::normalize(Vec3(0.0, 1.0, 1.0)), glm::radians(160.0));
-    state.alpha = GetParam();
+    state.keys[0].r = fromAxisAngle(glm::normalize(Vec3(1.0, 1.0, 0.0)), glm::radians(40.0));
+    state.keys[1].r = fromAxisAngle(glm::normalize(Vec3(0.0, 1.0, 1.0)), glm::radians(160.0));
+    state.time = GetParam();
     // The Euler pane's gimbal rings (CaptureCli.GimbalRings...) would cover face pixels there
     // that the other panes show: this compares the objects alone.
     const render::RgbaImage image = capture(folder, state, {"--no-rings"});
@@ -133,9 +133,9 @@ INSTANTIATE_TEST_SUITE_P(AtAlphaZeroAndOne, EveryPaneShowsTheKey, ::testing::Val
 TEST(FramePixels, HalfwayMatrixLerpOfNearHalfTurnCoversFewerPixelsThanQuaternion) {
     TempFolder folder;
     ui::AppState state;
-    state.keyA.r = Quat::identity();
-    state.keyB.r = fromAxisAngle({0.0, 1.0, 0.0}, glm::radians(170.0));
-    state.alpha = 0.5;
+    state.keys[0].r = Quat::identity();
+    state.keys[1].r = fromAxisAngle({0.0, 1.0, 0.0}, glm::radians(170.0));
+    state.time = 0.5;
     const render::RgbaImage image = capture(folder, state);
     const int matrixPixels = countFacePixels(image, paneRect(0));
     const int quatPixels = countFacePixels(image, paneRect(2));

@@ -22,8 +22,8 @@ RunResult underXvfb(const std::string& script) {
 
 ui::AppState demoState() {
     ui::AppState state;
-    state.keyB.r = fromAxisAngle(glm::normalize(Vec3(0.3, 1.0, 0.6)), glm::radians(160.0));
-    state.alpha = 0.5;
+    state.keys[1].r = fromAxisAngle(glm::normalize(Vec3(0.3, 1.0, 0.6)), glm::radians(160.0));
+    state.time = 0.5;
     return state;
 }
 
@@ -91,11 +91,11 @@ TEST(WindowParity, ReplayedDragGivesTheWindowsLastDragAndKeys) {
     }
     EXPECT_NEAR(fromWindow.lastDrag->quat.w, fromCapture.lastDrag->quat.w, kTolerance);
     EXPECT_NEAR(fromWindow.lastDrag->quat.x, fromCapture.lastDrag->quat.x, kTolerance);
-    const Quat& a = fromWindow.keyB.r;
-    const Quat& b = fromCapture.keyB.r;
+    const Quat& a = fromWindow.keys[1].r;
+    const Quat& b = fromCapture.keys[1].r;
     EXPECT_NEAR(std::abs(dot(a, b)), 1.0, kTolerance) << toString(a) << " vs " << toString(b);
-    EXPECT_EQ(fromWindow.keyA.r, fromCapture.keyA.r);  // the target was key B only
-    EXPECT_GT(angleBetween(fromCapture.keyB.r, demoState().keyB.r), 0.1);  // it did move
+    EXPECT_EQ(fromWindow.keys[0].r, fromCapture.keys[0].r);  // the target was key B only
+    EXPECT_GT(angleBetween(fromCapture.keys[1].r, demoState().keys[1].r), 0.1);  // it did move
 }
 
 }  // namespace

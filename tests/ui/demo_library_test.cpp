@@ -42,14 +42,14 @@ TEST(DemoSteps, OpenDemoSetsTheWholeStateOrSaysWhyNot) {
     library.load = [](const std::string& name, const AppState&) {
         if (name == "two") throw std::runtime_error("demo 'two': card: missing");
         AppState s;
-        s.alpha = 0.125;
+        s.time = 0.125;
         s.demo = name;
         return s;
     };
     AppState state;
-    state.alpha = 0.75;
+    state.time = 0.75;
     rotlab::ui::openDemo(state, library, "one");
-    EXPECT_EQ(state.alpha, 0.125);
+    EXPECT_EQ(state.time, 0.125);
     EXPECT_EQ(state.demo, "one");
     rotlab::ui::openDemo(state, library, "two");
     EXPECT_EQ(state.demo, "one") << "a failed load leaves the state";

@@ -59,7 +59,7 @@ TEST(DragStyleInput, TrackballLoopInTheWindowLeavesWhatCalcComposes) {
     s.dragStyle = DragStyle::Trackball;
     const ScreenCircle c = circleOf(s);
     const std::vector<Vec2> loop = loopAround(c.center + Vec2{10, -5}, 0.4 * c.radius, 200);
-    const Rbt before = s.keyB;
+    const Rbt before = s.keys[1];
     applyInput(s, dragInput(loop, false, false, /*release=*/false));
     ASSERT_TRUE(s.drag);
     EXPECT_TRUE(s.drag->arcball.loopClosed());
@@ -70,7 +70,7 @@ TEST(DragStyleInput, TrackballLoopInTheWindowLeavesWhatCalcComposes) {
     // The key turned by the residual: A Q A⁻¹ applied to its rotation.
     const Quat turn = normalize(s.eye.r * expected.rotation * conjugate(s.eye.r));
     const Quat want = normalize(turn * before.r);
-    EXPECT_NEAR(std::abs(dot(s.keyB.r, want)), 1.0, 1e-12);
+    EXPECT_NEAR(std::abs(dot(s.keys[1].r, want)), 1.0, 1e-12);
 }
 
 TEST(DragStyleInput, ArcballLoopInTheWindowLeavesNoTurn) {
@@ -104,18 +104,18 @@ TEST(DragStyleInput, CtrlConstrainsToTheObjectsOwnAxesInEyeCoordinates) {
     applyInput(s, dragInput({c.center, c.center + Vec2{40, 0}}, false, /*ctrl=*/true, false));
     ASSERT_TRUE(s.drag && s.drag->arcball.axis());
     // Key B's y axis, in eye coordinates: R(E)⁻¹ R(B) ŷ.
-    const Vec3 expected = rotate(conjugate(s.eye.r) * s.keyB.r, {0, 1, 0});
+    const Vec3 expected = rotate(conjugate(s.eye.r) * s.keys[1].r, {0, 1, 0});
     EXPECT_LE(glm::length(*s.drag->arcball.axis() - expected), 1e-12);
 }
 
 TEST(DragStyleInput, DragInTheS3ViewTurnsTheViewNotAKey) {
     AppState s;
     s.showS3 = true;
-    const Rbt before = s.keyB;
+    const Rbt before = s.keys[1];
     const Quat view0 = s.s3View;
     const ScreenCircle c = s3Circle(quatPane(s), s.fontSize);
     applyInput(s, dragInput({c.center, c.center + Vec2{0.5 * c.radius, 0}}));
-    EXPECT_EQ(s.keyB.r, before.r);
+    EXPECT_EQ(s.keys[1].r, before.r);
     EXPECT_FALSE(s.drag);
     EXPECT_FALSE(s.s3Drag);
     // Half the radius sideways: φ = 30°, the view turned 60° about the eye's y, on the left.
@@ -135,12 +135,12 @@ TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
     s.showS3 = true;
     const Layout layout = computeLayout(kWindow, s.fontSize, s.inspector);
     const ScreenCircle c = *arcballCircle(s, layout.panes[paneIndex(PaneKind::MatrixLerp)]);
-    const Quat b0 = s.keyB.r;
+    const Quat b0 = s.keys[1].r;
     std::vector<Vec2> path;
     for (int i = 0; i <= 40; ++i) path.push_back(c.center + Vec2{c.radius * (-1.0 + i / 20.0), 0.0});
     applyInput(s, dragInput(path, false, false, /*release=*/false));
     ASSERT_TRUE(s.drag);
-    EXPECT_LE(std::abs(dot(s.keyB.r, -b0) - 1.0), 1e-12);  // −B: the same rotation
+    EXPECT_LE(std::abs(dot(s.keys[1].r, -b0) - 1.0), 1e-12);  // −B: the same rotation
     const S3Scene scene = s3Scene(s);
     ASSERT_EQ(scene.dragPath.size(), static_cast<std::size_t>(kS3ArcSamples));
     // Compared as quaternions (the projection stretches errors by 1/(1 + w)² near −1).
@@ -155,8 +155,8 @@ TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
 
 TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
     AppState s;
-    s.keyA.r = Quat::identity();
-    s.keyB.r = fromAxisAngle({0, 1, 0}, 170.0 * std::numbers::pi / 180.0);
+    s.keys[0].r = Quat::identity();
+    s.keys[1].r = fromAxisAngle({0, 1, 0}, 170.0 * std::numbers::pi / 180.0);
     const S3Scene scene = s3Scene(s);
     double shortMax = 0.0, longMax = 0.0;
     for (const auto& p : scene.shortArc) shortMax = std::max(shortMax, glm::length(*p));

@@ -24,23 +24,23 @@ double quatDistance(const Quat& a, const Quat& b) {
 TEST(EulerReadout, LockFlagIsAboutTheAnglesShownNowNotTheKeys) {
     // Key B is locked (a2 = 90°), key A the identity: at α = 0 the shown angles are (0, 0, 0).
     AppState s;
-    s.keyA.r = Quat{1, 0, 0, 0};
-    s.keyB.r = euler(10, 90, 0);
-    s.alpha = 0.0;
+    s.keys[0].r = Quat{1, 0, 0, 0};
+    s.keys[1].r = euler(10, 90, 0);
+    s.time = 0.0;
     const EulerReadout r = eulerReadout(s);
     EXPECT_FALSE(r.locked);
     EXPECT_FALSE(r.nearLock);
-    s.alpha = 1.0;
+    s.time = 1.0;
     EXPECT_TRUE(eulerReadout(s).locked);
 }
 
 TEST(EulerReadout, SmallTurnWithLargeAngleSwingWarnsNearLockWithTheRatio) {
     // Issue 8: a 5° rotation whose Euler angles swing 78° must not read "gimbal lock: no" alone.
     AppState s;
-    s.keyA.r = euler(0, 89, 0);
-    s.keyB.r = euler(78.7186, 84.9012, -78.675);
+    s.keys[0].r = euler(0, 89, 0);
+    s.keys[1].r = euler(78.7186, 84.9012, -78.675);
     for (double alpha : {0.0, 0.5, 1.0}) {
-        s.alpha = alpha;
+        s.time = alpha;
         const EulerReadout r = eulerReadout(s);
         EXPECT_FALSE(r.locked) << alpha;
         EXPECT_TRUE(r.nearLock) << alpha;
@@ -53,9 +53,9 @@ TEST(EulerReadout, SmallTurnWithLargeAngleSwingWarnsNearLockWithTheRatio) {
 
 TEST(EulerReadout, AwayFromTheLockTheRatioIsAboutOneForOneAxis) {
     AppState s;
-    s.keyA.r = Quat{1, 0, 0, 0};
-    s.keyB.r = euler(60, 0, 0);
-    s.alpha = 0.3;
+    s.keys[0].r = Quat{1, 0, 0, 0};
+    s.keys[1].r = euler(60, 0, 0);
+    s.time = 0.3;
     const EulerReadout r = eulerReadout(s);
     EXPECT_FALSE(r.nearLock);
     ASSERT_TRUE(r.ratio.has_value());
@@ -65,8 +65,8 @@ TEST(EulerReadout, AwayFromTheLockTheRatioIsAboutOneForOneAxis) {
 TEST(EulerReadout, ProperEulerIsNearLockNearZero) {
     AppState s;
     s.euler = intrinsic(EulerOrder::ZXZ);
-    s.keyA.r = euler(30, 5, 20, s.euler);
-    s.keyB.r = euler(30, 5, 20, s.euler);
+    s.keys[0].r = euler(30, 5, 20, s.euler);
+    s.keys[1].r = euler(30, 5, 20, s.euler);
     EXPECT_TRUE(eulerReadout(s).nearLock);
     EXPECT_NEAR(eulerReadout(s).singular, 0.0, 0.0);
 }

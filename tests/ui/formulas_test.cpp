@@ -61,10 +61,10 @@ void expectRbt(const json& j, const Rbt& m, const char* what) {
 // A state with translated keys and a drag of key B in progress (object-eye frame).
 AppState dragging() {
     AppState s;
-    s.keyA = Rbt{{0.4, -0.1, 0.2}, normalize(Quat{0.9, 0.2, -0.3, 0.1})};
-    s.keyB = Rbt{{-0.3, 0.2, 0.5}, normalize(Quat{0.3, -0.5, 0.7, 0.4})};
-    s.alpha = 0.3;
-    s.target = DragTarget::KeyB;
+    s.keys[0] = Rbt{{0.4, -0.1, 0.2}, normalize(Quat{0.9, 0.2, -0.3, 0.1})};
+    s.keys[1] = Rbt{{-0.3, 0.2, 0.5}, normalize(Quat{0.3, -0.5, 0.7, 0.4})};
+    s.time = 0.3;
+    selectKeyTarget(s, 1);
     s.frame = ArcballFrame::ObjectEye;
     const Vec2 window{1600.0, 900.0};
     const Layout layout = computeLayout(window, s.fontSize, s.inspector);
@@ -101,7 +101,8 @@ TEST(Formulas, InverseSandwichAndMatrixProductAgreeWithCalc) {
 TEST(Formulas, KeyRbtAndItsMatrixAreTTimesR) {
     const AppState s = dragging();
     const FormulaTerms f = formulaTerms(s);
-    EXPECT_EQ(f.keyShown, DragTarget::KeyB);
+    EXPECT_EQ(f.keyShown, DragTarget::Key);
+    EXPECT_EQ(f.keyIndex, 1u);
     const json m = calc({"to-matrix", arg(f.key.r)})["matrix"];
     for (int row = 0; row < 3; ++row) {
         for (int col = 0; col < 3; ++col) {
@@ -129,8 +130,8 @@ TEST(Formulas, DoQToOWrtAAgreesWithCalcTermByTerm) {
     expectRbt(calc({"rbt-compose", arg(d.aqaInverse.t), arg(d.aqaInverse.r), arg(d.o.t), arg(d.o.r)}),
               d.result, "A Q A⁻¹ O");
     // And the result is the key the drag set (which renormalizes r).
-    EXPECT_NEAR(d.result.t.x, s.keyB.t.x, 1e-15);
-    EXPECT_NEAR(std::abs(dot(d.result.r, s.keyB.r)), 1.0, 1e-15);
+    EXPECT_NEAR(d.result.t.x, s.keys[1].t.x, 1e-15);
+    EXPECT_NEAR(std::abs(dot(d.result.r, s.keys[1].r)), 1.0, 1e-15);
 }
 
 TEST(Formulas, NoDragNoProductTerms) {

@@ -48,8 +48,8 @@ FrameInput dragInput(const std::vector<Vec2>& path) {
 
 AppState sampleState() {
     AppState s;
-    s.keyA = Rbt{{0.3, -0.2, 0.1}, normalize(Quat{0.9, 0.1, -0.3, 0.2})};
-    s.keyB = Rbt{{0.2, 0.1, -0.3}, normalize(Quat{0.4, -0.5, 0.6, 0.3})};
+    s.keys[0] = Rbt{{0.3, -0.2, 0.1}, normalize(Quat{0.9, 0.1, -0.3, 0.2})};
+    s.keys[1] = Rbt{{0.2, 0.1, -0.3}, normalize(Quat{0.4, -0.5, 0.6, 0.3})};
     s.eye = Rbt{{0.5, 1.0, 6.0}, fromAxisAngle({1.0, 0.2, 0.0}, -0.15)};
     return s;
 }
@@ -69,9 +69,9 @@ ScreenCircle expectedCircle(const AppState& s, const Vec3& centre, double radius
 
 TEST(ArcballInput, DragInQuatPaneRotatesKeyByArcballRotationWrtObjectEyeFrame) {
     AppState s = sampleState();
-    s.target = DragTarget::KeyB;
+    selectKeyTarget(s, 1);
     s.frame = ArcballFrame::ObjectEye;
-    const Rbt before = s.keyB;
+    const Rbt before = s.keys[1];
     const ScreenCircle c = expectedCircle(s, before.t, kObjectSphereRadius);
     const Vec2 p0 = c.center + Vec2{-0.3, 0.2} * c.radius;
     const Vec2 p1 = c.center + Vec2{0.4, -0.1} * c.radius;
@@ -80,17 +80,17 @@ TEST(ArcballInput, DragInQuatPaneRotatesKeyByArcballRotationWrtObjectEyeFrame) {
     const Quat q = arcballRotation(lift(c, p0), lift(c, p1), ArcballMode::Object);
     const Rbt expected =
         doQtoOwrtA(Rbt::fromRotation(q), before, makeMixedFrame(before, sampleState().eye));
-    expectRbtNear(s.keyB, expected, kTight);
+    expectRbtNear(s.keys[1], expected, kTight);
     // The object turns about its own origin: its translation does not move.
-    EXPECT_NEAR(glm::length(s.keyB.t - before.t), 0.0, kTight);
-    expectRbtNear(s.keyA, sampleState().keyA, 0.0);
+    EXPECT_NEAR(glm::length(s.keys[1].t - before.t), 0.0, kTight);
+    expectRbtNear(s.keys[0], sampleState().keys[0], 0.0);
 }
 
 TEST(ArcballInput, WorldEyeFrameTurnsKeyAboutWorldOriginWithEyeAxes) {
     AppState s = sampleState();
-    s.target = DragTarget::KeyA;
+    selectKeyTarget(s, 0);
     s.frame = ArcballFrame::WorldEye;
-    const Rbt before = s.keyA;
+    const Rbt before = s.keys[0];
     const ScreenCircle c = expectedCircle(s, Vec3{0.0}, kWorldSphereRadius);
     const Vec2 p0 = c.center + Vec2{0.1, 0.1} * c.radius;
     const Vec2 p1 = c.center + Vec2{-0.5, 0.3} * c.radius;
@@ -98,10 +98,10 @@ TEST(ArcballInput, WorldEyeFrameTurnsKeyAboutWorldOriginWithEyeAxes) {
 
     const Quat q = arcballRotation(lift(c, p0), lift(c, p1), ArcballMode::Object);
     const Rbt expected = doQtoOwrtA(Rbt::fromRotation(q), before, Rbt::fromRotation(s.eye.r));
-    expectRbtNear(s.keyA, expected, kTight);
+    expectRbtNear(s.keys[0], expected, kTight);
     // About the origin: the distance to it is kept, the position itself moves.
-    EXPECT_NEAR(glm::length(s.keyA.t), glm::length(before.t), kTight);
-    EXPECT_GT(glm::length(s.keyA.t - before.t), 1e-3);
+    EXPECT_NEAR(glm::length(s.keys[0].t), glm::length(before.t), kTight);
+    EXPECT_GT(glm::length(s.keys[0].t - before.t), 1e-3);
 }
 
 TEST(ArcballInput, EyeTargetUsesSwappedOrderAndOrbitsTheOrigin) {
@@ -129,7 +129,7 @@ TEST(ArcballInput, EyeTargetUsesSwappedOrderAndOrbitsTheOrigin) {
 TEST(ArcballInput, PathIndependentThroughApplyInput) {
     AppState direct = sampleState();
     AppState wandering = sampleState();
-    const ScreenCircle c = expectedCircle(direct, direct.keyB.t, kObjectSphereRadius);
+    const ScreenCircle c = expectedCircle(direct, direct.keys[1].t, kObjectSphereRadius);
     const Vec2 start = c.center + Vec2{-0.2, -0.3} * c.radius;
     const Vec2 end = c.center + Vec2{0.35, 0.25} * c.radius;
     std::vector<Vec2> path{start};
@@ -139,7 +139,7 @@ TEST(ArcballInput, PathIndependentThroughApplyInput) {
     path.push_back(end);
     applyInput(direct, dragInput({start, end}));
     applyInput(wandering, dragInput(path));
-    expectRbtNear(wandering.keyB, direct.keyB, kTight);
+    expectRbtNear(wandering.keys[1], direct.keys[1], kTight);
 }
 
 TEST(ArcballInput, PathIndependentForTheEyeToo) {
@@ -157,25 +157,25 @@ TEST(ArcballInput, PathIndependentForTheEyeToo) {
 
 TEST(ArcballInput, EachMoveShowsInTheSameFrame) {
     AppState s = sampleState();
-    const Rbt before = s.keyB;
+    const Rbt before = s.keys[1];
     const ScreenCircle c = expectedCircle(s, before.t, kObjectSphereRadius);
     FrameInput press;
     press.windowSize = kWindow;
     press.mouse.push_back(event(MouseEvent::Kind::Press, c.center));
     applyInput(s, press);
     ASSERT_TRUE(s.drag);
-    expectRbtNear(s.keyB, before, 0.0);
+    expectRbtNear(s.keys[1], before, 0.0);
     FrameInput move;
     move.windowSize = kWindow;
     move.mouse.push_back(event(MouseEvent::Kind::Move, c.center + Vec2{0.5 * c.radius, 0.0}));
     applyInput(s, move);
-    EXPECT_GT(angleBetween(s.keyB.r, before.r), 0.1);
+    EXPECT_GT(angleBetween(s.keys[1].r, before.r), 0.1);
     ASSERT_TRUE(s.drag);  // still dragging until the release
 }
 
 TEST(ArcballInput, LastDragRecordsV0V1AndQuatInEyeCoordinates) {
     AppState s = sampleState();
-    const ScreenCircle c = expectedCircle(s, s.keyB.t, kObjectSphereRadius);
+    const ScreenCircle c = expectedCircle(s, s.keys[1].t, kObjectSphereRadius);
     const Vec2 p0 = c.center + Vec2{0.0, 0.0};
     const Vec2 p1 = c.center + Vec2{0.6, 0.0} * c.radius;
     applyInput(s, dragInput({p0, p1}));
@@ -190,13 +190,13 @@ TEST(ArcballInput, LastDragRecordsV0V1AndQuatInEyeCoordinates) {
 
 TEST(ArcballInput, LongDragKeepsUnitNorm) {
     AppState s = sampleState();
-    const ScreenCircle c = expectedCircle(s, s.keyB.t, kObjectSphereRadius);
+    const ScreenCircle c = expectedCircle(s, s.keys[1].t, kObjectSphereRadius);
     std::vector<Vec2> path{c.center};
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-1.3, 1.3);
     for (int i = 0; i < 20000; ++i) path.push_back(c.center + Vec2{u(rng), u(rng)} * c.radius);
     applyInput(s, dragInput(path));
-    EXPECT_NEAR(norm(s.keyB.r), 1.0, 1e-15);
+    EXPECT_NEAR(norm(s.keys[1].r), 1.0, 1e-15);
 }
 
 TEST(ArcballInput, PressOutsidePanesOrWithOtherButtonsDoesNothing) {
@@ -212,19 +212,19 @@ TEST(ArcballInput, PressOutsidePanesOrWithOtherButtonsDoesNothing) {
     applyInput(s, input);
     EXPECT_FALSE(s.drag);
     EXPECT_FALSE(s.lastDrag);
-    expectRbtNear(s.keyB, sampleState().keyB, 0.0);
+    expectRbtNear(s.keys[1], sampleState().keys[1], 0.0);
 }
 
 TEST(ArcballInput, MovesAfterReleaseDoNothing) {
     AppState s = sampleState();
-    const ScreenCircle c = expectedCircle(s, s.keyB.t, kObjectSphereRadius);
+    const ScreenCircle c = expectedCircle(s, s.keys[1].t, kObjectSphereRadius);
     applyInput(s, dragInput({c.center, c.center + Vec2{0.3, 0.2} * c.radius}));
-    const Rbt afterDrag = s.keyB;
+    const Rbt afterDrag = s.keys[1];
     FrameInput move;
     move.windowSize = kWindow;
     move.mouse.push_back(event(MouseEvent::Kind::Move, c.center + Vec2{-0.5, 0.0} * c.radius));
     applyInput(s, move);
-    expectRbtNear(s.keyB, afterDrag, 0.0);
+    expectRbtNear(s.keys[1], afterDrag, 0.0);
 }
 
 TEST(ArcballInput, DragInAnyPaneUsesThatPanesCircle) {
@@ -233,13 +233,13 @@ TEST(ArcballInput, DragInAnyPaneUsesThatPanesCircle) {
     const Viewport vp = l.panes[paneIndex(PaneKind::MatrixLerp)];
     const PaneCamera camera = paneCamera(s.eye, vp);
     const ScreenCircle c =
-        *screenCircle(s.keyB.t, kObjectSphereRadius, camera.view, camera.projection, vp);
-    const Rbt before = s.keyB;
+        *screenCircle(s.keys[1].t, kObjectSphereRadius, camera.view, camera.projection, vp);
+    const Rbt before = s.keys[1];
     const Vec2 p0 = c.center + Vec2{0.1, 0.4} * c.radius;
     const Vec2 p1 = c.center + Vec2{-0.3, -0.2} * c.radius;
     applyInput(s, dragInput({p0, p1}));
     const Quat q = arcballRotation(lift(c, p0), lift(c, p1), ArcballMode::Object);
-    expectRbtNear(s.keyB, doQtoOwrtA(Rbt::fromRotation(q), before, makeMixedFrame(before, s.eye)),
+    expectRbtNear(s.keys[1], doQtoOwrtA(Rbt::fromRotation(q), before, makeMixedFrame(before, s.eye)),
                   kTight);
 }
 
@@ -247,18 +247,19 @@ TEST(ArcballInput, AClickWithoutMotionLeavesTheKeysBitIdentical) {
     // Press, a move to the same pixel, release: Q = [1, 0, 0, 0] and nothing is multiplied in
     // (A Q A⁻¹ O would put rounding noise into the key, and move the Euler readout).
     for (const ArcballFrame frame : {ArcballFrame::ObjectEye, ArcballFrame::WorldEye}) {
-        for (const DragTarget target : {DragTarget::KeyA, DragTarget::KeyB, DragTarget::Eye}) {
+        for (const int target : {0, 1, -1}) {  // key A, key B, the eye
             AppState s = sampleState();
             s.frame = frame;
-            s.target = target;
+            if (target < 0) s.target = DragTarget::Eye;
+            else selectKeyTarget(s, static_cast<std::size_t>(target));
             const AppState before = s;
             const Viewport vp = quatPane(s);
             const Vec2 pixel{vp.x + 0.55 * vp.width, vp.y + 0.45 * vp.height};
             applyInput(s, dragInput({pixel, pixel, pixel}));
-            EXPECT_EQ(s.keyA.r, before.keyA.r);
-            EXPECT_EQ(s.keyA.t, before.keyA.t);
-            EXPECT_EQ(s.keyB.r, before.keyB.r);
-            EXPECT_EQ(s.keyB.t, before.keyB.t);
+            EXPECT_EQ(s.keys[0].r, before.keys[0].r);
+            EXPECT_EQ(s.keys[0].t, before.keys[0].t);
+            EXPECT_EQ(s.keys[1].r, before.keys[1].r);
+            EXPECT_EQ(s.keys[1].t, before.keys[1].t);
             EXPECT_EQ(s.eye.r, before.eye.r);
             EXPECT_EQ(s.eye.t, before.eye.t);
             ASSERT_TRUE(s.lastDrag);
@@ -269,32 +270,32 @@ TEST(ArcballInput, AClickWithoutMotionLeavesTheKeysBitIdentical) {
 
 TEST(ArcballInput, ADragBackToItsPressPixelRestoresTheKeyExactly) {
     AppState s = sampleState();
-    const Rbt before = s.keyB;
+    const Rbt before = s.keys[1];
     const ScreenCircle c = expectedCircle(s, before.t, kObjectSphereRadius);
     const Vec2 press = c.center + Vec2{0.1, -0.2} * c.radius;
     applyInput(s, dragInput({press, c.center + Vec2{0.5, 0.3} * c.radius,
                              c.center + Vec2{-0.4, 0.6} * c.radius, press}));
-    EXPECT_EQ(s.keyB.r, before.r);
-    EXPECT_EQ(s.keyB.t, before.t);
+    EXPECT_EQ(s.keys[1].r, before.r);
+    EXPECT_EQ(s.keys[1].t, before.t);
 }
 
 TEST(ArcballInput, WhileAKeyIsDraggedEveryPaneShowsThatKey) {
-    for (const DragTarget target : {DragTarget::KeyA, DragTarget::KeyB}) {
+    for (const std::size_t key : {std::size_t{0}, std::size_t{1}}) {
         AppState s = sampleState();
-        s.alpha = 0.37;
-        s.target = target;
-        const ScreenCircle c = expectedCircle(s, targetRbt(s, target).t, kObjectSphereRadius);
+        s.time = 0.37;
+        selectKeyTarget(s, key);
+        const ScreenCircle c = expectedCircle(s, s.keys[key].t, kObjectSphereRadius);
         FrameInput input = dragInput({c.center, c.center + Vec2{0.4, 0.1} * c.radius});
         input.mouse.pop_back();  // still dragging
         applyInput(s, input);
         ASSERT_TRUE(s.drag);
-        EXPECT_EQ(shownAlpha(s), target == DragTarget::KeyA ? 0.0 : 1.0);
-        const Mat4 key = targetRbt(s, target).matrix();
+        EXPECT_EQ(shownTime(s), key == 0 ? 0.0 : 1.0);
+        const Mat4 keyMatrix = s.keys[key].matrix();
         for (const PaneKind pane : kAllPanes) {
-            const Mat4 shown = paneObjectMatrix(s, pane, shownAlpha(s));
+            const Mat4 shown = paneObjectMatrix(s, pane, shownTime(s));
             for (int col = 0; col < 4; ++col)
                 for (int row = 0; row < 4; ++row)
-                    EXPECT_NEAR(shown[col][row], key[col][row], 1e-12) << paneTitle(pane);
+                    EXPECT_NEAR(shown[col][row], keyMatrix[col][row], 1e-12) << paneTitle(pane);
         }
         // Released: back to α.
         FrameInput release;
@@ -302,23 +303,23 @@ TEST(ArcballInput, WhileAKeyIsDraggedEveryPaneShowsThatKey) {
         release.windowSize = kWindow;
         release.mouse.push_back(event(MouseEvent::Kind::Release, c.center));
         applyInput(s, release);
-        EXPECT_EQ(shownAlpha(s), 0.37);
+        EXPECT_EQ(shownTime(s), 0.37);
     }
     // Dragging the eye leaves α alone.
     AppState s = sampleState();
-    s.alpha = 0.37;
+    s.time = 0.37;
     s.target = DragTarget::Eye;
     const ScreenCircle c = expectedCircle(s, Vec3{0.0}, kWorldSphereRadius);
     FrameInput input = dragInput({c.center, c.center + Vec2{0.2, 0.1} * c.radius});
     input.mouse.pop_back();
     applyInput(s, input);
     ASSERT_TRUE(s.drag);
-    EXPECT_EQ(shownAlpha(s), 0.37);
+    EXPECT_EQ(shownTime(s), 0.37);
 }
 
 TEST(ArcballInput, TheDragRecordsThePointersPathOnTheSphereBounded) {
     AppState s = sampleState();
-    const ScreenCircle c = expectedCircle(s, s.keyB.t, kObjectSphereRadius);
+    const ScreenCircle c = expectedCircle(s, s.keys[1].t, kObjectSphereRadius);
     // Across the hemisphere: from just outside the left rim, over the top, to just outside the
     // right rim (still in the quaternion pane).
     std::vector<Vec2> path;
@@ -354,7 +355,7 @@ TEST(ArcballInput, TheDragRecordsThePointersPathOnTheSphereBounded) {
 
 TEST(ArcballInput, LastDragNamesTheOrderThatMadeItEvenWithoutMotion) {
     // A zero drag gives the same Q in both orders; the label must still say which one applied.
-    for (const DragTarget target : {DragTarget::KeyB, DragTarget::Eye}) {
+    for (const DragTarget target : {DragTarget::Key, DragTarget::Eye}) {
         AppState s = sampleState();
         s.target = target;
         const Viewport vp = quatPane(s);
@@ -370,12 +371,12 @@ TEST(DefaultState, KeyBIsFarFromEveryXyzBranchCut) {
     // XYZ angles stay 20° from a1, a3 = ±180° and a2 = ±90°, and a rounding-level nudge of
     // the quaternion reads the same angles.
     const AppState s;
-    const EulerAngles e = toEuler(s.keyB.r, EulerOrder::XYZ);
+    const EulerAngles e = toEuler(s.keys[1].r, EulerOrder::XYZ);
     constexpr double k20 = 20.0 * 3.14159265358979323846 / 180.0;
     EXPECT_LT(std::abs(e.angles.x), 3.14159265358979323846 - k20);
     EXPECT_LT(std::abs(e.angles.z), 3.14159265358979323846 - k20);
     EXPECT_LT(std::abs(e.angles.y), 3.14159265358979323846 / 2.0 - k20);
-    const Quat nudged = normalize(Quat{s.keyB.r.w, s.keyB.r.x - 8.75e-18, s.keyB.r.y, s.keyB.r.z});
+    const Quat nudged = normalize(Quat{s.keys[1].r.w, s.keys[1].r.x - 8.75e-18, s.keys[1].r.y, s.keys[1].r.z});
     const EulerAngles n = toEuler(nudged, EulerOrder::XYZ);
     EXPECT_NEAR(n.angles.x, e.angles.x, 1e-12);
     EXPECT_NEAR(n.angles.y, e.angles.y, 1e-12);
@@ -395,73 +396,73 @@ TEST(ArcballFrameChoice, AppliesOnlyToKeysTheEyeAlwaysOrbitsTheOrigin) {
     EXPECT_EQ(a.auxiliaryFrame.r, b.auxiliaryFrame.r);
     EXPECT_EQ(a.auxiliaryFrame.t, b.auxiliaryFrame.t);
     EXPECT_FALSE(arcballFrameApplies(objectEye));
-    objectEye.target = DragTarget::KeyA;
+    selectKeyTarget(objectEye, 0);
     EXPECT_TRUE(arcballFrameApplies(objectEye));
 }
 
 TEST(Playback, AdvancesBySpeedTimesDt) {
     AppState s;
-    s.alpha = 0.2;
+    s.time = 0.2;
     s.playback.playing = true;
     s.playback.speed = 0.5;
     advancePlayback(s, 0.1);
-    EXPECT_NEAR(s.alpha, 0.25, 1e-15);
+    EXPECT_NEAR(s.time, 0.25, 1e-15);
 }
 
 TEST(Playback, PausedOrZeroDtDoesNothing) {
     AppState s;
-    s.alpha = 0.2;
+    s.time = 0.2;
     advancePlayback(s, 1.0);
-    EXPECT_EQ(s.alpha, 0.2);
+    EXPECT_EQ(s.time, 0.2);
     s.playback.playing = true;
     advancePlayback(s, 0.0);
-    EXPECT_EQ(s.alpha, 0.2);
+    EXPECT_EQ(s.time, 0.2);
 }
 
 TEST(Playback, LoopWrapsPastOne) {
     AppState s;
-    s.alpha = 0.9;
+    s.time = 0.9;
     s.playback = {true, 1.0, true, false, +1};
     advancePlayback(s, 0.3);
-    EXPECT_NEAR(s.alpha, 0.2, 1e-12);
+    EXPECT_NEAR(s.time, 0.2, 1e-12);
     EXPECT_TRUE(s.playback.playing);
 }
 
 TEST(Playback, WithoutLoopStopsAtOne) {
     AppState s;
-    s.alpha = 0.9;
+    s.time = 0.9;
     s.playback = {true, 1.0, false, false, +1};
     advancePlayback(s, 0.3);
-    EXPECT_EQ(s.alpha, 1.0);
+    EXPECT_EQ(s.time, 1.0);
     EXPECT_FALSE(s.playback.playing);
     togglePlayback(s);  // playing again from the end restarts at 0
-    EXPECT_EQ(s.alpha, 0.0);
+    EXPECT_EQ(s.time, 0.0);
     EXPECT_TRUE(s.playback.playing);
 }
 
 TEST(Playback, PingPongReflectsAtOneAndComesBack) {
     AppState s;
-    s.alpha = 0.9;
+    s.time = 0.9;
     s.playback = {true, 1.0, true, true, +1};
     advancePlayback(s, 0.3);  // 0.9 → 1 → 0.8
-    EXPECT_NEAR(s.alpha, 0.8, 1e-12);
+    EXPECT_NEAR(s.time, 0.8, 1e-12);
     EXPECT_EQ(s.playback.direction, -1);
     advancePlayback(s, 0.7);  // 0.8 → 0.1
-    EXPECT_NEAR(s.alpha, 0.1, 1e-12);
+    EXPECT_NEAR(s.time, 0.1, 1e-12);
     advancePlayback(s, 0.3);  // 0.1 → 0 → 0.2, going up again
-    EXPECT_NEAR(s.alpha, 0.2, 1e-12);
+    EXPECT_NEAR(s.time, 0.2, 1e-12);
     EXPECT_EQ(s.playback.direction, +1);
 }
 
 TEST(Playback, PingPongWithoutLoopStopsBackAtZero) {
     AppState s;
-    s.alpha = 0.5;
+    s.time = 0.5;
     s.playback = {true, 1.0, false, true, +1};
     advancePlayback(s, 1.0);  // up to 1, down to 0.5
-    EXPECT_NEAR(s.alpha, 0.5, 1e-12);
+    EXPECT_NEAR(s.time, 0.5, 1e-12);
     EXPECT_TRUE(s.playback.playing);
     advancePlayback(s, 0.8);  // past 0: stop there
-    EXPECT_EQ(s.alpha, 0.0);
+    EXPECT_EQ(s.time, 0.0);
     EXPECT_FALSE(s.playback.playing);
 }
 
@@ -470,8 +471,8 @@ TEST(Playback, PingPongStaysInRangeForHugeSteps) {
     s.playback = {true, 4.0, true, true, +1};
     for (int i = 0; i < 1000; ++i) {
         advancePlayback(s, 0.37);
-        ASSERT_GE(s.alpha, 0.0);
-        ASSERT_LE(s.alpha, 1.0);
+        ASSERT_GE(s.time, 0.0);
+        ASSERT_LE(s.time, 1.0);
     }
 }
 

@@ -14,8 +14,8 @@ namespace {
 
 AppState halfTurnPair() {
     AppState s;
-    s.keyA = Rbt::identity();
-    s.keyB = Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, std::numbers::pi * 0.95));
+    s.keys[0] = Rbt::identity();
+    s.keys[1] = Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, std::numbers::pi * 0.95));
     return s;
 }
 
@@ -24,7 +24,7 @@ TEST(PaneView, EveryPaneShowsKeyAAtZeroAndKeyBAtOne) {
     for (const PaneKind pane : kAllPanes) {
         const Mat3 at0 = paneRotationPart(s, pane, 0.0);
         const Mat3 at1 = paneRotationPart(s, pane, 1.0);
-        const Mat3 a = toMat3(s.keyA.r), b = toMat3(s.keyB.r);
+        const Mat3 a = toMat3(s.keys[0].r), b = toMat3(s.keys[1].r);
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) {
                 EXPECT_NEAR(at0[c][r], a[c][r], 1e-12) << paneTitle(pane);
@@ -76,8 +76,8 @@ TEST(PaneView, MatrixLerpSpeedOfAnExactFlipIsUndefinedAtHalfNotZero) {
     // R_b = a half turn about y from R_a: det M(½) = 0, M(½) has no nearest rotation, so the
     // two intervals around ½ have no speed (a gap), and the curve says where and why.
     AppState s;
-    s.keyA.r = Quat::identity();
-    s.keyB.r = Quat{0.0, 0.0, 1.0, 0.0};
+    s.keys[0].r = Quat::identity();
+    s.keys[1].r = Quat{0.0, 0.0, 1.0, 0.0};
     const SpeedCurve curve = angularSpeedCurve(s, PaneKind::MatrixLerp);
     ASSERT_TRUE(curve.undefinedAlpha);
     EXPECT_EQ(*curve.undefinedAlpha, 0.5);
@@ -94,8 +94,8 @@ TEST(PaneView, QuatPaneAxisStaysContinuousOverAlphaInLongMode) {
     // A 170° pair the long way turns 190°: past 180° the folded axis-angle would flip â and
     // show 170° again; the pane's reading keeps â and lets θ grow to 190°.
     AppState s;
-    s.keyA.r = Quat::identity();
-    s.keyB.r = fromAxisAngle({0.0, 1.0, 0.0}, 170.0 * std::numbers::pi / 180.0);
+    s.keys[0].r = Quat::identity();
+    s.keys[1].r = fromAxisAngle({0.0, 1.0, 0.0}, 170.0 * std::numbers::pi / 180.0);
     s.path = PowerPath::Long;
     AxisAngle previous = quatPaneAxisAngle(s, 0.01);
     for (int i = 2; i <= 100; ++i) {
@@ -117,9 +117,9 @@ TEST(PaneView, QuatPaneAxisStaysContinuousOverAlphaInLongMode) {
 TEST(PaneView, LongAtAnExactFlipTurnsTheOtherWayInThePane) {
     // R_b R_a⁻¹ a flip (w = 0): the toggle changes the motion, 180° about +v̂ or −v̂.
     AppState s;
-    s.keyA.r = Quat::identity();
-    s.keyB.r = Quat{0.0, 0.0, 0.0, 1.0};
-    const Quat shortHalf = slerp(s.keyA.r, s.keyB.r, 0.5, PowerPath::Short);
+    s.keys[0].r = Quat::identity();
+    s.keys[1].r = Quat{0.0, 0.0, 0.0, 1.0};
+    const Quat shortHalf = slerp(s.keys[0].r, s.keys[1].r, 0.5, PowerPath::Short);
     s.path = PowerPath::Long;
     const AxisAngle longHalf = quatPaneAxisAngle(s, 0.5);
     EXPECT_GT(shortHalf.z, 0.7);
@@ -140,7 +140,7 @@ TEST(PaneView, SlerpTrailStaysOnTheSphereAndMatrixTrailCutsInside) {
 TEST(PaneView, TrailAxisAvoidsTheRotationAxis) {
     AppState s = halfTurnPair();  // about y: the y tip would not move
     EXPECT_NE(trailAxis(s), 1);
-    s.keyB = Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 1.0));
+    s.keys[1] = Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 1.0));
     EXPECT_NE(trailAxis(s), 0);
 }
 
@@ -155,7 +155,7 @@ TEST(PaneView, CameraViewIsTheEyesInverse) {
 
 TEST(PaneView, ArcballCircleIsCentredOnTheTargetKeyInObjectEyeFrame) {
     AppState s;
-    s.keyB.t = {0.0, 0.0, 0.0};
+    s.keys[1].t = {0.0, 0.0, 0.0};
     s.eye = Rbt{{0.0, 0.0, 6.0}, Quat::identity()};  // looking straight at the origin
     const Viewport vp{100.0, 50.0, 400.0, 600.0};
     const auto circle = arcballCircle(s, vp);

@@ -32,9 +32,9 @@ protected:
     }
     static AppState someState() {
         AppState s;
-        s.alpha = 0.25;
+        s.time = 0.25;
         s.fontSize = 22.0f;
-        s.keyA.r = rotlab::fromAxisAngle({1, 2, 3}, 0.7);
+        s.keys[0].r = rotlab::fromAxisAngle({1, 2, 3}, 0.7);
         return s;
     }
 };
@@ -52,16 +52,16 @@ TEST_F(PasteState, ABadStateShowsTheMemberAndRangeAndKeepsTheCurrentState) {
         const AppState after = paste(json, before);
         EXPECT_EQ(after.statusMessage.rfind(message, 0), 0u) << after.statusMessage;
         EXPECT_EQ(after.statusMessage.find('\x1b'), std::string::npos);
-        EXPECT_EQ(after.alpha, before.alpha);
+        EXPECT_EQ(after.time, before.time);
         EXPECT_EQ(after.fontSize, before.fontSize);
-        EXPECT_EQ(after.keyA.r, before.keyA.r);  // not even the valid member before the bad one
+        EXPECT_EQ(after.keys[0].r, before.keys[0].r);  // not even the valid member before the bad one
         EXPECT_EQ(after.lastDrag.has_value(), before.lastDrag.has_value());
     }
 }
 
 TEST_F(PasteState, AGoodStateReplacesTheCurrentOne) {
     const AppState after = paste(R"({"version": 1, "alpha": 0.75, "font_size": 30})", someState());
-    EXPECT_EQ(after.alpha, 0.75);
+    EXPECT_EQ(after.time, 0.75);
     EXPECT_EQ(after.fontSize, 30.0f);
     EXPECT_EQ(after.statusMessage, "pasted a state from the clipboard");
 }

@@ -246,13 +246,13 @@ def test_drag(rotlab, probe_binary, workdir):
 
     # Do Q to O wrt A, A = T(O) R(E): the rotation becomes R(E) Q R(E)⁻¹ R(O), t unchanged.
     eye_q = after["eye"]["q"]
-    b0 = before["keys"]["b"]["q"]
+    b0 = before["keys"]["b"]["q"]  # the file written is version 1; --state-out writes version 2
     expected = qmul(qmul(qmul(eye_q, drag["quat"]), qinv(eye_q)), b0)
-    got = after["keys"]["b"]["q"]
+    got = after["keys"][1]["q"]
     same_rotation = close(got, expected, 1e-9) or close(got, [-c for c in expected], 1e-9)
     check(same_rotation, "key B turned by exactly A Q A⁻¹: got %r, predicted %r" % (got, expected))
-    check(close(after["keys"]["b"]["t"], before["keys"]["b"]["t"], 1e-12), "key B did not move")
-    check(close(after["keys"]["a"]["q"], before["keys"]["a"]["q"], 0.0), "key A is untouched")
+    check(close(after["keys"][1]["t"], before["keys"]["b"]["t"], 1e-12), "key B did not move")
+    check(close(after["keys"][0]["q"], before["keys"]["a"]["q"], 0.0), "key A is untouched")
     angle = 2.0 * math.degrees(math.acos(max(-1.0, min(1.0, dot))))
     check(angle > 20.0, "the drag was a real rotation (θ = %.1f°)" % angle)
 

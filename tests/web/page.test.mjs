@@ -214,8 +214,8 @@ test('a real mouse drag in the quaternion pane gives the last_drag and key that 
     '--frames', '3', '--state-out', outPath, '-o', path.join(work, 'drag.png')],
     { env: { ...process.env, DISPLAY: '' } });
   const replay = JSON.parse(readFileSync(outPath, 'utf8'));
-  close(state.keys.b.q, replay.keys.b.q, 'key b');
-  close(state.keys.a.q, replay.keys.a.q, 'key a');
+  close(state.keys[1].q, replay.keys[1].q, 'key b');
+  close(state.keys[0].q, replay.keys[0].q, 'key a');
   close(state.last_drag.quat, replay.last_drag.quat, 'replayed last_drag');
   assert.deepEqual(errors, []);
 });
@@ -238,18 +238,18 @@ test('keys I, A, P and Space do what they do in the window', async () => {
   assert.ok(changed > shown.length / 3 / 20, `I changed only ${changed} pixels of the inspector`);
 
   await page.keyboard.press('a');
-  await waitForHashState(page, (s) => s.target === 'a', 'target a');
+  await waitForHashState(page, (s) => s.target === 'key' && s.selected === 0, 'target a');
   await page.keyboard.press('p');
   await waitForHashState(page, (s) => s.path === 'long', 'path long');
-  const before = (await hashState(page)).alpha;
+  const before = (await hashState(page)).time;
   await page.keyboard.press(' ');
-  const playing = await waitForHashState(page, (s) => s.alpha !== before, 'α moving');
+  const playing = await waitForHashState(page, (s) => s.time !== before, 'α moving');
   await page.keyboard.press(' ');
   await sleep(600);
-  const paused = (await hashState(page)).alpha;
+  const paused = (await hashState(page)).time;
   await sleep(600);
-  assert.equal((await hashState(page)).alpha, paused, 'α still moves after the second Space');
-  assert.notEqual(playing.alpha, before);
+  assert.equal((await hashState(page)).time, paused, 'α still moves after the second Space');
+  assert.notEqual(playing.time, before);
   // Esc and Ctrl+Q: nothing harmful; the page still runs and answers keys.
   await page.keyboard.press('Escape');
   await page.keyboard.down('Control');
@@ -257,7 +257,7 @@ test('keys I, A, P and Space do what they do in the window', async () => {
   await page.keyboard.up('Control');
   await page.keyboard.press('a');  // (already a) then b: the page still reads keys
   await page.keyboard.press('b');
-  await waitForHashState(page, (s) => s.target === 'b', 'target b after Esc and Ctrl+Q');
+  await waitForHashState(page, (s) => s.target === 'key' && s.selected === 1, 'target b after Esc and Ctrl+Q');
   assert.deepEqual(errors, []);
   await page.close();
 });
@@ -277,7 +277,7 @@ test('a bad or truncated link starts from the default state and says what was wr
     assert.match(message.text, /default state/);
     assert.ok(!message.text.includes('\n') && message.height < 40, 'the message is one line');
     const state = await waitForHashState(page, () => true, 'a state');
-    assert.equal(state.alpha, 0.5, 'the default state');
+    assert.equal(state.time, 0.5, 'the default state');
     assert.deepEqual(errors, []);
     await page.close();
   }
@@ -311,16 +311,18 @@ test('"Copy link" puts the address that carries the state on the clipboard, Ctrl
   const copied = await page.evaluate(() => navigator.clipboard.readText());
   assert.ok(copied.startsWith(baseUrl + '#state='), copied.slice(0, 80));
   const state = JSON.parse(decodeURIComponent(copied.slice(copied.indexOf('#state=') + 7)));
-  assert.equal(state.target, 'a');
-  assert.equal(state.alpha, 0.3);
+  assert.equal(state.target, 'key');
+  assert.equal(state.selected, 0);
+  assert.equal(state.time, 0.3);
   // Ctrl+C puts the state's JSON itself on the system clipboard, as in the window.
   await page.keyboard.down('Control');
   await page.keyboard.press('c');
   await page.keyboard.up('Control');
   await sleep(300);
   const json = JSON.parse(await page.evaluate(() => navigator.clipboard.readText()));
-  assert.equal(json.target, 'a');
-  assert.equal(json.version, 1);
+  assert.equal(json.target, 'key');
+  assert.equal(json.selected, 0);
+  assert.equal(json.version, 2);
   assert.deepEqual(errors, []);
   await page.close();
 });
