@@ -4,8 +4,9 @@
 // context, the bare Dear ImGui demo window (ImGui::ShowDemoWindow) for comparison. Each frame
 // is timed twice (vsync off): rendered (from input to glFinish) and presented (to after
 // glfwSwapBuffers, which under Xvfb copies the 1600x900 frame to the X server); prints medians.
-//   ui_frame_bench [FRAMES] [s3|no-rings]   (default 200 measured frames per case, after 20 warm-up
-//   frames; "s3": the S³ view in the quaternion pane's place, the drag turning it)
+//   ui_frame_bench [FRAMES] [s3|no-rings|keys5]   (default 200 measured frames per case, after 20
+//   warm-up frames; "s3": the S³ view in the quaternion pane's place, the drag turning it;
+//   "keys5": five keys, the timeline shown)
 #include "app/host_glfw.h"
 #include "render/gl.h"
 #include "ui/frame.h"
@@ -96,9 +97,17 @@ int main(int argc, char** argv) {
         state.showS3 = argc > 2 && std::string_view(argv[2]) == "s3";
         // "no-rings": the Euler pane without its gimbal rings, to see what they cost.
         if (argc > 2 && std::string_view(argv[2]) == "no-rings") state.showGimbalRings = false;
+        // "keys5": five keys (the timeline strip under the toolbar, T over [0, 4]), to see what
+        // the timeline costs.
+        if (argc > 2 && std::string_view(argv[2]) == "keys5") {
+            state.keys = {state.keys[0], state.keys[1],
+                          Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 2.0)),
+                          Rbt::fromRotation(fromAxisAngle({0.0, 0.0, 1.0}, 1.0)), state.keys[0]};
+            state.time = 1.5;
+        }
 
         // The full UI, dragging in the quaternion pane the whole time (the overlay drawn).
-        const ui::Layout layout = ui::computeLayout({1600.0, 900.0}, state.fontSize);
+        const ui::Layout layout = ui::computeLayout({1600.0, 900.0}, state);
         const auto circle = ui::arcballCircle(state, layout.panes[ui::paneIndex(ui::PaneKind::QuatPower)]);
         const Vec2 centre = circle ? circle->center : Vec2{1000.0, 300.0};
         const double radius = circle ? circle->radius : 100.0;

@@ -434,8 +434,7 @@ private:
 // The frame's layout at this size for this state's font and inspector: the very rectangles
 // ui::Frame draws into, for the crops and the captions placed over them.
 ui::Layout captureLayout(Size size, const ui::AppState& state) {
-    return ui::computeLayout({static_cast<double>(size.width), static_cast<double>(size.height)},
-                             state.fontSize, state.inspector);
+    return ui::computeLayout({static_cast<double>(size.width), static_cast<double>(size.height)}, state);
 }
 
 // The part of the frame `pane` names, in image pixels (top-left origin): the pane's 3D view

@@ -105,7 +105,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_quat_pane_arcball_circle() {
     if (!app::gApp) return text.c_str();
     const ui::FrameInput& input = app::gApp->lastInput;
     const ui::AppState& state = app::gApp->state;
-    const ui::Layout layout = ui::computeLayout(input.windowSize, state.fontSize, state.inspector);
+    const ui::Layout layout = ui::computeLayout(input.windowSize, state);
     const auto circle =
         ui::arcballCircle(state, layout.panes[ui::paneIndex(ui::PaneKind::QuatPower)]);
     if (!circle) return text.c_str();

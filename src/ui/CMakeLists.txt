@@ -22,7 +22,7 @@ target_link_libraries(rotlab_imgui_opengl3 PUBLIC PkgConfig::IMGUI rotlab_glad)
 add_library(rotlab_ui STATIC
   frame.cpp panel_style.cpp toolbar.cpp inspector.cpp pane_numbers.cpp overlay.cpp help.cpp
   formulas_panel.cpp caption.cpp euler_scene.cpp code_panel.cpp drag_style_ui.cpp s3_view.cpp
-  demo_card.cpp)
+  demo_card.cpp timeline.cpp)
 target_include_directories(rotlab_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotlab_ui
   PUBLIC rotlab_ui_core rotlab_render rotlab_imgui_opengl3 PkgConfig::IMGUI

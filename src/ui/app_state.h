@@ -153,6 +153,8 @@ struct AppState {
         double step = 3.0;   // 0 … 3: turns applied (a fraction of the one in progress)
     } turns;
     bool showHelp = false;
+    // The timeline's marker held by the mouse (ui/timeline.cpp): dragging it reorders the keys.
+    std::optional<std::size_t> timelineDrag;
     InspectorVisibility inspector = InspectorVisibility::Shown;
     std::string statusMessage;
     // The card shown (read from a state file's optional "card", never written: the card belongs

@@ -157,8 +157,9 @@ void Frame::run(AppState& state, const FrameInput& input) {
     handleDemoKeys(state, impl_->demos);
 
     // The panels first, so this frame's edits show in this frame's panes.
-    const Layout layout = computeLayout(input.windowSize, state.fontSize, state.inspector);
+    const Layout layout = computeLayout(input.windowSize, state);
     impl_->overwideToolbarGroups = drawToolbar(state, layout, impl_->fonts, impl_->demos);
+    drawTimeline(state, layout, impl_->fonts);
     drawInspector(state, layout, impl_->fonts, impl_->codec);
     drawNumbers(state, layout, impl_->fonts);
     drawDemoCard(state, layout, impl_->fonts);

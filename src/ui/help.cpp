@@ -76,12 +76,14 @@ void handleShortcuts(AppState& state, const StateCodec& codec) {
         if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_V), false)) pasteState(state, codec);
         return;
     }
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) deleteSelectedKey(state);
     for (const ImWchar c : io.InputQueueCharacters) {
         switch (c) {
             case ' ': togglePlayback(state); break;
             case 'a': case 'A': selectKeyTarget(state, 0); break;
             case 'b': case 'B': selectKeyTarget(state, 1); break;
             case 'e': case 'E': state.target = DragTarget::Eye; break;
+            case 'k': case 'K': addKeyAtCurrentPose(state); break;
             case 'f': case 'F':
                 state.frame = state.frame == ArcballFrame::ObjectEye ? ArcballFrame::WorldEye
                                                                      : ArcballFrame::ObjectEye;

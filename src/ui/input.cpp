@@ -151,7 +151,7 @@ void zoomEye(AppState& state, double clicks) {
 
 void applyInput(AppState& state, const FrameInput& input) {
     advancePlayback(state, input.dtSeconds);
-    const Layout layout = computeLayout(input.windowSize, state.fontSize, state.inspector);
+    const Layout layout = computeLayout(input.windowSize, state);
     for (const MouseEvent& event : input.mouse) applyMouseEvent(state, layout, event);
     if (input.scrollY != 0.0) zoomEye(state, input.scrollY);
 }

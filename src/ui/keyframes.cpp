@@ -1,5 +1,7 @@
 #include "ui/keyframes.h"
 
+#include "ui/pane_view.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -39,6 +41,65 @@ std::string draggedKeyText(const AppState& state, std::size_t index) {
         return "showing key " + name + " (dragging; α = " + (index == 0 ? "0" : "1") + ")";
     }
     return "showing key " + name + " (dragging; T = " + std::to_string(index) + ")";
+}
+
+bool addKeyAtCurrentPose(AppState& state) {
+    if (state.keys.size() >= kMaxKeys) return false;
+    const double time = clampTime(state, state.time);
+    const Rbt pose{paneTranslationAt(state, time), normalize(paneQuatAt(state, time))};
+    const std::size_t index = std::min(static_cast<std::size_t>(std::floor(time)) + 1, state.keys.size());
+    state.drag.reset();
+    state.keys.insert(state.keys.begin() + static_cast<std::ptrdiff_t>(index), pose);
+    state.time = static_cast<double>(index);
+    selectKey(state, index);
+    return true;
+}
+
+bool deleteSelectedKey(AppState& state) {
+    if (state.keys.size() <= kMinKeys) return false;
+    state.drag.reset();
+    const std::size_t index = std::min(state.selectedKey, state.keys.size() - 1);
+    state.keys.erase(state.keys.begin() + static_cast<std::ptrdiff_t>(index));
+    state.selectedKey = std::min(index, state.keys.size() - 1);
+    state.snippet.key = std::min(state.snippet.key, state.keys.size() - 1);
+    state.time = clampTime(state, state.time);
+    return true;
+}
+
+void selectKey(AppState& state, std::size_t index) { selectKeyTarget(state, index); }
+
+void moveKey(AppState& state, std::size_t from, std::size_t to) {
+    const std::size_t last = state.keys.size() - 1;
+    from = std::min(from, last);
+    to = std::min(to, last);
+    if (from != to) {
+        state.drag.reset();
+        const Rbt key = state.keys[from];
+        state.keys.erase(state.keys.begin() + static_cast<std::ptrdiff_t>(from));
+        state.keys.insert(state.keys.begin() + static_cast<std::ptrdiff_t>(to), key);
+    }
+    selectKey(state, to);
+}
+
+double timelineX(double x0, double x1, std::size_t keyCount, double time) {
+    const double end = keyCount > 1 ? static_cast<double>(keyCount - 1) : 1.0;
+    return x0 + time * (x1 - x0) / end;
+}
+
+double timelineTime(double x0, double x1, std::size_t keyCount, double x) {
+    const double end = keyCount > 1 ? static_cast<double>(keyCount - 1) : 1.0;
+    if (!(x1 > x0)) return 0.0;
+    const double t = (x - x0) / (x1 - x0) * end;
+    return t >= 0.0 ? std::min(t, end) : 0.0;  // NaN to 0 as well
+}
+
+std::optional<std::size_t> timelineKeyAt(double x0, double x1, std::size_t keyCount, double x,
+                                         double radius) {
+    if (keyCount == 0) return std::nullopt;
+    const double nearest = std::round(timelineTime(x0, x1, keyCount, x));
+    const auto k = static_cast<std::size_t>(nearest);
+    if (std::abs(timelineX(x0, x1, keyCount, nearest) - x) <= radius) return k;
+    return std::nullopt;
 }
 
 Rbt& selectedKeyRbt(AppState& state) {

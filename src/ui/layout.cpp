@@ -26,7 +26,12 @@ constexpr double kMinPaneSize = 40.0;
 
 }  // namespace
 
-Layout computeLayout(const Vec2& windowSize, float fontSize, InspectorVisibility inspector) {
+Layout computeLayout(const Vec2& windowSize, const AppState& state) {
+    return computeLayout(windowSize, state.fontSize, state.inspector, state.keys.size());
+}
+
+Layout computeLayout(const Vec2& windowSize, float fontSize, InspectorVisibility inspector,
+                     std::size_t keyCount) {
     const double w = std::max(windowSize.x, 1.0);
     const double h = std::max(windowSize.y, 1.0);
     const double f = std::max(static_cast<double>(fontSize), 6.0);
@@ -45,18 +50,25 @@ Layout computeLayout(const Vec2& windowSize, float fontSize, InspectorVisibility
             : std::round(std::min(std::max(kInspectorFonts * f, kInspectorFraction * w),
                                   std::max(w - kPaneCount * kMinPaneSize, 0.0)));
     const double panesWidth = w - inspectorWidth;
-    const double below = std::max(h - toolbarHeight, 0.0);
+    // The timeline: one widget row (its buttons and track) within the window's padding.
+    const double timelineHeight =
+        keyCount > 2 ? std::round(std::min((kWidgetRowPerFont + 2.0 * kWindowPaddingPerFont) * f,
+                                           std::max(h - toolbarHeight, 0.0)))
+                     : 0.0;
+    const double top = toolbarHeight + timelineHeight;
+    const double below = std::max(h - top, 0.0);
     const double numbersHeight = std::round(std::min(
         (kNumbersLines + kPlotLines) * kTextLinePerFont * f + f, std::max(below - kMinPaneSize, 0.0)));
     const double paneHeight = std::max(below - numbersHeight, 0.0);
 
     layout.toolbar = {0.0, 0.0, w, toolbarHeight};
-    layout.inspector = {panesWidth, toolbarHeight, inspectorWidth, below};
+    layout.timeline = {0.0, toolbarHeight, w, timelineHeight};
+    layout.inspector = {panesWidth, top, inspectorWidth, below};
     for (int i = 0; i < kPaneCount; ++i) {
         const double x0 = std::round(panesWidth * i / kPaneCount);
         const double x1 = std::round(panesWidth * (i + 1) / kPaneCount);
-        layout.panes[i] = {x0, toolbarHeight, x1 - x0, paneHeight};
-        layout.numbers[i] = {x0, toolbarHeight + paneHeight, x1 - x0, numbersHeight};
+        layout.panes[i] = {x0, top, x1 - x0, paneHeight};
+        layout.numbers[i] = {x0, top + paneHeight, x1 - x0, numbersHeight};
     }
     return layout;
 }

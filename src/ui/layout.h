@@ -9,6 +9,7 @@
 #include "ui/app_state.h"
 
 #include <array>
+#include <cstddef>
 #include <optional>
 
 namespace rotlab::ui {
@@ -52,6 +53,8 @@ std::array<bool, kToolbarGroups.size()> toolbarLineStarts(double roomFonts);
 // Rectangles in window pixels (origin top-left, y down; math's Viewport).
 struct Layout {
     Viewport toolbar;                          // α, playback, target, frame, font size
+    Viewport timeline;                         // under the toolbar, more than two keys only
+                                               // (0 tall with two: nothing changes then)
     std::array<Viewport, kPaneCount> panes;    // the 3D viewports, left to right
     std::array<Viewport, kPaneCount> numbers;  // each pane's live numbers, under it
     Viewport inspector;                        // keys, drag readout, copy/paste (right)
@@ -61,8 +64,13 @@ struct Layout {
 // scaled default style; numbers height = 8 text lines + a plot; inspector
 // width = max(20 font sizes, 22 % of the width) (0 when hidden), panes share the rest
 // equally. Every rectangle is snapped to whole pixels; none is negative.
+// With more than two keys a timeline strip (kTimelineRows widget rows) spans the window under
+// the toolbar, and everything else moves down by its height.
 Layout computeLayout(const Vec2& windowSize, float fontSize,
-                     InspectorVisibility inspector = InspectorVisibility::Shown);
+                     InspectorVisibility inspector = InspectorVisibility::Shown,
+                     std::size_t keyCount = 2);
+// computeLayout for this state's font size, inspector and number of keys.
+Layout computeLayout(const Vec2& windowSize, const AppState& state);
 
 // Index 0, 1, 2 of a pane, left to right.
 constexpr int paneIndex(PaneKind pane) { return static_cast<int>(pane); }

@@ -52,6 +52,7 @@ void drawSeparators(ImDrawList* draw, const Layout& layout) {
     const Viewport& last = layout.panes.back();
     const double bottom = layout.numbers.front().y + layout.numbers.front().height;
     horizontal(toolbar.y + toolbar.height - 1.0, toolbar.x, toolbar.x + toolbar.width);
+    if (const Viewport& t = layout.timeline; t.height > 0.0) horizontal(t.y + t.height - 1.0, t.x, t.x + t.width);
     horizontal(layout.numbers.front().y - 1.0, first.x, last.x + last.width);
     for (std::size_t i = 1; i < layout.panes.size(); ++i) {
         vertical(layout.panes[i].x - 1.0, first.y, bottom);

@@ -2,6 +2,8 @@
 // them in order); what they share is in ui/panel_style.h:
 //   drawToolbar   toolbar.cpp       α slider + typed entry, play/pause, speed, loop,
 //                                   ping-pong, target, frame, font size
+//   drawTimeline  timeline.cpp      more than two keys: the keys' markers and the time
+//                                   cursor; add, delete, select, drag to reorder
 //   drawInspector inspector.cpp     the drag readout, key A/B editors, copy/paste, reset
 //   drawFormulas  formulas_panel.cpp  the inspector's Formulas: inverse, sandwich, Rbt, A Q A⁻¹ O
 //   drawNumbers   pane_numbers.cpp  each pane's live numbers and its angular-speed plot
@@ -35,9 +37,11 @@ struct Shortcut {
     std::string_view keys;
     std::string_view action;
 };
-inline constexpr std::array<Shortcut, 19> kShortcuts = {{
+inline constexpr std::array<Shortcut, 21> kShortcuts = {{
     {"Space", "play / pause α"},
     {"A / B / E", "arcball target: key A, key B, the eye"},
+    {"K", "add a key at the current pose (3 or more: the timeline)"},
+    {"Delete", "delete the selected key (while more than two)"},
     {"F", "arcball frame: object-eye ↔ world-eye"},
     {"P", "quaternion pane: short way ↔ long way"},
     {"G", "Euler pane: gimbal rings on / off"},
@@ -66,6 +70,8 @@ struct DemoLibrary;
 std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts,
                                      const DemoLibrary& demos);
 void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts);
+// Nothing with two keys (layout.timeline is 0 tall).
+void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts);
 void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                    const StateCodec& codec);
 void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts);

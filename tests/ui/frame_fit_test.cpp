@@ -79,5 +79,17 @@ TEST_F(FrameFit, NoPanelClipsFromFont10To48AtBothSizesWithAndWithoutTheInspector
     }
 }
 
+TEST_F(FrameFit, WithFiveKeysTheTimelineAndEveryPanelFitFromFont10To48) {
+    for (float font = 10.0f; font <= 48.0f; font += 6.0f) {
+        AppState state;
+        state.keys.resize(5);  // the timeline strip appears under the toolbar
+        state.time = 2.5;
+        state.selectedKey = 4;
+        state.fontSize = font;
+        const std::vector<std::string> clipped = clippedAt(Window{1600, 900}, state);
+        EXPECT_TRUE(clipped.empty()) << "font " << font << joined(clipped);
+    }
+}
+
 }  // namespace
 }  // namespace rotlab::ui

@@ -1,0 +1,90 @@
+// The timeline under the toolbar, shown with more than two keys (with two the toolbar's α
+// slider is the whole story): "+ key" (at the current pose), "− key" (the selected one), then
+// the track from time 0 to N−1 with a marker per key (the selected one ringed) and the time
+// cursor. Click a marker to select its key, drag it along the track to move the key to
+// another place in the order; click or drag elsewhere on the track to set the time.
+// A handful of draw calls: the frame's budget is tight (bench/ui_frame_bench).
+#include "ui/keyframes.h"
+#include "ui/panel_style.h"
+#include "ui/panels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace rotlab::ui {
+
+namespace {
+
+constexpr ImU32 kTrack = IM_COL32(120, 126, 140, 255);
+constexpr ImU32 kMarker = IM_COL32(210, 214, 224, 255);
+constexpr ImU32 kSelected = IM_COL32(255, 217, 51, 255);
+constexpr ImU32 kCursor = IM_COL32(120, 200, 255, 230);
+
+}  // namespace
+
+void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
+    (void)fonts;
+    if (!(layout.timeline.height > 0.0) || state.keys.size() <= 2) {
+        state.timelineDrag.reset();
+        return;
+    }
+    if (beginPanel("##timeline", layout.timeline)) {
+        const float font = ImGui::GetFontSize();
+        if (state.keys.size() >= kMaxKeys) ImGui::BeginDisabled();
+        if (ImGui::Button("+ key")) addKeyAtCurrentPose(state);
+        if (state.keys.size() >= kMaxKeys) ImGui::EndDisabled();
+        ImGui::SameLine();
+        if (ImGui::Button("− key")) deleteSelectedKey(state);
+        ImGui::SameLine();
+        ImGui::Text("key %s of %zu", keyName(std::min(state.selectedKey, state.keys.size() - 1)).c_str(),
+                    state.keys.size());
+        ImGui::SameLine();
+
+        const std::size_t n = state.keys.size();
+        const ImVec2 lo = ImGui::GetCursorScreenPos();
+        const float width = std::max(ImGui::GetContentRegionAvail().x, 4.0f * font);
+        const float height = ImGui::GetFrameHeight();
+        ImGui::InvisibleButton("##track", {width, height});
+        const double x0 = lo.x + 0.6 * font, x1 = lo.x + width - 0.6 * font;
+        const double mouseX = ImGui::GetIO().MousePos.x;
+        if (ImGui::IsItemActivated()) {
+            state.timelineDrag = timelineKeyAt(x0, x1, n, mouseX, 0.5 * font);
+            if (state.timelineDrag) selectKey(state, *state.timelineDrag);
+        }
+        if (ImGui::IsItemActive()) {
+            if (state.timelineDrag) {
+                const auto to = static_cast<std::size_t>(std::lround(timelineTime(x0, x1, n, mouseX)));
+                if (to != *state.timelineDrag) {
+                    moveKey(state, *state.timelineDrag, to);
+                    state.timelineDrag = to;
+                }
+            } else {
+                state.time = timelineTime(x0, x1, n, mouseX);
+            }
+        } else {
+            state.timelineDrag.reset();
+        }
+
+        ImDrawList* draw = ImGui::GetWindowDrawList();
+        const float midY = lo.y + 0.5f * height;
+        draw->AddLine({toFloat(x0), midY}, {toFloat(x1), midY}, kTrack, 2.0f);
+        // Letters under the markers only when they do not crowd (more than 2 fonts apart).
+        const bool labels = (x1 - x0) / static_cast<double>(n - 1) > 2.0 * font;
+        const float r = 0.3f * font;
+        for (std::size_t k = 0; k < n; ++k) {
+            const float x = toFloat(timelineX(x0, x1, n, static_cast<double>(k)));
+            const bool selected = k == state.selectedKey;
+            draw->AddCircleFilled({x, midY}, selected ? 1.3f * r : r, selected ? kSelected : kMarker, 12);
+            if (labels) {
+                const std::string name = keyName(k);
+                draw->AddText({x + 1.4f * r, lo.y}, selected ? kSelected : kMarker, name.c_str());
+            }
+        }
+        const float cx = toFloat(timelineX(x0, x1, n, clampTime(state, state.time)));
+        draw->AddLine({cx, lo.y}, {cx, lo.y + height}, kCursor, 2.0f);
+    }
+    ImGui::End();
+}
+
+}  // namespace rotlab::ui
