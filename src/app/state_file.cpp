@@ -155,6 +155,9 @@ struct EnumName {
 constexpr EnumName<ui::DragTarget> kTargets[] = {{"key", ui::DragTarget::Key}, {"eye", ui::DragTarget::Eye}};
 enum class TargetV1 { A, B, Eye };
 constexpr EnumName<TargetV1> kTargetsV1[] = {{"a", TargetV1::A}, {"b", TargetV1::B}, {"eye", TargetV1::Eye}};
+constexpr EnumName<SplineScheme> kSchemes[] = {{"slerp", SplineScheme::Slerp},
+                                               {"catmull-rom", SplineScheme::CatmullRom},
+                                               {"squad", SplineScheme::Squad}};
 constexpr EnumName<ui::ArcballFrame> kFrames[] = {
     {"object-eye", ui::ArcballFrame::ObjectEye}, {"world-eye", ui::ArcballFrame::WorldEye}};
 constexpr EnumName<ArcballMode> kDragModes[] = {
@@ -340,6 +343,8 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
     s.selectedKey = std::min(s.selectedKey, s.keys.size() - 1);
     s.snippet.key = std::min(s.snippet.key, s.keys.size() - 1);
     if (const json* eye = member(root, "eye")) s.eye = readRbt(*eye, "eye", s.eye);
+    if (const json* scheme = member(root, "scheme"))
+        s.scheme = readEnum<SplineScheme>(*scheme, "scheme", kSchemes);
     if (const json* frame = member(root, "frame"))
         s.frame = readEnum<ui::ArcballFrame>(*frame, "frame", kFrames);
     if (const json* path = member(root, "path")) s.path = readEnum<PowerPath>(*path, "path", kPaths);
@@ -437,6 +442,7 @@ std::string serializeState(const ui::AppState& state) {
     j["time"] = state.time;
     j["target"] = nameOf<ui::DragTarget>(state.target, kTargets);
     j["selected"] = state.selectedKey;
+    j["scheme"] = nameOf<SplineScheme>(state.scheme, kSchemes);
     j["frame"] = nameOf<ui::ArcballFrame>(state.frame, kFrames);
     j["path"] = nameOf<PowerPath>(state.path, kPaths);
     j["euler_order"] = std::string(toString(state.euler.order));

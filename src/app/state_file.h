@@ -5,6 +5,7 @@
 //    "keys": [{"t": [x,y,z], "q": [w,x,y,z]}, …]   (2 … 64 keys, at times 0 … N−1),
 //    "eye": {"t": [...], "q": [...]},
 //    "time": 0.5 (T ∈ [0, N−1]), "target": "key"|"eye", "selected": 1 (the key, 0 … N−1),
+//    "scheme": "slerp"|"catmull-rom"|"squad" (math/spline.h; read in version 1 too),
 //    "frame": "object-eye"|"world-eye",
 //    "path": "short"|"long", "euler_order": "XYZ" (any of the 12 orders),
 //    "euler_extrinsic": false (optional: true for turns about the fixed axes),

@@ -8,6 +8,8 @@
 #include "math/euler.h"
 #include "math/power.h"
 #include "math/rbt.h"
+#include "math/spline.h"
+#include "ui/key_curves.h"
 
 #include <cmath>
 #include <cstddef>
@@ -120,6 +122,10 @@ struct AppState {
     // The eye (sky camera) frame, world coordinates; it looks down its own −z.
     Rbt eye = defaultEye();
     double time = 0.5;  // T ∈ [0, N−1]; with two keys T is α
+    // How the keys are interpolated (math/spline.h): the quaternion pane by this scheme, the
+    // matrix and Euler panes and the translations per channel (piecewise lerp for slerp,
+    // Catmull-Rom otherwise). With two keys and slerp, exactly the sandbox's two-key lerps.
+    SplineScheme scheme = SplineScheme::Slerp;
     DragTarget target = DragTarget::Key;
     ArcballFrame frame = ArcballFrame::ObjectEye;
     PowerPath path = PowerPath::Short;  // the quaternion pane's way round
@@ -155,6 +161,9 @@ struct AppState {
     bool showHelp = false;
     // The timeline's marker held by the mouse (ui/timeline.cpp): dragging it reorders the keys.
     std::optional<std::size_t> timelineDrag;
+    // The keys' curves, built from keys/scheme/euler when they change (ui/pane_view.h
+    // keyCurves): a cache, not state; never in the file.
+    mutable KeyCurves curves;
     InspectorVisibility inspector = InspectorVisibility::Shown;
     std::string statusMessage;
     // The card shown (read from a state file's optional "card", never written: the card belongs

@@ -41,9 +41,10 @@ EulerReadout eulerReadout(const AppState& state) {
     const double segmentStart = static_cast<double>(keySegment(state, time).index);
     const double lo = std::max(segmentStart, time - h), hi = std::min(segmentStart + 1.0, time + h);
     if (hi > lo) {
-        const Quat qLo = paneEulerAt(state, lo).q;
-        const Quat qHi = paneEulerAt(state, hi).q;
-        r.omega = angleBetween(normalize(qLo), normalize(qHi)) / (hi - lo);
+        const EulerLerp eLo = paneEulerAt(state, lo), eHi = paneEulerAt(state, hi);
+        r.omega = angleBetween(normalize(eLo.q), normalize(eHi.q)) / (hi - lo);
+        // Catmull-Rom's angles do not move at a constant rate: ‖de/dT‖ by the same difference.
+        if (state.scheme != SplineScheme::Slerp) r.angleRate = glm::length(eHi.angles - eLo.angles) / (hi - lo);
     }
     if (r.omega > 1e-9) r.ratio = r.angleRate / r.omega;
     return r;

@@ -60,6 +60,25 @@ void drawSeparators(ImDrawList* draw, const Layout& layout) {
     if (layout.inspector.width > 0.0) vertical(layout.inspector.x - 1.0, first.y, bottom);
 }
 
+// More than two keys: each key's point on the trail, t_k + R(c_k) (kTrailAxisLength e_axis),
+// as a dot (every pane's trail passes through it: each scheme interpolates the keys), the
+// selected key's ringed. With two keys the trail's ends are the keys and nothing is drawn.
+void drawKeyDots(ImDrawList* draw, const AppState& state, const Viewport& vp, float font) {
+    if (state.keys.size() <= 2) return;
+    const PaneCamera camera = paneCamera(state.eye, vp);
+    Vec3 tip{0.0};
+    tip[trailAxis(state)] = kTrailAxisLength;
+    for (std::size_t k = 0; k < state.keys.size(); ++k) {
+        const Rbt& key = state.keys[k];
+        const Vec3 p = key.t + rotate(key.r, tip);
+        const std::optional<ScreenCircle> c = screenCircle(p, 0.01, camera.view, camera.projection, vp);
+        if (!c) continue;
+        const ImVec2 at = toImVec(c->center);
+        draw->AddCircleFilled(at, 0.28f * font, IM_COL32(255, 255, 255, 230), 10);
+        if (k == state.selectedKey) draw->AddCircle(at, 0.5f * font, IM_COL32(255, 217, 51, 255), 14, 2.0f);
+    }
+}
+
 }  // namespace
 
 namespace {
@@ -161,6 +180,7 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
             draw->PopClipRect();
             continue;
         }
+        drawKeyDots(draw, state, vp, font);
         // The title, and the matrix pane's warning, large enough for the back of the room and
         // shrunk to fit a narrow pane (never clipped).
         float y = topLeft.y + 0.3f * font;

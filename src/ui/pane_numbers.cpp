@@ -23,6 +23,22 @@ namespace {
 constexpr ImU32 kSpeedCurve = IM_COL32(255, 217, 51, 255);
 constexpr ImU32 kSpeedGap = IM_COL32(255, 90, 80, 70);
 constexpr ImU32 kAlphaCursor = IM_COL32(120, 200, 255, 200);
+constexpr ImU32 kAcceleration = IM_COL32(255, 120, 220, 230);  // ω′, more than two keys
+constexpr ImU32 kKeyTick = IM_COL32(200, 204, 214, 90);
+
+// The angular acceleration |ω⃗′| at the boundary between intervals j−1 and j:
+// |ω⃗_j − ω⃗_{j−1}| / ΔT, nullopt where either is undefined. The intervals start at the keys (16
+// or more per segment), so piecewise slerp's jump of ω⃗ at a key (its axis turns there, even
+// when its speed does not change) is one spike of height |Δω⃗|/ΔT, and 0 within a segment;
+// Catmull-Rom's and squad's stay finite.
+std::vector<std::optional<double>> accelerationOf(const SpeedCurve& curve, double step) {
+    std::vector<std::optional<double>> out(curve.velocity.size() + 1);
+    for (std::size_t j = 1; j < curve.velocity.size(); ++j) {
+        if (curve.velocity[j] && curve.velocity[j - 1])
+            out[j] = glm::length(*curve.velocity[j] - *curve.velocity[j - 1]) / step;
+    }
+    return out;
+}
 
 // ω(α) over [0, 1], filling the rest of the panel: a header line (what is plotted, its unit and
 // peak, or where it is undefined), then the curve under it, with the current α marked. The
@@ -31,9 +47,22 @@ void speedPlot(const AppState& state, PaneKind pane) {
     const SpeedCurve curve = angularSpeedCurve(state, pane);
     double peak = 0.0;
     for (const std::optional<double>& w : curve.omega) peak = std::max(peak, w.value_or(0.0));
+    // More than two keys: ω′ too, and the keys marked (with two, the plot is as it was).
+    const bool manyKeys = state.keys.size() > 2;
+    const double end = endTime(state);  // the plot spans [0, N−1] (α ∈ [0, 1] with two keys)
+    const std::size_t n = curve.omega.size();
+    const double step = end / static_cast<double>(std::max<std::size_t>(n, 1));
+    std::vector<std::optional<double>> accel;
+    double accelPeak = 0.0;
+    if (manyKeys) {
+        accel = accelerationOf(curve, step);
+        for (const std::optional<double>& a : accel) accelPeak = std::max(accelPeak, std::abs(a.value_or(0.0)));
+    }
     if (curve.undefinedAlpha) {
-        ImGui::TextColored(kRedText, "ω undefined at α = %.2f: det M = %.2g", *curve.undefinedAlpha,
-                           shown(curve.undefinedDet, 5e-13));
+        ImGui::TextColored(kRedText, manyKeys ? "ω undefined at T = %.2f: det M = %.2g" : "ω undefined at α = %.2f: det M = %.2g",
+                           *curve.undefinedAlpha, shown(curve.undefinedDet, 5e-13));
+    } else if (manyKeys) {
+        ImGui::TextColored(kDimText, "ω per unit T: max %.2f, |ω′| (pink) %.1f", peak, accelPeak);
     } else {
         ImGui::TextColored(kDimText, "ω, rad per unit α: max %.2f", peak);
     }
@@ -48,9 +77,13 @@ void speedPlot(const AppState& state, PaneKind pane) {
     const float pad = 0.15f * ImGui::GetFontSize();
     const float top = lo.y + pad, bottom = hi.y - pad;
     const double scale = std::max(1.1 * peak, 1e-3);
-    const std::size_t n = curve.omega.size();
-    const double end = endTime(state);  // the plot spans [0, N−1] (α ∈ [0, 1] with two keys)
     auto xAt = [&](double time) { return lo.x + toFloat(time / end) * size.x; };
+    if (manyKeys) {
+        for (std::size_t k = 1; k + 1 < state.keys.size(); ++k) {
+            const float x = xAt(static_cast<double>(k));
+            draw->AddLine({x, lo.y}, {x, hi.y}, kKeyTick, 1.0f);
+        }
+    }
     auto yAt = [&](double w) { return bottom - toFloat(w / scale) * (bottom - top); };
     // Each interval's speed at its middle; a run of defined intervals is one polyline, an
     // undefined interval is a shaded gap.
@@ -72,13 +105,32 @@ void speedPlot(const AppState& state, PaneKind pane) {
         }
     }
     flush();
+    if (manyKeys && accelPeak > 0.0) {
+        // |ω⃗′| on its own scale, from the bottom: a polyline through the boundaries.
+        const double accelScale = 1.1 * accelPeak;
+        auto yAccel = [&](double a) { return bottom - toFloat(a / accelScale) * (bottom - top); };
+        for (std::size_t j = 0; j < accel.size(); ++j) {
+            if (accel[j]) {
+                run.push_back({xAt(end * static_cast<double>(j) / static_cast<double>(n)), yAccel(*accel[j])});
+            } else if (run.size() >= 2) {
+                draw->AddPolyline(run.data(), static_cast<int>(run.size()), kAcceleration, 0, 1.5f);
+                run.clear();
+            } else {
+                run.clear();
+            }
+        }
+        if (run.size() >= 2) draw->AddPolyline(run.data(), static_cast<int>(run.size()), kAcceleration, 0, 1.5f);
+        run.clear();
+    }
     const float x = xAt(shownTime(state));
     draw->AddLine({x, lo.y}, {x, hi.y}, kAlphaCursor, 2.0f);
 }
 
 void matrixNumbers(const AppState& state) {
     const MatrixLerp m = paneMatrixAt(state, shownTime(state));
-    ImGui::TextColored(kDimText, "M = (1−α) R_A + α R_B");
+    ImGui::TextColored(kDimText, "%s", state.keys.size() == 2           ? "M = (1−α) R_A + α R_B"
+                                       : state.scheme == SplineScheme::Slerp ? "M = (1−u) R_i + u R_i+1"
+                                                                            : "M: Catmull-Rom on each entry");
     for (int row = 0; row < 3; ++row) {
         ImGui::Text("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
                     shown(m.m[2][row]));
@@ -125,14 +177,22 @@ void eulerNumbers(AppState& state) {
     eulerHeader(state);
     const EulerReadout readout = eulerReadout(state);
     const EulerLerp& e = readout.lerp;
-    ImGui::TextColored(kDimText, "e = (1−α) e_A + α e_B  (deg)");
+    ImGui::TextColored(kDimText, "%s", state.keys.size() == 2           ? "e = (1−α) e_A + α e_B  (deg)"
+                                       : state.scheme == SplineScheme::Slerp ? "e = (1−u) e_i + u e_i+1  (deg)"
+                                                                            : "e: Catmull-Rom on each angle (deg)");
     auto row = [](const char* label, const Vec3& radians) {
         const Vec3 d = radians * kDegPerRad;
         ImGui::Text("%s % 7.1f % 7.1f % 7.1f", label, shown(d.x, 0.05), shown(d.y, 0.05),
                     shown(d.z, 0.05));
     };
-    row("e_A", e.a.angles);
-    row("e_B", e.b.angles);
+    if (state.keys.size() == 2) {
+        row("e_A", e.a.angles);
+        row("e_B", e.b.angles);
+    } else {  // the segment's two keys
+        const std::size_t i = keySegment(state, shownTime(state)).index;
+        row(("e_" + keyName(i)).c_str(), e.a.angles);
+        row(("e_" + keyName(i + 1)).c_str(), e.b.angles);
+    }
     row("e  ", e.angles);
     // About the angles shown now, e(α): not keys A and B.
     const double singularDeg = readout.singular * kDegPerRad;
@@ -154,9 +214,50 @@ void eulerNumbers(AppState& state) {
     }
 }
 
+// More than two keys: the scheme, chosen in the quaternion pane's header (the other panes
+// follow: piecewise lerp with slerp, Catmull-Rom per channel otherwise).
+void schemeHeader(AppState& state) {
+    constexpr SplineScheme kSchemes[] = {SplineScheme::Slerp, SplineScheme::CatmullRom, SplineScheme::Squad};
+    for (std::size_t i = 0; i < 3; ++i) {
+        if (i > 0) ImGui::SameLine();
+        if (ImGui::RadioButton(std::string(toString(kSchemes[i])).c_str(), state.scheme == kSchemes[i]))
+            state.scheme = kSchemes[i];
+    }
+}
+
+// Catmull-Rom or squad: the spline's formula, q(T), its segment and the control points used.
+void splineNumbers(const AppState& state, double time) {
+    const KeyCurves& curves = keyCurves(state);
+    const KeySegment segment = keySegment(state, time);
+    const std::size_t i = segment.index;
+    const bool squad = state.scheme == SplineScheme::Squad;
+    // (The whole formulas: math/spline.h and `rotlab calc spline --help`.)
+    ImGui::TextColored(kDimText, squad ? "squad = slerp(q_c, q_s, 2u(1−u))" : "Bézier c_i d_i e_i+1 c_i+1 (slerps)");
+    quatText("q ", paneQuatAt(state, time));
+    const AxisAngle aa = quatPaneAxisAngle(state, time);
+    if (aa.hasAxis) {
+        ImGui::Text("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
+                    shown(aa.axis.z), aa.angle * kDegPerRad);
+    } else {
+        ImGui::Text("θ = %.0f°, no axis", aa.angle * kDegPerRad);
+    }
+    ImGui::Text("segment %s → %s, u = %.3f", keyName(i).c_str(), keyName(i + 1).c_str(), segment.u);
+    if (squad) {
+        quatText("s_i   ", curves.quat.outer[i]);
+        quatText("s_i+1 ", curves.quat.outer[i + 1]);
+    } else {
+        quatText("d_i   ", curves.quat.outer[i]);
+        quatText("e_i+1 ", curves.quat.inner[i + 1]);
+    }
+}
+
 void quatNumbers(AppState& state) {
     const double time = shownTime(state);
-    ImGui::TextColored(kDimText, "q(α) = (R_b R_a⁻¹)^α R_a");
+    if (state.keys.size() > 2) {
+        schemeHeader(state);
+        if (state.scheme != SplineScheme::Slerp) return splineNumbers(state, time);
+    }
+    ImGui::TextColored(kDimText, state.keys.size() > 2 ? "q(T) = (c_i+1 c_i⁻¹)^u c_i" : "q(α) = (R_b R_a⁻¹)^α R_a");
     quatText("q ", paneQuatAt(state, time));
     const AxisAngle aa = quatPaneAxisAngle(state, time);
     if (aa.hasAxis) {

@@ -104,24 +104,79 @@ const Rbt& currentTargetRbt(const AppState& state) {
     return targetRbt(state, state.target, state.selectedKey);
 }
 
+namespace {
+
+bool sameKeys(const std::vector<Rbt>& a, const std::vector<Rbt>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].t != b[i].t || !(a[i].r == b[i].r)) return false;
+    return true;
+}
+
+}  // namespace
+
+const KeyCurves& keyCurves(const AppState& state) {
+    KeyCurves& c = state.curves;
+    if (c.built && c.scheme == state.scheme && c.euler == state.euler && sameKeys(c.keys, state.keys))
+        return c;
+    c = KeyCurves{};
+    c.keys = state.keys;
+    c.scheme = state.scheme;
+    c.euler = state.euler;
+    std::vector<Quat> rotations;
+    rotations.reserve(state.keys.size());
+    for (const Rbt& key : state.keys) {
+        rotations.push_back(key.r);
+        c.matrices.push_back(toMat3(key.r));
+        c.angles.push_back(toEuler(key.r, state.euler));
+        c.eulerAngles.push_back(c.angles.back().angles);
+        c.translations.push_back(key.t);
+    }
+    c.quat = makeQuatSpline(rotations, state.scheme);
+    c.built = true;
+    return c;
+}
+
 MatrixLerp paneMatrixAt(const AppState& state, double time) {
     const KeySegment s = keySegment(state, time);
-    return lerpMatrix(state.keys[s.index].r, state.keys[s.index + 1].r, s.u);
+    if (state.scheme == SplineScheme::Slerp) {
+        return lerpMatrix(state.keys[s.index].r, state.keys[s.index + 1].r, s.u);
+    }
+    MatrixLerp out;
+    out.m = catmullRomPiecewise<Mat3>(keyCurves(state).matrices, clampTime(state, time));
+    out.det = glm::determinant(out.m);
+    out.orthogonalityError = orthogonalityError(out.m);
+    return out;
 }
 
 EulerLerp paneEulerAt(const AppState& state, double time) {
     const KeySegment s = keySegment(state, time);
-    return lerpEuler(state.keys[s.index].r, state.keys[s.index + 1].r, s.u, state.euler);
+    if (state.scheme == SplineScheme::Slerp) {
+        return lerpEuler(state.keys[s.index].r, state.keys[s.index + 1].r, s.u, state.euler);
+    }
+    const KeyCurves& c = keyCurves(state);
+    EulerLerp out;
+    out.a = c.angles[s.index];
+    out.b = c.angles[s.index + 1];
+    out.angles = catmullRomPiecewise<Vec3>(c.eulerAngles, clampTime(state, time));
+    out.q = fromEuler(out.angles, state.euler);
+    return out;
 }
 
 Quat paneQuatAt(const AppState& state, double time) {
-    const KeySegment s = keySegment(state, time);
-    return slerp(state.keys[s.index].r, state.keys[s.index + 1].r, s.u, state.path);
+    if (state.scheme == SplineScheme::Slerp) {
+        const KeySegment s = keySegment(state, time);
+        return slerp(state.keys[s.index].r, state.keys[s.index + 1].r, s.u, state.path);
+    }
+    return evaluate(keyCurves(state).quat, clampTime(state, time));
 }
 
 Vec3 paneTranslationAt(const AppState& state, double time) {
-    const KeySegment s = keySegment(state, time);
-    return (1.0 - s.u) * state.keys[s.index].t + s.u * state.keys[s.index + 1].t;
+    if (state.scheme == SplineScheme::Slerp) {
+        const KeySegment s = keySegment(state, time);
+        return (1.0 - s.u) * state.keys[s.index].t + s.u * state.keys[s.index + 1].t;
+    }
+    return catmullRomPiecewise<Vec3>(keyCurves(state).translations, clampTime(state, time));
 }
 
 Mat3 paneRotationPart(const AppState& state, PaneKind pane, double time) {
@@ -224,12 +279,17 @@ SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples) 
         return paneQuatAt(state, alpha);
     };
     curve.omega.assign(static_cast<std::size_t>(n), std::nullopt);
+    curve.velocity.assign(static_cast<std::size_t>(n), std::nullopt);
     std::optional<Quat> previous = rotationAt(0.0);
     for (int i = 0; i < n; ++i) {
         const std::optional<Quat> next = rotationAt((i + 1) * step);
         if (previous && next) {
-            curve.omega[static_cast<std::size_t>(i)] =
-                angleBetween(normalize(*previous), normalize(*next)) / step;
+            const double omega = angleBetween(normalize(*previous), normalize(*next)) / step;
+            curve.omega[static_cast<std::size_t>(i)] = omega;
+            Quat d = normalize(*next) * conjugate(normalize(*previous));
+            if (d.w < 0.0) d = -d;  // the short way, as angleBetween
+            const double s = glm::length(d.vec());
+            curve.velocity[static_cast<std::size_t>(i)] = s > 0.0 ? Vec3(d.vec() / s * omega) : Vec3{0.0};
         }
         previous = next;
     }

@@ -78,13 +78,21 @@ const Rbt& targetRbt(const AppState& state, DragTarget target, std::size_t key);
 // The Rbt a drag pressed now would move: the selected key or the eye.
 const Rbt& currentTargetRbt(const AppState& state);
 
-// Each pane's interpolant at time T on segment i = keys i, i+1 at u = T − i (two keys: α = T):
+// The state's KeyCurves (AppState::curves), rebuilt first when the keys, the scheme or the
+// Euler convention differ from what it was built from (a comparison of N keys; the build is
+// O(N) powers and logs, once per change, never per sample).
+const KeyCurves& keyCurves(const AppState& state);
+
+// Each pane's interpolant at time T on segment i = keys i, i+1 at u = T − i (two keys: α = T).
+// state.scheme == Slerp (piecewise):
 //   matrix:  (1−u) R(c_i) + u R(c_{i+1});  Euler: the lerp of the Euler angles, recomposed;
-//   quat:    (R_{i+1} R_i⁻¹)^u R_i along state.path.
+//   quat:    (R_{i+1} R_i⁻¹)^u R_i along state.path;  translation: (1−u) t_i + u t_{i+1}.
+// Catmull-Rom or squad: the quaternion by that spline (math/spline.h, short way: state.path
+// does not apply), the matrix entries, Euler angles and translations each by Catmull-Rom
+// (catmullRomPiecewise).
 MatrixLerp paneMatrixAt(const AppState& state, double time);
 EulerLerp paneEulerAt(const AppState& state, double time);
 Quat paneQuatAt(const AppState& state, double time);
-// (1−u) t_i + u t_{i+1}.
 Vec3 paneTranslationAt(const AppState& state, double time);
 
 // The pane's rotation part at T (a 3x3 that is not a rotation for matrix lerp):
@@ -119,6 +127,9 @@ std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples = 
 // angle.
 struct SpeedCurve {
     std::vector<std::optional<double>> omega;  // one per interval
+    // ω⃗ per interval: â θ / ΔT from R(T_i+1) R(T_i)⁻¹ = [cos θ/2, sin θ/2 â] (short way), world
+    // coordinates; |ω⃗| = ω. Its change between intervals is the angular acceleration.
+    std::vector<std::optional<Vec3>> velocity;
     // The sample α where M is most singular among those without a rotation, and its det M.
     std::optional<double> undefinedAlpha;
     double undefinedDet = 0.0;

@@ -31,7 +31,7 @@ S3Scene s3Scene(const AppState& state, int samples) {
     s.keyB = stereographic(b);
     s.minusA = stereographic(-a);
     s.minusB = stereographic(-b);
-    const Quat q = slerp(a, b, segment.u, state.path);
+    const Quat q = paneQuatAt(state, clampTime(state, state.time));
     s.current = stereographic(q);
     s.minusCurrent = stereographic(-q);
     s.shortArc = projectedSlerpArc(a, b, PowerPath::Short, n);

@@ -35,6 +35,7 @@ void expectSameSavedFields(const AppState& a, const AppState& b) {
     EXPECT_EQ(a.time, b.time);
     EXPECT_EQ(a.target, b.target);
     EXPECT_EQ(a.selectedKey, b.selectedKey);
+    EXPECT_EQ(a.scheme, b.scheme);
     EXPECT_EQ(a.frame, b.frame);
     EXPECT_EQ(a.path, b.path);
     EXPECT_EQ(a.euler, b.euler);
@@ -65,6 +66,7 @@ AppState randomState(std::mt19937_64& rng) {
     s.time = std::uniform_real_distribution<double>(0, end)(rng);
     s.selectedKey = rng() % s.keys.size();
     s.target = static_cast<rotlab::ui::DragTarget>(rng() % 2);
+    s.scheme = static_cast<rotlab::SplineScheme>(rng() % 3);
     s.frame = static_cast<rotlab::ui::ArcballFrame>(rng() % 2);
     s.path = static_cast<rotlab::PowerPath>(rng() % 3);
     s.euler = {rotlab::kAllEulerOrders[rng() % 12],
@@ -228,6 +230,7 @@ const BadState kBadStates[] = {
     {"V2TimeNegative", R"({"version": 2, "time": -0.5})", "state: time: expected a number (0 to N−1) in [0, 1], got -0.5"},
     {"V2SelectedPastTheLastKey", R"({"version": 2, "keys": [{}, {}, {}], "selected": 3})", "state: selected: expected a whole number in [0, 2], got 3"},
     {"V2SelectedNotWhole", R"({"version": 2, "selected": 0.5})", "state: selected: expected a whole number in [0, 1], got 0.5"},
+    {"UnknownScheme", R"({"version": 2, "scheme": "bezier"})", "state: scheme: unknown value 'bezier' (expected one of \"slerp\", \"catmull-rom\", \"squad\")"},
     {"V2TargetIsKeyOrEye", R"({"version": 2, "target": "a"})", "state: target: unknown value 'a' (expected one of \"key\", \"eye\")"},
     {"QuatWithThreeNumbers", R"({"version": 1, "keys": {"a": {"q": [1, 0, 0]}}})", "state: keys.a.q: expected 4 numbers, got 3"},
     {"QuatAsString", R"({"version": 1, "keys": {"a": {"q": "1,0,0,0"}}})", "state: keys.a.q: expected 4 numbers, got a string"},
@@ -400,6 +403,7 @@ TEST(StateFileV2, ListOfKeysTimeAndSelectedRoundTrip) {
               Rbt{{-1, 0, 0.5}, rotlab::fromAxisAngle({0.3, 0.4, 1.0}, 2.5)}};
     s.time = 2.25;
     s.selectedKey = 3;
+    s.scheme = rotlab::SplineScheme::Squad;
     const std::string text = rotlab::app::serializeState(s);
     EXPECT_NE(text.find("\"version\":2"), std::string::npos) << text;
     EXPECT_NE(text.find("\"time\":2.25"), std::string::npos) << text;
@@ -407,6 +411,8 @@ TEST(StateFileV2, ListOfKeysTimeAndSelectedRoundTrip) {
     const AppState back = rotlab::app::parseState(text);
     expectSameSavedFields(s, back);
     EXPECT_EQ(rotlab::app::serializeState(back), text);
+    EXPECT_EQ(back.scheme, rotlab::SplineScheme::Squad);
+    EXPECT_NE(text.find("\"scheme\":\"squad\""), std::string::npos) << text;
 }
 
 TEST(StateFileV2, AShorterListBringsTheDefaultTimeAndSelectionIntoRange) {

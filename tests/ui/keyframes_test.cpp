@@ -148,3 +148,83 @@ TEST(Keyframes, PlaybackRunsTheWholeTimelineAndLoopsAtTheLastKey) {
 
 }  // namespace
 }  // namespace rotlab::ui
+
+namespace rotlab::ui {
+namespace {
+
+AppState fiveTurningKeys(SplineScheme scheme) {
+    AppState s;
+    s.keys = {Rbt{{0.0, 0.0, 0.0}, Quat::identity()},
+              Rbt{{1.0, 0.0, 0.0}, fromAxisAngle({0.0, 1.0, 0.0}, 1.2)},
+              Rbt{{1.0, 1.0, 0.0}, fromAxisAngle({1.0, 0.0, 0.0}, 1.0) * fromAxisAngle({0.0, 1.0, 0.0}, 1.2)},
+              Rbt{{0.0, 1.0, 0.5}, fromAxisAngle({0.0, 0.0, 1.0}, 0.9)},
+              Rbt{{0.0, 0.0, 0.0}, fromAxisAngle({0.3, 0.4, 1.0}, 2.0)}};
+    s.scheme = scheme;
+    return s;
+}
+
+TEST(KeyCurves, WithTwoKeysAndSlerpThePanesAreTheTwoKeyLerpsBitForBit) {
+    AppState s;  // the default two keys
+    s.path = PowerPath::Long;
+    for (const double t : {0.0, 0.3, 0.5, 1.0}) {
+        EXPECT_EQ(paneQuatAt(s, t), slerp(s.keys[0].r, s.keys[1].r, t, PowerPath::Long));
+        EXPECT_EQ(paneMatrixAt(s, t).m, lerpMatrix(s.keys[0].r, s.keys[1].r, t).m);
+        EXPECT_EQ(paneEulerAt(s, t).q, lerpEuler(s.keys[0].r, s.keys[1].r, t, s.euler).q);
+    }
+}
+
+TEST(KeyCurves, CatmullRomAndSquadPanesAgreeWithTheMathSplines) {
+    for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
+        const AppState s = fiveTurningKeys(scheme);
+        std::vector<Quat> rotations;
+        for (const Rbt& k : s.keys) rotations.push_back(k.r);
+        for (const double t : {0.0, 0.7, 1.0, 2.4, 3.9, 4.0}) {
+            const Rbt expected = rbtSpline(s.keys, scheme, t);
+            EXPECT_NEAR(std::abs(dot(paneQuatAt(s, t), expected.r)), 1.0, 1e-14) << t;
+            EXPECT_NEAR(glm::length(paneTranslationAt(s, t) - expected.t), 0.0, 1e-14) << t;
+            const Mat3 m = matrixSpline(rotations, ChannelScheme::CatmullRom, t).m;
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(glm::length(paneMatrixAt(s, t).m[c] - m[c]), 0.0, 1e-14);
+            const EulerLerp e = eulerSpline(rotations, ChannelScheme::CatmullRom, t, s.euler.order);
+            EXPECT_NEAR(glm::length(paneEulerAt(s, t).angles - e.angles), 0.0, 1e-14) << t;
+        }
+    }
+}
+
+TEST(KeyCurves, BuiltOnceAndRebuiltWhenAKeyOrTheSchemeChanges) {
+    AppState s = fiveTurningKeys(SplineScheme::CatmullRom);
+    const KeyCurves& first = keyCurves(s);
+    ASSERT_TRUE(first.built);
+    const Quat d0 = first.quat.outer[1];
+    EXPECT_EQ(&keyCurves(s), &first);
+    EXPECT_EQ(keyCurves(s).quat.outer[1], d0) << "the same curves while nothing changed";
+    s.keys[2].r = fromAxisAngle({0.0, 0.0, 1.0}, 0.4);  // an edit, as the inspector makes
+    EXPECT_NE(keyCurves(s).quat.outer[1], d0) << "rebuilt from the edited key";
+    EXPECT_NEAR(std::abs(dot(paneQuatAt(s, 2.0), s.keys[2].r)), 1.0, 1e-12) << "passes through it";
+    s.scheme = SplineScheme::Squad;
+    EXPECT_EQ(keyCurves(s).scheme, SplineScheme::Squad);
+    EXPECT_EQ(keyCurves(s).quat.scheme, SplineScheme::Squad);
+}
+
+TEST(KeyCurves, PiecewiseSlerpsAngularVelocityJumpsAtTheKeysCatmullRomsDoesNot) {
+    // The speed plot's second trace is |Δω⃗|/ΔT between its intervals (16 per segment here).
+    const auto jumpsAtKeysAndWithin = [](SplineScheme scheme) {
+        const AppState s = fiveTurningKeys(scheme);
+        const SpeedCurve c = angularSpeedCurve(s, PaneKind::QuatPower);
+        EXPECT_EQ(c.velocity.size(), 64u);
+        double atKeys = 0.0, within = 0.0;
+        for (std::size_t j = 1; j < c.velocity.size(); ++j) {
+            const double jump = glm::length(*c.velocity[j] - *c.velocity[j - 1]);
+            (j % 16 == 0 ? atKeys : within) = std::max(j % 16 == 0 ? atKeys : within, jump);
+        }
+        return std::pair{atKeys, within};
+    };
+    const auto [slerpAtKeys, slerpWithin] = jumpsAtKeysAndWithin(SplineScheme::Slerp);
+    EXPECT_GT(slerpAtKeys, 0.5) << "ω⃗ jumps at a key";
+    EXPECT_LT(slerpWithin, 1e-9) << "constant within a segment";
+    const auto [crAtKeys, crWithin] = jumpsAtKeysAndWithin(SplineScheme::CatmullRom);
+    EXPECT_LT(crAtKeys, 3.0 * crWithin + 1e-9) << "no jump at the keys, only the curve's own change";
+    EXPECT_LT(crAtKeys, 0.25 * slerpAtKeys);
+}
+
+}  // namespace
+}  // namespace rotlab::ui
