@@ -11,6 +11,7 @@
 #include "app/demo.h"
 #include "app/host_osmesa.h"
 #include "app/input_script.h"
+#include "app/keys_csv.h"
 #include "app/limits.h"
 #include "app/output_files.h"
 #include "app/state_codec.h"
@@ -18,6 +19,7 @@
 #include "render/image.h"
 #include "render/png.h"
 #include "ui/frame.h"
+#include "ui/keyframes.h"
 #include "ui/layout.h"
 
 #include <imgui.h>
@@ -50,7 +52,16 @@ constexpr const char* kCaptureUsage =
     "  --size WxH             the window size rendered, pixels (default 1600x900)\n"
     "  --state FILE           start from this state file (the window's --state-out format)\n"
     "  --demo NAME|FILE.json  start from a demo (rotlab --list-demos), its card shown\n"
-    "  --alpha A              α in [0, 1] (overrides the state's)\n"
+    "  --alpha A              α in [0, 1] (overrides the state's; two keys only)\n"
+    "  --time T               the time T in [0, N-1] with N keys (overrides the state's; with\n"
+    "                         two keys T is α)\n"
+    "  --keys FILE.csv        the keys from a CSV of samples: rows w,x,y,z or t,w,x,y,z (a\n"
+    "                         header allowed), one key per row at times 0 .. N-1 (2..64 rows);\n"
+    "                         sign flips, jumps over 45 deg and non-unit rows are flagged on\n"
+    "                         stderr; a bad row is FILE:LINE: reason, exit 2\n"
+    "  --fix-flips            with --keys: negate a row whose dot with the one before is < 0\n"
+    "  --scheme S             slerp | catmull-rom | squad: how the keys are interpolated\n"
+    "                         (math/spline.h; the other panes follow per channel)\n"
     "  --from Q, --to Q       key A / key B rotation: W,X,Y,Z | aa:AX,AY,AZ,DEG |\n"
     "                         euler:A1,A2,A3 (intrinsic XYZ, degrees: Rx(a1) Ry(a2) Rz(a3)),\n"
     "                         euler:ORDER:A1,A2,A3 (intrinsic, any of the 12 orders, e.g. ZYX, ZXZ),\n"
@@ -59,15 +70,16 @@ constexpr const char* kCaptureUsage =
     "  --pane s3              the S³ view (in the quaternion pane's place) and its numbers\n"
     "  --font-size PX         the UI font size (10..48)\n"
     "  --no-inspector         hide the inspector column (the projector layout, key I)\n"
-    "  --frames N             N frames, α = 0 .. 1 evenly (1..10000), to OUT_000.png ...\n"
+    "  --frames N             N frames over the whole timeline, T = 0 .. N-1 evenly (α = 0 .. 1\n"
+    "                         with two keys) (1..10000), to OUT_000.png ...\n"
     "                         OUT_{N-1}.png or one animation\n"
     "  --ping-pong            then back: α = 0 .. 1 .. 0, 2N-2 frames (the ends once each)\n"
     "  --fps F                animation frames per second, 0.01..100 (default 30); stored\n"
     "                         as round(1000/F) ms (WebP) or round(100/F) cs (GIF)\n"
     "  --loop K               WebP/GIF: play K times, 0 = forever (default 0), 0..65535\n"
     "  --caption TEXT         one line of text on every picture, bottom left of the pane(s)\n"
-    "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them,\n"
-    "                         each cell a --pane crop labelled with its α\n"
+    "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them\n"
+    "                         (T = 0 .. N-1 with N keys), each a --pane crop labelled with it\n"
     "  --euler [ext:]ORDER    the Euler pane's convention (default intrinsic XYZ; ext: extrinsic)\n"
     "  --no-rings             hide the Euler pane's gimbal rings (key G in the window)\n"
     "  --turns STEP|sweep     the Euler pane's three turns one by one, STEP in [0, 3] turns applied;\n"
@@ -100,6 +112,10 @@ struct CaptureOptions {
     std::optional<std::string> stateFile;
     std::optional<std::string> demo;
     std::optional<double> alpha;
+    std::optional<double> time;  // checked against the keys' range once the state is known
+    std::optional<std::string> keysFile;
+    bool fixFlips = false;
+    std::optional<SplineScheme> scheme;
     std::optional<Quat> from, to;
     PaneCrop pane = PaneCrop::All;
     std::optional<float> fontSize;
@@ -176,6 +192,19 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
                 throw UsageError("capture --alpha: expected a number in [0, 1], got '" + text + "'");
             }
             options.alpha = alpha;
+        } else if (flag == "--time") {
+            options.time = parseNumber("capture --time", value());
+        } else if (flag == "--keys") {
+            options.keysFile = value();
+        } else if (flag == "--fix-flips") {
+            options.fixFlips = true;
+        } else if (flag == "--scheme") {
+            const std::string& text = value();
+            options.scheme = parseSplineScheme(text);
+            if (!options.scheme) {
+                throw UsageError("capture --scheme: expected slerp, catmull-rom or squad, got " +
+                                 quotedForMessage(text));
+            }
         } else if (flag == "--from") {
             options.from = parseRotation("capture --from", value());
         } else if (flag == "--to") {
@@ -530,6 +559,28 @@ std::vector<std::vector<ui::MouseEvent>> eventsByFrame(
     return frames;
 }
 
+// --alpha (two keys) and --time (any number of keys), checked against the state's keys.
+void applyTimeOptions(const CaptureOptions& options, ui::AppState& state) {
+    const std::size_t n = state.keys.size();
+    const double end = ui::endTime(state);
+    if (options.alpha && options.time) throw UsageError("capture --alpha and --time exclude each other (give --time)");
+    if (options.alpha && n > 2) {
+        throw UsageError("capture --alpha: the state has " + std::to_string(n) +
+                         " keys; --alpha is for two keys (use --time T in [0, " + std::to_string(n - 1) + "])");
+    }
+    if (options.alpha) state.time = *options.alpha;
+    if (options.fixFlips && !options.keysFile) throw UsageError("capture --fix-flips: only with --keys FILE.csv");
+    if (options.time) {
+        if (!(*options.time >= 0.0 && *options.time <= end)) {
+            char got[32];
+            std::snprintf(got, sizeof got, "%.17g", *options.time);
+            throw UsageError("capture --time: expected a number in [0, " + std::to_string(n - 1) +
+                             "] (" + std::to_string(n) + " keys), got " + got);
+        }
+        state.time = *options.time;
+    }
+}
+
 }  // namespace
 
 int runCapture(const std::vector<std::string>& args) {
@@ -543,7 +594,13 @@ int runCapture(const std::vector<std::string>& args) {
     ui::AppState state = options.stateFile ? loadStateFile(*options.stateFile)
                          : options.demo    ? loadDemo(*options.demo).state
                                            : ui::AppState{};
-    if (options.alpha) state.time = *options.alpha;
+    if (options.keysFile) {
+        KeysCsvOptions csv;
+        csv.fixSignFlips = options.fixFlips;
+        loadKeysIntoState(*options.keysFile, csv, state);
+    }
+    if (options.scheme) state.scheme = *options.scheme;
+    applyTimeOptions(options, state);
     if (options.from) state.keys.front().r = *options.from;
     if (options.to) state.keys.back().r = *options.to;
     if (options.fontSize) state.fontSize = *options.fontSize;
@@ -619,7 +676,7 @@ int runCapture(const std::vector<std::string>& args) {
 
     auto pictureAt = [&](double alpha) {
         if (sweepTurns) state.turns.step = 3.0 * alpha;  // the sweep runs the turns, not α
-        else state.time = alpha;
+        else state.time = ui::endTime(state) * alpha;  // the whole timeline: T = α (N−1)
         session.runFrame(state, {});
         // A new α that changes a panel's content (a line grows, a scrollbar comes) takes Dear
         // ImGui another frame to lay out steadily; the picture is the steady one.
@@ -645,8 +702,10 @@ int runCapture(const std::vector<std::string>& args) {
             const double alpha = sequenceAlpha(i, columns * rows);
             // The cell's α label is drawn by the frame itself, over the user's caption list.
             std::vector<ui::Caption> cellCaptions = captions;
-            cellCaptions.push_back(alphaCaption(sweepTurns ? 3.0 * alpha : alpha, options.pane, layout,
-                                                state.fontSize, crop, sweepTurns ? "turns = " : ""));
+            const bool timeline = state.keys.size() > 2;
+            cellCaptions.push_back(alphaCaption(sweepTurns ? 3.0 * alpha : timeline ? ui::endTime(state) * alpha : alpha,
+                                                options.pane, layout, state.fontSize, crop,
+                                                sweepTurns ? "turns = " : timeline ? "T = " : ""));
             session.setCaptions(cellCaptions);
             render::paste(sheet, pictureAt(alpha), (i % columns) * crop.width,
                           (i / columns) * crop.height);

@@ -132,6 +132,24 @@ KeysCsv parseKeysCsv(std::string_view text, std::string_view source, const KeysC
     return out;
 }
 
+void loadKeysIntoState(const std::string& path, const KeysCsvOptions& options, ui::AppState& state) {
+    const KeysCsv csv = readKeysCsv(path, options);
+    if (csv.samples.size() < ui::kMinKeys || csv.samples.size() > ui::kMaxKeys) {
+        throw UsageError(quotedForMessage(path) + ": " + std::to_string(csv.samples.size()) +
+                         (csv.samples.size() == 1 ? " sample" : " samples") + "; a state holds " +
+                         std::to_string(ui::kMinKeys) + " to " + std::to_string(ui::kMaxKeys) + " keys");
+    }
+    for (const std::string& warning : csv.warnings) {
+        std::fprintf(stderr, "rotlab: warning: %s\n", escapedForTerminal(warning).c_str());
+    }
+    state.keys.clear();
+    for (const KeySample& sample : csv.samples) state.keys.push_back(Rbt::fromRotation(sample.q));
+    state.drag.reset();
+    state.time = std::clamp(state.time, 0.0, static_cast<double>(state.keys.size() - 1));
+    state.selectedKey = std::min(state.selectedKey, state.keys.size() - 1);
+    state.snippet.key = std::min(state.snippet.key, state.keys.size() - 1);
+}
+
 KeysCsv readKeysCsv(const std::string& path, const KeysCsvOptions& options) {
     const std::string name = quotedForMessage(path);
     const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);

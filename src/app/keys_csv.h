@@ -17,6 +17,7 @@
 #pragma once
 
 #include "math/quat.h"
+#include "ui/app_state.h"
 
 #include <numbers>
 #include <string>
@@ -49,5 +50,12 @@ struct KeysCsv {
 KeysCsv parseKeysCsv(std::string_view text, std::string_view source, const KeysCsvOptions& options = {});
 // Reads the file at `path`. Throws UsageError when it cannot be read, or as parseKeysCsv.
 KeysCsv readKeysCsv(const std::string& path, const KeysCsvOptions& options = {});
+
+// --keys FILE.csv (the window and capture): the samples become the state's keys c_0 … c_{N−1}
+// at times 0 … N−1 (a t column orders the rows only), rotations with t = 0; each warning is
+// printed on stderr ("rotlab: warning: FILE:LINE: ..."); the time and the selected key are
+// brought into the new range. UsageError "FILE: N samples; a state holds 2 to 64 keys" unless
+// 2 ≤ N ≤ 64, or as readKeysCsv.
+void loadKeysIntoState(const std::string& path, const KeysCsvOptions& options, ui::AppState& state);
 
 }  // namespace rotlab::app

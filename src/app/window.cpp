@@ -7,6 +7,7 @@
 #include "app/demo.h"
 #include "app/host_glfw.h"
 #include "app/limits.h"
+#include "app/keys_csv.h"
 #include "app/state_codec.h"
 #include "app/state_file.h"
 #include "render/png.h"
@@ -43,6 +44,8 @@ struct WindowOptions {
     std::optional<std::string> stateOutPath;
     std::optional<std::string> screenshotPath;
     std::optional<int> frames;  // render this many frames, then exit 0
+    std::optional<std::string> keysPath;  // --keys FILE.csv (app/keys_csv.h)
+    bool fixFlips = false;                // --fix-flips, with --keys
 };
 
 WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
@@ -59,6 +62,10 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
             options.demo = value();
         } else if (flag == "--state-out") {
             options.stateOutPath = value();
+        } else if (flag == "--keys") {
+            options.keysPath = value();
+        } else if (flag == "--fix-flips") {
+            options.fixFlips = true;
         } else if (flag == "--screenshot") {
             options.screenshotPath = value();
         } else if (flag == "--frames") {
@@ -76,6 +83,7 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
     if (options.statePath && options.demo) {
         throw UsageError("--state and --demo exclude each other (a demo is a whole state)");
     }
+    if (options.fixFlips && !options.keysPath) throw UsageError("--fix-flips: only with --keys FILE.csv");
     return options;
 }
 
@@ -105,6 +113,11 @@ int runWindow(const std::vector<std::string>& args) {
     ui::AppState state = options.statePath ? loadStateFile(*options.statePath)
                          : options.demo    ? loadDemo(*options.demo).state
                                            : ui::AppState{};
+    if (options.keysPath) {  // a bad row: FILE:LINE: reason, exit 2, before any window opens
+        KeysCsvOptions csv;
+        csv.fixSignFlips = options.fixFlips;
+        loadKeysIntoState(*options.keysPath, csv, state);
+    }
 
     std::optional<GlfwHost> host;
     try {

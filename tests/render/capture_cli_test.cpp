@@ -280,12 +280,106 @@ TEST(CaptureBadInput, BadValuesOfEveryOption) {
         {{"--size"}, "--size: expected a value"},
         {{"--euler", "XXY"}, "--euler"},        {{"--turns", "4"}, "--turns"},
         {{"--turns", "half"}, "--turns"},       {{"--from", "euler:QQQ:1,2,3"}, "--from"},
+        {{"--time", "soon"}, "--time"},         {{"--time", "1.5"}, "--time: expected a number in [0, 1] (2 keys)"},
+        {{"--scheme", "cubic"}, "--scheme"},    {{"--fix-flips"}, "--fix-flips: only with --keys"},
+        {{"--alpha", "0.5", "--time", "0.5"}, "exclude each other"},
     };
     for (const auto& [extra, phrase] : cases) {
         std::vector<std::string> args = {"capture", "-o", folder / "x.png"};
         args.insert(args.end(), extra.begin(), extra.end());
         expectBadInput(runRotlab(args), phrase, folder);
     }
+}
+
+// --- more than two keys (issue 11): --keys, --time, --scheme, --frames over the timeline ---
+
+// Five keys about y at 0°, 30°, 60°, 90°, 120°: steps under the 45° jump flag, no sign flip
+// (so nothing is printed but errors).
+constexpr const char* kFiveKeysCsv =
+    "w,x,y,z\n1,0,0,0\n0.96592582628906831,0,0.25881904510252074,0\n"
+    "0.86602540378443871,0,0.5,0\n0.70710678118654757,0,0.70710678118654746,0\n"
+    "0.50000000000000011,0,0.8660254037844386,0\n";
+
+TEST(CaptureKeys, KeysFromACsvAndTheTimeAndSchemeGoIntoTheState) {
+    TempFolder folder;
+    writeFile(folder / "keys.csv", kFiveKeysCsv);
+    const RunResult run = runRotlab(with({"capture", "-o", folder / "k.png", "--keys", folder / "keys.csv",
+                                          "--time", "2.5", "--scheme", "squad", "--state-out",
+                                          folder / "out.json"}));
+    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    EXPECT_EQ(run.stderrText, "");
+    const ui::AppState out = app::loadStateFile(folder / "out.json");
+    ASSERT_EQ(out.keys.size(), 5u);
+    EXPECT_NEAR(out.keys[3].r.y, 0.70710678118654746, 1e-15);
+    EXPECT_EQ(out.time, 2.5);
+    EXPECT_EQ(out.scheme, SplineScheme::Squad);
+}
+
+TEST(CaptureKeys, AlphaIsRefusedWithMoreThanTwoKeysAndTheTimeIsCheckedAgainstN) {
+    TempFolder folder;
+    writeFile(folder / "keys.csv", kFiveKeysCsv);
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--keys", folder / "keys.csv", "--alpha", "0.5"}),
+                   "capture --alpha: the state has 5 keys; --alpha is for two keys (use --time T in [0, 4])",
+                   folder, {"keys.csv"});
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--keys", folder / "keys.csv", "--time", "4.5"}),
+                   "capture --time: expected a number in [0, 4] (5 keys), got 4.5", folder, {"keys.csv"});
+}
+
+TEST(CaptureKeys, ABadCsvRowExits2NamingItsLineAndFlagsAreWarnings) {
+    TempFolder folder;
+    writeFile(folder / "bad.csv", "w,x,y,z\n1,0,0,0\n\n1,0,zero,0\n");
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--keys", folder / "bad.csv"}),
+                   "bad.csv:4 (item 3 of 4): 'zero' is not a number", folder, {"bad.csv"});
+    writeFile(folder / "one.csv", "1,0,0,0\n");
+    expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--keys", folder / "one.csv"}),
+                   "1 sample; a state holds 2 to 64 keys", folder, {"bad.csv", "one.csv"});
+    // A sign flip is flagged (and the capture goes on); --fix-flips negates the row.
+    writeFile(folder / "flip.csv", "1,0,0,0\n-0.96592582628906831,0,-0.25881904510252074,0\n");
+    const RunResult flagged = runRotlab(with({"capture", "-o", folder / "f.png", "--keys", folder / "flip.csv",
+                                              "--state-out", folder / "f.json"}));
+    ASSERT_EQ(flagged.exitCode, 0) << flagged.stderrText;
+    EXPECT_NE(flagged.stderrText.find("flip.csv:2: sign flip from line 1"), std::string::npos) << flagged.stderrText;
+    EXPECT_LT(app::loadStateFile(folder / "f.json").keys[1].r.w, 0.0);
+    const RunResult fixed = runRotlab(with({"capture", "-o", folder / "f.png", "--keys", folder / "flip.csv",
+                                            "--fix-flips", "--state-out", folder / "f.json"}));
+    ASSERT_EQ(fixed.exitCode, 0) << fixed.stderrText;
+    EXPECT_NE(fixed.stderrText.find("fixed, row negated"), std::string::npos) << fixed.stderrText;
+    EXPECT_GT(app::loadStateFile(folder / "f.json").keys[1].r.w, 0.0);
+}
+
+TEST(CaptureKeys, FramesSpanTheWholeTimeline) {
+    TempFolder folder;
+    writeFile(folder / "keys.csv", kFiveKeysCsv);
+    const RunResult run = runRotlab(with({"capture", "-o", folder / "seq.png", "--keys", folder / "keys.csv",
+                                          "--pane", "quat", "--frames", "3"}));
+    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    // Frame i of 3 is the single picture at T = 2i: the middle one at key C, the last at E.
+    for (const auto& [index, time] : {std::pair{1, "2"}, std::pair{2, "4"}}) {
+        const RunResult single = runRotlab(with({"capture", "-o", folder / "single.png", "--keys",
+                                                 folder / "keys.csv", "--pane", "quat", "--time", time}));
+        ASSERT_EQ(single.exitCode, 0) << single.stderrText;
+        EXPECT_TRUE(readFile(folder / ("seq_00" + std::to_string(index) + ".png")) == readFile(folder / "single.png"))
+            << "frame " << index;
+    }
+}
+
+TEST(CaptureKeys, WithTwoKeysTimeIsAlphaAndAVersion1FileDrawsAsItsVersion2Twin) {
+    TempFolder folder;
+    writeFile(folder / "v1.json", R"({"version": 1, "keys": {"a": {"q": [1, 0, 0, 0]},
+        "b": {"t": [0.2, 0, 0], "q": [0.5, 0.5, 0.5, 0.5]}}, "alpha": 0.3, "target": "a"})");
+    app::saveStateFile(folder / "v2.json", app::loadStateFile(folder / "v1.json"));
+    ASSERT_NE(readFile(folder / "v2.json").find("\"version\":2"), std::string::npos);
+    for (const auto& [name, extra] :
+         {std::pair{"v1.png", std::vector<std::string>{"--state", folder / "v1.json"}},
+          std::pair{"v2.png", std::vector<std::string>{"--state", folder / "v2.json"}},
+          std::pair{"time.png", std::vector<std::string>{"--state", folder / "v1.json", "--time", "0.3"}}}) {
+        std::vector<std::string> args = {"capture", "-o", folder / name};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult run = runRotlab(with(args));
+        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    }
+    EXPECT_TRUE(readFile(folder / "v1.png") == readFile(folder / "v2.png"));
+    EXPECT_TRUE(readFile(folder / "v1.png") == readFile(folder / "time.png"));
 }
 
 // --- the input script parser ----------------------------------------------------------
