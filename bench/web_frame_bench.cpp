@@ -55,7 +55,7 @@ double median(std::vector<double> v) {
 void fullFrame(Bench& b, int i) {
     ui::FrameInput input = b.host.beginFrame();
     input.dtSeconds = 1.0 / 60.0;
-    const ui::Layout layout = ui::computeLayout(input.windowSize, b.state.fontSize, b.state.inspector);
+    const ui::Layout layout = ui::computeLayout(input.windowSize, b.state);
     const auto circle = ui::arcballCircle(b.state, layout.panes[ui::paneIndex(ui::PaneKind::QuatPower)]);
     const Vec2 centre = circle ? circle->center : Vec2{1000.0, 300.0};
     const double radius = circle ? circle->radius : 100.0;

@@ -15,6 +15,9 @@
 #   docs/quat-power.webp        the quaternion pane there and back, 3 s, captioned
 #   docs/euler-turns.png        the three turns one by one: intrinsic XYZ (top) and extrinsic
 #                               ZYX (below), the same rotation (needs imagemagick's convert)
+#   docs/spline-schemes.png     five keys (docs/spline-five-keys.state.json), the quaternion pane
+#                               in each scheme side by side: slerp, catmull-rom, squad; their
+#                               speed plots with |ω′| (piecewise slerp's spikes at the keys)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-build}
@@ -56,6 +59,12 @@ capture -o "$tmp/in.png" --size 1600x900 --pane euler --euler XYZ --sheet 4x1 \
 capture -o "$tmp/ex.png" --size 1600x900 --pane euler --euler ext:ZYX --sheet 4x1 \
   --from 1,0,0,0 --to euler:50,40,30 --alpha 1 --turns sweep
 convert "$tmp/in.png" "$tmp/ex.png" -append "$docs/euler-turns.png"
+for scheme in slerp catmull-rom squad; do
+  capture -o "$tmp/$scheme.png" --size 1600x900 --pane quat --state "$docs/spline-five-keys.state.json" \
+    --scheme "$scheme" --caption "$scheme"
+done
+convert "$tmp/slerp.png" "$tmp/catmull-rom.png" "$tmp/squad.png" +append \
+  -define png:exclude-chunk=date,time "$docs/spline-schemes.png"
 rm -r "$tmp"
 mkdir -p "$docs/demos"
 rm -f "$docs"/demos/*.png

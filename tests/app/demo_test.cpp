@@ -272,3 +272,35 @@ TEST_F(DemoFile, AMissingFileAndAnUnknownNameAreOneLineErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// ω⃗ just before and just after key k of the demo's spline in `scheme`: the one-sided limits
+// (sampleAt differentiates within T's segment; k − 1e-12 is the segment ending at k).
+std::pair<Vec3, Vec3> velocityAroundKey(ui::AppState s, SplineScheme scheme, std::size_t k) {
+    s.scheme = scheme;
+    const QuatSpline& spline = ui::keyCurves(s).quat;  // the spline the quaternion pane draws
+    const double t = static_cast<double>(k);
+    return {sampleAt(spline, t - 1e-12).angularVelocity, sampleAt(spline, t).angularVelocity};
+}
+
+}  // namespace
+
+TEST(Demos, SplineSchemesSlerpsAngularVelocityJumpsAtEveryInteriorKeyTheSplinesDoNot) {
+    const ui::AppState s = demo("spline-schemes");
+    ASSERT_EQ(s.keys.size(), 5u);
+    for (std::size_t k = 1; k + 1 < s.keys.size(); ++k) {
+        const auto [slerpBefore, slerpAfter] = velocityAroundKey(s, SplineScheme::Slerp, k);
+        EXPECT_GT(glm::length(slerpAfter - slerpBefore), 0.5) << "slerp jumps at key " << k;
+        for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
+            const auto [before, after] = velocityAroundKey(s, scheme, k);
+            EXPECT_LT(glm::length(after - before), 1e-6) << toString(scheme) << " at key " << k;
+        }
+        // Every scheme passes through the key.
+        for (const SplineScheme scheme : {SplineScheme::Slerp, SplineScheme::CatmullRom, SplineScheme::Squad}) {
+            ui::AppState at = s;
+            at.scheme = scheme;
+            EXPECT_NEAR(std::abs(dot(ui::paneQuatAt(at, static_cast<double>(k)), s.keys[k].r)), 1.0, 1e-12);
+        }
+    }
+}
