@@ -81,6 +81,14 @@ void moveKey(AppState& state, std::size_t from, std::size_t to) {
     selectKey(state, to);
 }
 
+TimelineTrack timelineTrack(const Viewport& strip, double fontSize) {
+    TimelineTrack t;
+    t.x0 = strip.x + 16.0 * fontSize;
+    t.x1 = std::max(strip.x + strip.width - 1.5 * fontSize, t.x0 + 1.0);
+    t.y = strip.y + 0.5 * strip.height;
+    return t;
+}
+
 double timelineX(double x0, double x1, std::size_t keyCount, double time) {
     const double end = keyCount > 1 ? static_cast<double>(keyCount - 1) : 1.0;
     return x0 + time * (x1 - x0) / end;

@@ -50,6 +50,14 @@ void selectKey(AppState& state, std::size_t index);
 // selected: a marker dragged along the timeline.
 void moveKey(AppState& state, std::size_t from, std::size_t to);
 
+// Where the timeline strip (Layout::timeline) draws its track, in window pixels: key 0 at
+// x0 = left + 16 font sizes (after "+ key", "− key" and "key C of 5"), key N−1 at x1 = right −
+// 1.5 font sizes, at the strip's middle height y. Tests script clicks with it.
+struct TimelineTrack {
+    double x0 = 0.0, x1 = 1.0, y = 0.0;
+};
+TimelineTrack timelineTrack(const Viewport& strip, double fontSize);
+
 // The timeline's track from x0 to x1 (pixels, x0 < x1): time T at x0 + T (x1 − x0)/(N−1), key
 // k at its time k.
 double timelineX(double x0, double x1, std::size_t keyCount, double time);

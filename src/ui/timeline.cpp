@@ -41,12 +41,15 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
                     state.keys.size());
         ImGui::SameLine();
 
+        // The track where timelineTrack says (so a script can click a key's marker), its
+        // button reaching 0.6 font sizes past the end markers.
         const std::size_t n = state.keys.size();
-        const ImVec2 lo = ImGui::GetCursorScreenPos();
-        const float width = std::max(ImGui::GetContentRegionAvail().x, 4.0f * font);
+        const TimelineTrack track = timelineTrack(layout.timeline, font);
+        const double x0 = track.x0, x1 = track.x1;
         const float height = ImGui::GetFrameHeight();
-        ImGui::InvisibleButton("##track", {width, height});
-        const double x0 = lo.x + 0.6 * font, x1 = lo.x + width - 0.6 * font;
+        const ImVec2 lo{toFloat(x0 - 0.6 * font), toFloat(track.y) - 0.5f * height};
+        ImGui::SetCursorScreenPos(lo);
+        ImGui::InvisibleButton("##track", {toFloat(x1 - x0 + 1.2 * font), height});
         const double mouseX = ImGui::GetIO().MousePos.x;
         if (ImGui::IsItemActivated()) {
             state.timelineDrag = timelineKeyAt(x0, x1, n, mouseX, 0.5 * font);

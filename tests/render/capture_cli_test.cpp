@@ -3,6 +3,8 @@
 #include "app/cli_args.h"
 #include "app/input_script.h"
 #include "app/state_file.h"
+#include "ui/keyframes.h"
+#include "ui/layout.h"
 #include "run_rotlab.h"
 
 #include <gtest/gtest.h>
@@ -380,6 +382,60 @@ TEST(CaptureKeys, WithTwoKeysTimeIsAlphaAndAVersion1FileDrawsAsItsVersion2Twin) 
     }
     EXPECT_TRUE(readFile(folder / "v1.png") == readFile(folder / "v2.png"));
     EXPECT_TRUE(readFile(folder / "v1.png") == readFile(folder / "time.png"));
+}
+
+// The timeline, clicked and dragged as a user does (capture replays the events into Dear ImGui
+// too): the pixels come from ui::timelineTrack, the geometry the timeline draws with.
+TEST(CaptureKeys, TheTimelinesClicksSelectDragReorderAndTheButtonAdds) {
+    TempFolder folder;
+    writeFile(folder / "keys.csv", kFiveKeysCsv);
+    ui::AppState five;
+    five.keys.resize(5);
+    five.fontSize = 10.0f;
+    const ui::Layout layout = ui::computeLayout({960.0, 540.0}, five);
+    const ui::TimelineTrack track = ui::timelineTrack(layout.timeline, 10.0);
+    const auto keyX = [&](double k) { return std::to_string(ui::timelineX(track.x0, track.x1, 5, k)); };
+    const std::string y = std::to_string(track.y);
+    // The replay starts with the session's first frames, before any window exists: the pointer
+    // first rests at the place for two frames (Dear ImGui hovers by the last frame's windows).
+    const auto run = [&](const std::string& script) {
+        // "2 left press X Y\n…": rest at the press's X Y in frames 0 and 1 first.
+        const std::size_t from = script.find("press ") + 6;
+        const std::string at = script.substr(from, script.find('\n') - from);
+        writeFile(folder / "in.txt", "0 left move " + at + "\n1 left move " + at + "\n" + script);
+        const RunResult r = runRotlab(with({"capture", "-o", folder / "t.png", "--keys", folder / "keys.csv",
+                                            "--time", "0.5", "--input", folder / "in.txt", "--state-out",
+                                            folder / "out.json"},
+                                           kMedium));
+        EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+        return app::loadStateFile(folder / "out.json");
+    };
+    // A click on D's marker selects key D (index 3); nothing moves.
+    ui::AppState s = run("2 left press " + keyX(3) + " " + y + "\n3 left release " + keyX(3) + " " + y + "\n");
+    EXPECT_EQ(s.selectedKey, 3u);
+    EXPECT_EQ(s.target, ui::DragTarget::Key);
+    EXPECT_EQ(s.time, 0.5);
+    EXPECT_NEAR(s.keys[3].r.y, 0.70710678118654746, 1e-15);
+    // Dragging A's marker onto D's place moves key A there: B C D A E.
+    s = run("2 left press " + keyX(0) + " " + y + "\n3 left move " + keyX(1.2) + " " + y + "\n4 left move " +
+            keyX(2.6) + " " + y + "\n5 left move " + keyX(3) + " " + y + "\n6 left release " + keyX(3) + " " + y +
+            "\n");
+    ASSERT_EQ(s.keys.size(), 5u);
+    EXPECT_EQ(s.keys[3].r, Quat::identity()) << "key A now fourth";
+    EXPECT_NEAR(s.keys[0].r.y, 0.25881904510252074, 1e-15) << "key B now first";
+    EXPECT_EQ(s.selectedKey, 3u);
+    // A click on the track between markers sets the time there.
+    s = run("2 left press " + keyX(2.5) + " " + y + "\n3 left release " + keyX(2.5) + " " + y + "\n");
+    EXPECT_NEAR(s.time, 2.5, 4.0 / (track.x1 - track.x0)) << "within a pixel";
+    EXPECT_EQ(s.keys.size(), 5u);
+    // "+ key" (the strip's first button) adds a key at the pose at T = 0.5, after key A.
+    const std::string plusX = std::to_string(layout.timeline.x + 20.0), plusY = std::to_string(track.y);
+    s = run("2 left press " + plusX + " " + plusY + "\n3 left release " + plusX + " " + plusY + "\n");
+    ASSERT_EQ(s.keys.size(), 6u);
+    EXPECT_EQ(s.selectedKey, 1u);
+    EXPECT_EQ(s.time, 1.0);
+    EXPECT_NEAR(2.0 * std::atan2(s.keys[1].r.y, s.keys[1].r.w), 15.0 * 3.14159265358979323846 / 180.0, 1e-12)
+        << "the pose half-way from 0° to 30°";
 }
 
 // --- the input script parser ----------------------------------------------------------
