@@ -74,8 +74,8 @@ void drawKeyDots(ImDrawList* draw, const AppState& state, const Viewport& vp, fl
         const std::optional<ScreenCircle> c = screenCircle(p, 0.01, camera.view, camera.projection, vp);
         if (!c) continue;
         const ImVec2 at = toImVec(c->center);
-        draw->AddCircleFilled(at, 0.28f * font, IM_COL32(255, 255, 255, 230), 10);
-        if (k == state.selectedKey) draw->AddCircle(at, 0.5f * font, IM_COL32(255, 217, 51, 255), 14, 2.0f);
+        draw->AddCircleFilled(at, 0.28f * font, IM_COL32(255, 255, 255, 230), 8);
+        if (k == state.selectedKey) draw->AddCircle(at, 0.5f * font, IM_COL32(255, 217, 51, 255), 12, 2.0f);
     }
 }
 

@@ -49,20 +49,25 @@ void speedPlot(const AppState& state, PaneKind pane) {
     for (const std::optional<double>& w : curve.omega) peak = std::max(peak, w.value_or(0.0));
     // More than two keys: ω′ too, and the keys marked (with two, the plot is as it was).
     const bool manyKeys = state.keys.size() > 2;
+    // |ω′| on the quaternion pane's plot only: the other two show ω with the keys marked (a
+    // trace is ~400 vertices, and the frame budget is tight).
+    const bool acceleration = manyKeys && pane == PaneKind::QuatPower;
     const double end = endTime(state);  // the plot spans [0, N−1] (α ∈ [0, 1] with two keys)
     const std::size_t n = curve.omega.size();
     const double step = end / static_cast<double>(std::max<std::size_t>(n, 1));
     std::vector<std::optional<double>> accel;
     double accelPeak = 0.0;
-    if (manyKeys) {
+    if (acceleration) {
         accel = accelerationOf(curve, step);
         for (const std::optional<double>& a : accel) accelPeak = std::max(accelPeak, std::abs(a.value_or(0.0)));
     }
     if (curve.undefinedAlpha) {
         ImGui::TextColored(kRedText, manyKeys ? "ω undefined at T = %.2f: det M = %.2g" : "ω undefined at α = %.2f: det M = %.2g",
                            *curve.undefinedAlpha, shown(curve.undefinedDet, 5e-13));
-    } else if (manyKeys) {
+    } else if (acceleration) {
         ImGui::TextColored(kDimText, "ω per unit T: max %.2f, |ω′| (pink) %.1f", peak, accelPeak);
+    } else if (manyKeys) {
+        ImGui::TextColored(kDimText, "ω, rad per unit T: max %.2f", peak);
     } else {
         ImGui::TextColored(kDimText, "ω, rad per unit α: max %.2f", peak);
     }
@@ -105,7 +110,7 @@ void speedPlot(const AppState& state, PaneKind pane) {
         }
     }
     flush();
-    if (manyKeys && accelPeak > 0.0) {
+    if (acceleration && accelPeak > 0.0) {
         // |ω⃗′| on its own scale, from the bottom: a polyline through the boundaries.
         const double accelScale = 1.1 * accelPeak;
         auto yAccel = [&](double a) { return bottom - toFloat(a / accelScale) * (bottom - top); };
