@@ -384,6 +384,15 @@ TEST(CaptureKeys, WithTwoKeysTimeIsAlphaAndAVersion1FileDrawsAsItsVersion2Twin) 
     EXPECT_TRUE(readFile(folder / "v1.png") == readFile(folder / "time.png"));
 }
 
+TEST(WindowKeys, ABadCsvRowExits2NamingItsLineBeforeAnyWindowOpens) {
+    // DISPLAY is unset (run_rotlab.h): reaching the window would fail on the display instead.
+    TempFolder folder;
+    writeFile(folder / "bad.csv", "t,w,x,y,z\n0,1,0,0,0\n0,1,0,0,0\n");
+    expectBadInput(runRotlab({"--keys", folder / "bad.csv"}), "bad.csv:3: t = 0 is not after the t of line 2",
+                   folder, {"bad.csv"});
+    expectBadInput(runRotlab({"--fix-flips"}), "--fix-flips: only with --keys", folder, {"bad.csv"});
+}
+
 // The timeline, clicked and dragged as a user does (capture replays the events into Dear ImGui
 // too): the pixels come from ui::timelineTrack, the geometry the timeline draws with.
 TEST(CaptureKeys, TheTimelinesClicksSelectDragReorderAndTheButtonAdds) {
