@@ -111,9 +111,9 @@ struct Frame::Impl {
         s.clearViewport = false;  // run() has cleared the whole window
         s.view = camera.view;
         s.projection = camera.projection;
-        s.object = paneObjectMatrix(state, pane, shownAlpha(state));
-        s.ghostA = state.keyA.matrix();
-        s.ghostB = state.keyB.matrix();
+        s.object = paneObjectMatrix(state, pane, shownTime(state));
+        s.ghostA = state.keys.front().matrix();
+        s.ghostB = state.keys.back().matrix();
         s.trail = paneTrail(state, pane);
         Vec3 tip{0.0};
         tip[trailAxis(state)] = kTrailAxisLength;
@@ -157,8 +157,9 @@ void Frame::run(AppState& state, const FrameInput& input) {
     handleDemoKeys(state, impl_->demos);
 
     // The panels first, so this frame's edits show in this frame's panes.
-    const Layout layout = computeLayout(input.windowSize, state.fontSize, state.inspector);
+    const Layout layout = computeLayout(input.windowSize, state);
     impl_->overwideToolbarGroups = drawToolbar(state, layout, impl_->fonts, impl_->demos);
+    drawTimeline(state, layout, impl_->fonts);
     drawInspector(state, layout, impl_->fonts, impl_->codec);
     drawNumbers(state, layout, impl_->fonts);
     drawDemoCard(state, layout, impl_->fonts);

@@ -1,6 +1,7 @@
 // Over the 3D panes: the separator lines between the regions, each pane's title (and the
 // matrix pane's NOT A ROTATION), and the arcball's circle, v0, v1 and arc.
 #include "math/interpolation.h"
+#include "ui/keyframes.h"
 #include "ui/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
@@ -51,11 +52,31 @@ void drawSeparators(ImDrawList* draw, const Layout& layout) {
     const Viewport& last = layout.panes.back();
     const double bottom = layout.numbers.front().y + layout.numbers.front().height;
     horizontal(toolbar.y + toolbar.height - 1.0, toolbar.x, toolbar.x + toolbar.width);
+    if (const Viewport& t = layout.timeline; t.height > 0.0) horizontal(t.y + t.height - 1.0, t.x, t.x + t.width);
     horizontal(layout.numbers.front().y - 1.0, first.x, last.x + last.width);
     for (std::size_t i = 1; i < layout.panes.size(); ++i) {
         vertical(layout.panes[i].x - 1.0, first.y, bottom);
     }
     if (layout.inspector.width > 0.0) vertical(layout.inspector.x - 1.0, first.y, bottom);
+}
+
+// More than two keys: each key's point on the trail, t_k + R(c_k) (kTrailAxisLength e_axis),
+// as a dot (every pane's trail passes through it: each scheme interpolates the keys), the
+// selected key's ringed. With two keys the trail's ends are the keys and nothing is drawn.
+void drawKeyDots(ImDrawList* draw, const AppState& state, const Viewport& vp, float font) {
+    if (state.keys.size() <= 2) return;
+    const PaneCamera camera = paneCamera(state.eye, vp);
+    Vec3 tip{0.0};
+    tip[trailAxis(state)] = kTrailAxisLength;
+    for (std::size_t k = 0; k < state.keys.size(); ++k) {
+        const Rbt& key = state.keys[k];
+        const Vec3 p = key.t + rotate(key.r, tip);
+        const std::optional<ScreenCircle> c = screenCircle(p, 0.01, camera.view, camera.projection, vp);
+        if (!c) continue;
+        const ImVec2 at = toImVec(c->center);
+        draw->AddCircleFilled(at, 0.28f * font, IM_COL32(255, 255, 255, 230), 8);
+        if (k == state.selectedKey) draw->AddCircle(at, 0.5f * font, IM_COL32(255, 217, 51, 255), 12, 2.0f);
+    }
 }
 
 }  // namespace
@@ -144,7 +165,7 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     drawSeparators(draw, layout);
     const float font = ImGui::GetFontSize();
-    const MatrixLerp matrix = lerpMatrix(state.keyA.r, state.keyB.r, shownAlpha(state));
+    const MatrixLerp matrix = paneMatrixAt(state, shownTime(state));
     ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
     const float titleSize = fonts.title ? fonts.title->FontSize : font;
     for (const PaneKind pane : kAllPanes) {
@@ -157,6 +178,7 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
             draw->PopClipRect();
             continue;
         }
+        drawKeyDots(draw, state, vp, font);
         // The title, and the matrix pane's warning, large enough for the back of the room and
         // shrunk to fit a narrow pane (never clipped).
         float y = topLeft.y + 0.3f * font;
@@ -168,12 +190,10 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
                        kRed, "NOT A ROTATION");
             y += titleSize + 0.1f * font;
         }
-        // While a key is dragged every pane shows that key (shownAlpha): say so.
+        // While a key is dragged every pane shows that key (shownTime): say so.
         if (state.drag && state.drag->target != DragTarget::Eye) {
             fittedText(draw, ImGui::GetFont(), font, 0.75f * font, {topLeft.x + 0.5f * font, y},
-                       textWidth, kGreenTextU32,
-                       state.drag->target == DragTarget::KeyA ? "showing key A (dragging; α = 0)"
-                                                              : "showing key B (dragging; α = 1)");
+                       textWidth, kGreenTextU32, draggedKeyText(state, state.drag->key));
         }
         // The arcball sphere's circle; while dragging in this pane, v0, v1 and the arc.
         const bool draggingHere = state.drag && state.drag->pane == pane;

@@ -1,5 +1,6 @@
 // The S³ view's content as pure functions of the state (the frame draws it, the tests check
 // it): the stereographic images (math/stereographic.h) of key A, key B, Q(α) and their
+// (with more keys: the segment at T, its two keys as A and B, u as α)
 // antipodes; the quaternion pane's short and long arcs; the rotations of the matrix lerp
 // (its nearest rotation) and of the Euler lerp, lifted to S³ sign-continuously from A; and
 // the view's own arcball, which turns the projected ball (it is a 3D picture of S³).
@@ -20,7 +21,7 @@ using S3Polyline = std::vector<std::optional<Vec3>>;  // nullopt: the curve pass
 
 struct S3Scene {
     std::optional<Vec3> keyA, keyB, minusA, minusB;  // images of A, B, −A, −B
-    std::optional<Vec3> current, minusCurrent;       // Q(α) along state.path at α = shownAlpha, and −Q(α)
+    std::optional<Vec3> current, minusCurrent;       // Q(α) along state.path at T = shownTime, and −Q
     S3Polyline shortArc, longArc;  // slerp(A, B, t, Short / Long), t ∈ [0, 1]
     S3Polyline matrixPath;         // nearestRotation((1−t) R_A + t R_B), signs aligned from A
     S3Polyline eulerPath;          // lerpEuler(A, B, t), signs aligned from A

@@ -97,30 +97,30 @@ TEST(Demos, MenuLoaderKeepsThePresentersFontAndInspector) {
 
 TEST(Demos, MatrixSquashHasZeroDeterminantAtAlphaHalf) {
     const ui::AppState s = demo("matrix-squash");
-    EXPECT_EQ(s.alpha, 0.5);
-    EXPECT_NEAR(angleBetween(s.keyA.r, s.keyB.r), kPi, 1e-12) << "a half-turn pair";
-    const MatrixLerp m = lerpMatrix(s.keyA.r, s.keyB.r, s.alpha);
+    EXPECT_EQ(s.time, 0.5);
+    EXPECT_NEAR(angleBetween(s.keys[0].r, s.keys[1].r), kPi, 1e-12) << "a half-turn pair";
+    const MatrixLerp m = lerpMatrix(s.keys[0].r, s.keys[1].r, s.time);
     EXPECT_LT(std::abs(m.det), 1e-12);
     EXPECT_FALSE(m.isRotation());
-    EXPECT_GT(lerpMatrix(s.keyA.r, s.keyB.r, 0.25).det, 0.2) << "only ½ collapses it";
+    EXPECT_GT(lerpMatrix(s.keys[0].r, s.keys[1].r, 0.25).det, 0.2) << "only ½ collapses it";
 }
 
 TEST(Demos, EulerLerpTurnsFarMoreThanTheArcBetweenTheKeys) {
     const ui::AppState s = demo("euler-odd-path");
-    const double arc = angleBetween(s.keyA.r, s.keyB.r);
+    const double arc = angleBetween(s.keys[0].r, s.keys[1].r);
     EXPECT_LT(arc, 60.0 * kDeg);
     EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), arc, 1e-9) << "slerp takes the arc";
     EXPECT_GT(turned(s, ui::PaneKind::EulerLerp), 4.0 * arc);
     // Its midpoint is nowhere near the arc's.
-    const EulerLerp e = lerpEuler(s.keyA.r, s.keyB.r, 0.5, s.euler);
-    EXPECT_GT(angleBetween(e.q, slerp(s.keyA.r, s.keyB.r, 0.5)), 150.0 * kDeg);
+    const EulerLerp e = lerpEuler(s.keys[0].r, s.keys[1].r, 0.5, s.euler);
+    EXPECT_GT(angleBetween(e.q, slerp(s.keys[0].r, s.keys[1].r, 0.5)), 150.0 * kDeg);
 }
 
 TEST(Demos, ShortWayTurnsLessThanHalfATurnAndLongWayMoreWithTheSameKeys) {
     const ui::AppState shortWay = demo("short-way");
     const ui::AppState longWay = demo("long-way");
-    EXPECT_EQ(shortWay.keyA.r, longWay.keyA.r);
-    EXPECT_EQ(shortWay.keyB.r, longWay.keyB.r);
+    EXPECT_EQ(shortWay.keys[0].r, longWay.keys[0].r);
+    EXPECT_EQ(shortWay.keys[1].r, longWay.keys[1].r);
     EXPECT_EQ(shortWay.path, PowerPath::Short);
     EXPECT_EQ(longWay.path, PowerPath::Long);
     const double shortTurn = turned(shortWay, ui::PaneKind::QuatPower);
@@ -129,15 +129,15 @@ TEST(Demos, ShortWayTurnsLessThanHalfATurnAndLongWayMoreWithTheSameKeys) {
     EXPECT_GT(longTurn, kPi);
     EXPECT_NEAR(shortTurn + longTurn, 2.0 * kPi, 1e-9);
     // Both end at the same rotation: Q and −Q.
-    const Quat endShort = slerp(shortWay.keyA.r, shortWay.keyB.r, 1.0, shortWay.path);
-    const Quat endLong = slerp(longWay.keyA.r, longWay.keyB.r, 1.0, longWay.path);
+    const Quat endShort = slerp(shortWay.keys[0].r, shortWay.keys[1].r, 1.0, shortWay.path);
+    const Quat endLong = slerp(longWay.keys[0].r, longWay.keys[1].r, 1.0, longWay.path);
     EXPECT_NEAR(angleBetween(endShort, endLong), 0.0, 1e-7);
     EXPECT_LT(dot(endShort, endLong), 0.0) << "the long way arrives at −Q";
 }
 
 TEST(Demos, ExactFlipHasWZeroAndBothWaysTurnHalfATurn) {
     ui::AppState s = demo("exact-flip");
-    const Quat transition = s.keyB.r * inverse(s.keyA.r);
+    const Quat transition = s.keys[1].r * inverse(s.keys[0].r);
     EXPECT_EQ(transition.w, 0.0);
     s.path = PowerPath::Short;
     EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), kPi, 1e-9);
@@ -147,9 +147,9 @@ TEST(Demos, ExactFlipHasWZeroAndBothWaysTurnHalfATurn) {
 
 TEST(Demos, NearGimbalLockASmallTurnSwingsTheAnglesHugely) {
     const ui::AppState s = demo("gimbal-lock");
-    EXPECT_LT(angleBetween(s.keyA.r, s.keyB.r), 10.0 * kDeg);
-    const EulerAngles a = toEuler(s.keyA.r, s.euler);
-    const EulerAngles b = toEuler(s.keyB.r, s.euler);
+    EXPECT_LT(angleBetween(s.keys[0].r, s.keys[1].r), 10.0 * kDeg);
+    const EulerAngles a = toEuler(s.keys[0].r, s.euler);
+    const EulerAngles b = toEuler(s.keys[1].r, s.euler);
     EXPECT_GT(std::abs(a.angles.y), 80.0 * kDeg) << "near the middle angle's lock";
     EXPECT_GT(std::abs(b.angles.y), 80.0 * kDeg);
     EXPECT_GT(std::abs(b.angles.x - a.angles.x), 150.0 * kDeg);
@@ -162,30 +162,30 @@ TEST(Demos, HemisphereCrossingReplayRequestsANearlyFullTurn) {
     EXPECT_GE(dragAngle(*s.lastDrag), 350.0 * kDeg);
     EXPECT_LT(s.lastDrag->quat.w, 0.0) << "θ/2 past 90°";
     // Key B is the drag's rotation; the pane powers it the long way, the whole request.
-    EXPECT_LT(angleBetween(s.keyA.r, s.keyB.r), 10.0 * kDeg);
+    EXPECT_LT(angleBetween(s.keys[0].r, s.keys[1].r), 10.0 * kDeg);
     EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), dragAngle(*s.lastDrag), 1e-9);
 }
 
 TEST(Demos, ObjectEyeTurnsTheCubeAboutItsOwnCentre) {
     const ui::AppState s = demo("object-eye");
     ASSERT_TRUE(s.lastDrag.has_value());
-    EXPECT_GT(glm::length(s.keyA.t), 0.5) << "the key is off the world origin";
-    EXPECT_LT(glm::length(s.keyB.t - s.keyA.t), 1e-12) << "the centre stays";
-    EXPECT_GT(angleBetween(s.keyA.r, s.keyB.r), 60.0 * kDeg) << "the cube turned";
+    EXPECT_GT(glm::length(s.keys[0].t), 0.5) << "the key is off the world origin";
+    EXPECT_LT(glm::length(s.keys[1].t - s.keys[0].t), 1e-12) << "the centre stays";
+    EXPECT_GT(angleBetween(s.keys[0].r, s.keys[1].r), 60.0 * kDeg) << "the cube turned";
     // B = R(E) Q R(E)⁻¹ A, the rotation part of A Q A⁻¹ O with A = T(O) R(E).
     const Quat conjugated = s.eye.r * s.lastDrag->quat * inverse(s.eye.r);
-    EXPECT_NEAR(angleBetween(s.keyB.r, conjugated * s.keyA.r), 0.0, 1e-7);
+    EXPECT_NEAR(angleBetween(s.keys[1].r, conjugated * s.keys[0].r), 0.0, 1e-7);
 }
 
 TEST(Demos, WorldEyeCarriesTheCubesCentreRoundTheOrigin) {
     const ui::AppState s = demo("world-eye");
     ASSERT_TRUE(s.lastDrag.has_value());
-    EXPECT_NEAR(glm::length(s.keyB.t), glm::length(s.keyA.t), 1e-12) << "the same distance";
-    EXPECT_GT(glm::length(s.keyB.t - s.keyA.t), 0.5) << "the centre moved";
+    EXPECT_NEAR(glm::length(s.keys[1].t), glm::length(s.keys[0].t), 1e-12) << "the same distance";
+    EXPECT_GT(glm::length(s.keys[1].t - s.keys[0].t), 0.5) << "the centre moved";
     // O' = A Q A⁻¹ O with A = R(E): t' = R(E) Q R(E)⁻¹ t.
     const Quat conjugated = s.eye.r * s.lastDrag->quat * inverse(s.eye.r);
-    EXPECT_LT(glm::length(s.keyB.t - rotate(conjugated, s.keyA.t)), 1e-12);
-    EXPECT_NEAR(angleBetween(s.keyB.r, conjugated * s.keyA.r), 0.0, 1e-7);
+    EXPECT_LT(glm::length(s.keys[1].t - rotate(conjugated, s.keys[0].t)), 1e-12);
+    EXPECT_NEAR(angleBetween(s.keys[1].r, conjugated * s.keys[0].r), 0.0, 1e-7);
 }
 
 TEST(Demos, EyeOrderMovesTheEyeSoTheViewIsTheWorldEyeDragsView) {
@@ -195,11 +195,11 @@ TEST(Demos, EyeOrderMovesTheEyeSoTheViewIsTheWorldEyeDragsView) {
     EXPECT_EQ(eye.lastDrag->quat,
               arcballRotation(eye.lastDrag->v0, eye.lastDrag->v1, ArcballMode::Eye));
     EXPECT_GT(dragAngle(*eye.lastDrag), 60.0 * kDeg);
-    EXPECT_EQ(eye.keyB.t, world.keyA.t) << "the keys did not move";
+    EXPECT_EQ(eye.keys[1].t, world.keys[0].t) << "the keys did not move";
     EXPECT_NEAR(glm::length(eye.eye.t), glm::length(ui::defaultEye().t), 1e-12) << "the eye orbits";
     // E'⁻¹ O = E⁻¹ O': moving the eye (swapped order) shows what moving the object showed.
-    const Mat4 viewedByMovedEye = inverse(eye.eye).matrix() * eye.keyB.matrix();
-    const Mat4 movedObjectViewed = inverse(world.eye).matrix() * world.keyB.matrix();
+    const Mat4 viewedByMovedEye = inverse(eye.eye).matrix() * eye.keys[1].matrix();
+    const Mat4 movedObjectViewed = inverse(world.eye).matrix() * world.keys[1].matrix();
     EXPECT_LT(maxAbs(viewedByMovedEye - movedObjectViewed), 1e-12);
 }
 
@@ -237,7 +237,7 @@ TEST(Demos, GimbalRingsAtTheLockPutTheFirstAndThirdRingInOnePlane) {
     EXPECT_LT(angleBetween(moved, fromEuler(angles, s.euler)), 1e-6);
     // Key A (α = 0) is far from the lock.
     ui::AppState atA = s;
-    atA.alpha = 0.0;
+    atA.time = 0.0;
     EXPECT_FALSE(ui::eulerReadout(atA).nearLock);
 }
 
@@ -249,18 +249,18 @@ TEST(Demos, IntrinsicXyzEqualsExtrinsicZyxWithTheAnglesReversed) {
     const Vec3 abc{50.0 * kDeg, 40.0 * kDeg, 30.0 * kDeg};
     const Vec3 cba{abc.z, abc.y, abc.x};
     const Quat intrinsicXyz = fromEuler(abc, intrinsic(EulerOrder::XYZ));
-    EXPECT_LT(angleBetween(s.keyB.r, intrinsicXyz), 1e-12) << "key B is intrinsic XYZ (50°, 40°, 30°)";
+    EXPECT_LT(angleBetween(s.keys[1].r, intrinsicXyz), 1e-12) << "key B is intrinsic XYZ (50°, 40°, 30°)";
     // One matrix: Rx(a) Ry(b) Rz(c), both ways.
     const Mat3 both = toMat3(fromAxisAngle({1, 0, 0}, abc.x)) * toMat3(fromAxisAngle({0, 1, 0}, abc.y)) *
                       toMat3(fromAxisAngle({0, 0, 1}, abc.z));
     EXPECT_LT(maxAbs(toMat3(intrinsicXyz) - both), 1e-15);
     EXPECT_LT(maxAbs(toMat3(fromEuler(cba, extrinsic(EulerOrder::ZYX))) - both), 1e-15);
     // The pane reads key B in its convention as (30°, 40°, 50°).
-    const EulerAngles read = toEuler(s.keyB.r, s.euler);
+    const EulerAngles read = toEuler(s.keys[1].r, s.euler);
     EXPECT_LT(glm::length(read.angles - cba), 1e-12);
     // The turns one by one end at key B, each about a fixed axis (z, y, x in turn).
     const ui::TurnStep done = ui::turnsOneByOne(s.euler, read.angles, 3.0);
-    EXPECT_LT(angleBetween(done.rotation, s.keyB.r), 1e-12);
+    EXPECT_LT(angleBetween(done.rotation, s.keys[1].r), 1e-12);
     const Vec3 fixedAxes[3] = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}};
     for (int turn = 0; turn < 3; ++turn) {
         const ui::TurnStep t = ui::turnsOneByOne(s.euler, read.angles, turn + 0.5);
@@ -311,8 +311,8 @@ TEST(Demos, AClosedLoopLeavesTheArcballNothingAndTheTrackballItsEnclosedArea) {
     EXPECT_GT(area, 0.99 * cap);
     // The trackball leaves key B turned by that area about the press point (in world
     // coordinates R(E) v0); key A is where B started.
-    const Quat residual = trackball.keyB.r * inverse(trackball.keyA.r);
-    EXPECT_NEAR(angleBetween(trackball.keyA.r, trackball.keyB.r), area, 1e-9);
+    const Quat residual = trackball.keys[1].r * inverse(trackball.keys[0].r);
+    EXPECT_NEAR(angleBetween(trackball.keys[0].r, trackball.keys[1].r), area, 1e-9);
     const Vec3 pressWorld = rotate(trackball.eye.r, trackball.lastDrag->v0);
     EXPECT_NEAR(std::abs(signedAngleAbout(residual, pressWorld)), area, 1e-9);
     // The same demo in the arcball style: the loop leaves key B as it was, bit for bit.
@@ -321,15 +321,15 @@ TEST(Demos, AClosedLoopLeavesTheArcballNothingAndTheTrackballItsEnclosedArea) {
     j["drag_style"] = "arcball";
     const ui::AppState arcball = app::parseDemo(j.dump(), "loop", "demo 'loop'").state;
     EXPECT_EQ(arcball.dragStyle, DragStyle::Arcball);
-    EXPECT_EQ(arcball.keyB.r, arcball.keyA.r) << "residual 0°";
-    EXPECT_EQ(arcball.keyB.r, Quat::identity());
+    EXPECT_EQ(arcball.keys[1].r, arcball.keys[0].r) << "residual 0°";
+    EXPECT_EQ(arcball.keys[1].r, Quat::identity());
 }
 
 TEST(Demos, S3ViewDrawsQAndMinusQAtInversePointsAndTheLongWayEndsAtMinusB) {
     const ui::AppState s = demo("s3-double-cover");
     EXPECT_TRUE(s.showS3);
     EXPECT_EQ(s.path, PowerPath::Long);
-    const Quat b = s.keyB.r;
+    const Quat b = s.keys[1].r;
     // One rotation, two quaternions.
     EXPECT_LT(maxAbs(toMat3(b) - toMat3(-b)), 1e-15);
     const ui::S3Scene scene = ui::s3Scene(s);
@@ -345,8 +345,8 @@ TEST(Demos, S3ViewDrawsQAndMinusQAtInversePointsAndTheLongWayEndsAtMinusB) {
     EXPECT_LT(glm::length(*scene.shortArc.back() - pb), 1e-12);
     EXPECT_TRUE(scene.longHighlighted);
     EXPECT_LT(glm::length(*scene.longArc.back() - pmb), 1e-9);
-    EXPECT_NEAR(dot(slerp(s.keyA.r, b, 1.0, s.path), -b), 1.0, 1e-12) << "the long way arrives at −B";
-    EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), 2.0 * kPi - angleBetween(s.keyA.r, b), 1e-9);
+    EXPECT_NEAR(dot(slerp(s.keys[0].r, b, 1.0, s.path), -b), 1.0, 1e-12) << "the long way arrives at −B";
+    EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), 2.0 * kPi - angleBetween(s.keys[0].r, b), 1e-9);
 }
 
 // --- a lecturer's own file ---------------------------------------------------------------
@@ -377,7 +377,7 @@ TEST_F(DemoFile, LoadsByPathWithItsCardAndReplay) {
     EXPECT_EQ(d.state.demo, path);
     ASSERT_TRUE(d.state.card.has_value());
     EXPECT_EQ(d.state.card->title, "Mine");
-    EXPECT_EQ(d.state.alpha, 0.25);
+    EXPECT_EQ(d.state.time, 0.25);
     ASSERT_TRUE(d.state.lastDrag.has_value()) << "the input was replayed";
     EXPECT_FALSE(d.state.drag.has_value()) << "and its button released";
     EXPECT_GT(dragAngle(*d.state.lastDrag), 10.0 * kDeg);
@@ -460,3 +460,35 @@ TEST_F(DemoFile, AMissingFileAndAnUnknownNameAreOneLineErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// ω⃗ just before and just after key k of the demo's spline in `scheme`: the one-sided limits
+// (sampleAt differentiates within T's segment; k − 1e-12 is the segment ending at k).
+std::pair<Vec3, Vec3> velocityAroundKey(ui::AppState s, SplineScheme scheme, std::size_t k) {
+    s.scheme = scheme;
+    const QuatSpline& spline = ui::keyCurves(s).quat;  // the spline the quaternion pane draws
+    const double t = static_cast<double>(k);
+    return {sampleAt(spline, t - 1e-12).angularVelocity, sampleAt(spline, t).angularVelocity};
+}
+
+}  // namespace
+
+TEST(Demos, SplineSchemesSlerpsAngularVelocityJumpsAtEveryInteriorKeyTheSplinesDoNot) {
+    const ui::AppState s = demo("spline-schemes");
+    ASSERT_EQ(s.keys.size(), 5u);
+    for (std::size_t k = 1; k + 1 < s.keys.size(); ++k) {
+        const auto [slerpBefore, slerpAfter] = velocityAroundKey(s, SplineScheme::Slerp, k);
+        EXPECT_GT(glm::length(slerpAfter - slerpBefore), 0.5) << "slerp jumps at key " << k;
+        for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
+            const auto [before, after] = velocityAroundKey(s, scheme, k);
+            EXPECT_LT(glm::length(after - before), 1e-6) << toString(scheme) << " at key " << k;
+        }
+        // Every scheme passes through the key.
+        for (const SplineScheme scheme : {SplineScheme::Slerp, SplineScheme::CatmullRom, SplineScheme::Squad}) {
+            ui::AppState at = s;
+            at.scheme = scheme;
+            EXPECT_NEAR(std::abs(dot(ui::paneQuatAt(at, static_cast<double>(k)), s.keys[k].r)), 1.0, 1e-12);
+        }
+    }
+}

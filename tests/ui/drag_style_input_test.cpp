@@ -60,7 +60,7 @@ TEST(DragStyleInput, TrackballLoopInTheWindowLeavesWhatCalcComposes) {
     s.dragStyle = DragStyle::Trackball;
     const ScreenCircle c = circleOf(s);
     const std::vector<Vec2> loop = loopAround(c.center + Vec2{10, -5}, 0.4 * c.radius, 200);
-    const Rbt before = s.keyB;
+    const Rbt before = s.keys[1];
     applyInput(s, dragInput(loop, false, false, /*release=*/false));
     ASSERT_TRUE(s.drag);
     EXPECT_TRUE(s.drag->arcball.loopClosed());
@@ -71,7 +71,7 @@ TEST(DragStyleInput, TrackballLoopInTheWindowLeavesWhatCalcComposes) {
     // The key turned by the residual: A Q A⁻¹ applied to its rotation.
     const Quat turn = normalize(s.eye.r * expected.rotation * conjugate(s.eye.r));
     const Quat want = normalize(turn * before.r);
-    EXPECT_NEAR(std::abs(dot(s.keyB.r, want)), 1.0, 1e-12);
+    EXPECT_NEAR(std::abs(dot(s.keys[1].r, want)), 1.0, 1e-12);
 }
 
 TEST(DragStyleInput, ArcballLoopInTheWindowLeavesNoTurn) {
@@ -136,18 +136,18 @@ TEST(DragStyleInput, CtrlConstrainsToTheObjectsOwnAxesInEyeCoordinates) {
     applyInput(s, dragInput({c.center, c.center + Vec2{40, 0}}, false, /*ctrl=*/true, false));
     ASSERT_TRUE(s.drag && s.drag->arcball.axis());
     // Key B's y axis, in eye coordinates: R(E)⁻¹ R(B) ŷ.
-    const Vec3 expected = rotate(conjugate(s.eye.r) * s.keyB.r, {0, 1, 0});
+    const Vec3 expected = rotate(conjugate(s.eye.r) * s.keys[1].r, {0, 1, 0});
     EXPECT_LE(glm::length(*s.drag->arcball.axis() - expected), 1e-12);
 }
 
 TEST(DragStyleInput, DragInTheS3ViewTurnsTheViewNotAKey) {
     AppState s;
     s.showS3 = true;
-    const Rbt before = s.keyB;
+    const Rbt before = s.keys[1];
     const Quat view0 = s.s3View;
     const ScreenCircle c = s3Circle(quatPane(s), s.fontSize);
     applyInput(s, dragInput({c.center, c.center + Vec2{0.5 * c.radius, 0}}));
-    EXPECT_EQ(s.keyB.r, before.r);
+    EXPECT_EQ(s.keys[1].r, before.r);
     EXPECT_FALSE(s.drag);
     EXPECT_FALSE(s.s3Drag);
     // Half the radius sideways: φ = 30°, the view turned 60° about the eye's y, on the left.
@@ -167,12 +167,12 @@ TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
     s.showS3 = true;
     const Layout layout = computeLayout(kWindow, s.fontSize, s.inspector);
     const ScreenCircle c = *arcballCircle(s, layout.panes[paneIndex(PaneKind::MatrixLerp)]);
-    const Quat b0 = s.keyB.r;
+    const Quat b0 = s.keys[1].r;
     std::vector<Vec2> path;
     for (int i = 0; i <= 40; ++i) path.push_back(c.center + Vec2{c.radius * (-1.0 + i / 20.0), 0.0});
     applyInput(s, dragInput(path, false, false, /*release=*/false));
     ASSERT_TRUE(s.drag);
-    EXPECT_LE(std::abs(dot(s.keyB.r, -b0) - 1.0), 1e-12);  // −B: the same rotation
+    EXPECT_LE(std::abs(dot(s.keys[1].r, -b0) - 1.0), 1e-12);  // −B: the same rotation
     const S3Scene scene = s3Scene(s);
     ASSERT_EQ(scene.dragPath.size(), static_cast<std::size_t>(kS3ArcSamples));
     // Compared as quaternions (the projection stretches errors by 1/(1 + w)² near −1).
@@ -186,35 +186,36 @@ TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
 }
 
 TEST(S3Scene, CurrentQuaternionIsTheDraggedKeyWhileAKeyIsDragged) {
-    // While key B is dragged every pane shows it at α = 1 (shownAlpha): so does the S³ view's
-    // Q(α), not slerp at state.alpha = ½; key A's drag shows α = 0.
-    for (const DragTarget target : {DragTarget::KeyB, DragTarget::KeyA}) {
+    // While key B is dragged every pane shows it at T = 1 (shownTime): so does the S³ view's
+    // Q, not slerp at state.time = ½; key A's drag shows T = 0.
+    for (const std::size_t key : {std::size_t{1}, std::size_t{0}}) {
         AppState s;
-        s.target = target;
-        s.alpha = 0.5;
+        s.target = DragTarget::Key;
+        s.selectedKey = key;
+        s.time = 0.5;
         const Layout layout = computeLayout(kWindow, s.fontSize, s.inspector);
         const ScreenCircle c = *arcballCircle(s, layout.panes[paneIndex(PaneKind::MatrixLerp)]);
         applyInput(s, dragInput({c.center, c.center + Vec2{0.4 * c.radius, 0.1 * c.radius}}, false, false,
                                 /*release=*/false));
         ASSERT_TRUE(s.drag);
-        const Quat key = target == DragTarget::KeyB ? s.keyB.r : s.keyA.r;
+        const Quat dragged = s.keys[key].r;
         const Quat shown = inverseStereographic(*s3Scene(s).current);
-        EXPECT_NEAR(std::abs(dot(shown, key)), 1.0, 1e-12) << "Q(α) is the dragged key";
-        // Released, the view is back at α.
+        EXPECT_NEAR(std::abs(dot(shown, dragged)), 1.0, 1e-12) << "Q is the dragged key";
+        // Released, the view is back at T.
         FrameInput release;
         release.dtSeconds = 0.0;
         release.mouse.push_back(event(MouseEvent::Kind::Release, c.center));
         applyInput(s, release);
         ASSERT_FALSE(s.drag);
-        const Quat atAlpha = slerp(s.keyA.r, s.keyB.r, 0.5, s.path);
-        EXPECT_NEAR(dot(inverseStereographic(*s3Scene(s).current), atAlpha), 1.0, 1e-12);
+        const Quat atTime = slerp(s.keys[0].r, s.keys[1].r, 0.5, s.path);
+        EXPECT_NEAR(dot(inverseStereographic(*s3Scene(s).current), atTime), 1.0, 1e-12);
     }
 }
 
 TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
     AppState s;
-    s.keyA.r = Quat::identity();
-    s.keyB.r = fromAxisAngle({0, 1, 0}, 170.0 * std::numbers::pi / 180.0);
+    s.keys[0].r = Quat::identity();
+    s.keys[1].r = fromAxisAngle({0, 1, 0}, 170.0 * std::numbers::pi / 180.0);
     const S3Scene scene = s3Scene(s);
     double shortMax = 0.0, longMax = 0.0;
     for (const auto& p : scene.shortArc) shortMax = std::max(shortMax, glm::length(*p));
