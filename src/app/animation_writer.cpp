@@ -4,9 +4,11 @@
 // [SECTION] WebP     — lossless, WebPAnimEncoder (it stores only what changed per frame)
 // [SECTION] GIF      — one palette for all frames (libimagequant, no dithering), giflib
 // [SECTION] MP4      — raw RGBA piped to `ffmpeg -c:v libx264`, into a temporary file
+// [SECTION] Pipeline — the writer on a thread beside the rendering; the times it prints
 #include "app/animation_writer.h"
 
 #include "app/cli_args.h"
+#include "app/gif_lzw.h"
 #include "app/state_file.h"
 
 #include <gif_lib.h>
@@ -22,14 +24,21 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstdint>
 #include <cstdio>
+#include <condition_variable>
 #include <cstring>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <mutex>
+#include <optional>
+#include <thread>
 #include <vector>
 
 extern char** environ;
@@ -139,13 +148,14 @@ public:
 
     void addFrame(const render::RgbaView& frame) override {
         checkFrameSize(frame, settings_);
-        const render::RgbaImage image = opaqueCopy(frame);
         WebPPicture picture;
         if (!WebPPictureInit(&picture)) fail("libwebp version mismatch");
         picture.use_argb = 1;
-        picture.width = image.width;
-        picture.height = image.height;
-        if (!WebPPictureImportRGBA(&picture, image.rgba.data(), 4 * image.width)) {
+        picture.width = frame.width;
+        picture.height = frame.height;
+        // RGBX: the fourth byte is ignored, every pixel opaque (the PNGs drop alpha too); read
+        // straight from the view (a bottom-up buffer walks with a negative stride).
+        if (!WebPPictureImportRGBX(&picture, frame.data, static_cast<int>(frame.rowStride))) {
             WebPPictureFree(&picture);
             fail("out of memory");
         }
@@ -203,44 +213,63 @@ struct LiqResult {
     ~LiqResult() { if (p) liq_result_destroy(p); }
 };
 
-// 0xRRGGBB of the RGBA pixel at `p`.
+// An RGBA pixel's colour as a 24-bit key: R | G << 8 | B << 16 (alpha ignored).
 std::uint32_t rgbKey(const std::uint8_t* p) {
-    return (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
+    return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16);
 }
 
-// The palette index nearest to an RGB colour, min over i of |c − pᵢ|² (ties: the lowest i),
-// memoized per colour: a frame has few distinct colours, so each is searched once.
-class NearestColor {
+// The colours seen so far, each numbered in the order first seen (an open-addressing hash
+// from the 24-bit key to the number), with its pixel count: the palette's histogram.
+class ColourTable {
 public:
-    explicit NearestColor(const liq_palette& palette)
-        : palette_(palette), index_(std::size_t{1} << 24), known_((std::size_t{1} << 24) / 64) {}
+    ColourTable() : slots_(kInitialSlots, kEmpty) {}
 
-    GifByteType operator()(std::uint32_t key) {  // 0xRRGGBB
-        const long r = key >> 16, g = (key >> 8) & 0xff, b = key & 0xff;
-        std::uint64_t& word = known_[key / 64];
-        const std::uint64_t bit = std::uint64_t{1} << (key % 64);
-        if ((word & bit) == 0) {
-            int best = 0;
-            long bestDistance = -1;
-            for (unsigned i = 0; i < palette_.count; ++i) {
-                const liq_color& p = palette_.entries[i];
-                const long dr = r - p.r, dg = g - p.g, db = b - p.b;
-                const long distance = dr * dr + dg * dg + db * db;
-                if (bestDistance < 0 || distance < bestDistance) {
-                    best = static_cast<int>(i);
-                    bestDistance = distance;
-                }
+    // The number of `key`'s colour, adding `pixels` to its count.
+    std::uint32_t count(std::uint32_t key, std::uint32_t pixels) {
+        std::size_t mask = slots_.size() - 1;
+        std::size_t at = hash(key) & mask;
+        while (true) {
+            const std::uint64_t slot = slots_[at];
+            if (slot == kEmpty) break;
+            if (static_cast<std::uint32_t>(slot) == key) {
+                const auto id = static_cast<std::uint32_t>(slot >> 32);
+                counts_[id] += pixels;
+                return id;
             }
-            index_[key] = static_cast<GifByteType>(best);
-            word |= bit;
+            at = (at + 1) & mask;
         }
-        return index_[key];
+        const auto id = static_cast<std::uint32_t>(keys_.size());
+        keys_.push_back(key);
+        counts_.push_back(pixels);
+        slots_[at] = (std::uint64_t{id} << 32) | key;
+        if (2 * keys_.size() > slots_.size()) grow();
+        return id;
     }
 
+    std::size_t size() const { return keys_.size(); }
+    std::uint32_t key(std::uint32_t id) const { return keys_[id]; }
+    std::uint64_t pixels(std::uint32_t id) const { return counts_[id]; }
+
 private:
-    const liq_palette& palette_;
-    std::vector<GifByteType> index_;    // by 0xRRGGBB
-    std::vector<std::uint64_t> known_;  // one bit per colour: index_ is filled
+    static constexpr std::size_t kInitialSlots = 4096;  // a power of two
+    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+
+    static std::size_t hash(std::uint32_t key) { return (key * 0x9e3779b1u) >> 8; }
+    void grow() {
+        std::vector<std::uint64_t> old(slots_.size() * 2, kEmpty);
+        old.swap(slots_);
+        const std::size_t mask = slots_.size() - 1;
+        for (const std::uint64_t slot : old) {
+            if (slot == kEmpty) continue;
+            std::size_t at = hash(static_cast<std::uint32_t>(slot)) & mask;
+            while (slots_[at] != kEmpty) at = (at + 1) & mask;
+            slots_[at] = slot;
+        }
+    }
+
+    std::vector<std::uint64_t> slots_;  // id << 32 | key, or kEmpty
+    std::vector<std::uint32_t> keys_;   // by id
+    std::vector<std::uint64_t> counts_; // by id
 };
 
 int appendToString(GifFileType* gif, const GifByteType* bytes, int length) {
@@ -249,10 +278,15 @@ int appendToString(GifFileType* gif, const GifByteType* bytes, int length) {
     return length;
 }
 
+// Frames are kept until the end (the one palette needs them all), but only where each
+// differs from the one before, as runs: a word (run − 1) << 24 | colour number per run of
+// at most 256 pixels of one colour, in raster order of the changed rectangle. So the flat
+// UI keeps a few hundred kilobytes a frame, and never more than 4 bytes a pixel.
 class GifWriter final : public AnimationWriter {
 public:
     GifWriter(std::string path, const AnimationSettings& settings)
-        : path_(std::move(path)), settings_(settings) {}
+        : path_(std::move(path)), settings_(settings),
+          previous_(4 * static_cast<std::size_t>(settings.width) * settings.height) {}
 
     void addFrame(const render::RgbaView& frame) override {
         checkFrameSize(frame, settings_);
@@ -264,47 +298,44 @@ public:
                              std::to_string(settings_.width) + "x" +
                              std::to_string(settings_.height) + " exceed 2 GiB");
         }
-        // Each pixel kept as 0xRRGGBB and counted for the histogram in the same pass, runs of
-        // one colour (the flat UI is mostly runs) at once.
-        std::vector<std::uint32_t>& keys = frames_.emplace_back(
-            static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
-        if (counts_.empty()) counts_.resize(std::size_t{1} << 24);
-        std::uint32_t* out = keys.data();
-        std::uint32_t runKey = rgbKey(frame.row(0)), run = 0;
-        for (int y = 0; y < frame.height; ++y) {
-            const std::uint8_t* row = frame.row(y);
-            for (int x = 0; x < frame.width; ++x) {
+        Frame& kept = frames_.emplace_back();
+        kept.rect = frames_.size() == 1 ? render::ImageRect{0, 0, frame.width, frame.height}
+                                        : changedRect(frame);
+        const render::ImageRect& r = kept.rect;
+        const std::size_t rowBytes = 4 * static_cast<std::size_t>(settings_.width);
+        std::uint32_t runKey = 0, run = 0;
+        for (int y = r.y; y < r.y + r.height; ++y) {
+            const std::uint8_t* row = frame.row(y) + 4 * r.x;
+            std::memcpy(previous_.data() + y * rowBytes + 4 * r.x, row, 4 * std::size_t(r.width));
+            for (int x = 0; x < r.width; ++x) {
                 const std::uint32_t key = rgbKey(row + 4 * x);
-                *out++ = key;
-                if (key != runKey) {
-                    addRun(runKey, run);
-                    runKey = key;
+                if (run != 0 && (key != runKey || run == kMaxRun)) {
+                    kept.runs.push_back(((run - 1) << 24) | colours_.count(runKey, run));
                     run = 0;
                 }
+                runKey = key;
                 ++run;
             }
         }
-        addRun(runKey, run);
+        if (run != 0) kept.runs.push_back(((run - 1) << 24) | colours_.count(runKey, run));
+        kept.runs.shrink_to_fit();
     }
 
     void finish() override {
-        // One palette from the histogram of every frame: colours never flicker between frames.
-        // The histogram is the one addFrame counted: libimagequant's own
-        // (liq_histogram_add_image per frame) cost as much CPU as the rendering, its OpenMP
-        // threads competing with llvmpipe's.
+        // One palette from every frame's colours (each counted where it changed): colours
+        // never flicker between frames. 255 colours: index 255 stays free for transparency.
         LiqAttr attr;
         if (attr.p == nullptr) fail("out of memory");
-        liq_set_max_colors(attr.p, 256);
+        liq_set_max_colors(attr.p, kPaletteColours);
         liq_set_speed(attr.p, kQuantizeSpeed);
-        std::vector<liq_histogram_entry> entries;
-        for (std::uint32_t key = 0; key < counts_.size(); ++key) {
-            if (counts_[key] == 0) continue;
-            entries.push_back({{static_cast<unsigned char>(key >> 16),
-                                static_cast<unsigned char>((key >> 8) & 0xff),
-                                static_cast<unsigned char>(key & 0xff), 255},
-                               counts_[key]});
+        std::vector<liq_histogram_entry> entries(colours_.size());
+        for (std::uint32_t id = 0; id < colours_.size(); ++id) {
+            const std::uint32_t key = colours_.key(id);
+            entries[id] = {{static_cast<unsigned char>(key & 0xff),
+                            static_cast<unsigned char>((key >> 8) & 0xff),
+                            static_cast<unsigned char>(key >> 16), 255},
+                           static_cast<unsigned>(std::min<std::uint64_t>(colours_.pixels(id), UINT32_MAX))};
         }
-        counts_ = {};
         LiqHistogram histogram(attr.p);
         if (histogram.p == nullptr ||
             liq_histogram_add_colors(histogram.p, attr.p, entries.data(),
@@ -315,8 +346,6 @@ public:
         if (liq_histogram_quantize(histogram.p, attr.p, &result.p) != LIQ_OK) {
             fail("cannot quantize the palette");
         }
-        // No dithering (flat UI colours, no noise): writeGif maps each pixel to its nearest
-        // palette colour itself (NearestColor), without libimagequant's OpenMP remapping.
         const liq_palette* palette = liq_get_palette(result.p);
 
         std::string bytes;
@@ -335,11 +364,46 @@ public:
 
 private:
     static constexpr int kQuantizeSpeed = 6;  // libimagequant 1 (best) .. 10 (fastest)
+    static constexpr int kPaletteColours = 255;
+    static constexpr std::uint32_t kMaxRun = 256;
+
+    struct Frame {
+        render::ImageRect rect;           // where it differs from the frame before
+        std::vector<std::uint32_t> runs;  // its pixels there: (run − 1) << 24 | colour number
+    };
+
+    // The smallest rectangle holding every pixel whose colour differs from previous_'s
+    // (one pixel when none does).
+    render::ImageRect changedRect(const render::RgbaView& frame) const {
+        const int w = settings_.width, h = settings_.height;
+        const std::size_t rowBytes = 4 * static_cast<std::size_t>(w);
+        int x0 = w, y0 = h, x1 = -1, y1 = -1;
+        for (int y = 0; y < h; ++y) {
+            const std::uint8_t* a = previous_.data() + y * rowBytes;
+            const std::uint8_t* b = frame.row(y);
+            if (std::memcmp(a, b, rowBytes) == 0) continue;
+            int first = 0, last = w - 1;
+            while (first < w && rgbKey(a + 4 * first) == rgbKey(b + 4 * first)) ++first;
+            if (first == w) continue;  // only alpha differs
+            while (rgbKey(a + 4 * last) == rgbKey(b + 4 * last)) --last;
+            x0 = std::min(x0, first);
+            x1 = std::max(x1, last);
+            y0 = std::min(y0, y);
+            y1 = y;
+        }
+        if (x1 < 0) return {0, 0, 1, 1};
+        return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+    }
 
     void writeGif(GifFileType* gif, const liq_palette& palette) {
-        // Global colour table: a power of two ≥ 2 entries, unused ones black.
-        int tableSize = 2;
-        while (tableSize < static_cast<int>(palette.count)) tableSize *= 2;
+        // Global colour table: a power of two ≥ 2 entries holding the palette and the
+        // transparent index after it, unused ones black.
+        const int transparent = static_cast<int>(palette.count);
+        int tableSize = 2, tableBits = 1;
+        while (tableSize < transparent + 1) {
+            tableSize *= 2;
+            ++tableBits;
+        }
         std::vector<GifColorType> colors(static_cast<std::size_t>(tableSize), GifColorType{0, 0, 0});
         for (unsigned i = 0; i < palette.count; ++i) {
             colors[i] = {palette.entries[i].r, palette.entries[i].g, palette.entries[i].b};
@@ -352,53 +416,85 @@ private:
         if (screen != GIF_OK) fail(GifErrorString(gif->Error));
         putLoopExtension(gif);
 
-        const std::size_t pixels = static_cast<std::size_t>(settings_.width) * settings_.height;
-        std::vector<GifByteType> previous, indices(pixels);
-        GraphicsControlBlock control{};
-        control.DisposalMode = DISPOSE_DO_NOT;  // each frame paints over the one before
-        control.UserInputFlag = false;
-        control.DelayTime = gifDelayCentiseconds(settings_.fps);
-        control.TransparentColor = NO_TRANSPARENT_COLOR;
-        GifByteType extension[4];
-        const int extensionSize = static_cast<int>(EGifGCBToExtension(&control, extension));
-        NearestColor nearest(palette);
-        for (std::vector<std::uint32_t>& frame : frames_) {
-            std::uint32_t lastKey = UINT32_MAX;  // no colour: the first pixel looks up
-            GifByteType lastIndex = 0;
-            for (std::size_t i = 0; i < pixels; ++i) {
-                if (frame[i] != lastKey) {
-                    lastKey = frame[i];
-                    lastIndex = nearest(lastKey);
+        // Each colour's nearest palette entry, min over i of |c − pᵢ|² (ties: the lowest i):
+        // no dithering (flat UI colours, no noise).
+        std::vector<GifByteType> nearest(colours_.size());
+        for (std::uint32_t id = 0; id < colours_.size(); ++id) {
+            const std::uint32_t key = colours_.key(id);
+            const long r = key & 0xff, g = (key >> 8) & 0xff, b = key >> 16;
+            long bestDistance = -1;
+            for (unsigned i = 0; i < palette.count; ++i) {
+                const liq_color& p = palette.entries[i];
+                const long dr = r - p.r, dg = g - p.g, db = b - p.b;
+                const long distance = dr * dr + dg * dg + db * db;
+                if (bestDistance < 0 || distance < bestDistance) {
+                    nearest[id] = static_cast<GifByteType>(i);
+                    bestDistance = distance;
                 }
-                indices[i] = lastIndex;
             }
-            frame = {};  // its pixels are no longer needed
-            const render::ImageRect rect = changedRect(previous, indices);
+        }
+
+        // canvas: what a player shows after each frame. A frame repaints its rectangle,
+        // shrunk to where the indices differ; pixels there that keep their index are
+        // transparent (the canvas shows through), which compresses to almost nothing.
+        const int w = settings_.width;
+        std::vector<GifByteType> canvas(static_cast<std::size_t>(w) * settings_.height);
+        std::vector<GifByteType> indices, line(static_cast<std::size_t>(w));
+        GifLzwEncoder lzw(std::max(2, tableBits));
+        std::string blocks;
+        for (std::size_t f = 0; f < frames_.size(); ++f) {
+            Frame& frame = frames_[f];
+            const render::ImageRect& r = frame.rect;
+            indices.resize(static_cast<std::size_t>(r.width) * r.height);
+            GifByteType* out = indices.data();
+            for (const std::uint32_t word : frame.runs) {
+                const std::size_t run = (word >> 24) + 1;
+                std::memset(out, nearest[word & 0xffffff], run);
+                out += run;
+            }
+            frame.runs = {};  // no longer needed
+            const bool first = f == 0;
+            const render::ImageRect s = first ? r : changedIndices(indices, r, canvas);
+
+            GraphicsControlBlock control{};
+            control.DisposalMode = DISPOSE_DO_NOT;  // each frame paints over the one before
+            control.UserInputFlag = false;
+            control.DelayTime = gifDelayCentiseconds(settings_.fps);
+            control.TransparentColor = first ? NO_TRANSPARENT_COLOR : transparent;
+            GifByteType extension[4];
+            const int extensionSize = static_cast<int>(EGifGCBToExtension(&control, extension));
             if (EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, extensionSize, extension) != GIF_OK ||
-                EGifPutImageDesc(gif, rect.x, rect.y, rect.width, rect.height, false, nullptr) != GIF_OK) {
+                EGifPutImageDesc(gif, s.x, s.y, s.width, s.height, false, nullptr) != GIF_OK) {
                 fail(GifErrorString(gif->Error));
             }
-            for (int y = rect.y; y < rect.y + rect.height; ++y) {
-                GifByteType* row = indices.data() + static_cast<std::size_t>(y) * settings_.width + rect.x;
-                if (EGifPutLine(gif, row, rect.width) != GIF_OK) fail(GifErrorString(gif->Error));
+            blocks.clear();
+            lzw.begin(blocks);
+            for (int y = s.y; y < s.y + s.height; ++y) {
+                const GifByteType* from = indices.data() + std::size_t(y - r.y) * r.width + (s.x - r.x);
+                GifByteType* shown = canvas.data() + std::size_t(y) * w + s.x;
+                for (int x = 0; x < s.width; ++x) {
+                    line[x] = !first && from[x] == shown[x] ? static_cast<GifByteType>(transparent)
+                                                            : from[x];
+                    shown[x] = from[x];
+                }
+                lzw.add(line.data(), static_cast<std::size_t>(s.width));
             }
-            std::swap(previous, indices);
-            indices.resize(pixels);
+            lzw.end();
+            putBlocks(gif, lzw.minCodeSize(), blocks);
         }
     }
 
-    // The smallest rectangle holding every index that differs from `previous` (the whole
-    // frame when there is no previous; one pixel when nothing changed).
-    render::ImageRect changedRect(const std::vector<GifByteType>& previous,
-                                  const std::vector<GifByteType>& indices) const {
-        const int w = settings_.width, h = settings_.height;
-        if (previous.empty()) return {0, 0, w, h};
-        int x0 = w, y0 = h, x1 = -1, y1 = -1;
-        for (int y = 0; y < h; ++y) {
-            const GifByteType* a = previous.data() + static_cast<std::size_t>(y) * w;
-            const GifByteType* b = indices.data() + static_cast<std::size_t>(y) * w;
-            if (std::memcmp(a, b, static_cast<std::size_t>(w)) == 0) continue;
-            int first = 0, last = w - 1;
+    // The part of `r` where `indices` (r's pixels) differ from the canvas; one pixel when
+    // nowhere.
+    static render::ImageRect changedIndices(const std::vector<GifByteType>& indices,
+                                            const render::ImageRect& r,
+                                            const std::vector<GifByteType>& canvas, int w) {
+        int x0 = r.width, y0 = r.height, x1 = -1, y1 = -1;
+        for (int y = 0; y < r.height; ++y) {
+            const GifByteType* a = indices.data() + std::size_t(y) * r.width;
+            const GifByteType* b = canvas.data() + std::size_t(r.y + y) * w + r.x;
+            if (std::memcmp(a, b, static_cast<std::size_t>(r.width)) == 0) continue;
+            int first = 0, last = r.width - 1;
             while (a[first] == b[first]) ++first;
             while (a[last] == b[last]) --last;
             x0 = std::min(x0, first);
@@ -406,8 +502,23 @@ private:
             y0 = std::min(y0, y);
             y1 = y;
         }
-        if (x1 < 0) return {0, 0, 1, 1};
-        return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+        if (x1 < 0) return {r.x, r.y, 1, 1};
+        return {r.x + x0, r.y + y0, x1 - x0 + 1, y1 - y0 + 1};
+    }
+    render::ImageRect changedIndices(const std::vector<GifByteType>& indices,
+                                     const render::ImageRect& r,
+                                     const std::vector<GifByteType>& canvas) const {
+        return changedIndices(indices, r, canvas, settings_.width);
+    }
+
+    // The LZW sub-blocks of one image, then the empty block that ends them.
+    void putBlocks(GifFileType* gif, int codeSize, const std::string& blocks) {
+        const auto* block = reinterpret_cast<const GifByteType*>(blocks.data());
+        if (EGifPutCode(gif, codeSize, block) != GIF_OK) fail(GifErrorString(gif->Error));
+        for (std::size_t at = std::size_t{block[0]} + 1; at < blocks.size(); at += block[at] + 1u) {
+            if (EGifPutCodeNext(gif, block + at) != GIF_OK) fail(GifErrorString(gif->Error));
+        }
+        if (EGifPutCodeNext(gif, nullptr) != GIF_OK) fail(GifErrorString(gif->Error));
     }
 
     void putLoopExtension(GifFileType* gif) {
@@ -432,13 +543,9 @@ private:
 
     std::string path_;
     AnimationSettings settings_;
-    void addRun(std::uint32_t key, std::uint32_t run) {
-        std::uint32_t& count = counts_[key];
-        count = run > UINT32_MAX - count ? UINT32_MAX : count + run;
-    }
-
-    std::vector<std::vector<std::uint32_t>> frames_;  // every frame's pixels, 0xRRGGBB
-    std::vector<std::uint32_t> counts_;               // the histogram, by 0xRRGGBB
+    std::vector<std::uint8_t> previous_;  // the last frame's RGBA, top-down
+    std::vector<Frame> frames_;
+    ColourTable colours_;
 };
 
 // [SECTION] MP4 -------------------------------------------------------------------------
@@ -553,43 +660,158 @@ private:
 
 }  // namespace
 
+// [SECTION] Pipeline --------------------------------------------------------------------
+
+namespace {
+
+struct Times {
+    double wall = 0.0, cpu = 0.0;
+};
+double seconds(clockid_t clock) {
+    timespec t{};
+    ::clock_gettime(clock, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// The writer's addFrame on a thread of its own, beside the rendering (which waits for
+// llvmpipe most of a frame): each frame is copied into one of kBuffers buffers and handed
+// over in order, so the writer sees exactly the frames, in the order, it would see called
+// directly, and its output is the same bytes. A writer error is rethrown by the next push()
+// or drain(); after one, the frames still queued are dropped.
+class FramePipeline {
+public:
+    explicit FramePipeline(AnimationWriter& writer) : writer_(writer) {
+        for (int i = 0; i < kBuffers; ++i) free_.push_back(i);
+        thread_ = std::thread([this] { run(); });
+    }
+    ~FramePipeline() {  // not drained (an error on the way out): stop at once
+        {
+            const std::lock_guard lock(mutex_);
+            closing_ = true;
+            abandoned_ = true;
+        }
+        changed_.notify_all();
+        if (thread_.joinable()) thread_.join();
+    }
+    FramePipeline(const FramePipeline&) = delete;
+    FramePipeline& operator=(const FramePipeline&) = delete;
+
+    void push(const render::RgbaView& frame) {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return !free_.empty() || error_; });
+        if (error_) std::rethrow_exception(error_);
+        const int slot = free_.front();
+        free_.pop_front();
+        lock.unlock();
+        render::RgbaImage& copy = buffers_[static_cast<std::size_t>(slot)];
+        if (copy.width != frame.width || copy.height != frame.height) {
+            copy = render::RgbaImage(frame.width, frame.height);
+        }
+        const std::size_t rowBytes = 4 * static_cast<std::size_t>(frame.width);
+        for (int y = 0; y < frame.height; ++y) {
+            std::memcpy(copy.rgba.data() + y * rowBytes, frame.row(y), rowBytes);
+        }
+        lock.lock();
+        full_.push_back(slot);
+        lock.unlock();
+        changed_.notify_all();
+    }
+
+    // Waits until the writer has every frame pushed; the writer's error, if any, is thrown.
+    void drain() {
+        {
+            const std::lock_guard lock(mutex_);
+            closing_ = true;
+        }
+        changed_.notify_all();
+        thread_.join();
+        if (error_) std::rethrow_exception(error_);
+    }
+
+    // The writer thread's CPU time (after drain()).
+    double cpuSeconds() const { return cpuSeconds_; }
+
+private:
+    static constexpr int kBuffers = 3;
+
+    void run() {
+        while (true) {
+            std::unique_lock lock(mutex_);
+            changed_.wait(lock, [&] { return !full_.empty() || closing_; });
+            if (abandoned_ || (full_.empty() && closing_)) break;
+            const int slot = full_.front();
+            full_.pop_front();
+            const bool failed = error_ != nullptr;
+            lock.unlock();
+            if (!failed) {
+                try {
+                    writer_.addFrame(render::view(buffers_[static_cast<std::size_t>(slot)]));
+                } catch (...) {
+                    lock.lock();
+                    error_ = std::current_exception();
+                    lock.unlock();
+                }
+            }
+            lock.lock();
+            free_.push_back(slot);
+            lock.unlock();
+            changed_.notify_all();
+        }
+        cpuSeconds_ = seconds(CLOCK_THREAD_CPUTIME_ID);
+    }
+
+    AnimationWriter& writer_;
+    std::array<render::RgbaImage, kBuffers> buffers_;
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::deque<int> free_, full_;  // buffer numbers: free, and waiting for the writer in order
+    bool closing_ = false, abandoned_ = false;
+    std::exception_ptr error_;
+    double cpuSeconds_ = 0.0;
+    std::thread thread_;
+};
+
+}  // namespace
+
 void writeAnimation(AnimationWriter& writer, const std::vector<double>& alphas,
                     const std::function<render::RgbaView(double alpha)>& render) {
-    struct Times {
-        double wall = 0.0, cpu = 0.0;
-    };
-    const auto now = [] {
-        timespec wall{}, cpu{};
-        ::clock_gettime(CLOCK_MONOTONIC, &wall);
-        ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu);
-        return Times{double(wall.tv_sec) + 1e-9 * double(wall.tv_nsec),
-                     double(cpu.tv_sec) + 1e-9 * double(cpu.tv_nsec)};
-    };
-    const auto add = [](Times& sum, const Times& from, const Times& to) {
-        sum.wall += to.wall - from.wall;
-        sum.cpu += to.cpu - from.cpu;
-    };
-    Times rendering, encoding;
+    const char* timesWanted = std::getenv("ROTLAB_CAPTURE_TIMES");
+    const bool renderOnly = timesWanted != nullptr && std::strcmp(timesWanted, "render-only") == 0;
+    const Times start{seconds(CLOCK_MONOTONIC), seconds(CLOCK_PROCESS_CPUTIME_ID)};
+    double renderWall = 0.0, mainEncodingCpu = 0.0;
     int width = 0, height = 0;
-    for (const double alpha : alphas) {
-        const Times start = now();
-        const render::RgbaView picture = render(alpha);
-        const Times rendered = now();
-        writer.addFrame(picture);
-        add(rendering, start, rendered);
-        add(encoding, rendered, now());
-        width = picture.width;
-        height = picture.height;
+    double workerCpu = 0.0;
+    {
+        std::optional<FramePipeline> pipeline;
+        if (!renderOnly) pipeline.emplace(writer);
+        for (const double alpha : alphas) {
+            const double before = seconds(CLOCK_MONOTONIC);
+            const render::RgbaView picture = render(alpha);
+            renderWall += seconds(CLOCK_MONOTONIC) - before;
+            const double handing = seconds(CLOCK_THREAD_CPUTIME_ID);
+            if (pipeline) pipeline->push(picture);
+            mainEncodingCpu += seconds(CLOCK_THREAD_CPUTIME_ID) - handing;
+            width = picture.width;
+            height = picture.height;
+        }
+        const double finishing = seconds(CLOCK_THREAD_CPUTIME_ID);
+        if (pipeline) {
+            pipeline->drain();
+            workerCpu = pipeline->cpuSeconds();
+            writer.finish();
+        }
+        mainEncodingCpu += seconds(CLOCK_THREAD_CPUTIME_ID) - finishing;
     }
-    const Times finishing = now();
-    writer.finish();
-    add(encoding, finishing, now());
-    if (std::getenv("ROTLAB_CAPTURE_TIMES") != nullptr) {
+    if (timesWanted != nullptr) {
+        const double wall = seconds(CLOCK_MONOTONIC) - start.wall;
+        const double cpu = seconds(CLOCK_PROCESS_CPUTIME_ID) - start.cpu;
+        const double encodingCpu = mainEncodingCpu + workerCpu;
         std::fprintf(stderr,
                      "capture: %zu frames %dx%d: render %.3f s (cpu %.3f s), encode %.3f s "
-                     "(cpu %.3f s)\n",
-                     alphas.size(), width, height, rendering.wall, rendering.cpu, encoding.wall,
-                     encoding.cpu);
+                     "(cpu %.3f s)%s\n",
+                     alphas.size(), width, height, renderWall, cpu - encodingCpu,
+                     wall - renderWall, encodingCpu,
+                     renderOnly ? "; render only: nothing encoded, no file written" : "");
     }
 }
 

@@ -56,9 +56,14 @@ public:
 std::unique_ptr<AnimationWriter> makeAnimationWriter(OutputFormat format, const std::string& path,
                                                      const AnimationSettings& settings);
 
-// Feeds `writer` the picture `render(α)` for each α in order, then finishes it. With
-// ROTLAB_CAPTURE_TIMES set, prints one stderr line: rendering vs encoding time, wall and
-// the process's CPU (all threads) (scripts/bench-animation.sh reads it).
+// Feeds `writer` the picture `render(α)` for each α in order, then finishes it. The writer's
+// addFrame runs on a thread beside the rendering (each frame copied, handed over in order:
+// the same bytes as called in turn). With ROTLAB_CAPTURE_TIMES set, prints one stderr line:
+// rendering (its wall time; CPU of the whole process but the encoding's) vs encoding (the
+// wall time it adds after the rendering; CPU on every thread it ran on), which
+// scripts/bench-animation.sh reads. ROTLAB_CAPTURE_TIMES=render-only renders and times the
+// frames without encoding them (the benchmark's baseline): the writer gets nothing and
+// writes no file.
 void writeAnimation(AnimationWriter& writer, const std::vector<double>& alphas,
                     const std::function<render::RgbaView(double alpha)>& render);
 

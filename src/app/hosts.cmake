@@ -7,7 +7,8 @@ add_library(rotlab_hosts STATIC
   ${CMAKE_CURRENT_LIST_DIR}/host_glfw.cpp
   ${CMAKE_CURRENT_LIST_DIR}/glfw_input.cpp
   ${CMAKE_CURRENT_LIST_DIR}/heap_tuning.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/animation_writer.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/animation_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/gif_lzw.cpp)
 target_link_libraries(rotlab_hosts PUBLIC rotlab_ui rotlab_app_core rotlab_demos PRIVATE rotlab_warnings)
 # capture work: libOSMesa is dlopen()ed at run time (app/host_osmesa.h), never linked.
 target_link_libraries(rotlab_hosts PRIVATE ${CMAKE_DL_LIBS})

@@ -55,3 +55,11 @@ if(TARGET rotlab_demos)
   target_link_libraries(rotlab_demo_tests PRIVATE rotlab_demos GTest::gtest_main rotlab_warnings)
   gtest_discover_tests(rotlab_demo_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The GIF writer's LZW (app/gif_lzw.h) against giflib's own encoder and decoder.
+if(TARGET rotlab_hosts)
+  add_executable(rotlab_gif_lzw_tests gif_lzw_test.cpp)
+  target_link_libraries(rotlab_gif_lzw_tests
+    PRIVATE rotlab_hosts ${ROTLAB_GIF_LIBRARY} GTest::gtest_main rotlab_warnings)
+  gtest_discover_tests(rotlab_gif_lzw_tests DISCOVERY_TIMEOUT 60)
+endif()
