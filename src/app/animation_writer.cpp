@@ -9,6 +9,7 @@
 
 #include "app/cli_args.h"
 #include "app/gif_lzw.h"
+#include "app/output_files.h"
 #include "app/state_file.h"
 
 #include <gif_lib.h>
@@ -83,13 +84,6 @@ namespace {
 int webpDurationMs(double fps) { return std::max(1, static_cast<int>(std::lround(1000.0 / fps))); }
 int gifDelayCentiseconds(double fps) {
     return std::max(1, static_cast<int>(std::lround(100.0 / fps)));
-}
-
-// A copy of `frame` with every pixel opaque (the PNGs drop alpha; so do the animations).
-render::RgbaImage opaqueCopy(const render::RgbaView& frame) {
-    render::RgbaImage image = render::toImage(frame);
-    for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
-    return image;
 }
 
 void checkFrameSize(const render::RgbaView& frame, const AnimationSettings& settings) {
@@ -550,34 +544,71 @@ private:
 
 // [SECTION] MP4 -------------------------------------------------------------------------
 
-std::string temporaryBeside(const std::string& path) {
-    const std::filesystem::path target(path);
-    const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-    return (folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                      "-ffmpeg"))
-        .string();
-}
+// ffmpeg's output: a file without a name in the target's folder (O_TMPFILE; where the file
+// system has none, a name unlinked at once), which ffmpeg writes as /dev/fd/3 (it reopens
+// that path to move the index to the front) and capture reads back. So whenever the run ends,
+// even killed, nothing of it is left in the folder, and ffmpeg cannot create a file there.
+class UnnamedFile {
+public:
+    explicit UnnamedFile(const std::string& beside) {
+        const std::filesystem::path target(beside);
+        const std::string folder = target.has_parent_path() ? target.parent_path().string() : ".";
+        fd_ = ::open(folder.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+        if (fd_ < 0 && (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL)) {
+            const std::string name =
+                (std::filesystem::path(folder) /
+                 ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-ffmpeg"))
+                    .string();
+            const int slot = registerTemporaryFile(name);  // for the moment it has a name
+            fd_ = ::open(name.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+            if (fd_ >= 0) ::unlink(name.c_str());
+            unregisterTemporaryFile(slot);
+        }
+        if (fd_ < 0) {
+            throw UsageError("capture: cannot write " + quotedForMessage(beside) + ": " +
+                             std::strerror(errno));
+        }
+    }
+    ~UnnamedFile() { ::close(fd_); }
+    UnnamedFile(const UnnamedFile&) = delete;
+    UnnamedFile& operator=(const UnnamedFile&) = delete;
+
+    int fd() const { return fd_; }
+    // Its bytes; false with errno set when they cannot be read.
+    bool read(std::string& bytes) const {
+        bytes.clear();
+        char buffer[1 << 16];
+        for (off_t at = 0;;) {
+            const ssize_t n = ::pread(fd_, buffer, sizeof buffer, at);
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0) return false;
+            if (n == 0) return true;
+            bytes.append(buffer, static_cast<std::size_t>(n));
+            at += n;
+        }
+    }
+
+private:
+    int fd_ = -1;
+};
 
 class Mp4Writer final : public AnimationWriter {
 public:
     Mp4Writer(std::string path, const AnimationSettings& settings)
-        : path_(std::move(path)), temporary_(temporaryBeside(path_)), settings_(settings) {
-        if (!ffmpegOnPath()) {
-            throw UsageError("capture -o " + quotedForMessage(path_) +
-                             ": MP4 needs ffmpeg, which is not on PATH (Debian: apt install ffmpeg)");
-        }
+        : path_(std::move(path)), settings_(settings), scratch_(checkedFfmpeg(path_)) {
         int pipeFds[2];
         if (::pipe2(pipeFds, O_CLOEXEC) != 0) fail(std::strerror(errno));
         char rate[32], size[32];
         std::snprintf(rate, sizeof rate, "%.6g", settings.fps);
         std::snprintf(size, sizeof size, "%dx%d", settings.width, settings.height);
-        // yuv420p (what players expect) needs even sides: pad by a pixel when odd.
+        // rgb0: the fourth byte is ignored (frames are opaque). yuv420p (what players expect)
+        // needs even sides: pad by a pixel when odd.
         std::vector<std::string> args = {
             "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
-            "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "pipe:0",
+            "-f", "rawvideo", "-pix_fmt", "rgb0", "-s", size, "-r", rate, "-i", "pipe:0",
             "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "medium",
             "-crf", "18", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
-            "-fflags", "+bitexact", "-flags:v", "+bitexact", "-f", "mp4", temporary_};
+            "-fflags", "+bitexact", "-flags:v", "+bitexact", "-f", "mp4", "/dev/fd/3"};
         std::vector<char*> argv;
         for (std::string& a : args) argv.push_back(a.data());
         argv.push_back(nullptr);
@@ -585,6 +616,7 @@ public:
         posix_spawn_file_actions_init(&actions);
         posix_spawn_file_actions_adddup2(&actions, pipeFds[0], 0);
         posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_adddup2(&actions, scratch_.fd(), 3);
         const int spawned = posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(), environ);
         posix_spawn_file_actions_destroy(&actions);
         ::close(pipeFds[0]);
@@ -600,27 +632,27 @@ public:
     }
 
     ~Mp4Writer() override {
-        if (pid_ > 0) {  // not finished: stop ffmpeg, drop what it wrote
+        if (pid_ > 0) {  // not finished: stop ffmpeg
             closePipe();
             ::kill(pid_, SIGTERM);
-            int status = 0;
-            ::waitpid(pid_, &status, 0);
+            waitForFfmpeg();
         }
-        if (!finished_) ::unlink(temporary_.c_str());
     }
 
     void addFrame(const render::RgbaView& frame) override {
         checkFrameSize(frame, settings_);
-        const render::RgbaImage image = opaqueCopy(frame);
-        const char* bytes = reinterpret_cast<const char*>(image.rgba.data());
-        for (std::size_t written = 0; written < image.rgba.size();) {
-            const ssize_t n = ::write(pipe_, bytes + written, image.rgba.size() - written);
-            if (n < 0 && errno == EINTR) continue;
-            if (n < 0) {
-                waitForFfmpeg();
-                fail("ffmpeg stopped early");
+        const std::size_t rowBytes = 4 * static_cast<std::size_t>(frame.width);
+        for (int y = 0; y < frame.height; ++y) {
+            const char* bytes = reinterpret_cast<const char*>(frame.row(y));
+            for (std::size_t written = 0; written < rowBytes;) {
+                const ssize_t n = ::write(pipe_, bytes + written, rowBytes - written);
+                if (n < 0 && errno == EINTR) continue;
+                if (n < 0) {
+                    waitForFfmpeg();
+                    fail("ffmpeg stopped early");
+                }
+                written += static_cast<std::size_t>(n);
             }
-            written += static_cast<std::size_t>(n);
         }
     }
 
@@ -628,8 +660,10 @@ public:
         closePipe();
         const int status = waitForFfmpeg();
         if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) fail("ffmpeg failed");
-        if (std::rename(temporary_.c_str(), path_.c_str()) != 0) fail(std::strerror(errno));
-        finished_ = true;
+        std::string bytes;
+        if (!scratch_.read(bytes)) fail(std::strerror(errno));
+        if (bytes.empty()) fail("ffmpeg wrote nothing");
+        writeFileAtomically(path_, bytes);
     }
 
 private:
@@ -646,16 +680,23 @@ private:
         pid_ = -1;
         return status;
     }
+    // `path`, once ffmpeg is known to be there.
+    static const std::string& checkedFfmpeg(const std::string& path) {
+        if (!ffmpegOnPath()) {
+            throw UsageError("capture -o " + quotedForMessage(path) +
+                             ": MP4 needs ffmpeg, which is not on PATH (Debian: apt install ffmpeg)");
+        }
+        return path;
+    }
     [[noreturn]] void fail(const char* why) const {
         throw UsageError("capture: cannot write " + quotedForMessage(path_) + " as MP4: " + why);
     }
 
     std::string path_;
-    std::string temporary_;
     AnimationSettings settings_;
+    UnnamedFile scratch_;  // ffmpeg's output
     pid_t pid_ = -1;
     int pipe_ = -1;
-    bool finished_ = false;
 };
 
 }  // namespace

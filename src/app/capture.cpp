@@ -598,7 +598,9 @@ int runCapture(const std::vector<std::string>& args) {
     }
     host->resize(options.size.width, options.size.height);
 
-    // All or nothing: every file below is staged and renamed into place only at the end.
+    // All or nothing: every file below is staged and renamed into place only at the end; a
+    // SIGINT/SIGTERM/SIGHUP removes what is staged or being written (app/output_files.h).
+    removeTemporariesOnSignals();
     OutputTransaction outputs;
     CaptureSession session(*host, options.size);
     std::vector<ui::Caption> captions;

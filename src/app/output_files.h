@@ -39,8 +39,30 @@ public:
     void commit();
 };
 
-// For writeFileAtomically: when a transaction is open, takes `temporary` (complete, synced)
-// to be renamed onto `target` at commit and returns true; otherwise returns false.
-bool stageForCommit(const std::string& temporary, const std::string& target, bool targetExisted);
+// For writeFileAtomically: when a transaction is open, takes `temporary` (complete, synced;
+// registered as `slot`, see below) to be renamed onto `target` at commit and returns true;
+// otherwise returns false. The transaction unregisters the slot when it is done with it.
+bool stageForCommit(const std::string& temporary, const std::string& target, bool targetExisted,
+                    int slot);
+
+// --- Killed by a signal: no temporary file left behind ---------------------------------
+// Every temporary file this run is writing or has staged (".NAME.tmp-PID-N" beside NAME) is
+// registered from just before it exists until it is renamed or unlinked; a file renamed into
+// place by a commit still under way stays registered (by its final name, when the run
+// created it) until the commit ends. A handler installed by removeTemporariesOnSignals()
+// unlinks them all when SIGINT, SIGTERM or SIGHUP arrives, then ends the run by the signal's
+// default action (async-signal-safe: a fixed array of paths, unlink, raise). (ffmpeg writes
+// a file without a name: app/animation_writer.cpp.)
+
+// Registers `path`; returns its slot for unregisterTemporaryFile (-1 when all
+// kMaxTemporaryFiles slots are taken: the file is then not removed on a signal).
+int registerTemporaryFile(const std::string& path);
+// The file in `slot` is renamed or gone (-1: nothing).
+void unregisterTemporaryFile(int slot);
+// Installs the handler for SIGINT, SIGTERM and SIGHUP (capture; the window stops its loop
+// on them instead and writes its outputs).
+void removeTemporariesOnSignals();
+// A --frames sequence stages every picture before it commits them, so: all of them at once.
+inline constexpr int kMaxTemporaryFiles = 10000 + 64;
 
 }  // namespace rotlab::app

@@ -470,11 +470,17 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
     if (!target.has_filename()) throw UsageError("cannot write " + name + ": not a file name");
 
     std::string temporary;
-    int fd = -1;
+    int fd = -1, slot = -1;
     for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
         temporary = temporaryPathBeside(target);
+        // Registered first (removed if a signal ends the run): a signal may come as it appears.
+        slot = registerTemporaryFile(temporary);
         fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST) break;
+        if (fd >= 0) break;
+        const int error = errno;
+        unregisterTemporaryFile(slot);
+        errno = error;
+        if (error != EEXIST) break;
     }
     if (fd < 0) throw UsageError("cannot write " + name + ": " + errnoText(errno));
 
@@ -482,6 +488,7 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
     const auto abandon = [&](int error) {
         if (fd >= 0) ::close(fd);
         ::unlink(temporary.c_str());
+        unregisterTemporaryFile(slot);
         throw UsageError("cannot write " + name + ": " + errnoText(error));
     };
     if (!writeAll(fd, bytes)) abandon(errno);
@@ -490,8 +497,9 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
     fd = -1;
     if (closed != 0) abandon(errno);
     // Inside an OutputTransaction the rename waits for the whole run to succeed.
-    if (stageForCommit(temporary, resolved, exists)) return;
+    if (stageForCommit(temporary, resolved, exists, slot)) return;
     if (std::rename(temporary.c_str(), resolved.c_str()) != 0) abandon(errno);
+    unregisterTemporaryFile(slot);
     if (!exists) recordCreatedFile(resolved);
 }
 

@@ -7,6 +7,7 @@
 #include "app/demo.h"
 #include "app/host_glfw.h"
 #include "app/limits.h"
+#include "app/output_files.h"
 #include "app/state_codec.h"
 #include "app/state_file.h"
 #include "render/png.h"
@@ -127,6 +128,9 @@ int runWindow(const std::vector<std::string>& args) {
 
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
+    // All or nothing, as capture's: --screenshot and --state-out are staged and renamed into
+    // place together at the end (app/output_files.h); a failure replaces neither.
+    OutputTransaction outputs;
     {
         ui::Frame frame(stateFileCodec(), demoLibrary());
         int rendered = 0;
@@ -151,6 +155,7 @@ int runWindow(const std::vector<std::string>& args) {
     }  // the frame's GL objects go before the context
     state.drag.reset();
     if (options.stateOutPath) saveStateFile(*options.stateOutPath, state);
+    outputs.commit();
     return 0;
 }
 

@@ -222,3 +222,30 @@ TEST_F(OutputFiles, AFileSizeLimitFailsCleanlyNamingTheReason) {
 }
 
 }  // namespace
+
+// In a child process: files staged by an open transaction and one registered by hand are
+// unlinked when SIGTERM arrives, one unregistered is not, and the child ends by SIGTERM.
+TEST_F(OutputFiles, ASignalRemovesTheStagedAndRegisteredTemporariesAndEndsByIt) {
+    std::ofstream(dir_ / "kept.txt") << "mine";
+    std::ofstream(dir_ / "scratch") << "registered";
+    std::ofstream(dir_ / "done") << "unregistered";
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        rotlab::app::removeTemporariesOnSignals();
+        rotlab::app::OutputTransaction outputs;
+        writeFileAtomically(at("kept.txt"), "new");  // staged: two hidden temporaries
+        writeFileAtomically(at("made.txt"), "new");
+        rotlab::app::registerTemporaryFile(at("scratch"));
+        rotlab::app::unregisterTemporaryFile(rotlab::app::registerTemporaryFile(at("done")));
+        if (filesInDir().size() != 5) ::_exit(3);
+        ::raise(SIGTERM);
+        ::_exit(4);  // not reached: the handler ends the process by the signal
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "exit status " << status;
+    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    EXPECT_EQ(filesInDir(), (std::vector<std::string>{"done", "kept.txt"}));
+    EXPECT_EQ(read(dir_ / "kept.txt"), "mine");
+}

@@ -86,6 +86,7 @@ foreach(case
     BadInput.test_unwritable_path
     BadInput.test_gif_beyond_its_memory_maximum_is_refused_before_rendering
     BadInput.test_mp4_without_ffmpeg_names_it
+    BadInput.test_a_failing_or_vanishing_ffmpeg_is_one_line_and_no_file
     )
   string(REGEX REPLACE "\\.test_" "." name "${case}")
   add_test(NAME capture_animation.${name} COMMAND ${ROTLAB_ANIMATION_TEST} ${case})

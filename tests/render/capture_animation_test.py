@@ -236,6 +236,23 @@ class BadInput(Folder):
         self.assertEqual(done.stderr.count("\n"), 1, done.stderr)
         self.assertEqual(os.listdir(self.folder), [])
 
+    def test_a_failing_or_vanishing_ffmpeg_is_one_line_and_no_file(self):
+        # A fake ffmpeg first on PATH: one writes half a file and fails, one exits at once
+        # without reading a frame. Either way: exit 2, one line, nothing left in the folder.
+        bin_folder = tempfile.mkdtemp(prefix="rotlab-fake-ffmpeg-")
+        try:
+            fake = os.path.join(bin_folder, "ffmpeg")
+            for body, phrase in [('cat > /dev/null; for a; do out=$a; done; echo half > "$out"; '
+                                  'exit 1', "ffmpeg failed"),
+                                 ("exit 0", "ffmpeg stopped early")]:
+                with open(fake, "w") as script:
+                    script.write("#!/bin/sh\n" + body + "\n")
+                os.chmod(fake, 0o755)
+                self.expect_bad(phrase, ["-o", self.path("anim.mp4"), "--frames", "3"],
+                                env={"PATH": bin_folder + ":" + os.environ.get("PATH", "")})
+        finally:
+            shutil.rmtree(bin_folder)
+
     def test_mp4_without_ffmpeg_names_it(self):
         self.expect_bad("ffmpeg", ["-o", self.path("anim.mp4"), "--frames", "2"],
                         env={"PATH": "/nonexistent"})

@@ -8,7 +8,9 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
+#include <functional>
 #include <thread>
 
 #include <fcntl.h>
@@ -196,6 +198,94 @@ TEST(CaptureOutputs, AFailedStateOutRemovesThePicturesThisRunMade) {
     expectOneLineFailure(run, std::strerror(ENOSPC));
     EXPECT_EQ(folder.files(), (std::vector<std::string>{"full", "seq_000.png"}));
     EXPECT_EQ(readFile(folder / "seq_000.png"), "mine");  // staged, never renamed over it
+}
+
+// Issue 13: an MP4 is one of the run's outputs like the rest. --state-out fails last (a full
+// device): the MP4 this run encoded is not left behind, nor is ffmpeg's scratch file, and a
+// file that was there before is not replaced.
+TEST(CaptureOutputs, AFailedStateOutLeavesNoMp4AndReplacesNone) {
+    TempFolder folder;
+    const std::string full = folder / "full";
+    ASSERT_EQ(::mknod(full.c_str(), S_IFCHR | 0666, ::makedev(1, 7)), 0)
+        << "mknod needs root (CAP_MKNOD): " << std::strerror(errno);
+    const std::vector<std::string> args =
+        small({"capture", "-o", folder / "anim.mp4", "--frames", "2", "--state-out", full});
+    expectOneLineFailure(runCaptured(args, folder), std::strerror(ENOSPC));
+    EXPECT_EQ(folder.files(), (std::vector<std::string>{"full"}));
+    writeFile(folder / "anim.mp4", "mine");
+    expectOneLineFailure(runCaptured(args, folder), std::strerror(ENOSPC));
+    EXPECT_EQ(folder.files(), (std::vector<std::string>{"anim.mp4", "full"}));
+    EXPECT_EQ(readFile(folder / "anim.mp4"), "mine");
+}
+
+// Whether a process whose parent is `parent` exists (/proc/PID/stat's fourth field).
+bool hasChildProcess(pid_t parent) {
+    for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+        const std::string name = entry.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        const std::string stat = readFile(entry.path() / "stat");
+        const std::size_t end = stat.rfind(')');  // after the command name, which may hold spaces
+        if (end == std::string::npos) continue;
+        int ppid = 0;
+        char state = 0;
+        if (std::sscanf(stat.c_str() + end + 1, " %c %d", &state, &ppid) == 2 && ppid == parent) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// Starts `rotlab capture ARGS` (output to /dev/null) and, once `ready(pid)` holds, sends it
+// `signal`; returns its wait status.
+int signalWhen(const std::vector<std::string>& args, const std::function<bool(pid_t)>& ready,
+               int signal) {
+    std::vector<std::string> storage{ROTLAB_BINARY};
+    storage.insert(storage.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : storage) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0) return -1;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    int status = 0;
+    while (!ready(pid) && std::chrono::steady_clock::now() < deadline) {
+        if (::waitpid(pid, &status, WNOHANG) == pid) return status;  // ended first: a failure
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    ::kill(pid, signal);
+    ::waitpid(pid, &status, 0);
+    return status;
+}
+
+// SIGTERM half-way through a sequence: the frames staged so far (.seq_NNN.png.tmp-PID-N) and
+// the one being written go with the run, which ends as killed by the signal; nothing of the
+// sequence is left.
+TEST(CaptureOutputs, SigtermMidSequenceLeavesNoTemporaryAndNoPicture) {
+    TempFolder folder;
+    // As soon as the first frame's temporary shows.
+    const int status = signalWhen(small({"capture", "-o", folder / "seq.png", "--frames", "400"}),
+                                  [&](pid_t) { return !folder.files().empty(); }, SIGTERM);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "exit status " << status;
+    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    EXPECT_EQ(folder.files(), std::vector<std::string>{});
+}
+
+// SIGINT half-way through an MP4, once ffmpeg runs: nothing is left of its output, then or
+// after it has ended (it writes a file without a name: no scratch file to leave behind).
+TEST(CaptureOutputs, SigintMidMp4LeavesNoScratchFile) {
+    TempFolder folder;
+    const int status = signalWhen(small({"capture", "-o", folder / "anim.mp4", "--frames", "400"}),
+                                  hasChildProcess, SIGINT);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "exit status " << status;
+    EXPECT_EQ(WTERMSIG(status), SIGINT);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_EQ(folder.files(), std::vector<std::string>{});
 }
 
 // --- item 3: limits ---------------------------------------------------------------------

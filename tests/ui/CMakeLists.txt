@@ -57,6 +57,8 @@ add_test(NAME ui_window_shortcuts_and_clipboard_copy_paste
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} keys $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_bad_state_exits_2_before_opening
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} badstate $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
+add_test(NAME ui_window_failed_state_out_replaces_no_screenshot
+  COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} allornothing $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_every_demo_opens_with_its_card_and_the_loaders_state
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} demos $<TARGET_FILE:rotlab>
           $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
@@ -68,6 +70,7 @@ add_test(NAME ui_window_no_display_exits_1_suggesting_capture
 set_tests_properties(
   ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
   ui_window_shortcuts_and_clipboard_copy_paste ui_window_bad_state_exits_2_before_opening
+  ui_window_failed_state_out_replaces_no_screenshot
   ui_window_every_demo_opens_with_its_card_and_the_loaders_state
   ui_window_arrow_and_page_keys_step_through_the_demos
   PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
@@ -83,6 +86,7 @@ if(ROTLAB_SANITIZE)
   set_tests_properties(
     ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
     ui_window_shortcuts_and_clipboard_copy_paste
+    ui_window_failed_state_out_replaces_no_screenshot
     ui_window_every_demo_opens_with_its_card_and_the_loaders_state
     ui_window_arrow_and_page_keys_step_through_the_demos
     PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")

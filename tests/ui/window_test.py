@@ -7,6 +7,8 @@
   window_test.py keys       ROTLAB WORKDIR         shortcuts E, P and Ctrl+C / Ctrl+V through the clipboard
   window_test.py nodisplay  ROTLAB WORKDIR         no DISPLAY: one line suggesting capture, exit 1
   window_test.py badstate   ROTLAB WORKDIR         malformed --state: one line naming the field, exit 2
+  window_test.py allornothing ROTLAB WORKDIR       --state-out fails (a full device): the --screenshot
+                                                   that was there is not replaced, nothing left behind
   window_test.py demos      ROTLAB PROBE WORKDIR   every demo (--list-demos) opens with --demo, draws its
                                                    card, and its state is the loader's; a bad demo exits 2
   window_test.py demokeys   ROTLAB PROBE WORKDIR         Right / Left / Page Down / Page Up step through the menu
@@ -16,6 +18,7 @@ Each prints what it checked and exits non-zero on the first failed check.
 import json
 import math
 import os
+import stat
 import struct
 import subprocess
 import sys
@@ -327,6 +330,28 @@ def test_badstate(rotlab, workdir):
     check(not os.path.exists(out), "no --state-out file is written")
 
 
+def test_allornothing(rotlab, workdir):
+    folder = os.path.join(workdir, "all_or_nothing")
+    if os.path.isdir(folder):
+        for name in os.listdir(folder):
+            os.remove(os.path.join(folder, name))
+    os.makedirs(folder, exist_ok=True)
+    full = os.path.join(folder, "full")
+    os.mknod(full, 0o666 | stat.S_IFCHR, os.makedev(1, 7))  # /dev/full's numbers (needs root)
+    shot = os.path.join(folder, "shot.png")
+    with open(shot, "w") as f:
+        f.write("mine")
+    run = subprocess.run([rotlab, "--frames", "2", "--screenshot", shot, "--state-out", full],
+                         env=window_env(workdir), capture_output=True, text=True, timeout=60)
+    check(run.returncode == 2, "--state-out on a full device: exit 2 (got %d)" % run.returncode)
+    lines = run.stderr.strip().splitlines()
+    check(len(lines) == 1 and "No space left on device" in lines[0],
+          "one line naming the reason: %r" % run.stderr)
+    check(open(shot).read() == "mine", "the screenshot that was there is not replaced")
+    check(sorted(os.listdir(folder)) == ["full", "shot.png"],
+          "no file left behind: %r" % sorted(os.listdir(folder)))
+
+
 # --- demos ----------------------------------------------------------------------------------
 def demo_names(rotlab):
     run = subprocess.run([rotlab, "--list-demos"], capture_output=True, text=True, timeout=30)
@@ -433,6 +458,8 @@ def main():
         test_demokeys(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "badstate":
         test_badstate(sys.argv[2], sys.argv[3])
+    elif which == "allornothing":
+        test_allornothing(sys.argv[2], sys.argv[3])
     else:
         fail("unknown test " + which)
 
