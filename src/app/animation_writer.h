@@ -29,8 +29,9 @@ struct AnimationSettings {
 
 constexpr double kMaxFps = 100.0;  // GIF's delay unit is 1/100 s
 constexpr int kMaxLoop = 65535;    // both formats store the loop count in 16 bits
-// A GIF's one palette is computed from all frames, so they are kept until the end: at most
-// this many bytes of RGBA (2 GiB: 60 frames of 1600x900 need 0.35 GiB).
+// A GIF's one palette is computed from all frames, so they are kept until the end (as runs
+// of what changed: at most 4 bytes a pixel, a few hundred KB a frame for the UI): at most
+// this many bytes counted as 4 a pixel (2 GiB: 60 frames of 1600x900 count 0.35 GiB).
 constexpr long long kMaxGifFrameBytes = 2LL << 30;
 
 // A frame's duration as the format stores it, in milliseconds: round(1000 / fps) for WebP

@@ -215,7 +215,7 @@ TEST(CaptureOutputs, AFailedStateOutLeavesNoMp4AndReplacesNone) {
     writeFile(folder / "anim.mp4", "mine");
     expectOneLineFailure(runCaptured(args, folder), std::strerror(ENOSPC));
     EXPECT_EQ(folder.files(), (std::vector<std::string>{"anim.mp4", "full"}));
-    EXPECT_EQ(readFile(folder / "anim.mp4"), "mine");
+    EXPECT_TRUE(readFile(folder / "anim.mp4") == "mine");  // (no byte dump of an MP4 on failure)
 }
 
 // Whether a process whose parent is `parent` exists (/proc/PID/stat's fourth field).

@@ -347,7 +347,7 @@ def test_allornothing(rotlab, workdir):
     lines = run.stderr.strip().splitlines()
     check(len(lines) == 1 and "No space left on device" in lines[0],
           "one line naming the reason: %r" % run.stderr)
-    check(open(shot).read() == "mine", "the screenshot that was there is not replaced")
+    check(open(shot, "rb").read() == b"mine", "the screenshot that was there is not replaced")
     check(sorted(os.listdir(folder)) == ["full", "shot.png"],
           "no file left behind: %r" % sorted(os.listdir(folder)))
 
