@@ -29,8 +29,9 @@ struct AnimationSettings {
 
 constexpr double kMaxFps = 100.0;  // GIF's delay unit is 1/100 s
 constexpr int kMaxLoop = 65535;    // both formats store the loop count in 16 bits
-// A GIF's one palette is computed from all frames, so they are kept until the end: at most
-// this many bytes of RGBA (2 GiB: 60 frames of 1600x900 need 0.35 GiB).
+// A GIF's one palette is computed from all frames, so they are kept until the end (as runs
+// of what changed: at most 4 bytes a pixel, a few hundred KB a frame for the UI): at most
+// this many bytes counted as 4 a pixel (2 GiB: 60 frames of 1600x900 count 0.35 GiB).
 constexpr long long kMaxGifFrameBytes = 2LL << 30;
 
 // A frame's duration as the format stores it, in milliseconds: round(1000 / fps) for WebP
@@ -56,9 +57,14 @@ public:
 std::unique_ptr<AnimationWriter> makeAnimationWriter(OutputFormat format, const std::string& path,
                                                      const AnimationSettings& settings);
 
-// Feeds `writer` the picture `render(α)` for each α in order, then finishes it. With
-// ROTLAB_CAPTURE_TIMES set, prints one stderr line: rendering vs encoding time, wall and
-// the process's CPU (all threads) (scripts/bench-animation.sh reads it).
+// Feeds `writer` the picture `render(α)` for each α in order, then finishes it. The writer's
+// addFrame runs on a thread beside the rendering (each frame copied, handed over in order:
+// the same bytes as called in turn). With ROTLAB_CAPTURE_TIMES set, prints one stderr line:
+// rendering (its wall time; CPU of the whole process but the encoding's) vs encoding (the
+// wall time it adds after the rendering; CPU on every thread it ran on), which
+// scripts/bench-animation.sh reads. ROTLAB_CAPTURE_TIMES=render-only renders and times the
+// frames without encoding them (the benchmark's baseline): the writer gets nothing and
+// writes no file.
 void writeAnimation(AnimationWriter& writer, const std::vector<double>& alphas,
                     const std::function<render::RgbaView(double alpha)>& render);
 
