@@ -335,7 +335,7 @@ def test_shiftdrag(rotlab, probe_binary, workdir):
           "a turn about the eye's y alone")
     eye_q = after["eye"]["q"]
     expected = qmul(qmul(qmul(eye_q, drag["quat"]), qinv(eye_q)), before["keys"]["b"]["q"])
-    got = after["keys"]["b"]["q"]
+    got = after["keys"][1]["q"]  # --state-out writes version 2: a list of keys
     check(close(got, expected) or close(got, [-c for c in expected]), "key B turned by R(E) Q R(E)⁻¹")
 
 
