@@ -40,12 +40,14 @@ int circleSegments(double radiusPixels) {
 
 // One-pixel lines along the edges the panes, numbers panels, toolbar and inspector share.
 void drawSeparators(ImDrawList* draw, const Layout& layout) {
-    // Pixel row y (or column x) from a to b: AddLine itself moves to the pixels' centres.
+    // Pixel row y (or column x) from a to b, as a one-pixel rectangle: two triangles, where an
+    // anti-aliased line is six that each cross the screen (llvmpipe's cost is per triangle
+    // and tile), for the same pixels.
     auto horizontal = [&](double y, double a, double b) {
-        draw->AddLine({toFloat(a), toFloat(y)}, {toFloat(b), toFloat(y)}, kSeparator);
+        draw->AddRectFilled({toFloat(a), toFloat(y)}, {toFloat(b), toFloat(y + 1.0)}, kSeparator);
     };
     auto vertical = [&](double x, double a, double b) {
-        draw->AddLine({toFloat(x), toFloat(a)}, {toFloat(x), toFloat(b)}, kSeparator);
+        draw->AddRectFilled({toFloat(x), toFloat(a)}, {toFloat(x + 1.0), toFloat(b)}, kSeparator);
     };
     const Viewport& toolbar = layout.toolbar;
     const Viewport& first = layout.panes.front();
