@@ -200,7 +200,7 @@ test('#demo=NAME opens the demo: its state and card, the picture `rotlab capture
                         '--state-out', statePath], { env: { ...process.env, DISPLAY: '' } });
   const native = JSON.parse(readFileSync(statePath, 'utf8'));
   const close = (a, b, what) => a.forEach((v, i) => assert.ok(Math.abs(v - b[i]) < 1e-12, `${what}: ${a} vs ${b}`));
-  close(state.keys.b.q, native.keys.b.q, 'key b');
+  close(state.keys[1].q, native.keys[1].q, 'key b');  // version 2: a list of keys
   close(state.last_drag.quat, native.last_drag.quat, 'last_drag');
   assert.equal(state.path, 'long');
   // The card is in the picture (the capture draws it): the two pictures agree.
@@ -218,8 +218,8 @@ test('#demo= with a name the page does not know shows one line and the default s
   assert.match(message.text, /default state/);
   assert.ok(!message.text.includes('\n') && message.height < 40, 'the message is one line');
   const state = await waitForHashState(page, () => true, 'a state');
-  assert.equal(state.alpha, 0.5, 'the default state');
-  assert.equal(state.keys.a.q.join(), '1,0,0,0');
+  assert.equal(state.time, 0.5, 'the default state');
+  assert.equal(state.keys[0].q.join(), '1,0,0,0');
   assert.deepEqual(errors, []);
   await page.close();
 });
