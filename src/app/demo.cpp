@@ -3,6 +3,7 @@
 
 #include "app/cli_args.h"
 #include "app/demo_sources.h"
+#include "app/input_script.h"
 #include "app/state_file.h"
 #include "ui/frame.h"
 #include "ui/layout.h"
@@ -55,18 +56,6 @@ std::optional<ui::PaneKind> paneNamed(std::string_view name) {
     return std::nullopt;
 }
 
-std::vector<std::string_view> fieldsOf(std::string_view line) {
-    std::vector<std::string_view> fields;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        const std::size_t start = i;
-        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        if (i > start) fields.push_back(line.substr(start, i - start));
-    }
-    return fields;
-}
-
 // A circle-form offset: a finite number within ±kMaxDemoOffsetRadii.
 bool parseOffset(std::string_view text, double& value) {
 #if defined(__cpp_lib_to_chars)
@@ -104,7 +93,7 @@ std::vector<DemoEvent> readInput(const json& input, const std::string& sourceNam
         std::string text = line.get<std::string>();
         if (text.find('\n') != std::string::npos) throw UsageError(where + "one event per string");
         const std::vector<std::string_view> fields =
-            fieldsOf(std::string_view(text).substr(0, text.find('#')));
+            splitFields(std::string_view(text).substr(0, text.find('#')));
         if (fields.size() >= 4 && paneNamed(fields[3])) {
             if (fields.size() != 6 && fields.size() != 7) {
                 throw UsageError(where + "expected FRAME BUTTON ACTION PANE X Y (and optional MODS), got '" +

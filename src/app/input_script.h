@@ -30,4 +30,7 @@ std::vector<ScriptedMouseEvent> parseInputScript(std::string_view text,
 // Reads and parses FILE; UsageError naming it when it cannot be read.
 std::vector<ScriptedMouseEvent> loadInputScript(const std::string& path);
 
+// The whitespace-separated fields of one line, in order (the scripts' and demos' "input" lines).
+std::vector<std::string_view> splitFields(std::string_view line);
+
 }  // namespace rotlab::app
