@@ -230,6 +230,17 @@ void schemeHeader(AppState& state) {
     }
 }
 
+// The quaternion pane's q at T as â θ (the axis the pane's way round; "no axis" at θ = 0).
+void axisAngleText(const AppState& state, double time) {
+    const AxisAngle aa = quatPaneAxisAngle(state, time);
+    if (aa.hasAxis) {
+        ImGui::Text("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
+                    shown(aa.axis.z), aa.angle * kDegPerRad);
+    } else {
+        ImGui::Text("θ = %.0f°, no axis", aa.angle * kDegPerRad);
+    }
+}
+
 // Catmull-Rom or squad: the spline's formula, q(T), its segment and the control points used.
 void splineNumbers(const AppState& state, double time) {
     const KeyCurves& curves = keyCurves(state);
@@ -239,13 +250,7 @@ void splineNumbers(const AppState& state, double time) {
     // (The whole formulas: math/spline.h and `rotlab calc spline --help`.)
     ImGui::TextColored(kDimText, squad ? "squad = slerp(q_c, q_s, 2u(1−u))" : "Bézier c_i d_i e_i+1 c_i+1 (slerps)");
     quatText("q ", paneQuatAt(state, time));
-    const AxisAngle aa = quatPaneAxisAngle(state, time);
-    if (aa.hasAxis) {
-        ImGui::Text("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
-                    shown(aa.axis.z), aa.angle * kDegPerRad);
-    } else {
-        ImGui::Text("θ = %.0f°, no axis", aa.angle * kDegPerRad);
-    }
+    axisAngleText(state, time);
     ImGui::Text("segment %s → %s, u = %.3f", keyName(i).c_str(), keyName(i + 1).c_str(), segment.u);
     if (squad) {
         quatText("s_i   ", curves.quat.outer[i]);
@@ -264,13 +269,7 @@ void quatNumbers(AppState& state) {
     }
     ImGui::TextColored(kDimText, state.keys.size() > 2 ? "q(T) = (c_i+1 c_i⁻¹)^u c_i" : "q(α) = (R_b R_a⁻¹)^α R_a");
     quatText("q ", paneQuatAt(state, time));
-    const AxisAngle aa = quatPaneAxisAngle(state, time);
-    if (aa.hasAxis) {
-        ImGui::Text("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
-                    shown(aa.axis.z), aa.angle * kDegPerRad);
-    } else {
-        ImGui::Text("θ = %.0f°, no axis", aa.angle * kDegPerRad);
-    }
+    axisAngleText(state, time);
     // The transition of the segment at T (A → B with two keys).
     const KeySegment segment = keySegment(state, time);
     const Quat transition =
