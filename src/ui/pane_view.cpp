@@ -22,7 +22,18 @@ std::string_view paneTitle(PaneKind pane) {
 }
 
 std::string paneTitle(PaneKind pane, const AppState& state) {
-    if (pane == PaneKind::EulerLerp) return "Euler lerp (" + toString(state.euler) + ")";
+    // With more than two keys and a spline scheme, each pane says what it interpolates with:
+    // the matrix entries and the Euler angles per channel by Catmull-Rom, the quaternion by
+    // the scheme itself (piecewise slerp keeps the two-key names).
+    const bool spline = state.keys.size() > 2 && state.scheme != SplineScheme::Slerp;
+    switch (pane) {
+        case PaneKind::MatrixLerp:
+            return spline ? "Matrix entries, Catmull-Rom" : std::string(paneTitle(pane));
+        case PaneKind::EulerLerp:
+            return (spline ? "Euler angles, Catmull-Rom (" : "Euler lerp (") + toString(state.euler) + ")";
+        case PaneKind::QuatPower:
+            return spline ? "Quaternion " + std::string(toString(state.scheme)) : std::string(paneTitle(pane));
+    }
     return std::string(paneTitle(pane));
 }
 

@@ -30,7 +30,9 @@ inline constexpr int kTrailSamples = 65;
 inline constexpr int kSpeedSamples = 64;
 
 std::string_view paneTitle(PaneKind pane);  // "Matrix lerp", "Euler lerp", ...
-// The title a pane shows: the Euler pane names its convention, "Euler lerp (intrinsic XYZ)".
+// The title a pane shows: the Euler pane names its convention, "Euler lerp (intrinsic XYZ)";
+// with more than two keys and a spline scheme, what each pane interpolates with
+// ("Matrix entries, Catmull-Rom", "Quaternion squad").
 std::string paneTitle(PaneKind pane, const AppState& state);
 
 struct PaneCamera {

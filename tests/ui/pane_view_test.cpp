@@ -181,4 +181,23 @@ TEST(PaneView, NearestRotationRecoversTheRotationOfAScaledRotation) {
 }
 
 }  // namespace
+TEST(PaneView, TitlesNameTheSplineSchemeEachPaneInterpolatesWithWhenThereAreMoreThanTwoKeys) {
+    AppState s;
+    // Two keys: the scheme changes nothing, the titles are the notes' names.
+    s.scheme = SplineScheme::Squad;
+    EXPECT_EQ(paneTitle(PaneKind::MatrixLerp, s), "Matrix lerp");
+    EXPECT_EQ(paneTitle(PaneKind::QuatPower, s), "Quaternion power");
+    s.keys.push_back(Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 0.5)));
+    EXPECT_EQ(paneTitle(PaneKind::MatrixLerp, s), "Matrix entries, Catmull-Rom");
+    EXPECT_EQ(paneTitle(PaneKind::EulerLerp, s), "Euler angles, Catmull-Rom (intrinsic XYZ)");
+    EXPECT_EQ(paneTitle(PaneKind::QuatPower, s), "Quaternion squad");
+    s.scheme = SplineScheme::CatmullRom;
+    EXPECT_EQ(paneTitle(PaneKind::QuatPower, s), "Quaternion catmull-rom");
+    // Piecewise slerp over three keys keeps the two-key names: each segment is one.
+    s.scheme = SplineScheme::Slerp;
+    EXPECT_EQ(paneTitle(PaneKind::MatrixLerp, s), "Matrix lerp");
+    EXPECT_EQ(paneTitle(PaneKind::EulerLerp, s), "Euler lerp (intrinsic XYZ)");
+    EXPECT_EQ(paneTitle(PaneKind::QuatPower, s), "Quaternion power");
+}
+
 }  // namespace rotlab::ui
