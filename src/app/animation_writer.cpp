@@ -116,6 +116,29 @@ double storedFrameMilliseconds(OutputFormat format, double fps) {
 
 namespace {
 
+// The smallest box (x, y, width, height in a's own coordinates) holding every element where
+// the width × height rows of `a` (row stride `width`) differ from those of `b` (row stride
+// bStride); width 0 when none does. The WebP writer compares RGBA pixels, the GIF writer
+// palette indices.
+template <typename T>
+render::ImageRect differingBox(const T* a, int width, int height, const T* b, int bStride) {
+    int x0 = width, y0 = height, x1 = -1, y1 = -1;
+    for (int y = 0; y < height; ++y) {
+        const T* ra = a + static_cast<std::size_t>(y) * width;
+        const T* rb = b + static_cast<std::size_t>(y) * bStride;
+        if (std::memcmp(ra, rb, sizeof(T) * static_cast<std::size_t>(width)) == 0) continue;
+        int first = 0, last = width - 1;
+        while (ra[first] == rb[first]) ++first;
+        while (ra[last] == rb[last]) --last;
+        x0 = std::min(x0, first);
+        x1 = std::max(x1, last);
+        y0 = std::min(y0, y);
+        y1 = y;
+    }
+    if (x1 < 0) return {0, 0, 0, 0};
+    return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
 // [SECTION] WebP ------------------------------------------------------------------------
 
 int appendToWebPString(const std::uint8_t* bytes, std::size_t size, const WebPPicture* picture) {
@@ -248,23 +271,10 @@ private:
     // grown to even x and y; empty (width 0) when none does.
     render::ImageRect changedRect() const {
         const int w = settings_.width, h = settings_.height;
-        int x0 = w, y0 = h, x1 = -1, y1 = -1;
-        for (int y = 0; y < h; ++y) {
-            const std::uint32_t* a = current_.data() + static_cast<std::size_t>(y) * w;
-            const std::uint32_t* b = previous_.data() + static_cast<std::size_t>(y) * w;
-            if (std::memcmp(a, b, 4 * static_cast<std::size_t>(w)) == 0) continue;
-            int first = 0, last = w - 1;
-            while (a[first] == b[first]) ++first;
-            while (a[last] == b[last]) --last;
-            x0 = std::min(x0, first);
-            x1 = std::max(x1, last);
-            y0 = std::min(y0, y);
-            y1 = y;
-        }
-        if (x1 < 0) return {0, 0, 0, 0};
-        x0 &= ~1;
-        y0 &= ~1;
-        return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+        const render::ImageRect box = differingBox(current_.data(), w, h, previous_.data(), w);
+        if (box.width == 0) return box;
+        const int x0 = box.x & ~1, y0 = box.y & ~1;
+        return {x0, y0, box.x + box.width - x0, box.y + box.height - y0};
     }
 
     [[noreturn]] void fail(const char* why) const {
@@ -573,21 +583,10 @@ private:
     static render::ImageRect changedIndices(const std::vector<GifByteType>& indices,
                                             const render::ImageRect& r,
                                             const std::vector<GifByteType>& canvas, int w) {
-        int x0 = r.width, y0 = r.height, x1 = -1, y1 = -1;
-        for (int y = 0; y < r.height; ++y) {
-            const GifByteType* a = indices.data() + std::size_t(y) * r.width;
-            const GifByteType* b = canvas.data() + std::size_t(r.y + y) * w + r.x;
-            if (std::memcmp(a, b, static_cast<std::size_t>(r.width)) == 0) continue;
-            int first = 0, last = r.width - 1;
-            while (a[first] == b[first]) ++first;
-            while (a[last] == b[last]) --last;
-            x0 = std::min(x0, first);
-            x1 = std::max(x1, last);
-            y0 = std::min(y0, y);
-            y1 = y;
-        }
-        if (x1 < 0) return {r.x, r.y, 1, 1};
-        return {r.x + x0, r.y + y0, x1 - x0 + 1, y1 - y0 + 1};
+        const render::ImageRect box = differingBox(
+            indices.data(), r.width, r.height, canvas.data() + std::size_t(r.y) * w + r.x, w);
+        if (box.width == 0) return {r.x, r.y, 1, 1};
+        return {r.x + box.x, r.y + box.y, box.width, box.height};
     }
     render::ImageRect changedIndices(const std::vector<GifByteType>& indices,
                                      const render::ImageRect& r,
