@@ -189,7 +189,10 @@ test('#demo=NAME opens the demo: its state and card, the picture `rotlab capture
   await page.screenshot({ path: webPng });
   const message = await page.$eval('#message', (box) => getComputedStyle(box).display !== 'none');
   assert.ok(!message, 'no message for a good demo');
-  const state = await waitForHashState(page, () => true, 'a state');
+  // The demo replays its drag over several frames: wait for its end (last_drag in the link)
+  // before stepping on, or the step can land while the replay still runs.
+  const state = await waitForHashState(page, (s) => s.last_drag != null, 'the replayed drag');
+  await sleep(300);
   // The page's Demos menu is the window's: → steps to the next demo in the menu's order.
   await page.keyboard.press('ArrowRight');
   await waitForHashState(page, (s) => s.drag_style === 'trackball', 'the next demo, arcball-trackball-loop');
