@@ -207,9 +207,10 @@ void eulerNumbers(AppState& state) {
     if (readout.locked) {
         ImGui::TextColored(kRedText, "GIMBAL LOCK (a2 = %.0f°)", singularDeg);
     } else if (readout.nearLock) {
-        ImGui::TextColored(kRedText, "near gimbal lock: a2 %.1f° from %.0f°", distanceDeg, singularDeg);
+        ImGui::TextColored(kRedText, "near gimbal lock: %.1f° from a2 = %.0f°", distanceDeg, singularDeg);
     } else {
-        ImGui::Text("gimbal lock: no (a2 %.1f° from %.0f°)", distanceDeg, singularDeg);
+        // The distance to the lock, not a2 itself: "a2 90.0° from 90°" read as a2 = 90°.
+        ImGui::Text("gimbal lock: no (%.1f° from a2 = %.0f°)", distanceDeg, singularDeg);
     }
     if (readout.nearLock) {
         ImGui::TextColored(kRedText, "%s", ratio);
