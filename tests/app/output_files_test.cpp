@@ -5,6 +5,8 @@
 #include "app/state_file.h"
 #include "error_message.h"
 
+#include "temp_folder.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,31 +33,16 @@ namespace fs = std::filesystem;
 using rotlab::app::writeFileAtomically;
 using rotlab::testing::usageErrorOf;
 
-class OutputFiles : public ::testing::Test {
+class OutputFiles : public rotlab::testing::TempFolderTest {
 protected:
     void SetUp() override {
-        char name[] = "/tmp/rotlab-output-test-XXXXXX";
-        ASSERT_NE(::mkdtemp(name), nullptr);
-        dir_ = name;
+        TempFolderTest::SetUp();
         rotlab::app::forgetFilesCreatedThisRun();
     }
     void TearDown() override {
         rotlab::app::forgetFilesCreatedThisRun();
-        fs::remove_all(dir_);
+        TempFolderTest::TearDown();
     }
-    std::vector<std::string> filesInDir() const {
-        std::vector<std::string> names;
-        for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
-    static std::string read(const fs::path& p) {
-        std::ifstream in(p, std::ios::binary);
-        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    }
-    std::string at(const char* name) const { return (dir_ / name).string(); }
-
-    fs::path dir_;
 };
 
 TEST_F(OutputFiles, ASymlinkIsWrittenThroughAndStaysALink) {

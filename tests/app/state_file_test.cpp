@@ -4,6 +4,8 @@
 
 #include "error_message.h"
 
+#include "temp_folder.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -290,28 +292,7 @@ INSTANTIATE_TEST_SUITE_P(AllFields, StateFileBadInput, ::testing::ValuesIn(kBadS
                          });
 
 // A fresh folder under the system's temporary directory, removed afterwards.
-class StateFileOnDisk : public ::testing::Test {
-protected:
-    void SetUp() override {
-        char name[] = "/tmp/rotlab-state-test-XXXXXX";
-        ASSERT_NE(::mkdtemp(name), nullptr);
-        dir_ = name;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::vector<std::string> filesInDir() const {
-        std::vector<std::string> names;
-        for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
-    static std::string read(const fs::path& p) {
-        std::ifstream in(p, std::ios::binary);
-        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    }
-
-    fs::path dir_;
-};
+class StateFileOnDisk : public rotlab::testing::TempFolderTest {};
 
 TEST_F(StateFileOnDisk, SaveThenLoadRoundTripsAndLeavesOnlyTheFile) {
     std::mt19937_64 rng(7);
