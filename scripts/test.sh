@@ -8,12 +8,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ $(id -u) -eq 0 ]]; then scripts/install-deps.sh; fi
 jobs="$(nproc)"
+source scripts/cmake-generator.sh
 # Each stage says how long it took (CI's budget for the whole suite is 15 minutes).
 stage_start=0  # the first stage reports the installation
 stage() { echo "== $* (the stage before took $(( SECONDS - stage_start )) s) =="; stage_start=$SECONDS; }
 
 stage "normal build"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake -S . -B build $(cmake_generator build) -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
@@ -22,14 +23,24 @@ scripts/build-web.sh build-web
 tests/web/run.sh build-web build
 
 stage "sanitizer build (address, undefined)"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DROTLAB_SANITIZE=ON -DROTLAB_BUILD_BENCH=OFF
+# src/ at -O1 (assertions on, as in Debug), the sanitizers' own advice: the tests run a fifth
+# faster than at -O0 (the test code itself compiles at -O0: tests/CMakeLists.txt). -g1 (line
+# tables) is all a report's stack needs, and compiles a fifth faster than -g.
+cmake -S . -B build-asan $(cmake_generator build-asan) -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_C_FLAGS_DEBUG="-O1 -g1" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DROTLAB_SANITIZE=ON \
+  -DROTLAB_BUILD_BENCH=OFF
 cmake --build build-asan -j"$jobs"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+# intercept_tls_get_addr=0: GCC 12's sanitizer runtime guesses a pre-2.25 glibc header in front
+# of a dynamic TLS block whenever the block starts 16 bytes past a page; Mesa's dlopen'd driver
+# has dynamic TLS, so now and then LeakSanitizer's tracer read a bogus range and died at exit
+# ("Tracer caught signal 11", after the test passed; CI stop 17). Off, LSan scans the threads'
+# TLS as glibc lays it out today.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE bench
 
 stage "fuzz targets (libFuzzer, ${ROTLAB_FUZZ_SECONDS:-30} s each)"
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+cmake -S . -B build-fuzz $(cmake_generator build-fuzz) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DROTLAB_FUZZ=ON -DROTLAB_BUILD_GUI=OFF -DROTLAB_BUILD_BENCH=OFF \
   -DROTLAB_FUZZ_SECONDS="${ROTLAB_FUZZ_SECONDS:-30}"
 # Only the fuzz binaries: the rest of this build is tested above.
