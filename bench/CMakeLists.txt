@@ -26,4 +26,11 @@ endif()
 if(ROTLAB_BUILD_GUI)
   add_executable(ui_frame_bench ui_frame_bench.cpp)
   target_link_libraries(ui_frame_bench PRIVATE rotlab_hosts rotlab_warnings)
+  find_program(ROTLAB_XVFB_RUN xvfb-run)
+  if(ROTLAB_BUILD_TESTS AND ROTLAB_XVFB_RUN)
+    # Smoke test: both cases render a few frames and print their figures (no timing asserted).
+    add_test(NAME bench.ui_frame_smoke
+      COMMAND ${ROTLAB_XVFB_RUN} -a -s "-screen 0 1600x900x24" $<TARGET_FILE:ui_frame_bench> 3)
+    set_tests_properties(bench.ui_frame_smoke PROPERTIES LABELS bench TIMEOUT 60)
+  endif()
 endif()

@@ -15,7 +15,6 @@ export NODE_PATH=/usr/share/nodejs EMSDK_PYTHON=/usr/bin/python3
 unset EM_CACHE
 launcher=()
 if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-source scripts/cmake-generator.sh
-emcmake cmake -S . -B "$build_dir" $(cmake_generator "$build_dir") -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" > /dev/null
+emcmake cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" > /dev/null
 cmake --build "$build_dir" -j"$(nproc)" --target rotlab_web
 ls -l "$build_dir"/index.html "$build_dir"/rotlab.js "$build_dir"/rotlab.wasm

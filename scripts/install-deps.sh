@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   # toolchain
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake pkg-config
   # libraries
   libglm-dev libimgui-dev libglfw3-dev libosmesa6-dev libpng-dev nlohmann-json3-dev
   python3 python3-glad fonts-dejavu-core
