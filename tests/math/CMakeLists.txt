@@ -29,15 +29,9 @@ endif()
 
 # The accuracy proof (issue 2 §5): worst angle and |norm − 1| per input class, limit 1e-15,
 # through the CLI (6 runs per op, class and path: 144 processes, ~0.1 s each under ASan) and
-# the dump (12,000 cases, GLM/Eigen beside).
-# Under the sanitizers (Debug, ~0.1 s a process, same arithmetic) a lighter run: 2 CLI cases
-# and 250 dump cases per cell.
-if(ROTLAB_SANITIZE)
-  set(ROTLAB_ACCURACY_SIZE --cli-cases 2 --dump-cases 250)
-else()
-  set(ROTLAB_ACCURACY_SIZE --cli-cases 6 --dump-cases 500)
-endif()
+# the dump (12,000 cases, GLM/Eigen beside). scripts/test.sh runs it on the optimized build,
+# the binary users get (label accuracy).
 add_test(NAME math.accuracy
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/accuracy.py ${ROTLAB_ACCURACY_SIZE}
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/accuracy.py --cli-cases 6 --dump-cases 500
           --rotlab $<TARGET_FILE:rotlab> --dump $<TARGET_FILE:rotlab_accuracy_dump>)
-set_tests_properties(math.accuracy PROPERTIES LABELS "math;accuracy" TIMEOUT 120)
+set_tests_properties(math.accuracy PROPERTIES LABELS "math;accuracy" TIMEOUT 300 COST 40)

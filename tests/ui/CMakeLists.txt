@@ -20,10 +20,10 @@ gtest_discover_tests(rotlab_ui_formulas_tests DISCOVERY_TIMEOUT 60)
 add_executable(rotlab_ui_frame_tests frame_fit_test.cpp)
 target_link_libraries(rotlab_ui_frame_tests PRIVATE rotlab_hosts rotlab_ui GTest::gtest_main rotlab_warnings)
 if(ROTLAB_SANITIZE)
-  gtest_discover_tests(rotlab_ui_frame_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+  gtest_discover_tests(rotlab_ui_frame_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 30 ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-osmesa.supp:print_suppressions=0")
 else()
-  gtest_discover_tests(rotlab_ui_frame_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
+  gtest_discover_tests(rotlab_ui_frame_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 30 ENVIRONMENT "DISPLAY=")
 endif()
 
 # Pasting a state (issue 14): the panels' pasteState over the app's state codec, in-process
@@ -70,6 +70,9 @@ add_test(NAME ui_window_arrow_and_page_keys_step_through_the_demos
           $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_no_display_exits_1_suggesting_capture
   COMMAND ${ROTLAB_WINDOW_TEST} nodisplay $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
+# COST (here, on FrameFit and on math.accuracy): with no timings from an earlier run (a fresh
+# clone, CI) ctest starts the costliest tests first, so these windows, which run one at a
+# time, do not end the run alone on one core.
 set_tests_properties(
   ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
   ui_window_shift_drag_is_constrained_to_the_eye_axis
@@ -77,10 +80,13 @@ set_tests_properties(
   ui_window_failed_state_out_replaces_no_screenshot
   ui_window_every_demo_opens_with_its_card_and_the_loaders_state
   ui_window_arrow_and_page_keys_step_through_the_demos
-  PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+  PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120 COST 20)
 # Ten windows, one per demo: a few seconds each on a loaded machine.
+# scripts/test.sh runs it on the optimized build (label demo-sweep): under the sanitizers it was
+# 20 to 40 s of CI's budget, and capture --demo (tests/render) takes each demo through the
+# same loader and frame there.
 set_tests_properties(ui_window_every_demo_opens_with_its_card_and_the_loaders_state
-  PROPERTIES TIMEOUT 300)
+  PROPERTIES TIMEOUT 300 COST 60 LABELS demo-sweep)
 
 # Under -DROTLAB_SANITIZE=ON, LeakSanitizer finds 255 strdup'd strings (5323 bytes) that Mesa's
 # GLX driver leaks at exit from a module it has already unloaded, so no suppression can name
