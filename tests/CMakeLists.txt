@@ -6,6 +6,26 @@ include(GoogleTest)
 # keeps the build type's flags. x86-64's SSE2 arithmetic rounds the same at -O0 as at -O2 (no
 # FMA contraction without -march), so every exact comparison means what it meant.
 add_compile_options(-O0)
+
+# rotlab_gtests(TARGET [COST SECONDS] [PROPERTIES ...]): a GoogleTest binary's tests, for ctest.
+# Normally one ctest test per TEST (gtest_discover_tests). Under the sanitizers, one ctest test
+# for the whole binary, run in one process: a sanitized process takes about 0.2 s to start and
+# to check for leaks at exit, and 450 one-TEST processes spent 90 s of CPU on that alone (of
+# CI's 15 minutes); gtest's output, printed on failure, names each failing TEST. COST: the
+# binary's seconds under the sanitizers, so that on a fresh build (no timings yet) ctest starts
+# the long ones first. PROPERTIES: ctest properties for every test made.
+function(rotlab_gtests target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "PROPERTIES")
+  if(ROTLAB_SANITIZE)
+    add_test(NAME ${target} COMMAND ${target})
+    set_tests_properties(${target} PROPERTIES TIMEOUT 900 ${arg_PROPERTIES})
+    if(arg_COST)
+      set_tests_properties(${target} PROPERTIES COST ${arg_COST})
+    endif()
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ${arg_PROPERTIES})
+  endif()
+endfunction()
 add_subdirectory(math)
 add_subdirectory(app)
 add_subdirectory(fuzz)  # the fuzz targets' seed corpora, replayed (tests/fuzz/CMakeLists.txt)

@@ -15,7 +15,7 @@ set(ROTLAB_MATH_TEST_SOURCES
   stereographic_test.cpp)
 add_executable(rotlab_math_tests ${ROTLAB_MATH_TEST_SOURCES})
 target_link_libraries(rotlab_math_tests PRIVATE rotlab_math glm::glm GTest::gtest_main rotlab_warnings)
-gtest_discover_tests(rotlab_math_tests PROPERTIES LABELS math)
+rotlab_gtests(rotlab_math_tests COST 10 PROPERTIES LABELS math)
 
 # accuracy_dump: rotlab's (and GLM's, and Eigen's if present) pow and slerp at 17 digits for
 # scripts/accuracy.py, which checks them and the `rotlab calc` CLI against mpmath at 50 digits.

@@ -2,8 +2,8 @@
 
 # Every test runs without DISPLAY (runProcess in run_rotlab.h also strips it from what the
 # tests spawn). Under -DROTLAB_SANITIZE=ON, LeakSanitizer ignores Mesa's own leaks
-# (tests/lsan-osmesa.supp) and keeps quiet about it. One variable only: gtest_discover_tests
-# splits a list of them into separate properties.
+# (tests/lsan-osmesa.supp) and keeps quiet about it. One variable only: rotlab_gtests
+# (gtest_discover_tests) splits a list of them into separate properties.
 if(ROTLAB_SANITIZE)
   set(ROTLAB_RENDER_TEST_ENV
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-osmesa.supp:print_suppressions=0")
@@ -14,13 +14,13 @@ endif()
 # Pure CPU parts of the render layer: geometry, images, PNG.
 add_executable(rotlab_render_unit_tests geometry_test.cpp image_test.cpp)
 target_link_libraries(rotlab_render_unit_tests PRIVATE rotlab_render GTest::gtest_main rotlab_warnings)
-gtest_discover_tests(rotlab_render_unit_tests)
+rotlab_gtests(rotlab_render_unit_tests)
 
 # SceneRenderer drawing into an OSMesa buffer.
 add_executable(rotlab_render_scene_tests scene_test.cpp)
 target_link_libraries(rotlab_render_scene_tests
   PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)
-gtest_discover_tests(rotlab_render_scene_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
+rotlab_gtests(rotlab_render_scene_tests COST 9 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
 
 # `rotlab capture` run as a process: outputs, determinism, bad input.
 add_executable(rotlab_capture_cli_tests capture_cli_test.cpp)
@@ -29,7 +29,7 @@ target_link_libraries(rotlab_capture_cli_tests
 target_compile_definitions(rotlab_capture_cli_tests PRIVATE
   ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_capture_cli_tests rotlab)
-gtest_discover_tests(rotlab_capture_cli_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
+rotlab_gtests(rotlab_capture_cli_tests COST 65 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
 
 # Issue 14: outputs (symlink, device, FIFO, stdout, all or nothing), limits, state at load.
 add_executable(rotlab_capture_outputs_tests capture_outputs_test.cpp)
@@ -40,8 +40,8 @@ target_compile_definitions(rotlab_capture_outputs_tests PRIVATE
 add_dependencies(rotlab_capture_outputs_tests rotlab)
 # A FIFO test blocks on its reader if capture exits before opening the FIFO: bounded, so a
 # regression fails in two minutes instead of hanging the suite.
-gtest_discover_tests(rotlab_capture_outputs_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}"
-  TIMEOUT 120)
+rotlab_gtests(rotlab_capture_outputs_tests COST 25 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}"
+ TIMEOUT 120)
 
 # The full frame through `rotlab capture`: pixels the math predicts.
 add_executable(rotlab_frame_pixel_tests frame_pixels_test.cpp)
@@ -49,7 +49,7 @@ target_link_libraries(rotlab_frame_pixel_tests
   PRIVATE rotlab_app_core rotlab_ui_core rotlab_render GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_frame_pixel_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_frame_pixel_tests rotlab)
-gtest_discover_tests(rotlab_frame_pixel_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
+rotlab_gtests(rotlab_frame_pixel_tests COST 8 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
 
 # Golden PNGs (tests/golden/; regenerate with tests/golden/regenerate.sh BUILD_DIR).
 add_executable(rotlab_golden_tests golden_test.cpp)
@@ -57,7 +57,7 @@ target_link_libraries(rotlab_golden_tests PRIVATE rotlab_render GTest::gtest_mai
 target_compile_definitions(rotlab_golden_tests PRIVATE
   ROTLAB_BINARY="$<TARGET_FILE:rotlab>" ROTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 add_dependencies(rotlab_golden_tests rotlab)
-gtest_discover_tests(rotlab_golden_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
+rotlab_gtests(rotlab_golden_tests COST 7 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
 
 # Capture vs the window under Xvfb (xvfb-run, xdotool: Debian packages xvfb, xauth, xdotool).
 add_executable(rotlab_window_parity_tests window_parity_test.cpp)
@@ -65,7 +65,7 @@ target_link_libraries(rotlab_window_parity_tests
   PRIVATE rotlab_app_core rotlab_render GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_window_parity_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_window_parity_tests rotlab)
-gtest_discover_tests(rotlab_window_parity_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}" RUN_SERIAL TRUE)
+rotlab_gtests(rotlab_window_parity_tests COST 8 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}" RUN_SERIAL TRUE)
 
 # Animated outputs read back with Pillow (python3-pil), ImageMagick and ffprobe (scripts/
 # install-deps.sh installs all three): frames against the PNG sequence, durations, loops,
@@ -99,4 +99,4 @@ target_link_libraries(rotlab_demo_capture_tests
   PRIVATE rotlab_demos rotlab_render GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_demo_capture_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_demo_capture_tests rotlab)
-gtest_discover_tests(rotlab_demo_capture_tests PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
+rotlab_gtests(rotlab_demo_capture_tests COST 20 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")

@@ -5,7 +5,7 @@
 add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp euler_view_test.cpp
   drag_style_input_test.cpp demo_library_test.cpp keyframes_test.cpp)
 target_link_libraries(rotlab_ui_tests PRIVATE rotlab_ui_core GTest::gtest_main rotlab_warnings)
-gtest_discover_tests(rotlab_ui_tests DISCOVERY_TIMEOUT 60)
+rotlab_gtests(rotlab_ui_tests COST 8)
 
 # The inspector's Formulas against the `rotlab calc` binary on the same inputs.
 find_package(nlohmann_json REQUIRED)
@@ -14,16 +14,16 @@ target_link_libraries(rotlab_ui_formulas_tests
   PRIVATE rotlab_ui_core nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_ui_formulas_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_ui_formulas_tests rotlab)
-gtest_discover_tests(rotlab_ui_formulas_tests DISCOVERY_TIMEOUT 60)
+rotlab_gtests(rotlab_ui_formulas_tests)
 
 # ui::Frame in process under OSMesa: what the frame lays out fits (no clipped panel).
 add_executable(rotlab_ui_frame_tests frame_fit_test.cpp)
 target_link_libraries(rotlab_ui_frame_tests PRIVATE rotlab_hosts rotlab_ui GTest::gtest_main rotlab_warnings)
 if(ROTLAB_SANITIZE)
-  gtest_discover_tests(rotlab_ui_frame_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 30 ENVIRONMENT
+  rotlab_gtests(rotlab_ui_frame_tests COST 20 PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-osmesa.supp:print_suppressions=0")
 else()
-  gtest_discover_tests(rotlab_ui_frame_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 30 ENVIRONMENT "DISPLAY=")
+  rotlab_gtests(rotlab_ui_frame_tests COST 20 PROPERTIES ENVIRONMENT "DISPLAY=")
 endif()
 
 # Pasting a state (issue 14): the panels' pasteState over the app's state codec, in-process
@@ -31,7 +31,7 @@ endif()
 add_executable(rotlab_paste_state_tests paste_state_test.cpp)
 target_link_libraries(rotlab_paste_state_tests
   PRIVATE rotlab_ui rotlab_app_core GTest::gtest_main rotlab_warnings)
-gtest_discover_tests(rotlab_paste_state_tests DISCOVERY_TIMEOUT 60)
+rotlab_gtests(rotlab_paste_state_tests)
 
 # The layout and arcball circles the window uses, as JSON, for the window tests to aim with.
 add_executable(ui_layout_probe layout_probe.cpp)
@@ -70,7 +70,7 @@ add_test(NAME ui_window_arrow_and_page_keys_step_through_the_demos
           $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_no_display_exits_1_suggesting_capture
   COMMAND ${ROTLAB_WINDOW_TEST} nodisplay $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
-# COST (here, on FrameFit and on math.accuracy): with no timings from an earlier run (a fresh
+# COST (here, on math.accuracy and rotlab_gtests' binaries): with no timings from an earlier run (a fresh
 # clone, CI) ctest starts the costliest tests first, so these windows, which run one at a
 # time, do not end the run alone on one core.
 set_tests_properties(
@@ -106,4 +106,4 @@ endif()
 # ui::drawCaptions on Dear ImGui's draw list (CPU only: a font atlas, no GL).
 add_executable(rotlab_ui_caption_tests caption_test.cpp)
 target_link_libraries(rotlab_ui_caption_tests PRIVATE rotlab_ui GTest::gtest_main rotlab_warnings)
-gtest_discover_tests(rotlab_ui_caption_tests DISCOVERY_TIMEOUT 60)
+rotlab_gtests(rotlab_ui_caption_tests)
