@@ -58,7 +58,7 @@ capture -o "$tmp/in.png" --size 1600x900 --pane euler --euler XYZ --sheet 4x1 \
   --from 1,0,0,0 --to euler:50,40,30 --alpha 1 --turns sweep
 capture -o "$tmp/ex.png" --size 1600x900 --pane euler --euler ext:ZYX --sheet 4x1 \
   --from 1,0,0,0 --to euler:50,40,30 --alpha 1 --turns sweep
-convert "$tmp/in.png" "$tmp/ex.png" -append "$docs/euler-turns.png"
+convert "$tmp/in.png" "$tmp/ex.png" -append -define png:exclude-chunk=date,time "$docs/euler-turns.png"
 for scheme in slerp catmull-rom squad; do
   capture -o "$tmp/$scheme.png" --size 1600x900 --pane quat --state "$docs/spline-five-keys.state.json" \
     --scheme "$scheme" --caption "$scheme"

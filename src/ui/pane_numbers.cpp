@@ -203,7 +203,10 @@ void eulerNumbers(AppState& state) {
     const double singularDeg = readout.singular * kDegPerRad;
     const double distanceDeg = readout.distance * kDegPerRad;
     char ratio[48] = "ω = 0";
-    if (readout.ratio) std::snprintf(ratio, sizeof ratio, "‖de/dα‖/ω = %.1f", *readout.ratio);
+    if (readout.ratio) {
+        std::snprintf(ratio, sizeof ratio, state.keys.size() > 2 ? "‖de/dT‖/ω = %.1f" : "‖de/dα‖/ω = %.1f",
+                      *readout.ratio);
+    }
     if (readout.locked) {
         ImGui::TextColored(kRedText, "GIMBAL LOCK (a2 = %.0f°)", singularDeg);
     } else if (readout.nearLock) {

@@ -27,6 +27,9 @@ S3Scene s3Scene(const AppState& state, int samples) {
     const Quat a = state.keys[segment.index].r, b = state.keys[segment.index + 1].r;
     const int n = std::max(samples, 2);
     S3Scene s;
+    s.nameA = keyName(segment.index);
+    s.nameB = keyName(segment.index + 1);
+    if (state.keys.size() > 2) s.nameQ = "Q(T)";
     s.keyA = stereographic(a);
     s.keyB = stereographic(b);
     s.minusA = stereographic(-a);

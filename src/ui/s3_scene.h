@@ -11,6 +11,7 @@
 #include "ui/app_state.h"
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace rotlab::ui {
@@ -20,6 +21,9 @@ inline constexpr int kS3ArcSamples = 97;
 using S3Polyline = std::vector<std::optional<Vec3>>;  // nullopt: the curve passes infinity
 
 struct S3Scene {
+    // The names the view gives them: the segment's keys (A and B with two keys, C and D in
+    // the third segment of more) and the shown rotation (Q(α) with two keys, Q(T) with more).
+    std::string nameA = "A", nameB = "B", nameQ = "Q(α)";
     std::optional<Vec3> keyA, keyB, minusA, minusB;  // images of A, B, −A, −B
     std::optional<Vec3> current, minusCurrent;       // Q(α) along state.path at T = shownTime, and −Q
     S3Polyline shortArc, longArc;  // slerp(A, B, t, Short / Long), t ∈ [0, 1]

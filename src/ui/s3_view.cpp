@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 #include <numbers>
+#include <string>
 
 namespace rotlab::ui {
 
@@ -58,7 +59,7 @@ void polyline(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const S
 }
 
 void marker(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const std::optional<Vec3>& p,
-            ImU32 colour, bool filled, float radius, const char* label) {
+            ImU32 colour, bool filled, float radius, const std::string& label) {
     if (!p || glm::length(*p) > kDrawRadius) return;
     const ImVec2 at = toImVec(s3Pixel(c, view, *p));
     if (filled) {
@@ -66,7 +67,7 @@ void marker(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const std
     } else {
         draw->AddCircle(at, radius, colour, 16, 2.0f);
     }
-    draw->AddText({at.x + radius + 2.0f, at.y - radius - 2.0f}, colour, label);
+    draw->AddText({at.x + radius + 2.0f, at.y - radius - 2.0f}, colour, label.c_str());
 }
 
 }  // namespace
@@ -96,12 +97,12 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
     polyline(draw, c, view, s.longHighlighted ? s.shortArc : s.longArc, withAlpha(kS3QuatColour, 90), 1.5f);
     polyline(draw, c, view, s.longHighlighted ? s.longArc : s.shortArc, kS3QuatColour, 4.0f);
     polyline(draw, c, view, s.dragPath, kDragPath, 3.0f);
-    marker(draw, c, view, s.keyA, kKeyA, true, 6.0f, "A");
-    marker(draw, c, view, s.keyB, kKeyB, true, 6.0f, "B");
-    marker(draw, c, view, s.minusA, kKeyA, false, 6.0f, "−A");
-    marker(draw, c, view, s.minusB, kKeyB, false, 6.0f, "−B");
-    marker(draw, c, view, s.current, kS3QuatColour, true, 7.0f, "Q(α)");
-    marker(draw, c, view, s.minusCurrent, kS3QuatColour, false, 7.0f, "−Q(α)");
+    marker(draw, c, view, s.keyA, kKeyA, true, 6.0f, s.nameA);
+    marker(draw, c, view, s.keyB, kKeyB, true, 6.0f, s.nameB);
+    marker(draw, c, view, s.minusA, kKeyA, false, 6.0f, "−" + s.nameA);
+    marker(draw, c, view, s.minusB, kKeyB, false, 6.0f, "−" + s.nameB);
+    marker(draw, c, view, s.current, kS3QuatColour, true, 7.0f, s.nameQ);
+    marker(draw, c, view, s.minusCurrent, kS3QuatColour, false, 7.0f, "−" + s.nameQ);
 
     // Title, legend, caption.
     ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
@@ -134,7 +135,9 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
         draw->AddText({x + 2.0f * font, y}, kDim, "the dragged key, press → now");
         y += 1.15f * font;
     }
-    draw->AddText({topLeft.x + 0.5f * font, y}, kDim, "dots A, B, Q(α); rings −A, −B, −Q(α)");
+    const std::string dots = "dots " + s.nameA + ", " + s.nameB + ", " + s.nameQ + "; rings −" + s.nameA +
+                             ", −" + s.nameB + ", −" + s.nameQ;
+    draw->AddText({topLeft.x + 0.5f * font, y}, kDim, dots.c_str());
     draw->AddText({topLeft.x + 0.5f * font, y + 1.15f * font}, kDim, "−Q at −p/|p|²: the same rotation");
     // The one line that says what the ball means.
     const float bottom = toFloat(pane.y + pane.height);

@@ -212,6 +212,22 @@ TEST(S3Scene, CurrentQuaternionIsTheDraggedKeyWhileAKeyIsDragged) {
     }
 }
 
+TEST(S3Scene, NamesTheSegmentsOwnKeysAndQOfTWithMoreThanTwoKeys) {
+    AppState s;  // two keys: A, B and Q(α), as the notes write them
+    EXPECT_EQ(s3Scene(s).nameA, "A");
+    EXPECT_EQ(s3Scene(s).nameB, "B");
+    EXPECT_EQ(s3Scene(s).nameQ, "Q(α)");
+    for (int i = 0; i < 3; ++i) {
+        s.keys.push_back(Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 0.4 * (i + 1))));
+    }
+    s.time = 2.5;  // the third segment, keys C and D: its arcs are drawn between them
+    const S3Scene scene = s3Scene(s);
+    EXPECT_EQ(scene.nameA, "C");
+    EXPECT_EQ(scene.nameB, "D");
+    EXPECT_EQ(scene.nameQ, "Q(T)");
+    EXPECT_NEAR(std::abs(dot(inverseStereographic(*scene.keyA), s.keys[2].r)), 1.0, 1e-12);
+}
+
 TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
     AppState s;
     s.keys[0].r = Quat::identity();
