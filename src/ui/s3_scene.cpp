@@ -1,6 +1,7 @@
 #include "ui/s3_scene.h"
 
 #include "math/interpolation.h"
+#include "math/spline.h"
 #include "ui/keyframes.h"
 #include "ui/pane_view.h"
 
@@ -41,19 +42,24 @@ S3Scene s3Scene(const AppState& state, int samples) {
     s.shortArc = projectedSlerpArc(a, b, PowerPath::Short, n);
     s.longArc = projectedSlerpArc(a, b, PowerPath::Long, n);
     s.longHighlighted = state.path == PowerPath::Long;
-    // The other panes' rotations at t, lifted to S³ starting at A's sign.
-    std::vector<Quat> matrix{a}, euler{a};
+    // The panes' own rotations at T = i + t (with a spline scheme their channels follow it,
+    // so the curves are not lerps between A and B), lifted to S³ starting at A's sign.
+    const bool spline = state.keys.size() > 2 && state.scheme != SplineScheme::Slerp;
+    const double start = static_cast<double>(segment.index);
+    std::vector<Quat> matrix{a}, euler{a}, quat{a};
     for (int i = 1; i < n; ++i) {
-        const double t = static_cast<double>(i) / (n - 1);
-        // Where M(t) is singular (no nearest rotation) the path breaks: keep the previous.
-        const std::optional<Quat> m = nearestRotation(lerpMatrix(a, b, t).m);
+        const double time = start + static_cast<double>(i) / (n - 1);
+        // Where M(T) is singular (no nearest rotation) the path breaks: keep the previous.
+        const std::optional<Quat> m = nearestRotation(paneMatrixAt(state, time).m);
         matrix.push_back(m ? *m : matrix.back());
-        euler.push_back(lerpEuler(a, b, t, state.euler).q);
+        euler.push_back(paneEulerAt(state, time).q);
+        if (spline) quat.push_back(paneQuatAt(state, time));
     }
     alignSigns(matrix);
     alignSigns(euler);
     s.matrixPath = projected(matrix);
     s.eulerPath = projected(euler);
+    if (spline) s.splinePath = projected(quat);  // as paneQuatAt gives it: Q(T) is on it
     if (state.drag && state.drag->target != DragTarget::Eye &&
         state.drag->arcball.style() == DragStyle::Arcball) {
         const ArcballDrag& d = state.drag->arcball;

@@ -27,8 +27,12 @@ struct S3Scene {
     std::optional<Vec3> keyA, keyB, minusA, minusB;  // images of A, B, −A, −B
     std::optional<Vec3> current, minusCurrent;       // Q(α) along state.path at T = shownTime, and −Q
     S3Polyline shortArc, longArc;  // slerp(A, B, t, Short / Long), t ∈ [0, 1]
-    S3Polyline matrixPath;         // nearestRotation((1−t) R_A + t R_B), signs aligned from A
-    S3Polyline eulerPath;          // lerpEuler(A, B, t), signs aligned from A
+    // Each pane's own rotation over the segment, T = i + t (two keys: T = α = t):
+    S3Polyline matrixPath;         // nearestRotation(paneMatrixAt(T)), signs aligned from A
+    S3Polyline eulerPath;          // paneEulerAt(T), signs aligned from A
+    // More than two keys and a spline scheme: the quaternion pane's curve paneQuatAt(T), the
+    // way its Q(T) goes (not a slerp arc); empty with slerp, whose way is an arc.
+    S3Polyline splinePath;
     bool longHighlighted = false;  // state.path == Long: the long arc is the pane's
     // While an arcball drag moves a key: the key's quaternion along the drag so far,
     // R(E) Q(s) R(E)⁻¹ key₀ with Q(s) = [cos sφ, sin sφ n̂], the arcball's rotation at the

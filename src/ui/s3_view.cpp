@@ -1,5 +1,6 @@
 #include "ui/s3_view.h"
 
+#include "math/spline.h"
 #include "ui/panel_style.h"
 #include "ui/s3_scene.h"
 
@@ -94,8 +95,14 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
     // The other panes' paths, then the quaternion pane's two arcs (its own way bright).
     polyline(draw, c, view, s.matrixPath, kS3MatrixColour, 2.0f);
     polyline(draw, c, view, s.eulerPath, kS3EulerColour, 2.0f);
-    polyline(draw, c, view, s.longHighlighted ? s.shortArc : s.longArc, withAlpha(kS3QuatColour, 90), 1.5f);
-    polyline(draw, c, view, s.longHighlighted ? s.longArc : s.shortArc, kS3QuatColour, 4.0f);
+    if (s.splinePath.empty()) {
+        polyline(draw, c, view, s.longHighlighted ? s.shortArc : s.longArc, withAlpha(kS3QuatColour, 90), 1.5f);
+        polyline(draw, c, view, s.longHighlighted ? s.longArc : s.shortArc, kS3QuatColour, 4.0f);
+    } else {  // a spline's Q(T) leaves the slerp arc between the keys: both arcs faint
+        polyline(draw, c, view, s.longArc, withAlpha(kS3QuatColour, 90), 1.5f);
+        polyline(draw, c, view, s.shortArc, withAlpha(kS3QuatColour, 90), 1.5f);
+        polyline(draw, c, view, s.splinePath, kS3QuatColour, 4.0f);
+    }
     polyline(draw, c, view, s.dragPath, kDragPath, 3.0f);
     marker(draw, c, view, s.keyA, kKeyA, true, 6.0f, s.nameA);
     marker(draw, c, view, s.keyB, kKeyB, true, 6.0f, s.nameB);
@@ -110,12 +117,15 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
     const ImVec2 topLeft{toFloat(pane.x), toFloat(pane.y)};
     draw->AddText(titleFont, titleSize, {topLeft.x + 0.5f * font, topLeft.y + 0.3f * font}, kText,
                   "S³ from −1: p = v/(1+w)");
-    struct Entry { ImU32 colour; const char* text; };
+    struct Entry { ImU32 colour; std::string text; };
+    const bool spline = !s.splinePath.empty();
     const Entry entries[] = {
-        {kS3QuatColour, s.longHighlighted ? "long arc (the pane's way)" : "short arc (the pane's way)"},
-        {withAlpha(kS3QuatColour, 90), s.longHighlighted ? "short arc" : "long arc"},
-        {kS3MatrixColour, "matrix lerp, nearest rotation"},
-        {kS3EulerColour, "Euler lerp"},
+        {kS3QuatColour, spline ? std::string(toString(state.scheme)) + " (the pane's way)"
+                        : s.longHighlighted ? "long arc (the pane's way)" : "short arc (the pane's way)"},
+        {withAlpha(kS3QuatColour, 90), spline ? "slerp arcs, short and long" : s.longHighlighted ? "short arc" : "long arc"},
+        // With a spline scheme the matrix entries and Euler angles follow Catmull-Rom.
+        {kS3MatrixColour, spline ? "matrix by Catmull-Rom, nearest" : "matrix lerp, nearest rotation"},
+        {kS3EulerColour, spline ? "Euler angles by Catmull-Rom" : "Euler lerp"},
         {kSphere, "sphere w = 0: the half turns"},
         {withAlpha(kS3QuatColour, 127), "thin, faint: outside the ball, w < 0"},
     };
@@ -126,7 +136,7 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
     for (const Entry& e : entries) {
         const float x = topLeft.x + 0.5f * font;
         draw->AddLine({x, y + 0.55f * font}, {x + 1.6f * font, y + 0.55f * font}, e.colour, 3.0f);
-        draw->AddText({x + 2.0f * font, y}, kDim, e.text);
+        draw->AddText({x + 2.0f * font, y}, kDim, e.text.c_str());
         y += 1.15f * font;
     }
     if (!s.dragPath.empty()) {

@@ -228,6 +228,46 @@ TEST(S3Scene, NamesTheSegmentsOwnKeysAndQOfTWithMoreThanTwoKeys) {
     EXPECT_NEAR(std::abs(dot(inverseStereographic(*scene.keyA), s.keys[2].r)), 1.0, 1e-12);
 }
 
+TEST(S3Scene, WithASplineSchemeTheDrawnQuaternionCurveIsThePanesAndQOfTIsOnIt) {
+    AppState s;
+    for (int i = 0; i < 3; ++i) {
+        s.keys.push_back(Rbt::fromRotation(fromAxisAngle({0.3 * i, 1.0, -0.5}, 0.7 * (i + 1))));
+    }
+    s.time = 2.25;  // sample 24 of 96 on the third segment
+    EXPECT_TRUE(s3Scene(s).splinePath.empty()) << "piecewise slerp's way is the short arc";
+    for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
+        s.scheme = scheme;
+        const S3Scene scene = s3Scene(s);
+        ASSERT_EQ(scene.splinePath.size(), static_cast<std::size_t>(kS3ArcSamples));
+        EXPECT_NEAR(glm::length(*scene.splinePath[24] - *scene.current), 0.0, 1e-12) << "Q(T) is on it";
+        EXPECT_NEAR(glm::length(*scene.splinePath[0] - *scene.keyA), 0.0, 1e-12) << "from key C";
+        // The matrix and Euler curves follow their panes' Catmull-Rom channels too.
+        const Quat m = *nearestRotation(paneMatrixAt(s, 2.25).m);
+        EXPECT_NEAR(std::abs(dot(inverseStereographic(*scene.matrixPath[24]), m)), 1.0, 1e-12);
+        const Quat e = paneEulerAt(s, 2.25).q;
+        EXPECT_NEAR(std::abs(dot(inverseStereographic(*scene.eulerPath[24]), e)), 1.0, 1e-12);
+        // It is the pane's curve, not the slerp arc between the keys: they part in between.
+        double apart = 0.0;
+        for (std::size_t k = 0; k < scene.splinePath.size(); ++k) {
+            apart = std::max(apart, glm::length(*scene.splinePath[k] - *scene.shortArc[k]));
+        }
+        EXPECT_GT(apart, 1e-3);
+    }
+}
+
+TEST(S3Scene, WithTwoKeysThePanesPathsAreTheLerpsBetweenTheKeys) {
+    AppState s;  // the default keys: the matrix and Euler curves as the notes define them
+    const S3Scene scene = s3Scene(s);
+    const Quat a = s.keys[0].r, b = s.keys[1].r;
+    for (const std::size_t k : {std::size_t{10}, std::size_t{48}, std::size_t{80}}) {
+        const double t = static_cast<double>(k) / (kS3ArcSamples - 1);
+        const Quat m = *nearestRotation(lerpMatrix(a, b, t).m);
+        const Quat e = lerpEuler(a, b, t, s.euler).q;
+        EXPECT_NEAR(std::abs(dot(inverseStereographic(*scene.matrixPath[k]), m)), 1.0, 1e-12);
+        EXPECT_NEAR(std::abs(dot(inverseStereographic(*scene.eulerPath[k]), e)), 1.0, 1e-12);
+    }
+}
+
 TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
     AppState s;
     s.keys[0].r = Quat::identity();
