@@ -31,6 +31,7 @@ if(ROTLAB_BUILD_GUI)
     # Smoke test: both cases render a few frames and print their figures (no timing asserted).
     add_test(NAME bench.ui_frame_smoke
       COMMAND ${ROTLAB_XVFB_RUN} -a -s "-screen 0 1600x900x24" $<TARGET_FILE:ui_frame_bench> 3)
-    set_tests_properties(bench.ui_frame_smoke PROPERTIES LABELS bench TIMEOUT 60)
+    # The window tests' lock (tests/ui): two xvfb-run -a started together can race for a display.
+    set_tests_properties(bench.ui_frame_smoke PROPERTIES LABELS bench TIMEOUT 60 RESOURCE_LOCK xvfb)
   endif()
 endif()
