@@ -92,10 +92,12 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
         }
         polyline(draw, c, view, circle, kSphereFaint, 1.0f);
     }
-    // The other panes' paths, then the quaternion pane's two arcs (its own way bright).
+    // The other panes' paths, then the quaternion pane's two arcs (its own way bright), or,
+    // with a spline scheme, its spline bright and both arcs faint.
+    const bool spline = !s.splinePath.empty();
     polyline(draw, c, view, s.matrixPath, kS3MatrixColour, 2.0f);
     polyline(draw, c, view, s.eulerPath, kS3EulerColour, 2.0f);
-    if (s.splinePath.empty()) {
+    if (!spline) {
         polyline(draw, c, view, s.longHighlighted ? s.shortArc : s.longArc, withAlpha(kS3QuatColour, 90), 1.5f);
         polyline(draw, c, view, s.longHighlighted ? s.longArc : s.shortArc, kS3QuatColour, 4.0f);
     } else {  // a spline's Q(T) leaves the slerp arc between the keys: both arcs faint
@@ -118,7 +120,6 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
     draw->AddText(titleFont, titleSize, {topLeft.x + 0.5f * font, topLeft.y + 0.3f * font}, kText,
                   "S³ from −1: p = v/(1+w)");
     struct Entry { ImU32 colour; std::string text; };
-    const bool spline = !s.splinePath.empty();
     const Entry entries[] = {
         {kS3QuatColour, spline ? std::string(toString(state.scheme)) + " (the pane's way)"
                         : s.longHighlighted ? "long arc (the pane's way)" : "short arc (the pane's way)"},
