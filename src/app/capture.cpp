@@ -68,6 +68,7 @@ constexpr const char* kCaptureUsage =
     "                         euler-ext:[ORDER:]A1,A2,A3 (extrinsic: XYZ = Rz(a3) Ry(a2) Rx(a1))\n"
     "  --pane all|matrix|euler|quat   crop to one pane (its 3D view and its numbers)\n"
     "  --pane s3              the S³ view (in the quaternion pane's place) and its numbers\n"
+    "                         (a one-pane crop leaves a demo's card out; --caption labels it)\n"
     "  --font-size PX         the UI font size (10..48)\n"
     "  --no-inspector         hide the inspector column (the projector layout, key I)\n"
     "  --frames N             N frames over the whole timeline, T = 0 .. N-1 evenly (α = 0 .. 1\n"
@@ -164,6 +165,19 @@ PaneCrop parsePane(const std::string& text) {
     if (text == "quat") return PaneCrop::Quat;
     if (text == "s3") return PaneCrop::S3;
     throw UsageError("capture --pane: expected all, matrix, euler, quat or s3, got '" + text + "'");
+}
+
+// The pane a one-pane crop shows (S3: the quaternion pane, where the S³ view is drawn); none
+// for the whole frame.
+std::optional<ui::PaneKind> croppedPane(PaneCrop pane) {
+    switch (pane) {
+        case PaneCrop::Matrix: return ui::PaneKind::MatrixLerp;
+        case PaneCrop::Euler: return ui::PaneKind::EulerLerp;
+        case PaneCrop::Quat:
+        case PaneCrop::S3: return ui::PaneKind::QuatPower;
+        case PaneCrop::All: break;
+    }
+    return std::nullopt;
 }
 
 CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
@@ -412,6 +426,7 @@ public:
     void runFrame(ui::AppState& state, const std::vector<ui::MouseEvent>& events) {
         ui::FrameInput input;
         input.captions = captions_;
+        input.drawCard = drawCard_;
         input.dtSeconds = kFrameSeconds;
         input.windowSize = {static_cast<double>(size_.width), static_cast<double>(size_.height)};
         input.framebufferWidth = size_.width;
@@ -442,6 +457,7 @@ public:
 
     // The text drawn over every following frame (ui/caption.h).
     void setCaptions(std::vector<ui::Caption> captions) { captions_ = std::move(captions); }
+    void setDrawCard(bool draw) { drawCard_ = draw; }
 
     // The last frame's pixels, in the host's buffer (valid until the next frame).
     render::RgbaView pixels() const { return host_.finishedPixels(); }
@@ -458,6 +474,7 @@ private:
     std::array<bool, 3> buttonsDown_{};
     ui::ArcballMouseRouter arcballRouter_;  // the window's rule for what reaches the arcball
     std::vector<ui::Caption> captions_;
+    bool drawCard_ = true;
 };
 
 // The frame's layout at this size for this state's font and inspector: the very rectangles
@@ -470,9 +487,7 @@ ui::Layout captureLayout(Size size, const ui::AppState& state) {
 // and its numbers under it; everything for PaneCrop::All.
 render::ImageRect cropRect(PaneCrop pane, Size size, const ui::Layout& layout) {
     if (pane == PaneCrop::All) return {0, 0, size.width, size.height};
-    const ui::PaneKind kind = pane == PaneCrop::Matrix  ? ui::PaneKind::MatrixLerp
-                              : pane == PaneCrop::Euler ? ui::PaneKind::EulerLerp
-                                                        : ui::PaneKind::QuatPower;
+    const ui::PaneKind kind = *croppedPane(pane);
     const Viewport& view = layout.panes[ui::paneIndex(kind)];
     const Viewport& numbers = layout.numbers[ui::paneIndex(kind)];
     const int x0 = static_cast<int>(std::lround(view.x));
@@ -517,9 +532,7 @@ ui::Caption alphaCaption(double alpha, PaneCrop pane, const ui::Layout& layout, 
 // 3D view the crop shows.
 ui::Caption userCaption(const std::string& text, PaneCrop pane, const ui::Layout& layout,
                         float fontSize) {
-    const ui::PaneKind kind = pane == PaneCrop::Euler  ? ui::PaneKind::EulerLerp
-                              : pane == PaneCrop::Quat ? ui::PaneKind::QuatPower
-                                                       : ui::PaneKind::MatrixLerp;
+    const ui::PaneKind kind = croppedPane(pane).value_or(ui::PaneKind::MatrixLerp);
     const Viewport& view = layout.panes[ui::paneIndex(kind)];
     const double margin = captionMargin(fontSize);
     return {text, {std::round(view.x) + margin, std::round(view.y + view.height) - margin},
@@ -664,6 +677,7 @@ int runCapture(const std::vector<std::string>& args) {
         captions.push_back(userCaption(*options.caption, options.pane, layout, state.fontSize));
     }
     session.setCaptions(captions);
+    session.setDrawCard(options.pane == PaneCrop::All);  // a one-pane crop leaves the card out
     // The replay: frame k gets the script's frame-k events; then the frames settle.
     // The replay: each frame with events gets them; then the frames settle. Each replayed
     // frame waits for llvmpipe (finishedPixels), so its queued work cannot pile up: memory

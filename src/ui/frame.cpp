@@ -162,7 +162,7 @@ void Frame::run(AppState& state, const FrameInput& input) {
     drawTimeline(state, layout, impl_->fonts);
     drawInspector(state, layout, impl_->fonts, impl_->codec);
     drawNumbers(state, layout, impl_->fonts);
-    drawDemoCard(state, layout, impl_->fonts);
+    if (input.drawCard) drawDemoCard(state, layout, impl_->fonts);
     drawHelp(state, impl_->fonts);
     drawOverlay(state, layout, impl_->fonts);
     drawCaptions(input.captions, *impl_->fonts.title);

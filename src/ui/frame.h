@@ -48,6 +48,10 @@ struct FrameInput {
     // Text the host lays over the frame (capture's --caption and sheet labels; none in the
     // window), drawn after the panels in the title font (ui/caption.h).
     std::vector<Caption> captions;
+    // Whether a demo's card is drawn. capture's one-pane crops (--pane) leave it out: the card
+    // spans the panes from the first, so a crop would show a piece of it, and in one pane it
+    // would cover the picture (--caption labels a one-pane picture instead).
+    bool drawCard = true;
 };
 
 // Advance the state by the input without drawing anything: playback of α, arcball drags

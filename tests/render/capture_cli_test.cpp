@@ -58,6 +58,21 @@ TEST(CaptureCli, SameInputsGiveByteIdenticalPngs) {
     EXPECT_TRUE(readFile(folder / "a.png") == readFile(folder / "b.png"));
 }
 
+// --caption sits in the pane the crop shows: with --pane s3 (the quaternion pane's place) it
+// was placed in the matrix pane, outside the picture.
+TEST(CaptureCli, ACaptionIsInsideEveryOnePaneCropS3Included) {
+    TempFolder folder;
+    for (const char* pane : {"matrix", "euler", "quat", "s3"}) {
+        const std::string plain = folder / (std::string(pane) + ".png");
+        const std::string captioned = folder / (std::string(pane) + "-caption.png");
+        RunResult run = runRotlab(with({"capture", "-o", plain, "--pane", pane}, kMedium));
+        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+        run = runRotlab(with({"capture", "-o", captioned, "--pane", pane, "--caption", "a caption"}, kMedium));
+        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+        EXPECT_FALSE(readFile(plain) == readFile(captioned)) << pane << ": the caption is not in the crop";
+    }
+}
+
 // The picture is taken once the frames have settled: six more frames change nothing. (The
 // script only moves the pointer off the window in frame 6: no button, no hover.)
 TEST(CaptureCli, SettledFramesAreSteady) {

@@ -90,6 +90,25 @@ TEST(DemoCapture, ListDemosPrintsEachNameAndTitleOnALine) {
     EXPECT_FALSE(std::getline(lines, line)) << "one line per demo";
 }
 
+TEST(DemoCapture, AOnePaneCropOfADemoIsThePictureOfItsStateWithoutTheCard) {
+    // The card spans the panes from the first: a crop of the Euler pane showed half of it.
+    // Cropped, the demo's picture is its state's (saved by --state-out), card left out.
+    const TempFolder folder;
+    const std::string state = folder / "state.json";
+    const std::vector<std::string> common{"--pane", "euler", "--size", "800x450", "--font-size", "10"};
+    std::vector<std::string> demo{"capture", "--demo", "gimbal-rings", "-o", folder / "demo.png",
+                                  "--state-out", state};
+    demo.insert(demo.end(), common.begin(), common.end());
+    RunResult run = runRotlab(demo);
+    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    std::vector<std::string> plain{"capture", "--state", state, "-o", folder / "plain.png"};
+    plain.insert(plain.end(), common.begin(), common.end());
+    run = runRotlab(plain);
+    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    EXPECT_TRUE(readFile(folder / "demo.png") == readFile(folder / "plain.png"))
+        << "the cropped demo differs from its state's picture";
+}
+
 TEST(DemoCapture, ABadDemoFileIsOneLineNamingTheFileAndNoPng) {
     const TempFolder folder;
     const std::string demo = folder / "bad.json";
