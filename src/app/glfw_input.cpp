@@ -37,15 +37,27 @@ void GlfwInputQueue::scroll(double yOffset) {
     scroll_ += yOffset;
 }
 
+void KeyReleaseQueue::defer(Release release) { pending_.push_back(release); }
+
+void KeyReleaseQueue::frameBegins() {
+    seen_.insert(seen_.end(), pending_.begin(), pending_.end());
+    pending_.clear();
+}
+
+std::vector<KeyReleaseQueue::Release> KeyReleaseQueue::takeSeen() {
+    std::vector<Release> seen;
+    seen.swap(seen_);
+    return seen;
+}
+
 void GlfwInputQueue::deferKeyRelease(int key, int scancode, int mods) {
-    releases_.push_back({key, scancode, mods});
+    releases_.defer({key, scancode, mods});
 }
 
 void GlfwInputQueue::releaseDeferredKeys(GLFWwindow* window) {
-    for (const KeyRelease& r : releases_) {
+    for (const KeyReleaseQueue::Release& r : releases_.takeSeen()) {
         ImGui_ImplGlfw_KeyCallback(window, r.key, r.scancode, GLFW_RELEASE, r.mods);
     }
-    releases_.clear();
 }
 
 void GlfwInputQueue::takeInto(ui::FrameInput& input) {
@@ -53,6 +65,7 @@ void GlfwInputQueue::takeInto(ui::FrameInput& input) {
     mouse_.clear();
     input.scrollY = scroll_;
     scroll_ = 0.0;
+    releases_.frameBegins();
 }
 
 }  // namespace rotlab::app

@@ -12,6 +12,29 @@ struct GLFWwindow;
 
 namespace rotlab::app {
 
+// Dear ImGui 1.86 reads keys as up/down state at NewFrame, so a key pressed and released
+// between two NewFrames (xdotool, a browser delivering both events before the next animation
+// frame, a fast typist) would never be seen down. A release is held back until the NewFrame
+// after the frame that began with its key down: frameBegins marks what that frame's NewFrame
+// sees, takeSeen hands over what a NewFrame has seen.
+class KeyReleaseQueue {
+public:
+    struct Release {
+        int key, scancode, mods;
+    };
+    // A key went up: held back.
+    void defer(Release release);
+    // A frame begins: its NewFrame sees every key pressed so far down.
+    void frameBegins();
+    // The releases deferred before the last frameBegins (their key was seen down), in order,
+    // removed from the queue; later ones wait for the next frame.
+    std::vector<Release> takeSeen();
+
+private:
+    std::vector<Release> pending_;  // since the last frameBegins
+    std::vector<Release> seen_;     // before it
+};
+
 class GlfwInputQueue {
 public:
     // A button press or release at the cursor (buttons 0..2), queued when it is the arcball's.
@@ -20,22 +43,19 @@ public:
     void cursorPos(double x, double y);
     // Wheel clicks, unless a Dear ImGui window wants the mouse.
     void scroll(double yOffset);
-    // Dear ImGui 1.86 reads keys as up/down state at NewFrame, so a key pressed and released
-    // within one frame (xdotool, a fast typist) would never be seen: a release waits here...
+    // A key release, held back (KeyReleaseQueue)...
     void deferKeyRelease(int key, int scancode, int mods);
-    // ...and reaches Dear ImGui's GLFW backend after the NewFrame that saw the key down.
+    // ...reaches Dear ImGui's GLFW backend once a NewFrame has seen the key down.
     void releaseDeferredKeys(GLFWwindow* window);
-    // This frame's mouse events and scroll into `input`; the queue is emptied.
+    // This frame's mouse events and scroll into `input`; the queue is emptied. The frame
+    // begins: its NewFrame sees the keys pressed so far.
     void takeInto(ui::FrameInput& input);
 
 private:
-    struct KeyRelease {
-        int key, scancode, mods;
-    };
     std::vector<ui::MouseEvent> mouse_;
     double scroll_ = 0.0;
     ui::ArcballMouseRouter router_;
-    std::vector<KeyRelease> releases_;
+    KeyReleaseQueue releases_;
 };
 
 }  // namespace rotlab::app

@@ -164,6 +164,8 @@ void WebHost::fitCanvas() {
 }
 
 ui::FrameInput WebHost::beginFrame() {
+    // The browser delivered this frame's events before it: only the releases of keys the
+    // previous NewFrame saw down go up now (a key pressed and released since waits a frame).
     input_.releaseDeferredKeys(window_);
     fitCanvas();
     ImGui_ImplGlfw_NewFrame();

@@ -91,6 +91,18 @@ async function waitForHashState(page, predicate, what) {
   }
 }
 
+// Waits until the system clipboard holds text for which `predicate` holds (≤ 5 s: the page
+// copies on the frame after the input, and the Clipboard API's write is asynchronous).
+async function waitForClipboard(page, predicate, what) {
+  const deadline = Date.now() + 5000;
+  for (;;) {
+    const text = await page.evaluate(() => navigator.clipboard.readText());
+    if (predicate(text)) return text;
+    if (Date.now() > deadline) assert.fail(`the clipboard never held ${what}: ${text.slice(0, 80)}`);
+    await sleep(50);
+  }
+}
+
 // Pixels of a PNG (ImageMagick's `convert` to raw RGB).
 function rgbOf(pngPath) {
   return execFileSync('convert', [pngPath, '-alpha', 'off', '-depth', '8', 'rgb:-'],
@@ -311,6 +323,29 @@ test('keys I, A, P and Space do what they do in the window', async () => {
   await page.close();
 });
 
+test('a key pressed and released between two animation frames still acts, Ctrl+C too', async () => {
+  // The browser can deliver a key's press and release before the next animation frame (a
+  // fast typist, a loaded machine); here the page's loop is paused to make that certain.
+  const { page, errors } = await openPage(stateHash(demoStateText));
+  await sleep(300);
+  const before = await hashState(page);
+  await page.evaluate(() => Module.pauseMainLoop());
+  await page.keyboard.press('p');
+  await page.evaluate(() => Module.resumeMainLoop());
+  await waitForHashState(page, (s) => s.path !== before.path, `the path toggled from ${before.path}`);
+  await page.evaluate(() => Module.pauseMainLoop());
+  await page.keyboard.down('Control');
+  await page.keyboard.press('c');
+  await page.keyboard.up('Control');
+  await page.evaluate(() => Module.resumeMainLoop());
+  // The frame's copy lands in the page-side clipboard at once (the system's is asynchronous).
+  await page.waitForFunction(() => (Module.clipboardText || '').startsWith('{'), { timeout: 5000 });
+  assert.equal(JSON.parse(await page.evaluate(() => Module.clipboardText)).path,
+               before.path === 'long' ? 'short' : 'long');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a bad or truncated link starts from the default state and says what was wrong in one line', async () => {
   const truncated = stateHash(demoStateText).slice(0, 60);  // cut inside a %-escape or the JSON
   for (const [hash, expected] of [[truncated, /link's state/],
@@ -356,9 +391,8 @@ test('"Copy link" puts the address that carries the state on the clipboard, Ctrl
   await page.keyboard.press('a');  // a change the link must carry at once
   const [bx, by, bw, bh] = copyLinkButtonRect;
   await page.mouse.click(bx + bw / 2, by + bh / 2);
-  await sleep(300);
-  const copied = await page.evaluate(() => navigator.clipboard.readText());
-  assert.ok(copied.startsWith(baseUrl + '#state='), copied.slice(0, 80));
+  const copied = await waitForClipboard(page, (text) => text.startsWith(baseUrl + '#state='),
+                                        'the page\'s link');
   const state = JSON.parse(decodeURIComponent(copied.slice(copied.indexOf('#state=') + 7)));
   assert.equal(state.target, 'key');
   assert.equal(state.selected, 0);
@@ -367,8 +401,8 @@ test('"Copy link" puts the address that carries the state on the clipboard, Ctrl
   await page.keyboard.down('Control');
   await page.keyboard.press('c');
   await page.keyboard.up('Control');
-  await sleep(300);
-  const json = JSON.parse(await page.evaluate(() => navigator.clipboard.readText()));
+  const json = JSON.parse(await waitForClipboard(page, (text) => text.startsWith('{'),
+                                                 'the state\'s JSON'));
   assert.equal(json.target, 'key');
   assert.equal(json.selected, 0);
   assert.equal(json.version, 2);
