@@ -23,16 +23,16 @@ namespace {
 
 // The arc from v0 to v1 on the unit sphere, seen through the screen-space hack: a point v
 // of the hemisphere sits at pixel c + r (v.x, −v.y).
-ImVec2 spherePixel(const ScreenCircle& c, const Vec3& v) {
-    return toImVec(c.center + c.radius * Vec2{v.x, -v.y});
-}
+Vec2 spherePoint(const ScreenCircle& c, const Vec3& v) { return c.center + c.radius * Vec2{v.x, -v.y}; }
+ImVec2 spherePixel(const ScreenCircle& c, const Vec3& v) { return toImVec(spherePoint(c, v)); }
 
 
 
-// The fewest segments n whose chords stay within a quarter pixel of a circle of radius r:
-// the sagitta r (1 − cos(π/n)) ≤ ¼ px, so n = ⌈π / acos(1 − 1/(4r))⌉, within [24, 128].
+// The fewest segments n whose chords stay within half a pixel of a circle of radius r (the
+// circle is a 2 px anti-aliased line; each segment is six of llvmpipe's triangles): the
+// sagitta r (1 − cos(π/n)) ≤ ½ px, so n = ⌈π / acos(1 − 1/(2r))⌉, within [24, 128].
 int circleSegments(double radiusPixels) {
-    constexpr double kMaxSagittaPixels = 0.25;
+    constexpr double kMaxSagittaPixels = 0.5;
     if (!(radiusPixels > kMaxSagittaPixels)) return 24;
     const double n = std::ceil(std::numbers::pi / std::acos(1.0 - kMaxSagittaPixels / radiusPixels));
     return static_cast<int>(std::clamp(n, 24.0, 128.0));
@@ -118,20 +118,15 @@ void drawDrag(ImDrawList* draw, const ActiveDrag& drag, const ScreenCircle& circ
     draw->AddLine(c, p1, kV1Color, 3.0f);
     // The great-circle arc from c0 to c1 (v0 → v1; constrained, along the constraint's
     // circle), thin.
-    const std::vector<Vec3> arc = dragArc(drag.arcball, 49);
-    if (!arc.empty()) {
-        std::vector<ImVec2> points;
-        points.reserve(arc.size());
-        for (const Vec3& v : arc) points.push_back(spherePixel(circle, v));
-        draw->AddPolyline(points.data(), static_cast<int>(points.size()), kGreatArcColor, 0, 1.5f);
-    }
+    auto pixels = [&](const std::vector<Vec3>& onSphere) {
+        std::vector<Vec2> points;
+        points.reserve(onSphere.size());
+        for (const Vec3& v : onSphere) points.push_back(spherePoint(circle, v));
+        return points;
+    };
+    drawPolyline(draw, pixels(dragArc(drag.arcball, 49)), kGreatArcColor, 1.5f);
     // The path the pointer took, lifted onto the sphere (outside the circle: along the rim).
-    std::vector<ImVec2> path;
-    path.reserve(drag.pointerPath.size());
-    for (const Vec3& v : drag.pointerPath) path.push_back(spherePixel(circle, v));
-    if (path.size() >= 2) {
-        draw->AddPolyline(path.data(), static_cast<int>(path.size()), kPointerPathColor, 0, 3.0f);
-    }
+    drawPolyline(draw, pixels(drag.pointerPath), kPointerPathColor, 3.0f);
     // Labels beside their tips; when the tips (nearly) meet, v0 goes left and v1 right.
     const ImVec2 v0Size = labelFont->CalcTextSizeA(labelSize, FLT_MAX, 0.0f, "v0");
     const float dx = p1.x - p0.x, dy = p1.y - p0.y;

@@ -92,9 +92,9 @@ void speedPlot(const AppState& state, PaneKind pane) {
     auto yAt = [&](double w) { return bottom - toFloat(w / scale) * (bottom - top); };
     // Each interval's speed at its middle; a run of defined intervals is one polyline, an
     // undefined interval is a shaded gap.
-    std::vector<ImVec2> run;
+    std::vector<Vec2> run;
     auto flush = [&] {
-        if (run.size() >= 2) draw->AddPolyline(run.data(), static_cast<int>(run.size()), kSpeedCurve, 0, 2.0f);
+        drawPolyline(draw, run, kSpeedCurve, 2.0f);
         run.clear();
     };
     for (std::size_t i = 0; i < n; ++i) {
@@ -117,14 +117,12 @@ void speedPlot(const AppState& state, PaneKind pane) {
         for (std::size_t j = 0; j < accel.size(); ++j) {
             if (accel[j]) {
                 run.push_back({xAt(end * static_cast<double>(j) / static_cast<double>(n)), yAccel(*accel[j])});
-            } else if (run.size() >= 2) {
-                draw->AddPolyline(run.data(), static_cast<int>(run.size()), kAcceleration, 0, 1.5f);
-                run.clear();
             } else {
+                drawPolyline(draw, run, kAcceleration, 1.5f);
                 run.clear();
             }
         }
-        if (run.size() >= 2) draw->AddPolyline(run.data(), static_cast<int>(run.size()), kAcceleration, 0, 1.5f);
+        drawPolyline(draw, run, kAcceleration, 1.5f);
         run.clear();
     }
     const float x = xAt(shownTime(state));

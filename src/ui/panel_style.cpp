@@ -1,8 +1,20 @@
 #include "ui/panel_style.h"
 
+#include "ui/polyline.h"
+
 #include <imgui_internal.h>
 
 namespace rotlab::ui {
+
+void drawPolyline(ImDrawList* draw, const std::vector<Vec2>& points, ImU32 colour, float thickness) {
+    constexpr double kTolerancePixels = 0.25;
+    const std::vector<Vec2> kept = simplifiedPolyline(points, kTolerancePixels);
+    if (kept.size() < 2) return;
+    std::vector<ImVec2> pixels;
+    pixels.reserve(kept.size());
+    for (const Vec2& p : kept) pixels.push_back(toImVec(p));
+    draw->AddPolyline(pixels.data(), static_cast<int>(pixels.size()), colour, 0, thickness);
+}
 
 bool beginPanel(const char* name, const Viewport& rect, ImGuiWindowFlags extra) {
     ImGui::SetNextWindowPos({toFloat(rect.x), toFloat(rect.y)});

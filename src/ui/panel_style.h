@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include <numbers>
+#include <vector>
 
 namespace rotlab::ui {
 
@@ -43,6 +44,10 @@ void sameLineIfFits(float width);
 inline double shown(double v, double halfUlpOfFormat = 5e-4) {
     return std::abs(v) < halfUlpOfFormat ? 0.0 : v;
 }
+
+// An anti-aliased polyline through `points` (window pixels), drawn through the fewest of them
+// that keep its shape within a quarter pixel (simplifiedPolyline).
+void drawPolyline(ImDrawList* draw, const std::vector<Vec2>& points, ImU32 colour, float thickness);
 
 // "label[ w  x  y  z]" and "label( x  y  z)", three decimals, no "-0.000".
 void quatText(const char* label, const Quat& q);

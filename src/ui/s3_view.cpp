@@ -30,15 +30,14 @@ ImU32 withAlpha(ImU32 colour, int alpha) {
 // fainter, so a curve that leaves the ball is seen to, whatever the view's turn.
 void polyline(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const S3Polyline& points,
               ImU32 colour, float thickness) {
-    std::vector<ImVec2> run;
+    std::vector<Vec2> run;
     run.reserve(points.size());
     bool runOutside = false;
     auto flush = [&] {
         if (run.size() >= 2) {
             const int alpha = static_cast<int>((colour >> IM_COL32_A_SHIFT) & 0xFFu);
             const ImU32 col = runOutside ? withAlpha(colour, alpha / 2) : colour;
-            draw->AddPolyline(run.data(), static_cast<int>(run.size()), col, 0,
-                              runOutside ? 0.6f * thickness : thickness);
+            drawPolyline(draw, run, col, runOutside ? 0.6f * thickness : thickness);
         }
         run.clear();
     };
@@ -47,14 +46,14 @@ void polyline(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const S
             flush();
             continue;
         }
-        const ImVec2 at = toImVec(s3Pixel(c, view, *p));
+        const Vec2 at = s3Pixel(c, view, *p);
         const bool outside = glm::dot(*p, *p) > 1.0;
         if (!run.empty() && outside != runOutside) {
             flush();
             run.push_back(at);  // no gap: the next run starts where this one ended
         }
         runOutside = outside;
-        if (run.empty() || run.back().x != at.x || run.back().y != at.y) run.push_back(at);
+        if (run.empty() || run.back() != at) run.push_back(at);
     }
     flush();
 }
