@@ -37,6 +37,10 @@ bool dragDoubles(const char* label, double* values, int count, float speed, cons
 // quaternion or axis) is ignored and the message says why.
 void keyEditor(const char* name, Rbt& key, AppState& state) {
     ImGui::PushID(name);
+    // Every row ends at the content region's right edge, its label included: the default width
+    // (a share of the window's) ran under the vertical scrollbar when one came, and brought a
+    // horizontal one with it.
+    ImGui::PushItemWidth(-(ImGui::CalcTextSize("w x y z").x + ImGui::GetStyle().ItemInnerSpacing.x));
     double t[3] = {key.t.x, key.t.y, key.t.z};
     if (dragDoubles("t", t, 3, 0.01f, "%.3f", 5e-4)) key.t = Vec3{t[0], t[1], t[2]};
     double q[4] = {key.r.w, key.r.x, key.r.y, key.r.z};
@@ -68,6 +72,7 @@ void keyEditor(const char* name, Rbt& key, AppState& state) {
     if (ImGui::Button("identity")) key.r = Quat::identity();
     ImGui::SameLine();
     if (ImGui::Button("t = 0")) key.t = Vec3{0.0};
+    ImGui::PopItemWidth();
     ImGui::PopID();
 }
 
@@ -78,6 +83,11 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
     if (state.inspector == InspectorVisibility::Hidden) return;
     // Never clipped: what does not fit (a large projector font) scrolls, both ways.
     if (beginPanel("##inspector", layout.inspector, ImGuiWindowFlags_HorizontalScrollbar)) {
+        // Wrapped text wraps at the visible right edge. By default it wraps at the work rect's,
+        // which with a horizontal scrollbar is as wide as last frame's content: once anything
+        // was wider (the vertical scrollbar coming with a drag), the paragraph kept the
+        // content that wide and the horizontal scrollbar stayed.
+        ImGui::PushTextWrapPos(ImGui::GetWindowContentRegionMax().x + ImGui::GetScrollX());
         if (fonts.title) ImGui::PushFont(fonts.title);
         ImGui::TextUnformatted("Inspector");
         if (fonts.title) ImGui::PopFont();
@@ -97,11 +107,12 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", phi * kDegPerRad, 2.0 * phi * kDegPerRad);
                 const Vec3 cross = glm::cross(d.v0, d.v1);
                 ImGui::TextUnformatted("[v0·v1, v0×v1] =");
-                quatText(" ", Quat{cosPhi, cross.x, cross.y, cross.z});
-                ImGui::TextUnformatted(d.mode == ArcballMode::Eye
-                                           ? "Q applied (eye: [v0·v1, v1×v0]) ="
-                                           : "Q applied (object: [v0·v1, v0×v1]) =");
-                quatText(" ", d.quat);
+                quatText("", Quat{cosPhi, cross.x, cross.y, cross.z});
+                // Short enough for the panel at any font (the line below says the eye's order):
+                // a wider line would bring in a horizontal scrollbar whenever a drag starts.
+                ImGui::TextUnformatted(d.mode == ArcballMode::Eye ? "Q applied (eye order) ="
+                                                                  : "Q applied (object order) =");
+                quatText("", d.quat);
                 if (fonts.mono) ImGui::PopFont();
                 ImGui::TextWrapped(
                     "[0,v1][0,v0] = −[v0·v1, v0×v1]: its antipode, the same rotation. "
@@ -157,6 +168,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
             }
             if (!state.statusMessage.empty()) ImGui::TextWrapped("%s", state.statusMessage.c_str());
         }
+        ImGui::PopTextWrapPos();
     }
     ImGui::End();
 }
