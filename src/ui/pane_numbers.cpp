@@ -167,8 +167,11 @@ void eulerHeader(AppState& state) {
     sameLineIfFits(5.0f * font);
     ImGui::Checkbox("1 by 1", &state.turns.shown);
     if (state.turns.shown) {
-        ImGui::SameLine();
-        ImGui::SetNextItemWidth(std::max(3.0f * font, ImGui::GetContentRegionAvail().x));
+        // Beside the toggle when its text fits there, else on a row of its own (it was cut at
+        // the pane's edge at the default font).
+        const ImGuiStyle& style = ImGui::GetStyle();
+        sameLineIfFits(ImGui::CalcTextSize("turns 3.00").x + 2.0f * style.FramePadding.x + font);
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
         float step = toFloat(state.turns.step);
         if (ImGui::SliderFloat("##turnstep", &step, 0.0f, 3.0f, "turns %.2f"))
             state.turns.step = step;

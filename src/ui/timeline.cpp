@@ -4,6 +4,7 @@
 // cursor. Click a marker to select its key, drag it along the track to move the key to
 // another place in the order; click or drag elsewhere on the track to set the time.
 // A handful of draw calls: the frame's budget is tight (bench/ui_frame_bench).
+#include "render/scene.h"
 #include "ui/keyframes.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
@@ -80,8 +81,16 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
             const bool selected = k == state.selectedKey;
             draw->AddCircleFilled({x, midY}, selected ? 1.3f * r : r, selected ? kSelected : kMarker, 12);
             if (labels) {
+                // Right of the marker (left of the last one, at the track's end), on a patch of
+                // the background that breaks the track, so the letter is not struck through.
                 const std::string name = keyName(k);
-                draw->AddText({x + 1.4f * r, lo.y}, selected ? kSelected : kMarker, name.c_str());
+                const ImVec2 size = ImGui::CalcTextSize(name.c_str());
+                const float left = k + 1 == n ? x - 1.4f * r - size.x : x + 1.4f * r;
+                const ImVec2 at{left, midY - 0.5f * size.y};
+                const glm::vec4& bg = render::kSceneBackground;  // the panels' background
+                draw->AddRectFilled({at.x - 0.15f * font, at.y}, {at.x + size.x + 0.15f * font, at.y + size.y},
+                                    ImGui::GetColorU32(ImVec4{bg.r, bg.g, bg.b, bg.a}));
+                draw->AddText(at, selected ? kSelected : kMarker, name.c_str());
             }
         }
         const float cx = toFloat(timelineX(x0, x1, n, clampTime(state, state.time)));
