@@ -54,6 +54,20 @@ GpuMesh::GpuMesh(const std::vector<WideLineVertex>& corners) {
     upload(corners);
 }
 
+GpuMesh::GpuMesh(const std::vector<LineVertex>& segments) : mode_(GL_LINES) {
+    glGenVertexArrays(1, &vertexArray_);
+    glGenBuffers(1, &buffer_);
+    glBindVertexArray(vertexArray_);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+    glBufferData(GL_ARRAY_BUFFER, bytes(segments), segments.data(), GL_STATIC_DRAW);
+    constexpr auto stride = static_cast<GLsizei>(sizeof(LineVertex));
+    attribute(0, 3, stride, offsetof(LineVertex, position));
+    attribute(1, 4, stride, offsetof(LineVertex, color));
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    count_ = static_cast<GLsizei>(segments.size());
+}
+
 GpuMesh::~GpuMesh() {
     if (indexBuffer_ != 0) glDeleteBuffers(1, &indexBuffer_);
     glDeleteBuffers(1, &buffer_);
@@ -85,7 +99,7 @@ void GpuMesh::draw() const {
     if (indexBuffer_ != 0) {
         glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
     } else {
-        glDrawArrays(GL_TRIANGLES, 0, count_);
+        glDrawArrays(mode_, 0, count_);
     }
 }
 

@@ -26,7 +26,6 @@ constexpr float kGhostTriadOpacity = 0.75f;
 constexpr float kGhostTriadWidthPixels = 2.0f;
 constexpr float kEdgeWidthPixels = 1.5f;
 constexpr float kTrailWidthPixels = 3.0f;
-constexpr float kGridWidthPixels = 1.0f;
 constexpr float kMarkerHalfExtent = 0.05f;
 constexpr float kGridRadius = 3.0f;
 constexpr float kGridStep = 0.5f;
@@ -61,12 +60,13 @@ glm::mat3 cofactor(const glm::dmat3& m) {
 struct SceneRenderer::Impl {
     ShaderProgram lit{"lit.vert", "lit.frag"};
     ShaderProgram line{"line.vert", "line.frag"};
+    ShaderProgram gridLine{"grid.vert", "line.frag"};
     GpuMesh cube{cubeTriangles(kCubeHalfExtent)};
     GpuMesh objectEdges{wideLineQuads(cubeEdges(kCubeHalfExtent, kObjectEdgeColor))};
     GpuMesh ghostEdges{wideLineQuads(cubeEdges(kCubeHalfExtent, kGhostEdgeColor))};
     GpuMesh triad{triadTriangles(kTriadLength, kTriadHalfThickness)};
     GpuMesh ghostTriad{wideLineQuads(triadLines(kTriadLength, kGhostTriadOpacity))};
-    GpuMesh grid{wideLineQuads(groundGrid(kGridRadius, kGridStep, kGroundHeight, kGridColor))};
+    GpuMesh grid{groundGrid(kGridRadius, kGridStep, kGroundHeight, kGridColor)};
     GpuMesh trail{std::vector<WideLineVertex>{}};
     std::array<GpuMesh, 3> rings{GpuMesh{wideLineQuads(ringCircle(kRingSegments, glm::vec4(triadColor(0), 1.0f)))},
                                  GpuMesh{wideLineQuads(ringCircle(kRingSegments, glm::vec4(triadColor(1), 1.0f)))},
@@ -185,7 +185,10 @@ void SceneRenderer::drawPane(const PaneScene& pane) {
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     if (pane.drawGrid) {
-        impl_->drawLines(impl_->grid, pane, glm::dmat4(1.0), kGridWidthPixels, kGridRadius);
+        impl_->gridLine.use();
+        impl_->gridLine.set("uModelViewProjection", glm::mat4(pane.projection * pane.view));
+        impl_->gridLine.set("uFadeRadius", kGridRadius);
+        impl_->grid.draw();
     }
     // The ghosts: key A's and key B's edges and triad as lines. Lines, not faces: the keys
     // share the object's centre, so translucent faces would band the object's own faces.
