@@ -3,7 +3,8 @@
 // `xvfb-run -a -s "-screen 0 1600x900x24"` for Mesa's llvmpipe — and, in the same run and
 // context, the bare Dear ImGui demo window (ImGui::ShowDemoWindow) for comparison. Each frame
 // is timed twice (vsync off): rendered (from input to glFinish) and presented (to after
-// glfwSwapBuffers, which under Xvfb copies the 1600x900 frame to the X server); prints medians.
+// glfwSwapBuffers, which under Xvfb copies the 1600x900 frame to the X server); prints medians
+// and their ratio. The two cases take turns, ten counted frames at a time (takeTurns).
 //   ui_frame_bench [FRAMES] [s3|no-rings|keys5]   (default 200 measured frames per case, after 20
 //   warm-up frames; "s3": the S³ view in the quaternion pane's place, the drag turning it;
 //   "keys5": five keys, the timeline shown)
@@ -27,11 +28,13 @@
 #include <exception>
 #include <functional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr int kWarmupFrames = 20;  // each case's, before the first counted turn
 
 struct Figures {
     double renderMedianMs = 0.0;   // input → glFinish
@@ -58,25 +61,67 @@ double p90(std::vector<double> ms) {
     return ms[ms.size() * 9 / 10];
 }
 
-Figures timeFrames(int warmup, int frames, rotlab::app::GlfwHost& host,
-                   const std::function<void(int)>& frame) {
-    std::vector<double> rendered, presented, cpu;
-    for (int i = 0; i < warmup + frames; ++i) {
-        const Clock::time_point start = Clock::now();
-        const double cpuStart = processCpuMs();
-        frame(i);
-        glFinish();
-        const Clock::time_point done = Clock::now();
-        const double cpuDone = processCpuMs();
-        host.swapBuffers();
-        glFinish();
-        const Clock::time_point shown = Clock::now();
-        if (i < warmup) continue;
-        rendered.push_back(std::chrono::duration<double, std::milli>(done - start).count());
-        presented.push_back(std::chrono::duration<double, std::milli>(shown - start).count());
-        cpu.push_back(cpuDone - cpuStart);
+// One case's frames: each timed from input to glFinish (rendered), to after the swap
+// (presented), and in CPU time of all threads; frames counted = false are run, not kept.
+class FrameTimer {
+public:
+    FrameTimer(rotlab::app::GlfwHost& host, std::function<void(int)> frame)
+        : host_(host), frame_(std::move(frame)) {}
+
+    void run(int count, bool counted) {
+        for (int k = 0; k < count; ++k) {
+            const Clock::time_point start = Clock::now();
+            const double cpuStart = processCpuMs();
+            frame_(next_++);
+            glFinish();
+            const Clock::time_point done = Clock::now();
+            const double cpuDone = processCpuMs();
+            host_.swapBuffers();
+            glFinish();
+            const Clock::time_point shown = Clock::now();
+            if (!counted) continue;
+            rendered_.push_back(std::chrono::duration<double, std::milli>(done - start).count());
+            presented_.push_back(std::chrono::duration<double, std::milli>(shown - start).count());
+            cpu_.push_back(cpuDone - cpuStart);
+        }
     }
-    return {median(rendered), p90(rendered), median(presented), median(cpu)};
+    int counted() const { return static_cast<int>(rendered_.size()); }
+    int framesRun() const { return next_; }
+    Figures figures() const {
+        if (rendered_.empty()) return {};
+        return {median(rendered_), p90(rendered_), median(presented_), median(cpu_)};
+    }
+
+private:
+    rotlab::app::GlfwHost& host_;
+    std::function<void(int)> frame_;
+    int next_ = 0;  // the frame index the case's function sees (its drag goes on across turns)
+    std::vector<double> rendered_, presented_, cpu_;
+};
+
+// The cases take turns in blocks of kBlockFrames, the first kSettleFrames of each block not
+// counted (the frame after a switch redraws windows the other case hid): a shared machine's
+// load then falls on both cases alike, and their ratio holds still from run to run where two
+// sequential runs of 200 frames each drifted apart by ±10 %.
+constexpr int kBlockFrames = 12;
+constexpr int kSettleFrames = 2;
+
+void takeTurns(std::vector<FrameTimer*> cases, int frames) {
+    for (FrameTimer* c : cases) c->run(kWarmupFrames, false);
+    // One case alone (BENCH_ONLY) switches nothing: every frame after the warm-up counts, so
+    // FRAMES frames are exactly FRAMES more than none (scripts/bench-frame-instructions.sh).
+    const int settle = cases.size() > 1 ? kSettleFrames : 0;
+    for (;;) {
+        bool more = false;
+        for (FrameTimer* c : cases) {
+            const int left = frames - c->counted();
+            if (left <= 0) continue;
+            c->run(settle, false);
+            c->run(std::min(left, kBlockFrames - settle), true);
+            more = true;
+        }
+        if (!more) return;
+    }
 }
 
 }  // namespace
@@ -84,7 +129,6 @@ Figures timeFrames(int warmup, int frames, rotlab::app::GlfwHost& host,
 int main(int argc, char** argv) {
     using namespace rotlab;
     const int frames = argc > 1 ? std::max(std::atoi(argv[1]), 1) : 200;
-    constexpr int kWarmup = 20;
     try {
         app::GlfwHost host(1600, 900, "ui_frame_bench", app::WindowVisibility::Shown);
         if (!render::loadGl(app::GlfwHost::getProcAddress())) {
@@ -117,7 +161,7 @@ int main(int argc, char** argv) {
         const char* only = std::getenv("BENCH_ONLY");
         const bool onlyDemo = only && std::string_view(only) == "demo";
         const bool onlyFull = only && std::string_view(only) == "full";
-        const Figures full = onlyDemo ? Figures{} : timeFrames(kWarmup, frames, host, [&](int i) {
+        FrameTimer full(host, [&](int i) {
             host.pollEvents();
             ui::FrameInput input = host.beginFrame();
             input.dtSeconds = 1.0 / 60.0;
@@ -128,12 +172,12 @@ int main(int argc, char** argv) {
                                     : centre + 0.6 * radius * Vec2{std::cos(phase), std::sin(phase)};
             input.mouse.push_back(event);
             uiFrame.run(state, input);
-            if (i == kWarmup) fullVertices = ImGui::GetDrawData()->TotalVtxCount;
+            if (i == kWarmupFrames) fullVertices = ImGui::GetDrawData()->TotalVtxCount;
         });
 
         // The bare demo window: same context, fonts and backend.
         bool showDemo = true;
-        const Figures demo = onlyFull ? Figures{} : timeFrames(kWarmup, frames, host, [&](int i) {
+        FrameTimer demo(host, [&](int i) {
             host.pollEvents();
             const ui::FrameInput input = host.beginFrame();
             ImGui_ImplOpenGL3_NewFrame();
@@ -144,18 +188,27 @@ int main(int argc, char** argv) {
             glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
             glClear(GL_COLOR_BUFFER_BIT);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            if (i == kWarmup) demoVertices = ImGui::GetDrawData()->TotalVtxCount;
+            if (i == kWarmupFrames) demoVertices = ImGui::GetDrawData()->TotalVtxCount;
         });
+        std::vector<FrameTimer*> cases;
+        if (!onlyDemo) cases.push_back(&full);
+        if (!onlyFull) cases.push_back(&demo);
+        takeTurns(cases, frames);
+        const Figures fullFigures = full.figures(), demoFigures = demo.figures();
 
         std::printf("font atlas %dx%d\n", ImGui::GetIO().Fonts->TexWidth, ImGui::GetIO().Fonts->TexHeight);
-        std::printf("%d frames each, 1600x900   rendered: median (p90)  presented  CPU (all threads)\n",
-                    frames);
+        std::printf("%d frames each (taking turns, %d at a time), 1600x900   rendered: median (p90)  presented  CPU (all threads)\n",
+                    frames, kBlockFrames - kSettleFrames);
         std::printf("%s %8.2f ms (%6.2f)   %8.2f ms  %8.2f ms   %d ImGui vertices\n",
-                    state.showS3 ? "full UI, S3 view shown     " : "full rotlab UI             ", full.renderMedianMs, full.renderP90Ms, full.presentMedianMs, full.cpuMedianMs,
+                    state.showS3 ? "full UI, S3 view shown     " : "full rotlab UI             ", fullFigures.renderMedianMs, fullFigures.renderP90Ms, fullFigures.presentMedianMs, fullFigures.cpuMedianMs,
                     fullVertices);
         std::printf("ImGui::ShowDemoWindow only  %8.2f ms (%6.2f)   %8.2f ms  %8.2f ms   %d ImGui vertices\n",
-                    demo.renderMedianMs, demo.renderP90Ms, demo.presentMedianMs, demo.cpuMedianMs,
+                    demoFigures.renderMedianMs, demoFigures.renderP90Ms, demoFigures.presentMedianMs, demoFigures.cpuMedianMs,
                     demoVertices);
+        if (fullFigures.renderMedianMs > 0.0 && demoFigures.renderMedianMs > 0.0) {
+            std::printf("full UI / demo window, rendered: %.2fx (budget: 8 ms and 2.5x)\n",
+                        fullFigures.renderMedianMs / demoFigures.renderMedianMs);
+        }
         return 0;
     } catch (const app::NoDisplayError& e) {
         std::fprintf(stderr, "ui_frame_bench: no display (%s); run it under xvfb-run\n", e.what());
