@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 
 namespace rotlab::render {
 namespace {
@@ -19,19 +20,36 @@ GLsizeiptr bytes(const std::vector<T>& v) {
     return static_cast<GLsizeiptr>(v.size() * sizeof(T));
 }
 
+struct Attribute {
+    GLuint index;
+    GLint components;    // floats
+    std::size_t offset;  // bytes into the vertex
+};
+
+// A new vertex array over one new buffer holding `vertices` (static, unindexed), with these
+// float attributes; nothing left bound.
+template <typename Vertex>
+void fillStaticVertexArray(GLuint& vertexArray, GLuint& buffer, const std::vector<Vertex>& vertices,
+                           std::initializer_list<Attribute> attributes) {
+    glGenVertexArrays(1, &vertexArray);
+    glGenBuffers(1, &buffer);
+    glBindVertexArray(vertexArray);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, bytes(vertices), vertices.data(), GL_STATIC_DRAW);
+    for (const Attribute& a : attributes) {
+        attribute(a.index, a.components, static_cast<GLsizei>(sizeof(Vertex)), a.offset);
+    }
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
 }  // namespace
 
 GpuMesh::GpuMesh(const std::vector<LitVertex>& vertices) {
-    glGenVertexArrays(1, &vertexArray_);
-    glGenBuffers(1, &buffer_);
-    glBindVertexArray(vertexArray_);
-    glBindBuffer(GL_ARRAY_BUFFER, buffer_);
-    glBufferData(GL_ARRAY_BUFFER, bytes(vertices), vertices.data(), GL_STATIC_DRAW);
-    constexpr auto stride = static_cast<GLsizei>(sizeof(LitVertex));
-    attribute(0, 3, stride, offsetof(LitVertex, position));
-    attribute(1, 3, stride, offsetof(LitVertex, normal));
-    attribute(2, 3, stride, offsetof(LitVertex, color));
-    glBindVertexArray(0);
+    fillStaticVertexArray(vertexArray_, buffer_, vertices,
+                          {{0, 3, offsetof(LitVertex, position)},
+                           {1, 3, offsetof(LitVertex, normal)},
+                           {2, 3, offsetof(LitVertex, color)}});
     count_ = static_cast<GLsizei>(vertices.size());
 }
 
@@ -55,16 +73,8 @@ GpuMesh::GpuMesh(const std::vector<WideLineVertex>& corners) {
 }
 
 GpuMesh::GpuMesh(const std::vector<LineVertex>& segments) : mode_(GL_LINES) {
-    glGenVertexArrays(1, &vertexArray_);
-    glGenBuffers(1, &buffer_);
-    glBindVertexArray(vertexArray_);
-    glBindBuffer(GL_ARRAY_BUFFER, buffer_);
-    glBufferData(GL_ARRAY_BUFFER, bytes(segments), segments.data(), GL_STATIC_DRAW);
-    constexpr auto stride = static_cast<GLsizei>(sizeof(LineVertex));
-    attribute(0, 3, stride, offsetof(LineVertex, position));
-    attribute(1, 4, stride, offsetof(LineVertex, color));
-    glBindVertexArray(0);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    fillStaticVertexArray(vertexArray_, buffer_, segments,
+                          {{0, 3, offsetof(LineVertex, position)}, {1, 4, offsetof(LineVertex, color)}});
     count_ = static_cast<GLsizei>(segments.size());
 }
 
