@@ -26,10 +26,8 @@ namespace {
 Vec2 spherePoint(const ScreenCircle& c, const Vec3& v) { return c.center + c.radius * Vec2{v.x, -v.y}; }
 ImVec2 spherePixel(const ScreenCircle& c, const Vec3& v) { return toImVec(spherePoint(c, v)); }
 
-
-
 // The fewest segments n whose chords stay within half a pixel of a circle of radius r (the
-// circle is a 2 px anti-aliased line; each segment is six of llvmpipe's triangles): the
+// circle is a 2 px anti-aliased line; each segment is six triangles to rasterize): the
 // sagitta r (1 − cos(π/n)) ≤ ½ px, so n = ⌈π / acos(1 − 1/(2r))⌉, within [24, 128].
 int circleSegments(double radiusPixels) {
     constexpr double kMaxSagittaPixels = 0.5;
