@@ -26,20 +26,6 @@ constexpr ImU32 kAlphaCursor = IM_COL32(120, 200, 255, 200);
 constexpr ImU32 kAcceleration = IM_COL32(255, 120, 220, 230);  // ω′, more than two keys
 constexpr ImU32 kKeyTick = IM_COL32(200, 204, 214, 90);
 
-// The angular acceleration |ω⃗′| at the boundary between intervals j−1 and j:
-// |ω⃗_j − ω⃗_{j−1}| / ΔT, nullopt where either is undefined. The intervals start at the keys (16
-// or more per segment), so piecewise slerp's jump of ω⃗ at a key (its axis turns there, even
-// when its speed does not change) is one spike of height |Δω⃗|/ΔT, and 0 within a segment;
-// Catmull-Rom's and squad's stay finite.
-std::vector<std::optional<double>> accelerationOf(const SpeedCurve& curve, double step) {
-    std::vector<std::optional<double>> out(curve.velocity.size() + 1);
-    for (std::size_t j = 1; j < curve.velocity.size(); ++j) {
-        if (curve.velocity[j] && curve.velocity[j - 1])
-            out[j] = glm::length(*curve.velocity[j] - *curve.velocity[j - 1]) / step;
-    }
-    return out;
-}
-
 // ω(α) over [0, 1], filling the rest of the panel: a header line (what is plotted, its unit and
 // peak, or where it is undefined), then the curve under it, with the current α marked. The
 // header is above the plot, so neither the curve nor the α cursor ever runs through it.
@@ -58,7 +44,7 @@ void speedPlot(const AppState& state, PaneKind pane) {
     std::vector<std::optional<double>> accel;
     double accelPeak = 0.0;
     if (acceleration) {
-        accel = accelerationOf(curve, step);
+        accel = angularAcceleration(curve, step);
         for (const std::optional<double>& a : accel) accelPeak = std::max(accelPeak, std::abs(a.value_or(0.0)));
     }
     if (curve.undefinedAlpha) {
@@ -112,7 +98,7 @@ void speedPlot(const AppState& state, PaneKind pane) {
     flush();
     if (acceleration && accelPeak > 0.0) {
         // |ω⃗′| on its own scale, from the bottom: a polyline through the boundaries.
-        const double accelScale = 1.1 * accelPeak;
+        const double accelScale = accelerationPlotScale(accelPeak, peak, step);
         auto yAccel = [&](double a) { return bottom - toFloat(a / accelScale) * (bottom - top); };
         for (std::size_t j = 0; j < accel.size(); ++j) {
             if (accel[j]) {

@@ -276,6 +276,21 @@ std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples) {
     return points;
 }
 
+std::vector<std::optional<double>> angularAcceleration(const SpeedCurve& curve, double step) {
+    std::vector<std::optional<double>> out(curve.velocity.size() + 1);
+    for (std::size_t j = 1; j < curve.velocity.size(); ++j) {
+        if (curve.velocity[j] && curve.velocity[j - 1])
+            out[j] = glm::length(*curve.velocity[j] - *curve.velocity[j - 1]) / step;
+    }
+    return out;
+}
+
+double accelerationPlotScale(double accelerationPeak, double speedPeak, double step) {
+    constexpr double kNoiseFloor = 1e-6;  // of ω_peak / ΔT
+    constexpr double kSmallest = 1e-12;   // rad per unit time², when ω itself is 0
+    return std::max({1.1 * accelerationPeak, kNoiseFloor * speedPeak / step, kSmallest});
+}
+
 std::optional<Quat> nearestRotation(const Mat3& m) {
     if (!(glm::determinant(m) > 1e-12)) return std::nullopt;
     Mat3 r = m;

@@ -146,6 +146,18 @@ struct SpeedCurve {
 };
 SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples = kSpeedSamples);
 
+// The angular acceleration |ω⃗′| at the boundary between intervals j−1 and j of `curve`
+// (intervals `step` long): |ω⃗_j − ω⃗_{j−1}| / ΔT, nullopt where either is undefined (and at
+// the two ends). The intervals start at the keys (16 or more per segment), so piecewise
+// slerp's jump of ω⃗ at a key (its axis turns there, even when its speed does not change) is
+// one spike of height |Δω⃗|/ΔT, and 0 within a segment; Catmull-Rom's and squad's stay finite.
+std::vector<std::optional<double>> angularAcceleration(const SpeedCurve& curve, double step);
+
+// The full height of the |ω⃗′| trace: 1.1 × its peak, but never below a millionth of ω's
+// peak per interval (ω_peak / ΔT, a jump from rest within one interval). Rounding noise in
+// ω⃗ (~1e-13 of it) then draws a flat line at 0 instead of filling the plot with jitter.
+double accelerationPlotScale(double accelerationPeak, double speedPeak, double step);
+
 // The rotation of the polar decomposition M = R S (Newton iteration R ← (R + R⁻ᵀ)/2), or
 // nullopt when det M ≤ 0 within 1e-12 (no rotation is nearest in the proper sense).
 std::optional<Quat> nearestRotation(const Mat3& m);

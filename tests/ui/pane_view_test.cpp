@@ -2,9 +2,12 @@
 #include "ui/pane_view.h"
 
 #include "math/interpolation.h"
+#include "math/power.h"
+#include "ui/keyframes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
@@ -178,6 +181,48 @@ TEST(PaneView, NearestRotationRecoversTheRotationOfAScaledRotation) {
     EXPECT_NEAR(angleBetween(*r, q), 0.0, 1e-9);
     EXPECT_TRUE(nearestRotation(scaled));
     EXPECT_FALSE(nearestRotation(Mat3(0.0)));
+}
+
+// The quaternion pane's |ω⃗′| trace, as its plot scales it: each value over the trace's height.
+std::vector<double> accelerationTraceHeights(const AppState& s) {
+    const SpeedCurve curve = angularSpeedCurve(s, PaneKind::QuatPower);
+    const double step = endTime(s) / static_cast<double>(curve.omega.size());
+    double speedPeak = 0.0, accelPeak = 0.0;
+    for (const std::optional<double>& w : curve.omega) speedPeak = std::max(speedPeak, w.value_or(0.0));
+    const std::vector<std::optional<double>> accel = angularAcceleration(curve, step);
+    for (const std::optional<double>& a : accel) accelPeak = std::max(accelPeak, a.value_or(0.0));
+    const double scale = accelerationPlotScale(accelPeak, speedPeak, step);
+    std::vector<double> heights;
+    for (const std::optional<double>& a : accel) {
+        if (a) heights.push_back(*a / scale);
+    }
+    return heights;
+}
+
+TEST(PaneView, PiecewiseSlerpThroughAKeyOnTheSameArcDrawsAFlatAccelerationTraceNotNoise) {
+    // Key B added on the arc from A to C (K at α = ½ in the window): one great arc at one
+    // speed, ω⃗′ = 0 everywhere but for rounding, which the trace must not blow up to its height.
+    AppState s;
+    const Quat a = Quat::identity();
+    const Quat c = fromAxisAngle(glm::normalize(Vec3{-0.3, 1.0, 0.4}), 2.8);
+    s.keys = {Rbt::fromRotation(a), Rbt::fromRotation(slerp(a, c, 0.5)), Rbt::fromRotation(c)};
+    s.scheme = SplineScheme::Slerp;
+    const std::vector<double> heights = accelerationTraceHeights(s);
+    ASSERT_FALSE(heights.empty());
+    for (const double h : heights) EXPECT_LT(h, 1e-3);
+}
+
+TEST(PaneView, PiecewiseSlerpTurningAtAKeyDrawsItsSpikeToTheTraceTop) {
+    // The axis turns at key B: ω⃗ jumps there, the trace's one spike fills it.
+    AppState s;
+    const Quat b = fromAxisAngle({1.0, 0.0, 0.0}, 1.2);
+    s.keys = {Rbt::fromRotation(Quat::identity()), Rbt::fromRotation(b),
+              Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 1.2) * b)};
+    s.scheme = SplineScheme::Slerp;
+    const std::vector<double> heights = accelerationTraceHeights(s);
+    ASSERT_FALSE(heights.empty());
+    EXPECT_GT(*std::max_element(heights.begin(), heights.end()), 0.8);
+    EXPECT_EQ(std::count_if(heights.begin(), heights.end(), [](double h) { return h > 1e-3; }), 1);
 }
 
 }  // namespace
