@@ -86,7 +86,6 @@ public:
         }
     }
     int counted() const { return static_cast<int>(rendered_.size()); }
-    int framesRun() const { return next_; }
     Figures figures() const {
         if (rendered_.empty()) return {};
         return {median(rendered_), p90(rendered_), median(presented_), median(cpu_)};

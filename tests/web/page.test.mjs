@@ -76,31 +76,36 @@ async function hashState(page) {
   return JSON.parse(decodeURIComponent(hash.slice('#state='.length)));
 }
 
-// Waits until the address carries a state for which `predicate` holds (≤ 5 s: the page
-// writes it within 0.25 s plus a frame, but a loaded machine can stall a frame).
-async function waitForHashState(page, predicate, what) {
+// Reads `read()` every 50 ms until `accept` of it is defined, and returns that; after 5 s
+// fails with `failure(last read)`. The page answers within a frame or two, but a loaded
+// machine can stall a frame.
+async function poll(read, accept, failure) {
   const deadline = Date.now() + 5000;
   for (;;) {
-    const hash = await page.evaluate(() => location.hash);
-    if (hash.startsWith('#state=')) {
-      const state = JSON.parse(decodeURIComponent(hash.slice('#state='.length)));
-      if (predicate(state)) return state;
-    }
-    if (Date.now() > deadline) assert.fail(`the hash never showed ${what}: ${decodeURIComponent(hash)}`);
+    const value = await read();
+    const accepted = accept(value);
+    if (accepted !== undefined) return accepted;
+    if (Date.now() > deadline) assert.fail(failure(value));
     await sleep(50);
   }
 }
 
-// Waits until the system clipboard holds text for which `predicate` holds (≤ 5 s: the page
-// copies on the frame after the input, and the Clipboard API's write is asynchronous).
-async function waitForClipboard(page, predicate, what) {
-  const deadline = Date.now() + 5000;
-  for (;;) {
-    const text = await page.evaluate(() => navigator.clipboard.readText());
-    if (predicate(text)) return text;
-    if (Date.now() > deadline) assert.fail(`the clipboard never held ${what}: ${text.slice(0, 80)}`);
-    await sleep(50);
-  }
+// Waits until the address carries a state for which `predicate` holds (the page writes it
+// within 0.25 s plus a frame).
+function waitForHashState(page, predicate, what) {
+  return poll(() => page.evaluate(() => location.hash), (hash) => {
+    if (!hash.startsWith('#state=')) return undefined;
+    const state = JSON.parse(decodeURIComponent(hash.slice('#state='.length)));
+    return predicate(state) ? state : undefined;
+  }, (hash) => `the hash never showed ${what}: ${decodeURIComponent(hash)}`);
+}
+
+// Waits until the system clipboard holds text for which `predicate` holds (the page copies on
+// the frame after the input, and the Clipboard API's write is asynchronous).
+function waitForClipboard(page, predicate, what) {
+  return poll(() => page.evaluate(() => navigator.clipboard.readText()),
+              (text) => (predicate(text) ? text : undefined),
+              (text) => `the clipboard never held ${what}: ${text.slice(0, 80)}`);
 }
 
 // Pixels of a PNG (ImageMagick's `convert` to raw RGB).
