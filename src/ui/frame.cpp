@@ -64,6 +64,7 @@ struct Frame::Impl {
     DemoLibrary demos;
     UiFonts fonts;
     float builtFontSize = 0.0f;
+    bool deviceObjectsCreated = false;  // the backend's shaders and buffers (rebuildFonts)
     std::vector<std::string> overwideToolbarGroups;  // the last frame's (drawToolbar)
 
     // Rebuild the font atlas and the backend's font texture for `size` (between frames).
@@ -78,12 +79,22 @@ struct Frame::Impl {
         fonts.title = addFont(kBoldPath, std::round(size * kTitleScale));
         if (!io.Fonts->Build()) throw std::runtime_error("Dear ImGui: cannot build the font atlas");
         io.FontDefault = fonts.text;
-        // Recreate the backend's device objects, font texture included. Only recreating the
-        // font texture would leave the first frame's NewFrame to create the device objects
-        // itself, uploading the atlas a second time and losing the texture made here.
-        ImGui_ImplOpenGL3_DestroyDeviceObjects();
-        if (!ImGui_ImplOpenGL3_CreateDeviceObjects()) {
-            throw std::runtime_error("Dear ImGui: cannot create the OpenGL3 backend's objects");
+        // The first build creates the backend's device objects, font texture included (left
+        // to the first NewFrame, it would upload the atlas a second time and lose the texture
+        // made here). Later builds replace only the font texture: the backend keeps the sizes
+        // of its vertex and index buffers across DestroyDeviceObjects, so recreated buffers
+        // would have no storage until a frame outgrew the old sizes, and every panel would
+        // draw nothing (glBufferSubData past the end of an empty buffer).
+        if (!deviceObjectsCreated) {
+            if (!ImGui_ImplOpenGL3_CreateDeviceObjects()) {
+                throw std::runtime_error("Dear ImGui: cannot create the OpenGL3 backend's objects");
+            }
+            deviceObjectsCreated = true;
+        } else {
+            ImGui_ImplOpenGL3_DestroyFontsTexture();
+            if (!ImGui_ImplOpenGL3_CreateFontsTexture()) {
+                throw std::runtime_error("Dear ImGui: cannot upload the font atlas");
+            }
         }
         // Nearest sampling: llvmpipe fetches one texel per fragment instead of four, and every
         // Dear ImGui fragment samples the atlas (its solid shapes sample its white texel).

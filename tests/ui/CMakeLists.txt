@@ -58,6 +58,9 @@ add_test(NAME ui_window_shift_drag_is_constrained_to_the_eye_axis
           $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_shortcuts_and_clipboard_copy_paste
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} keys $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
+add_test(NAME ui_window_twelve_font_changes_keep_every_panel_drawn
+  COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} fontkeys $<TARGET_FILE:rotlab>
+          $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_bad_state_exits_2_before_opening
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} badstate $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_failed_state_out_replaces_no_screenshot
@@ -77,6 +80,7 @@ set_tests_properties(
   ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
   ui_window_shift_drag_is_constrained_to_the_eye_axis
   ui_window_shortcuts_and_clipboard_copy_paste ui_window_bad_state_exits_2_before_opening
+  ui_window_twelve_font_changes_keep_every_panel_drawn
   ui_window_failed_state_out_replaces_no_screenshot
   ui_window_every_demo_opens_with_its_card_and_the_loaders_state
   ui_window_arrow_and_page_keys_step_through_the_demos
@@ -97,6 +101,7 @@ if(ROTLAB_SANITIZE)
     ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
   ui_window_shift_drag_is_constrained_to_the_eye_axis
     ui_window_shortcuts_and_clipboard_copy_paste
+    ui_window_twelve_font_changes_keep_every_panel_drawn
     ui_window_failed_state_out_replaces_no_screenshot
     ui_window_every_demo_opens_with_its_card_and_the_loaders_state
     ui_window_arrow_and_page_keys_step_through_the_demos

@@ -2,12 +2,16 @@
 // 1920x1080, with and without the inspector, no panel clips its content (what does not fit
 // wraps, shrinks or scrolls), and the pane titles fit their panes.
 #include "app/host_osmesa.h"
+#include "render/scene.h"
 #include "ui/frame.h"
 #include "ui/layout.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <cmath>
+#include <cstdlib>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -88,6 +92,44 @@ TEST_F(FrameFit, WithFiveKeysTheTimelineAndEveryPanelFitFromFont10To48) {
         state.fontSize = font;
         const std::vector<std::string> clipped = clippedAt(Window{1600, 900}, state);
         EXPECT_TRUE(clipped.empty()) << "font " << font << joined(clipped);
+    }
+}
+
+// How many pixels of `rect` differ from the background the frame clears to: a panel that drew
+// its widgets and text has hundreds, a panel that drew nothing has none.
+int drawnPixels(const render::RgbaView& pixels, const Viewport& rect) {
+    const auto channel = [](float v) { return static_cast<int>(std::lround(v * 255.0f)); };
+    const int r = channel(render::kSceneBackground.r), g = channel(render::kSceneBackground.g),
+              b = channel(render::kSceneBackground.b);
+    int drawn = 0;
+    for (int y = static_cast<int>(rect.y); y < static_cast<int>(rect.y + rect.height); ++y) {
+        for (int x = static_cast<int>(rect.x); x < static_cast<int>(rect.x + rect.width); ++x) {
+            const render::Rgba p = pixels.pixel(x, y);
+            drawn += std::abs(p.r - r) + std::abs(p.g - g) + std::abs(p.b - b) > 6;
+        }
+    }
+    return drawn;
+}
+
+// Font + and − as a lecturer presses them, one state throughout: each change rebuilds the font
+// atlas between frames, and after every one of them each panel is drawn again (a rebuild once
+// left the backend's buffers without storage, and every panel drew nothing from then on).
+TEST_F(FrameFit, EveryPanelIsDrawnAfterEachOfTwelveFontChangesUpAndDown) {
+    const Window w{1600, 900};
+    AppState state;
+    const float steps[] = {+2, +2, +2, -2, -2, -2, -2, -2, +2, +2, +2, -2};
+    for (std::size_t i = 0; i < std::size(steps); ++i) {
+        state.fontSize += steps[i];
+        clippedAt(w, state);
+        const render::RgbaView pixels = host_->finishedPixels();
+        const Layout layout = computeLayout({1600.0, 900.0}, state);
+        const std::string when = "after change " + std::to_string(i + 1) + " (font " +
+                                 std::to_string(static_cast<int>(state.fontSize)) + ")";
+        EXPECT_GT(drawnPixels(pixels, layout.toolbar), 500) << "toolbar " << when;
+        EXPECT_GT(drawnPixels(pixels, layout.inspector), 500) << "inspector " << when;
+        for (const Viewport& numbers : layout.numbers) {
+            EXPECT_GT(drawnPixels(pixels, numbers), 500) << "numbers panel " << when;
+        }
     }
 }
 

@@ -6,6 +6,7 @@
                                                    by exactly the arcball rotation of last_drag
   window_test.py shiftdrag  ROTLAB PROBE WORKDIR   a Shift-drag (xdotool) is constrained to the eye's y
   window_test.py keys       ROTLAB WORKDIR         shortcuts E, P and Ctrl+C / Ctrl+V through the clipboard
+  window_test.py fontkeys   ROTLAB PROBE WORKDIR   twelve font changes (+ and −): every panel still drawn
   window_test.py nodisplay  ROTLAB WORKDIR         no DISPLAY: one line suggesting capture, exit 1
   window_test.py badstate   ROTLAB WORKDIR         malformed --state: one line naming the field, exit 2
   window_test.py allornothing ROTLAB WORKDIR       --state-out fails (a full device): the --screenshot
@@ -339,16 +340,18 @@ def test_shiftdrag(rotlab, probe_binary, workdir):
     check(close(got, expected) or close(got, [-c for c in expected]), "key B turned by R(E) Q R(E)⁻¹")
 
 
-def run_keys(rotlab, workdir, name, keys):
+def run_keys(rotlab, workdir, name, keys, screenshot=None):
     """Opens the window on the default state, types `keys` (xdotool key names), quits with
-    Escape and returns the --state-out JSON."""
+    Escape and returns the --state-out JSON (and writes the last frame to `screenshot`)."""
     state_path = os.path.join(workdir, name + "_state.json")
     out_path = os.path.join(workdir, name + "_state_out.json")
     if os.path.exists(out_path):
         os.remove(out_path)
     default_state(state_path)
-    window = subprocess.Popen([rotlab, "--state", state_path, "--state-out", out_path],
-                              env=window_env(workdir))
+    command = [rotlab, "--state", state_path, "--state-out", out_path]
+    if screenshot:
+        command += ["--screenshot", screenshot]
+    window = subprocess.Popen(command, env=window_env(workdir))
     try:
         wid = xdotool("search", "--sync", "--onlyvisible", "--name", "^rotlab$").split()[0]
         time.sleep(1.0)
@@ -379,6 +382,32 @@ def test_keys(rotlab, workdir):
     # Ctrl+C copies the state (path short) to the clipboard, P changes it, Ctrl+V restores it.
     after = run_keys(rotlab, workdir, "copypaste", ["ctrl+c", "p", "ctrl+v"])
     check(after["path"] == "short", "Ctrl+C then P then Ctrl+V pastes back the copied state")
+
+
+def test_fontkeys(rotlab, probe_binary, workdir):
+    # Font up and down twelve times with + and −, as a lecturer does for the back row: after
+    # every change the atlas is rebuilt, and the last frame still draws every panel (once the
+    # second change left the toolbar, the numbers and the inspector blank for good).
+    keys = ["plus", "plus", "plus", "minus", "minus", "minus", "minus", "minus", "plus", "plus",
+            "plus", "minus"]
+    png = os.path.join(workdir, "fontkeys.png")
+    after = run_keys(rotlab, workdir, "fontkeys", keys, screenshot=png)
+    check(after["font_size"] == 18, "six changes up and six down end at font 18 (got %r)"
+          % after["font_size"])
+    out_path = os.path.join(workdir, "fontkeys_state_out.json")
+    layout = probe(probe_binary, "1600x900", out_path)
+    _, _, pixel = read_png(png)
+    clear = (28, 31, 36)
+
+    def drawn(rect):
+        x, y, w, h = (int(v) for v in rect)
+        return sum(1 for px in range(x, x + w, 3) for py in range(y, y + h, 3)
+                   if sum(abs(a - b) for a, b in zip(pixel(px, py), clear)) > 6)
+
+    for name, rect in [("toolbar", layout["toolbar"]), ("inspector", layout["inspector"])] + \
+            [("numbers panel %d" % i, r) for i, r in enumerate(layout["numbers"])]:
+        check(drawn(rect) > 100, "after twelve font changes the %s is drawn (%d samples)"
+              % (name, drawn(rect)))
 
 
 def test_nodisplay(rotlab, workdir):
@@ -532,6 +561,8 @@ def main():
         test_shiftdrag(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "keys":
         test_keys(sys.argv[2], sys.argv[3])
+    elif which == "fontkeys":
+        test_fontkeys(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "nodisplay":
         test_nodisplay(sys.argv[2], sys.argv[3])
     elif which == "demos":
