@@ -20,7 +20,7 @@ target_include_directories(rotlab_imgui_opengl3 PRIVATE /usr/include/imgui/backe
 target_link_libraries(rotlab_imgui_opengl3 PUBLIC PkgConfig::IMGUI rotlab_glad)
 
 add_library(rotlab_ui STATIC
-  frame.cpp panel_style.cpp toolbar.cpp inspector.cpp pane_numbers.cpp overlay.cpp help.cpp
+  frame.cpp panel_style.cpp toolbar.cpp pane_tabs.cpp inspector.cpp pane_numbers.cpp overlay.cpp help.cpp
   formulas_panel.cpp caption.cpp euler_scene.cpp code_panel.cpp drag_style_ui.cpp s3_view.cpp
   demo_card.cpp timeline.cpp)
 target_include_directories(rotlab_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -165,6 +165,14 @@ struct AppState {
     // keyCurves): a cache, not state; never in the file.
     mutable KeyCurves curves;
     InspectorVisibility inspector = InspectorVisibility::Shown;
+    // The one pane a narrow layout (a phone, a portrait tablet: ui/layout.h) shows, chosen by
+    // its tabs (with showS3, the S³ tab); soloPane shows it alone at every width (the page's
+    // #pane=, for a slide's iframe). drawerOpen: where the inspector is a drawer over the
+    // panes, whether it is open. cardFolded: the demo's card shows only its title.
+    PaneKind shownPane = PaneKind::QuatPower;
+    bool soloPane = false;
+    bool drawerOpen = false;
+    bool cardFolded = false;
     std::string statusMessage;
     // The card shown (read from a state file's optional "card", never written: the card belongs
     // to the lesson, not to the sandbox's state); closing it resets it. `demo` is the demo last

@@ -29,39 +29,50 @@ void drawDemosMenu(AppState& state, const DemoLibrary& demos) {
 
 void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts) {
     if (!state.card) return;
-    const float font = ImGui::GetFontSize();
-    const Viewport& first = layout.panes.front();
-    const Viewport& last = layout.panes.back();
-    const float panesWidth = toFloat(last.x + last.width - first.x);
-    // Wide and short: it sits under the arcball circles, over the ground grid.
-    const float wrap = std::max(8.0f * font, std::min(44.0f * font, 0.62f * panesWidth));
-    ImGui::SetNextWindowPos(
-        {toFloat(first.x) + 0.5f * font, toFloat(first.y + first.height) - 0.5f * font},
-        ImGuiCond_Always, {0.0f, 1.0f});
+    const Viewport& place = layout.card;
+    if (place.width <= 0.0 || place.height <= 0.0) return;
+    const float wrap = toFloat(place.width);
+    // Wide: under the arcball circles, anchored bottom-left, over the ground grid. Otherwise over
+    // the numbers, anchored top-left, so the 3D views (and their trails) stay clear. Never taller
+    // than its place: a longer text scrolls inside the card.
+    if (layout.cardAnchoredBottom) {
+        ImGui::SetNextWindowPos({toFloat(place.x), toFloat(place.y + place.height)}, ImGuiCond_Always,
+                                {0.0f, 1.0f});
+    } else {
+        ImGui::SetNextWindowPos({toFloat(place.x), toFloat(place.y)}, ImGuiCond_Always);
+    }
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float padded = wrap + 2.0f * style.WindowPadding.x;
+    ImGui::SetNextWindowSizeConstraints({0.0f, 0.0f}, {padded + style.ScrollbarSize, toFloat(place.height)});
     bool open = true;
     const ImGuiWindowFlags flags =
         ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
         ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing;
     if (ImGui::Begin("##demo_card", nullptr, flags)) {
         const ImVec2 start = ImGui::GetCursorPos();
-        // The close box at the top right; the title wraps short of it.
-        const float close = ImGui::GetFrameHeight();
-        ImGui::SetCursorPos({start.x + wrap - close, start.y});
+        // The close box at the top right, the fold box left of it; the title wraps short of them.
+        const float box = ImGui::GetFrameHeight();
+        const float boxes = 2.0f * box + style.ItemSpacing.x;
+        ImGui::SetCursorPos({start.x + wrap - boxes, start.y});
+        if (ImGui::SmallButton(state.cardFolded ? "▸" : "▾")) state.cardFolded = !state.cardFolded;
+        ImGui::SameLine();
         if (ImGui::SmallButton("×")) open = false;
         ImGui::SetCursorPos(start);
-        ImGui::PushTextWrapPos(start.x + wrap - close - ImGui::GetStyle().ItemSpacing.x);
+        ImGui::PushTextWrapPos(start.x + wrap - boxes - style.ItemSpacing.x);
         if (fonts.title) ImGui::PushFont(fonts.title);
         ImGui::TextUnformatted(state.card->title.c_str());
         if (fonts.title) ImGui::PopFont();
         ImGui::PopTextWrapPos();
-        ImGui::PushTextWrapPos(start.x + wrap);
-        if (!state.card->text.empty()) ImGui::TextUnformatted(state.card->text.c_str());
-        if (!state.card->claim.empty()) {
-            ImGui::PushStyleColor(ImGuiCol_Text, kGreenText);
-            ImGui::TextUnformatted(("Shows: " + state.card->claim).c_str());
-            ImGui::PopStyleColor();
+        if (!state.cardFolded) {
+            ImGui::PushTextWrapPos(start.x + wrap);
+            if (!state.card->text.empty()) ImGui::TextUnformatted(state.card->text.c_str());
+            if (!state.card->claim.empty()) {
+                ImGui::PushStyleColor(ImGuiCol_Text, kGreenText);
+                ImGui::TextUnformatted(("Shows: " + state.card->claim).c_str());
+                ImGui::PopStyleColor();
+            }
+            ImGui::PopTextWrapPos();
         }
-        ImGui::PopTextWrapPos();
     }
     ImGui::End();
     if (!open) state.card.reset();

@@ -9,6 +9,7 @@
 #include "ui/demo_card.h"
 #include "ui/input.h"
 #include "ui/layout.h"
+#include "ui/panel_style.h"
 #include "ui/panels.h"
 #include "ui/pane_view.h"
 
@@ -64,13 +65,19 @@ struct Frame::Impl {
     DemoLibrary demos;
     UiFonts fonts;
     float builtFontSize = 0.0f;
+    float builtPixelRatio = 0.0f;
     bool deviceObjectsCreated = false;  // the backend's shaders and buffers (rebuildFonts)
     std::vector<std::string> overwideToolbarGroups;  // the last frame's (drawToolbar)
 
-    // Rebuild the font atlas and the backend's font texture for `size` (between frames).
-    void rebuildFonts(float size) {
+    // Rebuild the font atlas and the backend's font texture for `size` logical pixels drawn at
+    // `pixelRatio` device pixels each (between frames): the glyphs are rasterized at
+    // size × pixelRatio and drawn at 1/pixelRatio, so text is sharp on a HiDPI screen while
+    // every length the panels use stays logical.
+    void rebuildFonts(float size, float pixelRatio) {
         ImGuiIO& io = ImGui::GetIO();
         io.Fonts->Clear();
+        const float logicalSize = size;
+        size = logicalSize * pixelRatio;
         // No baked anti-aliased line textures: they need bilinear sampling, the atlas is
         // sampled nearest (below); lines get their anti-aliasing from geometry instead.
         io.Fonts->Flags |= ImFontAtlasFlags_NoBakedLines;
@@ -79,6 +86,7 @@ struct Frame::Impl {
         fonts.title = addFont(kBoldPath, std::round(size * kTitleScale));
         if (!io.Fonts->Build()) throw std::runtime_error("Dear ImGui: cannot build the font atlas");
         io.FontDefault = fonts.text;
+        io.FontGlobalScale = 1.0f / pixelRatio;
         // The first build creates the backend's device objects, font texture included (left
         // to the first NewFrame, it would upload the atlas a second time and lose the texture
         // made here). Later builds replace only the font texture: the backend keeps the sizes
@@ -107,9 +115,10 @@ struct Frame::Impl {
         style.WindowRounding = 0.0f;
         style.WindowBorderSize = 1.0f;
         style.AntiAliasedLinesUseTex = false;  // see ImFontAtlasFlags_NoBakedLines above
-        style.ScaleAllSizes(size / kStyleBaseFont);
+        style.ScaleAllSizes(logicalSize / kStyleBaseFont);
         ImGui::GetStyle() = style;
-        builtFontSize = size;
+        builtFontSize = logicalSize;
+        builtPixelRatio = pixelRatio;
     }
 
     render::PaneScene paneScene(const AppState& state, PaneKind pane, const Layout& layout,
@@ -133,6 +142,12 @@ struct Frame::Impl {
         return s;
     }
 };
+
+float pixelRatio(const FrameInput& input) {
+    if (!(input.windowSize.x >= 1.0) || input.framebufferWidth < 1) return 1.0f;
+    const double ratio = std::round(100.0 * input.framebufferWidth / input.windowSize.x) / 100.0;
+    return static_cast<float>(std::clamp(ratio, 0.25, 8.0));
+}
 
 Frame::Frame() : Frame(StateCodec{}) {}
 
@@ -160,17 +175,26 @@ Frame::~Frame() {
 void Frame::run(AppState& state, const FrameInput& input) {
     applyInput(state, input);
     state.fontSize = std::clamp(state.fontSize, kMinFontSize, kMaxFontSize);
-    if (state.fontSize != impl_->builtFontSize) impl_->rebuildFonts(state.fontSize);
+    const float ratio = pixelRatio(input);
+    if (state.fontSize != impl_->builtFontSize || ratio != impl_->builtPixelRatio) {
+        impl_->rebuildFonts(state.fontSize, ratio);
+    }
+    // Dear ImGui works in logical pixels, as the layout does; its backend scales the draw
+    // lists to the framebuffer.
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = {toFloat(input.windowSize.x), toFloat(input.windowSize.y)};
+    io.DisplayFramebufferScale = {ratio, ratio};
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
-    handleShortcuts(state, impl_->codec);
+    handleShortcuts(state, impl_->codec, computeLayout(input.windowSize, state));
     handleDemoKeys(state, impl_->demos);
 
     // The panels first, so this frame's edits show in this frame's panes.
     const Layout layout = computeLayout(input.windowSize, state);
     impl_->overwideToolbarGroups = drawToolbar(state, layout, impl_->fonts, impl_->demos);
     drawTimeline(state, layout, impl_->fonts);
+    drawPaneTabs(state, layout);
     drawInspector(state, layout, impl_->fonts, impl_->codec);
     drawNumbers(state, layout, impl_->fonts);
     if (input.drawCard) drawDemoCard(state, layout, impl_->fonts);
@@ -185,6 +209,7 @@ void Frame::run(AppState& state, const FrameInput& input) {
     // drawOverlay's separator lines part them): cheaper under llvmpipe than one per pane.
     render::clearColorDepthStencil(render::kSceneBackground);
     for (const PaneKind pane : kAllPanes) {
+        if (!isShown(layout, pane)) continue;
         if (state.showS3 && pane == PaneKind::QuatPower) continue;  // the S³ view is drawn there
         impl_->scene.drawPane(impl_->paneScene(state, pane, layout, input));
     }

@@ -39,8 +39,10 @@ private:
 
 struct FrameInput {
     double dtSeconds = 1.0 / 60.0;
-    Vec2 windowSize{1600.0, 900.0};  // logical pixels: the mouse's coordinates
-    int framebufferWidth = 1600;     // physical pixels (HiDPI: may exceed windowSize)
+    // Logical pixels: the layout's, Dear ImGui's and the mouse's coordinates. The host turns
+    // its own into these (GLFW's content scale, the page's devicePixelRatio, capture --scale).
+    Vec2 windowSize{1600.0, 900.0};
+    int framebufferWidth = 1600;     // device pixels, only for rendering (HiDPI: a multiple)
     int framebufferHeight = 900;
     // Arcball events, in order. The host passes only those not taken by a Dear ImGui widget.
     std::vector<MouseEvent> mouse;
@@ -53,6 +55,10 @@ struct FrameInput {
     // would cover the picture (--caption labels a one-pane picture instead).
     bool drawCard = true;
 };
+
+// Device pixels per logical pixel, framebufferWidth / windowSize.x to a hundredth (1 when
+// either is empty): the scale the fonts are rasterized at and the draw lists are drawn with.
+float pixelRatio(const FrameInput& input);
 
 // Advance the state by the input without drawing anything: playback of α, arcball drags
 // (press in a pane begins one, moves rotate the target, release ends it), scroll zoom.

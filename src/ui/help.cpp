@@ -11,9 +11,16 @@
 
 namespace rotlab::ui {
 
-void toggleInspector(AppState& state) {
-    state.inspector = state.inspector == InspectorVisibility::Shown ? InspectorVisibility::Hidden
-                                                                    : InspectorVisibility::Shown;
+void toggleInspector(AppState& state, const Layout& layout) {
+    if (layout.inspectorDrawer && state.inspector == InspectorVisibility::Shown) {
+        state.drawerOpen = !state.drawerOpen;
+    } else if (state.inspector == InspectorVisibility::Shown) {
+        state.inspector = InspectorVisibility::Hidden;
+    } else {
+        // Shown again: as a column where it fits, else as a drawer, open.
+        state.inspector = InspectorVisibility::Shown;
+        state.drawerOpen = true;
+    }
 }
 
 void drawHelp(AppState& state, const UiFonts& fonts) {
@@ -68,7 +75,7 @@ void pasteState(AppState& state, const StateCodec& codec) {
     }
 }
 
-void handleShortcuts(AppState& state, const StateCodec& codec) {
+void handleShortcuts(AppState& state, const StateCodec& codec, const Layout& layout) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput) return;
     if (io.KeyCtrl) {
@@ -94,7 +101,7 @@ void handleShortcuts(AppState& state, const StateCodec& codec) {
             case '+': case '=': state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f); break;
             case '-': case '_': state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f); break;
             case 'h': case 'H': case '?': state.showHelp = !state.showHelp; break;
-            case 'i': case 'I': toggleInspector(state); break;
+            case 'i': case 'I': toggleInspector(state, layout); break;
             case 'g': case 'G': state.showGimbalRings = !state.showGimbalRings; break;
             case 't': case 'T': toggleDragStyle(state); break;
             case 's': case 'S': state.showS3 = !state.showS3; break;

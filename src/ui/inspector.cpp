@@ -6,6 +6,8 @@
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
+#include <imgui_internal.h>
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -81,8 +83,25 @@ void keyEditor(const char* name, Rbt& key, AppState& state) {
 void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                    const StateCodec& codec) {
     if (state.inspector == InspectorVisibility::Hidden) return;
+    // Where the layout makes it a drawer (a large font, a phone), it opens over the panes.
+    const bool drawer = layout.inspectorDrawer;
+    if (drawer && !state.drawerOpen) return;
     // Never clipped: what does not fit (a large projector font) scrolls, both ways.
     if (beginPanel("##inspector", layout.inspector, ImGuiWindowFlags_HorizontalScrollbar)) {
+        if (drawer) {
+            // Over a 3D view: its own background, above every other panel, and a close box.
+            ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());
+            ImGui::GetWindowDrawList()->AddRectFilled(
+                ImGui::GetWindowPos(),
+                {ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
+                 ImGui::GetWindowPos().y + ImGui::GetWindowSize().y},
+                ImGui::GetColorU32(ImGuiCol_WindowBg, 1.0f / ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w));
+            const ImVec2 start = ImGui::GetCursorPos();
+            const float close = ImGui::GetFrameHeight();
+            ImGui::SetCursorPos({ImGui::GetWindowContentRegionMax().x - close, start.y});
+            if (ImGui::Button("×##closedrawer", {close, close})) state.drawerOpen = false;
+            ImGui::SetCursorPos(start);
+        }
         // Wrapped text wraps at the visible right edge. By default it wraps at the work rect's,
         // which with a horizontal scrollbar is as wide as last frame's content: once anything
         // was wider (the vertical scrollbar coming with a drag), the paragraph kept the

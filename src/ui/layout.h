@@ -50,27 +50,68 @@ inline constexpr std::array<ToolbarGroupSpec, 12> kToolbarGroups = {{
 // padding: a row's groups packed left to right, parted by the item spacing.
 std::array<bool, kToolbarGroups.size()> toolbarLineStarts(double roomFonts);
 
-// Rectangles in window pixels (origin top-left, y down; math's Viewport).
+// How the window is laid out, from its size in logical pixels and the font size:
+//   Wide       three panes side by side, the inspector a column on the right (or hidden);
+//   Projector  three panes, but the font is too large for today's proportions: the 3D views
+//              keep half the window's height, the inspector opens as a drawer, a card docks
+//              over the numbers;
+//   Narrow     a phone or a portrait tablet: one pane at a time, chosen by tabs, the toolbar
+//              folded into one row, the inspector a drawer;
+//   Solo       one pane alone (the page's #pane=), as Narrow without the tabs.
+enum class LayoutMode { Wide, Projector, Narrow, Solo };
+
+// What the layout depends on: every length in logical pixels (framebuffer pixels only render).
+struct LayoutRequest {
+    Vec2 windowSize{1600.0, 900.0};
+    float fontSize = 18.0f;
+    InspectorVisibility inspector = InspectorVisibility::Shown;
+    std::size_t keyCount = 2;
+    PaneKind shownPane = PaneKind::QuatPower;  // the pane Narrow and Solo show
+    bool soloPane = false;                     // Solo whatever the width
+};
+// The request for this state and window.
+LayoutRequest layoutRequest(const Vec2& windowSize, const AppState& state);
+
+// Rectangles in logical window pixels (origin top-left, y down; math's Viewport).
 struct Layout {
+    LayoutMode mode = LayoutMode::Wide;
+    // One row (Play, α, and a menu holding the rest) when the groups would wrap into more than
+    // two lines, and always in Narrow and Solo.
+    bool toolbarFolded = false;
     Viewport toolbar;                          // α, playback, target, frame, font size
     Viewport timeline;                         // under the toolbar, more than two keys only
                                                // (0 tall with two: nothing changes then)
-    std::array<Viewport, kPaneCount> panes;    // the 3D viewports, left to right
-    std::array<Viewport, kPaneCount> numbers;  // each pane's live numbers, under it
-    Viewport inspector;                        // keys, drag readout, copy/paste (right)
+    Viewport tabs;                             // Narrow: the pane tabs (0 tall otherwise)
+    std::array<Viewport, kPaneCount> panes;    // the 3D viewports, left to right; a pane not
+                                               // shown (Narrow, Solo) is 0 × 0
+    std::array<Viewport, kPaneCount> numbers;  // each pane's live numbers, under it (or beside
+                                               // it in a landscape Narrow layout)
+    // The inspector: a column at the right (Wide; 0 wide when hidden), or where its drawer
+    // opens over the panes (inspectorDrawer: Projector, Narrow, Solo).
+    Viewport inspector;
+    bool inspectorDrawer = false;
+    // Where a demo's card may sit: its width is the card's; a Wide card is anchored to this
+    // rectangle's bottom-left (under the arcball circles), any other to its top-left (over the
+    // numbers, clear of the 3D views). Never over the toolbar or a tab.
+    Viewport card;
+    bool cardAnchoredBottom = true;
 };
 
-// Toolbar height = 2 rows of widgets (4 when narrower than 54 font sizes) in Dear ImGui's
-// scaled default style; numbers height = 8 text lines + a plot; inspector
-// width = max(20 font sizes, 22 % of the width) (0 when hidden), panes share the rest
-// equally. Every rectangle is snapped to whole pixels; none is negative.
-// With more than two keys a timeline strip (kTimelineRows widget rows) spans the window under
-// the toolbar, and everything else moves down by its height.
+// The one layout function: the window, capture, the page and a demo's replay all call it.
+// Three panes share the width when each gets max(10 font sizes, 300 px) (beside the inspector
+// column, max(20 font sizes, 22 % of the width), or without it as a drawer); else one pane
+// (Narrow). Toolbar height = its wrapped lines (ui::toolbarLineStarts), or one row folded;
+// numbers height = 8 text lines + a plot, but the 3D views keep at least half the window's
+// height. Every rectangle is snapped to whole pixels; none is negative.
+Layout computeLayout(const LayoutRequest& request);
 Layout computeLayout(const Vec2& windowSize, float fontSize,
                      InspectorVisibility inspector = InspectorVisibility::Shown,
                      std::size_t keyCount = 2);
-// computeLayout for this state's font size, inspector and number of keys.
+// computeLayout for this state's font size, inspector, keys and shown pane.
 Layout computeLayout(const Vec2& windowSize, const AppState& state);
+
+// True when the layout draws `pane` (its viewport is not empty).
+bool isShown(const Layout& layout, PaneKind pane);
 
 // Index 0, 1, 2 of a pane, left to right.
 constexpr int paneIndex(PaneKind pane) { return static_cast<int>(pane); }

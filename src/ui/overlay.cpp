@@ -48,16 +48,26 @@ void drawSeparators(ImDrawList* draw, const Layout& layout) {
         draw->AddRectFilled({toFloat(x), toFloat(a)}, {toFloat(x + 1.0), toFloat(b)}, kSeparator);
     };
     const Viewport& toolbar = layout.toolbar;
-    const Viewport& first = layout.panes.front();
-    const Viewport& last = layout.panes.back();
-    const double bottom = layout.numbers.front().y + layout.numbers.front().height;
     horizontal(toolbar.y + toolbar.height - 1.0, toolbar.x, toolbar.x + toolbar.width);
     if (const Viewport& t = layout.timeline; t.height > 0.0) horizontal(t.y + t.height - 1.0, t.x, t.x + t.width);
-    horizontal(layout.numbers.front().y - 1.0, first.x, last.x + last.width);
-    for (std::size_t i = 1; i < layout.panes.size(); ++i) {
-        vertical(layout.panes[i].x - 1.0, first.y, bottom);
+    if (const Viewport& t = layout.tabs; t.height > 0.0) horizontal(t.y + t.height - 1.0, t.x, t.x + t.width);
+    bool firstShown = true;
+    for (const PaneKind pane : kAllPanes) {
+        if (!isShown(layout, pane)) continue;
+        const Viewport& vp = layout.panes[paneIndex(pane)];
+        const Viewport& numbers = layout.numbers[paneIndex(pane)];
+        // The numbers under the pane (or beside it, in a landscape one-pane layout).
+        if (numbers.y > vp.y) {
+            horizontal(numbers.y - 1.0, numbers.x, numbers.x + numbers.width);
+        } else if (numbers.width > 0.0) {
+            vertical(numbers.x - 1.0, numbers.y, numbers.y + numbers.height);
+        }
+        if (!firstShown) vertical(vp.x - 1.0, vp.y, numbers.y + numbers.height);
+        firstShown = false;
     }
-    if (layout.inspector.width > 0.0) vertical(layout.inspector.x - 1.0, first.y, bottom);
+    if (layout.inspector.width > 0.0 && !layout.inspectorDrawer) {
+        vertical(layout.inspector.x - 1.0, layout.inspector.y, layout.inspector.y + layout.inspector.height);
+    }
 }
 
 // More than two keys: each key's point on the trail, t_k + R(c_k) (kTrailAxisLength e_axis),
@@ -164,6 +174,7 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
     ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
     const float titleSize = fonts.title ? fonts.title->FontSize : font;
     for (const PaneKind pane : kAllPanes) {
+        if (!isShown(layout, pane)) continue;
         const Viewport& vp = layout.panes[paneIndex(pane)];
         const ImVec2 topLeft{toFloat(vp.x), toFloat(vp.y)};
         const float textWidth = toFloat(vp.width) - font;

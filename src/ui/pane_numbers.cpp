@@ -146,7 +146,7 @@ void eulerHeader(AppState& state) {
         }
         ImGui::EndCombo();
     }
-    ImGui::SameLine();
+    sameLineIfFits(toggleWidth("extrinsic"));
     bool extrinsicFrame = state.euler.frame == EulerFrame::Extrinsic;
     if (ImGui::Checkbox("extrinsic", &extrinsicFrame))
         state.euler.frame = extrinsicFrame ? EulerFrame::Extrinsic : EulerFrame::Intrinsic;
@@ -215,8 +215,9 @@ void eulerNumbers(AppState& state) {
 void schemeHeader(AppState& state) {
     constexpr SplineScheme kSchemes[] = {SplineScheme::Slerp, SplineScheme::CatmullRom, SplineScheme::Squad};
     for (std::size_t i = 0; i < 3; ++i) {
-        if (i > 0) ImGui::SameLine();
-        if (ImGui::RadioButton(std::string(toString(kSchemes[i])).c_str(), state.scheme == kSchemes[i]))
+        const std::string label(toString(kSchemes[i]));
+        if (i > 0) sameLineIfFits(toggleWidth(label.c_str()));
+        if (ImGui::RadioButton(label.c_str(), state.scheme == kSchemes[i]))
             state.scheme = kSchemes[i];
     }
 }
@@ -277,7 +278,7 @@ void quatNumbers(AppState& state) {
     std::snprintf(longLabel, sizeof longLabel, flip ? "long %.1f° −v (P)" : "long %.1f° (P)",
                   (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
     if (ImGui::RadioButton(shortLabel, state.path != PowerPath::Long)) state.path = PowerPath::Short;
-    ImGui::SameLine();
+    sameLineIfFits(toggleWidth(longLabel));
     if (ImGui::RadioButton(longLabel, state.path == PowerPath::Long)) state.path = PowerPath::Long;
     // Exactly what is powered: T itself or its antipode −T, and why.
     const Quat powered = poweredRepresentative(transition, state.path);
@@ -298,10 +299,13 @@ void quatNumbers(AppState& state) {
 
 void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts) {
     for (const PaneKind pane : kAllPanes) {
+        if (!isShown(layout, pane)) continue;
         char name[32];
         std::snprintf(name, sizeof name, "##numbers%d", paneIndex(pane));
-        // Never clipped: a line too wide for a narrow pane at a projector font scrolls.
-        if (beginPanel(name, layout.numbers[paneIndex(pane)], ImGuiWindowFlags_HorizontalScrollbar)) {
+        // Never clipped, never cut mid-number: a line too wide for a narrow pane at a projector
+        // font wraps between its numbers, and what is then too tall scrolls.
+        if (beginPanel(name, layout.numbers[paneIndex(pane)])) {
+            ImGui::PushTextWrapPos(0.0f);
             if (fonts.mono) ImGui::PushFont(fonts.mono);
             switch (pane) {
                 case PaneKind::MatrixLerp: matrixNumbers(state); break;
@@ -310,6 +314,7 @@ void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts) {
             }
             speedPlot(state, pane);
             if (fonts.mono) ImGui::PopFont();
+            ImGui::PopTextWrapPos();
         }
         ImGui::End();
     }

@@ -39,6 +39,11 @@ void sameLineIfFits(float width) {
     if (ImGui::GetCursorScreenPos().x + width > right) ImGui::NewLine();
 }
 
+float toggleWidth(const char* label) {
+    return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+           ImGui::CalcTextSize(label, nullptr, true).x;
+}
+
 void quatText(const char* label, const Quat& q) {
     ImGui::Text("%s[%6.3f %6.3f %6.3f %6.3f]", label, shown(q.w), shown(q.x), shown(q.y),
                 shown(q.z));

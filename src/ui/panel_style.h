@@ -39,6 +39,8 @@ bool beginPanel(const char* name, const Viewport& rect, ImGuiWindowFlags extra =
 
 // SameLine only if a widget `width` wide still fits on this row, else a new row.
 void sameLineIfFits(float width);
+// The width of a checkbox or radio button with this label: its box, the inner spacing, the text.
+float toggleWidth(const char* label);
 
 // Rounds what would print as "-0.000" to 0, so signs shown are signs that matter.
 inline double shown(double v, double halfUlpOfFormat = 5e-4) {

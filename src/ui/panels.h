@@ -81,10 +81,14 @@ void drawHelp(AppState& state, const UiFonts& fonts);
 
 // Keyboard shortcuts of kShortcuts (all but quitting, which the window host handles), read
 // from this frame's Dear ImGui input when no text field has the keyboard.
-void handleShortcuts(AppState& state, const StateCodec& codec);
+void handleShortcuts(AppState& state, const StateCodec& codec, const Layout& layout);
 
-// Shows or hides the inspector column (key I, the toolbar's button).
-void toggleInspector(AppState& state);
+// Shows or hides the inspector (key I, the toolbar's button): the column, or where the layout
+// makes it a drawer, opens or closes the drawer.
+void toggleInspector(AppState& state, const Layout& layout);
+
+// Narrow layouts: the pane tabs, Matrix · Euler · Quaternion · S³ (nothing otherwise).
+void drawPaneTabs(AppState& state, const Layout& layout);
 
 // Copy/paste through the ImGui clipboard; the outcome goes to state.statusMessage.
 void copyState(AppState& state, const StateCodec& codec);

@@ -49,108 +49,139 @@ private:
     std::size_t index_ = 0;
 };
 
+// Play/Pause and the α (or T) slider `sliderWidth` wide.
+void drawPlayAndSlider(AppState& state, float sliderWidth) {
+    const float font = ImGui::GetFontSize();
+    const double zero = 0.0, one = 1.0;
+    if (ImGui::Button(state.playback.playing ? "Pause" : "Play", {5.0f * font, 0.0f})) {
+        togglePlayback(state);
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(sliderWidth);
+    // α with two keys; the time T ∈ [0, N−1] with more (the same slider).
+    const double end = endTime(state);
+    const bool twoKeys = state.keys.size() == 2;
+    ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &state.time, &zero, twoKeys ? &one : &end,
+                        twoKeys ? "α = %.3f" : "T = %.3f");
+}
+
+// One toolbar group's widgets (the Alpha group: Play, the slider and the typed entry).
+void drawGroup(ToolbarGroup group, AppState& state, const Layout& layout, const DemoLibrary& demos) {
+    const float font = ImGui::GetFontSize();
+    const double zero = 0.0;
+    switch (group) {
+        case ToolbarGroup::Alpha: {
+            drawPlayAndSlider(state, 14.0f * font);
+            ImGui::SameLine();
+            ImGui::SetNextItemWidth(5.0f * font);
+            const bool twoKeys = state.keys.size() == 2;
+            if (ImGui::InputDouble(twoKeys ? "α##typed" : "T##typed", &state.time, 0.0, 0.0, "%.4f")) {
+                state.time = clampTime(state, state.time);
+            }
+            break;
+        }
+        case ToolbarGroup::Speed: {
+            ImGui::SetNextItemWidth(5.0f * font);
+            const double maxSpeed = 4.0;
+            ImGui::SliderScalar("speed", ImGuiDataType_Double, &state.playback.speed, &zero,
+                                &maxSpeed, "%.2f/s");
+            break;
+        }
+        case ToolbarGroup::Loop: ImGui::Checkbox("loop", &state.playback.loop); break;
+        case ToolbarGroup::PingPong: ImGui::Checkbox("ping-pong", &state.playback.pingPong); break;
+        case ToolbarGroup::DragStyle: drawDragStyleControls(state); break;
+        case ToolbarGroup::S3: drawS3Toggle(state); break;
+        case ToolbarGroup::Target: {
+            ImGui::TextUnformatted("drag:");
+            ImGui::SameLine();
+            const bool keyTarget = state.target == DragTarget::Key;
+            if (state.keys.size() == 2) {
+                if (ImGui::RadioButton("A", keyTarget && state.selectedKey == 0)) selectKeyTarget(state, 0);
+                ImGui::SameLine();
+                if (ImGui::RadioButton("B", keyTarget && state.selectedKey == 1)) selectKeyTarget(state, 1);
+            } else {  // the timeline selects which key
+                const std::string label = "key " + keyName(state.selectedKey);
+                if (ImGui::RadioButton(label.c_str(), keyTarget)) selectKeyTarget(state, state.selectedKey);
+            }
+            ImGui::SameLine();
+            if (ImGui::RadioButton("Eye", state.target == DragTarget::Eye)) state.target = DragTarget::Eye;
+            break;
+        }
+        case ToolbarGroup::Frame: {
+            // The frame is the auxiliary frame for moving a key; the eye always orbits the
+            // origin with the swapped order, so while it is the target the choice does not apply.
+            const bool frameApplies = arcballFrameApplies(state);
+            if (!frameApplies) ImGui::BeginDisabled();
+            ImGui::TextUnformatted("frame:");
+            ImGui::SameLine();
+            if (ImGui::RadioButton("object-eye", state.frame == ArcballFrame::ObjectEye)) {
+                state.frame = ArcballFrame::ObjectEye;
+            }
+            ImGui::SameLine();
+            if (ImGui::RadioButton("world-eye", state.frame == ArcballFrame::WorldEye)) {
+                state.frame = ArcballFrame::WorldEye;
+            }
+            if (!frameApplies) ImGui::EndDisabled();
+            break;
+        }
+        case ToolbarGroup::Font:
+            ImGui::TextUnformatted("font");
+            ImGui::SameLine();
+            if (ImGui::Button("−")) state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f);
+            ImGui::SameLine();
+            ImGui::Text("%.0f", static_cast<double>(state.fontSize));
+            ImGui::SameLine();
+            if (ImGui::Button("+")) state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f);
+            break;
+        case ToolbarGroup::Help:
+            if (ImGui::Button("Help")) state.showHelp = !state.showHelp;
+            break;
+        case ToolbarGroup::Inspector:
+            if (ImGui::Button("Inspector")) toggleInspector(state, layout);
+            break;
+        case ToolbarGroup::Demos: drawDemosMenu(state, demos); break;
+    }
+}
+
+// The folded toolbar: Play, the slider across the rest of the row, and a menu with every
+// other group, one a line.
+void drawFoldedToolbar(AppState& state, const Layout& layout, const DemoLibrary& demos) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const char* menu = "≡";
+    const float menuWidth = ImGui::CalcTextSize(menu).x + 2.0f * style.FramePadding.x;
+    const float playWidth = 5.0f * ImGui::GetFontSize();
+    const float slider = ImGui::GetContentRegionAvail().x - playWidth - menuWidth - 2.0f * style.ItemSpacing.x;
+    drawPlayAndSlider(state, std::max(slider, 2.0f * ImGui::GetFontSize()));
+    ImGui::SameLine();
+    if (ImGui::Button(menu)) ImGui::OpenPopup("##toolbarmenu");
+    if (ImGui::BeginPopup("##toolbarmenu")) {
+        for (const ToolbarGroupSpec& spec : kToolbarGroups) {
+            if (spec.group == ToolbarGroup::Alpha) continue;
+            drawGroup(spec.group, state, layout, demos);
+        }
+        ImGui::EndPopup();
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts,
                                      const DemoLibrary& demos) {
     (void)fonts;
     std::vector<std::string> overwide;
-    // The layout makes the toolbar as tall as its lines, up to 40% of the window; past that
-    // (a 46 px font on a 900 px screen) it scrolls rather than clip.
+    // The layout makes the toolbar as tall as its lines (two at most; past that it folds into
+    // one row with a menu), up to 40% of the window; past that it scrolls rather than clip.
     if (beginPanel("##toolbar", layout.toolbar)) {
-        const float font = ImGui::GetFontSize();
-        const double zero = 0.0, one = 1.0;
-        ToolbarFlow flow(layout, overwide);
-
-        flow.begin(ToolbarGroup::Alpha);
-        if (ImGui::Button(state.playback.playing ? "Pause" : "Play", {5.0f * font, 0.0f})) {
-            togglePlayback(state);
+        if (layout.toolbarFolded) {
+            drawFoldedToolbar(state, layout, demos);
+        } else {
+            ToolbarFlow flow(layout, overwide);
+            for (const ToolbarGroupSpec& spec : kToolbarGroups) {
+                flow.begin(spec.group);
+                drawGroup(spec.group, state, layout, demos);
+                flow.end();
+            }
         }
-        ImGui::SameLine();
-        ImGui::SetNextItemWidth(14.0f * font);
-        // α with two keys; the time T ∈ [0, N−1] with more (the same slider).
-        const double end = endTime(state);
-        const bool twoKeys = state.keys.size() == 2;
-        ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &state.time, &zero, twoKeys ? &one : &end,
-                            twoKeys ? "α = %.3f" : "T = %.3f");
-        ImGui::SameLine();
-        ImGui::SetNextItemWidth(5.0f * font);
-        if (ImGui::InputDouble(twoKeys ? "α##typed" : "T##typed", &state.time, 0.0, 0.0, "%.4f")) {
-            state.time = clampTime(state, state.time);
-        }
-        flow.end();
-
-        flow.begin(ToolbarGroup::Speed);
-        ImGui::SetNextItemWidth(5.0f * font);
-        const double maxSpeed = 4.0;
-        ImGui::SliderScalar("speed", ImGuiDataType_Double, &state.playback.speed, &zero,
-                            &maxSpeed, "%.2f/s");
-        flow.end();
-        flow.begin(ToolbarGroup::Loop);
-        ImGui::Checkbox("loop", &state.playback.loop);
-        flow.end();
-        flow.begin(ToolbarGroup::PingPong);
-        ImGui::Checkbox("ping-pong", &state.playback.pingPong);
-        flow.end();
-        flow.begin(ToolbarGroup::DragStyle);
-        drawDragStyleControls(state);
-        flow.end();
-        flow.begin(ToolbarGroup::S3);
-        drawS3Toggle(state);
-        flow.end();
-
-        flow.begin(ToolbarGroup::Target);
-        ImGui::TextUnformatted("drag:");
-        ImGui::SameLine();
-        const bool keyTarget = state.target == DragTarget::Key;
-        if (state.keys.size() == 2) {
-            if (ImGui::RadioButton("A", keyTarget && state.selectedKey == 0)) selectKeyTarget(state, 0);
-            ImGui::SameLine();
-            if (ImGui::RadioButton("B", keyTarget && state.selectedKey == 1)) selectKeyTarget(state, 1);
-        } else {  // the timeline selects which key
-            const std::string label = "key " + keyName(state.selectedKey);
-            if (ImGui::RadioButton(label.c_str(), keyTarget)) selectKeyTarget(state, state.selectedKey);
-        }
-        ImGui::SameLine();
-        if (ImGui::RadioButton("Eye", state.target == DragTarget::Eye)) state.target = DragTarget::Eye;
-        flow.end();
-
-        flow.begin(ToolbarGroup::Frame);
-        // The frame is the auxiliary frame for moving a key; the eye always orbits the origin
-        // with the swapped order, so while it is the target the choice does not apply.
-        const bool frameApplies = arcballFrameApplies(state);
-        if (!frameApplies) ImGui::BeginDisabled();
-        ImGui::TextUnformatted("frame:");
-        ImGui::SameLine();
-        if (ImGui::RadioButton("object-eye", state.frame == ArcballFrame::ObjectEye)) {
-            state.frame = ArcballFrame::ObjectEye;
-        }
-        ImGui::SameLine();
-        if (ImGui::RadioButton("world-eye", state.frame == ArcballFrame::WorldEye)) {
-            state.frame = ArcballFrame::WorldEye;
-        }
-        if (!frameApplies) ImGui::EndDisabled();
-        flow.end();
-
-        flow.begin(ToolbarGroup::Font);
-        ImGui::TextUnformatted("font");
-        ImGui::SameLine();
-        if (ImGui::Button("−")) state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f);
-        ImGui::SameLine();
-        ImGui::Text("%.0f", static_cast<double>(state.fontSize));
-        ImGui::SameLine();
-        if (ImGui::Button("+")) state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f);
-        flow.end();
-
-        flow.begin(ToolbarGroup::Help);
-        if (ImGui::Button("Help")) state.showHelp = !state.showHelp;
-        flow.end();
-        flow.begin(ToolbarGroup::Inspector);
-        if (ImGui::Button("Inspector")) toggleInspector(state);
-        flow.end();
-        flow.begin(ToolbarGroup::Demos);
-        drawDemosMenu(state, demos);
-        flow.end();
     }
     ImGui::End();
     return overwide;
