@@ -71,6 +71,8 @@ constexpr const char* kCaptureUsage =
     "                         (a one-pane crop leaves a demo's card out; --caption labels it)\n"
     "  --font-size PX         the UI font size (10..48)\n"
     "  --no-inspector         hide the inspector column (the projector layout, key I)\n"
+    "  --scale S              device pixels per logical pixel (1..4, default 1): --size\n"
+    "                         1170x2532 --scale 3 is a 390x844 phone at 3x\n"
     "  --frames N             N frames over the whole timeline, T = 0 .. N-1 evenly (α = 0 .. 1\n"
     "                         with two keys) (1..10000), to OUT_000.png ...\n"
     "                         OUT_{N-1}.png or one animation\n"
@@ -133,6 +135,7 @@ struct CaptureOptions {
     std::optional<EulerConvention> euler;
     bool noRings = false;
     std::optional<double> turns;  // the step, or kTurnsSweep
+    double scale = 1.0;           // --scale: device pixels per logical pixel
     bool help = false;
 };
 constexpr double kTurnsSweep = -1.0;
@@ -297,6 +300,14 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
             if (!order) throw UsageError("capture --euler: unknown order '" + text + "' (expected [ext:]XYZ ... ZYZ)");
             c.order = *order;
             options.euler = c;
+        } else if (flag == "--scale") {
+            const std::string& text = value();
+            const double scale = parseNumber("capture --scale", text);
+            if (!(scale >= 1.0 && scale <= 4.0)) {
+                throw UsageError("capture --scale: expected device pixels per logical pixel in [1, 4], got '" +
+                                 text + "'");
+            }
+            options.scale = scale;
         } else if (flag == "--no-rings") {
             options.noRings = true;
         } else if (flag == "--turns") {
@@ -418,8 +429,10 @@ public:
 // it while an arcball button is down.
 class CaptureSession {
 public:
-    CaptureSession(OsMesaHost& host, Size size)
-        : host_(host), size_(size), imgui_((host.makeCurrent(), size)),
+    // `size` in device pixels, `scale` of them per logical pixel (the frame's coordinates,
+    // and the --input script's).
+    CaptureSession(OsMesaHost& host, Size size, double scale)
+        : host_(host), size_(size), scale_(scale), imgui_((host.makeCurrent(), size)),
           frame_(stateFileCodec(), demoLibrary()) {}
 
     // One frame with this frame's scripted events (possibly none).
@@ -428,7 +441,7 @@ public:
         input.captions = captions_;
         input.drawCard = drawCard_;
         input.dtSeconds = kFrameSeconds;
-        input.windowSize = {static_cast<double>(size_.width), static_cast<double>(size_.height)};
+        input.windowSize = Vec2{static_cast<double>(size_.width), static_cast<double>(size_.height)} / scale_;
         input.framebufferWidth = size_.width;
         input.framebufferHeight = size_.height;
         ImGuiIO& io = ImGui::GetIO();
@@ -445,7 +458,6 @@ public:
             }
             if (arcballRouter_.accept(event, io.WantCaptureMouse)) input.mouse.push_back(event);
         }
-        io.DisplaySize = {static_cast<float>(size_.width), static_cast<float>(size_.height)};
         io.DeltaTime = static_cast<float>(kFrameSeconds);
         if (hasPointer_) {
             io.MousePos = {static_cast<float>(pointer_.x), static_cast<float>(pointer_.y)};
@@ -467,6 +479,7 @@ public:
 private:
     OsMesaHost& host_;
     Size size_;
+    double scale_ = 1.0;
     ImGuiSession imgui_;
     ui::Frame frame_;  // after imgui_: the OpenGL3 backend needs the Dear ImGui context
     Vec2 pointer_{0.0};
@@ -479,21 +492,23 @@ private:
 
 // The frame's layout at this size for this state's font and inspector: the very rectangles
 // ui::Frame draws into, for the crops and the captions placed over them.
-ui::Layout captureLayout(Size size, const ui::AppState& state) {
-    return ui::computeLayout({static_cast<double>(size.width), static_cast<double>(size.height)}, state);
+ui::Layout captureLayout(Size size, double scale, const ui::AppState& state) {
+    return ui::computeLayout(Vec2{static_cast<double>(size.width), static_cast<double>(size.height)} / scale,
+                             state);
 }
 
 // The part of the frame `pane` names, in image pixels (top-left origin): the pane's 3D view
 // and its numbers under it; everything for PaneCrop::All.
-render::ImageRect cropRect(PaneCrop pane, Size size, const ui::Layout& layout) {
+render::ImageRect cropRect(PaneCrop pane, Size size, double scale, const ui::Layout& layout) {
     if (pane == PaneCrop::All) return {0, 0, size.width, size.height};
     const ui::PaneKind kind = *croppedPane(pane);
     const Viewport& view = layout.panes[ui::paneIndex(kind)];
     const Viewport& numbers = layout.numbers[ui::paneIndex(kind)];
-    const int x0 = static_cast<int>(std::lround(view.x));
-    const int x1 = static_cast<int>(std::lround(view.x + view.width));
-    const int y0 = static_cast<int>(std::lround(view.y));
-    const int y1 = static_cast<int>(std::lround(numbers.y + numbers.height));
+    // The view and its numbers (under it, or beside it in a landscape one-pane layout).
+    const int x0 = static_cast<int>(std::lround(std::min(view.x, numbers.x) * scale));
+    const int x1 = static_cast<int>(std::lround(std::max(view.x + view.width, numbers.x + numbers.width) * scale));
+    const int y0 = static_cast<int>(std::lround(std::min(view.y, numbers.y) * scale));
+    const int y1 = static_cast<int>(std::lround(std::max(view.y + view.height, numbers.y + numbers.height) * scale));
     const int left = std::clamp(x0, 0, size.width - 1);
     const int top = std::clamp(y0, 0, size.height - 1);
     return {left, top, std::clamp(x1, left + 1, size.width) - left,
@@ -519,10 +534,10 @@ double captionMargin(float fontSize) { return std::round(0.3 * std::round(1.25 *
 // (the last pane's, uncropped), just under the pane's title line (ui draws the title 0.3 font
 // sizes from the pane's top, 1.25 font sizes tall).
 ui::Caption alphaCaption(double alpha, PaneCrop pane, const ui::Layout& layout, float fontSize,
-                         const render::ImageRect& crop, const std::string& name = "") {
+                         const render::ImageRect& crop, double scale, const std::string& name = "") {
     const Viewport& lastPane = layout.panes[ui::kPaneCount - 1];
     const double rightEdge = pane == PaneCrop::All ? std::round(lastPane.x + lastPane.width)
-                                                   : static_cast<double>(crop.x + crop.width);
+                                                   : std::round((crop.x + crop.width) / scale);
     return {alphaLabel(alpha, name),
             {rightEdge - captionMargin(fontSize), std::round(lastPane.y + 1.8 * fontSize)},
             ui::Caption::Corner::TopRight};
@@ -625,6 +640,8 @@ int runCapture(const std::vector<std::string>& args) {
         state.turns.step = sweepTurns ? 3.0 : *options.turns;
     }
     if (options.pane == PaneCrop::S3) state.showS3 = true;
+    // A one-pane crop of a narrow layout (a phone's size) shows that pane.
+    if (const auto kind = croppedPane(options.pane)) state.shownPane = *kind;
     if (options.noInspector) state.inspector = ui::InspectorVisibility::Hidden;
     state.playback.playing = false;  // a picture is of one α: playback never runs here
     const std::vector<ScriptedMouseEvent> script =
@@ -648,8 +665,8 @@ int runCapture(const std::vector<std::string>& args) {
                          "GL_MAX_VIEWPORT_DIMS " + std::to_string(host->maxWidth()) + "x" +
                          std::to_string(host->maxHeight()));
     }
-    const ui::Layout layout = captureLayout(options.size, state);
-    const render::ImageRect crop = cropRect(options.pane, options.size, layout);
+    const ui::Layout layout = captureLayout(options.size, options.scale, state);
+    const render::ImageRect crop = cropRect(options.pane, options.size, options.scale, layout);
     if (options.sheet &&
         (static_cast<long long>(crop.width) * options.sheet->width > kMaxSheetSide ||
          static_cast<long long>(crop.height) * options.sheet->height > kMaxSheetSide)) {
@@ -671,7 +688,7 @@ int runCapture(const std::vector<std::string>& args) {
     // SIGINT/SIGTERM/SIGHUP removes what is staged or being written (app/output_files.h).
     removeTemporariesOnSignals();
     OutputTransaction outputs;
-    CaptureSession session(*host, options.size);
+    CaptureSession session(*host, options.size, options.scale);
     std::vector<ui::Caption> captions;
     if (options.caption) {
         captions.push_back(userCaption(*options.caption, options.pane, layout, state.fontSize));
@@ -720,7 +737,7 @@ int runCapture(const std::vector<std::string>& args) {
             std::vector<ui::Caption> cellCaptions = captions;
             const bool timeline = state.keys.size() > 2;
             cellCaptions.push_back(alphaCaption(sweepTurns ? 3.0 * alpha : timeline ? ui::endTime(state) * alpha : alpha,
-                                                options.pane, layout, state.fontSize, crop,
+                                                options.pane, layout, state.fontSize, crop, options.scale,
                                                 sweepTurns ? "turns = " : timeline ? "T = " : ""));
             session.setCaptions(cellCaptions);
             render::paste(sheet, pictureAt(alpha), (i % columns) * crop.width,

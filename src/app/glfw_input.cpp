@@ -12,7 +12,7 @@ void GlfwInputQueue::mouseButton(GLFWwindow* window, int button, int action, int
     glfwGetCursorPos(window, &x, &y);
     ui::MouseEvent event;
     event.button = button;
-    event.position = {x, y};
+    event.position = Vec2{x, y} / pixelsPerLogical_;
     event.shift = (mods & GLFW_MOD_SHIFT) != 0;
     event.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
     if (action == GLFW_PRESS) {
@@ -28,7 +28,7 @@ void GlfwInputQueue::mouseButton(GLFWwindow* window, int button, int action, int
 void GlfwInputQueue::cursorPos(double x, double y) {
     ui::MouseEvent event;
     event.kind = ui::MouseEvent::Kind::Move;
-    event.position = {x, y};
+    event.position = Vec2{x, y} / pixelsPerLogical_;
     if (router_.accept(event, ImGui::GetIO().WantCaptureMouse)) mouse_.push_back(event);
 }
 

@@ -47,6 +47,9 @@ public:
     void deferKeyRelease(int key, int scancode, int mods);
     // ...reaches Dear ImGui's GLFW backend once a NewFrame has seen the key down.
     void releaseDeferredKeys(GLFWwindow* window);
+    // The window's pixels per logical pixel (GLFW's content scale, the page's devicePixelRatio):
+    // events are queued in logical pixels, the frame's coordinates.
+    void setPixelsPerLogical(double scale) { pixelsPerLogical_ = scale > 0.0 ? scale : 1.0; }
     // This frame's mouse events and scroll into `input`; the queue is emptied. The frame
     // begins: its NewFrame sees the keys pressed so far.
     void takeInto(ui::FrameInput& input);
@@ -54,6 +57,7 @@ public:
 private:
     std::vector<ui::MouseEvent> mouse_;
     double scroll_ = 0.0;
+    double pixelsPerLogical_ = 1.0;
     ui::ArcballMouseRouter router_;
     KeyReleaseQueue releases_;
 };

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 
 namespace rotlab::app {
 
@@ -116,12 +117,20 @@ void GlfwHost::pollEvents() {
 
 ui::FrameInput GlfwHost::beginFrame() {
     ImGui_ImplGlfw_NewFrame();
+    // Logical pixels: the window's pixels over GLFW's content scale (a 4K laptop at 200 %
+    // gets a 200 % UI), for the frame and for Dear ImGui's pointer alike.
+    const double scale = contentScale();
+    input_.setPixelsPerLogical(scale);
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.MousePos.x > -FLT_MAX / 2) {
+        io.MousePos = {io.MousePos.x / static_cast<float>(scale), io.MousePos.y / static_cast<float>(scale)};
+    }
     ui::FrameInput input;
     const double now = glfwGetTime();
     // A stall (a breakpoint, a dragged window) must not jump α: at most 0.1 s per frame.
     input.dtSeconds = std::clamp(now - lastTime_, 0.0, 0.1);
     lastTime_ = now;
-    input.windowSize = windowSize();
+    input.windowSize = windowSize() / scale;
     glfwGetFramebufferSize(window_, &input.framebufferWidth, &input.framebufferHeight);
     input_.takeInto(input);
     return input;

@@ -35,7 +35,6 @@ extern "C" void requestStop(int) { gStopRequested = 1; }
 
 constexpr int kDefaultWidth = 1600;
 constexpr int kDefaultHeight = 900;
-constexpr float kBaseFontSize = 18.0f;
 // The state file's font_size range is the window's (+/− and the toolbar clamp to it).
 static_assert(kMinStateFontSize == ui::kMinFontSize && kMaxStateFontSize == ui::kMaxFontSize);
 
@@ -134,9 +133,6 @@ int runWindow(const std::vector<std::string>& args) {
         std::fputs("rotlab: the window's OpenGL context is not 3.3 core\n", stderr);
         return 1;
     }
-    // HiDPI: a fresh start or a demo scales the font with the monitor (a demo's replayed drag
-    // is already done, in its reference window); a state file keeps its own.
-    if (!options.statePath) state.fontSize = std::round(kBaseFontSize * host->contentScale());
     host->setIniFile(iniFilePath());
 
     std::signal(SIGINT, requestStop);

@@ -31,7 +31,8 @@ void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts) {
     if (!state.card) return;
     const Viewport& place = layout.card;
     if (place.width <= 0.0 || place.height <= 0.0) return;
-    const float wrap = toFloat(place.width);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float wrap = toFloat(place.width);  // the text's width
     // Wide: under the arcball circles, anchored bottom-left, over the ground grid. Otherwise over
     // the numbers, anchored top-left, so the 3D views (and their trails) stay clear. Never taller
     // than its place: a longer text scrolls inside the card.
@@ -41,9 +42,8 @@ void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts) {
     } else {
         ImGui::SetNextWindowPos({toFloat(place.x), toFloat(place.y)}, ImGuiCond_Always);
     }
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float padded = wrap + 2.0f * style.WindowPadding.x;
-    ImGui::SetNextWindowSizeConstraints({0.0f, 0.0f}, {padded + style.ScrollbarSize, toFloat(place.height)});
+    ImGui::SetNextWindowSizeConstraints(
+        {0.0f, 0.0f}, {wrap + 2.0f * style.WindowPadding.x + style.ScrollbarSize, toFloat(place.height)});
     bool open = true;
     const ImGuiWindowFlags flags =
         ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |

@@ -35,6 +35,8 @@ constexpr double kSideNumbersFonts = 26.0;
 constexpr double kDrawerFraction = 0.3;
 // A Wide card stays under the pane's title and NOT A ROTATION lines.
 constexpr double kCardTitleBandFonts = 3.4;
+// A card's window around its text: two window paddings and a scrollbar (8, 8 and 14 at 13 px).
+constexpr double kCardChromePerFont = (2.0 * 8.0 + 14.0) / kStyleFont;
 
 }  // namespace
 
@@ -75,6 +77,9 @@ Layout computeLayout(const LayoutRequest& request) {
     const double widgetRow = (kWidgetRowPerFont + 2.0 * kWindowPaddingPerFont) * f;  // one row, padded
 
     Layout layout;
+    constexpr Viewport kEmpty{0.0, 0.0, 0.0, 0.0};  // a pane the layout does not show
+    layout.panes.fill(kEmpty);
+    layout.numbers.fill(kEmpty);
     // Three panes side by side when each is still a usable view; beside the inspector column
     // if that leaves them room, else with the inspector as a drawer; else one pane.
     const double paneMin = std::max(kPaneMinFonts * f, kPaneMinPixels);
@@ -172,8 +177,11 @@ Layout computeLayout(const LayoutRequest& request) {
             y1 = std::max(y1, n.y + n.height);
         }
         if (x1 <= x0 || y1 <= y0) x0 = x1 = y0 = y1 = 0.0;
+        // The text's width: the room less the card's padding and its scrollbar (Dear ImGui's
+        // style, scaled with the font and floored, is at most this).
         const double inset = 0.25 * f;
-        const double width = std::max(std::min(x1 - x0 - 2.0 * inset, 44.0 * f), 0.0);
+        const double chrome = kCardChromePerFont * f;
+        const double width = std::max(std::min(x1 - x0 - 2.0 * inset - chrome, 44.0 * f), 0.0);
         layout.card = {x0 + inset, y0 + inset, width, std::max(y1 - y0 - 2.0 * inset, 0.0)};
         layout.cardAnchoredBottom = false;
     }

@@ -90,7 +90,7 @@ struct Layout {
     // opens over the panes (inspectorDrawer: Projector, Narrow, Solo).
     Viewport inspector;
     bool inspectorDrawer = false;
-    // Where a demo's card may sit: its width is the card's; a Wide card is anchored to this
+    // Where a demo's card may sit: its width is the card's text width; a Wide card is anchored to this
     // rectangle's bottom-left (under the arcball circles), any other to its top-left (over the
     // numbers, clear of the 3D views). Never over the toolbar or a tab.
     Viewport card;
