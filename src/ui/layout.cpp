@@ -24,7 +24,7 @@ constexpr double kInspectorFonts = 20.0;
 constexpr double kInspectorFraction = 0.22;
 constexpr double kMinPaneSize = 40.0;
 // Three panes side by side only while each is at least this wide, in font sizes and pixels.
-constexpr double kPaneMinFonts = 10.0;
+constexpr double kPaneMinFonts = 11.0;
 constexpr double kPaneMinPixels = 300.0;
 // The 3D views' share of the window's height that the numbers never take.
 constexpr double kViewsShareOfHeight = 0.5;

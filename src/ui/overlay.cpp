@@ -188,8 +188,11 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
         // The title, and the matrix pane's warning, large enough for the back of the room and
         // shrunk to fit a narrow pane (never clipped).
         float y = topLeft.y + 0.3f * font;
+        // The full title shrunk to fit, or where even shrunk it is too wide, the short one.
+        const std::string title = paneTitle(pane, state);
+        const bool fits = titleFont->CalcTextSizeA(font, FLT_MAX, 0.0f, title.c_str()).x <= textWidth;
         fittedText(draw, titleFont, titleSize, font, {topLeft.x + 0.5f * font, y}, textWidth,
-                   kTitleColor, paneTitle(pane, state));
+                   kTitleColor, fits ? title : paneShortTitle(pane, state));
         y += titleSize + 0.1f * font;
         if (pane == PaneKind::MatrixLerp && !matrix.isRotation()) {
             fittedText(draw, titleFont, titleSize, font, {topLeft.x + 0.5f * font, y}, textWidth,

@@ -150,7 +150,7 @@ void eulerHeader(AppState& state) {
     bool extrinsicFrame = state.euler.frame == EulerFrame::Extrinsic;
     if (ImGui::Checkbox("extrinsic", &extrinsicFrame))
         state.euler.frame = extrinsicFrame ? EulerFrame::Extrinsic : EulerFrame::Intrinsic;
-    sameLineIfFits(5.0f * font);
+    sameLineIfFits(toggleWidth("1 by 1"));
     ImGui::Checkbox("1 by 1", &state.turns.shown);
     if (state.turns.shown) {
         // Beside the toggle when its text fits there, else on a row of its own (it was cut at
@@ -277,9 +277,16 @@ void quatNumbers(AppState& state) {
                   shortAngle * kDegPerRad);
     std::snprintf(longLabel, sizeof longLabel, flip ? "long %.1f° −v (P)" : "long %.1f° (P)",
                   (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
-    if (ImGui::RadioButton(shortLabel, state.path != PowerPath::Long)) state.path = PowerPath::Short;
-    sameLineIfFits(toggleWidth(longLabel));
-    if (ImGui::RadioButton(longLabel, state.path == PowerPath::Long)) state.path = PowerPath::Long;
+    // In a pane too narrow for a label even on a row of its own, just the way and its angle.
+    char shortCompact[32], longCompact[32];
+    std::snprintf(shortCompact, sizeof shortCompact, "short %.1f°", shortAngle * kDegPerRad);
+    std::snprintf(longCompact, sizeof longCompact, "long %.1f°", (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
+    const float room = ImGui::GetContentRegionAvail().x;
+    const char* shortShown = toggleWidth(shortLabel) <= room ? shortLabel : shortCompact;
+    const char* longShown = toggleWidth(longLabel) <= room ? longLabel : longCompact;
+    if (ImGui::RadioButton(shortShown, state.path != PowerPath::Long)) state.path = PowerPath::Short;
+    sameLineIfFits(toggleWidth(longShown));
+    if (ImGui::RadioButton(longShown, state.path == PowerPath::Long)) state.path = PowerPath::Long;
     // Exactly what is powered: T itself or its antipode −T, and why.
     const Quat powered = poweredRepresentative(transition, state.path);
     const bool negated = powered != transition;

@@ -21,6 +21,17 @@ std::string_view paneTitle(PaneKind pane) {
     return "";
 }
 
+std::string paneShortTitle(PaneKind pane, const AppState& state) {
+    switch (pane) {
+        case PaneKind::MatrixLerp: return "Matrix lerp";
+        case PaneKind::EulerLerp:
+            return std::string(state.euler.frame == EulerFrame::Extrinsic ? "Euler (ext. " : "Euler (") +
+                   std::string(toString(state.euler.order)) + ")";
+        case PaneKind::QuatPower: return "Quaternion";
+    }
+    return "";
+}
+
 std::string paneTitle(PaneKind pane, const AppState& state) {
     // With more than two keys and a spline scheme, each pane says what it interpolates with:
     // the matrix entries and the Euler angles per channel by Catmull-Rom, the quaternion by

@@ -34,6 +34,9 @@ std::string_view paneTitle(PaneKind pane);  // "Matrix lerp", "Euler lerp", ...
 // with more than two keys and a spline scheme, what each pane interpolates with
 // ("Matrix entries, Catmull-Rom", "Quaternion squad").
 std::string paneTitle(PaneKind pane, const AppState& state);
+// The title for a pane too narrow for paneTitle even shrunk (a projector font): the method and
+// the Euler convention's order, "Matrix lerp", "Euler (XYZ)", "Euler (ext. XYZ)", "Quaternion".
+std::string paneShortTitle(PaneKind pane, const AppState& state);
 
 struct PaneCamera {
     Mat4 view{1.0};        // world → eye: E⁻¹

@@ -34,9 +34,10 @@ bool beginPanel(const char* name, const Viewport& rect, ImGuiWindowFlags extra) 
 }
 
 void sameLineIfFits(float width) {
+    // Decided before SameLine: SameLine then NewLine would leave the cursor's widest reach (the
+    // window's content width) at the end of the row, past the edge, and a scrollbar with it.
     const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
-    ImGui::SameLine();
-    if (ImGui::GetCursorScreenPos().x + width > right) ImGui::NewLine();
+    if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right) ImGui::SameLine();
 }
 
 float toggleWidth(const char* label) {
