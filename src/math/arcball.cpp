@@ -110,10 +110,11 @@ double signedAngleAbout(const Quat& q, const Vec3& axis) {
 }
 
 AxisConstraint AxisConstraint::fixed(const Vec3& axis) {
-    const double n = glm::length(axis);
-    if (!(n > 0.0) || !std::isfinite(n)) throw MathError("constraint axis must be a non-zero vector");
+    // unitVector scales first, so 1e200 or 1e-170 components neither overflow nor vanish.
+    const bool finite = std::isfinite(axis.x) && std::isfinite(axis.y) && std::isfinite(axis.z);
+    if (!finite || axis == Vec3{0.0}) throw MathError("constraint axis must be a non-zero vector");
     AxisConstraint c;
-    c.candidates[0] = axis / n;
+    c.candidates[0] = unitVector(axis);
     c.count = 1;
     return c;
 }

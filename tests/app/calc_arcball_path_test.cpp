@@ -112,6 +112,16 @@ TEST(CalcArcballPath, ConstrainedTurnsAboutTheAxisByTwiceTheAngleBetweenProjecti
     EXPECT_EQ(j["quat"], k["quat"]);
 }
 
+TEST(CalcArcballPath, AHugeOrTinyConstraintAxisIsTheSameDirection) {
+    // |axis| would overflow (1e200) or underflow (1e-170) if squared as given: scaled first,
+    // both are the eye's x, as x itself is.
+    const json x = calcJson(pathArgs({"400,300", "480,290", "550,250"}, {"--constrain", "x", "--rad"}));
+    for (const char* axis : {"1e200,0,0", "1e-170,0,0"}) {
+        const json j = calcJson(pathArgs({"400,300", "480,290", "550,250"}, {"--constrain", axis, "--rad"}));
+        EXPECT_EQ(j["quat"], x["quat"]) << axis;
+    }
+}
+
 TEST(CalcArcballPath, TextSaysWhichStyleAndTheArea) {
     const ProcessResult r = calc(pathArgs(loop(400, 300, 125, 90), {"--style", "trackball"}));
     ASSERT_EQ(r.exitCode, 0) << r.err;
