@@ -1,6 +1,6 @@
 // The three animation writers behind app::AnimationWriter (see animation_writer.h).
 //
-// [SECTION] Formats  — extension → format, stored frame durations
+// [SECTION] Formats  — stored frame durations
 // [SECTION] WebP     — lossless, what WebPAnimEncoder writes, each changed rectangle encoded once
 // [SECTION] GIF      — one palette for all frames (libimagequant, no dithering), giflib
 // [SECTION] MP4      — raw RGBA piped to `ffmpeg -c:v libx264`, into a temporary file
@@ -18,6 +18,7 @@
 #include <webp/mux.h>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -48,38 +49,15 @@ namespace rotlab::app {
 
 // [SECTION] Formats ---------------------------------------------------------------------
 
-OutputFormat outputFormatOf(const std::string& path) {
-    if (path == "-") return OutputFormat::Png;  // standard output: one PNG
-    std::string extension = std::filesystem::path(path).extension().string();
-    // A device or FIFO (/dev/null, a pipe) has no extension to go by: it takes one PNG.
-    std::error_code error;
-    const std::filesystem::file_status status = std::filesystem::status(path, error);
-    if (extension.empty() && std::filesystem::exists(status) &&
-        !std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status)) {
-        return OutputFormat::Png;
-    }
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (extension == ".png") return OutputFormat::Png;
-    if (extension == ".webp") return OutputFormat::WebP;
-    if (extension == ".gif") return OutputFormat::Gif;
-    if (extension == ".mp4") return OutputFormat::Mp4;
-    throw UsageError("capture -o: unknown extension " +
-                     quotedForMessage(extension.empty() ? path : extension) +
-                     " (expected .png, .webp, .gif or .mp4)");
-}
-
-const char* extensionOf(OutputFormat format) {
-    switch (format) {
-        case OutputFormat::Png: return ".png";
-        case OutputFormat::WebP: return ".webp";
-        case OutputFormat::Gif: return ".gif";
-        case OutputFormat::Mp4: return ".mp4";
-    }
-    return "";
-}
-
 namespace {
+
+// The longest a WebP frame may last: its duration has 24 bits (ms). Equal pictures in a row
+// are merged into one frame up to this, then continue as a frame that changes nothing.
+constexpr int kMaxWebPDurationMs = (1 << 24) - 1;
+// A GIF frame's delay has 16 bits (1/100 s); GIF frames are never merged, so round(100 / fps)
+// at the slowest --fps is the longest delay written.
+static_assert(100.0 / kMinFps <= 65535.0, "a GIF frame's delay fits its 16 bits");
+static_assert(1000.0 / kMinFps <= kMaxWebPDurationMs, "one WebP frame fits its 24 bits");
 
 int webpDurationMs(double fps) { return std::max(1, static_cast<int>(std::lround(1000.0 / fps))); }
 int gifDelayCentiseconds(double fps) {
@@ -152,7 +130,7 @@ int appendToWebPString(const std::uint8_t* bytes, std::size_t size, const WebPPi
 // background, and keeps the smaller, which for the UI is the first: on the benchmark's 60
 // frames the file was byte for byte WebPAnimEncoder's, at 35 % less CPU. The first frame is
 // whole; a frame equal to the one before adds its duration to it (a single frame left is
-// written as a still image), as WebPAnimEncoder does.
+// written as a still image), as WebPAnimEncoder does, up to WebP's longest frame duration.
 class WebPWriter final : public AnimationWriter {
 public:
     WebPWriter(std::string path, const AnimationSettings& settings)
@@ -181,10 +159,13 @@ public:
         render::ImageRect r{0, 0, w, h};
         if (!first) {
             r = changedRect();
-            if (r.width == 0) {  // the same picture: the frame before lasts longer
-                frames_.back().durationMs += durationMs_;
+            if (r.width == 0 && frames_.back().durationMs <= kMaxWebPDurationMs - durationMs_) {
+                frames_.back().durationMs += durationMs_;  // the same picture: it lasts longer
                 return;
             }
+            // The same picture past WebP's longest frame: one transparent pixel blended over
+            // it holds it for this frame's time.
+            if (r.width == 0) r = {0, 0, 1, 1};
         }
         // The rectangle, unchanged pixels transparent (0x00000000) over the frame before.
         sub_.resize(static_cast<std::size_t>(r.width) * r.height);
@@ -706,11 +687,16 @@ public:
         posix_spawn_file_actions_adddup2(&actions, pipeFds[0], 0);
         posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
         posix_spawn_file_actions_adddup2(&actions, scratch_.fd(), 3);
+        // ffmpeg's own messages go to memory: rotlab prints one line naming the user's path
+        // (ffmpeg's name /dev/fd/3 means nothing to them). Without memfd they pass through.
+        errors_ = ::memfd_create("rotlab-ffmpeg-stderr", MFD_CLOEXEC);
+        if (errors_ >= 0) posix_spawn_file_actions_adddup2(&actions, errors_, 2);
         const int spawned = posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(), environ);
         posix_spawn_file_actions_destroy(&actions);
         ::close(pipeFds[0]);
         if (spawned != 0) {
             ::close(pipeFds[1]);
+            if (errors_ >= 0) ::close(errors_);  // (no destructor after a throwing constructor)
             pid_ = -1;
             fail(std::strerror(spawned));
         }
@@ -726,6 +712,7 @@ public:
             ::kill(pid_, SIGTERM);
             waitForFfmpeg();
         }
+        if (errors_ >= 0) ::close(errors_);
     }
 
     void addFrame(const render::RgbaView& frame) override {
@@ -738,7 +725,7 @@ public:
                 if (n < 0 && errno == EINTR) continue;
                 if (n < 0) {
                     waitForFfmpeg();
-                    fail("ffmpeg stopped early");
+                    fail("ffmpeg stopped early" + ffmpegSays());
                 }
                 written += static_cast<std::size_t>(n);
             }
@@ -748,7 +735,10 @@ public:
     void finish() override {
         closePipe();
         const int status = waitForFfmpeg();
-        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) fail("ffmpeg failed");
+        // At -loglevel error anything ffmpeg prints is an error, even when it exits 0 (it
+        // does when the trailer cannot be written: a full disk, a file-size limit).
+        const std::string says = ffmpegSays();
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !says.empty()) fail("ffmpeg failed" + says);
         std::string bytes;
         if (!scratch_.read(bytes)) fail(std::strerror(errno));
         if (bytes.empty()) fail("ffmpeg wrote nothing");
@@ -777,7 +767,25 @@ private:
         }
         return path;
     }
-    [[noreturn]] void fail(const char* why) const {
+    // ": <ffmpeg's first line>" with its name for the output (/dev/fd/3) replaced by the
+    // user's path, at most kMaxSaid bytes; "" when ffmpeg printed nothing.
+    std::string ffmpegSays() const {
+        constexpr std::size_t kMaxSaid = 300;
+        if (errors_ < 0) return "";
+        char buffer[4096];
+        const ssize_t n = ::pread(errors_, buffer, sizeof buffer, 0);
+        if (n <= 0) return "";
+        std::string_view text(buffer, static_cast<std::size_t>(n));
+        while (!text.empty() && (text.front() == '\n' || text.front() == '\r')) text.remove_prefix(1);
+        std::string line(text.substr(0, text.find_first_of("\r\n")));
+        if (line.empty()) return "";
+        for (std::size_t at; (at = line.find("/dev/fd/3")) != std::string::npos;) {
+            line.replace(at, 9, quotedForMessage(path_));
+        }
+        if (line.size() > kMaxSaid) line = line.substr(0, kMaxSaid) + "...";
+        return ": " + line;
+    }
+    [[noreturn]] void fail(const std::string& why) const {
         throw UsageError("capture: cannot write " + quotedForMessage(path_) + " as MP4: " + why);
     }
 
@@ -786,6 +794,7 @@ private:
     UnnamedFile scratch_;  // ffmpeg's output
     pid_t pid_ = -1;
     int pipe_ = -1;
+    int errors_ = -1;  // ffmpeg's stderr (a memfd), or -1
 };
 
 }  // namespace

@@ -79,6 +79,7 @@ foreach(case
     Animation.test_gif_loop_count_is_what_was_asked
     Animation.test_fps_sets_the_stored_duration_as_each_format_rounds_it
     Animation.test_webp_played_out_is_the_sequence_even_when_frames_repeat
+    Animation.test_a_still_stretch_longer_than_a_webp_frame_plays_its_whole_time
     Animation.test_same_command_gives_byte_identical_files
     Animation.test_imagemagick_identify_reads_the_frames
     Animation.test_mp4_has_the_frames_and_rate_asked
@@ -86,6 +87,7 @@ foreach(case
     BadInput.test_unwritable_path
     BadInput.test_gif_beyond_its_memory_maximum_is_refused_before_rendering
     BadInput.test_mp4_without_ffmpeg_names_it
+    BadInput.test_mp4_onto_a_full_disk_is_rotlabs_one_line_naming_the_path
     BadInput.test_a_failing_or_vanishing_ffmpeg_is_one_line_and_no_file
     )
   string(REGEX REPLACE "\\.test_" "." name "${case}")

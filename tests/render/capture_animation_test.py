@@ -7,6 +7,7 @@ reruns, and bad input (exit 2, one stderr line, no file left).
 """
 import math
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -23,13 +24,26 @@ SMALL = ["--size", "480x270", "--font-size", "10", "--pane", "quat",
 GIF_MAX_RMS = 2.0
 
 
-def run(args, env=None):
+def run(args, env=None, preexec_fn=None):
     environment = dict(os.environ)
     environment.pop("DISPLAY", None)
     if env:
         environment.update(env)
     return subprocess.run([ROTLAB, "capture"] + args, capture_output=True, text=True,
-                          env=environment)
+                          env=environment, preexec_fn=preexec_fn)
+
+
+def small_unless_given(args):
+    """SMALL without the options `args` gives itself (capture refuses an option given twice);
+    --keys replaces --from and --to (the keys come from the file)."""
+    given = set(a for a in args if a.startswith("--"))
+    if "--keys" in given:
+        given |= {"--from", "--to"}
+    kept = []
+    for flag, value in zip(SMALL[::2], SMALL[1::2]):
+        if flag not in given:
+            kept += [flag, value]
+    return kept
 
 
 def rgb(image):
@@ -64,7 +78,7 @@ class Folder(unittest.TestCase):
         return os.path.join(self.folder, name)
 
     def capture(self, name, *args):
-        done = run(["-o", self.path(name)] + SMALL + list(args))
+        done = run(["-o", self.path(name)] + small_unless_given(args) + list(args))
         self.assertEqual(done.returncode, 0, done.stderr)
         self.assertEqual(done.stderr, "")
         return self.path(name)
@@ -163,6 +177,29 @@ class Animation(Folder):
                 if name.startswith("seq_"):
                     os.remove(self.path(name))
 
+    def test_a_still_stretch_longer_than_a_webp_frame_plays_its_whole_time(self):
+        # Four keys, the last three equal: at --fps 0.01 (100 s a frame) the still stretch
+        # T = 1 .. 3 lasts about 173 frames, 17.3e6 ms, past WebP's 24-bit frame duration
+        # (16777215 ms). Held over several frames it plays its whole time, the sequence's
+        # pictures in order; a GIF (16-bit delays in 1/100 s, never merged) stores 10000 cs each.
+        keys = self.path("keys.csv")
+        turned = "0.96592582628906831,0,0.25881904510252074,0\n"
+        with open(keys, "w") as f:
+            f.write("1,0,0,0\n" + turned * 3)
+        args = ["--keys", keys, "--frames", "260", "--size", "320x180"]
+        expected = [png.tobytes() for png in self.sequence(*args)]
+        args += ["--fps", "0.01"]
+        got, _ = frames(self.capture("long.webp", *args))
+        self.assertLess(len(got), 260)  # equal pictures still merge
+        self.assertLessEqual(max(d for _, d in got), (1 << 24) - 1)
+        played = []
+        for frame, duration in got:
+            self.assertEqual(duration % 100000, 0)
+            played += [frame.tobytes()] * (duration // 100000)
+        self.assertTrue(played == expected)  # (no byte dump on failure)
+        got, _ = frames(self.capture("long.gif", *args))
+        self.assertEqual([d for _, d in got], [100000] * 260)
+
     def test_same_command_gives_byte_identical_files(self):
         for extension in ["webp", "gif"]:
             args = ["--frames", "3", "--caption", "again"]
@@ -195,8 +232,8 @@ class Animation(Folder):
 
 
 class BadInput(Folder):
-    def expect_bad(self, phrase, args, env=None, kept=()):
-        done = run(args + SMALL, env)
+    def expect_bad(self, phrase, args, env=None, kept=(), preexec_fn=None):
+        done = run(args + small_unless_given(args), env, preexec_fn)
         self.assertEqual(done.returncode, 2, done.stderr)
         self.assertIn(phrase, done.stderr)
         self.assertEqual(done.stderr.count("\n"), 1, done.stderr)
@@ -252,6 +289,16 @@ class BadInput(Folder):
                                 env={"PATH": bin_folder + ":" + os.environ.get("PATH", "")})
         finally:
             shutil.rmtree(bin_folder)
+
+    def test_mp4_onto_a_full_disk_is_rotlabs_one_line_naming_the_path(self):
+        # A file-size limit (RLIMIT_FSIZE, inherited by ffmpeg) fails ffmpeg's writes as a
+        # full disk does; ffmpeg then prints its own lines naming /dev/fd/3 (and exits 0).
+        path = self.path("full.mp4")
+        limit = lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+        self.expect_bad("capture: cannot write '" + path + "' as MP4: ffmpeg failed: ",
+                        ["-o", path, "--frames", "30"], preexec_fn=limit)
+        done = run(["-o", path, "--frames", "30"] + SMALL, preexec_fn=limit)
+        self.assertNotIn("/dev/fd/3", done.stderr)
 
     def test_mp4_without_ffmpeg_names_it(self):
         self.expect_bad("ffmpeg", ["-o", self.path("anim.mp4"), "--frames", "2"],
