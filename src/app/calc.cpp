@@ -58,20 +58,23 @@ const Option kPathShort = {"--path", ValueKind::PowerPath, "short",
                            "which way round: the transition b a^-1 as given (direct), its antipode with\n"
                            "                            w >= 0 (short) or with w <= 0 (long)"};
 const Option kOrder = {"--order", ValueKind::EulerOrder, "XYZ",
-                       "the axis sequence, a1 about its first letter (any of the 12 below)"};
+                       "the axis sequence, a1 about its first letter (any of the 12 below); as in\n"
+                       "                            SciPy, upper case is intrinsic, lower case (xyz) extrinsic"};
 const Option kExtrinsic = {"--extrinsic", ValueKind::Switch, "",
                            "fixed axes, XYZ: R = Rz(a3) Ry(a2) Rx(a1) (default: moving, Rx(a1) Ry(a2) Rz(a3))"};
 
+// --order's case (lower: extrinsic) or --extrinsic makes the convention extrinsic.
 EulerConvention conventionOf(const Inputs& in) {
-    return {in.get<EulerOrder>("--order"),
-            in.get<bool>("--extrinsic") ? EulerFrame::Extrinsic : EulerFrame::Intrinsic};
+    const EulerConvention named = in.get<EulerConvention>("--order");
+    const bool fixedAxes = named.frame == EulerFrame::Extrinsic || in.get<bool>("--extrinsic");
+    return {named.order, fixedAxes ? EulerFrame::Extrinsic : EulerFrame::Intrinsic};
 }
 
 // The 24 conventions' formulas, one order a line, for the three Euler subcommands' --help.
 std::string conventionTable() {
     std::string out =
         "  conventions (a1 about the order's first letter; Rx(t) turns t about x):\n"
-        "    order  intrinsic (--order O)      extrinsic (--order O --extrinsic)\n";
+        "    order  intrinsic (--order O)      extrinsic (--order o, or --order O --extrinsic)\n";
     for (EulerOrder o : kAllEulerOrders) {
         const std::string in = eulerFormula(intrinsic(o)), ex = eulerFormula(extrinsic(o));
         out += "    " + std::string(toString(o)) + "    " + in + std::string(27 - in.size(), ' ') +
@@ -305,9 +308,10 @@ const std::vector<Subcommand> kSubcommands = {
      {kOrder, kExtrinsic}, {"quat", "order", "extrinsic"}, kFromEulerHelp,
      [](const Inputs& in) {
          CalcResult r;
-         r.quat = fromEuler(in.get<Vec3>("A1,A2,A3"), conventionOf(in));
-         r.order = in.get<EulerOrder>("--order");
-         r.extrinsic = in.get<bool>("--extrinsic");
+         const EulerConvention convention = conventionOf(in);
+         r.quat = fromEuler(in.get<Vec3>("A1,A2,A3"), convention);
+         r.order = convention.order;
+         r.extrinsic = convention.frame == EulerFrame::Extrinsic;
          return r;
      }},
 

@@ -1,6 +1,7 @@
 #include "app/calc_cli.h"
 
 #include "app/cli_args.h"
+#include "app/options.h"
 
 #include <algorithm>
 #include <cmath>
@@ -82,7 +83,7 @@ Value parseTypedValue(ValueKind kind, const std::string& name, std::string_view 
             throw UsageError(name + ": unknown path " + quotedForMessage(text) +
                              " (expected direct, short or long)");
         case ValueKind::EulerOrder:
-            if (const auto order = parseEulerOrder(text)) return *order;
+            if (const auto convention = parseEulerOrderName(name, text)) return *convention;
             throw UsageError(name + ": unknown order " + quotedForMessage(text) +
                              " (expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)");
         case ValueKind::SnippetLanguage:
@@ -209,6 +210,7 @@ Request parseRequest(const Subcommand& sub, std::span<const std::string> args) {
     const auto usage = [&] { return " (usage: " + usageLine(sub) + ")"; };
     std::vector<std::string_view> positionalTexts;
     std::map<std::string_view, std::string> optionTexts;  // flag → its text as given
+    GivenOptions flagsGiven("");  // the repeat rule every command shares (app/options.h)
     bool onlyValuesFollow = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view token = args[i];
@@ -235,7 +237,7 @@ Request parseRequest(const Subcommand& sub, std::span<const std::string> args) {
             throw UsageError("unknown flag " + quotedForMessage(flag) + " for 'calc " +
                              std::string(sub.name) + "'" + usage());
         }
-        if (optionTexts.contains(flag)) throw UsageError(flagText + ": given more than once");
+        flagsGiven.add(flag, flag);
         if (!takesValue) {
             optionTexts[flag] = "";
         } else if (equals != std::string_view::npos) {

@@ -34,7 +34,7 @@ enum class ValueKind {
     AxisAngle,       // AX,AY,AZ,ANGLE (axis not zero) → the quaternion
     EulerAngles,     // A1,A2,A3 → the angles, in radians
     PowerPath,       // direct | short | long
-    EulerOrder,      // XYZ | XZY | YXZ | YZX | ZXY | ZYX | XYX | XZX | YXY | YZY | ZXZ | ZYZ
+    EulerOrder,      // XYZ | ... | ZYZ → intrinsic, xyz | ... | zyz → extrinsic (SciPy's case rule)
     SnippetLanguage, // glm | eigen | scipy | threejs
     PixelList,       // X,Y X,Y ...: one or more pixels, each its own token (an option only)
     DragStyle,       // arcball | trackball
@@ -49,7 +49,7 @@ enum class ValueKind {
 inline constexpr std::size_t kMinSampleCount = 2;
 inline constexpr std::size_t kMaxSampleCount = 10000;
 
-using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerOrder, SplineScheme,
+using Value = std::variant<bool, double, Vec2, Vec3, Quat, PowerPath, EulerConvention, SplineScheme,
                            std::size_t, std::string, std::vector<Quat>, SnippetLanguage,
                            std::vector<Vec2>, rotlab::DragStyle, rotlab::AxisConstraint>;
 

@@ -150,17 +150,27 @@ Vec3 parseVec3(std::string_view name, std::string_view text) {
     return {v[0], v[1], v[2]};
 }
 
-// "euler:[ORDER:]A1,A2,A3" (intrinsic) or "euler-ext:[ORDER:]A1,A2,A3" (extrinsic), after
-// the prefix; ORDER defaults to XYZ. Degrees.
+std::optional<EulerConvention> parseEulerOrderName(std::string_view name, std::string_view text) {
+    if (const auto convention = parseEulerSequence(text)) return convention;
+    if (parseEulerOrder(text))  // an order in mixed case: neither intrinsic nor extrinsic
+        throw UsageError(std::string(name) + ": " + quotedForMessage(text) +
+                         " mixes upper and lower case (as in SciPy: XYZ intrinsic, xyz extrinsic)");
+    return std::nullopt;
+}
+
+// "euler:[ORDER:]A1,A2,A3" or "euler-ext:[ORDER:]A1,A2,A3", after the prefix; ORDER defaults
+// to XYZ. With "euler:" the order's case picks the frame (lower case extrinsic); "euler-ext:"
+// is extrinsic in either case. Degrees.
 static Quat parseEulerRotation(std::string_view name, std::string_view text, EulerFrame frame) {
     EulerConvention convention{EulerOrder::XYZ, frame};
     if (const std::size_t colon = text.find(':'); colon != std::string_view::npos) {
-        const auto order = parseEulerOrder(text.substr(0, colon));
-        if (!order)
+        const auto named = parseEulerOrderName(name, text.substr(0, colon));
+        if (!named)
             throw UsageError(std::string(name) + ": unknown Euler order " +
                              quotedForMessage(text.substr(0, colon)) +
                              " (expected XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ)");
-        convention.order = *order;
+        convention.order = named->order;
+        if (named->frame == EulerFrame::Extrinsic) convention.frame = EulerFrame::Extrinsic;
         text = text.substr(colon + 1);
     }
     const Vec3 angles = parseVec3(name, text);

@@ -3,6 +3,7 @@
 // says what was wrong and why.
 #pragma once
 
+#include "math/euler.h"
 #include "math/quat.h"
 
 #include <stdexcept>
@@ -38,10 +39,15 @@ double parseNumber(std::string_view name, std::string_view text);
 Quat parseQuat(std::string_view name, std::string_view text);
 // "X,Y,Z"
 Vec3 parseVec3(std::string_view name, std::string_view text);
+// An Euler order named as SciPy names it: "ZYX" (upper case) intrinsic, "zyx" (lower case)
+// extrinsic (math/euler.h parseEulerSequence). nullopt for an unknown order; mixed case
+// ("zYx") is a UsageError naming `name`.
+std::optional<EulerConvention> parseEulerOrderName(std::string_view name, std::string_view text);
 // A rotation in any of the forms the capture command accepts:
 //   "W,X,Y,Z" | "aa:AX,AY,AZ,DEG" | "euler:A1,A2,A3" (intrinsic XYZ, degrees) |
-//   "euler:ORDER:A1,A2,A3" (intrinsic, any of the 12 orders) | "euler-ext:[ORDER:]A1,A2,A3"
-//   (extrinsic: XYZ means R = Rz(a3) Ry(a2) Rx(a1)). Returned normalized.
+//   "euler:ORDER:A1,A2,A3" (any of the 12 orders; upper case intrinsic, lower case extrinsic,
+//   as SciPy) | "euler-ext:[ORDER:]A1,A2,A3" (extrinsic whatever the case: XYZ means
+//   R = Rz(a3) Ry(a2) Rx(a1)). Returned normalized.
 Quat parseRotation(std::string_view name, std::string_view text);
 
 }  // namespace rotlab::app

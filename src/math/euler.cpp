@@ -1,5 +1,6 @@
 #include "math/euler.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <numbers>
@@ -91,6 +92,16 @@ std::optional<EulerOrder> parseEulerOrder(std::string_view name) {
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     for (EulerOrder o : kAllEulerOrders)
         if (toString(o) == upper) return o;
+    return std::nullopt;
+}
+
+std::optional<EulerConvention> parseEulerSequence(std::string_view name) {
+    const auto order = parseEulerOrder(name);
+    if (!order) return std::nullopt;
+    const auto isUpper = [](char c) { return c >= 'A' && c <= 'Z'; };
+    const std::size_t upper = static_cast<std::size_t>(std::ranges::count_if(name, isUpper));
+    if (upper == name.size()) return intrinsic(*order);
+    if (upper == 0) return extrinsic(*order);
     return std::nullopt;
 }
 

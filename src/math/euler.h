@@ -40,6 +40,9 @@ struct EulerConvention {
 };
 inline constexpr EulerConvention intrinsic(EulerOrder order) { return {order, EulerFrame::Intrinsic}; }
 inline constexpr EulerConvention extrinsic(EulerOrder order) { return {order, EulerFrame::Extrinsic}; }
+// SciPy's sequence names (Rotation.from_euler): "XYZ" (upper case) is intrinsic XYZ, "xyz"
+// (lower case) extrinsic XYZ; mixed case ("xYz") or an unknown order: nullopt.
+std::optional<EulerConvention> parseEulerSequence(std::string_view name);
 // "intrinsic XYZ", "extrinsic ZYZ".
 std::string toString(const EulerConvention& convention);
 // "R = Rx(a1) Ry(a2) Rz(a3)" (intrinsic) or "R = Rz(a3) Ry(a2) Rx(a1)" (extrinsic XYZ).

@@ -197,8 +197,8 @@ TEST(CalcEuler, FromEulerTurnsAboutTheOrdersFirstAxisFirst) {
     expectNumbers(calcJson({"from-euler", "90,90,0"})["quat"], {0.5, 0.5, 0.5, 0.5}, 1e-15);
 }
 
-TEST(CalcEuler, ToEulerRoundTripsAndOrderIsCaseInsensitive) {
-    const json q = calcJson({"from-euler", "10,20,30", "--order", "yzx"})["quat"];
+TEST(CalcEuler, ToEulerRoundTripsInTheSameOrder) {
+    const json q = calcJson({"from-euler", "10,20,30", "--order", "YZX"})["quat"];
     const std::string qText = q[0].dump() + "," + q[1].dump() + "," + q[2].dump() + "," + q[3].dump();
     const json e = calcJson({"to-euler", qText, "--order", "YZX"});
     expectNumbers(e["euler"], {10, 20, 30}, 1e-12);
@@ -231,9 +231,33 @@ TEST(CalcEuler, ExtrinsicXyzIsIntrinsicZyxWithTheAnglesReversed) {
                                0.23929833774473031}, 1e-15);
 }
 
+// SciPy's rule for a sequence's case: Rotation.from_euler('xyz', ...) is extrinsic, 'XYZ'
+// intrinsic, 'xYz' an error. A lower-case order with --extrinsic is extrinsic as well.
+TEST(CalcEuler, LowerCaseOrderIsExtrinsicAsInSciPyAndMixedCaseIsRefused) {
+    const json flag = calcJson({"from-euler", "10,20,30", "--extrinsic"});
+    for (const std::vector<std::string>& extra : std::vector<std::vector<std::string>>{
+             {"--order", "xyz"}, {"--order", "xyz", "--extrinsic"}}) {
+        std::vector<std::string> args{"from-euler", "10,20,30"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const json lower = calcJson(args);
+        EXPECT_EQ(lower["extrinsic"], true);
+        EXPECT_EQ(lower["order"], "XYZ");
+        EXPECT_EQ(lower["quat"], flag["quat"]);
+    }
+    // to-euler and lerp-euler read the case the same way.
+    const json e = calcJson({"to-euler", kQuarterZ, "--order", "zyz"});
+    EXPECT_EQ(e["extrinsic"], true);
+    EXPECT_EQ(calcJson({"lerp-euler", "1,0,0,0", kQuarterZ, "0.5", "--order", "zxz"})["extrinsic"], true);
+    EXPECT_EQ(calcJson({"lerp-euler", "1,0,0,0", kQuarterZ, "0.5", "--order", "ZXZ"})["extrinsic"], false);
+    const ProcessResult mixed = calc({"from-euler", "10,20,30", "--order", "xYz"});
+    EXPECT_EQ(mixed.exitCode, 2);
+    EXPECT_EQ(std::count(mixed.err.begin(), mixed.err.end(), '\n'), 1) << mixed.err;
+    EXPECT_NE(mixed.err.find("--order: 'xYz' mixes upper and lower case"), std::string::npos) << mixed.err;
+}
+
 TEST(CalcEuler, ProperEulerOrderRoundTripsInItsRange) {
     // ZXZ (40, 120, -70): a2 in [0, 180].
-    const json q = calcJson({"from-euler", "40,120,-70", "--order", "zxz"})["quat"];
+    const json q = calcJson({"from-euler", "40,120,-70", "--order", "ZXZ"})["quat"];
     const std::string qText = q[0].dump() + "," + q[1].dump() + "," + q[2].dump() + "," + q[3].dump();
     expectNumbers(calcJson({"to-euler", qText, "--order", "ZXZ"})["euler"], {40, 120, -70}, 1e-12);
     const json ex = calcJson({"to-euler", qText, "--order", "ZXZ", "--extrinsic"});

@@ -121,10 +121,30 @@ TEST(ParseRotation, EulerFormNamesItsConvention) {
     // ... and differs from intrinsic XYZ with the same numbers.
     EXPECT_GT(std::abs(parseRotation("R", "euler:10,20,30").x - ext.x), 1e-3);
     // Proper Euler: ZXZ (90, 0, 0) is a quarter turn about z.
-    const Quat zxz = parseRotation("R", "euler:zxz:90,0,0");
+    const Quat zxz = parseRotation("R", "euler:ZXZ:90,0,0");
     EXPECT_NEAR(zxz.z, std::sqrt(0.5), 2.3e-16);
     EXPECT_NE(usageErrorOf([] { parseRotation("--from", "euler:XQZ:1,2,3"); })
                   .find("--from: unknown Euler order 'XQZ'"),
+              std::string::npos);
+}
+
+// As SciPy: euler:xyz: (lower case) is extrinsic, euler:XYZ: intrinsic; euler-ext: is
+// extrinsic in either case; mixed case is refused naming the argument.
+TEST(ParseRotation, EulerOrderCaseFollowsSciPy) {
+    const Quat ext = parseRotation("R", "euler-ext:XYZ:10,20,30");
+    for (const char* text : {"euler:xyz:10,20,30", "euler-ext:xyz:10,20,30"}) {
+        const Quat q = parseRotation("R", text);
+        EXPECT_EQ(q.w, ext.w) << text;
+        EXPECT_EQ(q.x, ext.x) << text;
+        EXPECT_EQ(q.y, ext.y) << text;
+        EXPECT_EQ(q.z, ext.z) << text;
+    }
+    EXPECT_GT(std::abs(parseRotation("R", "euler:XYZ:10,20,30").x - ext.x), 1e-3);
+    EXPECT_NE(usageErrorOf([] { parseRotation("--to", "euler:xYz:1,2,3"); })
+                  .find("--to: 'xYz' mixes upper and lower case"),
+              std::string::npos);
+    EXPECT_NE(usageErrorOf([] { parseRotation("--to", "euler-ext:Zyz:1,2,3"); })
+                  .find("--to: 'Zyz' mixes upper and lower case"),
               std::string::npos);
 }
 

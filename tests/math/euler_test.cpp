@@ -328,6 +328,20 @@ TEST(Euler, FormulasNameTheProduct) {
     EXPECT_EQ(toString(intrinsic(EulerOrder::YXZ)), "intrinsic YXZ");
 }
 
+TEST(Euler, ParseSequenceFollowsSciPyUpperIntrinsicLowerExtrinsicMixedRefused) {
+    for (EulerOrder order : kAllEulerOrders) {
+        const std::string upper(toString(order));
+        std::string lower = upper;
+        for (char& c : lower) c = static_cast<char>(c - 'A' + 'a');
+        EXPECT_EQ(parseEulerSequence(upper), intrinsic(order)) << upper;
+        EXPECT_EQ(parseEulerSequence(lower), extrinsic(order)) << lower;
+    }
+    EXPECT_FALSE(parseEulerSequence("xYz").has_value());
+    EXPECT_FALSE(parseEulerSequence("ZYz").has_value());
+    EXPECT_FALSE(parseEulerSequence("xxy").has_value());
+    EXPECT_FALSE(parseEulerSequence("").has_value());
+}
+
 TEST(Euler, ParseOrderIsCaseInsensitiveAndRejectsUnknown) {
     for (EulerOrder order : kAllEulerOrders) EXPECT_EQ(parseEulerOrder(toString(order)), order);
     EXPECT_EQ(parseEulerOrder("zyx"), EulerOrder::ZYX);
