@@ -4,6 +4,10 @@
 find_package(nlohmann_json REQUIRED)
 add_library(rotlab_app_core STATIC
   cli_args.cpp
+  options.cpp
+  output_format.cpp
+  capture_options.cpp
+  window_options.cpp
   calc.cpp
   calc_cli.cpp
   calc_output.cpp

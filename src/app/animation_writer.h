@@ -4,6 +4,7 @@
 // file beside it, renamed on success, removed on failure.
 #pragma once
 
+#include "app/output_format.h"
 #include "render/image.h"
 
 #include <functional>
@@ -13,22 +14,12 @@
 
 namespace rotlab::app {
 
-enum class OutputFormat { Png, WebP, Gif, Mp4 };
-
-// The format the extension of `path` names (.png .webp .gif .mp4, any case); UsageError
-// naming the extension otherwise.
-OutputFormat outputFormatOf(const std::string& path);
-// ".webp" etc., for messages.
-const char* extensionOf(OutputFormat format);
-
 struct AnimationSettings {
     int width = 0, height = 0;  // every frame's size, pixels
     double fps = 30.0;          // frames per second, (0, kMaxFps]
     int loop = 0;               // times played, 0 = forever (WebP, GIF; MP4 plays once)
 };
 
-constexpr double kMaxFps = 100.0;  // GIF's delay unit is 1/100 s
-constexpr int kMaxLoop = 65535;    // both formats store the loop count in 16 bits
 // A GIF's one palette is computed from all frames, so they are kept until the end (as runs
 // of what changed: at most 4 bytes a pixel, a few hundred KB a frame for the UI): at most
 // this many bytes counted as 4 a pixel (2 GiB: 60 frames of 1600x900 count 0.35 GiB).

@@ -1,12 +1,13 @@
 // rotlab capture: the window's frames, rendered headless into an OSMesa buffer, to PNG.
 //
-// [SECTION] Options       — parsing `rotlab capture ...` into CaptureOptions
+// [SECTION] Options       — app/capture_options.h parses `rotlab capture ...`; crops
 // [SECTION] Session       — OSMesa context + Dear ImGui context + ui::Frame, mouse replay
 // [SECTION] Captions      — --caption and the sheet's "α = 0.25" labels, drawn by the frame
 // [SECTION] runCapture    — state, replay, single frame / sequence / animation / sheet
 #include "app/capture.h"
 
 #include "app/animation_writer.h"
+#include "app/capture_options.h"
 #include "app/cli_args.h"
 #include "app/demo.h"
 #include "app/host_osmesa.h"
@@ -40,132 +41,7 @@ namespace {
 
 // [SECTION] Options ---------------------------------------------------------------------
 
-constexpr const char* kCaptureUsage =
-    "usage: rotlab capture -o OUT.png|OUT.webp|OUT.gif|OUT.mp4 [options]\n"
-    "  -o, --output OUT       the file to write; its extension picks the format: .png (one\n"
-    "                         picture; with --frames OUT_000.png, OUT_001.png, ...), .webp\n"
-    "                         (lossless animation), .gif (animation, one 256-colour palette,\n"
-    "                         no dithering), .mp4 (H.264 through ffmpeg, which must be on\n"
-    "                         PATH); the animations need --frames. - writes one PNG to\n"
-    "                         standard output. A symlink is written through; a device or\n"
-    "                         FIFO in place. On failure every file this run made is removed.\n"
-    "  --size WxH             the window size rendered, pixels (default 1600x900)\n"
-    "  --state FILE           start from this state file (the window's --state-out format)\n"
-    "  --demo NAME|FILE.json  start from a demo (rotlab --list-demos), its card shown\n"
-    "  --alpha A              α in [0, 1] (overrides the state's; two keys only)\n"
-    "  --time T               the time T in [0, N-1] with N keys (overrides the state's; with\n"
-    "                         two keys T is α)\n"
-    "  --keys FILE.csv        the keys from a CSV of samples: rows w,x,y,z or t,w,x,y,z (a\n"
-    "                         header allowed), one key per row at times 0 .. N-1 (2..64 rows);\n"
-    "                         sign flips, jumps over 45 deg and non-unit rows are flagged on\n"
-    "                         stderr; a bad row is FILE:LINE: reason, exit 2\n"
-    "  --fix-flips            with --keys: negate a row whose dot with the one before is < 0\n"
-    "  --scheme S             slerp | catmull-rom | squad: how the keys are interpolated\n"
-    "                         (math/spline.h; the other panes follow per channel)\n"
-    "  --from Q, --to Q       key A / key B rotation: W,X,Y,Z | aa:AX,AY,AZ,DEG |\n"
-    "                         euler:A1,A2,A3 (intrinsic XYZ, degrees: Rx(a1) Ry(a2) Rz(a3)),\n"
-    "                         euler:ORDER:A1,A2,A3 (intrinsic, any of the 12 orders, e.g. ZYX, ZXZ),\n"
-    "                         euler-ext:[ORDER:]A1,A2,A3 (extrinsic: XYZ = Rz(a3) Ry(a2) Rx(a1))\n"
-    "  --pane all|matrix|euler|quat   crop to one pane (its 3D view and its numbers)\n"
-    "  --pane s3              the S³ view (in the quaternion pane's place) and its numbers\n"
-    "                         (a one-pane crop leaves a demo's card out; --caption labels it)\n"
-    "  --font-size PX         the UI font size (10..48)\n"
-    "  --no-inspector         hide the inspector column (the projector layout, key I)\n"
-    "  --frames N             N frames over the whole timeline, T = 0 .. N-1 evenly (α = 0 .. 1\n"
-    "                         with two keys) (1..10000), to OUT_000.png ...\n"
-    "                         OUT_{N-1}.png or one animation\n"
-    "  --ping-pong            then back: α = 0 .. 1 .. 0, 2N-2 frames (the ends once each)\n"
-    "  --fps F                animation frames per second, 0.01..100 (default 30); stored\n"
-    "                         as round(1000/F) ms (WebP) or round(100/F) cs (GIF)\n"
-    "  --loop K               WebP/GIF: play K times, 0 = forever (default 0), 0..65535\n"
-    "  --caption TEXT         one line of text on every picture, bottom left of the pane(s)\n"
-    "  --sheet COLSxROWS      one contact sheet of COLS·ROWS cells, α = 0 .. 1 across them\n"
-    "                         (T = 0 .. N-1 with N keys), each a --pane crop labelled with it\n"
-    "  --euler [ext:]ORDER    the Euler pane's convention (default intrinsic XYZ; ext: extrinsic)\n"
-    "  --no-rings             hide the Euler pane's gimbal rings (key G in the window)\n"
-    "  --turns STEP|sweep     the Euler pane's three turns one by one, STEP in [0, 3] turns applied;\n"
-    "                         sweep: --frames/--sheet run STEP 0 .. 3 instead of α (cells say \"turns\")\n"
-    "  --input FILE           replay mouse events first: lines FRAME BUTTON ACTION X Y [MODS]\n"
-    "                         (left|right|middle, press|move|release, shift|ctrl|shift+ctrl,\n"
-    "                         # comments;\n"
-    "                         FRAME 0..100000, at most 4 MiB; only frames with events render)\n"
-    "  --state-out FILE       write the state after the replay (the window's format)\n"
-    "Works without a display (OSMesa, llvmpipe). ROTLAB_OSMESA_LIBRARY overrides the\n"
-    "library loaded (default libOSMesa.so.8).\n";
-
-constexpr int kDefaultWidth = 1600;
-constexpr int kDefaultHeight = 900;
-constexpr int kMaxSheetCells = 400;
 constexpr int kMaxSheetSide = 32768;  // pixels per side of a contact sheet
-constexpr double kMinFps = 0.01;
-constexpr std::size_t kMaxCaptionBytes = 200;
-
-enum class PaneCrop { All, Matrix, Euler, Quat, S3 };  // S3: the quaternion pane showing S³
-
-struct Size {
-    int width = 0;
-    int height = 0;
-};
-
-struct CaptureOptions {
-    std::string output;
-    Size size{kDefaultWidth, kDefaultHeight};
-    std::optional<std::string> stateFile;
-    std::optional<std::string> demo;
-    std::optional<double> alpha;
-    std::optional<double> time;  // checked against the keys' range once the state is known
-    std::optional<std::string> keysFile;
-    bool fixFlips = false;
-    std::optional<SplineScheme> scheme;
-    std::optional<Quat> from, to;
-    PaneCrop pane = PaneCrop::All;
-    std::optional<float> fontSize;
-    bool noInspector = false;
-    std::optional<int> frames;
-    std::optional<Size> sheet;  // columns × rows
-    std::optional<std::string> inputFile;
-    std::optional<std::string> stateOut;
-    OutputFormat format = OutputFormat::Png;
-    std::optional<double> fps;
-    std::optional<int> loop;
-    bool pingPong = false;
-    std::optional<std::string> caption;
-    std::optional<EulerConvention> euler;
-    bool noRings = false;
-    std::optional<double> turns;  // the step, or kTurnsSweep
-    bool help = false;
-};
-constexpr double kTurnsSweep = -1.0;
-
-// "WxH" with W, H whole numbers ≥ 1 (`what` names the flag in messages).
-Size parseSize(const std::string& flag, const std::string& text, const char* what) {
-    const std::size_t x = text.find('x');
-    Size size;
-    auto whole = [&](std::string_view part, int& value) {
-        const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-        return !part.empty() && error == std::errc{} && end == part.data() + part.size();
-    };
-    const std::string_view all(text);
-    if (x == std::string::npos || !whole(all.substr(0, x), size.width) ||
-        !whole(all.substr(x + 1), size.height)) {
-        throw UsageError("capture " + flag + ": expected " + what + " as two whole numbers, got '" +
-                         text + "'");
-    }
-    if (size.width <= 0 || size.height <= 0) {
-        throw UsageError("capture " + flag + ": " + what + " must both be at least 1, got '" +
-                         text + "'");
-    }
-    return size;
-}
-
-PaneCrop parsePane(const std::string& text) {
-    if (text == "all") return PaneCrop::All;
-    if (text == "matrix") return PaneCrop::Matrix;
-    if (text == "euler") return PaneCrop::Euler;
-    if (text == "quat") return PaneCrop::Quat;
-    if (text == "s3") return PaneCrop::S3;
-    throw UsageError("capture --pane: expected all, matrix, euler, quat or s3, got '" + text + "'");
-}
 
 // The pane a one-pane crop shows (S3: the quaternion pane, where the S³ view is drawn); none
 // for the whole frame.
@@ -178,175 +54,6 @@ std::optional<ui::PaneKind> croppedPane(PaneCrop pane) {
         case PaneCrop::All: break;
     }
     return std::nullopt;
-}
-
-CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
-    CaptureOptions options;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& flag = args[i];
-        auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) throw UsageError("capture " + flag + ": expected a value");
-            return args[++i];
-        };
-        if (flag == "--help" || flag == "-h") {
-            options.help = true;
-        } else if (flag == "-o" || flag == "--output") {
-            options.output = value();
-            if (options.output.empty()) throw UsageError("capture " + flag + ": empty file name");
-        } else if (flag == "--size") {
-            options.size = parseSize(flag, value(), "WIDTHxHEIGHT");
-        } else if (flag == "--state") {
-            options.stateFile = value();
-        } else if (flag == "--demo") {
-            options.demo = value();
-        } else if (flag == "--alpha") {
-            const std::string& text = value();
-            const double alpha = parseNumber("capture --alpha", text);
-            if (alpha < 0.0 || alpha > 1.0) {
-                throw UsageError("capture --alpha: expected a number in [0, 1], got '" + text + "'");
-            }
-            options.alpha = alpha;
-        } else if (flag == "--time") {
-            options.time = parseNumber("capture --time", value());
-        } else if (flag == "--keys") {
-            options.keysFile = value();
-        } else if (flag == "--fix-flips") {
-            options.fixFlips = true;
-        } else if (flag == "--scheme") {
-            const std::string& text = value();
-            options.scheme = parseSplineScheme(text);
-            if (!options.scheme) {
-                throw UsageError("capture --scheme: expected slerp, catmull-rom or squad, got " +
-                                 quotedForMessage(text));
-            }
-        } else if (flag == "--from") {
-            options.from = parseRotation("capture --from", value());
-        } else if (flag == "--to") {
-            options.to = parseRotation("capture --to", value());
-        } else if (flag == "--pane") {
-            options.pane = parsePane(value());
-        } else if (flag == "--font-size") {
-            const std::string& text = value();
-            const double size = parseNumber("capture --font-size", text);
-            if (size < 10.0 || size > 48.0) {
-                throw UsageError("capture --font-size: expected pixels in [10, 48], got '" + text +
-                                 "'");
-            }
-            options.fontSize = static_cast<float>(size);
-        } else if (flag == "--no-inspector") {
-            options.noInspector = true;
-        } else if (flag == "--frames") {
-            const std::string& text = value();
-            int frames = 0;
-            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), frames);
-            if (error != std::errc{} || end != text.data() + text.size() || frames < 1 ||
-                frames > kMaxFrames) {
-                throw UsageError("capture --frames: expected a whole number in 1.." +
-                                 std::to_string(kMaxFrames) + ", got '" + text + "'");
-            }
-            options.frames = frames;
-        } else if (flag == "--sheet") {
-            const Size sheet = parseSize(flag, value(), "COLSxROWS");
-            if (static_cast<long long>(sheet.width) * sheet.height > kMaxSheetCells) {
-                throw UsageError("capture --sheet: at most " + std::to_string(kMaxSheetCells) +
-                                 " cells");
-            }
-            options.sheet = sheet;
-        } else if (flag == "--input") {
-            options.inputFile = value();
-        } else if (flag == "--state-out") {
-            options.stateOut = value();
-        } else if (flag == "--fps") {
-            const std::string& text = value();
-            const double fps = parseNumber("capture --fps", text);
-            if (fps < kMinFps || fps > kMaxFps) {
-                throw UsageError("capture --fps: expected frames per second in [0.01, 100], got '" +
-                                 text + "'");
-            }
-            options.fps = fps;
-        } else if (flag == "--loop") {
-            const std::string& text = value();
-            int loop = 0;
-            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), loop);
-            if (error != std::errc{} || end != text.data() + text.size() || loop < 0 ||
-                loop > kMaxLoop) {
-                throw UsageError("capture --loop: expected a whole number in 0.." +
-                                 std::to_string(kMaxLoop) + " (0 = forever), got '" + text + "'");
-            }
-            options.loop = loop;
-        } else if (flag == "--ping-pong") {
-            options.pingPong = true;
-        } else if (flag == "--caption") {
-            const std::string& text = value();
-            if (text.size() > kMaxCaptionBytes ||
-                std::any_of(text.begin(), text.end(),
-                            [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
-                throw UsageError("capture --caption: expected one line of at most " +
-                                 std::to_string(kMaxCaptionBytes) +
-                                 " bytes without control characters");
-            }
-            options.caption = text;
-        } else if (flag == "--euler") {
-            std::string text = value();
-            EulerConvention c;
-            if (text.rfind("ext:", 0) == 0) {
-                c.frame = EulerFrame::Extrinsic;
-                text = text.substr(4);
-            }
-            const auto order = parseEulerOrder(text);
-            if (!order) throw UsageError("capture --euler: unknown order '" + text + "' (expected [ext:]XYZ ... ZYZ)");
-            c.order = *order;
-            options.euler = c;
-        } else if (flag == "--no-rings") {
-            options.noRings = true;
-        } else if (flag == "--turns") {
-            const std::string text = value();
-            if (text == "sweep") {
-                options.turns = kTurnsSweep;
-            } else {
-                const double step = parseNumber("capture --turns", text);
-                if (step < 0.0 || step > 3.0)
-                    throw UsageError("capture --turns: expected a number in [0, 3] or sweep, got '" + text + "'");
-                options.turns = step;
-            }
-        } else {
-            throw UsageError("capture: unknown option '" + flag + "' (see rotlab capture --help)");
-        }
-    }
-    if (options.help) return options;
-    if (options.output.empty()) throw UsageError("capture: -o OUT.png is required");
-    if (options.stateFile && options.demo) {
-        throw UsageError("capture: --state and --demo exclude each other (a demo is a whole state)");
-    }
-    if (options.frames && options.sheet) {
-        throw UsageError("capture: --frames and --sheet exclude each other");
-    }
-    if (options.frames && options.output == "-") {
-        throw UsageError("capture -o -: standard output takes one PNG, --frames writes many files");
-    }
-    std::error_code error;
-    if (std::filesystem::is_directory(options.output, error)) {  // before its "extension"
-        throw UsageError("capture -o: '" + options.output + "' is a folder");
-    }
-    options.format = outputFormatOf(options.output);
-    const bool animation = options.format != OutputFormat::Png;
-    if (animation && options.sheet) {
-        throw UsageError("capture --sheet: writes one PNG; use -o NAME.png");
-    }
-    if (animation && !options.frames) {
-        throw UsageError(std::string("capture -o: a ") + extensionOf(options.format) +
-                         " animation needs --frames N");
-    }
-    if (options.pingPong && !options.frames) {
-        throw UsageError("capture --ping-pong: needs --frames N");
-    }
-    if (options.fps && !animation) {
-        throw UsageError("capture --fps: only for .webp, .gif and .mp4 outputs");
-    }
-    if (options.loop && options.format != OutputFormat::WebP && options.format != OutputFormat::Gif) {
-        throw UsageError("capture --loop: only for .webp and .gif outputs");
-    }
-    return options;
 }
 
 // OUT.png → OUT_007.png (at least three digits, more when N − 1 needs them).
@@ -576,13 +283,11 @@ std::vector<std::vector<ui::MouseEvent>> eventsByFrame(
 void applyTimeOptions(const CaptureOptions& options, ui::AppState& state) {
     const std::size_t n = state.keys.size();
     const double end = ui::endTime(state);
-    if (options.alpha && options.time) throw UsageError("capture --alpha and --time exclude each other (give --time)");
     if (options.alpha && n > 2) {
         throw UsageError("capture --alpha: the state has " + std::to_string(n) +
                          " keys; --alpha is for two keys (use --time T in [0, " + std::to_string(n - 1) + "])");
     }
     if (options.alpha) state.time = *options.alpha;
-    if (options.fixFlips && !options.keysFile) throw UsageError("capture --fix-flips: only with --keys FILE.csv");
     if (options.time) {
         if (!(*options.time >= 0.0 && *options.time <= end)) {
             char got[32];

@@ -60,7 +60,12 @@ int main(int argc, char** argv) {
             return 0;
         }
 #ifdef ROTLAB_HAS_GUI
-        if (args.size() == 1 && args[0] == "--list-demos") {
+        if (!args.empty() && args[0] == "--list-demos") {
+            if (args.size() > 1) {
+                throw rotlab::app::UsageError("--list-demos: unexpected argument " +
+                                              rotlab::app::quotedForMessage(args[1]) +
+                                              " (it takes none)");
+            }
             const std::vector<rotlab::app::DemoInfo> demos = rotlab::app::listDemos();
             std::size_t width = 0;
             for (const auto& d : demos) width = std::max(width, d.name.size());

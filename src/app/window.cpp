@@ -11,6 +11,7 @@
 #include "app/output_files.h"
 #include "app/state_codec.h"
 #include "app/state_file.h"
+#include "app/window_options.h"
 #include "render/png.h"
 #include "render/readback.h"
 #include "ui/panels.h"
@@ -38,55 +39,6 @@ constexpr int kDefaultHeight = 900;
 constexpr float kBaseFontSize = 18.0f;
 // The state file's font_size range is the window's (+/− and the toolbar clamp to it).
 static_assert(kMinStateFontSize == ui::kMinFontSize && kMaxStateFontSize == ui::kMaxFontSize);
-
-struct WindowOptions {
-    std::optional<std::string> statePath;
-    std::optional<std::string> demo;  // a built-in demo's name or a demo file (app/demo.h)
-    std::optional<std::string> stateOutPath;
-    std::optional<std::string> screenshotPath;
-    std::optional<int> frames;  // render this many frames, then exit 0
-    std::optional<std::string> keysPath;  // --keys FILE.csv (app/keys_csv.h)
-    bool fixFlips = false;                // --fix-flips, with --keys
-};
-
-WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
-    WindowOptions options;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& flag = args[i];
-        auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) throw UsageError(flag + ": expected a value");
-            return args[++i];
-        };
-        if (flag == "--state") {
-            options.statePath = value();
-        } else if (flag == "--demo") {
-            options.demo = value();
-        } else if (flag == "--state-out") {
-            options.stateOutPath = value();
-        } else if (flag == "--keys") {
-            options.keysPath = value();
-        } else if (flag == "--fix-flips") {
-            options.fixFlips = true;
-        } else if (flag == "--screenshot") {
-            options.screenshotPath = value();
-        } else if (flag == "--frames") {
-            const std::string& text = value();
-            const double n = parseNumber("--frames", text);
-            if (!(n >= 1.0) || n != std::floor(n) || n > kMaxFrames) {
-                throw UsageError("--frames: expected a whole number in 1.." +
-                                 std::to_string(kMaxFrames) + ", got " + quotedForMessage(text));
-            }
-            options.frames = static_cast<int>(n);
-        } else {
-            throw UsageError("unknown option " + flag + " (see rotlab --help)");
-        }
-    }
-    if (options.statePath && options.demo) {
-        throw UsageError("--state and --demo exclude each other (a demo is a whole state)");
-    }
-    if (options.fixFlips && !options.keysPath) throw UsageError("--fix-flips: only with --keys FILE.csv");
-    return options;
-}
 
 // Dear ImGui's window layout lives in $XDG_CONFIG_HOME/rotlab/imgui.ini (or ~/.config/...);
 // empty when neither variable is set or the folder cannot be made.
