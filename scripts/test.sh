@@ -76,7 +76,7 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS_RELWI
   -DCMAKE_CXX_COMPILER=clang++ -DROTLAB_FUZZ=ON -DROTLAB_BUILD_GUI=OFF -DROTLAB_BUILD_BENCH=OFF \
   -DROTLAB_FUZZ_SECONDS="${ROTLAB_FUZZ_SECONDS:-30}"
 # Only the fuzz binaries: the code they link is tested above.
-cmake --build build-fuzz -j"$jobs" --target rotlab_fuzz_state_codec rotlab_fuzz_input_script rotlab_fuzz_cli_values
+cmake --build build-fuzz -j"$jobs" --target rotlab_fuzz_state_codec rotlab_fuzz_input_script rotlab_fuzz_cli_values rotlab_fuzz_options
 # The three at once: on two cores each gets two thirds of one for its 30 s.
 ctest --test-dir build-fuzz --output-on-failure -j3 -L fuzz
 stage "done: all stages passed"

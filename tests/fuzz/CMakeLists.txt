@@ -5,7 +5,7 @@
 #   the normal and ASan builds: a replay driver per target that runs every file of the seed
 #     corpus (and every regression case kept there) once, as an ordinary test.
 set(ROTLAB_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz test runs its target")
-set(rotlab_fuzz_targets state_codec input_script cli_values)
+set(rotlab_fuzz_targets state_codec input_script cli_values options)
 set(rotlab_fuzz_extra_input_script ${PROJECT_SOURCE_DIR}/src/app/input_script.cpp)
 
 foreach(name IN LISTS rotlab_fuzz_targets)

@@ -161,10 +161,10 @@ int differingPixels(const render::RgbaImage& a, const render::RgbaImage& b) {
 
 TEST(CaptureCli, GimbalRingsAreDrawnInTheEulerPaneAndNoRingsHidesThem) {
     TempFolder folder;
-    const std::vector<std::string> pose = {"--pane", "euler", "--from", "1,0,0,0", "--to",
-                                           "euler:40,30,60", "--alpha", "1"};
-    auto capture = [&](const std::string& name, std::vector<std::string> extra) {
-        std::vector<std::string> args = {"capture", "-o", folder / name};
+    const std::vector<std::string> pose = {"--pane", "euler", "--from", "1,0,0,0", "--alpha", "1"};
+    auto capture = [&](const std::string& name, std::vector<std::string> extra,
+                       const std::string& to = "euler:40,30,60") {
+        std::vector<std::string> args = {"capture", "-o", folder / name, "--to", to};
         args.insert(args.end(), pose.begin(), pose.end());
         args.insert(args.end(), extra.begin(), extra.end());
         const RunResult run = runRotlab(with(args, kMedium));
@@ -178,8 +178,8 @@ TEST(CaptureCli, GimbalRingsAreDrawnInTheEulerPaneAndNoRingsHidesThem) {
     // Near the lock (a2 = 87°) the two rings that share a plane are highlighted: the picture
     // differs from the one at a generic pose with the same rings off... and from its own
     // rings-off picture.
-    const render::RgbaImage lock = capture("lock.png", {"--to", "euler:40,87,60"});
-    const render::RgbaImage lockNone = capture("locknone.png", {"--to", "euler:40,87,60", "--no-rings"});
+    const render::RgbaImage lock = capture("lock.png", {}, "euler:40,87,60");
+    const render::RgbaImage lockNone = capture("locknone.png", {"--no-rings"}, "euler:40,87,60");
     EXPECT_GT(differingPixels(lock, lockNone), 300);
 }
 
@@ -306,6 +306,41 @@ TEST(CaptureBadInput, BadValuesOfEveryOption) {
         args.insert(args.end(), extra.begin(), extra.end());
         expectBadInput(runRotlab(args), phrase, folder);
     }
+}
+
+// One rule for every option: given twice, or with an option it excludes, is one line and
+// exit 2 before anything is written (the last one used to win: -o a.png -o b.png wrote b.png;
+// --keys k.csv --to Q replaced the file's last key).
+TEST(CaptureBadInput, ARepeatedOptionOrAConflictingPairWritesNothing) {
+    TempFolder folder;
+    writeFile(folder / "k.csv", "1,0,0,0\n0.96592582628906831,0,0.25881904510252074,0\n");
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"-o", folder / "a.png", "-o", folder / "b.png"}, "capture -o: given more than once"},
+        {{"-o", folder / "a.png", "--size", "100x100", "--size", "200x200"}, "capture --size: given more than once"},
+        {{"-o", folder / "a.png", "--keys", folder / "k.csv", "--keys", folder / "k.csv"},
+         "capture --keys: given more than once"},
+        {{"-o", folder / "a.png", "--keys", folder / "k.csv", "--to", "1,0,0,0"},
+         "capture: --keys and --to exclude each other"},
+        {{"-o", folder / "a.png", "--scale", "5"}, "capture --scale: expected device pixels per logical pixel in [1, 4]"},
+    };
+    for (const auto& [args, phrase] : cases) {
+        std::vector<std::string> all = {"capture"};
+        all.insert(all.end(), args.begin(), args.end());
+        expectBadInput(runRotlab(all), phrase, folder, {"k.csv"});
+    }
+}
+
+// The window's command line is checked before the window opens (here: no display, which
+// would otherwise be exit 1): a repeated option, a --screenshot it cannot write (the window
+// writes PNG; w.webp got PNG bytes), and --list-demos with an argument.
+TEST(WindowBadInput, RepeatsAScreenshotThatIsNotAPngAndListDemosArgumentsAreRefused) {
+    TempFolder folder;
+    expectBadInput(runRotlab({"--state", folder / "a.json", "--state", folder / "b.json"}),
+                   "rotlab: --state: given more than once", folder);
+    expectBadInput(runRotlab({"--frames", "2", "--screenshot", folder / "w.webp"}),
+                   "is not a .png; the window writes PNG only", folder);
+    expectBadInput(runRotlab({"--list-demos", "extra"}),
+                   "rotlab: --list-demos: unexpected argument 'extra' (it takes none)", folder);
 }
 
 // --- more than two keys (issue 11): --keys, --time, --scheme, --frames over the timeline ---

@@ -134,6 +134,22 @@ TEST(CaptureOutputs, AFifoGetsThePngInPlace) {
     EXPECT_TRUE(std::filesystem::is_fifo(std::filesystem::symlink_status(fifo)));
 }
 
+// --frames N with .png writes OUT_000.png ... beside OUT: beside a device or a FIFO those were
+// regular files (/dev/null_000, ...). Refused before rendering, one line; nothing is made.
+TEST(CaptureOutputs, ASequenceOntoADeviceOrFifoIsRefusedWithNoFilesBesideIt) {
+    TempFolder folder;
+    const std::string null = folder / "null";
+    ASSERT_EQ(::mknod(null.c_str(), S_IFCHR | 0666, ::makedev(1, 3)), 0)
+        << "mknod needs root (CAP_MKNOD), as the issue's scenario: " << std::strerror(errno);
+    const std::string fifo = folder / "ff";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    for (const std::string& target : {null, fifo}) {
+        expectOneLineFailure(runCaptured(small({"capture", "-o", target, "--frames", "2"}), folder),
+                             "capture -o: '" + target + "' is a device or FIFO; --frames N writes numbered files");
+        EXPECT_EQ(folder.files(), (std::vector<std::string>{"ff", "null"}));
+    }
+}
+
 TEST(CaptureOutputs, DashWritesThePngToStandardOutput) {
     TempFolder folder;
     const CapturedRun run = runCaptured(small({"capture", "-o", "-"}), folder);
