@@ -58,8 +58,8 @@ const Option kPathShort = {"--path", ValueKind::PowerPath, "short",
                            "which way round: the transition b a^-1 as given (direct), its antipode with\n"
                            "                            w >= 0 (short) or with w <= 0 (long)"};
 const Option kOrder = {"--order", ValueKind::EulerOrder, "XYZ",
-                       "the axis sequence, a1 about its first letter (any of the 12 below); as in\n"
-                       "                            SciPy, upper case is intrinsic, lower case (xyz) extrinsic"};
+                       "the axis sequence, a1 about its first letter (any of the 12 below; as in SciPy, "
+                       "XYZ is intrinsic, xyz extrinsic)"};
 const Option kExtrinsic = {"--extrinsic", ValueKind::Switch, "",
                            "fixed axes, XYZ: R = Rz(a3) Ry(a2) Rx(a1) (default: moving, Rx(a1) Ry(a2) Rz(a3))"};
 

@@ -1,5 +1,6 @@
 # Issue 14: fuzz targets for the state codec, the --input script reader and the CLI's value
-# parsers (with the math they feed). Two builds use these sources:
+# parsers (with the math they feed), and the option tables of capture and the window (options).
+# Two builds use these sources:
 #   ROTLAB_FUZZ=ON (clang, scripts/test.sh's build-fuzz/): libFuzzer binaries, and ctest tests
 #     labelled `fuzz` that run each for ROTLAB_FUZZ_SECONDS on its seed corpus;
 #   the normal and ASan builds: a replay driver per target that runs every file of the seed
