@@ -1,11 +1,12 @@
 # Issue 14: fuzz targets for the state codec, the --input script reader and the CLI's value
-# parsers (with the math they feed). Two builds use these sources:
+# parsers (with the math they feed), and the option tables of capture and the window (options).
+# Two builds use these sources:
 #   ROTLAB_FUZZ=ON (clang, scripts/test.sh's build-fuzz/): libFuzzer binaries, and ctest tests
 #     labelled `fuzz` that run each for ROTLAB_FUZZ_SECONDS on its seed corpus;
 #   the normal and ASan builds: a replay driver per target that runs every file of the seed
 #     corpus (and every regression case kept there) once, as an ordinary test.
 set(ROTLAB_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz test runs its target")
-set(rotlab_fuzz_targets state_codec input_script cli_values)
+set(rotlab_fuzz_targets state_codec input_script cli_values options)
 set(rotlab_fuzz_extra_input_script ${PROJECT_SOURCE_DIR}/src/app/input_script.cpp)
 
 foreach(name IN LISTS rotlab_fuzz_targets)
