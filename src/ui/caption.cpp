@@ -13,16 +13,18 @@ constexpr ImU32 kBoxColor = IM_COL32(12, 12, 16, 255);
 constexpr ImU32 kTextColor = IM_COL32(255, 214, 64, 255);
 constexpr float kMarginScale = 0.3f;  // the box's margin around the text, in font sizes
 
-float margin(const ImFont& font) { return std::round(kMarginScale * font.FontSize); }
+// The font's size in logical pixels (its atlas is rasterized at the pixel ratio).
+float logicalSize(const ImFont& font) { return font.FontSize * ImGui::GetIO().FontGlobalScale; }
+float margin(const ImFont& font) { return std::round(kMarginScale * logicalSize(font)); }
 
 }  // namespace
 
 Vec2 captionBoxSize(const ImFont& font, const std::string& text) {
     ImFont& mutableFont = const_cast<ImFont&>(font);  // CalcTextSizeA is not const in 1.86
-    const ImVec2 size = mutableFont.CalcTextSizeA(font.FontSize, FLT_MAX, 0.0f, text.c_str(),
+    const ImVec2 size = mutableFont.CalcTextSizeA(logicalSize(font), FLT_MAX, 0.0f, text.c_str(),
                                                   text.c_str() + text.size());
     const float m = margin(font);
-    return {std::ceil(size.x) + 2.0f * m, std::ceil(font.FontSize) + 2.0f * m};
+    return {std::ceil(size.x) + 2.0f * m, std::ceil(logicalSize(font)) + 2.0f * m};
 }
 
 void drawCaptions(const std::vector<Caption>& captions, ImFont& font) {
@@ -40,7 +42,7 @@ void drawCaptions(const std::vector<Caption>& captions, ImFont& font) {
         const float m = margin(font);
         list->AddRectFilled({x, y}, {x + static_cast<float>(box.x), y + static_cast<float>(box.y)},
                             kBoxColor);
-        list->AddText(&font, font.FontSize, {x + m, y + m}, kTextColor, caption.text.c_str(),
+        list->AddText(&font, logicalSize(font), {x + m, y + m}, kTextColor, caption.text.c_str(),
                       caption.text.c_str() + caption.text.size());
     }
 }

@@ -83,7 +83,8 @@ void moveKey(AppState& state, std::size_t from, std::size_t to) {
 
 TimelineTrack timelineTrack(const Viewport& strip, double fontSize) {
     TimelineTrack t;
-    t.x0 = strip.x + 16.0 * fontSize;
+    t.compact = strip.width < kTimelineCompactFonts * fontSize;
+    t.x0 = strip.x + (t.compact ? 5.0 : 16.0) * fontSize;
     t.x1 = std::max(strip.x + strip.width - 1.5 * fontSize, t.x0 + 1.0);
     t.y = strip.y + 0.5 * strip.height;
     return t;

@@ -52,9 +52,12 @@ void moveKey(AppState& state, std::size_t from, std::size_t to);
 
 // Where the timeline strip (Layout::timeline) draws its track, in window pixels: key 0 at
 // x0 = left + 16 font sizes (after "+ key", "− key" and "key C of 5"), key N−1 at x1 = right −
-// 1.5 font sizes, at the strip's middle height y. Tests script clicks with it.
+// 1.5 font sizes, at the strip's middle height y. Tests script clicks with it. A strip narrower
+// than kTimelineCompactFonts (a phone) is compact: "+" and "−" only, the track from 5 font sizes.
+inline constexpr double kTimelineCompactFonts = 36.0;
 struct TimelineTrack {
     double x0 = 0.0, x1 = 1.0, y = 0.0;
+    bool compact = false;
 };
 TimelineTrack timelineTrack(const Viewport& strip, double fontSize);
 

@@ -23,11 +23,12 @@ constexpr double kPlotLines = 2.4;
 constexpr double kInspectorFonts = 20.0;
 constexpr double kInspectorFraction = 0.22;
 constexpr double kMinPaneSize = 40.0;
-// Three panes side by side only while each is at least this wide, in font sizes and pixels.
+// Three panes side by side only while each is at least this many font sizes wide (their
+// numbers' widest unbroken labels fit).
 constexpr double kPaneMinFonts = 11.0;
-constexpr double kPaneMinPixels = 300.0;
 // The 3D views' share of the window's height that the numbers never take.
 constexpr double kViewsShareOfHeight = 0.5;
+constexpr double kNumbersCappedShare = 0.8;
 // One pane: its numbers beside it when the window is this much wider than tall.
 constexpr double kLandscapeAspect = 1.2;
 constexpr double kSideNumbersFonts = 26.0;
@@ -82,7 +83,7 @@ Layout computeLayout(const LayoutRequest& request) {
     layout.numbers.fill(kEmpty);
     // Three panes side by side when each is still a usable view; beside the inspector column
     // if that leaves them room, else with the inspector as a drawer; else one pane.
-    const double paneMin = std::max(kPaneMinFonts * f, kPaneMinPixels);
+    const double paneMin = kPaneMinFonts * f;
     const double column =
         request.inspector == InspectorVisibility::Hidden
             ? 0.0
@@ -126,7 +127,8 @@ Layout computeLayout(const LayoutRequest& request) {
     const double numbersWanted = (kNumbersLines + kPlotLines) * kTextLinePerFont * f + f;
     const double viewsAtLeast = std::max(kViewsShareOfHeight * h, kMinPaneSize);
     const double numbersUnder = std::round(std::min(numbersWanted, std::max(below - viewsAtLeast, 0.0)));
-    const bool numbersCapped = numbersUnder < std::round(numbersWanted);
+    // Projector proportions once the numbers had to give up a fifth of their height.
+    const bool numbersCapped = numbersUnder < kNumbersCappedShare * numbersWanted;
 
     if (three) {
         if (layout.inspectorDrawer || layout.toolbarFolded || numbersCapped) layout.mode = LayoutMode::Projector;
@@ -146,8 +148,11 @@ Layout computeLayout(const LayoutRequest& request) {
         const int shown = paneIndex(request.shownPane);
         const bool landscape = w > kLandscapeAspect * h;
         if (landscape) {
+            // The tabs head the numbers' column instead of spanning the window.
             const double side = std::round(std::min(0.5 * w, kSideNumbersFonts * f));
-            layout.panes[shown] = {0.0, top, w - side, below};
+            const double strips = toolbarHeight + timelineHeight;
+            layout.tabs = {w - side, strips, side, tabsHeight};
+            layout.panes[shown] = {0.0, strips, w - side, h - strips};
             layout.numbers[shown] = {w - side, top, side, below};
         } else {
             layout.panes[shown] = {0.0, top, w, std::max(below - numbersUnder, 0.0)};
@@ -182,7 +187,8 @@ Layout computeLayout(const LayoutRequest& request) {
         const double inset = 0.25 * f;
         const double chrome = kCardChromePerFont * f;
         const double width = std::max(std::min(x1 - x0 - 2.0 * inset - chrome, 44.0 * f), 0.0);
-        layout.card = {x0 + inset, y0 + inset, width, std::max(y1 - y0 - 2.0 * inset, 0.0)};
+        layout.card = {std::min(x0 + inset, x1), std::min(y0 + inset, y1), width,
+                       std::max(y1 - y0 - 2.0 * inset, 0.0)};
         layout.cardAnchoredBottom = false;
     }
     return layout;

@@ -98,7 +98,7 @@ struct Layout {
 };
 
 // The one layout function: the window, capture, the page and a demo's replay all call it.
-// Three panes share the width when each gets max(11 font sizes, 300 px) (beside the inspector
+// Three panes share the width when each gets 11 font sizes (beside the inspector
 // column, max(20 font sizes, 22 % of the width), or without it as a drawer); else one pane
 // (Narrow). Toolbar height = its wrapped lines (ui::toolbarLineStarts), or one row folded;
 // numbers height = 8 text lines + a plot, but the 3D views keep at least half the window's

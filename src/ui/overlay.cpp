@@ -172,7 +172,7 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
     const float font = ImGui::GetFontSize();
     const MatrixLerp matrix = paneMatrixAt(state, shownTime(state));
     ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
-    const float titleSize = fonts.title ? fonts.title->FontSize : font;
+    const float titleSize = fonts.title ? fonts.title->FontSize * ImGui::GetIO().FontGlobalScale : font;  // logical pixels
     for (const PaneKind pane : kAllPanes) {
         if (!isShown(layout, pane)) continue;
         const Viewport& vp = layout.panes[paneIndex(pane)];

@@ -20,6 +20,9 @@ namespace rotlab::ui {
 
 namespace {
 
+// Narrower than this many font sizes, a numbers panel scrolls sideways (its radio buttons'
+// labels, "short 140.0°", do not break).
+constexpr float kNumbersScrollSidewaysFonts = 11.0f;
 constexpr ImU32 kSpeedCurve = IM_COL32(255, 217, 51, 255);
 constexpr ImU32 kSpeedGap = IM_COL32(255, 90, 80, 70);
 constexpr ImU32 kAlphaCursor = IM_COL32(120, 200, 255, 200);
@@ -311,8 +314,12 @@ void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts) {
         std::snprintf(name, sizeof name, "##numbers%d", paneIndex(pane));
         // Never clipped, never cut mid-number: a line too wide for a narrow pane at a projector
         // font wraps between its numbers, and what is then too tall scrolls.
-        if (beginPanel(name, layout.numbers[paneIndex(pane)])) {
-            ImGui::PushTextWrapPos(0.0f);
+        // Only a panel narrower than its widest unbroken label (a phone at a projector font)
+        // scrolls sideways; its text still wraps at the visible edge.
+        const Viewport& rect = layout.numbers[paneIndex(pane)];
+        const bool sideways = rect.width < kNumbersScrollSidewaysFonts * ImGui::GetFontSize();
+        if (beginPanel(name, rect, sideways ? ImGuiWindowFlags_HorizontalScrollbar : 0)) {
+            ImGui::PushTextWrapPos(ImGui::GetWindowContentRegionMax().x + ImGui::GetScrollX());
             if (fonts.mono) ImGui::PushFont(fonts.mono);
             switch (pane) {
                 case PaneKind::MatrixLerp: matrixNumbers(state); break;

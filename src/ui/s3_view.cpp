@@ -114,7 +114,7 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
 
     // Title, legend, caption.
     ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
-    const float titleSize = fonts.title ? fonts.title->FontSize : font;
+    const float titleSize = fonts.title ? fonts.title->FontSize * ImGui::GetIO().FontGlobalScale : font;  // logical pixels
     const ImVec2 topLeft{toFloat(pane.x), toFloat(pane.y)};
     draw->AddText(titleFont, titleSize, {topLeft.x + 0.5f * font, topLeft.y + 0.3f * font}, kText,
                   "S³ from −1: p = v/(1+w)");

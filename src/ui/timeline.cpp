@@ -32,20 +32,22 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
     }
     if (beginPanel("##timeline", layout.timeline)) {
         const float font = ImGui::GetFontSize();
+        const TimelineTrack track = timelineTrack(layout.timeline, font);
         if (state.keys.size() >= kMaxKeys) ImGui::BeginDisabled();
-        if (ImGui::Button("+ key")) addKeyAtCurrentPose(state);
+        if (ImGui::Button(track.compact ? "+##addkey" : "+ key")) addKeyAtCurrentPose(state);
         if (state.keys.size() >= kMaxKeys) ImGui::EndDisabled();
         ImGui::SameLine();
-        if (ImGui::Button("− key")) deleteSelectedKey(state);
-        ImGui::SameLine();
-        ImGui::Text("key %s of %zu", keyName(std::min(state.selectedKey, state.keys.size() - 1)).c_str(),
-                    state.keys.size());
+        if (ImGui::Button(track.compact ? "−##deletekey" : "− key")) deleteSelectedKey(state);
+        if (!track.compact) {
+            ImGui::SameLine();
+            ImGui::Text("key %s of %zu", keyName(std::min(state.selectedKey, state.keys.size() - 1)).c_str(),
+                        state.keys.size());
+        }
         ImGui::SameLine();
 
         // The track where timelineTrack says (so a script can click a key's marker), its
         // button reaching 0.6 font sizes past the end markers.
         const std::size_t n = state.keys.size();
-        const TimelineTrack track = timelineTrack(layout.timeline, font);
         const double x0 = track.x0, x1 = track.x1;
         const float height = ImGui::GetFrameHeight();
         const ImVec2 lo{toFloat(x0 - 0.6 * font), toFloat(track.y) - 0.5f * height};

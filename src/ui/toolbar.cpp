@@ -50,10 +50,13 @@ private:
 };
 
 // Play/Pause and the α (or T) slider `sliderWidth` wide.
-void drawPlayAndSlider(AppState& state, float sliderWidth) {
+// `compact`: the button is a square ▶ / ‖ (the folded toolbar of a phone).
+void drawPlayAndSlider(AppState& state, float sliderWidth, bool compact = false) {
     const float font = ImGui::GetFontSize();
     const double zero = 0.0, one = 1.0;
-    if (ImGui::Button(state.playback.playing ? "Pause" : "Play", {5.0f * font, 0.0f})) {
+    const bool playing = state.playback.playing;
+    if (compact ? ImGui::Button(playing ? "‖##play" : "▶##play", {ImGui::GetFrameHeight(), 0.0f})
+                : ImGui::Button(playing ? "Pause" : "Play", {5.0f * font, 0.0f})) {
         togglePlayback(state);
     }
     ImGui::SameLine();
@@ -149,9 +152,12 @@ void drawFoldedToolbar(AppState& state, const Layout& layout, const DemoLibrary&
     const ImGuiStyle& style = ImGui::GetStyle();
     const char* menu = "≡";
     const float menuWidth = ImGui::CalcTextSize(menu).x + 2.0f * style.FramePadding.x;
-    const float playWidth = 5.0f * ImGui::GetFontSize();
-    const float slider = ImGui::GetContentRegionAvail().x - playWidth - menuWidth - 2.0f * style.ItemSpacing.x;
-    drawPlayAndSlider(state, std::max(slider, 2.0f * ImGui::GetFontSize()));
+    // Play's label where the row has room for it and a slider of 12 font sizes, else ▶.
+    const float font = ImGui::GetFontSize();
+    const float room = ImGui::GetContentRegionAvail().x - menuWidth - 2.0f * style.ItemSpacing.x;
+    const bool compact = room < 17.0f * font;
+    const float playWidth = compact ? ImGui::GetFrameHeight() : 5.0f * font;
+    drawPlayAndSlider(state, std::max(room - playWidth, 2.0f * font), compact);
     ImGui::SameLine();
     if (ImGui::Button(menu)) ImGui::OpenPopup("##toolbarmenu");
     if (ImGui::BeginPopup("##toolbarmenu")) {

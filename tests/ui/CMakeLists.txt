@@ -20,10 +20,10 @@ rotlab_gtests(rotlab_ui_formulas_tests)
 add_executable(rotlab_ui_frame_tests frame_fit_test.cpp)
 target_link_libraries(rotlab_ui_frame_tests PRIVATE rotlab_hosts rotlab_ui GTest::gtest_main rotlab_warnings)
 if(ROTLAB_SANITIZE)
-  rotlab_gtests(rotlab_ui_frame_tests COST 20 PROPERTIES ENVIRONMENT
+  rotlab_gtests(rotlab_ui_frame_tests COST 150 PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-osmesa.supp:print_suppressions=0")
 else()
-  rotlab_gtests(rotlab_ui_frame_tests COST 20 PROPERTIES ENVIRONMENT "DISPLAY=")
+  rotlab_gtests(rotlab_ui_frame_tests COST 150 PROPERTIES ENVIRONMENT "DISPLAY=")
 endif()
 
 # Pasting a state (issue 14): the panels' pasteState over the app's state codec, in-process

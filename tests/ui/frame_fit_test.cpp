@@ -1,6 +1,7 @@
 // ui::Frame under OSMesa, in process: at every font size from 10 to 48 px, at 1600x900 and
 // 1920x1080, with and without the inspector, no panel clips its content (what does not fit
 // wraps, shrinks or scrolls), and the pane titles fit their panes.
+#include "app/demo.h"
 #include "app/host_osmesa.h"
 #include "render/scene.h"
 #include "ui/frame.h"
@@ -27,6 +28,7 @@ class FrameFit : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         host_ = new app::OsMesaHost(1920, 1080);
+        demos_ = app::demoLibrary();
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;
         frame_ = new Frame();
@@ -39,14 +41,15 @@ protected:
 
     // Runs the frame until it settles (as capture does: four frames size a window and its
     // scrollbars, app/capture.cpp) and returns what clipped.
-    static std::vector<std::string> clippedAt(const Window& w, AppState state) {
-        host_->resize(w.width, w.height);
+    // `w` in logical pixels, drawn at `ratio` device pixels each (a phone at 3x, a 4K laptop
+    // at 2x): the framebuffer is w × ratio, the layout and Dear ImGui's coordinates w.
+    static std::vector<std::string> clippedAt(const Window& w, AppState state, int ratio = 1) {
+        host_->resize(w.width * ratio, w.height * ratio);
         FrameInput input;
         input.windowSize = {static_cast<double>(w.width), static_cast<double>(w.height)};
-        input.framebufferWidth = w.width;
-        input.framebufferHeight = w.height;
+        input.framebufferWidth = w.width * ratio;
+        input.framebufferHeight = w.height * ratio;
         ImGuiIO& io = ImGui::GetIO();
-        io.DisplaySize = {static_cast<float>(w.width), static_cast<float>(w.height)};
         io.DeltaTime = 1.0f / 60.0f;
         for (int i = 0; i < 5; ++i) frame_->run(state, input);
         return frame_->clippedPanels();
@@ -54,7 +57,9 @@ protected:
 
     static app::OsMesaHost* host_;
     static Frame* frame_;
+    static DemoLibrary demos_;
 };
+DemoLibrary FrameFit::demos_;
 app::OsMesaHost* FrameFit::host_ = nullptr;
 Frame* FrameFit::frame_ = nullptr;
 
@@ -92,6 +97,64 @@ TEST_F(FrameFit, WithFiveKeysTheTimelineAndEveryPanelFitFromFont10To48) {
         state.fontSize = font;
         const std::vector<std::string> clipped = clippedAt(Window{1600, 900}, state);
         EXPECT_TRUE(clipped.empty()) << "font " << font << joined(clipped);
+    }
+}
+
+// The screens of tests/ui/layout_test.cpp, in logical pixels with their pixel ratios.
+struct Screen {
+    Window logical;
+    int ratio;
+};
+constexpr Screen kScreens[] = {{{390, 844}, 3}, {{844, 390}, 3}, {{1180, 820}, 2}, {{1280, 720}, 1},
+                               {{1600, 900}, 1}, {{1920, 1080}, 1}, {{1920, 1080}, 2}};
+
+std::string screenName(const Screen& s, float font) {
+    return std::to_string(s.logical.width) + "x" + std::to_string(s.logical.height) + "@" +
+           std::to_string(s.ratio) + " font " + std::to_string(static_cast<int>(font));
+}
+
+// On every screen at every font, with and without the inspector, for the default state, five
+// keys and the S³ view: no panel's text runs past its edge outside a scroll region (numbers
+// wrap between numbers; what is too tall scrolls).
+TEST_F(FrameFit, OnEveryScreenNoPanelCutsItsTextOutsideAScrollRegion) {
+    for (const Screen& screen : kScreens) {
+        for (const float font : {10.0f, 18.0f, 28.0f, 36.0f, 48.0f}) {
+            for (const auto inspector : {InspectorVisibility::Shown, InspectorVisibility::Hidden}) {
+                for (int variant = 0; variant < 3; ++variant) {
+                    AppState state;
+                    state.fontSize = font;
+                    state.inspector = inspector;
+                    state.drawerOpen = true;  // where the inspector is a drawer, open
+                    if (variant == 1) {
+                        state.keys.resize(5);
+                        state.time = 2.5;
+                        state.selectedKey = 4;
+                    }
+                    if (variant == 2) state.showS3 = true;
+                    const std::vector<std::string> clipped = clippedAt(screen.logical, state, screen.ratio);
+                    EXPECT_TRUE(clipped.empty())
+                        << screenName(screen, font)
+                        << (inspector == InspectorVisibility::Shown ? " inspector" : "")
+                        << (variant == 1 ? " five keys" : variant == 2 ? " S³" : "") << joined(clipped);
+                }
+            }
+        }
+    }
+}
+
+// Every demo's card, on every screen at a projector font: the card and the
+// panels under it cut nothing outside a scroll region.
+TEST_F(FrameFit, EveryDemosCardFitsOnEveryScreen) {
+    for (const DemoMenuEntry& entry : demos_.entries) {
+        for (const Screen& screen : kScreens) {
+            for (const float font : {36.0f}) {  // font 18 at 1600x900: DemoCapture, the window sweep
+                AppState state = app::loadDemo(entry.name).state;
+                state.fontSize = font;
+                ASSERT_TRUE(state.card) << entry.name;
+                const std::vector<std::string> clipped = clippedAt(screen.logical, state, screen.ratio);
+                EXPECT_TRUE(clipped.empty()) << entry.name << " " << screenName(screen, font) << joined(clipped);
+            }
+        }
     }
 }
 
