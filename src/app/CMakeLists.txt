@@ -10,7 +10,8 @@ add_library(rotlab_app_core STATIC
   keys_csv.cpp
   state_file.cpp
   output_files.cpp
-  web_link.cpp)  # the web page's link codec (web work); pure, tested natively
+  web_link.cpp        # the web page's link codec (web work); pure, tested natively
+  touch_gestures.cpp)  # the web page's touch gestures (web work); pure, tested natively
 target_link_libraries(rotlab_app_core
   PUBLIC rotlab_math nlohmann_json::nlohmann_json
   PRIVATE rotlab_warnings)

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -85,6 +86,22 @@ EM_JS(void, rotlab_set_page_clipboard, (const char* text), {
 EM_JS(char*, rotlab_get_clipboard, (), {
     return allocateUTF8(Module.clipboardText || "");
 });
+// A mouse event of the left button at CSS pixel (x, y) of the canvas, through emscripten's
+// GLFW handlers (kind 0 move, 1 press, 2 release): its cursor, its button state and the
+// callbacks see it as they see the mouse's.
+EM_JS(void, rotlab_synthesize_mouse, (int kind, double x, double y), {
+    var canvas = Module.canvas;
+    var rect = canvas.getBoundingClientRect();
+    var event = {
+        type: kind == 0 ? "mousemove" : kind == 1 ? "mousedown" : "mouseup",
+        target: canvas, button: 0,
+        pageX: x + rect.left + (window.scrollX || window.pageXOffset || 0),
+        pageY: y + rect.top + (window.scrollY || window.pageYOffset || 0),
+    };
+    if (kind == 0) GLFW.onMousemove(event);
+    else if (kind == 1) GLFW.onMouseButtonDown(event);
+    else GLFW.onMouseButtonUp(event);
+});
 // The page's load-to-first-frame time, for the tests and scripts/bench-web.sh.
 EM_JS(void, rotlab_mark_first_frame, (), {
     if (Module.firstFrameMs === undefined) Module.firstFrameMs = performance.now();
@@ -116,6 +133,8 @@ WebHost::WebHost() {
     double cssWidth = 0.0, cssHeight = 0.0;
     emscripten_get_element_css_size("#canvas", &cssWidth, &cssHeight);
     const double ratio = pixelRatio();
+    pixelsPerLogical_ = ratio;
+    input_.setPixelsPerLogical(ratio);
     window_ = glfwCreateWindow(std::max(1, static_cast<int>(std::lround(cssWidth * ratio))),
                                std::max(1, static_cast<int>(std::lround(cssHeight * ratio))),
                                "rotlab", nullptr, nullptr);
@@ -152,7 +171,7 @@ double WebHost::pixelRatio() const {
     return ratio > 0.0 ? ratio : 1.0;
 }
 
-void WebHost::fitCanvas() {
+Vec2 WebHost::fitCanvas() {
     double cssWidth = 0.0, cssHeight = 0.0;
     emscripten_get_element_css_size("#canvas", &cssWidth, &cssHeight);
     const double ratio = pixelRatio();
@@ -161,15 +180,26 @@ void WebHost::fitCanvas() {
     int current[2] = {0, 0};
     glfwGetWindowSize(window_, &current[0], &current[1]);
     if (current[0] != width || current[1] != height) rotlab_set_canvas_size(width, height);
+    // The box can be 0 wide (a hidden iframe): then one canvas pixel per CSS pixel.
+    const Vec2 css{cssWidth > 0.0 ? cssWidth : width, cssHeight > 0.0 ? cssHeight : height};
+    pixelsPerLogical_ = width / css.x;
+    return css;
 }
 
 ui::FrameInput WebHost::beginFrame() {
     // The browser delivered this frame's events before it: only the releases of keys the
     // previous NewFrame saw down go up now (a key pressed and released since waits a frame).
     input_.releaseDeferredKeys(window_);
-    fitCanvas();
+    const Vec2 css = fitCanvas();
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
+    // Logical pixels: GLFW's cursor is in canvas pixels (CSS × the ratio); the frame, Dear
+    // ImGui and the queue work in CSS pixels, as the window host divides by its content scale.
+    const double scale = pixelsPerLogical_;
+    input_.setPixelsPerLogical(scale);
+    if (io.MousePos.x > -FLT_MAX / 2) {
+        io.MousePos = {io.MousePos.x / static_cast<float>(scale), io.MousePos.y / static_cast<float>(scale)};
+    }
     // Two animation frames with one timestamp (headless Chromium's virtual time) give dt = 0,
     // which Dear ImGui asserts against.
     io.DeltaTime = std::max(io.DeltaTime, 1e-4f);
@@ -177,12 +207,27 @@ ui::FrameInput WebHost::beginFrame() {
     const double now = glfwGetTime();
     input.dtSeconds = std::clamp(now - lastTime_, 0.0, 0.1);
     lastTime_ = now;
-    int width = 0, height = 0;
-    glfwGetWindowSize(window_, &width, &height);
-    input.windowSize = {static_cast<double>(width), static_cast<double>(height)};
+    input.windowSize = css;
     glfwGetFramebufferSize(window_, &input.framebufferWidth, &input.framebufferHeight);
     input_.takeInto(input);
     return input;
+}
+
+void WebHost::pointerAction(const PointerAction& action) {
+    switch (action.kind) {
+        case PointerAction::Kind::Move:
+            rotlab_synthesize_mouse(0, action.position.x, action.position.y);
+            break;
+        case PointerAction::Kind::Press:
+            rotlab_synthesize_mouse(1, action.position.x, action.position.y);
+            break;
+        case PointerAction::Kind::Release:
+            rotlab_synthesize_mouse(2, action.position.x, action.position.y);
+            break;
+        case PointerAction::Kind::Scroll: input_.scroll(action.clicks); break;
+        case PointerAction::Kind::NextTab:
+        case PointerAction::Kind::PreviousTab: break;
+    }
 }
 
 void WebHost::onMouseButton(int button, int action, int mods) {

@@ -1,11 +1,14 @@
 // The web host: the page's canvas as a GLFW window (emscripten's built-in GLFW, WebGL 2),
 // Dear ImGui's GLFW platform backend, and the arcball's mouse events queued for
-// ui::FrameInput. Thin like the window host: the frame is ui::Frame. What differs: the canvas
-// follows the browser window's CSS size × devicePixelRatio, nothing quits (Esc and Ctrl+Q do
-// nothing here), and the state comes from and goes to the page's address (app/web_link.h).
+// ui::FrameInput. Thin like the window host: the frame is ui::Frame, in logical pixels (the
+// canvas's CSS pixels). What differs: the canvas follows the browser window's CSS size ×
+// devicePixelRatio, nothing quits (Esc and Ctrl+Q do nothing here), touches arrive as mouse
+// actions (pointerAction, app/touch_gestures.h), and the state comes from and goes to the
+// page's address (app/web_link.h).
 #pragma once
 
 #include "app/glfw_input.h"
+#include "app/touch_gestures.h"
 #include "ui/frame.h"
 
 #include <string>
@@ -24,14 +27,19 @@ public:
     WebHost(const WebHost&) = delete;
     WebHost& operator=(const WebHost&) = delete;
 
-    // devicePixelRatio (2 on a HiDPI laptop): the page's pixels are the canvas's, so a fresh
-    // start scales the font by it, as the window host scales by the monitor.
+    // devicePixelRatio (2 on a HiDPI laptop): device pixels per CSS pixel.
     double pixelRatio() const;
     // Dear ImGui's platform NewFrame plus this frame's FrameInput: the canvas resized to its
-    // CSS box × devicePixelRatio when that changed, dt since the last frame in (0, 0.1] s
-    // (headless browsers can give two frames one timestamp; Dear ImGui needs dt > 0), the
-    // queued mouse events and scroll, which are consumed.
+    // CSS box × devicePixelRatio when that changed; windowSize the CSS box (logical pixels),
+    // the framebuffer the canvas's pixels, the pointer (ours and Dear ImGui's) in CSS pixels;
+    // dt since the last frame in (0, 0.1] s (headless browsers can give two frames one
+    // timestamp; Dear ImGui needs dt > 0); the queued mouse events and scroll, which are consumed.
     ui::FrameInput beginFrame();
+
+    // A touch's mouse action at CSS pixel `position`, through emscripten's GLFW as a mouse
+    // event of the left button would come (so Dear ImGui and the arcball see the one mouse);
+    // Scroll goes to the queue as wheel clicks. NextTab/PreviousTab are the page's, not here.
+    void pointerAction(const PointerAction& action);
 
     // GLFW callbacks (chained by Dear ImGui's backend); public only for the C callbacks.
     void onMouseButton(int button, int action, int mods);
@@ -40,10 +48,12 @@ public:
     void onKey(int key, int scancode, int action, int mods);
 
 private:
-    void fitCanvas();
+    // Resizes the canvas to its CSS box × devicePixelRatio when that changed; returns the box.
+    Vec2 fitCanvas();
 
     GLFWwindow* window_ = nullptr;
     GlfwInputQueue input_;  // as in the window host (app/glfw_input.h)
+    double pixelsPerLogical_ = 1.0;  // canvas pixels per CSS pixel, as of the last fitCanvas
     double lastTime_ = 0.0;
     bool imguiGlfwInitialized_ = false;
 };

@@ -60,7 +60,7 @@ target_link_libraries(rotlab_ui PUBLIC rotlab_render rotlab_imgui_web PRIVATE ro
 set(ROTLAB_APP_DIR ${ROTLAB_ROOT}/src/app)
 add_library(rotlab_web_core STATIC
   ${ROTLAB_APP_DIR}/cli_args.cpp ${ROTLAB_APP_DIR}/state_file.cpp ${ROTLAB_APP_DIR}/output_files.cpp
-  ${ROTLAB_APP_DIR}/web_link.cpp)
+  ${ROTLAB_APP_DIR}/web_link.cpp ${ROTLAB_APP_DIR}/touch_gestures.cpp)
 target_include_directories(rotlab_web_core PUBLIC ${ROTLAB_ROOT}/src ${ROTLAB_WEB_INCLUDE})
 target_link_libraries(rotlab_web_core PUBLIC rotlab_math PRIVATE rotlab_warnings)
 
@@ -109,7 +109,7 @@ add_executable(rotlab_web ${ROTLAB_APP_DIR}/host_web.cpp ${ROTLAB_APP_DIR}/glfw_
 target_link_libraries(rotlab_web PRIVATE rotlab_web_demos rotlab_ui rotlab_web_core rotlab_warnings)
 add_dependencies(rotlab_web rotlab_web_fonts)
 target_link_options(rotlab_web PRIVATE ${ROTLAB_WEB_LINK_OPTIONS}
-  -sEXPORTED_FUNCTIONS=_main,_rotlab_quat_pane_arcball_circle
+  -sEXPORTED_FUNCTIONS=_main,_rotlab_quat_pane_arcball_circle,_rotlab_pane_tabs_rect,_rotlab_touch
   --embed-file ${ROTLAB_WEB_FONTS}@/usr/share/fonts/truetype/dejavu)
 set_target_properties(rotlab_web PROPERTIES OUTPUT_NAME rotlab SUFFIX .html
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}

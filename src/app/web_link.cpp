@@ -1,6 +1,7 @@
 // The link codec: percent-encoding as JavaScript's encodeURIComponent, over the state file.
 #include "app/web_link.h"
 
+#include "app/cli_args.h"
 #include "app/state_file.h"
 
 #include <exception>
@@ -94,50 +95,126 @@ std::optional<std::string> decodeUriComponent(std::string_view text) {
     return out;
 }
 
-std::string stateLinkHash(const ui::AppState& state) {
-    return std::string(kStateLinkPrefix) + encodeUriComponent(serializeState(state));
+std::string_view linkPaneName(const ui::AppState& state) {
+    if (!state.soloPane) return {};
+    switch (state.shownPane) {
+        case ui::PaneKind::MatrixLerp: return "matrix";
+        case ui::PaneKind::EulerLerp: return "euler";
+        case ui::PaneKind::QuatPower: return state.showS3 ? "s3" : "quat";
+    }
+    return {};
 }
+
+std::string stateLinkHash(const ui::AppState& state) {
+    std::string hash = std::string(kStateLinkPrefix) + encodeUriComponent(serializeState(state));
+    if (const std::string_view pane = linkPaneName(state); !pane.empty()) {
+        hash += "&pane=";
+        hash += pane;
+    }
+    return hash;
+}
+
+namespace {
+
+constexpr std::string_view kFallback = "; showing the default state instead";
+
+// One `name=value` part of a fragment, the value still encoded.
+struct LinkPart {
+    std::string_view name, value;
+};
+
+// The parts of a fragment, or the message for the first one that is not state=, demo= or
+// pane=, or is given twice. Empty parts (a stray `&`) are skipped.
+std::string splitLinkParts(std::string_view body, std::optional<LinkPart>& state,
+                           std::optional<LinkPart>& demo, std::optional<LinkPart>& pane) {
+    while (!body.empty()) {
+        const std::size_t amp = body.find('&');
+        const std::string_view part = body.substr(0, amp);
+        body = amp == std::string_view::npos ? std::string_view{} : body.substr(amp + 1);
+        if (part.empty()) continue;
+        const std::size_t eq = part.find('=');
+        const std::string_view name = part.substr(0, eq);
+        std::optional<LinkPart>* slot = eq == std::string_view::npos ? nullptr
+                                        : name == "state"            ? &state
+                                        : name == "demo"             ? &demo
+                                        : name == "pane"             ? &pane
+                                                                     : nullptr;
+        if (slot == nullptr) {
+            constexpr std::size_t kShown = 40;  // enough to recognize the part, one line
+            const std::string shown = part.size() > kShown ? std::string(part.substr(0, kShown)) + "…"
+                                                           : std::string(part);
+            return "this link's address does not end in #state=…, #demo=… or #pane=… (it has " +
+                   quotedForMessage(shown) + ")";
+        }
+        if (slot->has_value()) return "this link's address has " + std::string(name) + "= twice";
+        *slot = LinkPart{name, part.substr(eq + 1)};
+    }
+    if (state && demo) return "this link's address has both state= and demo= (one or the other)";
+    return {};
+}
+
+// The pane= value: soloPane and the pane it shows set in `state`, or the message.
+std::string applyLinkPane(std::string_view encoded, ui::AppState& state) {
+    const std::optional<std::string> name = decodeUriComponent(encoded);
+    if (!name) return "this link's pane name is cut off or mangled (a broken %-escape)";
+    struct Choice {
+        std::string_view name;
+        ui::PaneKind pane;
+        bool s3;
+    };
+    static constexpr Choice kChoices[] = {{"matrix", ui::PaneKind::MatrixLerp, false},
+                                          {"euler", ui::PaneKind::EulerLerp, false},
+                                          {"quat", ui::PaneKind::QuatPower, false},
+                                          {"s3", ui::PaneKind::QuatPower, true}};
+    for (const Choice& c : kChoices) {
+        if (*name != c.name) continue;
+        state.soloPane = true;
+        state.shownPane = c.pane;
+        state.showS3 = c.s3;
+        return {};
+    }
+    return "this link's pane= is " + quotedForMessage(*name) + ", expected matrix, euler, quat or s3";
+}
+
+}  // namespace
 
 LinkedState stateFromLinkHash(std::string_view hash, const ui::AppState& defaults,
                               const LinkDemoLoader& loadDemo) {
-    constexpr std::string_view kFallback = "; showing the default state instead";
     LinkedState linked{defaults, {}};
     if (hash.empty() || hash == "#") return linked;
-    if (hash.starts_with(kDemoLinkPrefix)) {
-        const std::optional<std::string> name = decodeUriComponent(hash.substr(kDemoLinkPrefix.size()));
-        if (!name) {
-            linked.message = "this link's demo name is cut off or mangled (a broken %-escape)" +
-                             std::string(kFallback);
-        } else if (!loadDemo) {
-            linked.message = "this page has no demos" + std::string(kFallback);
-        } else {
-            try {
-                linked.state = loadDemo(*name);
-            } catch (const std::exception& e) {
-                linked.state = defaults;
-                linked.message = "this link's demo was not opened (" + std::string(e.what()) + ")" +
-                                 std::string(kFallback);
-            }
-        }
-        return linked;
-    }
-    if (!hash.starts_with(kStateLinkPrefix)) {
-        linked.message =
-            "this link's address does not end in #state=… or #demo=…" + std::string(kFallback);
-        return linked;
-    }
-    const std::optional<std::string> json = decodeUriComponent(hash.substr(kStateLinkPrefix.size()));
-    if (!json) {
-        linked.message =
-            "this link's state is cut off or mangled (a broken %-escape)" + std::string(kFallback);
-        return linked;
-    }
-    try {
-        linked.state = parseState(*json, defaults);
-    } catch (const std::exception& e) {
+    const auto fail = [&](const std::string& what) {
         linked.state = defaults;
-        linked.message = "this link's state was not read (" + std::string(e.what()) + ")" +
-                         std::string(kFallback);
+        linked.message = what + std::string(kFallback);
+        return linked;
+    };
+    if (!hash.starts_with('#')) return fail("this link's address does not end in #state=…, #demo=… or #pane=…");
+    std::optional<LinkPart> statePart, demoPart, panePart;
+    if (const std::string problem = splitLinkParts(hash.substr(1), statePart, demoPart, panePart);
+        !problem.empty()) {
+        return fail(problem);
+    }
+    if (demoPart) {
+        const std::optional<std::string> name = decodeUriComponent(demoPart->value);
+        if (!name) return fail("this link's demo name is cut off or mangled (a broken %-escape)");
+        if (!loadDemo) return fail("this page has no demos");
+        try {
+            linked.state = loadDemo(*name);
+        } catch (const std::exception& e) {
+            return fail("this link's demo was not opened (" + std::string(e.what()) + ")");
+        }
+    }
+    if (statePart) {
+        const std::optional<std::string> json = decodeUriComponent(statePart->value);
+        if (!json) return fail("this link's state is cut off or mangled (a broken %-escape)");
+        try {
+            linked.state = parseState(*json, defaults);
+        } catch (const std::exception& e) {
+            return fail("this link's state was not read (" + std::string(e.what()) + ")");
+        }
+    }
+    if (panePart) {
+        if (const std::string problem = applyLinkPane(panePart->value, linked.state); !problem.empty())
+            return fail(problem);
     }
     return linked;
 }

@@ -1,7 +1,8 @@
 // The link is the state: a page address's fragment `#state=` + encodeURIComponent(state JSON),
-// the JSON being the state file's (app/state_file.h: parseState, serializeState). Pure string
-// work, no browser: the web host (app/host_web.cpp) reads and writes location.hash with it,
-// and the native tests check it.
+// the JSON being the state file's (app/state_file.h: parseState, serializeState), and with
+// `&pane=NAME` when one pane fills the page (UI-only, so beside the state, not in it). Pure
+// string work, no browser: the web host (app/host_web.cpp) reads and writes location.hash with
+// it, and the native tests check it.
 #pragma once
 
 #include "ui/app_state.h"
@@ -16,6 +17,10 @@ namespace rotlab::app {
 inline constexpr std::string_view kStateLinkPrefix = "#state=";
 // `#demo=NAME`: the page opens the built-in demo NAME (encodeURIComponent), its card shown.
 inline constexpr std::string_view kDemoLinkPrefix = "#demo=";
+// A fragment is `#` + `name=value` parts joined by `&` (each value encodeURIComponent'd, the
+// parts in any order): state=, demo= (not both) and pane=, each at most once.
+//   pane=matrix|euler|quat|s3   that pane alone fills the page (AppState::soloPane, shownPane;
+//                               s3: the quaternion pane showing the S³ view), as capture's --pane
 
 // JavaScript's encodeURIComponent over UTF-8 bytes: A–Z a–z 0–9 - _ . ! ~ * ' ( ) stay, every
 // other byte becomes %XX (upper-case hex).
@@ -24,7 +29,12 @@ std::string encodeUriComponent(std::string_view text);
 // digits (a truncated link) or the bytes are not UTF-8 (what decodeURIComponent rejects).
 std::optional<std::string> decodeUriComponent(std::string_view text);
 
-// "#state=" + encodeUriComponent(serializeState(state)).
+// The pane= value for a state showing one pane alone (matrix, euler, quat or s3), or empty
+// when it shows every pane (soloPane false).
+std::string_view linkPaneName(const ui::AppState& state);
+
+// "#state=" + encodeUriComponent(serializeState(state)), then "&pane=" + linkPaneName(state)
+// when the state shows one pane alone.
 std::string stateLinkHash(const ui::AppState& state);
 
 struct LinkedState {
@@ -38,10 +48,12 @@ struct LinkedState {
 using LinkDemoLoader = std::function<ui::AppState(const std::string& name)>;
 // The state a page address's fragment `hash` (location.hash, with its '#') starts from:
 //   ""  or "#"             → `defaults`, no message
-//   "#state=" + encoded    → parseState(decoded, defaults)
-//   "#demo=" + encoded     → loadDemo(decoded)
-//   anything else, a bad escape, a state parseState rejects or a demo loadDemo refuses (or no
-//   loader) → `defaults` and the message.
+//   state= + encoded       → parseState(decoded, defaults)
+//   demo= + encoded        → loadDemo(decoded)
+//   pane= + NAME           → that state with soloPane = true, shownPane (and showS3) as NAME
+//   anything else (a part that is not state=, demo= or pane=, one given twice, state= with
+//   demo=, an unknown pane), a bad escape, a state parseState rejects or a demo loadDemo
+//   refuses (or no loader) → `defaults` and the first problem's message: nothing of the link.
 LinkedState stateFromLinkHash(std::string_view hash, const ui::AppState& defaults = {},
                               const LinkDemoLoader& loadDemo = {});
 

@@ -1,10 +1,13 @@
 // The web page's entry point (emscripten): set up (the state from the page's address, the
-// canvas host, the frame), then one ui::Frame::run per animation frame, and after each frame
-// that left the state settled and changed, the address rewritten to carry it (app/web_link.h).
+// canvas host, the frame, the touch listeners), then one ui::Frame::run per animation frame,
+// and after each frame that left the state settled and changed, the address rewritten to
+// carry it (app/web_link.h). Touches become mouse actions (app/touch_gestures.h) applied at
+// the start of the frame they are due in.
 #include "app/cli_args.h"
 #include "app/demo.h"
 #include "app/host_web.h"
 #include "app/state_codec.h"
+#include "app/touch_gestures.h"
 #include "app/web_link.h"
 #include "ui/frame.h"
 #include "ui/layout.h"
@@ -14,6 +17,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -21,7 +25,6 @@
 namespace rotlab::app {
 namespace {
 
-constexpr float kBaseFontSize = 18.0f;
 // How often a settled state is compared with the address: the address follows a change
 // within this plus one frame (the issue asks for half a second).
 constexpr double kLinkCheckSeconds = 0.25;
@@ -33,6 +36,7 @@ struct WebApp {
     std::string pageHash;   // what location.hash holds
     double sinceLinkCheck = 0.0;
     ui::FrameInput lastInput;
+    TouchGestures touches;
 
     WebApp(ui::AppState initial, ui::StateCodec codec)
         : state(std::move(initial)), frame(std::move(codec), demoLibrary()) {}
@@ -50,9 +54,45 @@ void updatePageHash(WebApp& app) {
     replacePageHash(hash);
 }
 
+// The canvas takes its touches: listeners on the window, ahead of emscripten's GLFW (which
+// would read a touch as a left press at the last mouse position), stop them and cancel the
+// browser's default (scrolling, zooming, and the mouse events it emulates after a tap), and
+// hand each changed finger to rotlab_touch in CSS pixels of the canvas (kind 0 start,
+// 1 move, 2 end or cancel). The mouse and a pen come as mouse events, through GLFW.
+// clang-format off
+EM_JS(void, rotlab_install_touch, (), {
+    var canvas = Module.canvas;
+    var kinds = { touchstart: 0, touchmove: 1, touchend: 2, touchcancel: 2 };
+    var listener = function(event) {
+        if (event.target !== canvas) return;
+        event.preventDefault();
+        event.stopPropagation();
+        var rect = canvas.getBoundingClientRect();
+        for (var i = 0; i < event.changedTouches.length; ++i) {
+            var touch = event.changedTouches[i];
+            _rotlab_touch(kinds[event.type], touch.identifier, touch.clientX - rect.left,
+                          touch.clientY - rect.top);
+        }
+    };
+    for (var type in kinds) {
+        window.addEventListener(type, listener, { capture: true, passive: false });
+    }
+});
+// clang-format on
+
 void runFrame(void*) {
     WebApp& app = *gApp;
     try {
+        // Touches due now, before the host's NewFrame sees the pointer.
+        for (const PointerAction& action : app.touches.frameBegins()) {
+            if (action.kind == PointerAction::Kind::NextTab) {
+                stepPaneTab(app.state, +1);
+            } else if (action.kind == PointerAction::Kind::PreviousTab) {
+                stepPaneTab(app.state, -1);
+            } else {
+                app.host.pointerAction(action);
+            }
+        }
         app.lastInput = app.host.beginFrame();
         app.frame.run(app.state, app.lastInput);
         markPageFirstFrame();
@@ -78,8 +118,6 @@ ui::AppState builtInDemo(const std::string& name) {
 int runPage() {
     const std::string hash = pageLocationHash();
     LinkedState linked = stateFromLinkHash(hash, ui::AppState{}, builtInDemo);
-    // A state link keeps its own font; a fresh start or a demo gets the page's.
-    const bool fromLink = linked.message.empty() && hash.starts_with(kStateLinkPrefix);
     if (!linked.message.empty()) {
         showPageMessage(linked.message);
         std::fprintf(stderr, "rotlab: %s\n", linked.message.c_str());  // console.warn
@@ -97,9 +135,10 @@ int runPage() {
         std::fprintf(stderr, "rotlab: %s\n", e.what());
         return 1;
     }
-    // HiDPI: a fresh start scales the font with devicePixelRatio; a link keeps its own.
-    if (!fromLink) gApp->state.fontSize = std::round(kBaseFontSize * static_cast<float>(gApp->host.pixelRatio()));
+    // The font is in logical pixels (a fresh start's 18 is 18 CSS pixels at any
+    // devicePixelRatio; the frame rasterizes it at the ratio).
     gApp->pageHash = pageLocationHash();
+    rotlab_install_touch();
     emscripten_set_main_loop_arg(runFrame, nullptr, 0, false);
     return 0;
 }
@@ -108,7 +147,8 @@ int runPage() {
 }  // namespace rotlab::app
 
 // For the page's tests (tests/web): the arcball's screen circle in the quaternion pane for
-// the current state and canvas, in CSS pixels, as "cx cy r" (empty without a circle).
+// the current state and canvas, in CSS pixels (the layout's logical pixels), as "cx cy r"
+// (empty without a circle, or when the pane is not shown).
 extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_quat_pane_arcball_circle() {
     using namespace rotlab;
     static std::string text;
@@ -117,15 +157,47 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_quat_pane_arcball_circle() {
     const ui::FrameInput& input = app::gApp->lastInput;
     const ui::AppState& state = app::gApp->state;
     const ui::Layout layout = ui::computeLayout(input.windowSize, state);
+    if (!ui::isShown(layout, ui::PaneKind::QuatPower)) return text.c_str();
     const auto circle =
         ui::arcballCircle(state, layout.panes[ui::paneIndex(ui::PaneKind::QuatPower)]);
     if (!circle) return text.c_str();
-    const double ratio = app::gApp->host.pixelRatio();
     char buffer[128];
-    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g", circle->center.x / ratio,
-                  circle->center.y / ratio, circle->radius / ratio);
+    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g", circle->center.x, circle->center.y,
+                  circle->radius);
     text = buffer;
     return text.c_str();
+}
+
+// For the page's tests: the layout's pane tab strip in CSS pixels, as "x y w h" (0 tall when
+// the layout has none).
+extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_pane_tabs_rect() {
+    using namespace rotlab;
+    static std::string text;
+    text.clear();
+    if (!app::gApp) return text.c_str();
+    const ui::Layout layout = ui::computeLayout(app::gApp->lastInput.windowSize, app::gApp->state);
+    char buffer[128];
+    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g %.17g", layout.tabs.x, layout.tabs.y,
+                  layout.tabs.width, layout.tabs.height);
+    text = buffer;
+    return text.c_str();
+}
+
+// A finger of the canvas (rotlab_install_touch): kind 0 touched down, 1 moved, 2 lifted or
+// cancelled, at CSS pixel (x, y); a touch that starts on the layout's tab strip may swipe.
+extern "C" EMSCRIPTEN_KEEPALIVE void rotlab_touch(int kind, double id, double x, double y) {
+    using namespace rotlab;
+    if (!app::gApp) return;
+    app::WebApp& app = *app::gApp;
+    const auto finger = static_cast<std::int64_t>(id);
+    const Vec2 position{x, y};
+    if (kind == 0) {
+        app.touches.touchStart(finger, position, ui::computeLayout(app.lastInput.windowSize, app.state).tabs);
+    } else if (kind == 1) {
+        app.touches.touchMove(finger, position);
+    } else {
+        app.touches.touchEnd(finger, position);
+    }
 }
 
 int main() { return rotlab::app::runPage(); }

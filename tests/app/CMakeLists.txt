@@ -4,7 +4,7 @@
 
 add_executable(rotlab_app_tests cli_args_test.cpp state_file_test.cpp calc_output_test.cpp
   keys_csv_test.cpp output_files_test.cpp escape_test.cpp calc_property_test.cpp
-  web_link_test.cpp)
+  web_link_test.cpp touch_gestures_test.cpp)
 target_link_libraries(rotlab_app_tests PRIVATE rotlab_app_core GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_app_tests PRIVATE ROTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 rotlab_gtests(rotlab_app_tests COST 35)

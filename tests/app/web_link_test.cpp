@@ -127,4 +127,97 @@ TEST(WebLink, DemoHashOpensTheDemoTheLoaderGivesOrSaysWhyNotInOneLine) {
               "this page has no demos; showing the default state instead");
 }
 
+TEST(WebLink, PaneShowsThatPaneAloneInAnyOrderBesideStateAndDemo) {
+    using rotlab::ui::PaneKind;
+    struct Case {
+        const char* name;
+        PaneKind pane;
+        bool s3;
+    };
+    const AppState defaults;
+    for (const Case& c : {Case{"matrix", PaneKind::MatrixLerp, false}, Case{"euler", PaneKind::EulerLerp, false},
+                          Case{"quat", PaneKind::QuatPower, false}, Case{"s3", PaneKind::QuatPower, true}}) {
+        const rotlab::app::LinkedState linked = stateFromLinkHash(std::string("#pane=") + c.name, defaults);
+        EXPECT_EQ(linked.message, "") << c.name;
+        EXPECT_TRUE(linked.state.soloPane) << c.name;
+        EXPECT_EQ(linked.state.shownPane, c.pane) << c.name;
+        EXPECT_EQ(linked.state.showS3, c.s3) << c.name;
+    }
+    AppState changed;
+    changed.time = 0.125;
+    changed.showS3 = true;  // pane=quat wins over the state's S³ view
+    const std::string state = "state=" + encodeUriComponent(serializeState(changed));
+    for (const std::string& hash : {"#pane=quat&" + state, "#" + state + "&pane=quat",
+                                    "#" + state + "&pane=%71uat&"}) {
+        const rotlab::app::LinkedState linked = stateFromLinkHash(hash, defaults);
+        EXPECT_EQ(linked.message, "") << hash;
+        EXPECT_EQ(linked.state.time, 0.125) << hash;
+        EXPECT_TRUE(linked.state.soloPane) << hash;
+        EXPECT_EQ(linked.state.shownPane, PaneKind::QuatPower) << hash;
+        EXPECT_FALSE(linked.state.showS3) << hash;
+    }
+    AppState demo;
+    demo.time = 0.25;
+    const rotlab::app::LinkDemoLoader loader = [&](const std::string&) { return demo; };
+    const rotlab::app::LinkedState fromDemo = stateFromLinkHash("#pane=euler&demo=long-way", defaults, loader);
+    EXPECT_EQ(fromDemo.message, "");
+    EXPECT_EQ(fromDemo.state.time, 0.25);
+    EXPECT_TRUE(fromDemo.state.soloPane);
+    EXPECT_EQ(fromDemo.state.shownPane, PaneKind::EulerLerp);
+    // Without pane= every pane shows.
+    EXPECT_FALSE(stateFromLinkHash("#" + state, defaults).state.soloPane);
+}
+
+TEST(WebLink, TheLinkWrittenBackKeepsPaneBesideTheState) {
+    AppState state;
+    state.time = 0.375;
+    EXPECT_EQ(stateLinkHash(state).find("pane="), std::string::npos);
+    state.soloPane = true;
+    state.shownPane = rotlab::ui::PaneKind::QuatPower;
+    const std::string hash = stateLinkHash(state);
+    EXPECT_TRUE(hash.starts_with("#state="));
+    EXPECT_TRUE(hash.ends_with("&pane=quat")) << hash;
+    state.showS3 = true;
+    EXPECT_TRUE(stateLinkHash(state).ends_with("&pane=s3"));
+    state.shownPane = rotlab::ui::PaneKind::MatrixLerp;
+    state.showS3 = false;
+    const rotlab::app::LinkedState linked = stateFromLinkHash(stateLinkHash(state));
+    EXPECT_EQ(linked.message, "");
+    EXPECT_TRUE(linked.state.soloPane);
+    EXPECT_EQ(linked.state.shownPane, rotlab::ui::PaneKind::MatrixLerp);
+    EXPECT_EQ(linked.state.time, 0.375);
+    EXPECT_EQ(stateLinkHash(linked.state), stateLinkHash(state));
+}
+
+TEST(WebLink, AnUnknownPartABadPaneOrAPartTwiceIsTheDefaultStateAndOneLine) {
+    AppState changed;
+    changed.time = 0.9;
+    const std::string state = "state=" + encodeUriComponent(serializeState(changed));
+    const AppState defaults;
+    struct Case {
+        std::string hash;
+        std::string mentions;
+    };
+    const Case cases[] = {
+        {"#pane=side", "pane= is 'side', expected matrix, euler, quat or s3"},
+        {"#" + state + "&pane=QUAT", "'QUAT'"},
+        {"#pane=%7", "pane name is cut off"},
+        {"#" + state + "&zoom=2", "(it has 'zoom=2')"},
+        {"#pane=quat&pane=euler", "pane= twice"},
+        {"#" + state + "&" + state, "state= twice"},
+        {"#" + state + "&demo=x", "both state= and demo="},
+        {"#pane=quat&nonsense", "#state=…, #demo=… or #pane=…"},
+        {"#zoom=%0A" + std::string(60, 'z'), "…')"},  // shown cut short, on one line
+    };
+    const rotlab::app::LinkDemoLoader loader = [&](const std::string&) { return changed; };
+    for (const Case& c : cases) {
+        const rotlab::app::LinkedState linked = stateFromLinkHash(c.hash, defaults, loader);
+        EXPECT_NE(linked.message.find(c.mentions), std::string::npos) << c.hash << ": " << linked.message;
+        EXPECT_NE(linked.message.find("default state"), std::string::npos) << linked.message;
+        EXPECT_EQ(linked.message.find('\n'), std::string::npos) << linked.message;
+        EXPECT_EQ(serializeState(linked.state), serializeState(defaults)) << c.hash;
+        EXPECT_FALSE(linked.state.soloPane) << c.hash;
+    }
+}
+
 }  // namespace
