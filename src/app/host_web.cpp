@@ -88,7 +88,7 @@ EM_JS(char*, rotlab_get_clipboard, (), {
 });
 // A mouse event of the left button at CSS pixel (x, y) of the canvas, through emscripten's
 // GLFW handlers (kind 0 move, 1 press, 2 release): its cursor, its button state and the
-// callbacks see it as they see the mouse's.
+// callbacks see it as they see the mouse's. (A move far outside the canvas: nothing hovered.)
 EM_JS(void, rotlab_synthesize_mouse, (int kind, double x, double y), {
     var canvas = Module.canvas;
     var rect = canvas.getBoundingClientRect();
@@ -224,6 +224,7 @@ void WebHost::pointerAction(const PointerAction& action) {
         case PointerAction::Kind::Release:
             rotlab_synthesize_mouse(2, action.position.x, action.position.y);
             break;
+        case PointerAction::Kind::Leave: rotlab_synthesize_mouse(0, -1.0e5, -1.0e5); break;
         case PointerAction::Kind::Scroll: input_.scroll(action.clicks); break;
         case PointerAction::Kind::NextTab:
         case PointerAction::Kind::PreviousTab: break;

@@ -38,7 +38,8 @@ public:
 
     // A touch's mouse action at CSS pixel `position`, through emscripten's GLFW as a mouse
     // event of the left button would come (so Dear ImGui and the arcball see the one mouse);
-    // Scroll goes to the queue as wheel clicks. NextTab/PreviousTab are the page's, not here.
+    // Leave moves it far off the canvas; Scroll goes to the queue as wheel clicks.
+    // NextTab/PreviousTab are the page's, not here.
     void pointerAction(const PointerAction& action);
 
     // GLFW callbacks (chained by Dear ImGui's backend); public only for the C callbacks.

@@ -122,6 +122,7 @@ void TouchGestures::touchEnd(std::int64_t id, Vec2 position) {
         case Mode::Drag:
             queue(PointerAction::Kind::Move, position);
             queue(PointerAction::Kind::Release, position);
+            queue(PointerAction::Kind::Leave, position);
             mode_ = Mode::Idle;
             break;
         case Mode::TabPending: {
@@ -133,6 +134,7 @@ void TouchGestures::touchEnd(std::int64_t id, Vec2 position) {
                 queue(PointerAction::Kind::Move, start_);
                 queue(PointerAction::Kind::Press, start_);
                 queue(PointerAction::Kind::Release, start_);
+                queue(PointerAction::Kind::Leave, start_);
             }
             mode_ = Mode::Idle;
             break;
@@ -143,11 +145,15 @@ void TouchGestures::touchEnd(std::int64_t id, Vec2 position) {
                 pinchClicks_ = 0.0;
             } else {
                 mode_ = fingers_.empty() ? Mode::Idle : Mode::Lifting;
+                if (fingers_.empty()) queue(PointerAction::Kind::Leave, position);
             }
             break;
         case Mode::Lifting:
         case Mode::Idle:
-            if (fingers_.empty()) mode_ = Mode::Idle;
+            if (fingers_.empty()) {
+                if (mode_ == Mode::Lifting) queue(PointerAction::Kind::Leave, position);
+                mode_ = Mode::Idle;
+            }
             break;
     }
 }
@@ -160,10 +166,12 @@ std::vector<PointerAction> TouchGestures::frameBegins() {
         const bool waits =
             (action.kind == PointerAction::Kind::Press && moveFrame_ == frame_) ||
             (action.kind == PointerAction::Kind::Release && pressFrame_ == frame_) ||
-            (action.kind == PointerAction::Kind::Scroll && moveFrame_ == frame_);
+            (action.kind == PointerAction::Kind::Scroll && moveFrame_ == frame_) ||
+            (action.kind == PointerAction::Kind::Leave && releaseFrame_ == frame_);
         if (waits) break;
         if (action.kind == PointerAction::Kind::Move) moveFrame_ = frame_;
         if (action.kind == PointerAction::Kind::Press) pressFrame_ = frame_;
+        if (action.kind == PointerAction::Kind::Release) releaseFrame_ = frame_;
         now.push_back(action);
         pending_.pop_front();
     }

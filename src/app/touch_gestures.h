@@ -5,6 +5,8 @@
 //   two fingers           a pinch: wheel clicks over the point between them (spread = zoom in)
 //   one finger on the tab strip (a narrow layout's pane tabs): a tap presses the tab under it;
 //                         a horizontal swipe steps to the next (leftwards) or previous tab
+// When the fingers lift, the pointer leaves the canvas (nothing stays hovered, as nothing is
+// under a lifted finger).
 #pragma once
 
 #include "math/arcball.h"
@@ -17,7 +19,7 @@
 namespace rotlab::app {
 
 struct PointerAction {
-    enum class Kind { Move, Press, Release, Scroll, NextTab, PreviousTab };
+    enum class Kind { Move, Press, Release, Scroll, NextTab, PreviousTab, Leave };
     Kind kind = Kind::Move;
     Vec2 position{0.0};  // Move, Press, Release: where the pointer is (logical pixels)
     double clicks = 0.0;  // Scroll: wheel clicks, positive zooms in (ui::zoomEye)
@@ -48,7 +50,9 @@ public:
     // press waits for the frame after the one whose NewFrame first saw the pointer at its
     // position (Dear ImGui's hover and WantCaptureMouse, which route the press, come from that
     // NewFrame); a release waits until a NewFrame has seen its press; a pinch's clicks wait
-    // until a NewFrame has seen the pointer between the fingers. The rest wait in order.
+    // until a NewFrame has seen the pointer between the fingers; the pointer leaves once a
+    // NewFrame has seen the release where it was made (a button is pressed on that frame).
+    // The rest wait in order.
     std::vector<PointerAction> frameBegins();
 
     // How many fingers are down.
@@ -78,6 +82,7 @@ private:
     std::uint64_t frame_ = 0;
     std::uint64_t moveFrame_ = 0;   // the last frame a Move was applied in
     std::uint64_t pressFrame_ = 0;  // the last frame a Press was applied in
+    std::uint64_t releaseFrame_ = 0;  // the last frame a Release was applied in
 };
 
 }  // namespace rotlab::app

@@ -109,7 +109,7 @@ add_executable(rotlab_web ${ROTLAB_APP_DIR}/host_web.cpp ${ROTLAB_APP_DIR}/glfw_
 target_link_libraries(rotlab_web PRIVATE rotlab_web_demos rotlab_ui rotlab_web_core rotlab_warnings)
 add_dependencies(rotlab_web rotlab_web_fonts)
 target_link_options(rotlab_web PRIVATE ${ROTLAB_WEB_LINK_OPTIONS}
-  -sEXPORTED_FUNCTIONS=_main,_rotlab_quat_pane_arcball_circle,_rotlab_pane_tabs_rect,_rotlab_touch
+  -sEXPORTED_FUNCTIONS=_main,_rotlab_quat_pane_arcball_circle,_rotlab_layout_rect,_rotlab_touch
   --embed-file ${ROTLAB_WEB_FONTS}@/usr/share/fonts/truetype/dejavu)
 set_target_properties(rotlab_web PROPERTIES OUTPUT_NAME rotlab SUFFIX .html
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}

@@ -168,17 +168,26 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_quat_pane_arcball_circle() {
     return text.c_str();
 }
 
-// For the page's tests: the layout's pane tab strip in CSS pixels, as "x y w h" (0 tall when
-// the layout has none).
-extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_pane_tabs_rect() {
+// For the page's tests: a rectangle of the layout in CSS pixels, as "x y w h": `which` is
+// "tabs" (the narrow layout's pane tabs, 0 tall without), "toolbar", or a pane's 3D view
+// "matrix", "euler", "quat" (0 × 0 when not shown); empty for another name.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_layout_rect(const char* which) {
     using namespace rotlab;
     static std::string text;
     text.clear();
-    if (!app::gApp) return text.c_str();
+    if (!app::gApp || which == nullptr) return text.c_str();
     const ui::Layout layout = ui::computeLayout(app::gApp->lastInput.windowSize, app::gApp->state);
+    const std::string name = which;
+    const Viewport* rect = name == "tabs"      ? &layout.tabs
+                           : name == "toolbar" ? &layout.toolbar
+                           : name == "matrix"  ? &layout.panes[ui::paneIndex(ui::PaneKind::MatrixLerp)]
+                           : name == "euler"   ? &layout.panes[ui::paneIndex(ui::PaneKind::EulerLerp)]
+                           : name == "quat"    ? &layout.panes[ui::paneIndex(ui::PaneKind::QuatPower)]
+                                               : nullptr;
+    if (rect == nullptr) return text.c_str();
     char buffer[128];
-    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g %.17g", layout.tabs.x, layout.tabs.y,
-                  layout.tabs.width, layout.tabs.height);
+    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g %.17g", rect->x, rect->y, rect->width,
+                  rect->height);
     text = buffer;
     return text.c_str();
 }

@@ -35,6 +35,7 @@ std::string describe(const std::vector<PointerAction>& actions) {
             case Kind::Scroll: out += "scroll"; break;
             case Kind::NextTab: out += "next"; break;
             case Kind::PreviousTab: out += "previous"; break;
+            case Kind::Leave: out += "leave"; break;
         }
     }
     return out;
@@ -51,8 +52,10 @@ TEST(TouchGestures, OneFingerDragIsALeftDragWhosePressWaitsAFrameAfterThePointer
     EXPECT_EQ(describe(touches.frameBegins()), "press 100,200 move 110,205");
     touches.touchMove(7, {130.0, 215.0});
     touches.touchEnd(7, {130.0, 215.0});
-    // The release may come as soon as a NewFrame has seen the press.
+    // The release may come as soon as a NewFrame has seen the press; the pointer leaves the
+    // canvas once a NewFrame has seen the release.
     EXPECT_EQ(describe(touches.frameBegins()), "move 130,215 move 130,215 release 130,215");
+    EXPECT_EQ(describe(touches.frameBegins()), "leave");
     EXPECT_EQ(describe(touches.frameBegins()), "");
     EXPECT_EQ(touches.fingers(), 0u);
 }
@@ -65,6 +68,7 @@ TEST(TouchGestures, ATapWithinOneFrameIsHeldDownAcrossANewFrame) {
     EXPECT_EQ(describe(touches.frameBegins()), "move 40,300");
     EXPECT_EQ(describe(touches.frameBegins()), "press 40,300 move 40,300");
     EXPECT_EQ(describe(touches.frameBegins()), "release 40,300");
+    EXPECT_EQ(describe(touches.frameBegins()), "leave");
     EXPECT_EQ(describe(touches.frameBegins()), "");
 }
 
@@ -109,7 +113,7 @@ TEST(TouchGestures, APinchIsWheelClicksWhoseZoomFollowsTheFingers) {
     touches.touchEnd(1, {100.0, 400.0});
     touches.touchMove(2, {260.0, 300.0});
     touches.touchEnd(2, {260.0, 300.0});
-    EXPECT_EQ(describe(touches.frameBegins()), "");
+    EXPECT_EQ(describe(touches.frameBegins()), "leave");
     EXPECT_EQ(rotlab::app::pinchClicks(0.0, 10.0), 0.0);
 }
 
@@ -129,9 +133,9 @@ TEST(TouchGestures, AHorizontalSwipeOnTheTabStripStepsATabAndATapPressesTheTabUn
     touches.touchStart(4, {30.0, 60.0}, kTabs);
     touches.touchEnd(4, {80.0, 150.0});
     std::string frames;
-    for (int i = 0; i < 6; ++i) frames += describe(touches.frameBegins()) + " | ";
-    EXPECT_EQ(frames, "move 100,70 | press 100,70 | release 100,70 move 30,60 | press 30,60 | "
-                      "release 30,60 |  | ");
+    for (int i = 0; i < 8; ++i) frames += describe(touches.frameBegins()) + " | ";
+    EXPECT_EQ(frames, "move 100,70 | press 100,70 | release 100,70 | leave move 30,60 | press 30,60 | "
+                      "release 30,60 | leave |  | ");
     // Outside the strip the same swipe is a drag.
     touches.touchStart(5, {300.0, 300.0}, kTabs);
     touches.touchEnd(5, {180.0, 300.0});

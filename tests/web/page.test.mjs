@@ -1,6 +1,8 @@
 // The web page (build-web/, scripts/build-web.sh) in Debian's headless Chromium, driven by
 // puppeteer-core: it loads clean and draws, matches `rotlab capture` of the same state, a real
-// mouse drag gives what `rotlab calc arcball` gives, the keys work, and a bad link says so.
+// mouse drag gives what `rotlab calc arcball` gives, the keys work, a bad link says so, a
+// finger drags and pinches on a phone and a tablet (Chromium's touch emulation), and #pane=
+// shows one pane alone.
 //   ROTLAB_WEB_DIR=build-web ROTLAB_BIN=build/rotlab node --test tests/web/page.test.mjs
 // (tests/web/run.sh sets these up.)
 import { after, before, test } from 'node:test';
@@ -69,11 +71,22 @@ async function openPage(hash = '') {
   return { page, errors, loadMs: Date.now() - start };
 }
 
+// A page address's fragment `#name=value&…` as { name: decoded value }.
+function linkParts(hash) {
+  const parts = {};
+  for (const part of hash.replace(/^#/, '').split('&')) {
+    if (!part) continue;
+    const eq = part.indexOf('=');
+    parts[part.slice(0, eq)] = decodeURIComponent(part.slice(eq + 1));
+  }
+  return parts;
+}
+
 // The state the page's address carries now.
 async function hashState(page) {
   const hash = await page.evaluate(() => location.hash);
   assert.ok(hash.startsWith('#state='), `hash is ${hash.slice(0, 40)}`);
-  return JSON.parse(decodeURIComponent(hash.slice('#state='.length)));
+  return JSON.parse(linkParts(hash).state);
 }
 
 // Reads `read()` every 50 ms until `accept` of it is defined, and returns that; after 5 s
@@ -95,7 +108,7 @@ async function poll(read, accept, failure) {
 function waitForHashState(page, predicate, what) {
   return poll(() => page.evaluate(() => location.hash), (hash) => {
     if (!hash.startsWith('#state=')) return undefined;
-    const state = JSON.parse(decodeURIComponent(hash.slice('#state='.length)));
+    const state = JSON.parse(linkParts(hash).state);
     return predicate(state) ? state : undefined;
   }, (hash) => `the hash never showed ${what}: ${decodeURIComponent(hash)}`);
 }
@@ -380,8 +393,9 @@ test('the canvas follows the window size and devicePixelRatio (crisp on HiDPI)',
   const size = () => page.evaluate(() => [Module.canvas.width, Module.canvas.height]);
   await page.waitForFunction(() => Module.canvas.width === 2000, { timeout: 5000 });
   assert.deepEqual(await size(), [2000, 1200]);
-  // A fresh start scales the font with the ratio, as the window host does with the monitor.
-  assert.equal((await waitForHashState(page, () => true, 'a state')).font_size, 36);
+  // The font is in logical (CSS) pixels: a fresh start is 18 at any ratio, its glyphs
+  // rasterized at 36 device pixels.
+  assert.equal((await waitForHashState(page, () => true, 'a state')).font_size, 18);
   await page.setViewport({ width: 1200, height: 700, deviceScaleFactor: 2 });
   await page.waitForFunction(() => Module.canvas.width === 2400, { timeout: 5000 });
   assert.deepEqual(await size(), [2400, 1400]);
@@ -413,4 +427,244 @@ test('"Copy link" puts the address that carries the state on the clipboard, Ctrl
   assert.equal(json.version, 2);
   assert.deepEqual(errors, []);
   await page.close();
+});
+
+// The arcball circle of the quaternion pane, in CSS pixels ([] when the pane is not shown).
+async function quatCircle(page) {
+  const text = await page.evaluate(() => Module.ccall('rotlab_quat_pane_arcball_circle', 'string'));
+  return text ? text.split(' ').map(Number) : [];
+}
+
+// A rectangle of the page's layout in CSS pixels, [x, y, w, h]: 'tabs', 'toolbar', or a
+// pane's 3D view 'matrix', 'euler', 'quat'.
+async function layoutRect(page, which) {
+  return (await page.evaluate((name) => Module.ccall('rotlab_layout_rect', 'string', ['string'], [name]), which))
+    .split(' ').map(Number);
+}
+
+// `rotlab calc arcball` for a drag from `from` to `to` on the circle [cx, cy, r].
+function calcArcball([cx, cy, r], from, to) {
+  return JSON.parse(execFileSync(rotlab, ['calc', 'arcball', '--center', `${cx},${cy}`,
+    '--radius', `${r}`, '--from', from.join(','), '--to', to.join(','), '--json'], { encoding: 'utf8' }));
+}
+
+function assertClose(a, b, what, tolerance = 1e-9) {
+  assert.equal(a.length, b.length, what);
+  a.forEach((v, i) => assert.ok(Math.abs(v - b[i]) < tolerance, `${what}: ${a} vs ${b}`));
+}
+
+test('at devicePixelRatio 2 the page is laid out in CSS pixels and a mouse drag lands where `rotlab calc arcball` says', async () => {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.setViewport({ width: 1000, height: 600, deviceScaleFactor: 2 });
+  await page.goto(baseUrl + stateHash(demoStateText));
+  await page.waitForFunction(() => window.Module && Module.firstFrameMs !== undefined, { timeout: 20000 });
+  await sleep(300);
+  const circle = await quatCircle(page);
+  const [cx, cy, r] = circle;
+  // The quaternion pane is the right-hand of three in a 1000 CSS px page (not of 2000).
+  assert.ok(cx > 500 && cx < 1000 && r > 20, `circle ${circle}`);
+  const from = [Math.round(cx - 0.3 * r), Math.round(cy + 0.2 * r)];
+  const to = [Math.round(cx + 0.4 * r), Math.round(cy - 0.25 * r)];
+  await page.mouse.move(...from);
+  await page.mouse.down();
+  await page.mouse.move(...to, { steps: 5 });
+  await page.mouse.up();
+  const state = await waitForHashState(page, (s) => s.last_drag, 'a last_drag');
+  const calc = calcArcball(circle, from, to);
+  assertClose(state.last_drag.v0, calc.v0, 'v0');
+  assertClose(state.last_drag.v1, calc.v1, 'v1');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+// The phone and the tablet of the issue, as Chromium emulates them (touch events, no mouse).
+const devices = [
+  { name: 'phone', viewport: { width: 390, height: 844, deviceScaleFactor: 3, isMobile: true, hasTouch: true } },
+  { name: 'tablet', viewport: { width: 1180, height: 820, deviceScaleFactor: 2, isMobile: true, hasTouch: true } },
+];
+
+// A page on `device`, its console errors and the mouse events that reach the window collected
+// (a touch must make none: the browser's emulated mouse events would press a second time).
+async function openDevicePage(device, hash) {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.setViewport(device.viewport);
+  await page.goto(baseUrl + hash);
+  await page.waitForFunction(() => window.Module && Module.firstFrameMs !== undefined, { timeout: 20000 });
+  await page.evaluate(() => {
+    window.mouseEventsSeen = 0;
+    for (const type of ['mousedown', 'mouseup', 'click']) {
+      window.addEventListener(type, () => { ++window.mouseEventsSeen; }, true);
+    }
+  });
+  const cdp = await page.createCDPSession();
+  // Touch points in CSS pixels, [x, y] each, id = the index; [] lifts every finger.
+  const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', {
+    type, touchPoints: points.map(([x, y], id) => ({ x, y, id, radiusX: 1, radiusY: 1, force: 1 })) });
+  await sleep(300);
+  return { page, errors, touch };
+}
+
+// One finger from `from` to `to` in `steps` moves, a frame or so apart.
+async function fingerDrag(touch, from, to, steps = 6) {
+  await touch('touchStart', [from]);
+  await sleep(60);
+  for (let i = 1; i <= steps; ++i) {
+    const t = i / steps;
+    await touch('touchMove', [[from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1])]]);
+    await sleep(20);
+  }
+  await touch('touchEnd', []);
+}
+
+for (const device of devices) {
+  const { width, height, deviceScaleFactor } = device.viewport;
+  const size = `${width}x${height}@${deviceScaleFactor}`;
+
+  test(`${device.name} ${size}: a one-finger drag in the quaternion pane turns the key as the mouse would, and the page does not scroll`, async () => {
+    const { page, errors, touch } = await openDevicePage(device, stateHash(demoStateText));
+    const circle = await quatCircle(page);
+    const [cx, cy, r] = circle;
+    assert.ok(r > 20 && cx > 0 && cx < width, `circle ${circle}`);
+    await page.screenshot({ path: path.join(work, `${device.name}-before.png`) });
+    const from = [Math.round(cx + 0.2 * r), Math.round(cy - 0.1 * r)];
+    const to = [Math.round(cx + 0.55 * r), Math.round(cy + 0.3 * r)];
+    await touch('touchStart', [from]);
+    await sleep(60);
+    for (let i = 1; i <= 6; ++i) {
+      const t = i / 6;
+      await touch('touchMove', [[Math.round(from[0] + t * (to[0] - from[0])), Math.round(from[1] + t * (to[1] - from[1]))]]);
+      await sleep(20);
+    }
+    await page.screenshot({ path: path.join(work, `${device.name}-dragging.png`) });
+    await touch('touchEnd', []);
+    const state = await waitForHashState(page, (s) => s.last_drag, 'a last_drag');
+    const calc = calcArcball(circle, from, to);
+    assertClose(state.last_drag.v0, calc.v0, 'v0');
+    assertClose(state.last_drag.v1, calc.v1, 'v1');
+    assertClose(state.last_drag.quat, calc.quat, 'quat');
+    assert.ok(Math.abs(state.keys[1].q[0] - 0.5) > 1e-3, `key b did not turn: ${state.keys[1].q}`);
+    await page.screenshot({ path: path.join(work, `${device.name}-after.png`) });
+    assert.deepEqual(await page.evaluate(() => [window.scrollX, window.scrollY, window.visualViewport.scale]),
+                     [0, 0, 1], 'the page scrolled or zoomed');
+    assert.equal(await page.evaluate(() => window.mouseEventsSeen), 0, 'a touch made mouse events');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  test(`${device.name} ${size}: a two-finger pinch zooms the eye and turns nothing`, async () => {
+    const { page, errors, touch } = await openDevicePage(device, stateHash(demoStateText));
+    const [cx, cy, r] = await quatCircle(page);
+    const before = await waitForHashState(page, () => true, 'a state');
+    const distance = (s) => Math.hypot(...s.eye.t);
+    // The first finger lands a few frames before the second (its press is applied, then undone).
+    const spread = Math.min(0.4 * r, 60);
+    await touch('touchStart', [[cx - spread / 2, cy]]);
+    await sleep(80);
+    await touch('touchStart', [[cx - spread / 2, cy], [cx + spread / 2, cy]]);
+    await sleep(60);
+    for (let i = 1; i <= 8; ++i) {  // twice as far apart
+      const half = spread / 2 * (1 + i / 8);
+      await touch('touchMove', [[cx - half, cy], [cx + half, cy]]);
+      await sleep(20);
+    }
+    await touch('touchEnd', []);
+    const after = await waitForHashState(page, (s) => Math.abs(distance(s) - distance(before)) > 1e-6,
+                                         'the eye moved');
+    // The wheel's zoom: the picture grew with the fingers, so the eye is half as far.
+    assert.ok(Math.abs(distance(after) / distance(before) - 0.5) < 1e-6,
+              `eye distance ${distance(before)} → ${distance(after)}`);
+    assertClose(after.keys[1].q, before.keys[1].q, 'key b (a pinch turns nothing)');
+    assert.equal(await page.evaluate(() => window.mouseEventsSeen), 0, 'a touch made mouse events');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
+
+test('phone: the tab strip takes a tap on a tab and a swipe to the next one', async () => {
+  const { page, errors, touch } = await openDevicePage(devices[0], stateHash(demoStateText));
+  const [x, y, w, h] = await layoutRect(page, 'tabs');
+  assert.ok(h > 0 && w > 300, `tabs ${x} ${y} ${w} ${h}`);
+  assert.ok((await quatCircle(page)).length === 3, 'the quaternion pane first');
+  // A tap on the second tab (Euler): the quaternion pane goes.
+  await touch('touchStart', [[x + w * 1.5 / 4, y + h / 2]]);
+  await touch('touchEnd', []);
+  await poll(() => quatCircle(page), (c) => (c.length === 0 ? true : undefined),
+             (c) => `the Euler tab did not open: circle ${c}`);
+  await page.screenshot({ path: path.join(work, 'phone-euler-tab.png') });
+  // A swipe leftwards on the strip: the next tab, the quaternion pane; again: S³.
+  await fingerDrag(touch, [x + 0.8 * w, y + h / 2], [x + 0.3 * w, y + h / 2]);
+  await poll(() => quatCircle(page), (c) => (c.length === 3 ? true : undefined),
+             () => 'the swipe did not open the quaternion tab');
+  await fingerDrag(touch, [x + 0.8 * w, y + h / 2], [x + 0.3 * w, y + h / 2]);
+  await waitForHashState(page, (s) => s.s3_view === true, 'the S³ tab');
+  await page.screenshot({ path: path.join(work, 'phone-s3-tab.png') });
+  assert.equal(await page.evaluate(() => window.mouseEventsSeen), 0, 'a touch made mouse events');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('#pane=quat alone shows the quaternion pane filling the page, live, and the link keeps pane=quat', async () => {
+  const { page, errors } = await openPage('#pane=quat');
+  await sleep(300);
+  await page.screenshot({ path: path.join(work, 'pane-quat.png') });
+  const message = await page.$eval('#message', (box) => getComputedStyle(box).display !== 'none');
+  assert.ok(!message, 'no message for #pane=quat');
+  // Alone: the quaternion pane's 3D view from the page's left edge, over half its width and
+  // most of its height (its numbers beside it), no other pane, no tabs; its circle centred in it.
+  const [x, y, w, h] = await layoutRect(page, 'quat');
+  assert.ok(x === 0 && w > 800 && h > 0.8 * 900, `the quaternion pane is ${[x, y, w, h]}`);
+  assert.deepEqual(await layoutRect(page, 'matrix'), [0, 0, 0, 0]);
+  assert.deepEqual(await layoutRect(page, 'euler'), [0, 0, 0, 0]);
+  assert.equal((await layoutRect(page, 'tabs'))[3], 0, 'no tab strip with pane=');
+  const [cx, cy, r] = await quatCircle(page);
+  assert.ok(Math.abs(cx - (x + w / 2)) <= 1 && r > 150, `the circle ${cx}, ${r}`);
+  let hash = await poll(() => page.evaluate(() => location.hash),
+                        (h) => (h.startsWith('#state=') ? h : undefined), (h) => `hash ${h}`);
+  assert.equal(linkParts(hash).pane, 'quat');
+  // Live: a mouse drag turns the key, and the link written back keeps pane=quat.
+  await page.mouse.move(cx + 0.2 * r, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx + 0.5 * r, cy + 0.3 * r, { steps: 4 });
+  await page.mouse.up();
+  const state = await waitForHashState(page, (s) => s.last_drag, 'a last_drag');
+  hash = await page.evaluate(() => location.hash);
+  assert.equal(linkParts(hash).pane, 'quat');
+  assert.ok(state.keys[1].q.join() !== '1,0,0,0');
+  assert.deepEqual(errors, []);
+  await page.close();
+  // On the phone: the S³ view alone, across the width, no tabs.
+  const phone = await openDevicePage(devices[0], '#pane=s3');
+  await phone.page.screenshot({ path: path.join(work, 'phone-pane-s3.png') });
+  const quat = await layoutRect(phone.page, 'quat');
+  assert.ok(quat[0] === 0 && quat[2] === 390, `the pane is ${quat}`);
+  assert.equal((await layoutRect(phone.page, 'tabs'))[3], 0, 'no tab strip with pane=');
+  hash = await poll(() => phone.page.evaluate(() => location.hash),
+                    (h) => (h.startsWith('#state=') ? h : undefined), (h) => `hash ${h}`);
+  assert.equal(linkParts(hash).pane, 's3');
+  assert.equal(JSON.parse(linkParts(hash).state).s3_view, true);
+  assert.deepEqual(phone.errors, []);
+  await phone.page.close();
+});
+
+test('#pane= with an unknown pane or an unknown part says so in one line', async () => {
+  for (const [hash, expected] of [['#pane=side', /pane= is 'side', expected matrix, euler, quat or s3/],
+                                  ['#pane=quat&zoom=2', /'zoom=2'/]]) {
+    const { page, errors } = await openPage(hash);
+    const message = await page.$eval('#message', (box) => ({
+      text: box.textContent, shown: getComputedStyle(box).display !== 'none',
+      height: box.getBoundingClientRect().height }));
+    assert.ok(message.shown, `no message for ${hash}`);
+    assert.match(message.text, expected);
+    assert.ok(message.height < 40, 'the message is one line');
+    const link = await poll(() => page.evaluate(() => location.hash),
+                            (h) => (h.startsWith('#state=') ? h : undefined), (h) => `hash ${h}`);
+    assert.equal(linkParts(link).pane, undefined, 'no pane= after a bad link');
+    assert.deepEqual(errors, []);
+    await page.close();
+  }
 });
