@@ -3,6 +3,7 @@
 # --- no GL: calculator, argument parsing, state file (owned by the calc work) ---
 find_package(nlohmann_json REQUIRED)
 add_library(rotlab_app_core STATIC
+  bounded_read.cpp
   cli_args.cpp
   calc.cpp
   calc_cli.cpp

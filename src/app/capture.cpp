@@ -285,6 +285,7 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
                                  std::to_string(kMaxCaptionBytes) +
                                  " bytes without control characters");
             }
+            requireUtf8("capture --caption", text);
             options.caption = text;
         } else if (flag == "--euler") {
             std::string text = value();

@@ -103,6 +103,50 @@ std::string escapedForTerminal(std::string_view text) {
     return out;
 }
 
+std::size_t firstMalformedUtf8(std::string_view s) {
+    std::size_t i = 0;
+    while (i < s.size()) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        std::size_t extra = 0;
+        unsigned long codepoint = 0;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        } else if (c >= 0xC2 && c <= 0xDF) {
+            extra = 1, codepoint = c & 0x1Fu;
+        } else if (c >= 0xE0 && c <= 0xEF) {
+            extra = 2, codepoint = c & 0x0Fu;
+        } else if (c >= 0xF0 && c <= 0xF4) {
+            extra = 3, codepoint = c & 0x07u;
+        } else {
+            return i;
+        }
+        if (s.size() - i <= extra) return i;  // the sequence runs past the end
+        for (std::size_t k = 1; k <= extra; ++k) {
+            const auto next = static_cast<unsigned char>(s[i + k]);
+            if ((next & 0xC0u) != 0x80u) return i;
+            codepoint = (codepoint << 6) | (next & 0x3Fu);
+        }
+        const unsigned long minimum = extra == 1 ? 0x80 : extra == 2 ? 0x800 : 0x10000;
+        if (codepoint < minimum || codepoint > 0x10FFFF || (codepoint >= 0xD800 && codepoint <= 0xDFFF)) {
+            return i;
+        }
+        i += extra + 1;
+    }
+    return s.size();
+}
+
+bool isWellFormedUtf8(std::string_view text) { return firstMalformedUtf8(text) == text.size(); }
+
+void requireUtf8(std::string_view name, std::string_view text) {
+    const std::size_t bad = firstMalformedUtf8(text);
+    if (bad == text.size()) return;
+    static constexpr char kHex[] = "0123456789abcdef";
+    const auto byte = static_cast<unsigned char>(text[bad]);
+    throw UsageError(std::string(name) + ": not valid UTF-8 (byte 0x" + kHex[byte >> 4] + kHex[byte & 0xf] +
+                     " at offset " + std::to_string(bad) + ")");
+}
+
 std::string quotedForMessage(std::string_view text) {
     return "'" + escapedForTerminal(text) + "'";
 }

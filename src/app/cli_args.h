@@ -26,6 +26,14 @@ public:
     explicit UsageError(std::string_view what) : std::runtime_error(escapedForTerminal(what)) {}
 };
 
+// The offset of the first byte of `text` that is not part of well-formed UTF-8 (RFC 3629: no
+// overlongs, no surrogates, at most U+10FFFF), or text.size() when it all is.
+std::size_t firstMalformedUtf8(std::string_view text);
+bool isWellFormedUtf8(std::string_view text);  // firstMalformedUtf8(text) == text.size()
+// UsageError("<name>: not valid UTF-8 (byte 0xNN at offset K)") unless `text` is well-formed
+// UTF-8: text that is drawn (a caption) must be, or the font shows '?' for it.
+void requireUtf8(std::string_view name, std::string_view text);
+
 // 'text' in single quotes, escaped as escapedForTerminal does: user input inside a one-line
 // error message stays one line.
 std::string quotedForMessage(std::string_view text);

@@ -1,6 +1,7 @@
 // Demos: read (built in or from a file), parsed by the state codec, the drag replayed.
 #include "app/demo.h"
 
+#include "app/bounded_read.h"
 #include "app/cli_args.h"
 #include "app/demo_sources.h"
 #include "app/input_script.h"
@@ -13,13 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <optional>
 #include <utility>
 
@@ -169,16 +165,6 @@ void replay(ui::AppState& state, const std::vector<DemoEvent>& script, const std
     }
 }
 
-std::string readFile(const std::string& path, const std::string& sourceName) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw UsageError(sourceName + ": is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw UsageError("cannot read " + sourceName + ": " + std::strerror(errno));
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw UsageError("cannot read " + sourceName + ": " + std::strerror(errno));
-    return text;
-}
-
 }  // namespace
 
 std::vector<DemoInfo> listDemos() {
@@ -200,17 +186,15 @@ Demo parseDemo(const std::string& jsonText, const std::string& name,
                const std::string& sourceName) {
     Demo demo;
     demo.name = name;
-    // "input" is the demo's own member, not the state's: the state codec sees the text without
-    // it (text that is not a JSON object goes to it as it is, for its own message).
-    json root = json::parse(jsonText, nullptr, /*allow_exceptions=*/false);
-    const bool object = root.is_object();
-    const json input = object && root.contains("input") ? root["input"] : json();
-    if (object) root.erase("input");
+    // The state codec reads the text as it is (its size, every member once); "input" is the
+    // demo's own member, which the state ignores and hands back.
+    std::string inputJson;
     try {
-        demo.state = parseState(object ? root.dump() : jsonText, ui::AppState{});
+        demo.state = parseStateWithMember(jsonText, ui::AppState{}, "input", inputJson);
     } catch (const UsageError& e) {
         rethrowNamed(e, sourceName);
     }
+    const json input = inputJson.empty() ? json() : json::parse(inputJson);
     if (!demo.state.card) throw UsageError(sourceName + ": card: missing (a demo needs a card)");
     replay(demo.state, readInput(input, sourceName), sourceName);
     demo.state.demo = name;
@@ -221,7 +205,8 @@ Demo parseDemo(const std::string& jsonText, const std::string& name,
 Demo loadDemo(const std::string& nameOrPath) {
     if (isDemoPath(nameOrPath)) {
         const std::string sourceName = "demo file " + quotedForMessage(nameOrPath);
-        return parseDemo(readFile(nameOrPath, sourceName), nameOrPath, sourceName);
+        return parseDemo(readFileBounded(nameOrPath, kMaxDemoBytes, sourceName, "a demo file"),
+                         nameOrPath, sourceName);
     }
     for (const EmbeddedDemo& d : embeddedDemos()) {
         if (d.name == nameOrPath) {

@@ -23,6 +23,7 @@
 #pragma once
 
 #include "app/input_script.h"
+#include "app/state_file.h"
 #include "ui/app_state.h"
 #include "ui/demo_library.h"
 
@@ -33,6 +34,9 @@
 namespace rotlab::app {
 
 inline constexpr Vec2 kDemoWindowSize{1600.0, 900.0};
+// A demo file is a state file: at most kMaxStateBytes, checked on its raw bytes (its "input"
+// included, so no demo file can hold a script past kMaxScriptBytes either).
+inline constexpr std::size_t kMaxDemoBytes = kMaxStateBytes;
 // A circle-form offset is at most this many radii from the centre.
 inline constexpr double kMaxDemoOffsetRadii = 100.0;
 
@@ -52,8 +56,9 @@ std::vector<DemoInfo> listDemos();
 // A path rather than a built-in name: it contains '/' or ends in ".json".
 bool isDemoPath(std::string_view nameOrPath);
 
-// The demo NAME (built in) or the demo file at a path. UsageError, one line: "unknown demo
-// 'x' (rotlab --list-demos lists them)", "cannot read demo file 'x': ...", or the state
+// The demo NAME (built in) or the demo file at a path (read by app/bounded_read.h, at most
+// kMaxDemoBytes). UsageError, one line: "unknown demo 'x' (rotlab --list-demos lists them)",
+// "cannot read demo file 'x': ...", "demo file 'x': too large (...)", or the state
 // file's own error naming it: "demo file 'x.json': card.title: expected a string, got a
 // number". A demo must have a card.
 Demo loadDemo(const std::string& nameOrPath);

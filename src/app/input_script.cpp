@@ -1,15 +1,12 @@
 // Parsing the capture's mouse script.
 #include "app/input_script.h"
 
+#include "app/bounded_read.h"
 #include "app/cli_args.h"
 
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
 namespace rotlab::app {
 namespace {
@@ -112,19 +109,8 @@ std::vector<ScriptedMouseEvent> parseInputScript(std::string_view text,
 }
 
 std::vector<ScriptedMouseEvent> loadInputScript(const std::string& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        throw UsageError("--input " + quotedForMessage(path) + ": cannot read (" + std::strerror(errno) + ")");
-    }
-    // At most one byte past the cap is read, so a huge file (or /dev/zero) costs nothing.
-    std::string text(kMaxScriptBytes + 1, '\0');
-    file.read(text.data(), static_cast<std::streamsize>(text.size()));
-    if (file.bad()) throw UsageError("--input " + path + ": read error");
-    text.resize(static_cast<std::size_t>(file.gcount()));
-    if (text.size() > kMaxScriptBytes) {
-        throw UsageError("--input " + path + ": too large (a script is at most " +
-                         std::to_string(kMaxScriptBytes) + " bytes)");
-    }
+    const std::string text =
+        readFileBounded(path, kMaxScriptBytes, "--input " + quotedForMessage(path), "a script");
     return parseInputScript(text, "--input " + path);
 }
 

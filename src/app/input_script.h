@@ -27,7 +27,8 @@ struct ScriptedMouseEvent {
 // <what is wrong>, got '<text>'").
 std::vector<ScriptedMouseEvent> parseInputScript(std::string_view text,
                                                  std::string_view sourceName);
-// Reads and parses FILE; UsageError naming it when it cannot be read.
+// Reads FILE (app/bounded_read.h: at most kMaxScriptBytes) and parses it; UsageError naming
+// it when it cannot be read or is too large.
 std::vector<ScriptedMouseEvent> loadInputScript(const std::string& path);
 
 // The whitespace-separated fields of one line, in order (the scripts' and demos' "input" lines).

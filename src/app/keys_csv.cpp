@@ -1,20 +1,16 @@
 #include "app/keys_csv.h"
 
+#include "app/bounded_read.h"
 #include "app/cli_args.h"
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <memory>
 #include <numbers>
 
 namespace rotlab::app {
 namespace {
-
-constexpr std::size_t kMaxFileBytes = 64u << 20;  // 64 MiB: far beyond any key file
 
 std::string numberText(double value, const char* format = "%.6g") {
     char buf[40];
@@ -49,6 +45,7 @@ std::size_t headerColumns(std::string_view line) {
 }  // namespace
 
 KeysCsv parseKeysCsv(std::string_view text, std::string_view source, const KeysCsvOptions& options) {
+    text = withoutUtf8Bom(text);
     KeysCsv out;
     const std::string src(source);
     std::size_t columns = 0;  // 4 or 5 once known
@@ -61,6 +58,12 @@ KeysCsv parseKeysCsv(std::string_view text, std::string_view source, const KeysC
         ++lineNumber;
         if (line.empty() || line.front() == '#') continue;
         const std::string where = src + ":" + std::to_string(lineNumber);
+        if (columns != 0 && out.samples.size() == options.maxRows) {
+            // A file past the limit can never be accepted: stop at its first row too many.
+            throw UsageError(where + ": more than " + std::to_string(options.maxRows) +
+                             " samples (a state holds " + std::to_string(ui::kMinKeys) + " to " +
+                             std::to_string(ui::kMaxKeys) + " keys)");
+        }
         if (columns == 0) {
             // The first row: a header, or data whose column count decides.
             if (const std::size_t declared = headerColumns(line)) {
@@ -152,18 +155,8 @@ void loadKeysIntoState(const std::string& path, const KeysCsvOptions& options, u
 
 KeysCsv readKeysCsv(const std::string& path, const KeysCsvOptions& options) {
     const std::string name = quotedForMessage(path);
-    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
-    if (!file) throw UsageError(name + ": cannot open (" + std::strerror(errno) + ")");
-    std::string text;
-    char buffer[1 << 16];
-    for (;;) {
-        const std::size_t got = std::fread(buffer, 1, sizeof buffer, file.get());
-        text.append(buffer, got);
-        if (text.size() > kMaxFileBytes) throw UsageError(name + ": larger than 64 MiB, not a key file");
-        if (got < sizeof buffer) break;
-    }
-    if (std::ferror(file.get())) throw UsageError(name + ": cannot read (" + std::strerror(errno) + ")");
-    return parseKeysCsv(text, name.substr(1, name.size() - 2), options);  // control characters shown as '?'
+    const std::string text = readFileBounded(path, kMaxKeyFileBytes, "key file " + name, "a key file");
+    return parseKeysCsv(text, name.substr(1, name.size() - 2), options);  // control characters escaped
 }
 
 }  // namespace rotlab::app

@@ -12,8 +12,10 @@
 //   - a jump: the rotation angle of q_k⁻¹ q_{k+1} larger than maxJump (sign-free: a pure flip
 //     is no jump);
 //   - a non-unit row, | |q| − 1 | > kNonUnitTolerance: normalized.
-// A bad row (wrong number of columns, not a number, a zero quaternion, t not increasing) is a
-// UsageError "FILE:LINE: reason" (exit 2).
+// A bad row (wrong number of columns, not a number, a zero quaternion, t not increasing, a row
+// past maxRows) is a UsageError "FILE:LINE: reason" (exit 2). A leading UTF-8 byte order mark
+// (Excel's "CSV UTF-8") is skipped. |q| in a warning is computed scale-safely (1e200 and
+// 1e-170 rows say their true length).
 #pragma once
 
 #include "math/quat.h"
@@ -27,11 +29,16 @@
 namespace rotlab::app {
 
 inline constexpr double kNonUnitTolerance = 1e-6;
+// A key file is at most this many bytes (app/bounded_read.h) and data rows: a state holds
+// at most ui::kMaxKeys keys, so the reader stops at the first row past them.
+inline constexpr std::size_t kMaxKeyFileBytes = 64u << 20;
+inline constexpr std::size_t kMaxKeyFileRows = ui::kMaxKeys;
 inline constexpr double kDefaultMaxJumpRadians = 45.0 * std::numbers::pi / 180.0;
 
 struct KeysCsvOptions {
     double maxJumpRadians = kDefaultMaxJumpRadians;  // a larger step between samples is flagged
     bool fixSignFlips = false;                        // negate a row whose dot with the one before is < 0
+    std::size_t maxRows = kMaxKeyFileRows;            // a data row past this many is an error
 };
 
 struct KeySample {
@@ -48,7 +55,8 @@ struct KeysCsv {
 
 // Reads `text` (named `source` in messages). Throws UsageError for a bad row or no rows.
 KeysCsv parseKeysCsv(std::string_view text, std::string_view source, const KeysCsvOptions& options = {});
-// Reads the file at `path`. Throws UsageError when it cannot be read, or as parseKeysCsv.
+// Reads the file at `path` (app/bounded_read.h: at most kMaxKeyFileBytes). Throws UsageError
+// when it cannot be read or is too large ("cannot read key file 'x': ..."), or as parseKeysCsv.
 KeysCsv readKeysCsv(const std::string& path, const KeysCsvOptions& options = {});
 
 // --keys FILE.csv (the window and capture): the samples become the state's keys c_0 … c_{N−1}

@@ -1,5 +1,6 @@
 #include "app/state_file.h"
 
+#include "app/bounded_read.h"
 #include "app/cli_args.h"
 #include "app/output_files.h"
 
@@ -13,6 +14,8 @@
 #include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
 #include <span>
 #include <string_view>
 
@@ -226,26 +229,114 @@ ui::LastDrag readLastDrag(const json& j) {
 }
 
 // "card": {"title": "...", "text": "...", "claim": "..."}: a title is required, the rest
-// default to empty; plain UTF-8 strings (nlohmann rejects invalid UTF-8 as not valid JSON).
+// default to empty; plain UTF-8 strings (nlohmann rejects invalid UTF-8 as not valid JSON),
+// each at most its kMaxCard*Bytes.
 ui::DemoCard readCard(const json& j) {
     requireObject(j, "card");
     ui::DemoCard card;
-    const auto text = [&](const char* key, bool required) -> std::string {
+    const auto text = [&](const char* key, bool required, std::size_t maxBytes) -> std::string {
+        const std::string field = std::string("card.") + key;
         const json* m = member(j, key);
         if (m == nullptr) {
-            if (required) fail(std::string("card.") + key, "missing");
+            if (required) fail(field, "missing");
             return {};
         }
-        if (!m->is_string()) {
-            fail(std::string("card.") + key, "expected a string, got " + kindOf(*m));
+        if (!m->is_string()) fail(field, "expected a string, got " + kindOf(*m));
+        std::string value = m->get<std::string>();
+        if (value.size() > maxBytes) {
+            fail(field, "too long: " + std::to_string(value.size()) + " bytes (at most " +
+                            std::to_string(maxBytes) + ")");
         }
-        return m->get<std::string>();
+        return value;
     };
-    card.title = text("title", true);
+    card.title = text("title", true, kMaxCardTitleBytes);
     if (card.title.empty()) fail("card.title", "empty (a card needs a title)");
-    card.text = text("text", false);
-    card.claim = text("claim", false);
+    card.text = text("text", false, kMaxCardTextBytes);
+    card.claim = text("claim", false, kMaxCardClaimBytes);
     return card;
+}
+
+// A SAX pass over the text that stops at the first member an object holds twice (nlohmann's
+// DOM keeps the last silently) and names it as the fields do: "version", "keys[1].q",
+// "card.title". Anything else (a syntax error included) passes: the DOM parse reports it.
+class DuplicateMemberCheck : public nlohmann::json_sax<json> {
+public:
+    // The first duplicate's field, if any.
+    const std::optional<std::string>& duplicate() const { return duplicate_; }
+
+    bool null() override { return scalar(); }
+    bool boolean(bool) override { return scalar(); }
+    bool number_integer(number_integer_t) override { return scalar(); }
+    bool number_unsigned(number_unsigned_t) override { return scalar(); }
+    bool number_float(number_float_t, const string_t&) override { return scalar(); }
+    bool string(string_t&) override { return scalar(); }
+    bool binary(binary_t&) override { return scalar(); }
+    bool start_object(std::size_t) override {
+        levels_.push_back({true, childPath(), {}, {}, 0});
+        return true;
+    }
+    bool key(string_t& name) override {
+        Level& level = levels_.back();
+        level.pendingKey = name;
+        if (!level.keys.insert(name).second) {
+            duplicate_ = memberPath(level.path, name);
+            return false;
+        }
+        return true;
+    }
+    bool end_object() override {
+        levels_.pop_back();
+        return true;
+    }
+    bool start_array(std::size_t) override {
+        levels_.push_back({false, childPath(), {}, {}, 0});
+        return true;
+    }
+    bool end_array() override {
+        levels_.pop_back();
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+        return false;
+    }
+
+private:
+    struct Level {
+        bool object;
+        std::string path;              // "" at the top level
+        std::set<std::string> keys;    // an object's members so far
+        std::string pendingKey;        // the member whose value comes next
+        std::size_t items;             // an array's elements so far
+    };
+    static std::string memberPath(const std::string& parent, const std::string& name) {
+        return parent.empty() ? name : parent + "." + name;
+    }
+    // The field of the value starting now (an array's element is counted here).
+    std::string childPath() {
+        if (levels_.empty()) return {};
+        Level& level = levels_.back();
+        if (level.object) return memberPath(level.path, level.pendingKey);
+        return level.path + "[" + std::to_string(level.items++) + "]";
+    }
+    bool scalar() {
+        if (!levels_.empty() && !levels_.back().object) ++levels_.back().items;
+        return true;
+    }
+
+    std::vector<Level> levels_;
+    std::optional<std::string> duplicate_;
+};
+
+// The JSON text parsed; a member given twice is refused, naming it.
+json parseJsonOnce(const std::string& jsonText) {
+    DuplicateMemberCheck check;
+    json::sax_parse(jsonText, &check);
+    if (check.duplicate()) fail(*check.duplicate(), "given twice (each member may appear once)");
+    try {
+        return json::parse(jsonText);
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
+        fail("(text)", std::string("not valid JSON: ") + e.what());
+    }
 }
 
 // 1 or 2.
@@ -297,9 +388,12 @@ std::size_t readIndexIn(const json& j, const std::string& field, std::size_t low
 }
 
 // Every member but "version" is optional: a missing one keeps `defaults`' value; a present
-// one must be well formed and in its range. Unknown members are ignored. This is the one
-// validation every way a state comes in goes through (--state, the window's paste, a link).
-ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults) {
+// one must be well formed and in its range. Unknown members are ignored (`extra`, when given,
+// gets the top-level member `extraName`'s JSON, or "" when it is absent). This is the one
+// validation every way a state comes in goes through (--state, the window's paste, a link, a
+// demo).
+ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults,
+                       const char* extraName = nullptr, std::string* extra = nullptr) {
     if (jsonText.size() > kMaxStateBytes) {
         fail("(text)", "too large: " + std::to_string(jsonText.size()) + " bytes (a state is at most " +
                            std::to_string(kMaxStateBytes) + ")");
@@ -308,12 +402,7 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
     // any other trailing garbage.
     if (const std::size_t nul = jsonText.find('\0'); nul != std::string::npos)
         fail("(text)", "a NUL byte at offset " + std::to_string(nul) + " (a state is text)");
-    json root;
-    try {
-        root = json::parse(jsonText);
-    } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
-        fail("(text)", std::string("not valid JSON: ") + e.what());
-    }
+    const json root = parseJsonOnce(jsonText);
     requireObject(root, "(top level)");
     const int version = readVersion(root);
     ui::AppState s = defaults;
@@ -386,6 +475,10 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
             readNumberIn(*font, "font_size", kMinStateFontSize, kMaxStateFontSize, "pixels"));
     }
     if (const json* card = member(root, "card")) s.card = readCard(*card);
+    if (extra != nullptr) {
+        const json* m = member(root, extraName);
+        *extra = m == nullptr ? std::string() : m->dump();
+    }
     return s;
 }
 
@@ -414,21 +507,18 @@ ui::AppState parseState(const std::string& jsonText, const ui::AppState& default
     }
 }
 
+ui::AppState parseStateWithMember(const std::string& jsonText, const ui::AppState& defaults,
+                                  const char* name, std::string& memberJson) {
+    try {
+        return readState(jsonText, defaults, name, &memberJson);
+    } catch (const FieldError& e) {
+        throw UsageError("state: " + e.field + ": " + e.why);
+    }
+}
+
 ui::AppState loadStateFile(const std::string& path, const ui::AppState& defaults) {
     const std::string name = "state file " + quotedForMessage(path);
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw UsageError(name + ": is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw UsageError("cannot read " + name + ": " + errnoText(errno));
-    // At most one byte past the cap is read, so a huge file (or /dev/zero) costs nothing.
-    std::string text(kMaxStateBytes + 1, '\0');
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    if (in.bad()) throw UsageError("cannot read " + name + ": " + errnoText(errno));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxStateBytes) {
-        throw UsageError(name + ": too large (a state file is at most " +
-                         std::to_string(kMaxStateBytes) + " bytes)");
-    }
+    const std::string text = readFileBounded(path, kMaxStateBytes, name, "a state file");
     try {
         return readState(text, defaults);
     } catch (const FieldError& e) {

@@ -39,15 +39,27 @@ inline constexpr std::size_t kMaxStateBytes = 1 << 20;  // a state file or a pas
 inline constexpr double kMinStateFontSize = 10.0;       // font_size, as --font-size and the
 inline constexpr double kMaxStateFontSize = 48.0;       //   window's +/- (ui kMin/kMaxFontSize)
 inline constexpr double kMaxStateTranslation = 1e6;     // |each coordinate| of keys.*.t, eye.t
+// A card's strings, in bytes: each is drawn as one text item, and Dear ImGui writes one item
+// as one run of vertices with 16-bit indices (4 a glyph: at most 16,383 glyphs), whatever
+// the renderer's vertex offsets; together they keep the card's window within 65,535 too.
+inline constexpr std::size_t kMaxCardTitleBytes = 256;   // card.title
+inline constexpr std::size_t kMaxCardTextBytes = 4096;   // card.text
+inline constexpr std::size_t kMaxCardClaimBytes = 1024;  // card.claim
 // keys: 2 … 64 (ui::kMinKeys, kMaxKeys); time ∈ [0, N−1] (version 1's alpha ∈ [0, 1], as
 // --alpha); selected a whole number in [0, N−1]; quaternions non-zero (normalized);
-// last_drag.v0/v1 non-zero (normalized); every number finite.
+// last_drag.v0/v1 non-zero (normalized); every number finite; no member given twice in
+// one object (refused naming it: "state: version: given twice").
 
 // Parses the JSON text and validates the whole state (one place for --state, the window's
 // Ctrl+V and any other way a state comes in); throws UsageError naming the field ("state: keys.a.q: expected 4
 // numbers") for anything malformed. Quaternions are normalized; a zero one is an error.
 ui::AppState parseState(const std::string& jsonText, const ui::AppState& defaults = {});
-// Reads and parses FILE; UsageError names the file when it cannot be read.
+// parseState, handing back also the top-level member `name` the state itself ignores, as JSON
+// text ("" when absent): a demo's "input" (app/demo.h), read from the same one parse.
+ui::AppState parseStateWithMember(const std::string& jsonText, const ui::AppState& defaults,
+                                  const char* name, std::string& memberJson);
+// Reads FILE (app/bounded_read.h: at most kMaxStateBytes) and parses it; UsageError names the
+// file when it cannot be read or is too large.
 ui::AppState loadStateFile(const std::string& path, const ui::AppState& defaults = {});
 // The JSON text (17 significant digits).
 std::string serializeState(const ui::AppState& state);

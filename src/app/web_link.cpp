@@ -1,6 +1,7 @@
 // The link codec: percent-encoding as JavaScript's encodeURIComponent, over the state file.
 #include "app/web_link.h"
 
+#include "app/cli_args.h"
 #include "app/state_file.h"
 
 #include <exception>
@@ -19,41 +20,6 @@ int hexValue(char c) {
     if (c >= 'A' && c <= 'F') return c - 'A' + 10;
     if (c >= 'a' && c <= 'f') return c - 'a' + 10;
     return -1;
-}
-
-// Well-formed UTF-8 (RFC 3629: no overlongs, no surrogates, ≤ U+10FFFF).
-bool isUtf8(std::string_view s) {
-    std::size_t i = 0;
-    while (i < s.size()) {
-        const auto c = static_cast<unsigned char>(s[i]);
-        std::size_t extra = 0;
-        unsigned long codepoint = 0;
-        if (c < 0x80) {
-            ++i;
-            continue;
-        } else if (c >= 0xC2 && c <= 0xDF) {
-            extra = 1, codepoint = c & 0x1Fu;
-        } else if (c >= 0xE0 && c <= 0xEF) {
-            extra = 2, codepoint = c & 0x0Fu;
-        } else if (c >= 0xF0 && c <= 0xF4) {
-            extra = 3, codepoint = c & 0x07u;
-        } else {
-            return false;
-        }
-        if (s.size() - i <= extra) return false;  // the sequence runs past the end
-        for (std::size_t k = 1; k <= extra; ++k) {
-            const auto next = static_cast<unsigned char>(s[i + k]);
-            if ((next & 0xC0u) != 0x80u) return false;
-            codepoint = (codepoint << 6) | (next & 0x3Fu);
-        }
-        const unsigned long minimum = extra == 1 ? 0x80 : extra == 2 ? 0x800 : 0x10000;
-        if (codepoint < minimum || codepoint > 0x10FFFF ||
-            (codepoint >= 0xD800 && codepoint <= 0xDFFF)) {
-            return false;
-        }
-        i += extra + 1;
-    }
-    return true;
 }
 
 }  // namespace
@@ -90,7 +56,7 @@ std::optional<std::string> decodeUriComponent(std::string_view text) {
         out.push_back(static_cast<char>(high * 16 + low));
         i += 2;
     }
-    if (!isUtf8(out)) return std::nullopt;
+    if (!isWellFormedUtf8(out)) return std::nullopt;
     return out;
 }
 

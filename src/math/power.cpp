@@ -203,33 +203,37 @@ Quat transitionAccurate(const Quat& b, const Quat& a) {
             dot4Accurate(b.z, a.w, -b.w, a.z, -b.x, a.y, b.y, a.x)};
 }
 
-// (b a⁻¹)^α along `path`, with the transition's antipode chosen as pow(q, α, path) does.
-// The long way round (the chosen transition has w < 0) powers the axis v/|v| through a
-// turn of up to 2πα, so rounding in v of the plain product (~ε absolute) would tilt the
-// result by ~ε/|v|: 1e-14 when a and b are 0.05 rad from antipodal. That branch recomputes
-// the transition with compensated sums, good to ~ε relative; the short way scales v's
-// rounding by α and needs no such care.
-Quat powTransition(const Quat& a, const Quat& b, double alpha, PowerPath path) {
-    const Quat t = b * conjugate(a);
+// (b a⁻¹)^α a along `path`, ending exactly on the keys: α = 0 is a, and α = 1 is b or −b as
+// the path's antipode of the transition says (the product t·a would round). The transition's
+// antipode is chosen as pow(q, α, path) does. The long way round (the chosen transition has
+// w < 0) powers the axis v/|v| through a turn of up to 2πα, so rounding in v of the plain
+// product (~ε absolute) would tilt the result by ~ε/|v|: 1e-14 when a and b are 0.05 rad
+// from antipodal. That branch recomputes the transition with compensated sums, good to ~ε
+// relative; the short way scales v's rounding by α and needs no such care.
+Quat slerpAlong(const Quat& a, const Quat& b, double alpha, PowerPath path) {
+    if (alpha == 0.0) return a;
+    const Quat plain = b * conjugate(a);
     // The chosen antipode has w < 0: long always powers w ≤ 0, direct when w < 0 as given.
-    const bool longWay = path == PowerPath::Long ? t.w != 0.0 : path == PowerPath::Direct && t.w < 0.0;
-    if (!longWay) return pow(t, alpha, path);
-    return pow(transitionAccurate(b, a), alpha, path);
+    const bool longWay =
+        path == PowerPath::Long ? plain.w != 0.0 : path == PowerPath::Direct && plain.w < 0.0;
+    const Quat t = longWay ? transitionAccurate(b, a) : plain;
+    if (alpha == 1.0) return poweredRepresentative(t, path) == t ? b : -b;
+    return pow(t, alpha, path) * a;
 }
 
 }  // namespace
 
 Quat slerpDirect(const Quat& a, const Quat& b, double alpha) {
-    return powTransition(a, b, alpha, PowerPath::Direct) * a;
+    return slerpAlong(a, b, alpha, PowerPath::Direct);
 }
 
 Quat slerpLongWay(const Quat& a, const Quat& b, double alpha) {
-    return powTransition(a, b, alpha, PowerPath::Long) * a;
+    return slerpAlong(a, b, alpha, PowerPath::Long);
 }
 
 Quat slerp(const Quat& a, const Quat& b, double alpha, PowerPath path) {
     if (path == PowerPath::Short) return slerp(a, b, alpha);  // the inline fast form
-    return powTransition(a, b, alpha, path) * a;
+    return slerpAlong(a, b, alpha, path);
 }
 
 Quat nlerp(const Quat& a, const Quat& b, double alpha, PowerPath path) {

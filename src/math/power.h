@@ -47,7 +47,9 @@ Quat quatLog(const Quat& unitQ);
 Quat quatExp(const Quat& q);
 
 // slerp(a, b, α) = (b a⁻¹)^α a, short way (the default of the notes' moral). Inline: the hot
-// path of the panes and the benchmark (see below).
+// path of the panes and the benchmark (see below). Every slerp below ends exactly on its keys:
+// α = 0 gives a and α = 1 gives b, bit for bit (−b where the path takes b's antipode: the
+// short way when a·b < 0, the long way when a·b ≥ 0).
 inline Quat slerp(const Quat& unitA, const Quat& unitB, double alpha);
 // slerp along the transition b a⁻¹ exactly as given (the long way when (b a⁻¹).w < 0).
 Quat slerpDirect(const Quat& unitA, const Quat& unitB, double alpha);
@@ -75,6 +77,9 @@ inline Quat slerp(const Quat& unitA, const Quat& unitB, double alpha) {
     const double sign = d < 0.0 ? -1.0 : 1.0;
     const double w = sign * d;  // cos(θ/2) ≥ 0
     const Quat b = sign * unitB;
+    // The ends exactly: at α = 1 the short way arrives at b' itself (cos(atan2(s, w)) would
+    // round); at α = 0 the formula below gives a exactly (c = 1, k = 0).
+    if (alpha == 1.0) return b;
     const Quat u{b.w - w * unitA.w, b.x - w * unitA.x, b.y - w * unitA.y, b.z - w * unitA.z};
     const double s2 = norm2(u);  // |v|² = sin²(θ/2)
     if (!(s2 >= 0x1p-1000) || !(std::abs(alpha) <= 2.0)) {

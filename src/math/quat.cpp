@@ -38,7 +38,17 @@ Vec3 unitVector(const Vec3& v) {
     return u / std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
 }
 
-double norm(const Quat& q) { return std::sqrt(norm2(q)); }
+double norm(const Quat& q) {
+    const double n2 = norm2(q);
+    if (n2 >= 0x1p-900 && n2 <= 0x1p1000) return std::sqrt(n2);
+    // |Q|² overflowed, or underflowed to too few digits: scale by an exact power of two first
+    // (as normalize does), so 1e200 and 1e-170 components give their true length.
+    const double m = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    if (!isFinite(q) || m == 0.0) return std::sqrt(n2);  // inf, NaN or 0 as they are
+    const int e = std::ilogb(m);
+    const Quat u{std::scalbn(q.w, -e), std::scalbn(q.x, -e), std::scalbn(q.y, -e), std::scalbn(q.z, -e)};
+    return std::scalbn(std::sqrt(norm2(u)), e);
+}
 
 bool isFinite(const Quat& q) {
     return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);

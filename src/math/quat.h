@@ -62,7 +62,8 @@ constexpr double dot(const Quat& a, const Quat& b) {
 }
 // |Q|² = Q·Q
 constexpr double norm2(const Quat& q) { return dot(q, q); }
-// |Q| = sqrt(w² + x² + y² + z²)
+// |Q| = sqrt(w² + x² + y² + z²), scaled first when |Q|² would overflow or underflow (as
+// vectorLength: finite for 1e200 components, non-zero for 1e-170 ones).
 double norm(const Quat& q);
 // conj([w, v]) = [w, −v]; the notes' inverse for a unit quaternion.
 constexpr Quat conjugate(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }

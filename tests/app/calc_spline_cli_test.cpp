@@ -341,7 +341,7 @@ const BadSpline kBadSplines[] = {
     {"TooManySamples", {"--scheme", "slerp", "--samples", "10001", "1,0,0,0", "0,1,0,0"}, "from 2 to 10000"},
     {"FractionalSamples", {"--scheme", "slerp", "--samples", "2.5", "1,0,0,0", "0,1,0,0"}, "--samples: '2.5'"},
     {"KeysListedAndFromAFile", {"--scheme", "slerp", "--t", "0", "--keys", "k.csv", "1,0,0,0", "0,1,0,0"}, "not both"},
-    {"MissingKeyFile", {"--scheme", "slerp", "--t", "0", "--keys", "/nonexistent/k.csv"}, "'/nonexistent/k.csv': cannot open"},
+    {"MissingKeyFile", {"--scheme", "slerp", "--t", "0", "--keys", "/nonexistent/k.csv"}, "cannot read key file '/nonexistent/k.csv': No such file or directory"},
     {"FixFlipsWithoutKeyFile", {"--scheme", "slerp", "--t", "0", "--fix-flips", "1,0,0,0", "0,1,0,0"}, "apply to --keys FILE only"},
     {"MaxJumpWithoutKeyFile", {"--scheme", "slerp", "--t", "0", "--max-jump", "10", "1,0,0,0", "0,1,0,0"}, "apply to --keys FILE only"},
 };

@@ -450,6 +450,46 @@ TEST_F(DemoFile, ABadInputLineNamesTheFileAndTheLine) {
               "demo file '" + notStrings + "': input:1: expected a string, got number");
 }
 
+// Every demo file is read through the one bounded reader: at most kMaxDemoBytes of raw bytes,
+// checked before parsing (whitespace and "input" count), so /dev/zero ends at once.
+TEST_F(DemoFile, ADemoPastTheSizeLimitIsRefusedBeforeParsingNamingTheLimit) {
+    const std::string limit = "too large (a demo file is at most 1048576 bytes)";
+    const std::string padded =
+        write("padded.json", R"({"version": 1, "card": {"title": "x"})" + std::string(3'000'000, ' ') + "}");
+    EXPECT_EQ(usageErrorOf([&] { app::loadDemo(padded); }), "demo file '" + padded + "': " + limit);
+    // 10^6 events: far past an --input script's cap of kMaxScriptBytes.
+    std::string events = R"({"version": 1, "card": {"title": "x"}, "input": [)";
+    for (int i = 0; i < 1'000'000; ++i) events += (i ? ", " : "") + std::string(R"("0 left move quat 0.1 0.2")");
+    const std::string many = write("many.json", events + "]}");
+    EXPECT_EQ(usageErrorOf([&] { app::loadDemo(many); }), "demo file '" + many + "': " + limit);
+    EXPECT_EQ(usageErrorOf([] { app::loadDemo("/dev/zero"); }), "demo file '/dev/zero': " + limit);
+}
+
+TEST_F(DemoFile, AMemberGivenTwiceIsRefusedNamingIt) {
+    const std::string path = write("twice.json", R"({"version": 2, "version": 1, "card": {"title": "x"}})");
+    EXPECT_EQ(usageErrorOf([&] { app::loadDemo(path); }),
+              "demo file '" + path + "': version: given twice (each member may appear once)");
+    const std::string input = write("input-twice.json", R"({"version": 1, "card": {"title": "x"},
+        "input": ["0 left press quat 0 0"], "input": []})");
+    EXPECT_EQ(usageErrorOf([&] { app::loadDemo(input); }),
+              "demo file '" + input + "': input: given twice (each member may appear once)");
+}
+
+TEST_F(DemoFile, ACardPastItsLimitIsTheStateCodecsOwnError) {
+    const std::string path = write("long.json", R"({"version": 1, "card": {"title": "x", "text": ")" +
+                                                    std::string(25'000, 'y') + R"("}})");
+    EXPECT_EQ(usageErrorOf([&] { app::loadDemo(path); }),
+              "demo file '" + path + "': card.text: too long: 25000 bytes (at most 4096)");
+}
+
+TEST_F(DemoFile, AFileStartingWithAUtf8ByteOrderMarkLoadsWithItsInput) {
+    const std::string path = write("bom.json", "\xEF\xBB\xBF" R"({"version": 1, "card": {"title": "B"},
+        "input": ["0 left press quat -0.4 0.1", "1 left move quat 0.3 -0.2"]})");
+    const app::Demo d = app::loadDemo(path);
+    EXPECT_EQ(d.state.card->title, "B");
+    EXPECT_TRUE(d.state.lastDrag.has_value());
+}
+
 TEST_F(DemoFile, AMissingFileAndAnUnknownNameAreOneLineErrors) {
     const std::string missing = dir_ + "/none.json";
     EXPECT_EQ(usageErrorOf([&] { app::loadDemo(missing); }),

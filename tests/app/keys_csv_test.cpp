@@ -137,9 +137,58 @@ TEST(KeysCsv, ReadsAFileAndSaysWhenItCannot) {
     EXPECT_EQ(csv.samples.size(), 2u);
     std::filesystem::remove(path);
     const std::string missing = usageErrorOf([&] { readKeysCsv(path.string()); });
-    EXPECT_NE(missing.find("cannot open"), std::string::npos) << missing;
+    EXPECT_EQ(missing, "cannot read key file '" + path.string() + "': No such file or directory");
     const std::string directory = usageErrorOf([&] { readKeysCsv(::testing::TempDir()); });
     EXPECT_NE(directory.find("cannot read"), std::string::npos) << directory;
+}
+
+TEST(KeysCsv, SkipsALeadingUtf8Bom) {
+    // Excel's "CSV UTF-8" starts the file with EF BB BF; the header after it is read as one.
+    const KeysCsv csv = parseKeysCsv("\xEF\xBB\xBFw,x,y,z\r\n1,0,0,0\r\n0,1,0,0\r\n", "k.csv");
+    ASSERT_EQ(csv.samples.size(), 2u);
+    EXPECT_EQ(csv.samples[1].q, (Quat{0, 1, 0, 0}));
+    EXPECT_EQ(csv.samples[1].line, 3);
+    const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "rotlab_keys_bom.csv";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << "\xEF\xBB\xBFt,w,x,y,z\n0,1,0,0,0\n1,0,0,1,0\n";
+    }
+    const KeysCsv fromFile = readKeysCsv(path.string());
+    std::filesystem::remove(path);
+    EXPECT_TRUE(fromFile.hasTime);
+    EXPECT_EQ(fromFile.samples.size(), 2u);
+}
+
+TEST(KeysCsv, StopsAtTheFirstRowPastTheRowLimitNamingItsLine) {
+    // A file that can never be accepted is not parsed to its end: a bad row after the limit is
+    // never reached, and the error names the first row too many.
+    std::string text = "w,x,y,z\n";
+    for (std::size_t i = 0; i < rotlab::app::kMaxKeyFileRows; ++i) text += "1,0,0,0\n";
+    EXPECT_EQ(parseKeysCsv(text, "k.csv").samples.size(), rotlab::app::kMaxKeyFileRows);
+    text += "# a comment\n1,0,0,0\nnot a row at all\n";
+    EXPECT_EQ(usageErrorOf([&] { parseKeysCsv(text, "k.csv"); }),
+              "k.csv:67: more than 64 samples (a state holds 2 to 64 keys)");
+}
+
+TEST(KeysCsv, AFourMillionRowFileIsRefusedAtItsFirstRowTooMany) {
+    std::string text;
+    text.reserve(4'000'000 * 8);
+    for (int i = 0; i < 4'000'000; ++i) text += "1,0,0,0\n";
+    EXPECT_EQ(usageErrorOf([&] { parseKeysCsv(text, "big.csv"); }),
+              "big.csv:65: more than 64 samples (a state holds 2 to 64 keys)");
+}
+
+TEST(KeysCsv, TheNonUnitWarningGivesTheTrueLengthOfHugeAndTinyRows) {
+    const KeysCsv csv = parseKeysCsv("1e200,0,0,0\n1e-170,0,0,1e-170\n", "k.csv");
+    ASSERT_EQ(csv.samples.size(), 2u);
+    EXPECT_EQ(csv.samples[0].q, Quat::identity());
+    EXPECT_EQ(countWarnings(csv, "k.csv:1: not a unit quaternion (|q| = 1e+200), normalized"), 1);
+    EXPECT_EQ(countWarnings(csv, "k.csv:2: not a unit quaternion (|q| = 1.41421356e-170), normalized"), 1);
+}
+
+TEST(KeysCsv, AFileLargerThanTheLimitIsRefusedUnreadNamingTheLimit) {
+    const std::string message = usageErrorOf([] { readKeysCsv("/dev/zero"); });
+    EXPECT_EQ(message, "key file '/dev/zero': too large (a key file is at most 67108864 bytes)");
 }
 
 }  // namespace

@@ -208,6 +208,37 @@ TEST(StateFile, EulerTurnsIsAnOptionalMemberShowingTheOneByOneTurnsAtItsStep) {
     EXPECT_EQ(back.turns.step, 1.5);
 }
 
+TEST(StateFile, TheSameMemberNameInDifferentObjectsIsNoDuplicate) {
+    const AppState s = rotlab::app::parseState(
+        R"({"version": 2, "keys": [{"t": [1, 0, 0], "q": [1, 0, 0, 0]}, {"t": [2, 0, 0], "q": [0, 1, 0, 0]}],
+            "eye": {"t": [0, 0, 9], "q": [1, 0, 0, 0]}})");
+    ASSERT_EQ(s.keys.size(), 2u);
+    EXPECT_EQ(s.keys[1].t, (Vec3{2, 0, 0}));
+    EXPECT_EQ(s.eye.t, (Vec3{0, 0, 9}));
+}
+
+// The card's strings are drawn as one text item each: each has a limit in bytes, named.
+TEST(StateFile, ACardStringPastItsLimitIsRefusedNamingTheMember) {
+    const auto card = [](const std::string& member, std::size_t bytes) {
+        std::string title = member == "title" ? std::string(bytes, 'x') : "t";
+        std::string text = R"({"version": 2, "card": {"title": ")" + title + "\"";
+        if (member != "title") text += ", \"" + member + "\": \"" + std::string(bytes, 'y') + "\"";
+        return text + "}}";
+    };
+    using rotlab::app::kMaxCardClaimBytes;
+    using rotlab::app::kMaxCardTextBytes;
+    using rotlab::app::kMaxCardTitleBytes;
+    EXPECT_EQ(rotlab::app::parseState(card("title", kMaxCardTitleBytes)).card->title.size(), kMaxCardTitleBytes);
+    EXPECT_EQ(rotlab::app::parseState(card("text", kMaxCardTextBytes)).card->text.size(), kMaxCardTextBytes);
+    EXPECT_EQ(rotlab::app::parseState(card("claim", kMaxCardClaimBytes)).card->claim.size(), kMaxCardClaimBytes);
+    EXPECT_EQ(usageErrorOf([&] { rotlab::app::parseState(card("title", 30000)); }),
+              "state: card.title: too long: 30000 bytes (at most 256)");
+    EXPECT_EQ(usageErrorOf([&] { rotlab::app::parseState(card("text", 25000)); }),
+              "state: card.text: too long: 25000 bytes (at most 4096)");
+    EXPECT_EQ(usageErrorOf([&] { rotlab::app::parseState(card("claim", kMaxCardClaimBytes + 1)); }),
+              "state: card.claim: too long: 1025 bytes (at most 1024)");
+}
+
 TEST(StateFile, UnknownMembersAreIgnored) {
     EXPECT_NO_THROW(rotlab::app::parseState(R"({"version": 1, "comment": "hi", "keys": {"c": 3}})"));
 }
@@ -284,6 +315,12 @@ const BadState kBadStates[] = {
     {"CardEmptyTitle", R"({"version": 1, "card": {"title": ""}})", "state: card.title: empty (a card needs a title)"},
     {"CardTextNotString", R"({"version": 1, "card": {"title": "t", "text": ["a"]}})", "state: card.text: expected a string, got an array"},
     {"CardInvalidUtf8", "{\"version\": 1, \"card\": {\"title\": \"\xff\"}}", "state: (text): not valid JSON"},
+    // A member given twice is refused by name, wherever it is (nlohmann's DOM keeps the last).
+    {"DuplicateVersion", R"({"version": 2, "version": 1})", "state: version: given twice (each member may appear once)"},
+    {"DuplicateNestedMember", R"({"version": 2, "keys": [{}, {"q": [1, 0, 0, 0], "q": [0, 1, 0, 0]}]})", "state: keys[1].q: given twice"},
+    {"DuplicateCardMember", R"({"version": 1, "card": {"title": "a", "title": "b"}})", "state: card.title: given twice"},
+    {"DuplicateUnknownMember", R"({"version": 1, "x": {"y": [[1], {"z": 1, "z": 2}]}})", "state: x.y[1].z: given twice"},
+    {"DuplicateAfterANestedObject", R"({"version": 1, "eye": {"t": [0, 0, 5]}, "eye": {}})", "state: eye: given twice"},
 };
 
 INSTANTIATE_TEST_SUITE_P(AllFields, StateFileBadInput, ::testing::ValuesIn(kBadStates),
@@ -351,6 +388,27 @@ TEST_F(StateFileOnDisk, LoadingAMalformedFileNamesTheFileAndTheField) {
     rotlab::app::writeFileAtomically(path, R"({"version": 1, "keys": {"a": {"q": [1, 0]}}})");
     EXPECT_EQ(usageErrorOf([&] { rotlab::app::loadStateFile(path); }),
               "state file '" + path + "': keys.a.q: expected 4 numbers, got 2");
+}
+
+// The limit is on the file's own bytes: whitespace counts, though the state re-serialized
+// would be small.
+TEST_F(StateFileOnDisk, TheSizeLimitIsOnTheRawBytesAndNamesTheLimit) {
+    const std::string path = (dir_ / "padded.json").string();
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << "{\"version\": 1" << std::string(3'000'000, ' ') << "}";
+    }
+    EXPECT_EQ(usageErrorOf([&] { rotlab::app::loadStateFile(path); }),
+              "state file '" + path + "': too large (a state file is at most 1048576 bytes)");
+}
+
+TEST_F(StateFileOnDisk, AFileStartingWithAUtf8ByteOrderMarkLoads) {
+    const std::string path = (dir_ / "bom.json").string();
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << "\xEF\xBB\xBF{\"version\": 1, \"alpha\": 0.25}";
+    }
+    EXPECT_EQ(rotlab::app::loadStateFile(path).time, 0.25);
 }
 
 TEST_F(StateFileOnDisk, LoadingADirectoryIsAnError) {

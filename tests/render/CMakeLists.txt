@@ -23,7 +23,7 @@ target_link_libraries(rotlab_render_scene_tests
 rotlab_gtests(rotlab_render_scene_tests COST 9 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
 
 # `rotlab capture` run as a process: outputs, determinism, bad input.
-add_executable(rotlab_capture_cli_tests capture_cli_test.cpp)
+add_executable(rotlab_capture_cli_tests capture_cli_test.cpp capture_files_test.cpp)
 target_link_libraries(rotlab_capture_cli_tests
   PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_capture_cli_tests PRIVATE

@@ -1,0 +1,26 @@
+// The one way rotlab reads a file it was given (a state, a demo, an --input script, a key
+// file): at most a limit of bytes, checked on the raw bytes before anything parses them.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace rotlab::app {
+
+// The UTF-8 byte order mark some editors (Excel's "CSV UTF-8") put at the start of a text.
+inline constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+
+// `text` without one leading UTF-8 byte order mark.
+std::string_view withoutUtf8Bom(std::string_view text);
+
+// The bytes of the file at `path`, without a leading UTF-8 byte order mark (every file rotlab
+// reads is text). Reads at most limitBytes + 1 bytes, so /dev/zero, a FIFO or a huge file
+// costs no more than the limit. UsageError, one line, `what` naming the file
+// ("state file 'x.json'") and `limitName` whose limit it is ("a state file"):
+//   "cannot read <what>: <reason>"  (missing, unreadable, a directory: "is a directory")
+//   "<what>: too large (<limitName> is at most <limitBytes> bytes)"
+std::string readFileBounded(const std::string& path, std::size_t limitBytes, std::string_view what,
+                            std::string_view limitName);
+
+}  // namespace rotlab::app
