@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <string>
@@ -94,7 +95,10 @@ QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme) {
     spline.keys.reserve(keys.size());
     for (std::size_t i = 0; i < keys.size(); ++i) {
         try {
-            spline.keys.push_back(normalize(keys[i]));
+            // A key already unit to rounding is kept bit for bit, so the curve passes exactly
+            // through the keys as given (normalize could move one by an ulp).
+            const bool unit = std::abs(norm2(keys[i]) - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon();
+            spline.keys.push_back(unit ? keys[i] : normalize(keys[i]));
         } catch (const MathError& e) {
             throw MathError("key " + std::to_string(i) + ": " + e.what());
         }

@@ -67,8 +67,10 @@ std::vector<Quat> alignSigns(std::span<const Quat> unitKeys);
 // log(c_i⁻¹ c_{i−1}))/4) for 0 < i < N−1, s_0 = c_0, s_{N−1} = c_{N−1}.
 std::vector<Quat> squadControls(std::span<const Quat> alignedUnitKeys);
 
-// The spline through `keys` (each normalized first). Throws MathError unless 2 ≤ N ≤ 64 and
-// every key is finite and non-zero (the message names the key by index).
+// The spline through `keys` (each normalized first; one unit to rounding, | |q|² − 1 | ≤ 4 ε,
+// is kept bit for bit). Every scheme passes exactly through its keys: evaluate(spline, k) is
+// keys[k] bit for bit, up to the sign it arrives with (slerp's exact ends). Throws MathError
+// unless 2 ≤ N ≤ 64 and every key is finite and non-zero (the message names the key by index).
 QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme);
 // q(T) = segment i's formula at u (see the top of this file), i = ⌊T⌋ as splineTime says.
 // Throws MathError for T outside [0, N−1].

@@ -1,12 +1,22 @@
-# Issue 14: fuzz targets for the state codec, the --input script reader and the CLI's value
-# parsers (with the math they feed). Two builds use these sources:
+# Fuzz targets for the state codec, the --input script reader, the CLI's value parsers (with
+# the math they feed), the key-file reader, the demo loader and the page's link decoder. Two
+# builds use these sources:
 #   ROTLAB_FUZZ=ON (clang, scripts/test.sh's build-fuzz/): libFuzzer binaries, and ctest tests
 #     labelled `fuzz` that run each for ROTLAB_FUZZ_SECONDS on its seed corpus;
 #   the normal and ASan builds: a replay driver per target that runs every file of the seed
 #     corpus (and every regression case kept there) once, as an ordinary test.
 set(ROTLAB_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz test runs its target")
-set(rotlab_fuzz_targets state_codec input_script cli_values)
+set(rotlab_fuzz_targets state_codec input_script cli_values keys_csv)
 set(rotlab_fuzz_extra_input_script ${PROJECT_SOURCE_DIR}/src/app/input_script.cpp)
+# The demo loader and the link decoder (with its #demo= loader) need the demos (rotlab_demos:
+# the ui layer's pure half, no GL), built with ROTLAB_BUILD_GUI.
+if(TARGET rotlab_demos)
+  list(APPEND rotlab_fuzz_targets demo web_link)
+  set(rotlab_fuzz_libs_demo rotlab_demos)
+  set(rotlab_fuzz_libs_web_link rotlab_demos)
+elseif(ROTLAB_FUZZ)
+  message(FATAL_ERROR "the demo and web_link fuzz targets need -DROTLAB_BUILD_GUI=ON")
+endif()
 
 foreach(name IN LISTS rotlab_fuzz_targets)
   set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/${name})
@@ -29,5 +39,5 @@ foreach(name IN LISTS rotlab_fuzz_targets)
     add_test(NAME FuzzCorpus.${name} COMMAND ${target} ${seeds})
   endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${target} PRIVATE rotlab_app_core rotlab_warnings)
+  target_link_libraries(${target} PRIVATE ${rotlab_fuzz_libs_${name}} rotlab_app_core rotlab_warnings)
 endforeach()

@@ -248,11 +248,44 @@ TEST(Slerp, EndpointsAreExact) {
         const Quat a = rnd.unitQuat(), b = rnd.unitQuat();
         // α = 0: the power is exactly [1, 0, 0, 0], and 1·a is exact.
         for (PowerPath path : kAllPaths) ASSERT_EQ(slerp(a, b, 0.0, path), a);
-        // α = 1: (b a⁻¹) a = b up to the rounding of two products and a power.
+        // α = 1: b itself, bit for bit (−b where the path takes the antipode), though
+        // (b a⁻¹)^1 a rounds: the inline short form, the pow-based paths, the dispatcher.
         const Quat bShort = dot(a, b) < 0 ? -b : b;
-        ASSERT_LE(maxDiff(slerp(a, b, 1.0), bShort), kChain);
-        ASSERT_LE(maxDiff(slerpDirect(a, b, 1.0), b), kChain);
-        ASSERT_LE(maxDiff(slerpLongWay(a, b, 1.0), -bShort), kChain);
+        const auto expectSame = [](const Quat& got, const Quat& want) {
+            EXPECT_EQ(got.w, want.w);
+            EXPECT_EQ(got.x, want.x);
+            EXPECT_EQ(got.y, want.y);
+            EXPECT_EQ(got.z, want.z);
+        };
+        expectSame(slerp(a, b, 1.0), bShort);
+        expectSame(slerp(a, b, 1.0, PowerPath::Short), bShort);
+        expectSame(slerpDirect(a, b, 1.0), b);
+        expectSame(slerp(a, b, 1.0, PowerPath::Direct), b);
+        expectSame(slerpLongWay(a, b, 1.0), -bShort);
+        expectSame(slerp(a, b, 1.0, PowerPath::Long), -bShort);
+        for (PowerPath path : kAllPaths) expectSame(slerp(a, b, 0.0, path), a);
+        expectSame(slerpDirect(a, b, 0.0), a);
+        expectSame(slerpLongWay(a, b, 0.0), a);
+        if (HasFailure()) return;
+    }
+}
+
+TEST(Slerp, EndsExactlyOnItsKeysWhereThePowerFormTakesItsSlowPath) {
+    // b = ±a (no axis) and |v|² below 2^-1000 go through pow; a flip (a·b = 0) chooses by sign.
+    const Quat a = normalize(Quat{0.3, -0.5, 0.7, 0.2});
+    const Quat nearA{a.w, a.x, a.y, std::nextafter(a.z, 1.0)};
+    const Quat flip{-a.x, a.w, -a.z, a.y};  // a·flip = 0
+    for (const Quat& b : {a, -a, nearA, flip}) {
+        for (PowerPath path : kAllPaths) {
+            const Quat end = slerp(a, b, 1.0, path);
+            const Quat want = path == PowerPath::Direct ? b
+                              : path == PowerPath::Short ? (dot(a, b) < 0.0 ? -b : b)
+                                                         : (dot(a, b) >= 0.0 ? -b : b);
+            EXPECT_EQ(end.w, want.w) << toString(path);
+            EXPECT_EQ(end.x, want.x) << toString(path);
+            EXPECT_EQ(end.y, want.y) << toString(path);
+            EXPECT_EQ(end.z, want.z) << toString(path);
+        }
     }
 }
 

@@ -31,6 +31,15 @@ Mat3 axisMatrix(int axis, double angle) {
     return m;
 }
 
+TEST(QuatNorm, IsTheTrueLengthForHugeAndTinyComponents) {
+    // |Q|² overflows to inf at 1e200 and underflows to 0 at 1e-170: both are scaled first.
+    EXPECT_EQ(norm(Quat{1e200, 0.0, 0.0, 0.0}), 1e200);
+    EXPECT_DOUBLE_EQ(norm(Quat{1e-170, 0.0, 0.0, 1e-170}), std::sqrt(2.0) * 1e-170);
+    EXPECT_DOUBLE_EQ(norm(Quat{3e300, 4e300, 0.0, 0.0}), 5e300);
+    EXPECT_EQ(norm(Quat{0.0, 0.0, 0.0, 0.0}), 0.0);
+    EXPECT_EQ(norm(Quat{0.6, 0.0, 0.8, 0.0}), std::sqrt(0.36 + 0.64000000000000012));
+}
+
 TEST(Quat, GlmConstructorOrderIsWxyz) {
     // The oracle must be fed correctly: GLM 0.9.9.8's qua(w, x, y, z).
     const glm::dquat g(1.0, 2.0, 3.0, 4.0);

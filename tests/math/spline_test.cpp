@@ -204,10 +204,37 @@ TEST(EveryScheme, PassesThroughEveryKey) {
         for (int trial = 0; trial < 50; ++trial) {
             const std::vector<Quat> keys = randomKeys(rng, 7);
             const QuatSpline spline = makeQuatSpline(keys, scheme);
-            for (std::size_t k = 0; k < keys.size(); ++k)
-                EXPECT_LT(maxDiffUpToSign(evaluate(spline, static_cast<double>(k)), keys[k]), kChain)
-                    << "key " << k;
+            for (std::size_t k = 0; k < keys.size(); ++k) {
+                // Exactly the key, bit for bit: the last one too (u = 1 of the last segment),
+                // up to the sign the scheme arrives with (the short way, squad's aligned keys).
+                const Quat& key = spline.keys[k];
+                EXPECT_LT(maxDiffUpToSign(key, keys[k]), kChain) << "key " << k;
+                const Quat q = evaluate(spline, static_cast<double>(k));
+                const Quat s = dot(q, key) < 0.0 ? -q : q;
+                EXPECT_EQ(s.w, key.w) << "key " << k;
+                EXPECT_EQ(s.x, key.x) << "key " << k;
+                EXPECT_EQ(s.y, key.y) << "key " << k;
+                EXPECT_EQ(s.z, key.z) << "key " << k;
+            }
+            if (HasFailure()) return;
         }
+    }
+}
+
+TEST(EveryScheme, EndsExactlyOnTheLastKeyAsTheUserGaveIt) {
+    // Keys unit to rounding are used as given (not renormalized by an ulp): the curve's end is
+    // the user's last key. 30° steps about y: every scheme arrives at +c_{N−1}.
+    std::vector<Quat> keys;
+    for (int i = 0; i < 5; ++i) keys.push_back(fromAxisAngle({0.0, 1.0, 0.0}, 0.5236 * i + 0.1));
+    for (SplineScheme scheme : kAllSchemes) {
+        const QuatSpline spline = makeQuatSpline(keys, scheme);
+        const Quat end = evaluate(spline, 4.0);
+        EXPECT_EQ(end.w, keys[4].w) << toString(scheme);
+        EXPECT_EQ(end.x, keys[4].x) << toString(scheme);
+        EXPECT_EQ(end.y, keys[4].y) << toString(scheme);
+        EXPECT_EQ(end.z, keys[4].z) << toString(scheme);
+        EXPECT_EQ(rbtSpline(std::vector<Rbt>{Rbt::fromRotation(keys[0]), Rbt::fromRotation(keys[1])}, scheme, 1.0).r,
+                  keys[1]) << toString(scheme);
     }
 }
 
