@@ -12,7 +12,7 @@
 #      SSE2 arithmetic rounds the same at every -O; the goldens are llvmpipe's pixels), with
 #      every memory error, leak and undefined behaviour fatal besides. A second, unsanitized
 #      run would repeat the same assertions for a third of CI's 15 minutes.
-#   4. The fuzz targets (build-fuzz/, clang + libFuzzer): the three run at once, each for
+#   4. The fuzz targets (build-fuzz/, clang + libFuzzer): the six run at once, each for
 #      ROTLAB_FUZZ_SECONDS (default 30) from its seed corpus in tests/fuzz/; they must find
 #      nothing.
 # `cmake --build build && ctest --test-dir build` runs the whole suite unsanitized.
@@ -73,10 +73,13 @@ stage "fuzz targets (libFuzzer, ${ROTLAB_FUZZ_SECONDS:-30} s each)"
 # -O1 -g1 as in stage 3: for 30 s runs a faster build is worth more than faster executions.
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DROTLAB_FUZZ=ON -DROTLAB_BUILD_GUI=OFF -DROTLAB_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_COMPILER=clang++ -DROTLAB_FUZZ=ON -DROTLAB_BUILD_GUI=ON -DROTLAB_BUILD_BENCH=OFF \
   -DROTLAB_FUZZ_SECONDS="${ROTLAB_FUZZ_SECONDS:-30}"
-# Only the fuzz binaries: the code they link is tested above.
-cmake --build build-fuzz -j"$jobs" --target rotlab_fuzz_state_codec rotlab_fuzz_input_script rotlab_fuzz_cli_values
-# The three at once: on two cores each gets two thirds of one for its 30 s.
-ctest --test-dir build-fuzz --output-on-failure -j3 -L fuzz
+# Only the fuzz binaries (GUI on for the demos the demo and link targets load; nothing of GL
+# is built): the code they link is tested above.
+cmake --build build-fuzz -j"$jobs" --target rotlab_fuzz_state_codec rotlab_fuzz_input_script \
+  rotlab_fuzz_cli_values rotlab_fuzz_keys_csv rotlab_fuzz_demo rotlab_fuzz_web_link
+# The six at once, so the stage's wall time stays the 30 s: on two cores each gets a third of
+# one.
+ctest --test-dir build-fuzz --output-on-failure -j6 -L fuzz
 stage "done: all stages passed"

@@ -11,11 +11,14 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace {
 
+// The page's loader (app/web_main.cpp), its list of names read once.
 rotlab::ui::AppState builtInDemo(const std::string& name) {
-    for (const rotlab::app::DemoInfo& d : rotlab::app::listDemos())
+    static const std::vector<rotlab::app::DemoInfo> demos = rotlab::app::listDemos();
+    for (const rotlab::app::DemoInfo& d : demos)
         if (d.name == name) return rotlab::app::loadDemo(name).state;
     throw rotlab::app::UsageError("unknown demo " + rotlab::app::quotedForMessage(name));
 }
