@@ -59,8 +59,8 @@ target_link_libraries(rotlab_ui PUBLIC rotlab_render rotlab_imgui_web PRIVATE ro
 # --- app: the state codec, the link codec, the web host and its main ---
 set(ROTLAB_APP_DIR ${ROTLAB_ROOT}/src/app)
 add_library(rotlab_web_core STATIC
-  ${ROTLAB_APP_DIR}/bounded_read.cpp ${ROTLAB_APP_DIR}/cli_args.cpp ${ROTLAB_APP_DIR}/state_file.cpp ${ROTLAB_APP_DIR}/output_files.cpp
-  ${ROTLAB_APP_DIR}/web_link.cpp)
+  ${ROTLAB_APP_DIR}/cli_args.cpp ${ROTLAB_APP_DIR}/state_file.cpp ${ROTLAB_APP_DIR}/output_files.cpp
+  ${ROTLAB_APP_DIR}/web_link.cpp ${ROTLAB_APP_DIR}/bounded_read.cpp)
 target_include_directories(rotlab_web_core PUBLIC ${ROTLAB_ROOT}/src ${ROTLAB_WEB_INCLUDE})
 target_link_libraries(rotlab_web_core PUBLIC rotlab_math PRIVATE rotlab_warnings)
 

@@ -15,7 +15,7 @@ if(TARGET rotlab_demos)
   set(rotlab_fuzz_libs_demo rotlab_demos)
   set(rotlab_fuzz_libs_web_link rotlab_demos)
 elseif(ROTLAB_FUZZ)
-  message(FATAL_ERROR "the demo and web_link fuzz targets need -DROTLAB_BUILD_GUI=ON")
+  message(STATUS "fuzz targets demo and web_link: not built without -DROTLAB_BUILD_GUI=ON")
 endif()
 
 foreach(name IN LISTS rotlab_fuzz_targets)
