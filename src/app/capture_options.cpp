@@ -198,6 +198,7 @@ OptionTable captureTable(CaptureOptions& o) {
                  throw UsageError("capture --caption: expected one line of at most " +
                                   std::to_string(kMaxCaptionBytes) + " bytes without control characters");
              }
+             requireUtf8("capture --caption", text);
              o.caption = text;
          }},
         {"--euler", {}, true, [&o](V, V value) {

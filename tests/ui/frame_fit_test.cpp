@@ -4,12 +4,14 @@
 #include "app/demo.h"
 #include "app/host_osmesa.h"
 #include "render/scene.h"
+#include "app/state_file.h"
 #include "ui/frame.h"
 #include "ui/layout.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
@@ -43,12 +45,14 @@ protected:
     // scrollbars, app/capture.cpp) and returns what clipped.
     // `w` in logical pixels, drawn at `ratio` device pixels each (a phone at 3x, a 4K laptop
     // at 2x): the framebuffer is w × ratio, the layout and Dear ImGui's coordinates w.
-    static std::vector<std::string> clippedAt(const Window& w, AppState state, int ratio = 1) {
+    static std::vector<std::string> clippedAt(const Window& w, AppState state, int ratio = 1,
+                                              bool drawCard = false) {
         host_->resize(w.width * ratio, w.height * ratio);
         FrameInput input;
         input.windowSize = {static_cast<double>(w.width), static_cast<double>(w.height)};
         input.framebufferWidth = w.width * ratio;
         input.framebufferHeight = w.height * ratio;
+        input.drawCard = drawCard;
         ImGuiIO& io = ImGui::GetIO();
         io.DeltaTime = 1.0f / 60.0f;
         for (int i = 0; i < 5; ++i) frame_->run(state, input);
@@ -136,6 +140,46 @@ TEST_F(FrameFit, OnEveryScreenNoPanelCutsItsTextOutsideAScrollRegion) {
                         << screenName(screen, font)
                         << (inspector == InspectorVisibility::Shown ? " inspector" : "")
                         << (variant == 1 ? " five keys" : variant == 2 ? " S³" : "") << joined(clipped);
+                }
+            }
+        }
+    }
+}
+
+// The card's limits (app/state_file.h) keep its window's draw list within 16-bit indices
+// whatever the font: Dear ImGui writes each text item as one run of vertices, so no vertex
+// offset could split a longer one (a 25 KB text aborted the frame).
+TEST_F(FrameFit, ACardAtEveryLimitKeepsItsDrawListWithin16BitIndices) {
+    const auto words = [](std::size_t count) {
+        std::string text;
+        while (text.size() < count) text += "the quaternion power turns at constant speed ";
+        return text.substr(0, count);
+    };
+    // Each string at its limit, and the text alone as the card's last item: the item at the
+    // card's foot stays visible, and a visible wrapped item is drawn whole, however tall.
+    const DemoCard cards[] = {
+        {words(app::kMaxCardTitleBytes), words(app::kMaxCardTextBytes), words(app::kMaxCardClaimBytes)},
+        {"t", words(app::kMaxCardTextBytes), ""},
+        {"t", "", words(app::kMaxCardClaimBytes)},
+    };
+    for (const DemoCard& card : cards) {
+        for (const Window w : {Window{1600, 900}, Window{1920, 1080}}) {
+            for (const float font : {10.0f, 48.0f}) {
+                AppState state;
+                state.card = card;
+                state.fontSize = font;
+                clippedAt(w, state, 1, /*drawCard=*/true);
+                const ImDrawData* data = ImGui::GetDrawData();
+                ASSERT_NE(data, nullptr);
+                int largest = 0;
+                for (int i = 0; i < data->CmdListsCount; ++i) {
+                    largest = std::max(largest, data->CmdLists[i]->VtxBuffer.Size);
+                    EXPECT_LT(data->CmdLists[i]->VtxBuffer.Size, 1 << 16)
+                        << w.width << "x" << w.height << " font " << font;
+                }
+                if (card.title == "t" && !card.text.empty()) {
+                    // 4 vertices a visible glyph (spaces have none): the text was drawn.
+                    EXPECT_GT(largest, 4 * 3000) << w.width << "x" << w.height << " font " << font;
                 }
             }
         }
