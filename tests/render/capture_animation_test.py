@@ -159,8 +159,8 @@ class Animation(Folder):
         # WebPAnimEncoder stores a run of identical frames as one frame of their summed
         # duration (and frames all alike as one still image): played out at 1000/fps ms a
         # frame, the WebP is still the PNG sequence. At 320x180 the quaternion pane shows no
-        # numbers, so --from = --to repeats every frame; at 480x270 its α marker moves.
-        for size, stored in [("480x270", 4), ("320x180", 1)]:
+        # numbers, so --from = --to repeats every frame; at 960x540 its α marker moves.
+        for size, stored in [("960x540", 4), ("320x180", 1)]:
             args = ["--frames", "4", "--to", "1,0,0,0", "--size", size]
             expected = [png.tobytes() for png in self.sequence(*args)]
             got, _ = frames(self.capture(f"still{size}.webp", *args))
