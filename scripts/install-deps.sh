@@ -11,7 +11,7 @@ packages=(
   libwebp-dev libgif-dev libimagequant-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev libeigen3-dev python3-mpmath python3-scipy
-  xvfb xauth xdotool imagemagick
+  xvfb xauth xdotool x11-xserver-utils imagemagick
   python3-pil ffmpeg
   # fuzzing (tests/fuzz): clang with libFuzzer's runtime
   clang libclang-rt-14-dev

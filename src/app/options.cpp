@@ -19,7 +19,7 @@ namespace {
 
 const OptionRow* findRow(const OptionTable& table, std::string_view flag) {
     for (const OptionRow& row : table.rows) {
-        if (row.flag == flag || std::ranges::find(row.aliases, flag) != row.aliases.end()) return &row;
+        if (row.flag == flag || std::find(row.aliases.begin(), row.aliases.end(), flag) != row.aliases.end()) return &row;
     }
     return nullptr;
 }

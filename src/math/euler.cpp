@@ -99,7 +99,7 @@ std::optional<EulerConvention> parseEulerSequence(std::string_view name) {
     const auto order = parseEulerOrder(name);
     if (!order) return std::nullopt;
     const auto isUpper = [](char c) { return c >= 'A' && c <= 'Z'; };
-    const std::size_t upper = static_cast<std::size_t>(std::ranges::count_if(name, isUpper));
+    const std::size_t upper = static_cast<std::size_t>(std::count_if(name.begin(), name.end(), isUpper));
     if (upper == name.size()) return intrinsic(*order);
     if (upper == 0) return extrinsic(*order);
     return std::nullopt;

@@ -53,6 +53,11 @@ add_test(NAME ui_window_screenshot_shows_three_panes
 add_test(NAME ui_window_xdotool_drag_turns_key_by_arcball_rotation
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} drag $<TARGET_FILE:rotlab>
           $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
+# A 200 % screen: its own server, big enough for the 3200x1800 window, that keeps the resource
+# database (Xft.dpi) between clients (-noreset).
+add_test(NAME ui_window_at_200_percent_has_the_same_logical_layout_and_drag
+  COMMAND xvfb-run -a -s "-screen 0 3400x2000x24 -noreset" ${ROTLAB_WINDOW_TEST} hidpi $<TARGET_FILE:rotlab>
+          $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK}/hidpi)
 add_test(NAME ui_window_shift_drag_is_constrained_to_the_eye_axis
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} shiftdrag $<TARGET_FILE:rotlab>
           $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
@@ -79,6 +84,7 @@ add_test(NAME ui_window_no_display_exits_1_suggesting_capture
 set_tests_properties(
   ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
   ui_window_shift_drag_is_constrained_to_the_eye_axis
+  ui_window_at_200_percent_has_the_same_logical_layout_and_drag
   ui_window_shortcuts_and_clipboard_copy_paste ui_window_bad_state_exits_2_before_opening
   ui_window_twelve_font_changes_keep_every_panel_drawn
   ui_window_failed_state_out_replaces_no_screenshot
@@ -100,6 +106,7 @@ if(ROTLAB_SANITIZE)
   set_tests_properties(
     ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
   ui_window_shift_drag_is_constrained_to_the_eye_axis
+    ui_window_at_200_percent_has_the_same_logical_layout_and_drag
     ui_window_shortcuts_and_clipboard_copy_paste
     ui_window_twelve_font_changes_keep_every_panel_drawn
     ui_window_failed_state_out_replaces_no_screenshot

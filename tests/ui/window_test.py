@@ -4,6 +4,8 @@
   window_test.py screenshot ROTLAB PROBE WORKDIR   --frames/--screenshot writes a PNG of three panes
   window_test.py drag       ROTLAB PROBE WORKDIR   an xdotool drag in the quaternion pane moves key B
                                                    by exactly the arcball rotation of last_drag
+  window_test.py hidpi      ROTLAB PROBE WORKDIR   at Xft.dpi 192: a 3200x1800 window, font 18, and a drag
+                                                   at twice the pixels turns key B as at 100 %
   window_test.py shiftdrag  ROTLAB PROBE WORKDIR   a Shift-drag (xdotool) is constrained to the eye's y
   window_test.py keys       ROTLAB WORKDIR         shortcuts E, P and Ctrl+C / Ctrl+V through the clipboard
   window_test.py fontkeys   ROTLAB PROBE WORKDIR   twelve font changes (+ and −): every panel still drawn
@@ -203,7 +205,9 @@ def xdotool(*args):
                           text=True, timeout=20).stdout.strip()
 
 
-def test_drag(rotlab, probe_binary, workdir):
+def test_drag(rotlab, probe_binary, workdir, scale=1):
+    """`scale`: the screen's pixels per logical pixel (Xft.dpi 96·scale); xdotool aims in screen
+    pixels, the layout and every expected number are logical."""
     state_path = os.path.join(workdir, "drag_state.json")
     out_path = os.path.join(workdir, "drag_state_out.json")
     if os.path.exists(out_path):
@@ -220,13 +224,13 @@ def test_drag(rotlab, probe_binary, workdir):
     try:
         wid = xdotool("search", "--sync", "--onlyvisible", "--name", "^rotlab$").split()[0]
         time.sleep(1.0)  # a few frames, so Dear ImGui knows where the mouse is
-        xdotool("mousemove", "--window", wid, px0, py0)
+        xdotool("mousemove", "--window", wid, px0 * scale, py0 * scale)
         time.sleep(0.4)
         xdotool("mousedown", 1)
         time.sleep(0.3)
-        xdotool("mousemove", "--window", wid, pxm, pym)
+        xdotool("mousemove", "--window", wid, pxm * scale, pym * scale)
         time.sleep(0.3)
-        xdotool("mousemove", "--window", wid, px1, py1)
+        xdotool("mousemove", "--window", wid, px1 * scale, py1 * scale)
         time.sleep(0.3)
         xdotool("mouseup", 1)
         time.sleep(0.4)
@@ -273,6 +277,25 @@ def test_drag(rotlab, probe_binary, workdir):
     check(close(after["keys"][0]["q"], before["keys"]["a"]["q"], 0.0), "key A is untouched")
     angle = 2.0 * math.degrees(math.acos(max(-1.0, min(1.0, dot))))
     check(angle > 20.0, "the drag was a real rotation (θ = %.1f°)" % angle)
+
+
+def test_hidpi(rotlab, probe_binary, workdir):
+    # A 200 % screen (Xft.dpi 192, as a 4K laptop): the window opens at twice the size with the
+    # same logical layout (its screenshot is 3200x1800, the font still 18), and a drag aimed at
+    # twice the logical pixels turns the key exactly as the 100 % drag does.
+    xres = os.path.join(workdir, "xresources")
+    with open(xres, "w") as f:
+        f.write("Xft.dpi:\t192\n")
+    subprocess.run(["xrdb", "-nocpp", "-merge", xres], check=True, timeout=20)
+    png = os.path.join(workdir, "hidpi.png")
+    state_out = os.path.join(workdir, "hidpi_state.json")
+    run = subprocess.run([rotlab, "--frames", "5", "--screenshot", png, "--state-out", state_out],
+                         env=window_env(workdir), capture_output=True, text=True, timeout=60)
+    check(run.returncode == 0, "rotlab at 200 %% exits 0 (stderr: %r)" % run.stderr)
+    width, height, _ = read_png(png)
+    check((width, height) == (3200, 1800), "the 200 %% window is 3200x1800 (got %dx%d)" % (width, height))
+    check(json.load(open(state_out))["font_size"] == 18, "the font stays 18 logical pixels")
+    test_drag(rotlab, probe_binary, workdir, scale=2)
 
 
 def test_shiftdrag(rotlab, probe_binary, workdir):
@@ -557,6 +580,8 @@ def main():
         test_screenshot(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "drag":
         test_drag(sys.argv[2], sys.argv[3], sys.argv[4])
+    elif which == "hidpi":
+        test_hidpi(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "shiftdrag":
         test_shiftdrag(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "keys":
