@@ -2,7 +2,7 @@
 # playback). No GL, no ImGui: the ui tests and capture's --pane crop link only this.
 add_library(rotlab_ui_core STATIC
   layout.cpp pane_view.cpp input.cpp formulas.cpp euler_view.cpp s3_scene.cpp demo_library.cpp
-  keyframes.cpp polyline.cpp)
+  keyframes.cpp polyline.cpp text_wrap.cpp)
 target_include_directories(rotlab_ui_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # render/scene.h is used for its PixelRect struct only (header, no GL calls).
 target_link_libraries(rotlab_ui_core PUBLIC rotlab_math PRIVATE rotlab_warnings)

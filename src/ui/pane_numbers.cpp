@@ -51,14 +51,14 @@ void speedPlot(const AppState& state, PaneKind pane) {
         for (const std::optional<double>& a : accel) accelPeak = std::max(accelPeak, std::abs(a.value_or(0.0)));
     }
     if (curve.undefinedAlpha) {
-        ImGui::TextColored(kRedText, manyKeys ? "ω undefined at T = %.2f: det M = %.2g" : "ω undefined at α = %.2f: det M = %.2g",
+        textColoredf(kRedText, manyKeys ? "ω undefined at T = %.2f: det M = %.2g" : "ω undefined at α = %.2f: det M = %.2g",
                            *curve.undefinedAlpha, shown(curve.undefinedDet, 5e-13));
     } else if (acceleration) {
-        ImGui::TextColored(kDimText, "ω per unit T: max %.2f, |ω′| (pink) %.1f", peak, accelPeak);
+        textColoredf(kDimText, "ω per unit T: max %.2f, |ω′| (pink) %.1f", peak, accelPeak);
     } else if (manyKeys) {
-        ImGui::TextColored(kDimText, "ω, rad per unit T: max %.2f", peak);
+        textColoredf(kDimText, "ω, rad per unit T: max %.2f", peak);
     } else {
-        ImGui::TextColored(kDimText, "ω, rad per unit α: max %.2f", peak);
+        textColoredf(kDimText, "ω, rad per unit α: max %.2f", peak);
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     // The rest of the panel; a sliver at least, when a large font leaves almost no room.
@@ -120,19 +120,19 @@ void speedPlot(const AppState& state, PaneKind pane) {
 
 void matrixNumbers(const AppState& state) {
     const MatrixLerp m = paneMatrixAt(state, shownTime(state));
-    ImGui::TextColored(kDimText, "%s", state.keys.size() == 2           ? "M = (1−α) R_A + α R_B"
+    textColoredf(kDimText, "%s", state.keys.size() == 2           ? "M = (1−α) R_A + α R_B"
                                        : state.scheme == SplineScheme::Slerp ? "M = (1−u) R_i + u R_i+1"
                                                                             : "M: Catmull-Rom on each entry");
     for (int row = 0; row < 3; ++row) {
-        ImGui::Text("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
+        textf("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
                     shown(m.m[2][row]));
     }
-    ImGui::Text("det M      = % .4f", shown(m.det, 5e-5));  // no "-0.0000"
-    ImGui::Text("‖MᵀM − I‖ = % .4f", m.orthogonalityError);
+    textf("det M      = % .4f", shown(m.det, 5e-5));  // no "-0.0000"
+    textf("‖MᵀM − I‖ = % .4f", m.orthogonalityError);
     if (m.isRotation()) {
-        ImGui::TextColored(kGreenText, "a rotation");
+        textColoredf(kGreenText, "a rotation");
     } else {
-        ImGui::TextColored(kRedText, "NOT A ROTATION");
+        textColoredf(kRedText, "NOT A ROTATION");
     }
 }
 
@@ -165,19 +165,19 @@ void eulerHeader(AppState& state) {
         if (ImGui::SliderFloat("##turnstep", &step, 0.0f, 3.0f, "turns %.2f"))
             state.turns.step = step;
     }
-    ImGui::TextColored(kDimText, "%s", eulerFormula(state.euler).c_str());
+    textColoredf(kDimText, "%s", eulerFormula(state.euler).c_str());
 }
 
 void eulerNumbers(AppState& state) {
     eulerHeader(state);
     const EulerReadout readout = eulerReadout(state);
     const EulerLerp& e = readout.lerp;
-    ImGui::TextColored(kDimText, "%s", state.keys.size() == 2           ? "e = (1−α) e_A + α e_B  (deg)"
+    textColoredf(kDimText, "%s", state.keys.size() == 2           ? "e = (1−α) e_A + α e_B  (deg)"
                                        : state.scheme == SplineScheme::Slerp ? "e = (1−u) e_i + u e_i+1  (deg)"
                                                                             : "e: Catmull-Rom on each angle (deg)");
     auto row = [](const char* label, const Vec3& radians) {
         const Vec3 d = radians * kDegPerRad;
-        ImGui::Text("%s % 7.1f % 7.1f % 7.1f", label, shown(d.x, 0.05), shown(d.y, 0.05),
+        textf("%s % 7.1f % 7.1f % 7.1f", label, shown(d.x, 0.05), shown(d.y, 0.05),
                     shown(d.z, 0.05));
     };
     if (state.keys.size() == 2) {
@@ -198,18 +198,18 @@ void eulerNumbers(AppState& state) {
                       *readout.ratio);
     }
     if (readout.locked) {
-        ImGui::TextColored(kRedText, "GIMBAL LOCK (a2 = %.0f°)", singularDeg);
+        textColoredf(kRedText, "GIMBAL LOCK (a2 = %.0f°)", singularDeg);
     } else if (readout.nearLock) {
-        ImGui::TextColored(kRedText, "near gimbal lock: %.1f° from a2 = %.0f°", distanceDeg, singularDeg);
+        textColoredf(kRedText, "near gimbal lock: %.1f° from a2 = %.0f°", distanceDeg, singularDeg);
     } else {
         // The distance to the lock, not a2 itself: "a2 90.0° from 90°" read as a2 = 90°.
-        ImGui::Text("gimbal lock: no (%.1f° from a2 = %.0f°)", distanceDeg, singularDeg);
+        textf("gimbal lock: no (%.1f° from a2 = %.0f°)", distanceDeg, singularDeg);
     }
     if (readout.nearLock) {
-        ImGui::TextColored(kRedText, "%s", ratio);
-        ImGui::TextColored(kRedText, "%s", lostAxisText(state.euler, e.angles).c_str());
+        textColoredf(kRedText, "%s", ratio);
+        textColoredf(kRedText, "%s", lostAxisText(state.euler, e.angles).c_str());
     } else {
-        ImGui::TextColored(kDimText, "%s", ratio);
+        textColoredf(kDimText, "%s", ratio);
     }
 }
 
@@ -229,10 +229,10 @@ void schemeHeader(AppState& state) {
 void axisAngleText(const AppState& state, double time) {
     const AxisAngle aa = quatPaneAxisAngle(state, time);
     if (aa.hasAxis) {
-        ImGui::Text("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
+        textf("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
                     shown(aa.axis.z), aa.angle * kDegPerRad);
     } else {
-        ImGui::Text("θ = %.0f°, no axis", aa.angle * kDegPerRad);
+        textf("θ = %.0f°, no axis", aa.angle * kDegPerRad);
     }
 }
 
@@ -243,10 +243,10 @@ void splineNumbers(const AppState& state, double time) {
     const std::size_t i = segment.index;
     const bool squad = state.scheme == SplineScheme::Squad;
     // (The whole formulas: math/spline.h and `rotlab calc spline --help`.)
-    ImGui::TextColored(kDimText, squad ? "squad = slerp(q_c, q_s, 2u(1−u))" : "Bézier c_i d_i e_i+1 c_i+1 (slerps)");
+    textColoredf(kDimText, squad ? "squad = slerp(q_c, q_s, 2u(1−u))" : "Bézier c_i d_i e_i+1 c_i+1 (slerps)");
     quatText("q ", paneQuatAt(state, time));
     axisAngleText(state, time);
-    ImGui::Text("segment %s → %s, u = %.3f", keyName(i).c_str(), keyName(i + 1).c_str(), segment.u);
+    textf("segment %s → %s, u = %.3f", keyName(i).c_str(), keyName(i + 1).c_str(), segment.u);
     if (squad) {
         quatText("s_i   ", curves.quat.outer[i]);
         quatText("s_i+1 ", curves.quat.outer[i + 1]);
@@ -262,7 +262,7 @@ void quatNumbers(AppState& state) {
         schemeHeader(state);
         if (state.scheme != SplineScheme::Slerp) return splineNumbers(state, time);
     }
-    ImGui::TextColored(kDimText, state.keys.size() > 2 ? "q(T) = (c_i+1 c_i⁻¹)^u c_i" : "q(α) = (R_b R_a⁻¹)^α R_a");
+    textColoredf(kDimText, state.keys.size() > 2 ? "q(T) = (c_i+1 c_i⁻¹)^u c_i" : "q(α) = (R_b R_a⁻¹)^α R_a");
     quatText("q ", paneQuatAt(state, time));
     axisAngleText(state, time);
     // The transition of the segment at T (A → B with two keys).
@@ -294,11 +294,11 @@ void quatNumbers(AppState& state) {
     const Quat powered = poweredRepresentative(transition, state.path);
     const bool negated = powered != transition;
     if (state.path == PowerPath::Long) {
-        ImGui::TextColored(kRedText, flip ? "powers −T (flip: about −v), long:"
+        textColoredf(kRedText, flip ? "powers −T (flip: about −v), long:"
                                           : negated ? "powers −T (w ≤ 0), long:"
                                                     : "powers T (w ≤ 0), long:");
     } else {
-        ImGui::TextColored(kDimText, flip ? "powers T (flip: about +v), short:"
+        textColoredf(kDimText, flip ? "powers T (flip: about +v), short:"
                                           : negated ? "powers −T (w ≥ 0), short:"
                                                     : "powers T (w ≥ 0), short:");
     }
@@ -313,13 +313,12 @@ void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts) {
         char name[32];
         std::snprintf(name, sizeof name, "##numbers%d", paneIndex(pane));
         // Never clipped, never cut mid-number: a line too wide for a narrow pane at a projector
-        // font wraps between its numbers, and what is then too tall scrolls.
+        // font wraps at its spaces (spacedText), and what is then too tall scrolls.
         // Only a panel narrower than its widest unbroken label (a phone at a projector font)
         // scrolls sideways; its text still wraps at the visible edge.
         const Viewport& rect = layout.numbers[paneIndex(pane)];
         const bool sideways = rect.width < kNumbersScrollSidewaysFonts * ImGui::GetFontSize();
         if (beginPanel(name, rect, sideways ? ImGuiWindowFlags_HorizontalScrollbar : 0)) {
-            ImGui::PushTextWrapPos(ImGui::GetWindowContentRegionMax().x + ImGui::GetScrollX());
             if (fonts.mono) ImGui::PushFont(fonts.mono);
             switch (pane) {
                 case PaneKind::MatrixLerp: matrixNumbers(state); break;
@@ -328,7 +327,6 @@ void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts) {
             }
             speedPlot(state, pane);
             if (fonts.mono) ImGui::PopFont();
-            ImGui::PopTextWrapPos();
         }
         ImGui::End();
     }

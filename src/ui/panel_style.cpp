@@ -1,8 +1,12 @@
 #include "ui/panel_style.h"
 
 #include "ui/polyline.h"
+#include "ui/text_wrap.h"
 
 #include <imgui_internal.h>
+
+#include <cstdarg>
+#include <cstdio>
 
 namespace rotlab::ui {
 
@@ -45,13 +49,46 @@ float toggleWidth(const char* label) {
            ImGui::CalcTextSize(label, nullptr, true).x;
 }
 
+void spacedText(std::string_view text) {
+    const float right = ImGui::GetWindowContentRegionMax().x + ImGui::GetScrollX();
+    const auto width = [](std::string_view s) {
+        return static_cast<double>(ImGui::CalcTextSize(s.data(), s.data() + s.size()).x);
+    };
+    for (const std::string_view line : spacedLines(text, right - ImGui::GetCursorPosX(), width)) {
+        ImGui::TextUnformatted(line.data(), line.data() + line.size());
+    }
+}
+
+void spacedTextColored(const ImVec4& colour, std::string_view text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, colour);
+    spacedText(text);
+    ImGui::PopStyleColor();
+}
+
+void textf(const char* format, ...) {
+    char buffer[512];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buffer, sizeof buffer, format, args);
+    va_end(args);
+    spacedText(buffer);
+}
+
+void textColoredf(const ImVec4& colour, const char* format, ...) {
+    char buffer[512];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buffer, sizeof buffer, format, args);
+    va_end(args);
+    spacedTextColored(colour, buffer);
+}
+
 void quatText(const char* label, const Quat& q) {
-    ImGui::Text("%s[%6.3f %6.3f %6.3f %6.3f]", label, shown(q.w), shown(q.x), shown(q.y),
-                shown(q.z));
+    textf("%s[%6.3f %6.3f %6.3f %6.3f]", label, shown(q.w), shown(q.x), shown(q.y), shown(q.z));
 }
 
 void vecText(const char* label, const Vec3& v) {
-    ImGui::Text("%s(%6.3f %6.3f %6.3f)", label, shown(v.x), shown(v.y), shown(v.z));
+    textf("%s(%6.3f %6.3f %6.3f)", label, shown(v.x), shown(v.y), shown(v.z));
 }
 
 }  // namespace rotlab::ui

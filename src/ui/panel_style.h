@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include <numbers>
+#include <string_view>
 #include <vector>
 
 namespace rotlab::ui {
@@ -50,6 +51,15 @@ inline double shown(double v, double halfUlpOfFormat = 5e-4) {
 // An anti-aliased polyline through `points` (window pixels), drawn through the fewest of them
 // that keep its shape within a quarter pixel (simplifiedPolyline).
 void drawPolyline(ImDrawList* draw, const std::vector<Vec2>& points, ImU32 colour, float thickness);
+
+// A line of text that, where it does not fit the visible width, wraps only at its spaces
+// (Dear ImGui's own wrapping also breaks after '.', ',' and ';', which split "max 0.99" into
+// "max 0." and "99"). A single word wider than the room stays whole, past the edge.
+void spacedText(std::string_view text);
+void spacedTextColored(const ImVec4& colour, std::string_view text);
+// The same, printf-style.
+void textf(const char* format, ...) IM_FMTARGS(1);
+void textColoredf(const ImVec4& colour, const char* format, ...) IM_FMTARGS(2);
 
 // "label[ w  x  y  z]" and "label( x  y  z)", three decimals, no "-0.000".
 void quatText(const char* label, const Quat& q);

@@ -3,7 +3,8 @@
 #   ui_window_*       the window under Xvfb, driven by tests/ui/window_test.py
 
 add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp euler_view_test.cpp
-  drag_style_input_test.cpp demo_library_test.cpp keyframes_test.cpp polyline_test.cpp)
+  drag_style_input_test.cpp demo_library_test.cpp keyframes_test.cpp polyline_test.cpp
+  text_wrap_test.cpp)
 target_link_libraries(rotlab_ui_tests PRIVATE rotlab_ui_core GTest::gtest_main rotlab_warnings)
 rotlab_gtests(rotlab_ui_tests COST 8)
 

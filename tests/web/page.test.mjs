@@ -127,6 +127,13 @@ function rgbOf(pngPath) {
                       { maxBuffer: 64 << 20 });
 }
 
+// The page's message box: its text, whether it shows, and its height (one line is < 40 px).
+function pageMessage(page) {
+  return page.$eval('#message', (box) => ({
+    text: box.textContent, shown: getComputedStyle(box).display !== 'none',
+    height: box.getBoundingClientRect().height }));
+}
+
 test('the page loads with no console errors and draws its first frame within 3 s', async () => {
   // Navigation start → first frame drawn (performance.now() at the end of the first
   // ui::Frame::run), from a fresh browser context (no HTTP or compiled-code cache). The best
@@ -371,9 +378,7 @@ test('a bad or truncated link starts from the default state and says what was wr
                                   [stateHash('{"version": 1, "keys": {"a": {"q": [0, 0, 0, 0]}}}'), /keys\.a\.q/],
                                   ['#nonsense', /#state=/]]) {
     const { page, errors } = await openPage(hash);
-    const message = await page.$eval('#message', (box) => ({
-      text: box.textContent, shown: getComputedStyle(box).display !== 'none',
-      height: box.getBoundingClientRect().height }));
+    const message = await pageMessage(page);
     assert.ok(message.shown, `no message for ${hash}`);
     assert.match(message.text, expected);
     assert.match(message.text, /default state/);
@@ -573,11 +578,12 @@ for (const device of devices) {
       await sleep(20);
     }
     await touch('touchEnd', []);
-    const after = await waitForHashState(page, (s) => Math.abs(distance(s) - distance(before)) > 1e-6,
-                                         'the eye moved');
-    // The wheel's zoom: the picture grew with the fingers, so the eye is half as far.
-    assert.ok(Math.abs(distance(after) / distance(before) - 0.5) < 1e-6,
-              `eye distance ${distance(before)} → ${distance(after)}`);
+    // The wheel's zoom: the picture grew with the fingers, so the eye ends half as far. The
+    // link follows a settled state, so on a loaded machine it may show the pinch half done
+    // first: wait for the end.
+    const halved = (s) => Math.abs(distance(s) / distance(before) - 0.5) < 1e-6;
+    const after = await waitForHashState(page, halved, 'the eye at half its distance');
+    assert.ok(halved(after), `eye distance ${distance(before)} → ${distance(after)}`);
     assertClose(after.keys[1].q, before.keys[1].q, 'key b (a pinch turns nothing)');
     assert.equal(await page.evaluate(() => window.mouseEventsSeen), 0, 'a touch made mouse events');
     assert.deepEqual(errors, []);
@@ -655,9 +661,7 @@ test('#pane= with an unknown pane or an unknown part says so in one line', async
   for (const [hash, expected] of [['#pane=side', /pane= is 'side', expected matrix, euler, quat or s3/],
                                   ['#pane=quat&zoom=2', /'zoom=2'/]]) {
     const { page, errors } = await openPage(hash);
-    const message = await page.$eval('#message', (box) => ({
-      text: box.textContent, shown: getComputedStyle(box).display !== 'none',
-      height: box.getBoundingClientRect().height }));
+    const message = await pageMessage(page);
     assert.ok(message.shown, `no message for ${hash}`);
     assert.match(message.text, expected);
     assert.ok(message.height < 40, 'the message is one line');
