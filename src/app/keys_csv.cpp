@@ -61,8 +61,8 @@ KeysCsv parseKeysCsv(std::string_view text, std::string_view source, const KeysC
         if (columns != 0 && out.samples.size() == options.maxRows) {
             // A file past the limit can never be accepted: stop at its first row too many.
             throw UsageError(where + ": more than " + std::to_string(options.maxRows) +
-                             " samples (a state holds " + std::to_string(ui::kMinKeys) + " to " +
-                             std::to_string(ui::kMaxKeys) + " keys)");
+                             " samples (a spline or a state takes at most " +
+                             std::to_string(options.maxRows) + " keys)");
         }
         if (columns == 0) {
             // The first row: a header, or data whose column count decides.

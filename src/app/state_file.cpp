@@ -257,6 +257,9 @@ ui::DemoCard readCard(const json& j) {
 // A SAX pass over the text that stops at the first member an object holds twice (nlohmann's
 // DOM keeps the last silently) and names it as the fields do: "version", "keys[1].q",
 // "card.title". Anything else (a syntax error included) passes: the DOM parse reports it.
+// Each open object or array keeps only its own step (a member name or an element count), so
+// a deeply nested text costs memory in proportion to its length; the path is built only for
+// the duplicate.
 class DuplicateMemberCheck : public nlohmann::json_sax<json> {
 public:
     // The first duplicate's field, if any.
@@ -269,31 +272,19 @@ public:
     bool number_float(number_float_t, const string_t&) override { return scalar(); }
     bool string(string_t&) override { return scalar(); }
     bool binary(binary_t&) override { return scalar(); }
-    bool start_object(std::size_t) override {
-        levels_.push_back({true, childPath(), {}, {}, 0});
-        return true;
-    }
+    bool start_object(std::size_t) override { return open(true); }
     bool key(string_t& name) override {
         Level& level = levels_.back();
-        level.pendingKey = name;
+        level.key = name;
         if (!level.keys.insert(name).second) {
-            duplicate_ = memberPath(level.path, name);
+            duplicate_ = path();
             return false;
         }
         return true;
     }
-    bool end_object() override {
-        levels_.pop_back();
-        return true;
-    }
-    bool start_array(std::size_t) override {
-        levels_.push_back({false, childPath(), {}, {}, 0});
-        return true;
-    }
-    bool end_array() override {
-        levels_.pop_back();
-        return true;
-    }
+    bool end_object() override { return close(); }
+    bool start_array(std::size_t) override { return open(false); }
+    bool end_array() override { return close(); }
     bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
         return false;
     }
@@ -301,24 +292,31 @@ public:
 private:
     struct Level {
         bool object;
-        std::string path;              // "" at the top level
-        std::set<std::string> keys;    // an object's members so far
-        std::string pendingKey;        // the member whose value comes next
-        std::size_t items;             // an array's elements so far
+        std::set<std::string> keys;  // an object's members so far
+        std::string key;             // an object's member being read
+        std::size_t items = 0;       // an array's elements so far
     };
-    static std::string memberPath(const std::string& parent, const std::string& name) {
-        return parent.empty() ? name : parent + "." + name;
+    bool open(bool object) {
+        scalar();  // an element of the enclosing array
+        levels_.push_back({object, {}, {}, 0});
+        return true;
     }
-    // The field of the value starting now (an array's element is counted here).
-    std::string childPath() {
-        if (levels_.empty()) return {};
-        Level& level = levels_.back();
-        if (level.object) return memberPath(level.path, level.pendingKey);
-        return level.path + "[" + std::to_string(level.items++) + "]";
+    bool close() {
+        levels_.pop_back();
+        return true;
     }
     bool scalar() {
         if (!levels_.empty() && !levels_.back().object) ++levels_.back().items;
         return true;
+    }
+    // The field of the member being read at the innermost level: "keys[1].q".
+    std::string path() const {
+        std::string out;
+        for (const Level& level : levels_) {
+            if (level.object) out += (out.empty() ? "" : ".") + level.key;
+            else out += "[" + std::to_string(level.items - 1) + "]";
+        }
+        return out;
     }
 
     std::vector<Level> levels_;

@@ -290,7 +290,9 @@ TEST_F(CalcSplineKeys, MoreThanSixtyFourSamplesIsRefused) {
     for (int i = 0; i < 65; ++i) csv += "1,0,0,0\n";
     const ProcessResult r = calc({"spline", "--scheme", "slerp", "--t", "0", "--keys", write("long.csv", csv)});
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find("65 samples, a spline takes at most 64 keys"), std::string::npos) << r.err;
+    // The reader stops at the first row past the limit, naming its line.
+    EXPECT_NE(r.err.find("long.csv:65: more than 64 samples (a spline or a state takes at most 64 keys)"),
+              std::string::npos) << r.err;
 }
 
 // ---- bad input: exit 2, one line on stderr naming what is wrong, nothing on stdout ----------

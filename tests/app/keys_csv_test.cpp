@@ -167,7 +167,7 @@ TEST(KeysCsv, StopsAtTheFirstRowPastTheRowLimitNamingItsLine) {
     EXPECT_EQ(parseKeysCsv(text, "k.csv").samples.size(), rotlab::app::kMaxKeyFileRows);
     text += "# a comment\n1,0,0,0\nnot a row at all\n";
     EXPECT_EQ(usageErrorOf([&] { parseKeysCsv(text, "k.csv"); }),
-              "k.csv:67: more than 64 samples (a state holds 2 to 64 keys)");
+              "k.csv:67: more than 64 samples (a spline or a state takes at most 64 keys)");
 }
 
 TEST(KeysCsv, AFourMillionRowFileIsRefusedAtItsFirstRowTooMany) {
@@ -175,7 +175,7 @@ TEST(KeysCsv, AFourMillionRowFileIsRefusedAtItsFirstRowTooMany) {
     text.reserve(4'000'000 * 8);
     for (int i = 0; i < 4'000'000; ++i) text += "1,0,0,0\n";
     EXPECT_EQ(usageErrorOf([&] { parseKeysCsv(text, "big.csv"); }),
-              "big.csv:65: more than 64 samples (a state holds 2 to 64 keys)");
+              "big.csv:65: more than 64 samples (a spline or a state takes at most 64 keys)");
 }
 
 TEST(KeysCsv, TheNonUnitWarningGivesTheTrueLengthOfHugeAndTinyRows) {

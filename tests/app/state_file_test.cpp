@@ -217,6 +217,16 @@ TEST(StateFile, TheSameMemberNameInDifferentObjectsIsNoDuplicate) {
     EXPECT_EQ(s.eye.t, (Vec3{0, 0, 9}));
 }
 
+// The duplicate check keeps one step per open level, not each level's whole path: a text
+// nested 400,000 deep (within the 1 MiB limit) is read, not a quadratic heap of paths.
+TEST(StateFile, ADeeplyNestedMemberIsReadAndADuplicateInsideItNamedByItsPath) {
+    constexpr std::size_t kDepth = 400'000;
+    const std::string deep = R"({"version": 1, "x": )" + std::string(kDepth, '[') + std::string(kDepth, ']') + "}";
+    EXPECT_EQ(rotlab::app::parseState(deep).time, AppState{}.time);
+    EXPECT_EQ(usageErrorOf([] { rotlab::app::parseState(R"({"version": 1, "x": [[0, [{"a": 1, "a": 2}]]]})"); }),
+              "state: x[0][1][0].a: given twice (each member may appear once)");
+}
+
 // The card's strings are drawn as one text item each: each has a limit in bytes, named.
 TEST(StateFile, ACardStringPastItsLimitIsRefusedNamingTheMember) {
     const auto card = [](const std::string& member, std::size_t bytes) {

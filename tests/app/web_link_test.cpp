@@ -94,6 +94,24 @@ TEST(WebLink, BadOrTruncatedHashGivesTheDefaultStateAndOneLineSayingWhy) {
     }
 }
 
+// The link goes through the state codec's one validation: a member given twice and a card past
+// its limits are refused there as in a file, naming the member.
+TEST(WebLink, ALinkWithAMemberGivenTwiceOrAnOverlongCardIsRefusedNamingTheMember) {
+    const AppState defaults;
+    const rotlab::app::LinkedState twice =
+        stateFromLinkHash("#state=" + encodeUriComponent(R"({"version": 2, "time": 0.5, "time": 0.75})"), defaults);
+    EXPECT_EQ(twice.message,
+              "this link's state was not read (state: time: given twice (each member may appear once)); "
+              "showing the default state instead");
+    EXPECT_EQ(twice.state.time, defaults.time);
+    const rotlab::app::LinkedState card = stateFromLinkHash(
+        "#state=" + encodeUriComponent(R"({"version": 2, "card": {"title": ")" + std::string(300, 'x') + R"("}})"),
+        defaults);
+    EXPECT_NE(card.message.find("state: card.title: too long: 300 bytes (at most 256)"), std::string::npos)
+        << card.message;
+    EXPECT_FALSE(card.state.card.has_value());
+}
+
 TEST(WebLink, DemoHashOpensTheDemoTheLoaderGivesOrSaysWhyNotInOneLine) {
     AppState demo;
     demo.time = 0.25;

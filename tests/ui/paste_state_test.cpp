@@ -48,6 +48,9 @@ TEST_F(PasteState, ABadStateShowsTheMemberAndRangeAndKeepsTheCurrentState) {
              {R"({"version": 1, "keys": {"a": {"q": [0.5, 0.5, 0.5, 0.5]}}, "last_drag": {"v0": [0, 0, 0], "v1": [0, 0, 1], "quat": [1, 0, 0, 0]}})",
               "paste: state: last_drag.v0: expected a non-zero vector"},
              {R"({"version": 1, "target": "\u001b[2J"})", "paste: state: target: unknown value '\\x1b[2J'"},
+             {R"({"version": 1, "alpha": 0.5, "alpha": 0.9})", "paste: state: alpha: given twice (each member may appear once)"},
+             {R"({"version": 1, "card": {"title": ")" + std::string(30000, 'x') + R"("}})",
+              "paste: state: card.title: too long: 30000 bytes (at most 256)"},
          }) {
         const AppState after = paste(json, before);
         EXPECT_EQ(after.statusMessage.rfind(message, 0), 0u) << after.statusMessage;
