@@ -156,6 +156,9 @@ public:
     // The constrained end points c0, c1 (= v0, v1 when free).
     const Vec3& constrainedV0() const { return axis_ ? c0_ : v0_; }
     const Vec3& constrainedV1() const { return axis_ ? c1_ : v1_; }
+    // The pixels v0 and v1 were lifted from: the press, and the pointer now.
+    const Vec2& pressPixel() const { return pressPixel_; }
+    const Vec2& pixel() const { return pixel_; }
     // |pointer − press pixel|, in pixels.
     double distanceFromPress() const;
     // True when the pointer has moved and is back within kLoopClosedPixels of its press pixel.

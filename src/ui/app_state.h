@@ -45,6 +45,15 @@ struct LastDrag {
     Vec3 v1{0.0, 0.0, 1.0};
     Quat quat = Quat::identity();
     ArcballMode mode = ArcballMode::Object;  // which order made quat: object or the eye's
+    // The frames of "do Q to O wrt A" at the press (UI-only, not in the state file): the
+    // inspector's Formulas show A Q A⁻¹ O term by term after the drag too. Absent for a last
+    // drag read from a file.
+    struct Frames {
+        Rbt auxiliaryFrame;  // A
+        Rbt targetAtPress;   // O
+        bool objectEye = true;  // A = T(O) R(E); else R(E)
+    };
+    std::optional<Frames> frames;
 };
 
 // Playback of the time T: T advances by speed·dt while playing; at the last key (T = N−1; α = 1
@@ -146,6 +155,9 @@ struct AppState {
     float fontSize = 18.0f;  // pixels; the projector setting raises it
 
     bool showFormulas = false;  // the inspector's Formulas section is open
+    // UI-only: the next inspector frame scrolls its Formulas section to the top (key M, the
+    // toolbar's Formulas button: ui::toggleFormulas).
+    bool scrollToFormulas = false;
 
     // UI-only (not in the state file): panels shown, the last copy/paste message.
     bool showGimbalRings = true;  // the Euler pane's gimbal rings (key G)

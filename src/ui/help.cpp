@@ -1,6 +1,7 @@
 // The Help window (every shortcut of kShortcuts), the shortcuts themselves, and the state's
 // copy/paste through the clipboard that Ctrl+C / Ctrl+V and the inspector's buttons share.
 #include "ui/drag_style_ui.h"
+#include "ui/formulas.h"
 #include "ui/input.h"
 #include "ui/panel_style.h"
 #include "ui/keyframes.h"
@@ -102,6 +103,7 @@ void handleShortcuts(AppState& state, const StateCodec& codec, const Layout& lay
             case '-': case '_': state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f); break;
             case 'h': case 'H': case '?': state.showHelp = !state.showHelp; break;
             case 'i': case 'I': toggleInspector(state, layout); break;
+            case 'm': case 'M': toggleFormulas(state, layout); break;
             case 'g': case 'G': state.showGimbalRings = !state.showGimbalRings; break;
             case 't': case 'T': toggleDragStyle(state); break;
             case 's': case 'S': state.showS3 = !state.showS3; break;

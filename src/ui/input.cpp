@@ -77,6 +77,11 @@ void recordPointerPath(ActiveDrag& drag) {
     path.push_back(drag.arcball.v1());
 }
 
+LastDrag::Frames lastDragFrames(const ActiveDrag& drag) {
+    return {drag.auxiliaryFrame, drag.targetAtPress,
+            drag.target != DragTarget::Eye && drag.frame == ArcballFrame::ObjectEye};
+}
+
 }  // namespace
 
 void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& event) {
@@ -105,7 +110,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             drag.frame = state.frame;
             drag.pointerPath.push_back(drag.arcball.v0());
             state.lastDrag =
-                LastDrag{drag.arcball.v0(), drag.arcball.v1(), Quat::identity(), setup.mode};
+                LastDrag{drag.arcball.v0(), drag.arcball.v1(), Quat::identity(), setup.mode, lastDragFrames(drag)};
             state.drag = drag;
             return;
         }
@@ -129,7 +134,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
                 moved.r = normalize(moved.r);
                 target = moved;
             }
-            state.lastDrag = LastDrag{drag.arcball.v0(), drag.arcball.v1(), q, drag.arcball.mode()};
+            state.lastDrag = LastDrag{drag.arcball.v0(), drag.arcball.v1(), q, drag.arcball.mode(), lastDragFrames(drag)};
             return;
         }
         case MouseEvent::Kind::Release:

@@ -2,6 +2,7 @@
 // copy/paste and reset.
 #include "ui/code_panel.h"
 #include "ui/drag_style_ui.h"
+#include "ui/formulas.h"
 #include "ui/keyframes.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
@@ -34,10 +35,21 @@ bool dragDoubles(const char* label, double* values, int count, float speed, cons
     return true;
 }
 
+// The key's rotation as the notes' unit quaternion [cos θ/2, â sin θ/2], with |q| = 1.
+void unitQuatLines(const Quat& q, const UiFonts& fonts) {
+    const UnitQuatReading r = unitQuatReading(q);
+    if (fonts.mono) ImGui::PushFont(fonts.mono);
+    ImGui::TextColored(kDimText, "%s", r.formula.c_str());
+    ImGui::TextUnformatted(r.values.c_str());
+    ImGui::TextUnformatted(r.normText.c_str());
+    if (fonts.mono) ImGui::PopFont();
+}
+
 // Editors for one key: translation t, quaternion components, axis-angle (degrees), XYZ Euler
-// (degrees). Every rotation edit is normalized; an edit that names no rotation (a zero
-// quaternion or axis) is ignored and the message says why.
-void keyEditor(const char* name, Rbt& key, AppState& state) {
+// (degrees); with `fonts`, the rotation as [cos θ/2, â sin θ/2] and |q|. Every rotation edit is
+// normalized; an edit that names no rotation (a zero quaternion or axis) is ignored and the
+// message says why.
+void keyEditor(const char* name, Rbt& key, AppState& state, const UiFonts* fonts = nullptr) {
     ImGui::PushID(name);
     // Every row ends at the content region's right edge, its label included: the default width
     // (a share of the window's) ran under the vertical scrollbar when one came, and brought a
@@ -71,6 +83,7 @@ void keyEditor(const char* name, Rbt& key, AppState& state) {
     if (dragDoubles("XYZ°", deg, 3, 0.5f, "%.1f", 0.05)) {
         key.r = normalize(fromEuler(Vec3{deg[0], deg[1], deg[2]} / kDegPerRad, EulerOrder::XYZ));
     }
+    if (fonts) unitQuatLines(key.r, *fonts);
     if (ImGui::Button("identity")) key.r = Quat::identity();
     ImGui::SameLine();
     if (ImGui::Button("t = 0")) key.t = Vec3{0.0};
@@ -123,6 +136,15 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 drawLoopReadout(state);
                 vecText("v0 ", d.v0);
                 vecText("v1 ", d.v1);
+                if (state.drag) {
+                    // How v0 and v1 were lifted from their pixels (the notes' screen-space hack).
+                    const ArcballDrag& arcball = state.drag->arcball;
+                    const ScreenCircle& circle = arcball.circle();
+                    ImGui::TextColored(kDimText, "lift: x = (p_x − c_x)/r, y = (c_y − p_y)/r, z = √(1 − x² − y²)");
+                    ImGui::Text("c (%.0f, %.0f) px, r %.0f px", circle.center.x, circle.center.y, circle.radius);
+                    ImGui::Text("v0: %s", liftReading(circle, arcball.pressPixel()).text.c_str());
+                    ImGui::Text("v1: %s", liftReading(circle, arcball.pixel()).text.c_str());
+                }
                 ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", phi * kDegPerRad, 2.0 * phi * kDegPerRad);
                 const Vec3 cross = glm::cross(d.v0, d.v1);
                 ImGui::TextUnformatted("[v0·v1, v0×v1] =");
@@ -141,18 +163,19 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
             }
         }
         // Two keys: an editor for each (key A, key B). More: the selected key's.
+        // The selected key's editor also writes its rotation as [cos θ/2, â sin θ/2], |q| = 1.
         if (state.keys.size() == 2) {
             if (ImGui::CollapsingHeader("Key A", ImGuiTreeNodeFlags_DefaultOpen)) {
-                keyEditor("A", state.keys[0], state);
+                keyEditor("A", state.keys[0], state, state.selectedKey == 0 ? &fonts : nullptr);
             }
             if (ImGui::CollapsingHeader("Key B", ImGuiTreeNodeFlags_DefaultOpen)) {
-                keyEditor("B", state.keys[1], state);
+                keyEditor("B", state.keys[1], state, state.selectedKey == 1 ? &fonts : nullptr);
             }
         } else {
             const std::string name = keyName(std::min(state.selectedKey, state.keys.size() - 1));
             const std::string header = "Key " + name + " (selected)###selectedkey";
             if (ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
-                keyEditor(name.c_str(), selectedKeyRbt(state), state);
+                keyEditor(name.c_str(), selectedKeyRbt(state), state, &fonts);
             }
         }
         drawFormulas(state, fonts);

@@ -17,7 +17,11 @@ constexpr double kWidgetRowPerFont = 1.0 + 2.0 * 3.0 / kStyleFont;
 constexpr double kItemSpacingPerFont = 4.0 / kStyleFont;
 constexpr double kWindowPaddingPerFont = 8.0 / kStyleFont;
 constexpr double kItemSpacingXPerFont = 8.0 / kStyleFont;
-constexpr double kNumbersLines = 9.0;  // 8 text lines and a widget row
+// The numbers: 12 text lines and a widget row where the window has the room (the quaternion
+// pane writes its power out: T, θ = 2·atan2(|v|, w), T^α, q); the layout turns Projector only
+// once they get less than a fifth under 8 text lines and a widget row.
+constexpr double kNumbersLines = 13.0;
+constexpr double kNumbersLinesBeforeProjector = 9.0;
 constexpr double kTextLinePerFont = 1.3;
 constexpr double kPlotLines = 2.4;
 constexpr double kInspectorFonts = 20.0;
@@ -122,13 +126,14 @@ Layout computeLayout(const LayoutRequest& request) {
     layout.timeline = {0.0, toolbarHeight, w, timelineHeight};
     layout.tabs = {0.0, toolbarHeight + timelineHeight, w, tabsHeight};
 
-    // The numbers: 8 text lines and a plot, but never at the cost of the 3D views' half of the
+    // The numbers: 12 text lines and a plot, but never at the cost of the 3D views' half of the
     // window's height.
-    const double numbersWanted = (kNumbersLines + kPlotLines) * kTextLinePerFont * f + f;
+    const auto numbersHeight = [&](double lines) { return (lines + kPlotLines) * kTextLinePerFont * f + f; };
+    const double numbersWanted = numbersHeight(kNumbersLines);
     const double viewsAtLeast = std::max(kViewsShareOfHeight * h, kMinPaneSize);
     const double numbersUnder = std::round(std::min(numbersWanted, std::max(below - viewsAtLeast, 0.0)));
-    // Projector proportions once the numbers had to give up a fifth of their height.
-    const bool numbersCapped = numbersUnder < kNumbersCappedShare * numbersWanted;
+    // Projector proportions once the numbers had to give up a fifth of 8 lines and a plot.
+    const bool numbersCapped = numbersUnder < kNumbersCappedShare * numbersHeight(kNumbersLinesBeforeProjector);
 
     if (three) {
         if (layout.inspectorDrawer || layout.toolbarFolded || numbersCapped) layout.mode = LayoutMode::Projector;

@@ -25,14 +25,14 @@ inline constexpr std::array<PaneKind, kPaneCount> kAllPanes = {
 // toolbar takes at any window width and font size. A new toolbar control joins a group or
 // adds one here.
 enum class ToolbarGroup {
-    Alpha, Speed, Loop, PingPong, DragStyle, S3, Target, Frame, Font, Help, Inspector, Demos
+    Alpha, Speed, Loop, PingPong, DragStyle, S3, Target, Frame, Font, Help, Inspector, Formulas, Demos
 };
 struct ToolbarGroupSpec {
     ToolbarGroup group;
     double widthFonts;  // at most this many font sizes wide
     bool startsRow;     // the first group of the second row starts a line whatever the room
 };
-inline constexpr std::array<ToolbarGroupSpec, 12> kToolbarGroups = {{
+inline constexpr std::array<ToolbarGroupSpec, 13> kToolbarGroups = {{
     {ToolbarGroup::Alpha, 27.0, true},
     {ToolbarGroup::Speed, 8.5, false},
     {ToolbarGroup::Loop, 4.0, false},
@@ -44,6 +44,7 @@ inline constexpr std::array<ToolbarGroupSpec, 12> kToolbarGroups = {{
     {ToolbarGroup::Font, 7.6, false},
     {ToolbarGroup::Help, 2.8, false},
     {ToolbarGroup::Inspector, 4.8, false},
+    {ToolbarGroup::Formulas, 4.8, false},  // opens the inspector's Formulas (key M)
     {ToolbarGroup::Demos, 5.5, false},  // the Demos menu's button (ui/demo_card.h)
 }};
 // Which groups start a line when the toolbar has `roomFonts` font sizes of width inside its
@@ -101,7 +102,7 @@ struct Layout {
 // Three panes share the width when each gets 11 font sizes (beside the inspector
 // column, max(20 font sizes, 22 % of the width), or without it as a drawer); else one pane
 // (Narrow). Toolbar height = its wrapped lines (ui::toolbarLineStarts), or one row folded;
-// numbers height = 8 text lines + a plot, but the 3D views keep at least half the window's
+// numbers height = 12 text lines + a plot, but the 3D views keep at least half the window's
 // height. Every rectangle is snapped to whole pixels; none is negative.
 Layout computeLayout(const LayoutRequest& request);
 Layout computeLayout(const Vec2& windowSize, float fontSize,

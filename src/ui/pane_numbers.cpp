@@ -127,8 +127,10 @@ void matrixNumbers(const AppState& state) {
         ImGui::Text("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
                     shown(m.m[2][row]));
     }
-    ImGui::Text("det M      = % .4f", shown(m.det, 5e-5));  // no "-0.0000"
-    ImGui::Text("‖MᵀM − I‖ = % .4f", m.orthogonalityError);
+    // Past the tolerance yet under "0.0000": two significant digits, so the deviation that
+    // makes NOT A ROTATION is on screen beside it.
+    ImGui::Text("det M      = %s", determinantText(m.det).c_str());
+    ImGui::Text("‖MᵀM − I‖ = %s", deviationText(m.orthogonalityError).c_str());
     if (m.isRotation()) {
         ImGui::TextColored(kGreenText, "a rotation");
     } else {
@@ -256,25 +258,40 @@ void splineNumbers(const AppState& state, double time) {
     }
 }
 
+// `label value` on one line when it fits the panel, else `label` with `value` on the next
+// (a quaternion is never split between its label's line and the next).
+void labelledText(const std::string& label, const char* value) {
+    const std::string line = label + " " + value;
+    if (ImGui::CalcTextSize(line.c_str()).x <= ImGui::GetContentRegionAvail().x) {
+        ImGui::TextUnformatted(line.c_str());
+    } else {
+        ImGui::TextUnformatted(label.c_str());
+        ImGui::TextUnformatted(value);
+    }
+}
+
+std::string quatString(const Quat& q) {
+    char text[64];
+    std::snprintf(text, sizeof text, "[%6.3f %6.3f %6.3f %6.3f]", shown(q.w), shown(q.x), shown(q.y), shown(q.z));
+    return text;
+}
+
 void quatNumbers(AppState& state) {
     const double time = shownTime(state);
     if (state.keys.size() > 2) {
         schemeHeader(state);
         if (state.scheme != SplineScheme::Slerp) return splineNumbers(state, time);
     }
-    ImGui::TextColored(kDimText, state.keys.size() > 2 ? "q(T) = (c_i+1 c_i⁻¹)^u c_i" : "q(α) = (R_b R_a⁻¹)^α R_a");
-    quatText("q ", paneQuatAt(state, time));
-    axisAngleText(state, time);
-    // The transition of the segment at T (A → B with two keys).
-    const KeySegment segment = keySegment(state, time);
-    const Quat transition =
-        normalize(state.keys[segment.index + 1].r * inverse(state.keys[segment.index].r));
-    quatText("T ", transition);
+    // The notes' power written out: T = R_b R_a⁻¹ named with its numbers, the way, θ read
+    // from the powered quaternion, T^α with αθ, then q and its axis-angle.
+    const QuatPowerReadout r = quatPowerReadout(state);
+    ImGui::TextColored(kDimText, "%s", r.formula.c_str());
+    labelledText(r.transitionName, quatString(r.transition).c_str());
     // The two ways of T = R_b R_a⁻¹: the short one turns θ ≤ 180°, the long one 360° − θ the
     // other way; the radio buttons carry the angles, the one in use is marked.
-    const Quat shortWay = poweredRepresentative(transition, PowerPath::Short);
+    const Quat shortWay = poweredRepresentative(r.transition, PowerPath::Short);
     const double shortAngle = 2.0 * std::atan2(glm::length(shortWay.vec()), shortWay.w);
-    const bool flip = transition.w == 0.0;
+    const bool flip = r.transition.w == 0.0;
     char shortLabel[48], longLabel[48];
     std::snprintf(shortLabel, sizeof shortLabel, flip ? "short %.1f° +v" : "short %.1f°",
                   shortAngle * kDegPerRad);
@@ -291,18 +308,25 @@ void quatNumbers(AppState& state) {
     sameLineIfFits(toggleWidth(longShown));
     if (ImGui::RadioButton(longShown, state.path == PowerPath::Long)) state.path = PowerPath::Long;
     // Exactly what is powered: T itself or its antipode −T, and why.
-    const Quat powered = poweredRepresentative(transition, state.path);
-    const bool negated = powered != transition;
     if (state.path == PowerPath::Long) {
         ImGui::TextColored(kRedText, flip ? "powers −T (flip: about −v), long:"
-                                          : negated ? "powers −T (w ≤ 0), long:"
-                                                    : "powers T (w ≤ 0), long:");
+                                          : r.negated ? "powers −T (w ≤ 0), long:"
+                                                      : "powers T (w ≤ 0), long:");
     } else {
         ImGui::TextColored(kDimText, flip ? "powers T (flip: about +v), short:"
-                                          : negated ? "powers −T (w ≥ 0), short:"
-                                                    : "powers T (w ≥ 0), short:");
+                                          : r.negated ? "powers −T (w ≥ 0), short:"
+                                                      : "powers T (w ≥ 0), short:");
     }
-    quatText("  ", powered);
+    ImGui::TextColored(kDimText, "%s", r.thetaFormula.c_str());
+    ImGui::TextUnformatted(r.thetaValues.c_str());
+    ImGui::TextColored(kDimText, "%s", r.powerFormula.c_str());
+    ImGui::TextUnformatted(r.powerValues.c_str());
+    quatText("q ", r.q);
+    axisAngleText(state, time);
+    if (r.antipodeOfKey) {
+        ImGui::TextColored(kGreenText, "%s", r.antipode.c_str());
+        ImGui::TextColored(kGreenText, "%s", r.antipodeAngle.c_str());
+    }
 }
 
 }  // namespace

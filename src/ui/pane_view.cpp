@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -253,6 +254,90 @@ AxisAngle quatPaneAxisAngle(const AppState& state, double time) {
     aa.axis = followed.vec() / s;
     aa.angle = 2.0 * std::atan2(s, followed.w);
     return aa;
+}
+
+namespace {
+
+constexpr double kDegrees = 180.0 / std::numbers::pi;
+
+// printf into a std::string (the readouts' lines are short).
+template <typename... Args>
+std::string format(const char* pattern, Args... args) {
+    char text[160];
+    std::snprintf(text, sizeof text, pattern, args...);
+    return text;
+}
+
+// What "%.3f" would print as "-0.000" is 0: signs shown are signs that matter.
+double noNegativeZero(double v, double halfUlp) { return std::abs(v) < halfUlp ? 0.0 : v; }
+
+}  // namespace
+
+QuatPowerReadout quatPowerReadout(const AppState& state) {
+    QuatPowerReadout r;
+    const double time = shownTime(state);
+    const KeySegment segment = keySegment(state, time);
+    r.segment = segment.index;
+    r.u = segment.u;
+    const Quat& from = state.keys[segment.index].r;
+    const Quat& to = state.keys[segment.index + 1].r;
+    r.transition = normalize(to * inverse(from));
+    r.powered = poweredRepresentative(r.transition, state.path);
+    r.negated = r.powered != r.transition;
+    r.vLength = glm::length(r.powered.vec());
+    r.theta = 2.0 * std::atan2(r.vLength, r.powered.w);
+    r.power = pow(r.powered, r.u);
+    r.q = paneQuatAt(state, time);
+    // At a key's time, q is that key or its antipode bit for bit (math/power.h's slerp).
+    const double nearest = std::round(time);
+    if (time == nearest) {
+        const std::size_t k = static_cast<std::size_t>(nearest);
+        if (r.q == -state.keys[k].r && !(r.q == state.keys[k].r)) r.antipodeOfKey = k;
+    }
+
+    const bool two = state.keys.size() == 2;
+    const char* t = two ? "α" : "u";
+    const std::string from_ = two ? "R_a" : "c_" + std::to_string(segment.index);
+    const std::string to_ = two ? "R_b" : "c_" + std::to_string(segment.index + 1);
+    if (two) {
+        r.formula = "q(α) = (R_b R_a⁻¹)^α R_a";
+    } else {
+        r.formula = "q(T) = (c_{i+1} c_i⁻¹)^u c_i, u = T − i";
+    }
+    r.transitionName = "T = " + to_ + " " + from_ + "⁻¹";
+    r.thetaFormula = r.negated ? "θ of −T = 2·atan2(|v|, w)" : "θ = 2·atan2(|v|, w)";
+    r.thetaValues = format("= 2·atan2(%.3f, %.3f) = %.1f°", r.vLength, noNegativeZero(r.powered.w, 5e-4),
+                           r.theta * kDegrees);
+    const std::string base = r.negated ? "(−T)" : "T";
+    r.powerFormula = format("%s^%s = [cos(%sθ/2), â sin(%sθ/2)]", base.c_str(), t, t, t);
+    const double half = 0.5 * r.u * r.theta * kDegrees;
+    r.powerValues = format("%sθ %.1f°: [cos %.1f°, â sin %.1f°]", t, 2.0 * half, half, half);
+    if (r.antipodeOfKey) {
+        const std::size_t k = *r.antipodeOfKey;
+        const std::string name = keyName(k);
+        const std::string at = two ? format("%.0f", static_cast<double>(k)) : format("%zu", k);
+        r.antipode = "q(" + at + ") = −" + name + ": the same rotation as " + name;
+        // The pane reads q's angle along the path (quatPaneAxisAngle); the key's own reading
+        // (the inspector's) is the same rotation about the opposite axis when they differ.
+        const double paneAngle = quatPaneAxisAngle(state, time).angle * kDegrees;
+        const double keyAngle = toAxisAngle(state.keys[k].r).angle * kDegrees;
+        r.antipodeAngle = std::abs(paneAngle - keyAngle) < 0.05
+                              ? format("θ %.1f°, as %s's", paneAngle, name.c_str())
+                              : format("θ %.1f° about â = %s's %.1f° about −â", paneAngle, name.c_str(), keyAngle);
+    }
+    return r;
+}
+
+std::string deviationText(double deviation) {
+    if (deviation > kRotationMatrixTolerance && deviation < 5e-5) return format("%.1e", deviation);
+    return format("%.4f", deviation);
+}
+
+std::string determinantText(double det) {
+    const double off = det - 1.0;
+    if (std::abs(off) > kRotationMatrixTolerance && std::abs(off) < 5e-5)
+        return format(off < 0.0 ? "1 − %.1e" : "1 + %.1e", std::abs(off));
+    return format("% .4f", noNegativeZero(det, 5e-5));
 }
 
 int trailAxis(const AppState& state) {

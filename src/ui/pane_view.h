@@ -10,6 +10,7 @@
 #include "ui/keyframes.h"
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -121,6 +122,45 @@ Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double time);
 // axis mid-motion. The identity (v = 0) has no axis.
 // (With more keys, q(T) on its segment, signed as above against the first key.)
 AxisAngle quatPaneAxisAngle(const AppState& state, double time);
+
+// The quaternion pane's power, written out with its live numbers (piecewise slerp: segment
+// i = keys i, i+1 at u = T − i; two keys: A → B at u = α), as the pane prints it:
+//   T = R_{i+1} R_i⁻¹ (normalized), the transition, and the representative `powered` the way
+//   powers (T, or −T: poweredRepresentative(T, state.path));
+//   θ = 2·atan2(|v|, w) of `powered`, in [0, 2π] (over 180° only the long way);
+//   powered^u = [cos(uθ/2), â sin(uθ/2)], â = v/|v|;  q = powered^u R_i = paneQuatAt.
+// At a key's time, when q is exactly that key's antipode (the short way to a key on the far
+// hemisphere ends at −key), `antipode` says so: "q(1) = −B: the same rotation as B".
+struct QuatPowerReadout {
+    std::size_t segment = 0;
+    double u = 0.0;
+    Quat transition = Quat::identity();
+    Quat powered = Quat::identity();
+    bool negated = false;  // powered = −T
+    double vLength = 0.0;  // |v| of powered
+    double theta = 0.0;    // 2·atan2(|v|, w) of powered
+    Quat power = Quat::identity();  // [cos(uθ/2), â sin(uθ/2)]
+    Quat q = Quat::identity();      // power · R_i
+    std::optional<std::size_t> antipodeOfKey;  // q = −keys[k] exactly, at T = k
+    // The lines, each short and breakable at its spaces:
+    std::string formula;           // "q(α) = (R_b R_a⁻¹)^α R_a"
+    std::string transitionName;    // "T = R_b R_a⁻¹" (printed with T)
+    std::string thetaFormula;      // "θ = 2·atan2(|v|, w)"
+    std::string thetaValues;       // "= 2·atan2(0.940, 0.342) = 140.0°"
+    std::string powerFormula;      // "T^α = [cos(αθ/2), â sin(αθ/2)]"
+    std::string powerValues;       // "αθ 70.0°: [cos 35.0°, â sin 35.0°]"
+    std::string antipode;          // "q(1) = −B: the same rotation as B", or empty
+    std::string antipodeAngle;     // "θ 210.1° about â = 149.9° about −â", or empty
+};
+QuatPowerReadout quatPowerReadout(const AppState& state);
+
+// ‖MᵀM − I‖ or |det M − 1| as the matrix pane prints it: "%.4f", except a deviation that
+// "%.4f" would round to 0 while it is past kRotationMatrixTolerance (so NOT A ROTATION is
+// beside it), which keeps two significant digits: "2.7e-05".
+std::string deviationText(double deviation);
+// det M as the matrix pane prints it: "% .4f", or "1 − 1.4e-05" / "1 + 1.4e-05" when
+// |det M − 1| is past kRotationMatrixTolerance but "% .4f" would print 1.0000.
+std::string determinantText(double det);
 
 // The object axis (0: x, 1: y, 2: z) whose tip moves the most from the first key to the last
 // (A to B): the one farthest from the axis of the transition R_b R_a⁻¹ expressed in A's frame.

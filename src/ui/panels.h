@@ -5,7 +5,8 @@
 //   drawTimeline  timeline.cpp      more than two keys: the keys' markers and the time
 //                                   cursor; add, delete, select, drag to reorder
 //   drawInspector inspector.cpp     the drag readout, key A/B editors, copy/paste, reset
-//   drawFormulas  formulas_panel.cpp  the inspector's Formulas: inverse, sandwich, Rbt, A Q A⁻¹ O
+//   drawFormulas  formulas_panel.cpp  the inspector's Formulas (key M): R(q), q_a q_b, inverse,
+//                                   sandwich, Rbt, its inverse and compose, A Q A⁻¹ O
 //   drawNumbers   pane_numbers.cpp  each pane's live numbers and its angular-speed plot
 //   drawOverlay   overlay.cpp       separators, pane titles and the arcball (circle, v0, v1,
 //                                   the arc) over the panes
@@ -37,7 +38,7 @@ struct Shortcut {
     std::string_view keys;
     std::string_view action;
 };
-inline constexpr std::array<Shortcut, 21> kShortcuts = {{
+inline constexpr std::array<Shortcut, 22> kShortcuts = {{
     {"Space", "play / pause α"},
     {"A / B / E", "arcball target: key A, key B, the eye"},
     {"K", "add a key at the current pose (3 or more: the timeline)"},
@@ -53,6 +54,7 @@ inline constexpr std::array<Shortcut, 21> kShortcuts = {{
     {"+ / −", "font size up / down"},
     {"H or ?", "this help"},
     {"I", "show / hide the inspector (wider panes)"},
+    {"M", "the notes' formulas with live numbers (the inspector's Formulas)"},
     {"→ / ← or Page Down / Up", "next / previous demo (the Demos menu's order)"},
     {"Ctrl+C", "copy the state as one line of JSON"},
     {"Ctrl+V", "paste a state (JSON) from the clipboard"},
@@ -77,6 +79,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
 void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts);
 // Inside the inspector: the collapsible Formulas section (formulas_panel.cpp).
 void drawFormulas(AppState& state, const UiFonts& fonts);
+// Key M and the toolbar's Formulas button open it: ui::toggleFormulas (ui/formulas.h).
 void drawHelp(AppState& state, const UiFonts& fonts);
 
 // Keyboard shortcuts of kShortcuts (all but quitting, which the window host handles), read

@@ -1,7 +1,8 @@
 // The toolbar across the top: α (slider and typed entry), play/pause, speed, loop, ping-pong,
-// the drag target and frame, font size, Help, Inspector and the Demos menu — in the groups of
+// the drag target and frame, font size, Help, Inspector, Formulas and the Demos menu — in the groups of
 // ui::kToolbarGroups, which wrap where the layout says (ui/layout.h).
 #include "ui/drag_style_ui.h"
+#include "ui/formulas.h"
 #include "ui/demo_card.h"
 #include "ui/input.h"
 #include "ui/keyframes.h"
@@ -141,6 +142,9 @@ void drawGroup(ToolbarGroup group, AppState& state, const Layout& layout, const 
             break;
         case ToolbarGroup::Inspector:
             if (ImGui::Button("Inspector")) toggleInspector(state, layout);
+            break;
+        case ToolbarGroup::Formulas:
+            if (ImGui::Button("Formulas")) toggleFormulas(state, layout);
             break;
         case ToolbarGroup::Demos: drawDemosMenu(state, demos); break;
     }

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cmath>
@@ -237,6 +238,61 @@ TEST_F(FrameFit, EveryPanelIsDrawnAfterEachOfTwelveFontChangesUpAndDown) {
         for (const Viewport& numbers : layout.numbers) {
             EXPECT_GT(drawnPixels(pixels, numbers), 500) << "numbers panel " << when;
         }
+    }
+}
+
+
+// Runs the frame five times on `state` itself (it keeps what the frames did to it), the first
+// with `typed` as a typed character (a shortcut key), at 1 device pixel per logical pixel.
+void runFrames(Frame& frame, app::OsMesaHost& host, AppState& state, const Window& w, char typed = 0) {
+    host.resize(w.width, w.height);
+    FrameInput input;
+    input.windowSize = {static_cast<double>(w.width), static_cast<double>(w.height)};
+    input.framebufferWidth = w.width;
+    input.framebufferHeight = w.height;
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    for (int i = 0; i < 5; ++i) {
+        if (i == 0 && typed != 0) ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(typed));
+        frame.run(state, input);
+    }
+}
+
+// The default state at 1600x900 font 18, nothing expanded: the quaternion pane's numbers (T =
+// R_b R_a⁻¹, θ = 2·atan2(|v|, w), T^α with αθ, q) fit their panel with no scrolling, and so do
+// they at α = 1 of the odd-path demo, where q(1) = −B is said.
+TEST_F(FrameFit, TheQuaternionPanesPowerIsOnScreenAt1600x900Font18WithoutScrolling) {
+    AppState odd = app::loadDemo("euler-odd-path").state;
+    odd.time = 1.0;
+    odd.card.reset();
+    for (AppState state : {AppState{}, odd}) {
+        runFrames(*frame_, *host_, state, Window{1600, 900});
+        const ImGuiWindow* numbers = ImGui::FindWindowByName("##numbers2");
+        ASSERT_NE(numbers, nullptr);
+        EXPECT_FALSE(numbers->ScrollbarY) << "content " << numbers->ContentSize.y << " in " << numbers->InnerRect.GetHeight();
+        EXPECT_FALSE(numbers->ScrollbarX);
+        EXPECT_TRUE(frame_->clippedPanels().empty()) << joined(frame_->clippedPanels());
+    }
+}
+
+// Key M opens the inspector's Formulas in one press, scrolled to them, with no sideways scroll:
+// at 1600x900 font 18 (the column) and at a projector font (the drawer, closed before).
+TEST_F(FrameFit, KeyMOpensTheFormulasScrolledToThemWithoutSidewaysScroll) {
+    for (const float font : {18.0f, 36.0f}) {
+        AppState state;
+        state.fontSize = font;
+        runFrames(*frame_, *host_, state, Window{1600, 900}, 'm');
+        EXPECT_TRUE(state.showFormulas) << font;
+        EXPECT_EQ(state.inspector, InspectorVisibility::Shown);
+        const ImGuiWindow* inspector = ImGui::FindWindowByName("##inspector");
+        ASSERT_NE(inspector, nullptr);
+        EXPECT_TRUE(inspector->WasActive) << font;
+        // Scrolled down to the section (the drag readout and the key editors are above it).
+        EXPECT_GT(inspector->Scroll.y, 0.0f) << font;
+        EXPECT_FALSE(inspector->ScrollbarX) << font;
+        EXPECT_TRUE(frame_->clippedPanels().empty()) << font << joined(frame_->clippedPanels());
+        // M again closes it.
+        runFrames(*frame_, *host_, state, Window{1600, 900}, 'm');
+        EXPECT_FALSE(state.showFormulas) << font;
     }
 }
 

@@ -47,8 +47,9 @@ TEST(Layout, HiddenInspectorGivesThePanesTheWholeWidth) {
 }
 
 TEST(Layout, LargerFontGrowsThePanelsAndShrinksThePanes) {
-    const Layout small = computeLayout({1600.0, 900.0}, 18.0f);
-    const Layout large = computeLayout({1600.0, 900.0}, 32.0f);
+    // (From font 18 on, 1600x900's numbers already take all but the 3D views' half.)
+    const Layout small = computeLayout({1600.0, 900.0}, 14.0f);
+    const Layout large = computeLayout({1600.0, 900.0}, 18.0f);
     EXPECT_GT(large.numbers[0].height, small.numbers[0].height);
     EXPECT_GT(large.toolbar.height, small.toolbar.height);
     EXPECT_GT(large.inspector.width, small.inspector.width);

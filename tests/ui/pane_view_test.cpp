@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <numbers>
 
@@ -245,4 +246,111 @@ TEST(PaneView, TitlesNameTheSplineSchemeEachPaneInterpolatesWithWhenThereAreMore
     EXPECT_EQ(paneTitle(PaneKind::QuatPower, s), "Quaternion power");
 }
 
+}  // namespace rotlab::ui
+
+namespace rotlab::ui {
+namespace {
+
+// The quaternion pane writes the power out: T = R_b R_a⁻¹ named with T, θ read as
+// 2·atan2(|v|, w) with its numbers, and T^α = [cos(αθ/2), â sin(αθ/2)] with αθ.
+TEST(QuatPowerReadout, NamesTTheAtan2ReadingAndThePowerWithTheDefaultStatesNumbers) {
+    const AppState s;  // α = 0.5, key A the identity, key B 140° about (−0.3, 1, 0.4)
+    const QuatPowerReadout r = quatPowerReadout(s);
+    EXPECT_EQ(r.formula, "q(α) = (R_b R_a⁻¹)^α R_a");
+    EXPECT_EQ(r.transitionName, "T = R_b R_a⁻¹");
+    EXPECT_EQ(r.thetaFormula, "θ = 2·atan2(|v|, w)");
+    EXPECT_EQ(r.thetaValues, "= 2·atan2(0.940, 0.342) = 140.0°");
+    EXPECT_EQ(r.powerFormula, "T^α = [cos(αθ/2), â sin(αθ/2)]");
+    EXPECT_EQ(r.powerValues, "αθ 70.0°: [cos 35.0°, â sin 35.0°]");
+    EXPECT_FALSE(r.negated);
+    EXPECT_TRUE(r.antipode.empty());
+    // The numbers behind the text: T, θ, the power and q = T^α R_a.
+    const Quat t = normalize(s.keys[1].r * inverse(s.keys[0].r));
+    EXPECT_EQ(r.transition, t);
+    EXPECT_NEAR(r.theta, 140.0 * std::numbers::pi / 180.0, 1e-12);
+    const Vec3 axis = t.vec() / glm::length(t.vec());
+    const double half = 0.5 * 0.5 * r.theta;
+    EXPECT_NEAR(r.power.w, std::cos(half), 1e-15);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.power.vec()[i], axis[i] * std::sin(half), 1e-15);
+    const Quat q = r.power * s.keys[0].r;
+    const Quat pane = paneQuatAt(s, 0.5);
+    EXPECT_NEAR(q.w, pane.w, 1e-15);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(q.vec()[i], pane.vec()[i], 1e-15);
+    EXPECT_EQ(r.q, pane);
+}
+
+TEST(QuatPowerReadout, TheLongWayReadsThetaOfMinusTOver180) {
+    AppState s;
+    s.path = PowerPath::Long;
+    s.time = 0.25;
+    const QuatPowerReadout r = quatPowerReadout(s);
+    EXPECT_TRUE(r.negated);
+    EXPECT_EQ(r.thetaFormula, "θ of −T = 2·atan2(|v|, w)");
+    EXPECT_EQ(r.thetaValues, "= 2·atan2(0.940, -0.342) = 220.0°");
+    EXPECT_EQ(r.powerFormula, "(−T)^α = [cos(αθ/2), â sin(αθ/2)]");
+    EXPECT_EQ(r.powerValues, "αθ 55.0°: [cos 27.5°, â sin 27.5°]");
+}
+
+TEST(QuatPowerReadout, MoreKeysNameTheSegmentsKeysAndU) {
+    AppState s;
+    s.keys = {Rbt::identity(), Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 1.0)),
+              Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 1.0))};
+    s.time = 1.25;
+    const QuatPowerReadout r = quatPowerReadout(s);
+    EXPECT_EQ(r.segment, 1u);
+    EXPECT_NEAR(r.u, 0.25, 1e-15);
+    EXPECT_EQ(r.transitionName, "T = c_2 c_1⁻¹");
+    EXPECT_EQ(r.powerFormula, "T^u = [cos(uθ/2), â sin(uθ/2)]");
+    EXPECT_EQ(r.q, paneQuatAt(s, 1.25));
+}
+
+// The euler-odd-path demo's keys (demos/euler-odd-path.json): the short way from A ends at −B.
+AppState eulerOddPath() {
+    AppState s;
+    s.keys[0] = Rbt::fromRotation({0.12092238132398768, 0.9446039478901318, -0.22188846840275747, 0.20944370822536448});
+    s.keys[1] = Rbt::fromRotation({0.25973604843989434, -0.8431324835125489, 0.44274875033211364, -0.16011978162032953});
+    return s;
+}
+
+TEST(QuatPowerReadout, AtAlphaOneOfTheOddPathDemoSaysQIsMinusBTheSameRotationAsB) {
+    AppState s = eulerOddPath();
+    s.time = 1.0;
+    const QuatPowerReadout r = quatPowerReadout(s);
+    ASSERT_TRUE(r.antipodeOfKey);
+    EXPECT_EQ(*r.antipodeOfKey, 1u);
+    EXPECT_EQ(r.q, -s.keys[1].r);
+    EXPECT_EQ(r.antipode, "q(1) = −B: the same rotation as B");
+    // The pane's 210.1° about â and the inspector's 149.9° for B, said to be the same turn.
+    EXPECT_EQ(r.antipodeAngle, "θ 210.1° about â = B's 149.9° about −â");
+    EXPECT_NEAR(quatPaneAxisAngle(s, 1.0).angle * 180.0 / std::numbers::pi, 210.1, 0.05);
+    EXPECT_NEAR(toAxisAngle(s.keys[1].r).angle * 180.0 / std::numbers::pi, 149.9, 0.05);
+    // The short way's θ (of T) stays 52.5°, and nothing is said away from the key.
+    EXPECT_NE(r.thetaValues.find("= 52.5°"), std::string::npos) << r.thetaValues;
+    s.time = 0.999;
+    EXPECT_TRUE(quatPowerReadout(s).antipode.empty());
+    s.time = 0.0;
+    EXPECT_TRUE(quatPowerReadout(s).antipode.empty());
+}
+
+TEST(MatrixReadout, NotARotationForKeys06DegreesApartPrintsTheDeviationsDigits) {
+    const Quat a = Quat::identity();
+    const Quat b = fromAxisAngle({0.0, 1.0, 0.0}, 0.6 * std::numbers::pi / 180.0);
+    const MatrixLerp m = lerpMatrix(a, b, 0.5);
+    ASSERT_FALSE(m.isRotation());
+    EXPECT_NE(deviationText(m.orthogonalityError), "0.0000");
+    char expected[32];
+    std::snprintf(expected, sizeof expected, "%.1e", m.orthogonalityError);
+    EXPECT_EQ(deviationText(m.orthogonalityError), expected);
+    EXPECT_EQ(deviationText(2.7e-5), "2.7e-05");
+    // det M = 1 − 1.4e-05 (not "1.0000" beside NOT A ROTATION).
+    EXPECT_EQ(determinantText(m.det).rfind("1 − ", 0), 0u) << determinantText(m.det);
+    EXPECT_EQ(determinantText(1.0 - 1.4e-5), "1 − 1.4e-05");
+    // Far from the tolerance, four decimals as before; a rotation's rounding noise reads 0.0000.
+    EXPECT_EQ(deviationText(0.3), "0.3000");
+    EXPECT_EQ(deviationText(1e-16), "0.0000");
+    EXPECT_EQ(determinantText(0.5), " 0.5000");
+    EXPECT_EQ(determinantText(1.0), " 1.0000");
+}
+
+}  // namespace
 }  // namespace rotlab::ui
