@@ -113,15 +113,15 @@ LiftReading liftReading(const ScreenCircle& circle, const Vec2& pixel) {
     const double r2 = r.x * r.x + r.y * r.y;
     r.onRim = !(r2 < 1.0) || r.v.z == 0.0;
     r.z = r.onRim ? 0.0 : std::sqrt(1.0 - r2);
-    char text[160];
+    char text[96];
+    std::snprintf(text, sizeof text, "p (%.0f, %.0f) px", pixel.x, pixel.y);
+    r.pixelText = text;
     if (r.onRim) {
-        std::snprintf(text, sizeof text, "p (%.0f, %.0f) px: x %.3f y %.3f, x² + y² ≥ 1: z = 0, the rim", pixel.x,
-                      pixel.y, noNegativeZero(r.x), noNegativeZero(r.y));
+        std::snprintf(text, sizeof text, "x %.3f y %.3f: the rim, z 0", noNegativeZero(r.x), noNegativeZero(r.y));
     } else {
-        std::snprintf(text, sizeof text, "p (%.0f, %.0f) px: x %.3f y %.3f z = √(1 − x² − y²) = %.3f", pixel.x,
-                      pixel.y, noNegativeZero(r.x), noNegativeZero(r.y), r.z);
+        std::snprintf(text, sizeof text, "x %.3f y %.3f z %.3f", noNegativeZero(r.x), noNegativeZero(r.y), r.z);
     }
-    r.text = text;
+    r.liftText = text;
     return r;
 }
 

@@ -88,7 +88,8 @@ struct LiftReading {
     double x = 0.0, y = 0.0, z = 1.0;  // before the rim's normalization
     bool onRim = false;
     Vec3 v{0.0, 0.0, 1.0};
-    std::string text;  // "p (812, 455) px: x 0.533 y −0.306 z = √(1 − x² − y²) = 0.789"
+    std::string pixelText;  // "p (700, 355) px"
+    std::string liftText;   // "x 0.444 y 0.250 z 0.860", or "x 1.278 y 0.556: the rim, z 0"
 };
 LiftReading liftReading(const ScreenCircle& circle, const Vec2& pixel);
 

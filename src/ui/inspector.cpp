@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <string>
 
@@ -39,9 +40,9 @@ bool dragDoubles(const char* label, double* values, int count, float speed, cons
 void unitQuatLines(const Quat& q, const UiFonts& fonts) {
     const UnitQuatReading r = unitQuatReading(q);
     if (fonts.mono) ImGui::PushFont(fonts.mono);
-    ImGui::TextColored(kDimText, "%s", r.formula.c_str());
-    ImGui::TextUnformatted(r.values.c_str());
-    ImGui::TextUnformatted(r.normText.c_str());
+    textAtSpaces(r.formula, &kDimText);
+    textAtSpaces(r.values);
+    textAtSpaces(r.normText);
     if (fonts.mono) ImGui::PopFont();
 }
 
@@ -140,10 +141,17 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                     // How v0 and v1 were lifted from their pixels (the notes' screen-space hack).
                     const ArcballDrag& arcball = state.drag->arcball;
                     const ScreenCircle& circle = arcball.circle();
-                    ImGui::TextColored(kDimText, "lift: x = (p_x − c_x)/r, y = (c_y − p_y)/r, z = √(1 − x² − y²)");
-                    ImGui::Text("c (%.0f, %.0f) px, r %.0f px", circle.center.x, circle.center.y, circle.radius);
-                    ImGui::Text("v0: %s", liftReading(circle, arcball.pressPixel()).text.c_str());
-                    ImGui::Text("v1: %s", liftReading(circle, arcball.pixel()).text.c_str());
+                    textAtSpaces("lift: x = (p_x − c_x)/r, y = (c_y − p_y)/r, z = √(1 − x² − y²)", &kDimText);
+                    char centre[64];
+                    std::snprintf(centre, sizeof centre, "c (%.0f, %.0f) px, r %.0f px", circle.center.x,
+                                  circle.center.y, circle.radius);
+                    textAtSpaces(centre);
+                    const LiftReading l0 = liftReading(circle, arcball.pressPixel());
+                    const LiftReading l1 = liftReading(circle, arcball.pixel());
+                    textAtSpaces("v0: " + l0.pixelText);
+                    textAtSpaces("  " + l0.liftText);
+                    textAtSpaces("v1: " + l1.pixelText);
+                    textAtSpaces("  " + l1.liftText);
                 }
                 ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", phi * kDegPerRad, 2.0 * phi * kDegPerRad);
                 const Vec3 cross = glm::cross(d.v0, d.v1);

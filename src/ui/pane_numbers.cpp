@@ -258,38 +258,6 @@ void splineNumbers(const AppState& state, double time) {
     }
 }
 
-// `text` wrapped at its spaces only (Dear ImGui's own wrap may also break after a '.', which
-// cut "0.336" into "0." and "336"): each line as many words as fit the panel, a word wider
-// than the panel on a line of its own. One measurement when the whole line fits.
-void spacedText(const std::string& text, const ImVec4* colour = nullptr) {
-    if (colour) ImGui::PushStyleColor(ImGuiCol_Text, *colour);
-    const float room = ImGui::GetContentRegionAvail().x;
-    const char* begin = text.data();
-    const char* const end = begin + text.size();
-    while (begin < end) {
-        const char* lineEnd = end;
-        if (ImGui::CalcTextSize(begin, end).x > room) {
-            // The longest run of whole words that fits, or the first word alone.
-            const char* fits = nullptr;
-            for (const char* p = begin; p < end; ++p) {
-                if (*p != ' ' || p == begin) continue;
-                if (ImGui::CalcTextSize(begin, p).x > room) break;
-                fits = p;
-            }
-            if (!fits) {
-                fits = begin;
-                while (fits < end && *fits == ' ') ++fits;
-                while (fits < end && *fits != ' ') ++fits;
-            }
-            lineEnd = fits;
-        }
-        ImGui::TextUnformatted(begin, lineEnd);
-        begin = lineEnd;
-        while (begin < end && *begin == ' ') ++begin;
-    }
-    if (colour) ImGui::PopStyleColor();
-}
-
 // `label value` on one line when it fits the panel, else `label` with `value` on the next
 // (a quaternion is never split between its label's line and the next).
 void labelledText(const std::string& label, const std::string& value) {
@@ -297,8 +265,8 @@ void labelledText(const std::string& label, const std::string& value) {
     if (ImGui::CalcTextSize(line.c_str()).x <= ImGui::GetContentRegionAvail().x) {
         ImGui::TextUnformatted(line.c_str());
     } else {
-        spacedText(label);
-        spacedText(value);
+        textAtSpaces(label);
+        textAtSpaces(value);
     }
 }
 
@@ -317,7 +285,7 @@ void quatNumbers(AppState& state) {
     // The notes' power written out: T = R_b R_a⁻¹ named with its numbers, the way, θ read
     // from the powered quaternion, T^α with αθ, then q and its axis-angle.
     const QuatPowerReadout r = quatPowerReadout(state);
-    spacedText(r.formula, &kDimText);
+    textAtSpaces(r.formula, &kDimText);
     labelledText(r.transitionName, quatString(r.transition));
     // The two ways of T = R_b R_a⁻¹: the short one turns θ ≤ 180°, the long one 360° − θ the
     // other way; the radio buttons carry the angles, the one in use is marked.
@@ -349,15 +317,15 @@ void quatNumbers(AppState& state) {
                                           : r.negated ? "powers −T (w ≥ 0), short:"
                                                       : "powers T (w ≥ 0), short:");
     }
-    spacedText(r.thetaFormula, &kDimText);
-    spacedText(r.thetaValues);
-    spacedText(r.powerFormula, &kDimText);
-    spacedText(r.powerValues);
-    spacedText("q " + quatString(r.q));
+    textAtSpaces(r.thetaFormula, &kDimText);
+    textAtSpaces(r.thetaValues);
+    textAtSpaces(r.powerFormula, &kDimText);
+    textAtSpaces(r.powerValues);
+    textAtSpaces("q " + quatString(r.q));
     axisAngleText(state, time);
     if (r.antipodeOfKey) {
-        spacedText(r.antipode, &kGreenText);
-        spacedText(r.antipodeAngle, &kGreenText);
+        textAtSpaces(r.antipode, &kGreenText);
+        textAtSpaces(r.antipodeAngle, &kGreenText);
     }
 }
 

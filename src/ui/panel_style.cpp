@@ -54,4 +54,36 @@ void vecText(const char* label, const Vec3& v) {
     ImGui::Text("%s(%6.3f %6.3f %6.3f)", label, shown(v.x), shown(v.y), shown(v.z));
 }
 
+// `text` wrapped at its spaces only (Dear ImGui's own wrap may also break after a '.', which
+// cut "0.336" into "0." and "336"): each line as many words as fit the panel, a word wider
+// than the panel on a line of its own. One measurement when the whole line fits.
+void textAtSpaces(const std::string& text, const ImVec4* colour) {
+    if (colour) ImGui::PushStyleColor(ImGuiCol_Text, *colour);
+    const float room = ImGui::GetContentRegionAvail().x;
+    const char* begin = text.data();
+    const char* const end = begin + text.size();
+    while (begin < end) {
+        const char* lineEnd = end;
+        if (ImGui::CalcTextSize(begin, end).x > room) {
+            // The longest run of whole words that fits, or the first word alone.
+            const char* fits = nullptr;
+            for (const char* p = begin; p < end; ++p) {
+                if (*p != ' ' || p == begin) continue;
+                if (ImGui::CalcTextSize(begin, p).x > room) break;
+                fits = p;
+            }
+            if (!fits) {
+                fits = begin;
+                while (fits < end && *fits == ' ') ++fits;
+                while (fits < end && *fits != ' ') ++fits;
+            }
+            lineEnd = fits;
+        }
+        ImGui::TextUnformatted(begin, lineEnd);
+        begin = lineEnd;
+        while (begin < end && *begin == ' ') ++begin;
+    }
+    if (colour) ImGui::PopStyleColor();
+}
+
 }  // namespace rotlab::ui

@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include <numbers>
+#include <string>
 #include <vector>
 
 namespace rotlab::ui {
@@ -50,6 +51,10 @@ inline double shown(double v, double halfUlpOfFormat = 5e-4) {
 // An anti-aliased polyline through `points` (window pixels), drawn through the fewest of them
 // that keep its shape within a quarter pixel (simplifiedPolyline).
 void drawPolyline(ImDrawList* draw, const std::vector<Vec2>& points, ImU32 colour, float thickness);
+
+// `text` (in `colour`, else the text colour) wrapped at its spaces only, never inside a number
+// as Dear ImGui's wrap may be (after a '.'): as many words a line as fit the content region.
+void textAtSpaces(const std::string& text, const ImVec4* colour = nullptr);
 
 // "label[ w  x  y  z]" and "label( x  y  z)", three decimals, no "-0.000".
 void quatText(const char* label, const Quat& q);

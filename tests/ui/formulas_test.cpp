@@ -226,10 +226,12 @@ TEST(Formulas, TheLiftOfV0AndV1IsCalcArcballsWithItsPixelNumbers) {
     EXPECT_FALSE(v0.onRim);
     EXPECT_NEAR(v0.z, std::sqrt(1.0 - v0.x * v0.x - v0.y * v0.y), 1e-15);
     EXPECT_NEAR(v0.z, v0.v.z, 1e-15);
-    EXPECT_EQ(v0.text, "p (700, 355) px: x 0.444 y 0.250 z = √(1 − x² − y²) = 0.860");
+    EXPECT_EQ(v0.pixelText, "p (700, 355) px");
+    EXPECT_EQ(v0.liftText, "x 0.444 y 0.250 z 0.860");
     EXPECT_TRUE(v1.onRim);
     EXPECT_EQ(v1.v.z, 0.0);
-    EXPECT_EQ(v1.text, "p (850, 300) px: x 1.278 y 0.556, x² + y² ≥ 1: z = 0, the rim");
+    EXPECT_EQ(v1.pixelText, "p (850, 300) px");
+    EXPECT_EQ(v1.liftText, "x 1.278 y 0.556: the rim, z 0");
 }
 
 TEST(Formulas, KeyMOpensTheFormulasWhereTheyCanBeReadAndClosesThemThere) {
