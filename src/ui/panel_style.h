@@ -11,6 +11,7 @@
 
 #include <numbers>
 #include <string_view>
+#include <string>
 #include <vector>
 
 namespace rotlab::ui {
