@@ -166,7 +166,7 @@ CalcResult runSpline(const Inputs& in) {
     }
     std::vector<calc::MotionSample> samples;
     for (const SplineSample& s : sampleEvenly(spline, in.get<std::size_t>("--samples")))
-        samples.push_back({s.t, s.q, s.omega, s.omegaDot});
+        samples.push_back({s.t, s.q, s.omega, s.omegaDot, glm::length(s.angularAcceleration)});
     result.samples = std::move(samples);
     return result;
 }
@@ -391,10 +391,12 @@ const std::vector<Subcommand> kSubcommands = {
      "                 slerp (b a^-1)^alpha a exactly as given (no sign flips), s_0 = c_0,\n"
      "                 s_{N-1} = c_{N-1}, s_i = c_i exp(-(log(c_i^-1 c_{i+1}) + log(c_i^-1 c_{i-1}))/4),\n"
      "                 log [cos(theta/2), a sin(theta/2)] = [0, a theta/2], exp the inverse\n"
-     "  samples (with --samples K): [{t, quat, omega, omega_dot}] at T_j = j (N-1)/(K-1):\n"
+     "  samples (with --samples K): [{t, quat, omega, omega_dot, angular_acceleration}] at\n"
+     "    T_j = j (N-1)/(K-1):\n"
      "    omega = |w|, w = 2 vec(q' q^-1) the angular velocity (world frame), per unit T;\n"
      "    omega_dot = d omega/dT = w.w'/|w|, per unit T^2 (angles in degrees, or radians\n"
-     "    with --rad); derivatives within T's segment (at an interior key: the segment it\n"
+     "    with --rad); angular_acceleration = |dw/dT|, the length of w' (what the window's\n"
+     "    |w'| trace plots), per unit T^2; derivatives within T's segment (at an interior key: the segment it\n"
      "    starts), by five-point differences: omega to ~1e-11, omega_dot to ~1e-8 rad",
      runSpline},
 

@@ -343,7 +343,8 @@ std::string overviewHelp(std::span<const Subcommand> subs) {
     out +=
         "\n--json keys (where they apply): quat [w,x,y,z], vector, matrix (row-major 3x3), det,\n"
         "orthogonality_error, axis (null: no axis), angle, euler [a1,a2,a3], order, gimbal_lock,\n"
-        "translation, v0, v1, residual_angle, samples [{t, quat, omega, omega_dot}].\n";
+        "translation, v0, v1, residual_angle, samples [{t, quat, omega, omega_dot,\n"
+        "angular_acceleration}].\n";
     return out;
 }
 

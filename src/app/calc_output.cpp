@@ -14,9 +14,10 @@ namespace {
 using Numbers = std::vector<double>;
 using MatrixRows = std::array<std::array<double, 3>, 3>;
 struct Null {};
-// Samples already in output units: per row t, w, x, y, z, omega, omega_dot.
+// Samples already in output units: per row t, w, x, y, z, omega, omega_dot,
+// angular_acceleration.
 struct SampleRows {
-    std::vector<std::array<double, 7>> rows;
+    std::vector<std::array<double, 8>> rows;
     std::string speedUnit;  // "deg" or "rad", for the text's header
 };
 
@@ -64,7 +65,7 @@ std::vector<Field> fieldsOf(const CalcResult& r, AngleUnit unit) {
         SampleRows rows{{}, degrees ? "deg" : "rad"};
         for (const MotionSample& s : *r.samples)
             rows.rows.push_back({s.t, s.quat.w, s.quat.x, s.quat.y, s.quat.z, s.omega * perRadian,
-                                 s.omegaDot * perRadian});
+                                 s.omegaDot * perRadian, s.angularAcceleration * perRadian});
         f.push_back({"samples", "samples", rows});
     }
     if (r.snippet) f.push_back({"snippet", "snippet", *r.snippet});
@@ -114,7 +115,8 @@ struct JsonValue {
             const auto& s = samples.rows[i];
             out += (i > 0 ? ", " : "") + std::string("{\"t\": ") + formatNumber(s[0]) + ", \"quat\": [" +
                    joined({s[1], s[2], s[3], s[4]}, ",") + "], \"omega\": " + formatNumber(s[5]) +
-                   ", \"omega_dot\": " + formatNumber(s[6]) + "}";
+                   ", \"omega_dot\": " + formatNumber(s[6]) +
+                   ", \"angular_acceleration\": " + formatNumber(s[7]) + "}";
         }
         return out + "]";
     }
@@ -143,13 +145,15 @@ struct TextValue {
         }
         return out;
     }
-    // A header line, then one row per sample: t, quat [w, x, y, z], omega, omega_dot.
+    // A header line, then one row per sample: t, quat [w, x, y, z], omega, omega_dot,
+    // angular_acceleration.
     std::string operator()(const SampleRows& samples) const {
         std::string out = "t, quat [w, x, y, z], omega (" + samples.speedUnit + "/unit t), omega_dot (" +
-                          samples.speedUnit + "/unit t^2)";
+                          samples.speedUnit + "/unit t^2), angular_acceleration (" + samples.speedUnit +
+                          "/unit t^2)";
         for (const auto& s : samples.rows) {
             out += "\n" + indent + textNumber(s[0]) + ", " + formatList({s[1], s[2], s[3], s[4]}) + ", " +
-                   textNumber(s[5]) + ", " + textNumber(s[6]);
+                   textNumber(s[5]) + ", " + textNumber(s[6]) + ", " + textNumber(s[7]);
         }
         return out;
     }
@@ -177,7 +181,7 @@ bool isFinite(const CalcResult& result) {
         } else if constexpr (std::is_same_v<T, Numbers>) {
             return std::all_of(value.begin(), value.end(), [](double d) { return std::isfinite(d); });
         } else if constexpr (std::is_same_v<T, SampleRows>) {
-            return std::all_of(value.rows.begin(), value.rows.end(), [](const std::array<double, 7>& row) {
+            return std::all_of(value.rows.begin(), value.rows.end(), [](const std::array<double, 8>& row) {
                 return std::all_of(row.begin(), row.end(), [](double d) { return std::isfinite(d); });
             });
         } else if constexpr (std::is_same_v<T, MatrixRows>) {

@@ -23,6 +23,7 @@ struct MotionSample {
     Quat quat;
     double omega = 0.0;     // angular speed, per unit t
     double omegaDot = 0.0;  // its rate of change, per unit t²
+    double angularAcceleration = 0.0;  // |dω⃗/dt|, the angular acceleration's length, per unit t²
 };
 
 // What a subcommand computed. A set member is printed under its JSON key (in this order);

@@ -45,6 +45,11 @@ struct LastDrag {
     Vec3 v1{0.0, 0.0, 1.0};
     Quat quat = Quat::identity();
     ArcballMode mode = ArcballMode::Object;  // which order made quat: object or the eye's
+    // A constrained drag: its axis (eye coordinates) and v0, v1 projected onto the plane ⟂ it,
+    // the ends the applied turn carries (c0 = v0, c1 = v1 and no axis when free).
+    std::optional<Vec3> axis;
+    Vec3 c0{0.0, 0.0, 1.0};
+    Vec3 c1{0.0, 0.0, 1.0};
 };
 
 // Playback of the time T: T advances by speed·dt while playing; at the last key (T = N−1; α = 1
@@ -68,6 +73,7 @@ struct ActiveDrag {
     Rbt targetAtPress;
     Rbt auxiliaryFrame;  // A: T(O) R(E) (object-eye) or R(E) (world-eye, and the eye)
     ArcballFrame frame = ArcballFrame::ObjectEye;  // the frame chosen at the press
+    ConstraintAxes constraintAxes = ConstraintAxes::Free;  // the axes pressed with (Shift, Ctrl)
     // The points the pointer lifted to on the sphere, press first (eye coordinates; at most
     // kMaxPointerPathPoints): the overlay draws the path the drag took, which the arc from v0
     // to v1 is not (across the hemisphere's edge, v1 runs along the rim).

@@ -16,18 +16,21 @@ void drawDemosMenu(AppState& state, const DemoLibrary& demos) {
         for (std::size_t i = 0; i < demos.entries.size(); ++i) {
             const DemoMenuEntry& entry = demos.entries[i];
             ImGui::PushID(static_cast<int>(i));
-            if (ImGui::Selectable(entry.title.c_str(), entry.name == state.demo)) {
+            if (ImGui::Selectable(demoMenuLabel(entry, state).c_str(), entry.name == state.demo)) {
                 openDemo(state, demos, entry.name);
             }
             ImGui::PopID();
         }
         ImGui::Separator();
+        if (state.demo.empty()) ImGui::BeginDisabled();
+        if (ImGui::Selectable("Restart the open demo from its start")) restartDemo(state, demos);
+        if (state.demo.empty()) ImGui::EndDisabled();
         ImGui::TextColored(kDimText, "← / → or Page Up / Page Down: previous / next");
         ImGui::EndPopup();
     }
 }
 
-void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts) {
+void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts, const DemoLibrary& demos) {
     if (!state.card) return;
     const Viewport& place = layout.card;
     if (place.width <= 0.0 || place.height <= 0.0) return;
@@ -50,10 +53,27 @@ void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts) {
         ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing;
     if (ImGui::Begin("##demo_card", nullptr, flags)) {
         const ImVec2 start = ImGui::GetCursorPos();
-        // The close box at the top right, the fold box left of it; the title wraps short of them.
+        // The close box at the top right, the fold box left of it, Restart left of that (when
+        // the card is a demo's); the title wraps short of them.
         const float box = ImGui::GetFrameHeight();
-        const float boxes = 2.0f * box + style.ItemSpacing.x;
+        const bool restart = !state.demo.empty() && static_cast<bool>(demos.load);
+        const float restartWidth =
+            restart ? ImGui::CalcTextSize("Restart").x + 2.0f * style.FramePadding.x + style.ItemSpacing.x : 0.0f;
+        const float boxes = 2.0f * box + style.ItemSpacing.x + restartWidth;
         ImGui::SetCursorPos({start.x + wrap - boxes, start.y});
+        if (restart) {
+            bool restarted = false;
+            if (ImGui::SmallButton("Restart")) restarted = true;
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("the demo from its start (Reset: the sandbox's default keys)");
+            ImGui::SameLine();
+            if (restarted) {
+                restartDemo(state, demos);
+                if (!state.card) {
+                    ImGui::End();
+                    return;
+                }
+            }
+        }
         if (ImGui::SmallButton(state.cardFolded ? "▸" : "▾")) state.cardFolded = !state.cardFolded;
         ImGui::SameLine();
         if (ImGui::SmallButton("×")) open = false;
@@ -65,10 +85,12 @@ void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts) {
         ImGui::PopTextWrapPos();
         if (!state.cardFolded) {
             ImGui::PushTextWrapPos(start.x + wrap);
-            if (!state.card->text.empty()) ImGui::TextUnformatted(state.card->text.c_str());
+            // Numbers kept whole across the wrap (cardTextKeepingNumbersWhole).
+            if (!state.card->text.empty())
+                ImGui::TextUnformatted(cardTextKeepingNumbersWhole(state.card->text).c_str());
             if (!state.card->claim.empty()) {
                 ImGui::PushStyleColor(ImGuiCol_Text, kGreenText);
-                ImGui::TextUnformatted(("Shows: " + state.card->claim).c_str());
+                ImGui::TextUnformatted(cardTextKeepingNumbersWhole("Shows: " + state.card->claim).c_str());
                 ImGui::PopStyleColor();
             }
             ImGui::PopTextWrapPos();

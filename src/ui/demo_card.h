@@ -13,8 +13,9 @@ namespace rotlab::ui {
 // one sets the whole state (openDemo). Nothing when the host gave no demos.
 void drawDemosMenu(AppState& state, const DemoLibrary& demos);
 
-// The card of state.card over the bottom-left of the panes, until its × closes it.
-void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts);
+// The card of state.card over the bottom-left of the panes, until its × closes it; ▾/▸ folds
+// it to its title and back; Restart (a demo's card) loads the demo again (restartDemo).
+void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts, const DemoLibrary& demos);
 
 // Right / Page Down: the next demo in the menu; Left / Page Up: the previous (steppedDemo),
 // when no text field has the keyboard and no modifier is held.

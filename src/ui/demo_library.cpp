@@ -28,4 +28,29 @@ void openDemo(AppState& state, const DemoLibrary& demos, const std::string& name
     }
 }
 
+bool restartDemo(AppState& state, const DemoLibrary& demos) {
+    if (state.demo.empty() || !demos.load) return false;
+    const std::string name = state.demo;
+    openDemo(state, demos, name);
+    return true;
+}
+
+std::string demoMenuLabel(const DemoMenuEntry& entry, const AppState& state) {
+    return (entry.name == state.demo ? "● " : "    ") + entry.title;
+}
+
+std::string cardTextKeepingNumbersWhole(std::string_view text) {
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    std::string out;
+    out.reserve(text.size() + 8);
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '.' && i > 0 && i + 1 < text.size() && digit(text[i - 1]) && digit(text[i + 1])) {
+            out += "\u2024";
+        } else {
+            out += text[i];
+        }
+    }
+    return out;
+}
+
 }  // namespace rotlab::ui

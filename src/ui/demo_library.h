@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rotlab::ui {
@@ -33,5 +34,16 @@ std::optional<std::size_t> steppedDemo(const std::vector<DemoMenuEntry>& entries
 
 // Loads demo `name` into `state`; a failure leaves the state and says why in statusMessage.
 void openDemo(AppState& state, const DemoLibrary& demos, const std::string& name);
+// Restart: the open demo (state.demo) loaded again from its start, keys, α, input replayed
+// and card (openDemo); false, and nothing changed, when no demo is open. (The inspector's
+// Reset, the sandbox's default keys, is another thing.)
+bool restartDemo(AppState& state, const DemoLibrary& demos);
+// The Demos menu's label for `entry`: "● title" for the open demo (state.demo), else the title
+// indented as far, so the mark is the difference.
+std::string demoMenuLabel(const DemoMenuEntry& entry, const AppState& state);
+// A card's text as drawn: every decimal point between two digits becomes U+2024 (one dot
+// leader, the same dot), which Dear ImGui's word wrap does not break after; "0.840 sr" then
+// wraps before or after the number, never inside it.
+std::string cardTextKeepingNumbersWhole(std::string_view text);
 
 }  // namespace rotlab::ui

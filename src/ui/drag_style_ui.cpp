@@ -1,5 +1,6 @@
 #include "ui/drag_style_ui.h"
 
+#include "ui/pane_view.h"
 #include "ui/panel_style.h"
 
 #include <glm/geometric.hpp>
@@ -11,17 +12,38 @@ void toggleDragStyle(AppState& state) {
     state.dragStyle = state.dragStyle == DragStyle::Arcball ? DragStyle::Trackball : DragStyle::Arcball;
 }
 
-void drawDragStyleControls(AppState& state) {
-    // Compact (one checkbox), a group of ui::kToolbarGroups.
-    bool trackball = state.dragStyle == DragStyle::Trackball;
-    if (ImGui::Checkbox("trackball", &trackball)) {
-        state.dragStyle = trackball ? DragStyle::Trackball : DragStyle::Arcball;
+namespace {
+
+// A button that reads as one side of a switch: lit (the active button colour) when `on`.
+bool switchButton(const char* label, bool on) {
+    if (on) {
+        ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{1.0f, 1.0f, 1.0f, 1.0f});
+    } else {
+        ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_FrameBg));
+        ImGui::PushStyleColor(ImGuiCol_Text, kDimText);
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("T: arcball (path independent) or trackball (path dependent)");
+    const bool pressed = ImGui::Button(label);
+    ImGui::PopStyleColor(2);
+    return pressed;
+}
+
+}  // namespace
+
+void drawDragStyleControls(AppState& state) {
+    // A two-way switch, "arcball|trackball", the style in use lit (a group of ui::kToolbarGroups).
+    ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, {0.0f, ImGui::GetStyle().ItemSpacing.y});
+    if (switchButton(kDragStyleLabels[0], state.dragStyle == DragStyle::Arcball)) state.dragStyle = DragStyle::Arcball;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("T: the arcball, path independent");
+    ImGui::SameLine();
+    if (switchButton(kDragStyleLabels[1], state.dragStyle == DragStyle::Trackball))
+        state.dragStyle = DragStyle::Trackball;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("T: the trackball, path dependent");
+    ImGui::PopStyleVar();
 }
 
 void drawS3Toggle(AppState& state) {
-    ImGui::Checkbox("S³", &state.showS3);
+    if (switchButton(state.showS3 ? kS3ToggleLabels[1] : kS3ToggleLabels[0], state.showS3)) state.showS3 = !state.showS3;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("S: the unit quaternions, stereographically");
 }
 
@@ -31,7 +53,11 @@ void drawConstraintControls(AppState& state) {
     ImGui::SameLine();
     static constexpr const char* kAxes[] = {"free", "eye", "object"};
     static constexpr const char* kPicks[] = {"nearest", "x", "y", "z"};
-    int axes = static_cast<int>(state.constraintAxes);
+    // The axes a drag pressed now would use (Shift, Ctrl held) or the drag in progress uses:
+    // the box follows the keys; choosing in it sets the default for unmodified drags.
+    const ImGuiIO& io = ImGui::GetIO();
+    const ConstraintAxes active = activeConstraintAxes(state, io.KeyShift, io.KeyCtrl);
+    int axes = static_cast<int>(active);
     ImGui::SetNextItemWidth(5.0f * font);
     if (ImGui::Combo("##axes", &axes, kAxes, 3)) state.constraintAxes = static_cast<ConstraintAxes>(axes);
     ImGui::SameLine();
@@ -73,16 +99,20 @@ void drawConstraintCircle(ImDrawList* draw, const ScreenCircle& circle, const Ve
         const bool front = v.z >= 0.0;
         if (i > 0) {
             const bool bright = front && previousFront;
-            draw->AddLine(previous, p, bright ? IM_COL32(120, 255, 140, 255) : IM_COL32(120, 255, 140, 80),
+            draw->AddLine(previous, p, bright ? kConstraintColour : (kConstraintColour & ~IM_COL32_A_MASK) | IM_COL32(0, 0, 0, 80),
                           bright ? 3.0f : 1.5f);
         }
         previous = p;
         previousFront = front;
     }
-    // The projections c0, c1 of v0, v1: the points the constrained rotation carries.
-    for (const Vec3& c : {c0, c1}) {
-        draw->AddCircleFilled(toImVec(circle.center + circle.radius * Vec2{c.x, -c.y}), 5.0f,
-                              IM_COL32(120, 255, 140, 255), 12);
+    // The projections c0, c1 of v0, v1: the points the constrained rotation carries, named.
+    const float font = ImGui::GetFontSize();
+    const char* names[] = {"c0", "c1"};
+    for (int i = 0; i < 2; ++i) {
+        const Vec3& c = i == 0 ? c0 : c1;
+        const ImVec2 at = toImVec(circle.center + circle.radius * Vec2{c.x, -c.y});
+        draw->AddCircleFilled(at, 5.0f, kConstraintColour, 12);
+        draw->AddText({at.x + 6.0f, at.y - font - 2.0f}, kConstraintColour, names[i]);
     }
 }
 

@@ -12,18 +12,15 @@ struct ImDrawList;
 
 namespace rotlab::ui {
 
-inline constexpr std::array<Shortcut, 4> kDragStyleShortcuts = {{
-    {"T", "drag style: arcball ↔ trackball"},
-    {"Shift+drag", "constrain to the eye axis x, y or z nearest the motion"},
-    {"Ctrl+drag", "constrain to the object's own axes"},
-    {"S", "the S³ view in place of the quaternion pane"},
-}};
+// The toolbar's switches: the drag style's two sides, and the S³ view's off / on labels.
+inline constexpr std::array<const char*, 2> kDragStyleLabels = {"arcball", "trackball"};
+inline constexpr std::array<const char*, 2> kS3ToggleLabels = {"S³ off", "S³ on"};
 
 // T: arcball ↔ trackball.
 void toggleDragStyle(AppState& state);
 
-// Toolbar widgets (groups DragStyle and S3 of ui::kToolbarGroups): the style (a "trackball"
-// checkbox: off is the arcball) and the S³ view's toggle.
+// Toolbar widgets (groups DragStyle and S3 of ui::kToolbarGroups): the style as a switch
+// "arcball|trackball" with the one in use lit, and the S³ view's toggle "S³ off" / "S³ on".
 void drawDragStyleControls(AppState& state);
 void drawS3Toggle(AppState& state);
 // Inspector widgets: the constraint axes (free | eye | object) and pick (nearest | x | y | z).

@@ -12,6 +12,7 @@
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 #include "ui/pane_view.h"
+#include "ui/s3_scene.h"
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
@@ -68,6 +69,17 @@ struct Frame::Impl {
     float builtPixelRatio = 0.0f;
     bool deviceObjectsCreated = false;  // the backend's shaders and buffers (rebuildFonts)
     std::vector<std::string> overwideToolbarGroups;  // the last frame's (drawToolbar)
+    // Whether the S³ view was open, and for which demo, when last drawn: opening it (key S,
+    // its toggle, a state or demo that has it) turns it to lay the path across the screen.
+    bool s3Open = false;
+    std::string s3Demo;
+    void faceS3WhenOpened(AppState& state) {
+        if (state.showS3 && (!s3Open || state.demo != s3Demo)) {
+            state.s3View = s3ViewFacing(s3Scene(state), state.s3View);
+        }
+        s3Open = state.showS3;
+        s3Demo = state.demo;
+    }
 
     // Rebuild the font atlas and the backend's font texture for `size` logical pixels drawn at
     // `pixelRatio` device pixels each (between frames): the glyphs are rasterized at
@@ -173,6 +185,7 @@ Frame::~Frame() {
 }
 
 void Frame::run(AppState& state, const FrameInput& input) {
+    impl_->faceS3WhenOpened(state);  // before the input: a drag of the view starts from it
     applyInput(state, input);
     state.fontSize = std::clamp(state.fontSize, kMinFontSize, kMaxFontSize);
     const float ratio = pixelRatio(input);
@@ -197,8 +210,9 @@ void Frame::run(AppState& state, const FrameInput& input) {
     drawPaneTabs(state, layout);
     drawInspector(state, layout, impl_->fonts, impl_->codec);
     drawNumbers(state, layout, impl_->fonts);
-    if (input.drawCard) drawDemoCard(state, layout, impl_->fonts);
+    if (input.drawCard) drawDemoCard(state, layout, impl_->fonts, impl_->demos);
     drawHelp(state, impl_->fonts);
+    impl_->faceS3WhenOpened(state);  // opened by this frame's keys or toolbar
     drawOverlay(state, layout, impl_->fonts);
     drawCaptions(input.captions, *impl_->fonts.title);
     ImGui::Render();

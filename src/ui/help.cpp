@@ -23,6 +23,8 @@ void toggleInspector(AppState& state, const Layout& layout) {
     }
 }
 
+std::vector<Shortcut> helpShortcuts() { return {kShortcuts.begin(), kShortcuts.end()}; }
+
 void drawHelp(AppState& state, const UiFonts& fonts) {
     if (!state.showHelp) return;
     const float font = ImGui::GetFontSize();
@@ -43,8 +45,7 @@ void drawHelp(AppState& state, const UiFonts& fonts) {
                     ImGui::TextUnformatted(s.action.data(), s.action.data() + s.action.size());
                 }
             };
-            rows(kShortcuts);
-            rows(kDragStyleShortcuts);
+            rows(helpShortcuts());
             ImGui::EndTable();
         }
     }

@@ -77,6 +77,19 @@ void recordPointerPath(ActiveDrag& drag) {
     path.push_back(drag.arcball.v1());
 }
 
+// What the inspector reads of a drag: its ends, the applied Q, and the constrained ends.
+LastDrag lastDragOf(const ArcballDrag& d, const Quat& q) {
+    LastDrag last;
+    last.v0 = d.v0();
+    last.v1 = d.v1();
+    last.quat = q;
+    last.mode = d.mode();
+    last.axis = d.axis();
+    last.c0 = d.constrainedV0();
+    last.c1 = d.constrainedV1();
+    return last;
+}
+
 }  // namespace
 
 void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& event) {
@@ -103,9 +116,9 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             drag.targetAtPress = targetRbt(state, drag.target, drag.key);
             drag.auxiliaryFrame = setup.auxiliaryFrame;
             drag.frame = state.frame;
+            drag.constraintAxes = activeConstraintAxes(state, event.shift, event.ctrl);
             drag.pointerPath.push_back(drag.arcball.v0());
-            state.lastDrag =
-                LastDrag{drag.arcball.v0(), drag.arcball.v1(), Quat::identity(), setup.mode};
+            state.lastDrag = lastDragOf(drag.arcball, Quat::identity());
             state.drag = drag;
             return;
         }
@@ -129,7 +142,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
                 moved.r = normalize(moved.r);
                 target = moved;
             }
-            state.lastDrag = LastDrag{drag.arcball.v0(), drag.arcball.v1(), q, drag.arcball.mode()};
+            state.lastDrag = lastDragOf(drag.arcball, q);
             return;
         }
         case MouseEvent::Kind::Release:

@@ -5,6 +5,7 @@
 #include "ui/keyframes.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
+#include "ui/pane_view.h"
 
 #include <imgui_internal.h>
 
@@ -116,17 +117,26 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
             if (state.lastDrag) {
                 const LastDrag& d = *state.lastDrag;
                 if (fonts.mono) ImGui::PushFont(fonts.mono);
-                const double cosPhi = std::clamp(glm::dot(d.v0, d.v1), -1.0, 1.0);
-                const double phi = std::acos(cosPhi);
+                // φ and θ of the turn applied: from c0, c1 when the drag is constrained (the
+                // pointer's v0, v1 describe an arc the constraint does not turn by).
+                const DragReadout r = dragReadout(d);
                 ImGui::TextColored(state.drag ? kGreenText : kDimText,
                                    state.drag ? "dragging" : "last drag");
                 drawLoopReadout(state);
                 vecText("v0 ", d.v0);
                 vecText("v1 ", d.v1);
-                ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", phi * kDegPerRad, 2.0 * phi * kDegPerRad);
-                const Vec3 cross = glm::cross(d.v0, d.v1);
-                ImGui::TextUnformatted("[v0·v1, v0×v1] =");
-                quatText("", Quat{cosPhi, cross.x, cross.y, cross.z});
+                if (r.constrained) {
+                    ImGui::TextColored(kConstraintText, "constrained: v0, v1 onto the plane ⊥ axis");
+                    vecText("c0 ", d.c0);
+                    vecText("c1 ", d.c1);
+                    ImGui::Text("φ = ∠(c0, c1) = %.2f°   θ = 2φ = %.2f° (applied)", r.phi * kDegPerRad,
+                                r.theta * kDegPerRad);
+                } else {
+                    ImGui::Text("φ = %.2f°   θ = 2φ = %.2f°", r.phi * kDegPerRad, r.theta * kDegPerRad);
+                }
+                const Vec3 cross = glm::cross(r.from, r.to);
+                ImGui::TextUnformatted(r.constrained ? "[c0·c1, c0×c1] =" : "[v0·v1, v0×v1] =");
+                quatText("", Quat{std::cos(r.phi), cross.x, cross.y, cross.z});
                 // Short enough for the panel at any font (the line below says the eye's order):
                 // a wider line would bring in a horizontal scrollbar whenever a drag starts.
                 ImGui::TextUnformatted(d.mode == ArcballMode::Eye ? "Q applied (eye order) ="

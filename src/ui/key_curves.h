@@ -25,6 +25,12 @@ struct KeyCurves {
     std::vector<EulerAngles> angles;  // euler(c_i) in `euler`
     std::vector<Vec3> eulerAngles;    // their angles, the Euler pane's channels
     std::vector<Vec3> translations;   // t_i
+
+    // The quaternion pane's |ω⃗′| samples and the axis all schemes share (ui/pane_view.h
+    // accelerationPlot), built on first use from the keys above.
+    bool accelerationBuilt = false;
+    std::vector<double> accelerationTimes, acceleration;
+    double accelerationAxis = 0.0;
 };
 
 }  // namespace rotlab::ui

@@ -37,8 +37,8 @@ inline constexpr std::array<ToolbarGroupSpec, 12> kToolbarGroups = {{
     {ToolbarGroup::Speed, 8.5, false},
     {ToolbarGroup::Loop, 4.0, false},
     {ToolbarGroup::PingPong, 6.5, false},
-    {ToolbarGroup::DragStyle, 6.5, false},  // the "trackball" checkbox (ui/drag_style_ui.h)
-    {ToolbarGroup::S3, 3.2, false},         // the "S³" checkbox
+    {ToolbarGroup::DragStyle, 8.8, false},  // the "arcball|trackball" switch (ui/drag_style_ui.h)
+    {ToolbarGroup::S3, 4.0, false},         // the "S³ off" / "S³ on" toggle
     {ToolbarGroup::Target, 12.5, true},
     {ToolbarGroup::Frame, 17.0, false},
     {ToolbarGroup::Font, 7.6, false},

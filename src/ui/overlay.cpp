@@ -147,15 +147,19 @@ void drawDrag(ImDrawList* draw, const ActiveDrag& drag, const ScreenCircle& circ
         ImU32 color;
         const char* text;
     };
+    const bool constrained = drag.arcball.axis().has_value();
     const Entry entries[] = {{kV0Color, "v0: the press point"},
                              {kV1Color, "v1: the pointer now"},
                              {kPointerPathColor, "the pointer's path on the sphere"},
-                             {kGreatArcColor, drag.arcball.axis() ? "constrained arc c0 → c1"
-                                                                  : "great circle v0 → v1: φ, θ = 2φ"}};
+                             {kGreatArcColor, constrained ? "arc c0 → c1: φ, θ = 2φ applied"
+                                                          : "great circle v0 → v1: φ, θ = 2φ"},
+                             {kConstraintColour, "constraint circle ⊥ axis, c0, c1"}};
+    const std::size_t shownEntries = constrained ? std::size(entries) : std::size(entries) - 1;
     const float line = 1.2f * font;
-    float y = toFloat(vp.y + vp.height) - line * static_cast<float>(std::size(entries)) - 0.4f * font;
+    float y = toFloat(vp.y + vp.height) - line * static_cast<float>(shownEntries) - 0.4f * font;
     const float x = toFloat(vp.x) + 0.5f * font;
-    for (const Entry& e : entries) {
+    for (std::size_t i = 0; i < shownEntries; ++i) {
+        const Entry& e = entries[i];
         draw->AddLine({x, y + 0.55f * font}, {x + 1.5f * font, y + 0.55f * font}, e.color, 3.0f);
         draw->AddText({x + 2.0f * font, y}, kTitleColor, e.text);
         y += line;

@@ -29,9 +29,17 @@ constexpr ImU32 kAlphaCursor = IM_COL32(120, 200, 255, 200);
 constexpr ImU32 kAcceleration = IM_COL32(255, 120, 220, 230);  // ω′, more than two keys
 constexpr ImU32 kKeyTick = IM_COL32(200, 204, 214, 90);
 
+// The speed plot's least height, in font sizes: a panel with less room left scrolls to it
+// (near gimbal lock, with the rings or the turns one by one, the Euler pane's lines left it a
+// sliver where its speed matters most).
+constexpr float kMinSpeedPlotFonts = 4.0f;
+
 // ω(α) over [0, 1], filling the rest of the panel: a header line (what is plotted, its unit and
 // peak, or where it is undefined), then the curve under it, with the current α marked. The
 // header is above the plot, so neither the curve nor the α cursor ever runs through it.
+// More than two keys, on the quaternion pane: |ω⃗′| too (pink), on the y-axis the three schemes
+// share (labelled at its top right), and piecewise slerp's jumps of ω⃗ at the keys as markers
+// with their Δω (accelerationPlot).
 void speedPlot(const AppState& state, PaneKind pane) {
     const SpeedCurve curve = angularSpeedCurve(state, pane);
     double peak = 0.0;
@@ -43,32 +51,34 @@ void speedPlot(const AppState& state, PaneKind pane) {
     const bool acceleration = manyKeys && pane == PaneKind::QuatPower;
     const double end = endTime(state);  // the plot spans [0, N−1] (α ∈ [0, 1] with two keys)
     const std::size_t n = curve.omega.size();
-    const double step = end / static_cast<double>(std::max<std::size_t>(n, 1));
-    std::vector<std::optional<double>> accel;
-    double accelPeak = 0.0;
-    if (acceleration) {
-        accel = angularAcceleration(curve, step);
-        for (const std::optional<double>& a : accel) accelPeak = std::max(accelPeak, std::abs(a.value_or(0.0)));
-    }
+    const AccelerationPlot accel = acceleration ? accelerationPlot(state) : AccelerationPlot{};
+    const bool jumps = !accel.jumps.empty();
     if (curve.undefinedAlpha) {
         ImGui::TextColored(kRedText, manyKeys ? "ω undefined at T = %.2f: det M = %.2g" : "ω undefined at α = %.2f: det M = %.2g",
                            *curve.undefinedAlpha, shown(curve.undefinedDet, 5e-13));
+    } else if (acceleration && jumps) {
+        ImGui::TextColored(kDimText, "ω per unit T: max %.2f; |ω′| (pink) 0 between keys, at a key ω jumps by Δω (▲)",
+                           peak);
     } else if (acceleration) {
-        ImGui::TextColored(kDimText, "ω per unit T: max %.2f, |ω′| (pink) %.1f", peak, accelPeak);
+        ImGui::TextColored(kDimText, "ω per unit T: max %.2f; |ω′| (pink) max %.2f, axis 0 … %g shared by the schemes",
+                           peak, accel.peak, accel.axis);
     } else if (manyKeys) {
         ImGui::TextColored(kDimText, "ω, rad per unit T: max %.2f", peak);
     } else {
         ImGui::TextColored(kDimText, "ω, rad per unit α: max %.2f", peak);
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    // The rest of the panel; a sliver at least, when a large font leaves almost no room.
-    const ImVec2 size{std::max(avail.x, 4.0f), std::max(avail.y, 0.5f * ImGui::GetFontSize())};
+    const float font = ImGui::GetFontSize();
+    // The rest of the panel, but never less than a readable height (the panel then scrolls).
+    const ImVec2 size{std::max(avail.x, 4.0f), std::max(avail.y, kMinSpeedPlotFonts * font)};
     const ImVec2 lo = ImGui::GetCursorScreenPos();
     const ImVec2 hi{lo.x + size.x, lo.y + size.y};
     ImGui::Dummy(size);
+    // The height drawn, for the frame tests (Dear ImGui's per-window storage, no allocation).
+    ImGui::GetStateStorage()->SetFloat(ImGui::GetID("##speedplotheight"), size.y);
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->AddRectFilled(lo, hi, ImGui::GetColorU32(ImGuiCol_FrameBg));
-    const float pad = 0.15f * ImGui::GetFontSize();
+    const float pad = 0.15f * font;
     const float top = lo.y + pad, bottom = hi.y - pad;
     const double scale = std::max(1.1 * peak, 1e-3);
     auto xAt = [&](double time) { return lo.x + toFloat(time / end) * size.x; };
@@ -99,20 +109,28 @@ void speedPlot(const AppState& state, PaneKind pane) {
         }
     }
     flush();
-    if (acceleration && accelPeak > 0.0) {
-        // |ω⃗′| on its own scale, from the bottom: a polyline through the boundaries.
-        const double accelScale = accelerationPlotScale(accelPeak, peak, step);
-        auto yAccel = [&](double a) { return bottom - toFloat(a / accelScale) * (bottom - top); };
-        for (std::size_t j = 0; j < accel.size(); ++j) {
-            if (accel[j]) {
-                run.push_back({xAt(end * static_cast<double>(j) / static_cast<double>(n)), yAccel(*accel[j])});
-            } else {
-                drawPolyline(draw, run, kAcceleration, 1.5f);
-                run.clear();
-            }
-        }
+    if (acceleration) {
+        // |ω⃗′| from the bottom on the shared axis, labelled at the top right.
+        auto yAccel = [&](double a) {
+            return bottom - toFloat(std::min(a / accel.axis, 1.0)) * (bottom - top);
+        };
+        for (std::size_t j = 0; j < accel.times.size(); ++j) run.push_back({xAt(accel.times[j]), yAccel(accel.magnitude[j])});
         drawPolyline(draw, run, kAcceleration, 1.5f);
         run.clear();
+        char label[32];
+        std::snprintf(label, sizeof label, "|ω′| %g", accel.axis);
+        const ImVec2 labelSize = ImGui::CalcTextSize(label);
+        draw->AddText({hi.x - labelSize.x - pad, lo.y + pad}, kAcceleration, label);
+        // Slerp's jumps: a marker at each key (ω⃗ is discontinuous there), with Δω.
+        for (const AccelerationPlot::Jump& j : accel.jumps) {
+            const float x = xAt(static_cast<double>(j.key));
+            const float h = 0.5f * font;
+            draw->AddTriangleFilled({x, bottom - h}, {x - 0.4f * h, bottom}, {x + 0.4f * h, bottom}, kAcceleration);
+            std::snprintf(label, sizeof label, "Δω %.2f", j.jump);
+            const float width = ImGui::CalcTextSize(label).x;
+            const float textX = std::clamp(x - 0.5f * width, lo.x, hi.x - width);
+            draw->AddText({textX, bottom - h - font}, kAcceleration, label);
+        }
     }
     const float x = xAt(shownTime(state));
     draw->AddLine({x, lo.y}, {x, hi.y}, kAlphaCursor, 2.0f);
@@ -120,9 +138,7 @@ void speedPlot(const AppState& state, PaneKind pane) {
 
 void matrixNumbers(const AppState& state) {
     const MatrixLerp m = paneMatrixAt(state, shownTime(state));
-    ImGui::TextColored(kDimText, "%s", state.keys.size() == 2           ? "M = (1−α) R_A + α R_B"
-                                       : state.scheme == SplineScheme::Slerp ? "M = (1−u) R_i + u R_i+1"
-                                                                            : "M: Catmull-Rom on each entry");
+    ImGui::TextColored(kDimText, "%s", matrixFormulaText(state).data());
     for (int row = 0; row < 3; ++row) {
         ImGui::Text("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
                     shown(m.m[2][row]));
@@ -172,9 +188,7 @@ void eulerNumbers(AppState& state) {
     eulerHeader(state);
     const EulerReadout readout = eulerReadout(state);
     const EulerLerp& e = readout.lerp;
-    ImGui::TextColored(kDimText, "%s", state.keys.size() == 2           ? "e = (1−α) e_A + α e_B  (deg)"
-                                       : state.scheme == SplineScheme::Slerp ? "e = (1−u) e_i + u e_i+1  (deg)"
-                                                                            : "e: Catmull-Rom on each angle (deg)");
+    ImGui::TextColored(kDimText, "%s", eulerFormulaText(state).data());
     auto row = [](const char* label, const Vec3& radians) {
         const Vec3 d = radians * kDegPerRad;
         ImGui::Text("%s % 7.1f % 7.1f % 7.1f", label, shown(d.x, 0.05), shown(d.y, 0.05),
@@ -243,16 +257,16 @@ void splineNumbers(const AppState& state, double time) {
     const std::size_t i = segment.index;
     const bool squad = state.scheme == SplineScheme::Squad;
     // (The whole formulas: math/spline.h and `rotlab calc spline --help`.)
-    ImGui::TextColored(kDimText, squad ? "squad = slerp(q_c, q_s, 2u(1−u))" : "Bézier c_i d_i e_i+1 c_i+1 (slerps)");
+    ImGui::TextColored(kDimText, "%s", splineFormulaText(state).data());
     quatText("q ", paneQuatAt(state, time));
     axisAngleText(state, time);
     ImGui::Text("segment %s → %s, u = %.3f", keyName(i).c_str(), keyName(i + 1).c_str(), segment.u);
     if (squad) {
-        quatText("s_i   ", curves.quat.outer[i]);
-        quatText("s_i+1 ", curves.quat.outer[i + 1]);
-    } else {
-        quatText("d_i   ", curves.quat.outer[i]);
-        quatText("e_i+1 ", curves.quat.inner[i + 1]);
+        quatText("s_i     ", curves.quat.outer[i]);
+        quatText("s_{i+1} ", curves.quat.outer[i + 1]);
+    } else {  // Catmull-Rom's inner Bézier points, named apart from the Euler angles' e
+        quatText((std::string(kBezierAfterName) + "    ").c_str(), curves.quat.outer[i]);
+        quatText((std::string(kBezierBeforeName) + " ").c_str(), curves.quat.inner[i + 1]);
     }
 }
 
@@ -262,7 +276,7 @@ void quatNumbers(AppState& state) {
         schemeHeader(state);
         if (state.scheme != SplineScheme::Slerp) return splineNumbers(state, time);
     }
-    ImGui::TextColored(kDimText, state.keys.size() > 2 ? "q(T) = (c_i+1 c_i⁻¹)^u c_i" : "q(α) = (R_b R_a⁻¹)^α R_a");
+    ImGui::TextColored(kDimText, state.keys.size() > 2 ? "q(T) = (c_{i+1} c_i⁻¹)^u c_i" : "q(α) = (R_b R_a⁻¹)^α R_a");
     quatText("q ", paneQuatAt(state, time));
     axisAngleText(state, time);
     // The transition of the segment at T (A → B with two keys).
@@ -276,9 +290,9 @@ void quatNumbers(AppState& state) {
     const double shortAngle = 2.0 * std::atan2(glm::length(shortWay.vec()), shortWay.w);
     const bool flip = transition.w == 0.0;
     char shortLabel[48], longLabel[48];
-    std::snprintf(shortLabel, sizeof shortLabel, flip ? "short %.1f° +v" : "short %.1f°",
+    std::snprintf(shortLabel, sizeof shortLabel, flip ? "short %.1f° +â" : "short %.1f°",
                   shortAngle * kDegPerRad);
-    std::snprintf(longLabel, sizeof longLabel, flip ? "long %.1f° −v (P)" : "long %.1f° (P)",
+    std::snprintf(longLabel, sizeof longLabel, flip ? "long %.1f° −â (P)" : "long %.1f° (P)",
                   (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
     // In a pane too narrow for a label even on a row of its own, just the way and its angle.
     char shortCompact[32], longCompact[32];
@@ -294,11 +308,11 @@ void quatNumbers(AppState& state) {
     const Quat powered = poweredRepresentative(transition, state.path);
     const bool negated = powered != transition;
     if (state.path == PowerPath::Long) {
-        ImGui::TextColored(kRedText, flip ? "powers −T (flip: about −v), long:"
+        ImGui::TextColored(kRedText, flip ? "powers −T (flip: about −â), long:"
                                           : negated ? "powers −T (w ≤ 0), long:"
                                                     : "powers T (w ≤ 0), long:");
     } else {
-        ImGui::TextColored(kDimText, flip ? "powers T (flip: about +v), short:"
+        ImGui::TextColored(kDimText, flip ? "powers T (flip: about +â), short:"
                                           : negated ? "powers −T (w ≥ 0), short:"
                                                     : "powers T (w ≥ 0), short:");
     }

@@ -1,6 +1,7 @@
 #include "ui/pane_view.h"
 
 #include "math/interpolation.h"
+#include "math/power.h"
 #include "ui/keyframes.h"
 
 #include <algorithm>
@@ -85,6 +86,21 @@ Mat3 constraintFrame(const AppState& state, ConstraintAxes axes) {
     const Quat eyeInverse = conjugate(state.eye.r);
     if (state.target == DragTarget::Eye) return toMat3(eyeInverse);
     return toMat3(normalize(eyeInverse * currentTargetRbt(state).r));
+}
+
+ConstraintAxes activeConstraintAxes(const AppState& state, bool shift, bool ctrl) {
+    if (state.drag) return state.drag->constraintAxes;
+    return ctrl ? ConstraintAxes::Object : shift ? ConstraintAxes::Eye : state.constraintAxes;
+}
+
+DragReadout dragReadout(const LastDrag& d) {
+    DragReadout r;
+    r.constrained = d.axis.has_value();
+    r.from = r.constrained ? d.c0 : d.v0;
+    r.to = r.constrained ? d.c1 : d.v1;
+    r.phi = std::acos(std::clamp(glm::dot(r.from, r.to), -1.0, 1.0));
+    r.theta = 2.0 * r.phi;
+    return r;
 }
 
 AxisConstraint dragConstraint(const AppState& state, bool shift, bool ctrl) {
@@ -287,19 +303,88 @@ std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples) {
     return points;
 }
 
-std::vector<std::optional<double>> angularAcceleration(const SpeedCurve& curve, double step) {
-    std::vector<std::optional<double>> out(curve.velocity.size() + 1);
-    for (std::size_t j = 1; j < curve.velocity.size(); ++j) {
-        if (curve.velocity[j] && curve.velocity[j - 1])
-            out[j] = glm::length(*curve.velocity[j] - *curve.velocity[j - 1]) / step;
-    }
-    return out;
+std::string_view matrixFormulaText(const AppState& state) {
+    if (state.keys.size() == 2) return "M = (1−α) R_A + α R_B";
+    return state.scheme == SplineScheme::Slerp ? "M = (1−u) R_i + u R_{i+1}" : "M: Catmull-Rom on each entry";
 }
 
-double accelerationPlotScale(double accelerationPeak, double speedPeak, double step) {
-    constexpr double kNoiseFloor = 1e-6;  // of ω_peak / ΔT
-    constexpr double kSmallest = 1e-12;   // rad per unit time², when ω itself is 0
-    return std::max({1.1 * accelerationPeak, kNoiseFloor * speedPeak / step, kSmallest});
+std::string_view eulerFormulaText(const AppState& state) {
+    if (state.keys.size() == 2) return "e = (1−α) e_A + α e_B  (deg)";
+    return state.scheme == SplineScheme::Slerp ? "e = (1−u) e_i + u e_{i+1}  (deg)" : "e: Catmull-Rom on each angle (deg)";
+}
+
+std::string_view splineFormulaText(const AppState& state) {
+    return state.scheme == SplineScheme::Squad ? "squad = slerp(q_c, q_s, 2u(1−u))"
+                                               : "Bézier c_i, c_i⁺, c_{i+1}⁻, c_{i+1} (slerps)";
+}
+
+std::size_t accelerationSampleCount(std::size_t keyCount) {
+    const std::size_t segments = std::max<std::size_t>(keyCount, 2) - 1;
+    return segments * ((64 + segments - 1) / segments) + 1;
+}
+
+double niceAxisTop(double value) {
+    if (!(value > 1e-12)) return 1e-12;
+    const double decade = std::pow(10.0, std::floor(std::log10(value)));
+    for (const double step : {1.0, 2.0, 5.0, 10.0}) {
+        if (step * decade >= value * (1.0 - 1e-12)) return step * decade;
+    }
+    return 10.0 * decade;
+}
+
+namespace {
+
+double largestAcceleration(const QuatSpline& spline, std::size_t count, std::vector<double>* times,
+                           std::vector<double>* magnitude) {
+    double peak = 0.0;
+    for (const SplineSample& s : sampleEvenly(spline, count)) {
+        const double a = glm::length(s.angularAcceleration);
+        peak = std::max(peak, a);
+        if (times) times->push_back(s.t);
+        if (magnitude) magnitude->push_back(a);
+    }
+    return peak;
+}
+
+}  // namespace
+
+AccelerationPlot accelerationPlot(const AppState& state) {
+    AccelerationPlot plot;
+    if (state.keys.size() < 3) return plot;
+    const KeyCurves& c = keyCurves(state);
+    KeyCurves& cache = state.curves;  // mutable: a cache of the keys' curves
+    if (!cache.accelerationBuilt) {
+        const std::size_t count = accelerationSampleCount(state.keys.size());
+        std::vector<Quat> rotations;
+        for (const Rbt& key : state.keys) rotations.push_back(key.r);
+        cache.accelerationTimes.clear();
+        cache.acceleration.clear();
+        largestAcceleration(c.quat, count, &cache.accelerationTimes, &cache.acceleration);
+        // The shared axis: the two schemes whose |ω⃗′| is finite, on the same keys.
+        double finitePeak = 0.0;
+        for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
+            finitePeak = std::max(finitePeak, scheme == state.scheme
+                                                  ? largestAcceleration(c.quat, count, nullptr, nullptr)
+                                                  : largestAcceleration(makeQuatSpline(rotations, scheme), count,
+                                                                        nullptr, nullptr));
+        }
+        cache.accelerationAxis = niceAxisTop(finitePeak);
+        cache.accelerationBuilt = true;
+    }
+    plot.times = cache.accelerationTimes;
+    plot.magnitude = cache.acceleration;
+    for (const double a : plot.magnitude) plot.peak = std::max(plot.peak, a);
+    plot.axis = cache.accelerationAxis;
+    if (state.scheme == SplineScheme::Slerp) {
+        const auto velocity = [&](std::size_t i) {
+            const Quat t = normalize(state.keys[i + 1].r * conjugate(state.keys[i].r));
+            return 2.0 * quatLog(poweredRepresentative(t, state.path)).vec();
+        };
+        for (std::size_t k = 1; k + 1 < state.keys.size(); ++k) {
+            plot.jumps.push_back({k, glm::length(velocity(k) - velocity(k - 1))});
+        }
+    }
+    return plot;
 }
 
 std::optional<Quat> nearestRotation(const Mat3& m) {

@@ -66,6 +66,18 @@ bool arcballFrameApplies(const AppState& state);
 // The axes in eye coordinates: the eye's are e_x, e_y, e_z; an object's the columns of
 // R(E)⁻¹ R(O) (for the eye target, the world's: R(E)⁻¹).
 AxisConstraint dragConstraint(const AppState& state, bool shift, bool ctrl);
+// The axis set a drag pressed with these keys uses: Ctrl → Object, Shift → Eye, else
+// state.constraintAxes; while a drag is in progress, the one it was pressed with. The axis box
+// shows this, so it follows the keys.
+ConstraintAxes activeConstraintAxes(const AppState& state, bool shift, bool ctrl);
+// The inspector's drag readout: the ends the applied turn carries (c0, c1 when the drag was
+// constrained, else v0, v1), their angle φ = acos(from·to) and θ = 2φ, the angle Q turns by.
+struct DragReadout {
+    Vec3 from{0.0, 0.0, 1.0}, to{0.0, 0.0, 1.0};
+    double phi = 0.0, theta = 0.0;  // radians
+    bool constrained = false;
+};
+DragReadout dragReadout(const LastDrag& drag);
 // The constraint's axis set as the columns of a frame in eye coordinates (see above).
 Mat3 constraintFrame(const AppState& state, ConstraintAxes axes);
 
@@ -149,17 +161,43 @@ struct SpeedCurve {
 };
 SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples = kSpeedSamples);
 
-// The angular acceleration |ω⃗′| at the boundary between intervals j−1 and j of `curve`
-// (intervals `step` long): |ω⃗_j − ω⃗_{j−1}| / ΔT, nullopt where either is undefined (and at
-// the two ends). The intervals start at the keys (16 or more per segment), so piecewise
-// slerp's jump of ω⃗ at a key (its axis turns there, even when its speed does not change) is
-// one spike of height |Δω⃗|/ΔT, and 0 within a segment; Catmull-Rom's and squad's stay finite.
-std::vector<std::optional<double>> angularAcceleration(const SpeedCurve& curve, double step);
+// The numbers panels' formula lines, subscripts braced (c_{i+1}, never the ambiguous c_i+1):
+//   matrix: "M = (1−α) R_A + α R_B" (two keys), "M = (1−u) R_i + u R_{i+1}" (slerp), or
+//           "M: Catmull-Rom on each entry";  Euler: the same with e;
+//   quaternion spline: squad's "squad = slerp(q_c, q_s, 2u(1−u))" or Catmull-Rom's Bézier
+//   "c_i, c_i⁺, c_{i+1}⁻, c_{i+1}" (its inner points are not d, e: e names the Euler angles).
+std::string_view matrixFormulaText(const AppState& state);
+std::string_view eulerFormulaText(const AppState& state);
+std::string_view splineFormulaText(const AppState& state);
+inline constexpr std::string_view kBezierAfterName = "c_i⁺";       // math/spline.h's d_i
+inline constexpr std::string_view kBezierBeforeName = "c_{i+1}⁻";  // math/spline.h's e_{i+1}
 
-// The full height of the |ω⃗′| trace: 1.1 × its peak, but never below a millionth of ω's
-// peak per interval (ω_peak / ΔT, a jump from rest within one interval). Rounding noise in
-// ω⃗ (~1e-13 of it) then draws a flat line at 0 instead of filling the plot with jitter.
-double accelerationPlotScale(double accelerationPeak, double speedPeak, double step);
+// The quaternion pane's |ω⃗′| plot with more than two keys: what `rotlab calc spline
+// --samples K` prints as angular_acceleration, |ω⃗′(T_j)| = |sampleAt(spline, T_j).
+// angularAcceleration| at T_j = j (N−1)/(K−1), K = accelerationSampleCount(N) (each key a
+// sample, with the derivatives of the segment it starts), for state.scheme. One y-axis for
+// every scheme on these keys: `axis` = niceAxisTop of the largest |ω⃗′| of Catmull-Rom and
+// squad (slerp's is 0 within a segment), so the three plots compare by height. Piecewise
+// slerp's ω⃗ is constant on a segment and jumps at each interior key k by
+// Δω = |ω⃗_k − ω⃗_{k−1}| (ω⃗_i = 2 log(T_i^±) of the segment's powered transition, state.path's
+// way): an unbounded |ω⃗′| that `jumps` gives as jumps (drawn as markers), never as a height.
+struct AccelerationPlot {
+    std::vector<double> times;      // T_j
+    std::vector<double> magnitude;  // |ω⃗′(T_j)|, rad per unit T²
+    double peak = 0.0;              // the largest of `magnitude`
+    double axis = 1.0;              // the shared top of the y-axis, rad per unit T²
+    struct Jump {
+        std::size_t key = 0;  // the interior key k
+        double jump = 0.0;    // |ω⃗_k − ω⃗_{k−1}|, rad per unit T
+    };
+    std::vector<Jump> jumps;  // slerp only: every interior key's
+};
+// K = (N−1) ⌈64/(N−1)⌉ + 1: at least 65 samples, the keys among them.
+std::size_t accelerationSampleCount(std::size_t keyCount);
+// The smallest 1, 2 or 5 × 10ᵏ ≥ value (1e-12 for value ≤ 1e-12).
+double niceAxisTop(double value);
+// The plot for `state` (more than two keys; the samples are cached with the keys' curves).
+AccelerationPlot accelerationPlot(const AppState& state);
 
 // The rotation of the polar decomposition M = R S (Newton iteration R ← (R + R⁻ᵀ)/2), or
 // nullopt when det M ≤ 0 within 1e-12 (no rotation is nearest in the proper sense).

@@ -22,6 +22,10 @@ inline constexpr ImU32 kGreenTextU32 = IM_COL32(128, 224, 128, 255);
 inline const ImVec4 kRedText{1.0f, 0.38f, 0.33f, 1.0f};
 inline const ImVec4 kGreenText{0.5f, 0.88f, 0.5f, 1.0f};
 inline const ImVec4 kDimText{0.7f, 0.72f, 0.76f, 1.0f};
+// A drag's axis constraint: its circle, c0 and c1 in the overlay, its lines in the inspector
+// (orange: apart from the pointer path's green).
+inline constexpr ImU32 kConstraintColour = IM_COL32(255, 170, 60, 255);
+inline const ImVec4 kConstraintText{1.0f, 170.0f / 255.0f, 60.0f / 255.0f, 1.0f};
 
 // The fixed panels draw no background (and so, in Dear ImGui, no border): the frame clears the
 // whole window to render::kSceneBackground first (a clear is a fill llvmpipe does at memset

@@ -61,6 +61,9 @@ inline constexpr std::array<Shortcut, 21> kShortcuts = {{
     {"Ctrl+Q", "quit (window)"},
 }};
 
+// The Help window's rows, in order: kShortcuts, each key once.
+std::vector<Shortcut> helpShortcuts();
+
 inline constexpr float kMinFontSize = 10.0f;
 inline constexpr float kMaxFontSize = 48.0f;
 

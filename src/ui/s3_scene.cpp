@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 namespace rotlab::ui {
 
@@ -94,6 +95,147 @@ ScreenCircle s3Circle(const Viewport& pane, double fontSize) {
 Vec2 s3Pixel(const ScreenCircle& c, const Quat& view, const Vec3& p) {
     const Vec3 q = rotate(view, p);
     return c.center + c.radius * Vec2{q.x, -q.y};
+}
+
+double s3Depth(const Quat& view, const Vec3& p) { return rotate(view, p).z; }
+
+double s3W(const Vec3& p) {
+    const double r2 = glm::dot(p, p);
+    return (1.0 - r2) / (1.0 + r2);
+}
+
+std::string s3WTag(const Vec3& p) {
+    const double w = s3W(p);
+    if (std::abs(w) < 5e-4) return " w=0";
+    return w < 0.0 ? " w<0" : "";
+}
+
+float s3MarkerRadius(float radius, double depth) {
+    const double scale = std::clamp(1.0 + 0.35 * depth, 0.55, 1.6);
+    return static_cast<float>(radius * scale);
+}
+
+namespace {
+
+// The unit eigenvector of the largest eigenvalue of symmetric positive semi-definite `m`
+// (power iteration from its largest column); the zero vector when m is 0.
+Vec3 dominantDirection(const Mat3& m) {
+    Vec3 v = m[0];
+    for (int i = 1; i < 3; ++i) {
+        if (glm::length(m[i]) > glm::length(v)) v = m[i];
+    }
+    if (!(glm::length(v) > 0.0)) return Vec3{0.0};
+    v = glm::normalize(v);
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 next = m * v;
+        const double len = glm::length(next);
+        if (!(len > 0.0)) break;
+        v = next / len;
+    }
+    return v;
+}
+
+bool onScreen(const std::optional<Vec3>& p) { return p && glm::length(*p) <= kS3DrawRadius; }
+
+bool leavesBall(const S3Polyline& curve) {
+    for (const std::optional<Vec3>& p : curve) {
+        if (onScreen(p) && glm::dot(*p, *p) > 1.0) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+Quat s3ViewFacing(const S3Scene& s, const Quat& current) {
+    std::vector<Vec3> points;
+    const auto add = [&](const std::optional<Vec3>& p) {
+        if (p && glm::length(*p) <= 4.0) points.push_back(*p);
+    };
+    add(s.keyA);
+    add(s.keyB);
+    add(s.current);
+    const S3Polyline& way = !s.splinePath.empty() ? s.splinePath : s.longHighlighted ? s.longArc : s.shortArc;
+    for (const std::optional<Vec3>& p : way) add(p);
+    if (points.size() < 2) return current;
+    Vec3 mean{0.0};
+    for (const Vec3& p : points) mean += p;
+    mean /= static_cast<double>(points.size());
+    Mat3 spread(0.0);
+    for (const Vec3& p : points) spread += glm::outerProduct(p - mean, p - mean);
+    const double total = spread[0][0] + spread[1][1] + spread[2][2];
+    if (!(total > 1e-18)) return current;
+    Vec3 along = dominantDirection(spread);
+    const Mat3 across = Mat3(1.0) - glm::outerProduct(along, along);
+    const Mat3 rest = across * spread * across;
+    const Vec3 second = dominantDirection(rest);
+    const Vec3 sight = rotate(conjugate(current), Vec3{0.0, 0.0, 1.0});  // toward the viewer
+    Vec3 normal{0.0};
+    if (glm::dot(second, rest * second) > 1e-4 * total) {
+        normal = glm::normalize(glm::cross(along, second));  // a plane: face it
+    } else {                                                  // a line: keep the sight's side
+        normal = sight - glm::dot(sight, along) * along;
+        normal = glm::length(normal) > 1e-9 ? glm::normalize(normal) : perpendicularTo(along);
+    }
+    if (glm::dot(normal, sight) < 0.0) normal = -normal;
+    if (s.keyA && s.keyB && glm::dot(*s.keyB - *s.keyA, along) < 0.0) along = -along;
+    const Vec3 up = glm::cross(normal, along);
+    // Rows along, up, normal: R p = (along·p, up·p, normal·p).
+    const Mat3 r = glm::transpose(Mat3(along, up, normal));
+    try {
+        return normalize(fromMat3(r));
+    } catch (const MathError&) {
+        return current;
+    }
+}
+
+std::vector<S3LegendEntry> s3Legend(const S3Scene& s, const AppState& state) {
+    using Swatch = S3LegendEntry::Swatch;
+    const bool spline = !s.splinePath.empty();
+    std::vector<S3LegendEntry> out;
+    const auto curve = [&](const S3Polyline& c, Swatch swatch, std::string text) {
+        for (const std::optional<Vec3>& p : c) {
+            if (onScreen(p)) {
+                out.push_back({swatch, std::move(text)});
+                return;
+            }
+        }
+    };
+    if (spline) {
+        curve(s.splinePath, Swatch::PaneWay, std::string(toString(state.scheme)) + " (the pane's way)");
+        curve(s.shortArc, Swatch::OtherWay, "slerp arcs, short and long");
+    } else {
+        curve(s.longHighlighted ? s.longArc : s.shortArc, Swatch::PaneWay,
+              s.longHighlighted ? "long arc (the pane's way)" : "short arc (the pane's way)");
+        curve(s.longHighlighted ? s.shortArc : s.longArc, Swatch::OtherWay, s.longHighlighted ? "short arc" : "long arc");
+    }
+    // With a spline scheme the matrix entries and Euler angles follow Catmull-Rom.
+    curve(s.matrixPath, Swatch::Matrix, spline ? "matrix by Catmull-Rom, nearest" : "matrix lerp, nearest rotation");
+    curve(s.eulerPath, Swatch::Euler, spline ? "Euler angles by Catmull-Rom" : "Euler lerp");
+    out.push_back({Swatch::Sphere, "sphere w = 0 (half turns), its back faint"});
+    bool outside = leavesBall(s.matrixPath) || leavesBall(s.eulerPath) || leavesBall(s.shortArc) ||
+                   leavesBall(s.longArc) || leavesBall(s.splinePath) || leavesBall(s.dragPath);
+    for (const auto* m : {&s.keyA, &s.keyB, &s.minusA, &s.minusB, &s.current, &s.minusCurrent}) {
+        outside = outside || (onScreen(*m) && s3W(**m) < 0.0);
+    }
+    if (outside) out.push_back({Swatch::Outside, "thin, faint, tagged w<0: outside the ball"});
+    curve(s.dragPath, Swatch::Drag, "the dragged key, press → now");
+    std::string dots, rings;
+    const auto name = [](std::string& list, const std::optional<Vec3>& p, const std::string& n) {
+        if (!onScreen(p)) return;
+        list += (list.empty() ? "" : ", ") + n;
+    };
+    name(dots, s.keyA, s.nameA);
+    name(dots, s.keyB, s.nameB);
+    name(dots, s.current, s.nameQ);
+    name(rings, s.minusA, "−" + s.nameA);
+    name(rings, s.minusB, "−" + s.nameB);
+    name(rings, s.minusCurrent, "−" + s.nameQ);
+    std::string markers;
+    if (!dots.empty()) markers = "dots " + dots;
+    if (!rings.empty()) markers += (markers.empty() ? "rings " : "; rings ") + rings;
+    if (!markers.empty()) out.push_back({Swatch::None, markers});
+    if (onScreen(s.minusCurrent)) out.push_back({Swatch::None, "−Q at −p/|p|²: the same rotation"});
+    return out;
 }
 
 void beginS3Drag(AppState& state, const Viewport& pane, const Vec2& pixel) {

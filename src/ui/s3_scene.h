@@ -47,8 +47,42 @@ S3Scene s3Scene(const AppState& state, int samples = kS3ArcSamples);
 // between them, at most 0.42 × the pane's width.
 ScreenCircle s3Circle(const Viewport& pane, double fontSize);
 // A point of the projected ball to pixels: q = R(view) p, pixel = c + r (q.x, −q.y)
-// (orthographic; q.z is depth, toward the viewer).
+// (orthographic; q.z is depth, toward the viewer). Only the ball's silhouette, the great
+// circle q.z = 0 of the sphere |p| = 1, is drawn on the outline: a point of the sphere
+// (w = 0) on its front or back, and a point outside it (w < 0) near the line of sight, land
+// inside the outline. Their depth and w say where they are (s3Depth, s3WTag).
 Vec2 s3Pixel(const ScreenCircle& circle, const Quat& view, const Vec3& p);
+// The depth of p toward the viewer, (R(view) p).z: > 0 in front of the ball's centre.
+double s3Depth(const Quat& view, const Vec3& p);
+// w of the unit quaternion whose image is p: w = (1 − |p|²)/(1 + |p|²) (p = v/(1+w)).
+double s3W(const Vec3& p);
+// A marker's tag for its w: " w<0" outside the ball, " w=0" on the sphere (|w| < 5e-4),
+// "" inside (w > 0).
+std::string s3WTag(const Vec3& p);
+// A marker's radius scaled by its depth d = s3Depth: r (1 + 0.35 d) within [0.55 r, 1.6 r],
+// so the sphere's front reads larger than its back.
+float s3MarkerRadius(float radius, double depth);
+
+// The view that lays the quaternion pane's path across the screen: the stereographic images
+// of its keys, Q and its arcs (the spline with a spline scheme; points with |p| ≤ 4) spread
+// along the screen's x (A left of B) with their plane's normal toward the viewer. When they
+// lie on a line (key A the identity: the great circle through 1 is the line along B's axis)
+// the normal is `current`'s line of sight made perpendicular to it. `current` when fewer than
+// two points are finite.
+Quat s3ViewFacing(const S3Scene& scene, const Quat& current);
+
+// The legend's lines, only for what the view draws: each curve with its swatch; "outside
+// the ball" only when a drawn curve or marker has w < 0; the drag's path while it is drawn;
+// the dots and rings that are on screen (|p| ≤ the draw radius: the identity's −1 is at
+// infinity), and the −Q line only when −Q is drawn.
+struct S3LegendEntry {
+    enum class Swatch { PaneWay, OtherWay, Matrix, Euler, Sphere, Outside, Drag, None };
+    Swatch swatch = Swatch::None;
+    std::string text;
+};
+std::vector<S3LegendEntry> s3Legend(const S3Scene& scene, const AppState& state);
+// Beyond this |p| a curve or marker is off any pane: it is not drawn.
+inline constexpr double kS3DrawRadius = 40.0;
 
 // The view's arcball (object mode on s3Circle): press starts, moves set view = Q view₀.
 void beginS3Drag(AppState& state, const Viewport& pane, const Vec2& pixel);  // on s3Circle(pane, state.fontSize)

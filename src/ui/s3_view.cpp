@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace rotlab::ui {
@@ -19,8 +20,9 @@ constexpr ImU32 kKeyB = IM_COL32(255, 140, 225, 255);
 constexpr ImU32 kText = IM_COL32(235, 235, 240, 255);
 constexpr ImU32 kDragPath = IM_COL32(120, 255, 140, 255);
 constexpr ImU32 kDim = IM_COL32(180, 184, 194, 255);
+constexpr ImU32 kHalo = IM_COL32(200, 205, 215, 150);
 // Beyond this |p| a curve is off any pane: stop drawing it (and restart when it returns).
-constexpr double kDrawRadius = 40.0;
+constexpr double kDrawRadius = kS3DrawRadius;
 
 ImU32 withAlpha(ImU32 colour, int alpha) {
     return (colour & ~IM_COL32_A_MASK) | (static_cast<ImU32>(alpha) << IM_COL32_A_SHIFT);
@@ -58,16 +60,52 @@ void polyline(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const S
     flush();
 }
 
+// One of the sphere's great circles (w = 0): its front half (toward the viewer) brighter
+// and wider than its back, so the sphere reads as a ball and a point on it as front or back.
+void sphereCircle(ImDrawList* draw, const ScreenCircle& c, const Quat& view, int axis) {
+    std::vector<Vec2> run;
+    bool runFront = true;
+    auto flush = [&] {
+        if (run.size() >= 2) {
+            drawPolyline(draw, run, runFront ? kSphereFaint : withAlpha(kSphereFaint, 25), runFront ? 1.5f : 1.0f);
+        }
+        run.clear();
+    };
+    for (int i = 0; i <= 48; ++i) {
+        const double t = 2.0 * std::numbers::pi * i / 48;
+        Vec3 p{0.0};
+        p[(axis + 1) % 3] = std::cos(t);
+        p[(axis + 2) % 3] = std::sin(t);
+        const bool front = s3Depth(view, p) >= 0.0;
+        const Vec2 at = s3Pixel(c, view, p);
+        if (!run.empty() && front != runFront) {
+            const Vec2 last = run.back();
+            flush();
+            run.push_back(last);
+        }
+        runFront = front;
+        run.push_back(at);
+    }
+    flush();
+}
+
+// A key or Q: its size by depth (the sphere's front larger than its back), a halo and the
+// tag " w<0" outside the ball, " w=0" on the sphere, so a point drawn inside the outline is
+// not read as inside the ball.
 void marker(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const std::optional<Vec3>& p,
             ImU32 colour, bool filled, float radius, const std::string& label) {
     if (!p || glm::length(*p) > kDrawRadius) return;
     const ImVec2 at = toImVec(s3Pixel(c, view, *p));
+    const float r = s3MarkerRadius(radius, s3Depth(view, *p));
+    const std::string tag = s3WTag(*p);
+    if (!tag.empty()) draw->AddCircle(at, r + 3.0f, kHalo, 16, 1.5f);
     if (filled) {
-        draw->AddCircleFilled(at, radius, colour, 16);
+        draw->AddCircleFilled(at, r, colour, 16);
     } else {
-        draw->AddCircle(at, radius, colour, 16, 2.0f);
+        draw->AddCircle(at, r, colour, 16, 2.0f);
     }
-    draw->AddText({at.x + radius + 2.0f, at.y - radius - 2.0f}, colour, label.c_str());
+    const std::string text = label + tag;
+    draw->AddText({at.x + r + 2.0f, at.y - r - 2.0f}, colour, text.c_str());
 }
 
 }  // namespace
@@ -80,17 +118,7 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
 
     // The unit sphere, w = 0 (the half turns): its outline, and three great circles for depth.
     draw->AddCircle(toImVec(c.center), toFloat(c.radius), kSphere, 64, 2.0f);
-    for (int axis = 0; axis < 3; ++axis) {
-        S3Polyline circle;
-        for (int i = 0; i <= 48; ++i) {
-            const double t = 2.0 * std::numbers::pi * i / 48;
-            Vec3 p{0.0};
-            p[(axis + 1) % 3] = std::cos(t);
-            p[(axis + 2) % 3] = std::sin(t);
-            circle.push_back(p);
-        }
-        polyline(draw, c, view, circle, kSphereFaint, 1.0f);
-    }
+    for (int axis = 0; axis < 3; ++axis) sphereCircle(draw, c, view, axis);
     // The other panes' paths, then the quaternion pane's two arcs (its own way bright), or,
     // with a spline scheme, its spline bright and both arcs faint.
     const bool spline = !s.splinePath.empty();
@@ -118,37 +146,37 @@ void drawS3View(ImDrawList* draw, const AppState& state, const Viewport& pane, c
     const ImVec2 topLeft{toFloat(pane.x), toFloat(pane.y)};
     draw->AddText(titleFont, titleSize, {topLeft.x + 0.5f * font, topLeft.y + 0.3f * font}, kText,
                   "S³ from −1: p = v/(1+w)");
-    struct Entry { ImU32 colour; std::string text; };
-    const Entry entries[] = {
-        {kS3QuatColour, spline ? std::string(toString(state.scheme)) + " (the pane's way)"
-                        : s.longHighlighted ? "long arc (the pane's way)" : "short arc (the pane's way)"},
-        {withAlpha(kS3QuatColour, 90), spline ? "slerp arcs, short and long" : s.longHighlighted ? "short arc" : "long arc"},
-        // With a spline scheme the matrix entries and Euler angles follow Catmull-Rom.
-        {kS3MatrixColour, spline ? "matrix by Catmull-Rom, nearest" : "matrix lerp, nearest rotation"},
-        {kS3EulerColour, spline ? "Euler angles by Catmull-Rom" : "Euler lerp"},
-        {kSphere, "sphere w = 0: the half turns"},
-        {withAlpha(kS3QuatColour, 127), "thin, faint: outside the ball, w < 0"},
+    // The legend: only what is drawn (ui/s3_scene.h s3Legend).
+    const std::vector<S3LegendEntry> entries = s3Legend(s, state);
+    const auto swatch = [&](S3LegendEntry::Swatch w) -> std::optional<ImU32> {
+        using Swatch = S3LegendEntry::Swatch;
+        switch (w) {
+            case Swatch::PaneWay: return kS3QuatColour;
+            case Swatch::OtherWay: return withAlpha(kS3QuatColour, 90);
+            case Swatch::Matrix: return kS3MatrixColour;
+            case Swatch::Euler: return kS3EulerColour;
+            case Swatch::Sphere: return kSphere;
+            case Swatch::Outside: return withAlpha(kS3QuatColour, 127);
+            case Swatch::Drag: return kDragPath;
+            case Swatch::None: return std::nullopt;
+        }
+        return std::nullopt;
     };
     float y = topLeft.y + 0.6f * font + titleSize;
     // A backing under the legend, so curves and markers far out do not run through its text.
-    draw->AddRectFilled({topLeft.x, y - 0.2f * font}, {topLeft.x + 19.0f * font, y + (s.dragPath.empty() ? 9.1f : 10.25f) * font},
+    draw->AddRectFilled({topLeft.x, y - 0.2f * font},
+                        {topLeft.x + 19.0f * font, y + (1.15f * static_cast<float>(entries.size()) + 0.1f) * font},
                         IM_COL32(28, 31, 36, 210));  // render::kSceneBackground
-    for (const Entry& e : entries) {
+    for (const S3LegendEntry& e : entries) {
         const float x = topLeft.x + 0.5f * font;
-        draw->AddLine({x, y + 0.55f * font}, {x + 1.6f * font, y + 0.55f * font}, e.colour, 3.0f);
-        draw->AddText({x + 2.0f * font, y}, kDim, e.text.c_str());
+        if (const std::optional<ImU32> colour = swatch(e.swatch)) {
+            draw->AddLine({x, y + 0.55f * font}, {x + 1.6f * font, y + 0.55f * font}, *colour, 3.0f);
+            draw->AddText({x + 2.0f * font, y}, kDim, e.text.c_str());
+        } else {
+            draw->AddText({x, y}, kDim, e.text.c_str());
+        }
         y += 1.15f * font;
     }
-    if (!s.dragPath.empty()) {
-        const float x = topLeft.x + 0.5f * font;
-        draw->AddLine({x, y + 0.55f * font}, {x + 1.6f * font, y + 0.55f * font}, kDragPath, 3.0f);
-        draw->AddText({x + 2.0f * font, y}, kDim, "the dragged key, press → now");
-        y += 1.15f * font;
-    }
-    const std::string dots = "dots " + s.nameA + ", " + s.nameB + ", " + s.nameQ + "; rings −" + s.nameA +
-                             ", −" + s.nameB + ", −" + s.nameQ;
-    draw->AddText({topLeft.x + 0.5f * font, y}, kDim, dots.c_str());
-    draw->AddText({topLeft.x + 0.5f * font, y + 1.15f * font}, kDim, "−Q at −p/|p|²: the same rotation");
     // The one line that says what the ball means.
     const float bottom = toFloat(pane.y + pane.height);
     draw->AddText({topLeft.x + 0.5f * font, bottom - 1.5f * font}, kText,

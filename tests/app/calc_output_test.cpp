@@ -92,16 +92,20 @@ TEST(CalcOutput, NotesFollowTheNumbersInTextOnly) {
 
 TEST(CalcOutput, SamplesAreObjectsInJsonAndRowsInTextWithSpeedsInTheChosenUnit) {
     CalcResult r;
-    r.samples = std::vector<MotionSample>{{0.0, rotlab::Quat::identity(), std::numbers::pi, 0.0},
-                                          {0.5, rotlab::Quat{0, 0, 0, 1}, std::numbers::pi / 2, -std::numbers::pi}};
+    r.samples = std::vector<MotionSample>{{0.0, rotlab::Quat::identity(), std::numbers::pi, 0.0, 0.0},
+                                          {0.5, rotlab::Quat{0, 0, 0, 1}, std::numbers::pi / 2, -std::numbers::pi,
+                                           2.0 * std::numbers::pi}};
     EXPECT_EQ(jsonKeys(r), (std::vector<std::string_view>{"samples"}));
     EXPECT_EQ(formatJson(r, AngleUnit::Degrees),
-              "{\"samples\": [{\"t\": 0, \"quat\": [1,0,0,0], \"omega\": 180, \"omega_dot\": 0}, "
-              "{\"t\": 0.5, \"quat\": [0,0,0,1], \"omega\": 90, \"omega_dot\": -180}]}\n");
+              "{\"samples\": [{\"t\": 0, \"quat\": [1,0,0,0], \"omega\": 180, \"omega_dot\": 0, "
+              "\"angular_acceleration\": 0}, "
+              "{\"t\": 0.5, \"quat\": [0,0,0,1], \"omega\": 90, \"omega_dot\": -180, "
+              "\"angular_acceleration\": 360}]}\n");
     EXPECT_EQ(formatText(r, AngleUnit::Radians),
-              "samples: t, quat [w, x, y, z], omega (rad/unit t), omega_dot (rad/unit t^2)\n"
-              "         0, [1, 0, 0, 0], 3.1415926535897931, 0\n"
-              "         0.5, [0, 0, 0, 1], 1.5707963267948966, -3.1415926535897931\n");
+              "samples: t, quat [w, x, y, z], omega (rad/unit t), omega_dot (rad/unit t^2), "
+              "angular_acceleration (rad/unit t^2)\n"
+              "         0, [1, 0, 0, 0], 3.1415926535897931, 0, 0\n"
+              "         0.5, [0, 0, 0, 1], 1.5707963267948966, -3.1415926535897931, 6.2831853071795862\n");
 }
 
 TEST(CalcOutput, IsFiniteSeesEverySampleNumber) {
@@ -109,6 +113,9 @@ TEST(CalcOutput, IsFiniteSeesEverySampleNumber) {
     r.samples = std::vector<MotionSample>{{0.0, rotlab::Quat::identity(), 1.0, 0.0}};
     EXPECT_TRUE(isFinite(r));
     (*r.samples)[0].omegaDot = std::numeric_limits<double>::infinity();
+    EXPECT_FALSE(isFinite(r));
+    (*r.samples)[0].omegaDot = 0.0;
+    (*r.samples)[0].angularAcceleration = std::numeric_limits<double>::quiet_NaN();
     EXPECT_FALSE(isFinite(r));
 }
 

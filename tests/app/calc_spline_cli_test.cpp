@@ -117,7 +117,7 @@ TEST(CalcSpline, TextNamesTheSegmentAndU) {
     EXPECT_NE(r.out.find("segment 2 (keys 2 to 3), u = 0.25"), std::string::npos) << r.out;
 }
 
-TEST(CalcSpline, SamplesGiveSpeedAndItsRateAsTheAnglesDerivatives) {
+TEST(CalcSpline, SamplesGiveSpeedItsRateAndTheAccelerationsLengthAsTheAnglesDerivatives) {
     for (const std::string scheme : {"slerp", "catmull-rom", "squad"}) {
         SCOPED_TRACE(scheme);
         std::vector<std::string> args = {"spline", "--scheme", scheme, "--samples", "17"};
@@ -133,7 +133,7 @@ TEST(CalcSpline, SamplesGiveSpeedAndItsRateAsTheAnglesDerivatives) {
             const auto& sample = samples[s];
             std::vector<std::string> keys;
             for (const auto& [key, value] : sample.items()) keys.push_back(key);
-            EXPECT_EQ(keys, (std::vector<std::string>{"t", "quat", "omega", "omega_dot"}));
+            EXPECT_EQ(keys, (std::vector<std::string>{"t", "quat", "omega", "omega_dot", "angular_acceleration"}));
             const double t = sample["t"].get<double>();
             EXPECT_DOUBLE_EQ(t, 0.25 * static_cast<double>(s));
             const AngleMotion m = oneAxis(scheme, kAngles, t);
@@ -143,6 +143,8 @@ TEST(CalcSpline, SamplesGiveSpeedAndItsRateAsTheAnglesDerivatives) {
             EXPECT_NEAR(sample["omega"].get<double>(), std::abs(m.rate) / kDeg, 1e-9) << "t " << t;
             EXPECT_NEAR(sample["omega_dot"].get<double>(), (m.rate < 0 ? -m.accel : m.accel) / kDeg, 1e-6)
                 << "t " << t;
+            // About one axis ω⃗' = θ'' ẑ: its length |θ''|.
+            EXPECT_NEAR(sample["angular_acceleration"].get<double>(), std::abs(m.accel) / kDeg, 1e-6) << "t " << t;
         }
     }
 }
@@ -188,6 +190,7 @@ TEST(CalcSpline, HelpStatesEachFormula) {
              "slerp(slerp(c_i, c_{i+1}, u), slerp(s_i, s_{i+1}, u), 2u(1-u))",
              "s_i = c_i exp(-(log(c_i^-1 c_{i+1}) + log(c_i^-1 c_{i-1}))/4)",
              "omega_dot = d omega/dT",
+             "angular_acceleration = |dw/dT|",
              "(--json keys: quat samples)",
          })
         EXPECT_NE(r.out.find(formula), std::string::npos) << formula << "\n" << r.out;

@@ -73,7 +73,13 @@ AppState randomState(std::mt19937_64& rng) {
     s.path = static_cast<rotlab::PowerPath>(rng() % 3);
     s.euler = {rotlab::kAllEulerOrders[rng() % 12],
                rng() % 2 ? rotlab::EulerFrame::Extrinsic : rotlab::EulerFrame::Intrinsic};
-    if (rng() % 2) s.lastDrag = rotlab::ui::LastDrag{direction(), direction(), unitQuat()};
+    if (rng() % 2) {
+        rotlab::ui::LastDrag d;
+        d.v0 = direction();
+        d.v1 = direction();
+        d.quat = unitQuat();
+        s.lastDrag = d;
+    }
     s.fontSize = static_cast<float>(10.0 + 38.0 * std::uniform_real_distribution<double>(0, 1)(rng));
     return s;
 }

@@ -3,13 +3,13 @@
 #   ui_window_*       the window under Xvfb, driven by tests/ui/window_test.py
 
 add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp euler_view_test.cpp
-  drag_style_input_test.cpp demo_library_test.cpp keyframes_test.cpp polyline_test.cpp)
+  drag_style_input_test.cpp demo_library_test.cpp keyframes_test.cpp polyline_test.cpp s3_scene_test.cpp)
 target_link_libraries(rotlab_ui_tests PRIVATE rotlab_ui_core GTest::gtest_main rotlab_warnings)
 rotlab_gtests(rotlab_ui_tests COST 8)
 
 # The inspector's Formulas against the `rotlab calc` binary on the same inputs.
 find_package(nlohmann_json REQUIRED)
-add_executable(rotlab_ui_formulas_tests formulas_test.cpp ../app/run_process.cpp)
+add_executable(rotlab_ui_formulas_tests formulas_test.cpp pane_calc_test.cpp ../app/run_process.cpp)
 target_link_libraries(rotlab_ui_formulas_tests
   PRIVATE rotlab_ui_core nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_ui_formulas_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")

@@ -56,4 +56,44 @@ TEST(DemoSteps, OpenDemoSetsTheWholeStateOrSaysWhyNot) {
     EXPECT_EQ(state.statusMessage, "demo: demo 'two': card: missing");
 }
 
+TEST(DemoSteps, RestartLoadsTheOpenDemoAgainFromItsStart) {
+    DemoLibrary library;
+    library.entries = kMenu;
+    library.load = [](const std::string& name, const AppState& current) {
+        AppState s;
+        s.time = 0.9;
+        s.keys[1].r = rotlab::Quat::identity();
+        s.demo = name;
+        s.fontSize = current.fontSize;  // the presenter's settings kept
+        return s;
+    };
+    AppState state;
+    EXPECT_FALSE(rotlab::ui::restartDemo(state, library)) << "no demo open";
+    EXPECT_EQ(state.time, AppState{}.time);
+    rotlab::ui::openDemo(state, library, "two");
+    state.time = 0.1;
+    state.keys[1].r = rotlab::Quat{0.0, 1.0, 0.0, 0.0};
+    state.fontSize = 30.0f;
+    EXPECT_TRUE(rotlab::ui::restartDemo(state, library));
+    EXPECT_EQ(state.demo, "two");
+    EXPECT_EQ(state.time, 0.9);
+    EXPECT_EQ(state.keys[1].r, rotlab::Quat::identity());
+    EXPECT_EQ(state.fontSize, 30.0f);
+}
+
+TEST(DemoSteps, TheMenuMarksTheOpenDemoOnly) {
+    AppState state;
+    state.demo = "two";
+    EXPECT_EQ(rotlab::ui::demoMenuLabel(kMenu[1], state), "● Two");
+    EXPECT_EQ(rotlab::ui::demoMenuLabel(kMenu[0], state).find("●"), std::string::npos);
+    EXPECT_NE(rotlab::ui::demoMenuLabel(kMenu[0], state).find("One"), std::string::npos);
+}
+
+TEST(DemoCardText, ADecimalPointBetweenDigitsIsADotImGuiDoesNotWrapAfter) {
+    EXPECT_EQ(rotlab::ui::cardTextKeepingNumbersWhole("area, 0.840 sr = 48.12°. Then"),
+              "area, 0\u2024840 sr = 48\u202412°. Then");
+    // A full stop after a number, or before one, stays a full stop.
+    EXPECT_EQ(rotlab::ui::cardTextKeepingNumbersWhole("at 90. .5 end."), "at 90. .5 end.");
+}
+
 }  // namespace

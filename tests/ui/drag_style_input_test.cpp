@@ -129,6 +129,49 @@ TEST(DragStyleInput, TheOverlaysArcOfAConstrainedDragRunsOnTheConstraintCircleFr
     EXPECT_LE(glm::length(freeArc.back() - free.drag->arcball.v1()), 1e-12);
 }
 
+TEST(DragStyleInput, AConstrainedDragsReadoutGivesTheAppliedTurnFromC0AndC1NotTheFreeOne) {
+    AppState s;
+    const ScreenCircle c = circleOf(s);
+    const std::vector<Vec2> path{c.center + Vec2{-20, -50}, c.center + Vec2{10, -52}, c.center + Vec2{70, -40}};
+    applyInput(s, dragInput(path, /*shift=*/true, false, false));
+    ASSERT_TRUE(s.drag && s.drag->arcball.axis() && s.lastDrag);
+    const ArcballDrag& d = s.drag->arcball;
+    const LastDrag& last = *s.lastDrag;
+    ASSERT_TRUE(last.axis);
+    EXPECT_EQ(*last.axis, *d.axis());
+    EXPECT_EQ(last.c0, d.constrainedV0());
+    EXPECT_EQ(last.c1, d.constrainedV1());
+    const DragReadout r = dragReadout(last);
+    EXPECT_TRUE(r.constrained);
+    // θ = 2φ is the angle of the Q applied: 2 acos(w) of the constrained rotation.
+    const double applied = 2.0 * std::acos(std::clamp(d.rotation().w, -1.0, 1.0));
+    EXPECT_NEAR(r.theta, applied, 1e-9);
+    const double freeTheta = 2.0 * std::acos(std::clamp(glm::dot(d.v0(), d.v1()), -1.0, 1.0));
+    EXPECT_GT(std::abs(freeTheta - applied), 0.5 / 180.0 * std::numbers::pi) << "the free v0, v1 would misread it";
+    // Free: v0, v1 themselves.
+    AppState free;
+    applyInput(free, dragInput(path, false, false, false));
+    const DragReadout f = dragReadout(*free.lastDrag);
+    EXPECT_FALSE(f.constrained);
+    EXPECT_EQ(f.from, free.drag->arcball.v0());
+    EXPECT_NEAR(f.theta, 2.0 * std::acos(std::clamp(free.drag->arcball.rotation().w, -1.0, 1.0)), 1e-9);
+}
+
+TEST(DragStyleInput, TheAxisBoxFollowsShiftAndCtrlAndTheDragInProgress) {
+    AppState s;
+    EXPECT_EQ(activeConstraintAxes(s, false, false), ConstraintAxes::Free);
+    EXPECT_EQ(activeConstraintAxes(s, true, false), ConstraintAxes::Eye);
+    EXPECT_EQ(activeConstraintAxes(s, false, true), ConstraintAxes::Object);
+    s.constraintAxes = ConstraintAxes::Object;
+    EXPECT_EQ(activeConstraintAxes(s, false, false), ConstraintAxes::Object);
+    s.constraintAxes = ConstraintAxes::Free;
+    // Pressed with Shift, the drag keeps its axes after Shift is let go.
+    const ScreenCircle c = circleOf(s);
+    applyInput(s, dragInput({c.center, c.center + Vec2{30, 2}, c.center + Vec2{60, 25}}, /*shift=*/true, false, false));
+    ASSERT_TRUE(s.drag);
+    EXPECT_EQ(activeConstraintAxes(s, false, false), ConstraintAxes::Eye);
+}
+
 TEST(DragStyleInput, CtrlConstrainsToTheObjectsOwnAxesInEyeCoordinates) {
     AppState s;
     s.constraintPick = ConstraintPick::Y;

@@ -7,6 +7,12 @@
 #include "app/state_file.h"
 #include "ui/frame.h"
 #include "ui/layout.h"
+#include "ui/panel_style.h"
+#include "ui/panels.h"
+#include "ui/pane_view.h"
+#include "ui/s3_scene.h"
+
+#include <imgui_internal.h>
 
 #include <gtest/gtest.h>
 #include <imgui.h>
@@ -238,6 +244,122 @@ TEST_F(FrameFit, EveryPanelIsDrawnAfterEachOfTwelveFontChangesUpAndDown) {
             EXPECT_GT(drawnPixels(pixels, numbers), 500) << "numbers panel " << when;
         }
     }
+}
+
+// Runs `state` itself (not a copy) for five frames at w, with `mouse` in the first.
+void runFrames(Frame& frame, app::OsMesaHost& host, AppState& state, const Window& w,
+               std::vector<MouseEvent> mouse = {}) {
+    host.resize(w.width, w.height);
+    FrameInput input;
+    input.windowSize = {static_cast<double>(w.width), static_cast<double>(w.height)};
+    input.framebufferWidth = w.width;
+    input.framebufferHeight = w.height;
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    for (int i = 0; i < 5; ++i) {
+        input.mouse = i == 0 ? mouse : std::vector<MouseEvent>{};
+        frame.run(state, input);
+    }
+}
+
+// The speed plot's height as the numbers panel of `pane` drew it last frame.
+float speedPlotHeight(PaneKind pane) {
+    const std::string name = "##numbers" + std::to_string(paneIndex(pane));
+    ImGuiWindow* window = ImGui::FindWindowByName(name.c_str());
+    if (!window) return -1.0f;
+    return window->StateStorage.GetFloat(ImHashStr("##speedplotheight", 0, window->ID), -1.0f);
+}
+
+TEST_F(FrameFit, TheEulerSpeedPlotKeepsAReadableHeightNearLockWithTheRingsAndTurnsOneByOne) {
+    for (const float font : {18.0f, 24.0f, 28.0f}) {
+        for (const Window w : {Window{1600, 900}, Window{1280, 720}}) {
+            AppState state = app::loadDemo("gimbal-lock").state;
+            state.fontSize = font;
+            state.showGimbalRings = true;
+            state.turns.shown = true;
+            state.time = 0.5;
+            runFrames(*frame_, *host_, state, w);
+            EXPECT_GE(speedPlotHeight(PaneKind::EulerLerp), 4.0f * font - 0.5f)
+                << w.width << "x" << w.height << " font " << font;
+        }
+    }
+}
+
+TEST_F(FrameFit, HelpListsEachShortcutOnce) {
+    const std::vector<Shortcut> rows = helpShortcuts();
+    const auto count = [&](auto match) { return std::count_if(rows.begin(), rows.end(), match); };
+    EXPECT_EQ(count([](const Shortcut& s) { return s.keys == "T"; }), 1);
+    EXPECT_EQ(count([](const Shortcut& s) { return s.keys == "S"; }), 1);
+    EXPECT_EQ(count([](const Shortcut& s) { return s.keys.find("Shift") != std::string_view::npos; }), 1);
+    EXPECT_EQ(count([](const Shortcut& s) { return s.keys.find("drag") != std::string_view::npos &&
+                                                     s.keys.find("Ctrl") != std::string_view::npos; }),
+              1);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        for (std::size_t j = i + 1; j < rows.size(); ++j) EXPECT_NE(rows[i].keys, rows[j].keys) << rows[i].keys;
+}
+
+TEST_F(FrameFit, ACardsNumberIsNeverWrappedInsideIt) {
+    AppState state = app::loadDemo("arcball-trackball-loop").state;
+    runFrames(*frame_, *host_, state, Window{1600, 900});
+    ImFont* font = ImGui::GetFont();
+    const float size = ImGui::GetFontSize();
+    const std::string text = state.card->text;
+    const std::size_t at = text.find("0.840 sr");
+    ASSERT_NE(at, std::string::npos);
+    // A width that ends just past "0.": Dear ImGui's word wrap breaks after the '.'.
+    const float width = font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str(), text.c_str() + at + 2).x + 1.0f;
+    const char* cut = font->CalcWordWrapPositionA(1.0f, text.c_str(), text.c_str() + text.size(), width);
+    EXPECT_EQ(cut, text.c_str() + at + 2) << "the card's raw text wraps inside 0.840";
+    const std::string drawn = cardTextKeepingNumbersWhole(text);
+    const std::size_t drawnAt = drawn.find("0\u2024840 sr");
+    ASSERT_NE(drawnAt, std::string::npos);
+    const char* drawnCut = font->CalcWordWrapPositionA(1.0f, drawn.c_str(), drawn.c_str() + drawn.size(), width);
+    EXPECT_LE(drawnCut, drawn.c_str() + drawnAt) << "the drawn text wraps before the number";
+}
+
+TEST_F(FrameFit, TheS3ViewOpensWithThePathAcrossTheScreen) {
+    AppState state = app::loadDemo("s3-double-cover").state;
+    ASSERT_TRUE(state.showS3);
+    const Quat before = state.s3View;
+    runFrames(*frame_, *host_, state, Window{1600, 900});
+    const S3Scene scene = s3Scene(state);
+    EXPECT_NE(state.s3View, before);
+    // Q(α), outside the ball (w < 0), is drawn outside the outline: at its own |p|.
+    const Vec3 q = rotate(state.s3View, *scene.current);
+    EXPECT_NEAR(std::hypot(q.x, q.y), glm::length(*scene.current), 1e-9);
+    EXPECT_GT(std::hypot(q.x, q.y), 1.0);
+    // A drag of the view then keeps its turn: the frame does not face it again.
+    const Quat turned = normalize(fromAxisAngle({0.0, 1.0, 0.0}, 0.3) * state.s3View);
+    state.s3View = turned;
+    runFrames(*frame_, *host_, state, Window{1600, 900});
+    EXPECT_EQ(state.s3View, turned);
+}
+
+TEST_F(FrameFit, AConstrainedDragDrawsItsCircleInItsOwnColourNotThePointerPathsGreen) {
+    AppState state;
+    const Window w{1600, 900};
+    const Layout layout = computeLayout({1600.0, 900.0}, state);
+    const Viewport pane = layout.panes[paneIndex(PaneKind::QuatPower)];
+    const ScreenCircle c = *arcballCircle(state, pane);
+    std::vector<MouseEvent> mouse;
+    const Vec2 path[] = {c.center + Vec2{-20, -50}, c.center + Vec2{10, -52}, c.center + Vec2{70, -40}};
+    for (std::size_t i = 0; i < std::size(path); ++i) {
+        MouseEvent e;
+        e.kind = i == 0 ? MouseEvent::Kind::Press : MouseEvent::Kind::Move;
+        e.position = path[i];
+        e.shift = i == 0;
+        mouse.push_back(e);
+    }
+    runFrames(*frame_, *host_, state, w, mouse);
+    ASSERT_TRUE(state.drag && state.drag->arcball.axis());
+    const render::RgbaView pixels = host_->finishedPixels();
+    int orange = 0;
+    for (int y = static_cast<int>(pane.y); y < static_cast<int>(pane.y + pane.height); ++y) {
+        for (int x = static_cast<int>(pane.x); x < static_cast<int>(pane.x + pane.width); ++x) {
+            const render::Rgba p = pixels.pixel(x, y);
+            orange += std::abs(p.r - 255) + std::abs(p.g - 170) + std::abs(p.b - 60) < 30;
+        }
+    }
+    EXPECT_GT(orange, 200) << "the constraint circle, c0 and c1 in kConstraintColour";
 }
 
 }  // namespace

@@ -183,46 +183,75 @@ TEST(PaneView, NearestRotationRecoversTheRotationOfAScaledRotation) {
     EXPECT_FALSE(nearestRotation(Mat3(0.0)));
 }
 
-// The quaternion pane's |ω⃗′| trace, as its plot scales it: each value over the trace's height.
-std::vector<double> accelerationTraceHeights(const AppState& s) {
-    const SpeedCurve curve = angularSpeedCurve(s, PaneKind::QuatPower);
-    const double step = endTime(s) / static_cast<double>(curve.omega.size());
-    double speedPeak = 0.0, accelPeak = 0.0;
-    for (const std::optional<double>& w : curve.omega) speedPeak = std::max(speedPeak, w.value_or(0.0));
-    const std::vector<std::optional<double>> accel = angularAcceleration(curve, step);
-    for (const std::optional<double>& a : accel) accelPeak = std::max(accelPeak, a.value_or(0.0));
-    const double scale = accelerationPlotScale(accelPeak, speedPeak, step);
-    std::vector<double> heights;
-    for (const std::optional<double>& a : accel) {
-        if (a) heights.push_back(*a / scale);
-    }
-    return heights;
-}
-
-TEST(PaneView, PiecewiseSlerpThroughAKeyOnTheSameArcDrawsAFlatAccelerationTraceNotNoise) {
+TEST(PaneView, PiecewiseSlerpThroughAKeyOnTheSameArcHasNoJumpAndAFlatAccelerationTrace) {
     // Key B added on the arc from A to C (K at α = ½ in the window): one great arc at one
-    // speed, ω⃗′ = 0 everywhere but for rounding, which the trace must not blow up to its height.
+    // speed, ω⃗′ = 0 everywhere but for rounding.
     AppState s;
     const Quat a = Quat::identity();
     const Quat c = fromAxisAngle(glm::normalize(Vec3{-0.3, 1.0, 0.4}), 2.8);
     s.keys = {Rbt::fromRotation(a), Rbt::fromRotation(slerp(a, c, 0.5)), Rbt::fromRotation(c)};
     s.scheme = SplineScheme::Slerp;
-    const std::vector<double> heights = accelerationTraceHeights(s);
-    ASSERT_FALSE(heights.empty());
-    for (const double h : heights) EXPECT_LT(h, 1e-3);
+    const AccelerationPlot plot = accelerationPlot(s);
+    ASSERT_EQ(plot.magnitude.size(), accelerationSampleCount(3));
+    for (const double m : plot.magnitude) EXPECT_LT(m, 1e-6 * plot.axis);
+    ASSERT_EQ(plot.jumps.size(), 1u);
+    EXPECT_EQ(plot.jumps[0].key, 1u);
+    EXPECT_LT(plot.jumps[0].jump, 1e-12);
 }
 
-TEST(PaneView, PiecewiseSlerpTurningAtAKeyDrawsItsSpikeToTheTraceTop) {
-    // The axis turns at key B: ω⃗ jumps there, the trace's one spike fills it.
+TEST(PaneView, PiecewiseSlerpTurningAtAKeyIsAJumpOfOmegaNotASpikeOfSamplingHeight) {
+    // 1.2 rad about x, then 1.2 rad about y: ω⃗ = 1.2 x̂, then 1.2 ŷ; at key B it jumps by
+    // 1.2 √2 rad per unit T, whatever the sampling (the old trace's spike was Δω/ΔT).
     AppState s;
     const Quat b = fromAxisAngle({1.0, 0.0, 0.0}, 1.2);
     s.keys = {Rbt::fromRotation(Quat::identity()), Rbt::fromRotation(b),
               Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 1.2) * b)};
     s.scheme = SplineScheme::Slerp;
-    const std::vector<double> heights = accelerationTraceHeights(s);
-    ASSERT_FALSE(heights.empty());
-    EXPECT_GT(*std::max_element(heights.begin(), heights.end()), 0.8);
-    EXPECT_EQ(std::count_if(heights.begin(), heights.end(), [](double h) { return h > 1e-3; }), 1);
+    const AccelerationPlot plot = accelerationPlot(s);
+    ASSERT_EQ(plot.jumps.size(), 1u);
+    EXPECT_NEAR(plot.jumps[0].jump, 1.2 * std::sqrt(2.0), 1e-12);
+    for (const double m : plot.magnitude) EXPECT_LT(m, 1e-6 * plot.axis) << "no spike: 0 within segments";
+    // The long way: the segments' ω⃗ are 2π − 1.2 about −x̂ and −ŷ.
+    s.path = PowerPath::Long;
+    EXPECT_NEAR(accelerationPlot(s).jumps[0].jump, (2.0 * std::numbers::pi - 1.2) * std::sqrt(2.0), 1e-12);
+}
+
+TEST(PaneView, EverySchemesAccelerationPlotSharesOneAxisAboveTheFiniteSchemesPeaks) {
+    AppState s;
+    s.keys = {Rbt::fromRotation(Quat::identity()), Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 1.2)),
+              Rbt::fromRotation(fromAxisAngle(glm::normalize(Vec3{0.2, 1.0, 0.3}), 2.0)),
+              Rbt::fromRotation(fromAxisAngle({0.0, 0.0, 1.0}, 0.4))};
+    double axis = 0.0, peakCatmullRom = 0.0, peakSquad = 0.0;
+    for (const SplineScheme scheme : {SplineScheme::Slerp, SplineScheme::CatmullRom, SplineScheme::Squad}) {
+        s.scheme = scheme;
+        const AccelerationPlot plot = accelerationPlot(s);
+        if (scheme == SplineScheme::Slerp) axis = plot.axis;
+        EXPECT_EQ(plot.axis, axis) << toString(scheme) << ": one axis for all three";
+        if (scheme == SplineScheme::CatmullRom) peakCatmullRom = plot.peak;
+        if (scheme == SplineScheme::Squad) peakSquad = plot.peak;
+        EXPECT_EQ(plot.jumps.empty(), scheme != SplineScheme::Slerp);
+    }
+    EXPECT_GE(axis, std::max(peakCatmullRom, peakSquad));
+    EXPECT_EQ(axis, niceAxisTop(std::max(peakCatmullRom, peakSquad)));
+    // The two finite peaks differ, and so do their heights on the shared axis.
+    EXPECT_GT(std::abs(peakCatmullRom - peakSquad), 0.05 * axis);
+}
+
+TEST(PaneView, NiceAxisTopIsTheNextOneTwoOrFiveStep) {
+    EXPECT_EQ(niceAxisTop(6.5), 10.0);
+    EXPECT_EQ(niceAxisTop(41.3), 50.0);
+    EXPECT_EQ(niceAxisTop(1.7), 2.0);
+    EXPECT_EQ(niceAxisTop(2.0), 2.0);
+    EXPECT_DOUBLE_EQ(niceAxisTop(0.03), 0.05);
+    EXPECT_EQ(niceAxisTop(0.0), 1e-12);
+}
+
+TEST(PaneView, TheAccelerationSamplesIncludeEveryKey) {
+    for (std::size_t n : {3u, 4u, 5u, 64u}) {
+        const std::size_t k = accelerationSampleCount(n);
+        EXPECT_GE(k, 65u);
+        EXPECT_EQ((k - 1) % (n - 1), 0u) << n << " keys";
+    }
 }
 
 }  // namespace
@@ -245,4 +274,24 @@ TEST(PaneView, TitlesNameTheSplineSchemeEachPaneInterpolatesWithWhenThereAreMore
     EXPECT_EQ(paneTitle(PaneKind::QuatPower, s), "Quaternion power");
 }
 
+namespace {
+
+TEST(PaneView, FormulaLinesBraceTheirSubscriptsAndCatmullRomsPointsAreNotNamedE) {
+    AppState s;
+    s.keys.push_back(Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 0.5)));
+    s.scheme = SplineScheme::Slerp;
+    EXPECT_EQ(matrixFormulaText(s), "M = (1−u) R_i + u R_{i+1}");
+    EXPECT_EQ(eulerFormulaText(s), "e = (1−u) e_i + u e_{i+1}  (deg)");
+    s.scheme = SplineScheme::CatmullRom;
+    const std::string bezier(splineFormulaText(s));
+    EXPECT_EQ(bezier, "Bézier c_i, c_i⁺, c_{i+1}⁻, c_{i+1} (slerps)");
+    EXPECT_EQ(bezier.find("e_"), std::string::npos) << "e names the Euler angles";
+    EXPECT_EQ(bezier.find("i+1 "), std::string::npos);
+    for (const std::string_view name : {kBezierAfterName, kBezierBeforeName}) {
+        EXPECT_EQ(name.find('e'), std::string::npos);
+        EXPECT_EQ(name.find('d'), std::string::npos);
+    }
+}
+
+}  // namespace
 }  // namespace rotlab::ui
