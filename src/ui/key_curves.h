@@ -7,11 +7,26 @@
 
 #include "math/euler.h"
 #include "math/rbt.h"
+#include "math/power.h"
 #include "math/spline.h"
 
 #include <vector>
 
 namespace rotlab::ui {
+
+// The quaternion pane's |ω⃗′| plot (ui/pane_view.h accelerationPlot says what it holds).
+struct AccelerationPlot {
+    std::vector<double> times;      // T_j
+    std::vector<double> magnitude;  // |ω⃗′(T_j)|, rad per unit T²
+    double peak = 0.0;              // the largest of `magnitude`
+    double axis = 1.0;              // the shared top of the y-axis, rad per unit T²
+    struct Jump {
+        std::size_t key = 0;  // the interior key k
+        double jump = 0.0;    // |ω⃗_k − ω⃗_{k−1}|, rad per unit T
+    };
+    std::vector<Jump> jumps;  // slerp only: every interior key's
+    bool pending = false;     // a key is being dragged: nothing computed
+};
 
 struct KeyCurves {
     // What the curves were built from: valid while these equal the state's.
@@ -26,11 +41,11 @@ struct KeyCurves {
     std::vector<Vec3> eulerAngles;    // their angles, the Euler pane's channels
     std::vector<Vec3> translations;   // t_i
 
-    // The quaternion pane's |ω⃗′| samples and the axis all schemes share (ui/pane_view.h
-    // accelerationPlot), built on first use from the keys above.
+    // The quaternion pane's |ω⃗′| plot (ui/pane_view.h accelerationPlot), built on first use
+    // from the keys above, for the quaternion pane's way `accelerationPath`.
     bool accelerationBuilt = false;
-    std::vector<double> accelerationTimes, acceleration;
-    double accelerationAxis = 0.0;
+    PowerPath accelerationPath = PowerPath::Short;
+    AccelerationPlot accelerationPlot;
 };
 
 }  // namespace rotlab::ui

@@ -51,11 +51,14 @@ void speedPlot(const AppState& state, PaneKind pane) {
     const bool acceleration = manyKeys && pane == PaneKind::QuatPower;
     const double end = endTime(state);  // the plot spans [0, N−1] (α ∈ [0, 1] with two keys)
     const std::size_t n = curve.omega.size();
-    const AccelerationPlot accel = acceleration ? accelerationPlot(state) : AccelerationPlot{};
+    static const AccelerationPlot kNoPlot{};
+    const AccelerationPlot& accel = acceleration ? accelerationPlot(state) : kNoPlot;
     const bool jumps = !accel.jumps.empty();
     if (curve.undefinedAlpha) {
         ImGui::TextColored(kRedText, manyKeys ? "ω undefined at T = %.2f: det M = %.2g" : "ω undefined at α = %.2f: det M = %.2g",
                            *curve.undefinedAlpha, shown(curve.undefinedDet, 5e-13));
+    } else if (acceleration && accel.pending) {
+        ImGui::TextColored(kDimText, "ω per unit T: max %.2f; |ω′| when the drag ends", peak);
     } else if (acceleration && jumps) {
         ImGui::TextColored(kDimText, "ω per unit T: max %.2f; |ω′| (pink) 0 between keys, at a key ω jumps by Δω (▲)",
                            peak);
@@ -109,7 +112,7 @@ void speedPlot(const AppState& state, PaneKind pane) {
         }
     }
     flush();
-    if (acceleration) {
+    if (acceleration && !accel.pending) {
         // |ω⃗′| from the bottom on the shared axis, labelled at the top right.
         auto yAccel = [&](double a) {
             return bottom - toFloat(std::min(a / accel.axis, 1.0)) * (bottom - top);

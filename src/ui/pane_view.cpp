@@ -348,33 +348,34 @@ double largestAcceleration(const QuatSpline& spline, std::size_t count, std::vec
 
 }  // namespace
 
-AccelerationPlot accelerationPlot(const AppState& state) {
-    AccelerationPlot plot;
-    if (state.keys.size() < 3) return plot;
+const AccelerationPlot& accelerationPlot(const AppState& state) {
+    static const AccelerationPlot kNone{};
+    if (state.keys.size() < 3) return kNone;
+    // While a key is dragged the keys change every frame: no |ω⃗′| (three splines' samples a
+    // frame would not fit the frame budget); it returns at the release.
+    static const AccelerationPlot kDragging = [] {
+        AccelerationPlot p;
+        p.pending = true;
+        return p;
+    }();
+    if (state.drag && state.drag->target != DragTarget::Eye) return kDragging;
     const KeyCurves& c = keyCurves(state);
     KeyCurves& cache = state.curves;  // mutable: a cache of the keys' curves
-    if (!cache.accelerationBuilt) {
-        const std::size_t count = accelerationSampleCount(state.keys.size());
-        std::vector<Quat> rotations;
-        for (const Rbt& key : state.keys) rotations.push_back(key.r);
-        cache.accelerationTimes.clear();
-        cache.acceleration.clear();
-        largestAcceleration(c.quat, count, &cache.accelerationTimes, &cache.acceleration);
-        // The shared axis: the two schemes whose |ω⃗′| is finite, on the same keys.
-        double finitePeak = 0.0;
-        for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
-            finitePeak = std::max(finitePeak, scheme == state.scheme
-                                                  ? largestAcceleration(c.quat, count, nullptr, nullptr)
-                                                  : largestAcceleration(makeQuatSpline(rotations, scheme), count,
-                                                                        nullptr, nullptr));
-        }
-        cache.accelerationAxis = niceAxisTop(finitePeak);
-        cache.accelerationBuilt = true;
+    if (cache.accelerationBuilt && cache.accelerationPath == state.path) return cache.accelerationPlot;
+    AccelerationPlot plot;
+    const std::size_t count = accelerationSampleCount(state.keys.size());
+    std::vector<Quat> rotations;
+    for (const Rbt& key : state.keys) rotations.push_back(key.r);
+    plot.peak = largestAcceleration(c.quat, count, &plot.times, &plot.magnitude);
+    // The shared axis: the two schemes whose |ω⃗′| is finite, on the same keys.
+    double finitePeak = 0.0;
+    for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
+        finitePeak = std::max(finitePeak, scheme == state.scheme
+                                              ? plot.peak
+                                              : largestAcceleration(makeQuatSpline(rotations, scheme), count,
+                                                                    nullptr, nullptr));
     }
-    plot.times = cache.accelerationTimes;
-    plot.magnitude = cache.acceleration;
-    for (const double a : plot.magnitude) plot.peak = std::max(plot.peak, a);
-    plot.axis = cache.accelerationAxis;
+    plot.axis = niceAxisTop(finitePeak);
     if (state.scheme == SplineScheme::Slerp) {
         const auto velocity = [&](std::size_t i) {
             const Quat t = normalize(state.keys[i + 1].r * conjugate(state.keys[i].r));
@@ -384,7 +385,10 @@ AccelerationPlot accelerationPlot(const AppState& state) {
             plot.jumps.push_back({k, glm::length(velocity(k) - velocity(k - 1))});
         }
     }
-    return plot;
+    cache.accelerationPlot = std::move(plot);
+    cache.accelerationPath = state.path;
+    cache.accelerationBuilt = true;
+    return cache.accelerationPlot;
 }
 
 std::optional<Quat> nearestRotation(const Mat3& m) {

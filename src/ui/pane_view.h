@@ -181,23 +181,13 @@ inline constexpr std::string_view kBezierBeforeName = "c_{i+1}⁻";  // math/spl
 // slerp's ω⃗ is constant on a segment and jumps at each interior key k by
 // Δω = |ω⃗_k − ω⃗_{k−1}| (ω⃗_i = 2 log(T_i^±) of the segment's powered transition, state.path's
 // way): an unbounded |ω⃗′| that `jumps` gives as jumps (drawn as markers), never as a height.
-struct AccelerationPlot {
-    std::vector<double> times;      // T_j
-    std::vector<double> magnitude;  // |ω⃗′(T_j)|, rad per unit T²
-    double peak = 0.0;              // the largest of `magnitude`
-    double axis = 1.0;              // the shared top of the y-axis, rad per unit T²
-    struct Jump {
-        std::size_t key = 0;  // the interior key k
-        double jump = 0.0;    // |ω⃗_k − ω⃗_{k−1}|, rad per unit T
-    };
-    std::vector<Jump> jumps;  // slerp only: every interior key's
-};
 // K = (N−1) ⌈64/(N−1)⌉ + 1: at least 65 samples, the keys among them.
 std::size_t accelerationSampleCount(std::size_t keyCount);
 // The smallest 1, 2 or 5 × 10ᵏ ≥ value (1e-12 for value ≤ 1e-12).
 double niceAxisTop(double value);
-// The plot for `state` (more than two keys; the samples are cached with the keys' curves).
-AccelerationPlot accelerationPlot(const AppState& state);
+// The plot for `state` (more than two keys; cached with the keys' curves, ui/key_curves.h).
+// While a key is dragged it is empty with `pending` set: shown again at the release.
+const AccelerationPlot& accelerationPlot(const AppState& state);
 
 // The rotation of the polar decomposition M = R S (Newton iteration R ← (R + R⁻ᵀ)/2), or
 // nullopt when det M ≤ 0 within 1e-12 (no rotation is nearest in the proper sense).

@@ -237,6 +237,19 @@ TEST(PaneView, EverySchemesAccelerationPlotSharesOneAxisAboveTheFiniteSchemesPea
     EXPECT_GT(std::abs(peakCatmullRom - peakSquad), 0.05 * axis);
 }
 
+TEST(PaneView, WhileAKeyIsDraggedTheAccelerationPlotWaitsForTheRelease) {
+    AppState s;
+    s.keys.push_back(Rbt::fromRotation(fromAxisAngle({0.0, 0.0, 1.0}, 0.7)));
+    s.scheme = SplineScheme::CatmullRom;
+    EXPECT_FALSE(accelerationPlot(s).pending);
+    EXPECT_FALSE(accelerationPlot(s).magnitude.empty());
+    s.drag = ActiveDrag{};  // a key's drag
+    EXPECT_TRUE(accelerationPlot(s).pending);
+    EXPECT_TRUE(accelerationPlot(s).magnitude.empty());
+    s.drag->target = DragTarget::Eye;  // the eye's leaves the keys: the plot stays
+    EXPECT_FALSE(accelerationPlot(s).pending);
+}
+
 TEST(PaneView, NiceAxisTopIsTheNextOneTwoOrFiveStep) {
     EXPECT_EQ(niceAxisTop(6.5), 10.0);
     EXPECT_EQ(niceAxisTop(41.3), 50.0);
