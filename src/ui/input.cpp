@@ -82,6 +82,22 @@ LastDrag::Frames lastDragFrames(const ActiveDrag& drag) {
             drag.target != DragTarget::Eye && drag.frame == ArcballFrame::ObjectEye};
 }
 
+// What the inspector reads of a drag: its ends, the applied Q, the constrained ends and the
+// frames of A Q A⁻¹ O.
+LastDrag lastDragOf(const ActiveDrag& drag, const Quat& q) {
+    const ArcballDrag& d = drag.arcball;
+    LastDrag last;
+    last.v0 = d.v0();
+    last.v1 = d.v1();
+    last.quat = q;
+    last.mode = d.mode();
+    last.frames = lastDragFrames(drag);
+    last.axis = d.axis();
+    last.c0 = d.constrainedV0();
+    last.c1 = d.constrainedV1();
+    return last;
+}
+
 }  // namespace
 
 void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& event) {
@@ -108,9 +124,9 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             drag.targetAtPress = targetRbt(state, drag.target, drag.key);
             drag.auxiliaryFrame = setup.auxiliaryFrame;
             drag.frame = state.frame;
+            drag.constraintAxes = activeConstraintAxes(state, event.shift, event.ctrl);
             drag.pointerPath.push_back(drag.arcball.v0());
-            state.lastDrag =
-                LastDrag{drag.arcball.v0(), drag.arcball.v1(), Quat::identity(), setup.mode, lastDragFrames(drag)};
+            state.lastDrag = lastDragOf(drag, Quat::identity());
             state.drag = drag;
             return;
         }
@@ -134,7 +150,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
                 moved.r = normalize(moved.r);
                 target = moved;
             }
-            state.lastDrag = LastDrag{drag.arcball.v0(), drag.arcball.v1(), q, drag.arcball.mode(), lastDragFrames(drag)};
+            state.lastDrag = lastDragOf(drag, q);
             return;
         }
         case MouseEvent::Kind::Release:
