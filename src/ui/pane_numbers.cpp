@@ -29,10 +29,12 @@ constexpr ImU32 kAlphaCursor = IM_COL32(120, 200, 255, 200);
 constexpr ImU32 kAcceleration = IM_COL32(255, 120, 220, 230);  // ω′, more than two keys
 constexpr ImU32 kKeyTick = IM_COL32(200, 204, 214, 90);
 
-// The speed plot's least height, in font sizes: a panel with less room left scrolls to it
-// (near gimbal lock, with the rings or the turns one by one, the Euler pane's lines left it a
-// sliver where its speed matters most).
-constexpr float kMinSpeedPlotFonts = 4.0f;
+// The Euler pane's speed plot's least height, in font sizes: a panel with less room left
+// scrolls to it (near gimbal lock, with the rings or the turns one by one, its lines left the
+// plot a sliver where its speed matters most). The other panes' plots take what is left, a
+// sliver at least, so their numbers stay on screen without scrolling.
+constexpr float kMinEulerSpeedPlotFonts = 4.0f;
+constexpr float kMinSpeedPlotFonts = 0.5f;
 
 // ω(α) over [0, 1], filling the rest of the panel: a header line (what is plotted, its unit and
 // peak, or where it is undefined), then the curve under it, with the current α marked. The
@@ -73,7 +75,8 @@ void speedPlot(const AppState& state, PaneKind pane) {
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float font = ImGui::GetFontSize();
     // The rest of the panel, but never less than a readable height (the panel then scrolls).
-    const ImVec2 size{std::max(avail.x, 4.0f), std::max(avail.y, kMinSpeedPlotFonts * font)};
+    const float least = pane == PaneKind::EulerLerp ? kMinEulerSpeedPlotFonts : kMinSpeedPlotFonts;
+    const ImVec2 size{std::max(avail.x, 4.0f), std::max(avail.y, least * font)};
     const ImVec2 lo = ImGui::GetCursorScreenPos();
     const ImVec2 hi{lo.x + size.x, lo.y + size.y};
     ImGui::Dummy(size);
