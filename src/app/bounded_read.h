@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -22,5 +23,14 @@ std::string_view withoutUtf8Bom(std::string_view text);
 //   "<what>: too large (<limitName> is at most <limitBytes> bytes)"
 std::string readFileBounded(const std::string& path, std::size_t limitBytes, std::string_view what,
                             std::string_view limitName);
+
+// The file's lines, streamed (the same limits and refusals as readFileBounded; the byte order
+// mark skipped): onLine gets each line without its '\n' (a '\r' before it kept), the last
+// one ("" after a final newline) too, while the file is read in 64 KiB pieces, so the memory
+// held is one line. A line longer than lineLimitBytes is UsageError "<what>: line L is
+// longer than N bytes".
+void forEachLineBounded(const std::string& path, std::size_t limitBytes, std::size_t lineLimitBytes,
+                        std::string_view what, std::string_view limitName,
+                        const std::function<void(std::string_view line)>& onLine);
 
 }  // namespace rotlab::app

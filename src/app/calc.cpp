@@ -5,6 +5,7 @@
 #include "app/calc_cli.h"
 #include "app/calc_output.h"
 #include "app/cli_args.h"
+#include "app/bounded_read.h"
 #include "app/keys_csv.h"
 #include "math/arcball.h"
 #include "math/code_snippet.h"
@@ -104,15 +105,22 @@ std::string shortNumber(double value) {
     return std::string(buf, end);
 }
 
-// spline: the keys come as Q0 Q1 ... or from --keys FILE.csv; --t T or --samples K.
-std::vector<Quat> splineKeys(const Inputs& in, CalcResult& result) {
+// spline: the keys come as Q0 Q1 ... or from --keys FILE; --t T, --samples K or --at T1,T2,...
+struct SplineKeys {
+    std::vector<Quat> keys;
+    std::vector<double> times;  // seconds from the first key; empty: 0 ... N-1
+};
+
+SplineKeys splineKeys(const Inputs& in, CalcResult& result) {
     const std::vector<Quat>& listed = in.get<std::vector<Quat>>("Q");
     const bool fromFile = in.has("--keys");
-    if (!fromFile && (in.get<bool>("--fix-flips") || in.has("--max-jump")))
-        throw UsageError("--fix-flips and --max-jump apply to --keys FILE only");
+    if (!fromFile && (in.get<bool>("--fix-flips") || in.has("--max-jump") || in.has("--keys-format") ||
+                      in.has("--every")))
+        throw UsageError("--fix-flips, --max-jump, --keys-format and --every apply to --keys FILE only");
     if (fromFile && !listed.empty())
         throw UsageError("give the keys either as Q0 Q1 ... or with --keys FILE, not both");
-    std::vector<Quat> keys = listed;
+    SplineKeys out;
+    out.keys = listed;
     if (fromFile) {
         KeysCsvOptions options;
         options.fixSignFlips = in.get<bool>("--fix-flips");
@@ -120,54 +128,110 @@ std::vector<Quat> splineKeys(const Inputs& in, CalcResult& result) {
             options.maxJumpRadians = in.get<double>("--max-jump");
             if (!(options.maxJumpRadians >= 0.0)) throw UsageError("--max-jump: must not be negative");
         }
+        if (in.has("--keys-format")) options.format = *parseKeysFormat(in.get<std::string>("--keys-format"));
+        if (in.has("--every")) options.every = in.get<std::size_t>("--every");
         const KeysCsv csv = readKeysCsv(in.get<std::string>("--keys"), options);
         result.warnings = csv.warnings;
-        bool uniform = true;
-        for (const KeySample& k : csv.samples) {
-            keys.push_back(k.q);
-            uniform = uniform && k.t == static_cast<double>(keys.size() - 1);
-        }
-        if (csv.hasTime && !uniform) {
-            result.warnings.push_back(quotedForMessage(in.get<std::string>("--keys")) +
-                                      ": the t column is read and checked, but the spline puts key k at T = k");
-        }
-        if (keys.size() > kMaxSplineKeys) {
-            throw UsageError("--keys: " + std::to_string(keys.size()) +
-                             " samples, a spline takes at most 64 keys");
+        out.keys.reserve(csv.samples.size());
+        for (const KeySample& k : csv.samples) out.keys.push_back(k.q);
+        if (csv.hasTime && csv.samples.size() >= 2) {
+            out.times.reserve(csv.samples.size());
+            for (const KeySample& k : csv.samples) out.times.push_back(k.t - csv.samples.front().t);
         }
     }
-    if (keys.size() < kMinSplineKeys) {
-        throw UsageError(keys.empty() ? "missing keys: Q0 Q1 ... (at least 2) or --keys FILE"
-                                      : "a spline needs at least 2 keys, got " + std::to_string(keys.size()));
+    if (out.keys.size() < kMinSplineKeys) {
+        throw UsageError(out.keys.empty() ? "missing keys: Q0 Q1 ... (at least 2) or --keys FILE"
+                                          : "a spline needs at least 2 keys, got " + std::to_string(out.keys.size()));
     }
-    if (keys.size() > kMaxSplineKeys)
-        throw UsageError("a spline takes at most 64 keys, got " + std::to_string(keys.size()));
-    return keys;
+    if (out.keys.size() > kMaxSplineKeys)
+        throw UsageError("a spline takes at most " + std::to_string(kMaxSplineKeys) + " keys, got " +
+                         std::to_string(out.keys.size()));
+    return out;
+}
+
+// "[0, N-1] = [0, 3] for 4 keys", or "[0, 12.5] (seconds from the first key's time)".
+std::string timeRangeText(const SplineKeys& k) {
+    if (k.times.empty())
+        return "[0, N-1] = [0, " + shortNumber(static_cast<double>(k.keys.size() - 1)) + "] for " +
+               std::to_string(k.keys.size()) + " keys";
+    return "[0, " + shortNumber(k.times.back()) + "] (the keys' times in seconds from the first)";
+}
+
+// --at T1,T2,... or @FILE (one time a line; blank lines and # comments skipped).
+std::vector<double> atTimes(const std::string& text, const SplineKeys& k) {
+    std::vector<std::pair<std::string, std::string>> items;  // (where, text)
+    std::string fileText;
+    if (text.starts_with('@')) {
+        const std::string path = text.substr(1);
+        const std::string name = quotedForMessage(path);
+        fileText = readFileBounded(path, kMaxKeyFileBytes, "times file " + name, "a times file");
+        std::size_t lineNumber = 0;
+        for (std::size_t start = 0; start <= fileText.size();) {
+            const std::size_t end = std::min(fileText.find('\n', start), fileText.size());
+            std::string line = fileText.substr(start, end - start);
+            start = end + 1;
+            ++lineNumber;
+            if (!line.empty() && line.back() == '\r') line.pop_back();
+            const std::size_t first = line.find_first_not_of(" \t");
+            if (first == std::string::npos || line[first] == '#') continue;
+            items.emplace_back("--at " + name.substr(1, name.size() - 2) + ":" + std::to_string(lineNumber), line);
+        }
+    } else {
+        std::size_t start = 0, index = 0;
+        for (;;) {
+            const std::size_t comma = text.find(',', start);
+            ++index;
+            items.emplace_back("--at (item " + std::to_string(index) + ")",
+                               text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+            if (comma == std::string::npos) break;
+            start = comma + 1;
+        }
+    }
+    if (items.empty()) throw UsageError("--at: no times");
+    if (items.size() > calc::kMaxSampleCount)
+        throw UsageError("--at: " + std::to_string(items.size()) + " times, at most " + std::to_string(calc::kMaxSampleCount));
+    const double last = k.times.empty() ? static_cast<double>(k.keys.size() - 1) : k.times.back();
+    std::vector<double> times;
+    times.reserve(items.size());
+    for (const auto& [where, item] : items) {
+        const double t = parseFinite(where, item);
+        if (!(t >= 0.0 && t <= last))
+            throw UsageError(where + ": " + shortNumber(t) + " is outside " + timeRangeText(k));
+        times.push_back(t);
+    }
+    return times;
 }
 
 CalcResult runSpline(const Inputs& in) {
     CalcResult result;
-    if (in.has("--t") == in.has("--samples"))
-        throw UsageError(in.has("--t") ? "give --t T or --samples K, not both" : "missing --t T or --samples K");
-    const std::vector<Quat> keys = splineKeys(in, result);
-    const QuatSpline spline = makeQuatSpline(keys, in.get<SplineScheme>("--scheme"));
-    const double last = static_cast<double>(keys.size() - 1);
+    const int modes = (in.has("--t") ? 1 : 0) + (in.has("--samples") ? 1 : 0) + (in.has("--at") ? 1 : 0);
+    if (modes != 1)
+        throw UsageError(modes == 0 ? "missing --t T, --samples K or --at T1,T2,..."
+                                    : "give one of --t T, --samples K and --at T1,T2,...");
+    const SplineKeys keys = splineKeys(in, result);
+    const QuatSpline spline = makeQuatSpline(keys.keys, in.get<SplineScheme>("--scheme"), keys.times);
+    const double last = endTime(spline);
     if (in.has("--t")) {
         const double t = in.get<double>("--t");
-        if (!(t >= 0.0 && t <= last)) {
-            throw UsageError("--t: " + shortNumber(t) + " is outside [0, N-1] = [0, " +
-                             shortNumber(last) + "] for " + std::to_string(keys.size()) + " keys");
-        }
+        if (!(t >= 0.0 && t <= last)) throw UsageError("--t: " + shortNumber(t) + " is outside " + timeRangeText(keys));
         result.quat = evaluate(spline, t);
-        const SplineTime s = splineTime(keys.size(), t);
+        const SplineTime s = splineTime(spline.times, keys.keys.size(), t);
         result.notes.push_back("segment " + std::to_string(s.segment) + " (keys " + std::to_string(s.segment) +
                                " to " + std::to_string(s.segment + 1) + "), u = " + calc::formatNumber(s.u));
         return result;
     }
     std::vector<calc::MotionSample> samples;
-    for (const SplineSample& s : sampleEvenly(spline, in.get<std::size_t>("--samples")))
-        samples.push_back({s.t, s.q, s.omega, s.omegaDot});
+    if (in.has("--at")) {
+        for (double t : atTimes(in.get<std::string>("--at"), keys)) {
+            const SplineSample s = sampleAt(spline, t);
+            samples.push_back({s.t, s.q, s.omega, s.omegaDot});
+        }
+    } else {
+        for (const SplineSample& s : sampleEvenly(spline, in.get<std::size_t>("--samples")))
+            samples.push_back({s.t, s.q, s.omega, s.omegaDot});
+    }
     result.samples = std::move(samples);
+    result.samplesInSeconds = !keys.times.empty();
     return result;
 }
 
@@ -363,39 +427,60 @@ const std::vector<Subcommand> kSubcommands = {
      {}, {"quat", "translation"}, "  quat: r^-1; translation: -(r^-1 t)",
      [](const Inputs& in) { return rbtResult(inverse(Rbt{in.get<Vec3>("T"), in.get<Quat>("Q")})); }},
 
-    {"spline", "keys c_0 ... c_{N-1} at T = 0 ... N-1: piecewise slerp, Catmull-Rom (CS175) or squad",
-     {{"Q", ValueKind::UnitQuat, "the keys c_0, c_1, ... (2 to 64, each normalized first; not zero)",
+    {"spline", "keys c_0 ... c_{N-1} at T = 0 ... N-1 or their own times: piecewise slerp, Catmull-Rom (CS175) or squad",
+     {{"Q", ValueKind::UnitQuat, "the keys c_0, c_1, ... (2 or more, each normalized first; not zero)",
        /*repeated=*/true}},
      {{"--scheme", ValueKind::SplineScheme, "", "the interpolation (formulas below)"},
-      {"--t", ValueKind::Number, "", "the time T in [0, N-1]: print quat", /*optional=*/true},
+      {"--t", ValueKind::Number, "", "the time T: print quat", /*optional=*/true},
       {"--samples", ValueKind::SampleCount, "",
        "K evenly spaced samples, K from 2 to 10000: print samples", true},
+      {"--at", ValueKind::TimeList, "",
+       "samples at these times (at most 10000; @FILE: one a line): print samples", true},
       {"--keys", ValueKind::File, "",
-       "read the keys from a CSV instead: rows w,x,y,z or t,w,x,y,z, a header\n"
-       "                            row allowed; warns on stderr of sign flips, jumps and\n"
-       "                            non-unit rows (normalized); a bad row is an error",
+       "read the keys from a file instead: rotlab's CSV (w,x,y,z or t,w,x,y,z),\n"
+       "                            a CSV with a header naming its columns (qw qx qy qz,\n"
+       "                            t|time|timestamp, tx ty tz; EuRoC's), TUM or KITTI\n"
+       "                            poses; times are seconds (EuRoC's ns converted),\n"
+       "                            counted from the first row's. Warns on stderr (one\n"
+       "                            line per kind) of sign flips, jumps, non-unit rows\n"
+       "                            and repeated times (the later row dropped); a bad\n"
+       "                            row or a time going back is an error (up to 100000\n"
+       "                            rows)",
        true},
-      {"--fix-flips", ValueKind::Switch, "", "with --keys: negate a row whose dot with the row before is < 0"},
+      {"--keys-format", ValueKind::KeysFormat, "", "with --keys: the file's layout (default auto)", true},
+      {"--every", ValueKind::Every, "", "with --keys: keep rows 0, N, 2N, ... and the last", true},
+      {"--fix-flips", ValueKind::Switch, "", "with --keys: negate the rows from a sign flip to the next one"},
       {"--max-jump", ValueKind::Angle, "",
        "with --keys: warn of a step between rows larger than this (default 45 deg)", true}},
      {"quat", "samples"},
-     "  quat (with --t): q(T); segment i = floor(T), the last key belonging to the last\n"
-     "  segment (i <= N-2), u = T - i:\n"
+     "  Keys at times t_0 < ... < t_{N-1}: 0 ... N-1, or a key file's times (seconds from\n"
+     "  the first). quat (with --t): q(T) on segment i, t_i <= T < t_{i+1} (binary search;\n"
+     "  the last key belongs to the last segment, i <= N-2), u = (T - t_i)/h_i with\n"
+     "  h_i = t_{i+1} - t_i (uniform: i = floor(T), u = T - i):\n"
      "    slerp:       slerp(c_i, c_{i+1}, u), short way\n"
      "    catmull-rom: the Bezier curve c_i, d_i, e_{i+1}, c_{i+1} by de Casteljau with\n"
      "                 short-way slerp in place of lerp; d_i = (c_{i+1} c_{i-1}^-1)^(1/6) c_i,\n"
      "                 e_i = (c_{i+1} c_{i-1}^-1)^(-1/6) c_i, powers the short way, phantom\n"
-     "                 keys c_{-1} = c_0, c_N = c_{N-1}\n"
+     "                 keys c_{-1} = c_0, c_N = c_{N-1}; with uneven times the powers are\n"
+     "                 a_i = h_i/(3(h_{i-1} + h_i)) and -b_i = -h_{i-1}/(3(h_{i-1} + h_i))\n"
+     "                 (h_{-1} = h_0, h_{N-1} = h_{N-2}): both sides of key i then leave it\n"
+     "                 at w = 2 log(c_{i+1} c_{i-1}^-1)/(h_{i-1} + h_i) rad/s\n"
      "    squad:       signs aligned first (c_{i+1} -> -c_{i+1} when c_i.c_{i+1} < 0), then\n"
      "                 slerp(slerp(c_i, c_{i+1}, u), slerp(s_i, s_{i+1}, u), 2u(1-u)), each\n"
      "                 slerp (b a^-1)^alpha a exactly as given (no sign flips), s_0 = c_0,\n"
      "                 s_{N-1} = c_{N-1}, s_i = c_i exp(-(log(c_i^-1 c_{i+1}) + log(c_i^-1 c_{i-1}))/4),\n"
-     "                 log [cos(theta/2), a sin(theta/2)] = [0, a theta/2], exp the inverse\n"
-     "  samples (with --samples K): [{t, quat, omega, omega_dot}] at T_j = j (N-1)/(K-1):\n"
-     "    omega = |w|, w = 2 vec(q' q^-1) the angular velocity (world frame), per unit T;\n"
-     "    omega_dot = d omega/dT = w.w'/|w|, per unit T^2 (angles in degrees, or radians\n"
-     "    with --rad); derivatives within T's segment (at an interior key: the segment it\n"
-     "    starts), by five-point differences: omega to ~1e-11, omega_dot to ~1e-8 rad",
+     "                 log [cos(theta/2), a sin(theta/2)] = [0, a theta/2], exp the inverse;\n"
+     "                 with uneven times, L+ = log(c_i^-1 c_{i+1}), L- = log(c_i^-1 c_{i-1}),\n"
+     "                 V = (L+ - L-)/(h_{i-1} + h_i): segment i starts from\n"
+     "                 s+_i = c_i exp((h_i V - L+)/2), segment i-1 ends at\n"
+     "                 s-_i = c_i exp(-(h_{i-1} V + L-)/2), both sides then at velocity V\n"
+     "  samples (with --samples K): [{t, quat, omega, omega_dot}] at\n"
+     "    T_j = t_0 + j (t_{N-1} - t_0)/(K-1) (with --at: at the times given):\n"
+     "    omega = |w|, w = 2 vec(q' q^-1) the angular velocity (world frame), per unit T\n"
+     "    (per second with a file's times); omega_dot = d omega/dT = w.w'/|w|, per unit T^2\n"
+     "    (angles in degrees, or radians with --rad); derivatives within T's segment (at an\n"
+     "    interior key: the segment it starts), by five-point differences: omega to ~1e-11,\n"
+     "    omega_dot to ~1e-8 rad per unit u",
      runSpline},
 
     {"arcball", "a drag from pixel v0 to v1 on the sphere's screen circle: [v0.v1, v0 x v1]",

@@ -1,6 +1,7 @@
 #include "app/calc_cli.h"
 
 #include "app/cli_args.h"
+#include "app/keys_csv.h"
 #include "app/options.h"
 
 #include <algorithm>
@@ -35,6 +36,9 @@ std::string_view metavar(ValueKind kind) {
         case ValueKind::SampleCount: return "K";
         case ValueKind::Angle: return "ANGLE";
         case ValueKind::File: return "FILE";
+        case ValueKind::KeysFormat: return "auto|csv|tum|euroc|kitti";
+        case ValueKind::Every: return "N";
+        case ValueKind::TimeList: return "T1,T2,...|@FILE";
     }
     return "?";
 }
@@ -135,6 +139,11 @@ Value parseTypedValue(ValueKind kind, const std::string& name, std::string_view 
         case ValueKind::Angle: return parseNumber(name, text) * radiansPerUnit;
         case ValueKind::File:
             if (text.empty()) throw UsageError(name + ": empty file name");
+            return std::string(text);
+        case ValueKind::KeysFormat: return std::string(toString(parseKeysFormatOption(name, text)));
+        case ValueKind::Every: return parseEveryOption(name, text);
+        case ValueKind::TimeList:
+            if (text.empty() || text == "@") throw UsageError(name + ": expected times T1,T2,... or @FILE");
             return std::string(text);
     }
     throw UsageError(name + ": unsupported value kind");

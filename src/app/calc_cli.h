@@ -43,6 +43,9 @@ enum class ValueKind {
     SampleCount,     // a whole number in [kMinSampleCount, kMaxSampleCount]
     Angle,           // one finite angle in the chosen unit → radians
     File,            // a file name, not empty
+    KeysFormat,      // auto | csv | tum | euroc | kitti (app/keys_csv.h), kept as its name
+    Every,           // a whole number in [1, kMaxKeyFileRows]: keep every N-th row
+    TimeList,        // T1,T2,... or @FILE (one time a line), kept as given; the run reads it
 };
 
 // The range of --samples K (spline).

@@ -18,6 +18,7 @@ struct Null {};
 struct SampleRows {
     std::vector<std::array<double, 7>> rows;
     std::string speedUnit;  // "deg" or "rad", for the text's header
+    std::string timeUnit;   // "s" (a recording's times) or "unit t"
 };
 
 // One printed member: its JSON key, its text label and its value, already in output units.
@@ -61,7 +62,7 @@ std::vector<Field> fieldsOf(const CalcResult& r, AngleUnit unit) {
     if (r.residualAngle)
         f.push_back({"residual_angle", "residual angle about v0" + unitName, *r.residualAngle * perRadian});
     if (r.samples) {
-        SampleRows rows{{}, degrees ? "deg" : "rad"};
+        SampleRows rows{{}, degrees ? "deg" : "rad", r.samplesInSeconds ? "s" : "unit t"};
         for (const MotionSample& s : *r.samples)
             rows.rows.push_back({s.t, s.quat.w, s.quat.x, s.quat.y, s.quat.z, s.omega * perRadian,
                                  s.omegaDot * perRadian});
@@ -145,8 +146,8 @@ struct TextValue {
     }
     // A header line, then one row per sample: t, quat [w, x, y, z], omega, omega_dot.
     std::string operator()(const SampleRows& samples) const {
-        std::string out = "t, quat [w, x, y, z], omega (" + samples.speedUnit + "/unit t), omega_dot (" +
-                          samples.speedUnit + "/unit t^2)";
+        std::string out = "t, quat [w, x, y, z], omega (" + samples.speedUnit + "/" + samples.timeUnit +
+                          "), omega_dot (" + samples.speedUnit + "/" + samples.timeUnit + "^2)";
         for (const auto& s : samples.rows) {
             out += "\n" + indent + textNumber(s[0]) + ", " + formatList({s[1], s[2], s[3], s[4]}) + ", " +
                    textNumber(s[5]) + ", " + textNumber(s[6]);

@@ -44,6 +44,7 @@ struct CalcResult {
     std::optional<Vec3> v1;                     // "v1": lifted end, eye coordinates
     std::optional<double> residualAngle;        // "residual_angle" (radians inside)
     std::optional<std::vector<MotionSample>> samples;  // "samples": [{t, quat, omega, omega_dot}]
+    bool samplesInSeconds = false;  // the samples' t is seconds (the text header says /s)
     std::optional<std::string> snippet;         // "snippet": code text (the text output is it, verbatim)
     std::vector<std::string> notes;             // text only: remarks under the numbers
     std::vector<std::string> warnings;          // stderr, one line each, in both formats

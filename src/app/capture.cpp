@@ -296,6 +296,12 @@ void applyTimeOptions(const CaptureOptions& options, ui::AppState& state) {
         if (!(*options.time >= 0.0 && *options.time <= end)) {
             char got[32];
             std::snprintf(got, sizeof got, "%.17g", *options.time);
+            if (ui::hasKeyTimes(state)) {
+                char last[32];
+                std::snprintf(last, sizeof last, "%.17g", end);
+                throw UsageError(std::string("capture --time: expected seconds in [0, ") + last +
+                                 "] (the keys' times, from the first), got " + got);
+            }
             throw UsageError("capture --time: expected a number in [0, " + std::to_string(n - 1) +
                              "] (" + std::to_string(n) + " keys), got " + got);
         }
@@ -319,6 +325,8 @@ int runCapture(const std::vector<std::string>& args) {
     if (options.keysFile) {
         KeysCsvOptions csv;
         csv.fixSignFlips = options.fixFlips;
+        csv.format = options.keysFormat;
+        csv.every = options.every;
         loadKeysIntoState(*options.keysFile, csv, state);
     }
     if (options.scheme) state.scheme = *options.scheme;

@@ -1,6 +1,7 @@
 #include "app/capture_options.h"
 
 #include "app/cli_args.h"
+#include "app/keys_csv.h"
 #include "app/limits.h"
 #include "app/options.h"
 
@@ -28,13 +29,21 @@ const char* const kCaptureUsage =
     "  --state FILE           start from this state file (the window's --state-out format)\n"
     "  --demo NAME|FILE.json  start from a demo (rotlab --list-demos), its card shown\n"
     "  --alpha A              α in [0, 1] (overrides the state's; two keys only)\n"
-    "  --time T               the time T in [0, N-1] with N keys (overrides the state's; with\n"
-    "                         two keys T is α)\n"
-    "  --keys FILE.csv        the keys from a CSV of samples: rows w,x,y,z or t,w,x,y,z (a\n"
-    "                         header allowed), one key per row at times 0 .. N-1 (2..64 rows);\n"
-    "                         sign flips, jumps over 45 deg and non-unit rows are flagged on\n"
-    "                         stderr; a bad row is FILE:LINE: reason, exit 2\n"
-    "  --fix-flips            with --keys: negate a row whose dot with the one before is < 0\n"
+    "  --time T               the time T in [0, N-1] with N keys, or in seconds in [0, the last\n"
+    "                         key's time] when the keys carry times (overrides the state's;\n"
+    "                         with two keys T is α)\n"
+    "  --keys FILE            the keys from a recording, one key per row (2..100000 rows):\n"
+    "                         rotlab's CSV w,x,y,z or t,w,x,y,z, a CSV whose header names its\n"
+    "                         columns (qw qx qy qz, t|time|timestamp, tx ty tz; EuRoC's\n"
+    "                         #timestamp [ns],p_RS_R_x [m],...), TUM (timestamp tx ty tz qx\n"
+    "                         qy qz qw) or KITTI poses (12 numbers: [R | t]); the rows'\n"
+    "                         translations kept, their times (seconds, from the first) the\n"
+    "                         keys' times. Sign flips, jumps over 45 deg, non-unit rows and\n"
+    "                         repeated times (the later dropped) are summarized on stderr,\n"
+    "                         one line per kind; a bad row is FILE:LINE: reason, exit 2\n"
+    "  --keys-format F        with --keys: auto (default) | csv | tum | euroc | kitti\n"
+    "  --every N              with --keys: keep the rows 0, N, 2N, ... and the last\n"
+    "  --fix-flips            with --keys: negate the rows from a sign flip to the next one\n"
     "  --scheme S             slerp | catmull-rom | squad: how the keys are interpolated\n"
     "                         (math/spline.h; the other panes follow per channel)\n"
     "  --from Q, --to Q       key A / key B rotation: W,X,Y,Z | aa:AX,AY,AZ,DEG |\n"
@@ -154,6 +163,8 @@ OptionTable captureTable(CaptureOptions& o) {
         {"--time", {}, true, [&o](V, V text) { o.time = parseNumber("capture --time", text); }},
         {"--keys", {}, true, [&o](V, V text) { o.keysFile = text; }},
         {"--fix-flips", {}, false, [&o](V, V) { o.fixFlips = true; }},
+        {"--keys-format", {}, true, [&o](V flag, V text) { o.keysFormat = parseKeysFormatOption("capture " + flag, text); }},
+        {"--every", {}, true, [&o](V flag, V text) { o.every = parseEveryOption("capture " + flag, text); }},
         {"--scheme", {}, true, [&o](V, V text) {
              o.scheme = parseSplineScheme(text);
              if (!o.scheme) {
@@ -241,7 +252,7 @@ OptionTable captureTable(CaptureOptions& o) {
 
 CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
     CaptureOptions options;
-    parseOptions(captureTable(options), args);
+    const GivenOptions given = parseOptions(captureTable(options), args);
     if (options.help) return options;
     if (options.output.empty()) throw UsageError("capture: -o OUT.png is required");
     if (options.frames && options.output == "-") {
@@ -275,6 +286,9 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
         throw UsageError("capture --loop: only for .webp and .gif outputs");
     }
     if (options.fixFlips && !options.keysFile) throw UsageError("capture --fix-flips: only with --keys FILE.csv");
+    if (given.contains("--keys-format") && !options.keysFile)
+        throw UsageError("capture --keys-format: only with --keys FILE");
+    if (given.contains("--every") && !options.keysFile) throw UsageError("capture --every: only with --keys FILE");
     return options;
 }
 

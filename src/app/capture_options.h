@@ -2,6 +2,7 @@
 // against one table (app/options.h) before any file is read or any context made.
 #pragma once
 
+#include "app/keys_csv.h"
 #include "app/output_format.h"
 #include "math/euler.h"
 #include "math/quat.h"
@@ -38,6 +39,8 @@ struct CaptureOptions {
     std::optional<double> time;  // checked against the keys' range once the state is known
     std::optional<std::string> keysFile;
     bool fixFlips = false;
+    KeysFormat keysFormat = KeysFormat::Auto;  // --keys-format (app/keys_csv.h)
+    std::size_t every = 1;                     // --every N
     std::optional<SplineScheme> scheme;
     std::optional<Quat> from, to;
     PaneCrop pane = PaneCrop::All;

@@ -21,8 +21,8 @@ std::string_view trimmed(std::string_view text) {
     return text;
 }
 
-// One number: the whole of `item` must be a decimal floating-point literal (a leading '+' is
-// allowed), and finite. `what` says where it sits, e.g. "Q1 (item 2 of 4)".
+}  // namespace
+
 double parseFinite(const std::string& what, std::string_view item) {
     std::string_view digits = trimmed(item);
     if (digits.empty()) throw UsageError(what + ": empty, expected a number");
@@ -55,7 +55,6 @@ double parseFinite(const std::string& what, std::string_view item) {
     return value;
 }
 
-}  // namespace
 
 std::string escapedForTerminal(std::string_view text) {
     std::string out;

@@ -43,6 +43,10 @@ std::string quotedForMessage(std::string_view text);
 // e.g. parseNumbers("Q1", text, 4) → UsageError("Q1: expected 4 comma-separated numbers, got 3").
 std::vector<double> parseNumbers(std::string_view name, std::string_view text, std::size_t count);
 double parseNumber(std::string_view name, std::string_view text);
+// One number: the whole of `item` (blanks around it trimmed) must be a decimal floating-point
+// literal (a leading '+' allowed), and finite. `what` says where it sits in the message,
+// e.g. "Q1 (item 2 of 4): 'zero' is not a number".
+double parseFinite(const std::string& what, std::string_view item);
 // "W,X,Y,Z" → a quaternion (not normalized; a zero quaternion is an error).
 Quat parseQuat(std::string_view name, std::string_view text);
 // "X,Y,Z"

@@ -27,7 +27,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: rotlab [--state FILE | --demo NAME|FILE.json] [--state-out FILE]\n"
-    "              [--keys FILE.csv [--fix-flips]]   keys from samples (rotlab capture --help)\n"
+    "              [--keys FILE [--keys-format F] [--every N] [--fix-flips]]\n"
+    "                                    keys from a recording (rotlab capture --help)\n"
     "              [--frames N --screenshot OUT.png]\n"
     "       rotlab --list-demos                   the demos (--demo NAME): name and title\n"
     "       rotlab capture -o OUT.png [options]   (rotlab capture --help)\n"

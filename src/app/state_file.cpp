@@ -27,8 +27,9 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-// Written: 2 (a list of keys and "time"); read: 1 (two keys "a", "b" and "alpha") and 2.
-constexpr int kStateVersion = 2;
+// Written: 3 (a list of keys, "time" and the keys' optional "key_times"); read: 1 (two keys
+// "a", "b" and "alpha"), 2 (a list of keys at times 0 … N−1) and 3.
+constexpr int kStateVersion = 3;
 
 // Thrown inside the parser; parseState and loadStateFile turn it into one UsageError line.
 struct FieldError {
@@ -337,16 +338,39 @@ json parseJsonOnce(const std::string& jsonText) {
     }
 }
 
-// 1 or 2.
+// 1, 2 or 3.
 int readVersion(const json& root) {
     const json* version = member(root, "version");
-    if (version == nullptr) fail("version", "missing (this rotlab reads versions 1 and 2)");
+    if (version == nullptr) fail("version", "missing (this rotlab reads versions 1 to 3)");
     if (!version->is_number())
-        fail("version", "expected the number 1 or 2, got " + kindOf(*version));
+        fail("version", "expected the number 1, 2 or 3, got " + kindOf(*version));
     const double v = version->get<double>();
-    if (v != 1.0 && v != 2.0)
-        fail("version", "unsupported version " + version->dump() + " (this rotlab reads versions 1 and 2)");
+    if (v != 1.0 && v != 2.0 && v != 3.0)
+        fail("version", "unsupported version " + version->dump() + " (this rotlab reads versions 1 to 3)");
     return static_cast<int>(v);
+}
+
+// Version 3's "key_times": null (keys at 0 … N−1) or one finite time per key in seconds,
+// the first 0, strictly increasing.
+std::vector<double> readKeyTimes(const json& j, std::size_t keyCount) {
+    if (j.is_null()) return {};
+    const std::string expected = "expected null or " + std::to_string(keyCount) +
+                                 " increasing numbers from 0 (one per key)";
+    if (!j.is_array()) fail("key_times", expected + ", got " + kindOf(j));
+    if (j.size() != keyCount) fail("key_times", expected + ", got " + std::to_string(j.size()));
+    std::vector<double> times;
+    times.reserve(keyCount);
+    for (std::size_t i = 0; i < j.size(); ++i) {
+        const std::string field = "key_times[" + std::to_string(i) + "]";
+        if (!j[i].is_number()) fail(field, "expected a number, got " + kindOf(j[i]));
+        const double t = j[i].get<double>();
+        if (!std::isfinite(t)) fail(field, "expected a finite number, got " + j[i].dump());
+        if (i == 0 && t != 0.0) fail(field, "the first key's time must be 0, got " + j[i].dump());
+        if (i > 0 && !(t > times.back()))
+            fail(field, "expected a time after key_times[" + std::to_string(i - 1) + "], got " + j[i].dump());
+        times.push_back(t);
+    }
+    return times;
 }
 
 // Version 1's keys: {"a": Rbt, "b": Rbt}, always two (a missing one keeps the defaults' first
@@ -415,10 +439,19 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
             if (t != TargetV1::Eye) s.selectedKey = t == TargetV1::A ? 0 : 1;
         }
     } else {
-        if (const json* keys = member(root, "keys")) readKeysV2(*keys, s);
+        if (const json* keys = member(root, "keys")) {
+            readKeysV2(*keys, s);
+            s.keyTimes.clear();  // new keys: at 0 … N−1 unless their times follow
+        }
+        if (s.keyTimes.size() != s.keys.size()) s.keyTimes.clear();
+        if (const json* times = member(root, "key_times"); times && version >= 3)
+            s.keyTimes = readKeyTimes(*times, s.keys.size());
         const std::size_t last = s.keys.size() - 1;
-        if (const json* time = member(root, "time"))
-            s.time = readNumberIn(*time, "time", 0.0, static_cast<double>(last), "a number (0 to N−1)");
+        if (const json* time = member(root, "time")) {
+            s.time = s.keyTimes.empty()
+                         ? readNumberIn(*time, "time", 0.0, static_cast<double>(last), "a number (0 to N−1)")
+                         : readNumberIn(*time, "time", 0.0, s.keyTimes.back(), "a number (0 to the last key's time)");
+        }
         if (const json* target = member(root, "target"))
             s.target = readEnum<ui::DragTarget>(*target, "target", kTargets);
         if (const json* selected = member(root, "selected"))
@@ -426,7 +459,8 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
     }
     // A member left out keeps the defaults' value, brought into the (possibly shorter) list's
     // range.
-    s.time = std::clamp(s.time, 0.0, static_cast<double>(s.keys.size() - 1));
+    if (version == 1) s.keyTimes.clear();
+    s.time = std::clamp(s.time, 0.0, s.keyTimes.empty() ? static_cast<double>(s.keys.size() - 1) : s.keyTimes.back());
     s.selectedKey = std::min(s.selectedKey, s.keys.size() - 1);
     s.snippet.key = std::min(s.snippet.key, s.keys.size() - 1);
     if (const json* eye = member(root, "eye")) s.eye = readRbt(*eye, "eye", s.eye);
@@ -532,6 +566,7 @@ std::string serializeState(const ui::AppState& state) {
     ordered_json keys = ordered_json::array();
     for (const Rbt& key : state.keys) keys.push_back(toJson(key));
     j["keys"] = std::move(keys);
+    if (!state.keyTimes.empty() && state.keyTimes.size() == state.keys.size()) j["key_times"] = state.keyTimes;
     j["eye"] = toJson(state.eye);
     j["time"] = state.time;
     j["target"] = nameOf<ui::DragTarget>(state.target, kTargets);

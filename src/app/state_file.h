@@ -1,10 +1,11 @@
 // The state file: AppState as one versioned JSON object, shared by the window (--state,
 // --state-out) and capture (the calc work owns the implementation).
 //
-//   {"version": 2,
-//    "keys": [{"t": [x,y,z], "q": [w,x,y,z]}, …]   (2 … 64 keys, at times 0 … N−1),
+//   {"version": 3,
+//    "keys": [{"t": [x,y,z], "q": [w,x,y,z]}, …]   (2 … ui::kMaxKeys keys, at times 0 … N−1),
+//    "key_times": [0, 0.033, …] (optional: the keys' times in seconds, one per key, from 0),
 //    "eye": {"t": [...], "q": [...]},
-//    "time": 0.5 (T ∈ [0, N−1]), "target": "key"|"eye", "selected": 1 (the key, 0 … N−1),
+//    "time": 0.5 (T ∈ [0, N−1], or [0, the last key_time]), "target": "key"|"eye", "selected": 1 (the key, 0 … N−1),
 //    "scheme": "slerp"|"catmull-rom"|"squad" (math/spline.h; read in version 1 too),
 //    "frame": "object-eye"|"world-eye",
 //    "path": "short"|"long", "euler_order": "XYZ" (any of the 12 orders),
@@ -23,7 +24,9 @@
 // Versioning: a member added as optional, with a default that means what older files meant,
 // keeps version 1 (older files load unchanged, and older rotlabs read newer files, ignoring
 // what they do not know; tests/app/data has such a file). A change that old readers would
-// misread (issue 11's list of keys and "time") is version 2.
+// misread is a new version: the list of keys and "time" is version 2; "key_times" (which a
+// version 2 reader would ignore, putting the keys at 0 … N−1) is version 3. Versions 1 and 2
+// still read (tests/app/data has a file of each).
 // "card" is a demo's card (app/demo.h): read into AppState::card, not serialized.
 #pragma once
 
@@ -45,7 +48,9 @@ inline constexpr double kMaxStateTranslation = 1e6;     // |each coordinate| of 
 inline constexpr std::size_t kMaxCardTitleBytes = 256;   // card.title
 inline constexpr std::size_t kMaxCardTextBytes = 4096;   // card.text
 inline constexpr std::size_t kMaxCardClaimBytes = 1024;  // card.claim
-// keys: 2 … 64 (ui::kMinKeys, kMaxKeys); time ∈ [0, N−1] (version 1's alpha ∈ [0, 1], as
+// keys: 2 … ui::kMaxKeys (ui::kMinKeys, kMaxKeys; a file of that many is past kMaxStateBytes:
+// the bytes limit the larger); key_times (version 3): null or one per key, 0 first, strictly
+// increasing; time ∈ [0, N−1] or [0, the last key time] (version 1's alpha ∈ [0, 1], as
 // --alpha); selected a whole number in [0, N−1]; quaternions non-zero (normalized);
 // last_drag.v0/v1 non-zero (normalized); every number finite; no member given twice in
 // one object (refused naming it: "state: version: given twice").

@@ -68,6 +68,8 @@ int runWindow(const std::vector<std::string>& args) {
     if (options.keysPath) {  // a bad row: FILE:LINE: reason, exit 2, before any window opens
         KeysCsvOptions csv;
         csv.fixSignFlips = options.fixFlips;
+        csv.format = options.keysFormat;
+        csv.every = options.every;
         loadKeysIntoState(*options.keysPath, csv, state);
     }
 

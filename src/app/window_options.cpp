@@ -1,6 +1,7 @@
 #include "app/window_options.h"
 
 #include "app/cli_args.h"
+#include "app/keys_csv.h"
 #include "app/limits.h"
 #include "app/options.h"
 #include "app/output_format.h"
@@ -22,6 +23,8 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
         {"--state-out", {}, true, [&o](V, V text) { o.stateOutPath = text; }},
         {"--keys", {}, true, [&o](V, V text) { o.keysPath = text; }},
         {"--fix-flips", {}, false, [&o](V, V) { o.fixFlips = true; }},
+        {"--keys-format", {}, true, [&o](V flag, V text) { o.keysFormat = parseKeysFormatOption(flag, text); }},
+        {"--every", {}, true, [&o](V flag, V text) { o.every = parseEveryOption(flag, text); }},
         {"--screenshot", {}, true, [&o](V, V text) {
              // The format follows the extension, as capture's -o; the window has PNG only.
              bool png = false;
@@ -48,8 +51,10 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
     table.conflicts = {
         {"--state", "--demo", "--state and --demo exclude each other (a demo is a whole state)"},
     };
-    parseOptions(table, args);
+    const GivenOptions given = parseOptions(table, args);
     if (o.fixFlips && !o.keysPath) throw UsageError("--fix-flips: only with --keys FILE.csv");
+    if (given.contains("--keys-format") && !o.keysPath) throw UsageError("--keys-format: only with --keys FILE");
+    if (given.contains("--every") && !o.keysPath) throw UsageError("--every: only with --keys FILE");
     return o;
 }
 

@@ -2,6 +2,8 @@
 // (app/options.h) before any file is read or the window opens.
 #pragma once
 
+#include "app/keys_csv.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +18,8 @@ struct WindowOptions {
     std::optional<int> frames;  // render this many frames, then exit 0
     std::optional<std::string> keysPath;  // --keys FILE.csv (app/keys_csv.h)
     bool fixFlips = false;                // --fix-flips, with --keys
+    KeysFormat keysFormat = KeysFormat::Auto;  // --keys-format, with --keys
+    std::size_t every = 1;                     // --every N, with --keys
 };
 
 // The window's ARGS → its options; UsageError naming the flag for a bad value, an unknown or

@@ -2,6 +2,7 @@
 
 #include "math/power.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -31,7 +32,7 @@ namespace {
 
 void checkKeyCount(std::size_t n) {
     if (n < kMinSplineKeys || n > kMaxSplineKeys) {
-        throw MathError("a spline needs 2 to 64 keys, got " + std::to_string(n));
+        throw MathError("a spline needs 2 to " + std::to_string(kMaxSplineKeys) + " keys, got " + std::to_string(n));
     }
 }
 
@@ -51,6 +52,78 @@ SplineTime splineTime(std::size_t keyCount, double t) {
     }
     const auto segment = std::min(static_cast<std::size_t>(std::floor(t)), keyCount - 2);
     return {segment, t - static_cast<double>(segment)};
+}
+
+void checkSplineTimes(std::span<const double> times, std::size_t keyCount) {
+    if (times.empty()) return;
+    if (times.size() != keyCount)
+        throw MathError(std::to_string(times.size()) + " times for " + std::to_string(keyCount) + " keys");
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        if (!std::isfinite(times[i])) throw MathError("time " + std::to_string(i) + " is not finite");
+        if (i > 0 && !(times[i] > times[i - 1]))
+            throw MathError("time " + std::to_string(i) + " (" + numberText(times[i]) + ") is not after time " +
+                            std::to_string(i - 1) + " (" + numberText(times[i - 1]) + ")");
+    }
+}
+
+SplineTime splineTime(std::span<const double> times, std::size_t keyCount, double t) {
+    if (times.empty()) return splineTime(keyCount, t);
+    checkKeyCount(keyCount);
+    if (times.size() != keyCount) throw MathError(std::to_string(times.size()) + " times for " + std::to_string(keyCount) + " keys");
+    if (!(t >= times.front() && t <= times.back())) {
+        throw MathError("time " + numberText(t) + " is outside [" + numberText(times.front()) + ", " +
+                        numberText(times.back()) + "]");
+    }
+    // The last i with t_i ≤ T, at most N−2: O(log N).
+    const auto above = std::upper_bound(times.begin() + 1, times.end() - 1, t);
+    const auto segment = static_cast<std::size_t>(above - times.begin()) - 1;
+    const double u = (t - times[segment]) / (times[segment + 1] - times[segment]);
+    return {segment, std::min(u, 1.0)};
+}
+
+double startTime(const QuatSpline& spline) { return spline.times.empty() ? 0.0 : spline.times.front(); }
+
+double endTime(const QuatSpline& spline) {
+    if (!spline.times.empty()) return spline.times.back();
+    return spline.keys.empty() ? 0.0 : static_cast<double>(spline.keys.size() - 1);
+}
+
+CatmullRomControls catmullRomControls(std::span<const Quat> c, std::span<const double> times) {
+    CatmullRomControls out = catmullRomControls(c);
+    if (times.empty()) return out;
+    checkSplineTimes(times, c.size());
+    const std::size_t n = c.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double hBefore = i == 0 ? times[1] - times[0] : times[i] - times[i - 1];
+        const double hAfter = i + 1 == n ? times[n - 1] - times[n - 2] : times[i + 1] - times[i];
+        if (hBefore == hAfter) continue;  // a_i = b_i = 1/6 exactly: the uniform points
+        const Quat& before = c[i == 0 ? 0 : i - 1];
+        const Quat& after = c[i + 1 == n ? i : i + 1];
+        const Quat x = after * conjugate(before);
+        const double span = 3.0 * (hBefore + hAfter);
+        out.d[i] = powShortWay(x, hAfter / span) * c[i];
+        out.e[i] = powShortWay(x, -hBefore / span) * c[i];
+    }
+    return out;
+}
+
+SquadControls squadControls(std::span<const Quat> c, std::span<const double> times) {
+    SquadControls out;
+    out.out = squadControls(c);
+    out.in = out.out;
+    if (times.empty()) return out;
+    checkSplineTimes(times, c.size());
+    for (std::size_t i = 1; i + 1 < c.size(); ++i) {
+        const double hBefore = times[i] - times[i - 1], hAfter = times[i + 1] - times[i];
+        if (hBefore == hAfter) continue;  // Shoemake's s_i on both sides
+        const Quat inv = conjugate(c[i]);
+        const Quat forward = quatLog(inv * c[i + 1]);   // L⁺_i
+        const Quat backward = quatLog(inv * c[i - 1]);  // L⁻_i
+        const Quat velocity = (1.0 / (hBefore + hAfter)) * (forward + -backward);  // V_i
+        out.out[i] = c[i] * quatExp(0.5 * (hAfter * velocity + -forward));
+        out.in[i] = c[i] * quatExp(-0.5 * (hBefore * velocity + backward));
+    }
+    return out;
 }
 
 CatmullRomControls catmullRomControls(std::span<const Quat> c) {
@@ -88,10 +161,12 @@ std::vector<Quat> squadControls(std::span<const Quat> c) {
     return s;
 }
 
-QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme) {
+QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme, std::span<const double> times) {
     checkKeyCount(keys.size());
+    checkSplineTimes(times, keys.size());
     QuatSpline spline;
     spline.scheme = scheme;
+    spline.times.assign(times.begin(), times.end());
     spline.keys.reserve(keys.size());
     for (std::size_t i = 0; i < keys.size(); ++i) {
         try {
@@ -106,15 +181,18 @@ QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme) {
     switch (scheme) {
         case SplineScheme::Slerp: break;
         case SplineScheme::CatmullRom: {
-            CatmullRomControls controls = catmullRomControls(spline.keys);
+            CatmullRomControls controls = catmullRomControls(spline.keys, times);
             spline.outer = std::move(controls.d);
             spline.inner = std::move(controls.e);
             break;
         }
-        case SplineScheme::Squad:
+        case SplineScheme::Squad: {
             spline.keys = alignSigns(spline.keys);
-            spline.outer = squadControls(spline.keys);
+            SquadControls controls = squadControls(spline.keys, times);
+            spline.outer = std::move(controls.out);
+            spline.inner = std::move(controls.in);
             break;
+        }
     }
     return spline;
 }
@@ -136,19 +214,19 @@ Quat evaluateSegment(const QuatSpline& spline, std::size_t i, double u) {
         }
         case SplineScheme::Squad:
             return slerpDirect(slerpDirect(a, b, u),
-                               slerpDirect(spline.outer[i], spline.outer[i + 1], u),
+                               slerpDirect(spline.outer[i], spline.inner[i + 1], u),
                                2.0 * u * (1.0 - u));
     }
     return a;
 }
 
 Quat evaluate(const QuatSpline& spline, double t) {
-    const SplineTime s = splineTime(spline.keys.size(), t);
+    const SplineTime s = splineTime(spline.times, spline.keys.size(), t);
     return evaluateSegment(spline, s.segment, s.u);
 }
 
 SplineSample sampleAt(const QuatSpline& spline, double t) {
-    const SplineTime s = splineTime(spline.keys.size(), t);
+    const SplineTime s = splineTime(spline.times, spline.keys.size(), t);
     SplineSample out;
     out.t = t;
     out.q = evaluateSegment(spline, s.segment, s.u);
@@ -168,6 +246,11 @@ SplineSample sampleAt(const QuatSpline& spline, double t) {
     constexpr double hv = 0x1p-11, ha = 0x1p-9;
     out.angularVelocity = (8.0 * (g(hv) - g(-hv)) - (g(2.0 * hv) - g(-2.0 * hv))) / (12.0 * hv);
     out.angularAcceleration = (16.0 * (g(ha) + g(-ha)) - (g(2.0 * ha) + g(-2.0 * ha))) / (12.0 * ha * ha);
+    if (!spline.times.empty()) {  // per unit u → per unit T: du/dT = 1/h_i
+        const double h = spline.times[s.segment + 1] - spline.times[s.segment];
+        out.angularVelocity /= h;
+        out.angularAcceleration /= h * h;
+    }
     out.omega = glm::length(out.angularVelocity);
     out.omegaDot = out.omega > 0.0 ? glm::dot(out.angularVelocity, out.angularAcceleration) / out.omega
                                    : glm::length(out.angularAcceleration);
@@ -177,12 +260,13 @@ SplineSample sampleAt(const QuatSpline& spline, double t) {
 std::vector<SplineSample> sampleEvenly(const QuatSpline& spline, std::size_t count) {
     if (count < 2) throw MathError("evenly spaced samples need at least 2, got " + std::to_string(count));
     checkKeyCount(spline.keys.size());
-    const double last = static_cast<double>(spline.keys.size() - 1);
+    const double first = startTime(spline), last = endTime(spline);
     std::vector<SplineSample> out;
     out.reserve(count);
     for (std::size_t j = 0; j < count; ++j) {
-        // j (N−1)/(K−1): exactly N−1 at j = K−1.
-        const double t = last * static_cast<double>(j) / static_cast<double>(count - 1);
+        // t_0 + j (t_{N−1} − t_0)/(K−1): exactly t_{N−1} at j = K−1.
+        const double t = j + 1 == count ? last
+                                        : first + (last - first) * static_cast<double>(j) / static_cast<double>(count - 1);
         out.push_back(sampleAt(spline, t));
     }
     return out;
@@ -192,19 +276,20 @@ ChannelScheme channelSchemeFor(SplineScheme scheme) {
     return scheme == SplineScheme::Slerp ? ChannelScheme::Lerp : ChannelScheme::CatmullRom;
 }
 
-MatrixLerp matrixSpline(std::span<const Quat> unitKeys, ChannelScheme scheme, double t) {
+MatrixLerp matrixSpline(std::span<const Quat> unitKeys, ChannelScheme scheme, double t,
+                        std::span<const double> times) {
     std::vector<Mat3> matrices;
     matrices.reserve(unitKeys.size());
     for (const Quat& q : unitKeys) matrices.push_back(toMat3(q));
     MatrixLerp out;
-    out.m = channelSpline<Mat3>(matrices, scheme, t);
+    out.m = channelSpline<Mat3>(matrices, scheme, t, times);
     out.det = glm::determinant(out.m);
     out.orthogonalityError = orthogonalityError(out.m);
     return out;
 }
 
 EulerLerp eulerSpline(std::span<const Quat> unitKeys, ChannelScheme scheme, double t,
-                      EulerOrder order) {
+                      EulerOrder order, std::span<const double> times) {
     std::vector<EulerAngles> decomposed;
     std::vector<Vec3> angles;
     decomposed.reserve(unitKeys.size());
@@ -213,16 +298,16 @@ EulerLerp eulerSpline(std::span<const Quat> unitKeys, ChannelScheme scheme, doub
         decomposed.push_back(toEuler(q, order));
         angles.push_back(decomposed.back().angles);
     }
-    const SplineTime s = splineTime(unitKeys.size(), t);
+    const SplineTime s = splineTime(times, unitKeys.size(), t);
     EulerLerp out;
     out.a = decomposed[s.segment];
     out.b = decomposed[s.segment + 1];
-    out.angles = channelSpline<Vec3>(angles, scheme, t);
+    out.angles = channelSpline<Vec3>(angles, scheme, t, times);
     out.q = fromEuler(out.angles, order);
     return out;
 }
 
-Rbt rbtSpline(std::span<const Rbt> keys, SplineScheme scheme, double t) {
+Rbt rbtSpline(std::span<const Rbt> keys, SplineScheme scheme, double t, std::span<const double> times) {
     std::vector<Quat> rotations;
     std::vector<Vec3> translations;
     rotations.reserve(keys.size());
@@ -231,8 +316,8 @@ Rbt rbtSpline(std::span<const Rbt> keys, SplineScheme scheme, double t) {
         rotations.push_back(k.r);
         translations.push_back(k.t);
     }
-    const QuatSpline spline = makeQuatSpline(rotations, scheme);
-    return {channelSpline<Vec3>(translations, channelSchemeFor(scheme), t), evaluate(spline, t)};
+    const QuatSpline spline = makeQuatSpline(rotations, scheme, times);
+    return {channelSpline<Vec3>(translations, channelSchemeFor(scheme), t, times), evaluate(spline, t)};
 }
 
 }  // namespace rotlab

@@ -111,17 +111,20 @@ inline std::vector<Rbt> defaultKeys() {
 }
 // How many keys a state holds (math/spline.h's kMinSplineKeys … kMaxSplineKeys).
 inline constexpr std::size_t kMinKeys = 2;
-inline constexpr std::size_t kMaxKeys = 64;
+inline constexpr std::size_t kMaxKeys = kMaxSplineKeys;
 
 struct AppState {
-    // The keys c_0 … c_{N−1} (2 ≤ N ≤ 64) at times 0 … N−1; with two keys they are key A and
-    // key B. Translations are shared by the panes (each pane draws its object at the origin of
-    // its own viewport's scene).
+    // The keys c_0 … c_{N−1} (2 ≤ N ≤ kMaxKeys) at times 0 … N−1, or at keyTimes; with two
+    // keys they are key A and key B. Translations are shared by the panes (each pane draws its
+    // object at the origin of its own viewport's scene).
     std::vector<Rbt> keys = defaultKeys();
+    // The keys' times in seconds (a recording's, the first 0; strictly increasing, one per
+    // key), or empty: key k at T = k. ui/keyframes.h keeps them in step with the keys' edits.
+    std::vector<double> keyTimes;
     std::size_t selectedKey = 1;  // the key the arcball and the inspector act on (< N)
     // The eye (sky camera) frame, world coordinates; it looks down its own −z.
     Rbt eye = defaultEye();
-    double time = 0.5;  // T ∈ [0, N−1]; with two keys T is α
+    double time = 0.5;  // T ∈ [0, endTime] (N−1, or the last key's time); with two keys T is α
     // How the keys are interpolated (math/spline.h): the quaternion pane by this scheme, the
     // matrix and Euler panes and the translations per channel (piecewise lerp for slerp,
     // Catmull-Rom otherwise). With two keys and slerp, exactly the sandbox's two-key lerps.

@@ -34,7 +34,7 @@ bool dragDoubles(const char* label, double* values, int count, float speed, cons
     return true;
 }
 
-// Editors for one key: translation t, quaternion components, axis-angle (degrees), XYZ Euler
+// Editors for one key: its translation, quaternion components, axis-angle (degrees), XYZ Euler
 // (degrees). Every rotation edit is normalized; an edit that names no rotation (a zero
 // quaternion or axis) is ignored and the message says why.
 void keyEditor(const char* name, Rbt& key, AppState& state) {
@@ -42,9 +42,10 @@ void keyEditor(const char* name, Rbt& key, AppState& state) {
     // Every row ends at the content region's right edge, its label included: the default width
     // (a share of the window's) ran under the vertical scrollbar when one came, and brought a
     // horizontal one with it.
-    ImGui::PushItemWidth(-(ImGui::CalcTextSize("w x y z").x + ImGui::GetStyle().ItemInnerSpacing.x));
+    // "translation" in full: in a key file "t" is the time.
+    ImGui::PushItemWidth(-(ImGui::CalcTextSize("translation").x + ImGui::GetStyle().ItemInnerSpacing.x));
     double t[3] = {key.t.x, key.t.y, key.t.z};
-    if (dragDoubles("t", t, 3, 0.01f, "%.3f", 5e-4)) key.t = Vec3{t[0], t[1], t[2]};
+    if (dragDoubles("translation", t, 3, 0.01f, "%.3f", 5e-4)) key.t = Vec3{t[0], t[1], t[2]};
     double q[4] = {key.r.w, key.r.x, key.r.y, key.r.z};
     if (dragDoubles("w x y z", q, 4, 0.005f, "%.3f", 5e-4)) {
         try {
@@ -73,7 +74,7 @@ void keyEditor(const char* name, Rbt& key, AppState& state) {
     }
     if (ImGui::Button("identity")) key.r = Quat::identity();
     ImGui::SameLine();
-    if (ImGui::Button("t = 0")) key.t = Vec3{0.0};
+    if (ImGui::Button("translation = 0")) key.t = Vec3{0.0};
     ImGui::PopItemWidth();
     ImGui::PopID();
 }

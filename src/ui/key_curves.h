@@ -17,6 +17,7 @@ struct KeyCurves {
     // What the curves were built from: valid while these equal the state's.
     bool built = false;
     std::vector<Rbt> keys;
+    std::vector<double> times;  // the keys' times (AppState::keyTimes), empty: 0 … N−1
     SplineScheme scheme = SplineScheme::Slerp;
     EulerConvention euler;
 

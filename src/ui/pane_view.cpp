@@ -163,10 +163,13 @@ bool sameKeys(const std::vector<Rbt>& a, const std::vector<Rbt>& b) {
 
 const KeyCurves& keyCurves(const AppState& state) {
     KeyCurves& c = state.curves;
-    if (c.built && c.scheme == state.scheme && c.euler == state.euler && sameKeys(c.keys, state.keys))
+    const bool timed = hasKeyTimes(state);
+    if (c.built && c.scheme == state.scheme && c.euler == state.euler && sameKeys(c.keys, state.keys) &&
+        (timed ? c.times == state.keyTimes : c.times.empty()))
         return c;
     c = KeyCurves{};
     c.keys = state.keys;
+    if (timed) c.times = state.keyTimes;
     c.scheme = state.scheme;
     c.euler = state.euler;
     std::vector<Quat> rotations;
@@ -178,7 +181,7 @@ const KeyCurves& keyCurves(const AppState& state) {
         c.eulerAngles.push_back(c.angles.back().angles);
         c.translations.push_back(key.t);
     }
-    c.quat = makeQuatSpline(rotations, state.scheme);
+    c.quat = makeQuatSpline(rotations, state.scheme, c.times);
     c.built = true;
     return c;
 }
@@ -189,7 +192,8 @@ MatrixLerp paneMatrixAt(const AppState& state, double time) {
         return lerpMatrix(state.keys[s.index].r, state.keys[s.index + 1].r, s.u);
     }
     MatrixLerp out;
-    out.m = catmullRomPiecewise<Mat3>(keyCurves(state).matrices, clampTime(state, time));
+    const KeyCurves& c = keyCurves(state);
+    out.m = catmullRomPiecewise<Mat3>(c.matrices, clampTime(state, time), c.times);
     out.det = glm::determinant(out.m);
     out.orthogonalityError = orthogonalityError(out.m);
     return out;
@@ -204,7 +208,7 @@ EulerLerp paneEulerAt(const AppState& state, double time) {
     EulerLerp out;
     out.a = c.angles[s.index];
     out.b = c.angles[s.index + 1];
-    out.angles = catmullRomPiecewise<Vec3>(c.eulerAngles, clampTime(state, time));
+    out.angles = catmullRomPiecewise<Vec3>(c.eulerAngles, clampTime(state, time), c.times);
     out.q = fromEuler(out.angles, state.euler);
     return out;
 }
@@ -222,7 +226,8 @@ Vec3 paneTranslationAt(const AppState& state, double time) {
         const KeySegment s = keySegment(state, time);
         return (1.0 - s.u) * state.keys[s.index].t + s.u * state.keys[s.index + 1].t;
     }
-    return catmullRomPiecewise<Vec3>(keyCurves(state).translations, clampTime(state, time));
+    const KeyCurves& c = keyCurves(state);
+    return catmullRomPiecewise<Vec3>(c.translations, clampTime(state, time), c.times);
 }
 
 Mat3 paneRotationPart(const AppState& state, PaneKind pane, double time) {
@@ -268,8 +273,10 @@ int trailAxis(const AppState& state) {
 }
 
 int timelineSamples(const AppState& state, int perTwoKeys) {
-    const int segments = static_cast<int>(std::max<std::size_t>(state.keys.size(), 2) - 1);
-    return segments == 1 ? perTwoKeys : std::max(perTwoKeys, 16 * segments);
+    // At most kMaxTimelineSamples: a recording's thousands of keys are drawn at the frame budget.
+    const std::size_t segments = std::max<std::size_t>(state.keys.size(), 2) - 1;
+    if (segments == 1) return perTwoKeys;
+    return std::max(perTwoKeys, static_cast<int>(std::min<std::size_t>(16 * segments, kMaxTimelineSamples)));
 }
 
 std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples) {

@@ -126,7 +126,8 @@ AxisAngle quatPaneAxisAngle(const AppState& state, double time);
 // (A to B): the one farthest from the axis of the transition R_b R_a⁻¹ expressed in A's frame.
 int trailAxis(const AppState& state);
 // The samples a trail or speed curve takes over the whole timeline: `perTwoKeys` with two keys
-// (the default counts), at least 16 per segment with more.
+// (the default counts), at least 16 per segment with more, at most kMaxTimelineSamples.
+inline constexpr std::size_t kMaxTimelineSamples = 1024;
 int timelineSamples(const AppState& state, int perTwoKeys);
 // World points p(T) = t(T) + M(T) (kTrailAxisLength e_axis) for T = i (N−1)/(n−1), n =
 // timelineSamples(state, samples).

@@ -9,6 +9,11 @@ target_link_libraries(rotlab_app_tests PRIVATE rotlab_app_core GTest::gtest_main
 target_compile_definitions(rotlab_app_tests PRIVATE ROTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 rotlab_gtests(rotlab_app_tests COST 35)
 
+# The key reader's peak heap on a 100,000-row file (its own binary: it counts operator new).
+add_executable(rotlab_keys_memory_tests keys_memory_test.cpp)
+target_link_libraries(rotlab_keys_memory_tests PRIVATE rotlab_app_core GTest::gtest_main rotlab_warnings)
+rotlab_gtests(rotlab_keys_memory_tests)
+
 find_package(nlohmann_json REQUIRED)
 add_executable(rotlab_calc_cli_tests calc_cli_test.cpp calc_spline_cli_test.cpp calc_hostile_cli_test.cpp
   calc_arcball_path_test.cpp

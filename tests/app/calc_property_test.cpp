@@ -114,6 +114,10 @@ public:
                 return pick(2) ? std::vector<std::string>{"none", "x", "y", "z"}[pick(4)] : numbers(3);
             case ValueKind::SnippetLanguage:
                 return std::vector<std::string>{"glm", "eigen", "scipy", "threejs"}[pick(4)];
+            case ValueKind::KeysFormat:
+                return std::vector<std::string>{"auto", "csv", "tum", "euroc", "kitti"}[pick(5)];
+            case ValueKind::Every: return std::to_string(1 + pick(5));
+            case ValueKind::TimeList: return pick(2) ? text(number()) + "," + text(number()) : "@/nonexistent/times";
         }
         return "";
     }

@@ -93,7 +93,7 @@ TEST(StateFile, SerializeThenParseIsExactOverARandomSweep) {
 TEST(StateFile, SerializedTextHasEveryDocumentedMemberOnOneLine) {
     const std::string text = rotlab::app::serializeState(AppState{});
     EXPECT_EQ(text.find('\n'), std::string::npos);
-    for (const char* key : {"\"version\":2", "\"keys\":[{\"t\":", "\"eye\"", "\"time\":0.5",
+    for (const char* key : {"\"version\":3", "\"keys\":[{\"t\":", "\"eye\"", "\"time\":0.5",
                             "\"target\":\"key\"", "\"selected\":1", "\"frame\":\"object-eye\"", "\"path\":\"short\"",
                             "\"euler_order\":\"XYZ\"", "\"euler_extrinsic\":false",
                             "\"last_drag\":null", "\"font_size\""})
@@ -264,12 +264,12 @@ const BadState kBadStates[] = {
     {"NanLiteralIsNotJson", R"({"version": 1, "alpha": NaN})", "state: (text): not valid JSON"},
     {"OverflowingNumber", R"({"version": 1, "alpha": 1e999})", "state: (text): not valid JSON"},
     {"TopLevelArray", "[1]", "state: (top level): expected an object, got an array"},
-    {"MissingVersion", R"({"alpha": 0.5})", "state: version: missing (this rotlab reads versions 1 and 2)"},
-    {"UnknownVersion", R"({"version": 3})", "state: version: unsupported version 3 (this rotlab reads versions 1 and 2)"},
-    {"VersionAsString", R"({"version": "1"})", "state: version: expected the number 1 or 2, got a string"},
+    {"MissingVersion", R"({"alpha": 0.5})", "state: version: missing (this rotlab reads versions 1 to 3)"},
+    {"UnknownVersion", R"({"version": 4})", "state: version: unsupported version 4 (this rotlab reads versions 1 to 3)"},
+    {"VersionAsString", R"({"version": "1"})", "state: version: expected the number 1, 2 or 3, got a string"},
     // Version 2: the list of keys, the time and the selected key, each named with its range.
-    {"V2KeysNotAList", R"({"version": 2, "keys": {"a": {}}})", "state: keys: expected a list of 2 to 64 keys, got an object"},
-    {"V2OneKey", R"({"version": 2, "keys": [{"q": [1, 0, 0, 0]}]})", "state: keys: expected a list of 2 to 64 keys, got 1"},
+    {"V2KeysNotAList", R"({"version": 2, "keys": {"a": {}}})", "state: keys: expected a list of 2 to 100000 keys, got an object"},
+    {"V2OneKey", R"({"version": 2, "keys": [{"q": [1, 0, 0, 0]}]})", "state: keys: expected a list of 2 to 100000 keys, got 1"},
     {"V2KeyZeroQuaternion", R"({"version": 2, "keys": [{}, {}, {"q": [0, 0, 0, 0]}]})", "state: keys[2].q: the zero quaternion is not a rotation"},
     {"V2KeyNotAnObject", R"({"version": 2, "keys": [{}, 3]})", "state: keys[1]: expected an object, got a number"},
     {"V2TimePastTheLastKey", R"({"version": 2, "keys": [{}, {}, {}], "time": 2.5})", "state: time: expected a number (0 to N−1) in [0, 2], got 2.5"},
@@ -459,7 +459,7 @@ TEST(StateFileV2, ListOfKeysTimeAndSelectedRoundTrip) {
     s.selectedKey = 3;
     s.scheme = rotlab::SplineScheme::Squad;
     const std::string text = rotlab::app::serializeState(s);
-    EXPECT_NE(text.find("\"version\":2"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"version\":3"), std::string::npos) << text;
     EXPECT_NE(text.find("\"time\":2.25"), std::string::npos) << text;
     EXPECT_EQ(text.find("\"alpha\""), std::string::npos) << text;
     const AppState back = rotlab::app::parseState(text);
