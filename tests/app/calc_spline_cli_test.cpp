@@ -229,7 +229,7 @@ TEST_F(CalcSplineKeys, ReadsTheKeysAndGivesTheSameAnswerAsListingThem) {
     EXPECT_EQ(fromFile.out, fromArgs.out);
 }
 
-TEST_F(CalcSplineKeys, WarnsOnStderrOneLineEachAndFixesSignFlipsWhenAsked) {
+TEST_F(CalcSplineKeys, WarnsOnStderrOneLinePerKindAndFixesSignFlipsWhenAsked) {
     // Line 3 is −q of 30° about z (written as 390°): a sign flip. Line 4 is twice 60° about z:
     // not unit, and a flip against line 3 as given. Line 5, 180°, jumps 120° from line 4.
     const std::string file = write("imu.csv", "w,x,y,z\n" + aboutZ(0) + "\n" + aboutZ(390) +
@@ -239,9 +239,9 @@ TEST_F(CalcSplineKeys, WarnsOnStderrOneLineEachAndFixesSignFlipsWhenAsked) {
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find(":3: sign flip from line 2"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(":4: not a unit quaternion"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(":4: sign flip from line 3"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("; 1 more like it (line 4)"), std::string::npos) << r.err;  // the second flip
     EXPECT_NE(r.err.find(":5: jump of 120 deg from line 4 (more than 45 deg)"), std::string::npos) << r.err;
-    EXPECT_EQ(lines(r.err), 4) << r.err;
+    EXPECT_EQ(lines(r.err), 3) << r.err;
     // Every line is a warning; stdout stays clean JSON.
     std::size_t start = 0;
     while (start < r.err.size()) {
@@ -254,8 +254,11 @@ TEST_F(CalcSplineKeys, WarnsOnStderrOneLineEachAndFixesSignFlipsWhenAsked) {
     fixed.push_back("--fix-flips");
     const ProcessResult f = calc(fixed);
     EXPECT_EQ(f.exitCode, 0) << f.err;
-    EXPECT_NE(f.err.find(":3: sign flip from line 2 (dot -0.965926): fixed, row negated"), std::string::npos) << f.err;
-    EXPECT_EQ(lines(f.err), 3) << f.err;  // row 3 fixed, so row 4 is no flip against it
+    EXPECT_NE(f.err.find(":3: sign flip from line 2 (dot -0.965926): fixed, rows from here negated; 1 more like "
+                         "it (line 4)"),
+              std::string::npos)
+        << f.err;
+    EXPECT_EQ(lines(f.err), 3) << f.err;  // row 3 negated; row 4 flips back, so it is kept as given
     // The fixed key 1 is +30° about z: at T = 1 the spline is at it, with w > 0.
     const json q = json::parse(f.out)["quat"];
     EXPECT_NEAR(q[0].get<double>(), std::cos(15 * kDeg), 1e-15);
@@ -266,14 +269,55 @@ TEST_F(CalcSplineKeys, WarnsOnStderrOneLineEachAndFixesSignFlipsWhenAsked) {
     EXPECT_EQ(calc(wide).err.find("jump"), std::string::npos);
 }
 
-TEST_F(CalcSplineKeys, UnevenTimesAreSaidOnceBecauseKeyKSitsAtTEqualsK) {
+TEST_F(CalcSplineKeys, TheKeysSitAtTheirTimesInSeconds) {
     const std::string file = write("uneven.csv", "t,w,x,y,z\n0,1,0,0,0\n0.5," + aboutZ(20) + "\n2," + aboutZ(40) + "\n");
     const ProcessResult r = calc({"spline", "--scheme", "slerp", "--t", "2", "--keys", file, "--json"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(lines(r.err), 1) << r.err;
-    EXPECT_NE(r.err.find("the t column is read and checked, but the spline puts key k at T = k"), std::string::npos)
-        << r.err;
-    expectAboutZ(json::parse(r.out)["quat"], 40 * kDeg, 1e-15);  // T = 2 is the third key
+    EXPECT_EQ(r.err, "");
+    expectAboutZ(json::parse(r.out)["quat"], 40 * kDeg, 1e-15);  // t = 2 s is the third key
+    // 1.25 s is halfway from the key at 0.5 s to the one at 2 s: 30°, and 20°/1.5 s between.
+    const ProcessResult mid = calc({"spline", "--scheme", "slerp", "--at", "1.25,0.25", "--keys", file, "--json", "--rad"});
+    ASSERT_EQ(mid.exitCode, 0) << mid.err;
+    const json samples = json::parse(mid.out)["samples"];
+    ASSERT_EQ(samples.size(), 2u);
+    EXPECT_EQ(samples[0]["t"].get<double>(), 1.25);
+    expectAboutZ(samples[0]["quat"], 30 * kDeg, 1e-14);
+    EXPECT_NEAR(samples[0]["omega"].get<double>(), 20 * kDeg / 1.5, 1e-9) << "rad per second";
+    EXPECT_NEAR(samples[1]["omega"].get<double>(), 20 * kDeg / 0.5, 1e-9);
+    // The text output says per second.
+    const ProcessResult text = calc({"spline", "--scheme", "slerp", "--samples", "2", "--keys", file});
+    EXPECT_NE(text.out.find("omega (deg/s), omega_dot (deg/s^2)"), std::string::npos) << text.out;
+}
+
+TEST_F(CalcSplineKeys, AtReadsTimesFromAFileOneALine) {
+    const std::string keys = write("k.csv", "t,w,x,y,z\n0,1,0,0,0\n0.5," + aboutZ(20) + "\n2," + aboutZ(40) + "\n");
+    const std::string times = write("times.txt", "# seconds\n1.25\n\n0.25\r\n");
+    const ProcessResult r = calc({"spline", "--scheme", "slerp", "--at", "@" + times, "--keys", keys, "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json samples = json::parse(r.out)["samples"];
+    ASSERT_EQ(samples.size(), 2u);
+    EXPECT_EQ(samples[1]["t"].get<double>(), 0.25);
+    const std::string bad = write("bad.txt", "1\n9\n");
+    const ProcessResult b = calc({"spline", "--scheme", "slerp", "--at", "@" + bad, "--keys", keys});
+    EXPECT_EQ(b.exitCode, 2);
+    EXPECT_NE(b.err.find("bad.txt:2: 9 is outside [0, 2] (the keys' times in seconds from the first)"),
+              std::string::npos)
+        << b.err;
+}
+
+TEST_F(CalcSplineKeys, ReadsATumFileAsPublished) {
+    const std::string file = write("groundtruth.txt",
+                                   "# timestamp tx ty tz qx qy qz qw\n"
+                                   "1305031098.5 1 2 3 0 0 0 1\n"
+                                   "1305031098.75 1 2 3 0 0 0.3826834 0.9238795\n");
+    const ProcessResult r = calc({"spline", "--scheme", "squad", "--t", "0.125", "--keys", file, "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    expectAboutZ(json::parse(r.out)["quat"], 22.5 * kDeg, 1e-6);  // halfway in time, xyzw read as such
+    const ProcessResult asCsv =
+        calc({"spline", "--scheme", "squad", "--t", "0", "--keys", file, "--keys-format", "csv"});
+    EXPECT_EQ(asCsv.exitCode, 2);
+    EXPECT_NE(asCsv.err.find("separated by blanks, not commas"), std::string::npos) << asCsv.err;
 }
 
 TEST_F(CalcSplineKeys, ABadRowIsItsLineNumberAndReasonAndExitTwo) {
@@ -285,13 +329,17 @@ TEST_F(CalcSplineKeys, ABadRowIsItsLineNumberAndReasonAndExitTwo) {
     EXPECT_NE(r.err.find("bad.csv:4: expected 4 comma-separated numbers, got 3"), std::string::npos) << r.err;
 }
 
-TEST_F(CalcSplineKeys, MoreThanSixtyFourSamplesIsRefused) {
+TEST_F(CalcSplineKeys, MoreThanAHundredThousandSamplesIsRefusedAndEveryThinsThem) {
     std::string csv;
-    for (int i = 0; i < 65; ++i) csv += "1,0,0,0\n";
-    const ProcessResult r = calc({"spline", "--scheme", "slerp", "--t", "0", "--keys", write("long.csv", csv)});
+    for (int i = 0; i < 100'001; ++i) csv += "1,0,0,0\n";
+    const std::string file = write("long.csv", csv);
+    const ProcessResult r = calc({"spline", "--scheme", "slerp", "--t", "0", "--keys", file});
     EXPECT_EQ(r.exitCode, 2);
-    // Refused at the first row past the limit, before the rest is read.
-    EXPECT_NE(r.err.find("long.csv:65: more than 64 samples"), std::string::npos) << r.err;
+    // Refused at the first row past the limit.
+    EXPECT_NE(r.err.find("long.csv:100001: more than 100000 samples"), std::string::npos) << r.err;
+    // Every 2nd row: rows 0, 2, ..., 100000 at their indices, so --t runs to 100000.
+    const ProcessResult thinned = calc({"spline", "--scheme", "slerp", "--t", "100000", "--keys", file, "--every", "2"});
+    EXPECT_EQ(thinned.exitCode, 0) << thinned.err;
 }
 
 // ---- bad input: exit 2, one line on stderr naming what is wrong, nothing on stdout ----------
@@ -318,16 +366,10 @@ TEST_P(CalcSplineBadInput, ExitsTwoWithOneLineAndNoOutput) {
     EXPECT_NE(r.err.find(c.named), std::string::npos) << r.err;
 }
 
-std::vector<std::string> sixtyFiveKeys() {
-    std::vector<std::string> a = {"--scheme", "slerp", "--t", "0"};
-    for (int i = 0; i < 65; ++i) a.push_back("1,0,0,0");
-    return a;
-}
 
 const BadSpline kBadSplines[] = {
     {"OneKey", {"--scheme", "slerp", "--t", "0", "1,0,0,0"}, "a spline needs at least 2 keys, got 1"},
     {"NoKeys", {"--scheme", "slerp", "--t", "0"}, "missing keys"},
-    {"SixtyFiveKeys", sixtyFiveKeys(), "a spline takes at most 64 keys, got 65"},
     {"ZeroKeyIsNamed", {"--scheme", "squad", "--t", "0", "1,0,0,0", "0,0,0,0", "0,1,0,0"}, "Q1: the zero quaternion"},
     {"MalformedKeyIsNamed", {"--scheme", "squad", "--t", "0", "1,0,0,0", "1,0,0"}, "Q1: expected 4"},
     {"TimeBelowZero", {"--scheme", "slerp", "--t", "-0.5", "1,0,0,0", "0,1,0,0"}, "--t: -0.5 is outside [0, N-1] = [0, 1]"},
@@ -336,8 +378,8 @@ const BadSpline kBadSplines[] = {
     {"TimeNotANumber", {"--scheme", "slerp", "--t", "mid", "1,0,0,0", "0,1,0,0"}, "--t: 'mid' is not a number"},
     {"UnknownScheme", {"--scheme", "bezier", "--t", "0", "1,0,0,0", "0,1,0,0"}, "--scheme: unknown scheme 'bezier'"},
     {"MissingScheme", {"--t", "0", "1,0,0,0", "0,1,0,0"}, "--scheme: missing"},
-    {"NeitherTimeNorSamples", {"--scheme", "slerp", "1,0,0,0", "0,1,0,0"}, "missing --t T or --samples K"},
-    {"BothTimeAndSamples", {"--scheme", "slerp", "--t", "0", "--samples", "3", "1,0,0,0", "0,1,0,0"}, "not both"},
+    {"NeitherTimeNorSamples", {"--scheme", "slerp", "1,0,0,0", "0,1,0,0"}, "missing --t T, --samples K or --at T1,T2,..."},
+    {"BothTimeAndSamples", {"--scheme", "slerp", "--t", "0", "--samples", "3", "1,0,0,0", "0,1,0,0"}, "give one of --t T, --samples K and --at"},
     {"OneSample", {"--scheme", "slerp", "--samples", "1", "1,0,0,0", "0,1,0,0"}, "--samples: '1' is not a whole number from 2 to 10000"},
     {"TooManySamples", {"--scheme", "slerp", "--samples", "10001", "1,0,0,0", "0,1,0,0"}, "from 2 to 10000"},
     {"FractionalSamples", {"--scheme", "slerp", "--samples", "2.5", "1,0,0,0", "0,1,0,0"}, "--samples: '2.5'"},

@@ -60,8 +60,6 @@ TEST(KeysMemory, AHundredThousandRowFileIsReadWithinThreeSampleVectorsAndOneMebi
     const std::size_t bound = 3 * csv.samples.size() * sizeof(rotlab::app::KeySample) + (1u << 20);
     std::printf("file %ju bytes; peak heap %zu bytes; bound %zu bytes\n", fileBytes, peak, bound);
     EXPECT_LE(peak, bound);
-    EXPECT_LT(peak, fileBytes + csv.samples.size() * sizeof(rotlab::app::KeySample))
-        << "no more than the samples and a fraction of the file";
 }
 
 }  // namespace

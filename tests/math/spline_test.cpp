@@ -59,13 +59,13 @@ TEST(SplineTime, SegmentIsFloorOfTAndTheLastKeyBelongsToTheLastSegment) {
     EXPECT_EQ(splineTime(5, 4.0).u, 1.0);
 }
 
-TEST(SplineTime, RefusesTimesOutsideTheKeysAndKeyCountsOutsideTwoToSixtyFour) {
+TEST(SplineTime, RefusesTimesOutsideTheKeysAndKeyCountsOutsideTwoToTheLimit) {
     EXPECT_THROW(splineTime(5, -1e-12), MathError);
     EXPECT_THROW(splineTime(5, 4.0000001), MathError);
     EXPECT_THROW(splineTime(5, std::nan("")), MathError);
     EXPECT_THROW(splineTime(1, 0.0), MathError);
-    EXPECT_THROW(splineTime(65, 0.0), MathError);
-    EXPECT_NO_THROW(splineTime(64, 63.0));
+    EXPECT_THROW(splineTime(kMaxSplineKeys + 1, 0.0), MathError);
+    EXPECT_NO_THROW(splineTime(kMaxSplineKeys, static_cast<double>(kMaxSplineKeys - 1)));
 }
 
 TEST(SplineScheme, NamesRoundTrip) {
@@ -82,7 +82,7 @@ TEST(QuatSpline, RefusesAZeroKeyNamingItAndTooFewOrTooManyKeys) {
         EXPECT_NE(std::string(e.what()).find("key 1"), std::string::npos) << e.what();
     }
     EXPECT_THROW(makeQuatSpline(std::vector<Quat>{Quat::identity()}, SplineScheme::Squad), MathError);
-    EXPECT_THROW(makeQuatSpline(std::vector<Quat>(65, Quat::identity()), SplineScheme::Slerp),
+    EXPECT_THROW(makeQuatSpline(std::vector<Quat>(kMaxSplineKeys + 1, Quat::identity()), SplineScheme::Slerp),
                  MathError);
 }
 
@@ -287,6 +287,123 @@ TEST(AngularVelocity, IsContinuousAtInteriorKeysForCatmullRomAndSquad) {
                 EXPECT_LT(maxDiff(v.left, v.right), 1e-4) << "key " << k;
             }
         }
+    }
+}
+
+// ---- keys at their own times (a recording's uneven sampling) ------------------------------
+
+// Times 0 < t_1 < … with gaps from 0.0077 to 0.11 s, as TUM's.
+std::vector<double> unevenTimes(Random& rng, std::size_t n) {
+    std::vector<double> t{0.0};
+    while (t.size() < n) t.push_back(t.back() + rng.uniform(0.0077, 0.11));
+    return t;
+}
+
+TEST(SplineTimes, TheSegmentIsFoundByTimeAndUIsTheFractionOfItsSpan) {
+    const std::vector<double> times = {0.0, 0.5, 2.0, 2.25};
+    const SplineTime a = splineTime(times, 4, 1.25);
+    EXPECT_EQ(a.segment, 1u);
+    EXPECT_DOUBLE_EQ(a.u, 0.5);
+    EXPECT_EQ(splineTime(times, 4, 2.0).segment, 2u);
+    EXPECT_EQ(splineTime(times, 4, 2.25).segment, 2u) << "the last key belongs to the last segment";
+    EXPECT_DOUBLE_EQ(splineTime(times, 4, 2.25).u, 1.0);
+    EXPECT_THROW(splineTime(times, 4, 2.2500001), MathError);
+    EXPECT_THROW(makeQuatSpline(std::vector<Quat>(4, Quat::identity()), SplineScheme::Slerp,
+                                std::vector<double>{0.0, 1.0, 1.0, 2.0}),
+                 MathError);
+}
+
+TEST(SplineTimes, SlerpAtRealTimesIsThePerSegmentFormula) {
+    Random rng;
+    for (int trial = 0; trial < 20; ++trial) {
+        const std::vector<Quat> keys = randomKeys(rng, 8);
+        const std::vector<double> times = unevenTimes(rng, 8);
+        const QuatSpline spline = makeQuatSpline(keys, SplineScheme::Slerp, times);
+        for (int j = 0; j < 50; ++j) {
+            const double t = rng.uniform(0.0, times.back());
+            std::size_t i = 0;
+            while (i + 2 < times.size() && times[i + 1] <= t) ++i;
+            const double u = (t - times[i]) / (times[i + 1] - times[i]);
+            const Quat expected = fromGlm(glm::slerp(toGlm(spline.keys[i]), toGlm(spline.keys[i + 1]), u));
+            EXPECT_LT(maxDiffUpToSign(evaluate(spline, t), expected), 1e-12) << "t = " << t;
+        }
+    }
+}
+
+// ω⃗ just before and just after time t_k, in rad per second (one-sided differences).
+OneSidedVelocities velocitiesAroundTime(const QuatSpline& spline, double t) {
+    constexpr double delta = 1e-7;
+    const Quat q = evaluate(spline, t);
+    return {2.0 * quatLog(shortWayRepresentative(q * conjugate(evaluate(spline, t - delta)))).vec() / delta,
+            2.0 * quatLog(shortWayRepresentative(evaluate(spline, t + delta) * conjugate(q))).vec() / delta};
+}
+
+TEST(SplineTimes, AngularVelocityIsContinuousInRadiansPerSecondAtUnevenKeys) {
+    Random rng;
+    for (SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
+        SCOPED_TRACE(std::string(toString(scheme)));
+        double worst = 0.0;
+        for (int trial = 0; trial < 50; ++trial) {
+            std::vector<Quat> keys;  // turns of 0.02–0.4 rad between samples 8–110 ms apart
+            keys.push_back(rng.unitQuat());
+            while (keys.size() < 6) keys.push_back(fromAxisAngle(rng.unitVec(), rng.uniform(0.02, 0.4)) * keys.back());
+            const std::vector<double> times = unevenTimes(rng, 6);
+            const QuatSpline spline = makeQuatSpline(keys, scheme, times);
+            for (int k = 1; k <= 4; ++k) {
+                const OneSidedVelocities v = velocitiesAroundTime(spline, times[static_cast<std::size_t>(k)]);
+                // sampleAt agrees in rad/s (the right-hand segment's derivative, per second).
+                EXPECT_LT(maxDiff(sampleAt(spline, times[static_cast<std::size_t>(k)]).angularVelocity, v.right),
+                          1e-3 * (1.0 + glm::length(v.right)));
+                worst = std::max(worst, maxDiff(v.left, v.right) / (1.0 + glm::length(v.right)));
+            }
+        }
+        // δ = 1e-7 s against |ω⃗'| of up to ~1e3 rad/s²: a mismatch of ~1e-4 relative.
+        EXPECT_LT(worst, 1e-3);
+    }
+}
+
+TEST(SplineTimes, WithoutTheTimesTheUnevenKeysVelocityWouldJump) {
+    // The same keys with uniform control points (as if the times were ignored) break ω at a
+    // key between a short and a long gap: the test above can fail.
+    Random rng;
+    const std::vector<Quat> keys = {Quat::identity(), fromAxisAngle({0, 0, 1}, 0.1),
+                                    fromAxisAngle({0, 0, 1}, 0.2), fromAxisAngle({0, 0, 1}, 0.3)};
+    const std::vector<double> times = {0.0, 0.01, 0.11, 0.12};
+    for (SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
+        QuatSpline spline = makeQuatSpline(keys, scheme, times);
+        const OneSidedVelocities timed = velocitiesAroundTime(spline, 0.01);
+        EXPECT_LT(maxDiff(timed.left, timed.right), 1e-3 * glm::length(timed.right)) << toString(scheme);
+        const QuatSpline uniform = makeQuatSpline(keys, scheme);
+        spline.outer = uniform.outer;
+        spline.inner = uniform.inner.empty() ? uniform.outer : uniform.inner;
+        const OneSidedVelocities ignored = velocitiesAroundTime(spline, 0.01);
+        EXPECT_GT(maxDiff(ignored.left, ignored.right), 0.1 * glm::length(ignored.right)) << toString(scheme);
+    }
+}
+
+TEST(SplineTimes, EqualSpacingGivesTheUniformCurveScaledInTime) {
+    Random rng;
+    const std::vector<Quat> keys = randomKeys(rng, 6);
+    const std::vector<double> times = {0.0, 0.5, 1.0, 1.5, 2.0, 2.5};
+    for (SplineScheme scheme : kAllSchemes) {
+        const QuatSpline timed = makeQuatSpline(keys, scheme, times);
+        const QuatSpline uniform = makeQuatSpline(keys, scheme);
+        for (double t : {0.0, 0.3, 1.1, 2.5}) {
+            EXPECT_LT(maxDiffUpToSign(evaluate(timed, t), evaluate(uniform, 2.0 * t)), 1e-14);
+            EXPECT_LT(maxDiff(sampleAt(timed, t).angularVelocity, 2.0 * sampleAt(uniform, 2.0 * t).angularVelocity), 1e-8);
+        }
+    }
+}
+
+TEST(SplineTimes, ChannelCatmullRomHasContinuousVelocityAtUnevenKeys) {
+    const std::vector<double> p = {0.0, 1.0, 1.5, 4.0, 4.2};
+    const std::vector<double> times = {0.0, 0.02, 0.2, 0.23, 0.5};
+    for (std::size_t k = 1; k + 1 < p.size(); ++k) {
+        const double t = times[k], d = 1e-7;
+        const double left = (catmullRomPiecewise<double>(p, t, times) - catmullRomPiecewise<double>(p, t - d, times)) / d;
+        const double right = (catmullRomPiecewise<double>(p, t + d, times) - catmullRomPiecewise<double>(p, t, times)) / d;
+        EXPECT_NEAR(left, right, 1e-4 * (1.0 + std::abs(right))) << "key " << k;
+        EXPECT_NEAR(right, (p[k + 1] - p[k - 1]) / (times[k + 1] - times[k - 1]), 1e-4 * (1.0 + std::abs(right)));
     }
 }
 
