@@ -16,7 +16,7 @@ endif()
 
 # issue 11: one spline evaluation and one motion sample (q, ω, ω') per scheme, over five keys.
 add_executable(rotlab_spline_bench spline_bench.cpp)
-target_link_libraries(rotlab_spline_bench PRIVATE rotlab_math benchmark::benchmark rotlab_warnings)
+target_link_libraries(rotlab_spline_bench PRIVATE rotlab_math rotlab_app_core benchmark::benchmark rotlab_warnings)
 if(ROTLAB_BUILD_TESTS)
   add_test(NAME bench.spline_smoke COMMAND rotlab_spline_bench --benchmark_min_time=0.001)
   set_tests_properties(bench.spline_smoke PROPERTIES LABELS bench TIMEOUT 30)

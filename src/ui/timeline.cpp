@@ -1,9 +1,12 @@
 // The timeline under the toolbar, shown with more than two keys (with two the toolbar's α
 // slider is the whole story): "+ key" (at the current pose), "− key" (the selected one), then
-// the track from time 0 to N−1 with a marker per key (the selected one ringed) and the time
-// cursor. Click a marker to select its key, drag it along the track to move the key to
-// another place in the order; click or drag elsewhere on the track to set the time.
-// A handful of draw calls: the frame's budget is tight (bench/ui_frame_bench).
+// the track from time 0 to the last key's (N−1, or a recording's seconds) with a marker per key
+// at its time (the selected one ringed) and the time cursor. Click a marker to select its key,
+// drag it along the track to move the key to another place in the order; click or drag
+// elsewhere on the track to set the time. Keys closer than kDenseMarkerPixels (a recording's
+// thousands) are drawn as a strip, one rectangle per run of pixel columns holding keys, and
+// labelled every m-th key only; markers cannot be dragged then (a click sets the time).
+// A bounded number of draw calls whatever N: the frame's budget is tight (bench/ui_frame_bench).
 #include "render/scene.h"
 #include "ui/keyframes.h"
 #include "ui/panel_style.h"
@@ -11,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace rotlab::ui {
@@ -21,6 +25,17 @@ constexpr ImU32 kTrack = IM_COL32(120, 126, 140, 255);
 constexpr ImU32 kMarker = IM_COL32(210, 214, 224, 255);
 constexpr ImU32 kSelected = IM_COL32(255, 217, 51, 255);
 constexpr ImU32 kCursor = IM_COL32(120, 200, 255, 230);
+constexpr double kDenseMarkerPixels = 6.0;  // closer keys: the strip
+
+// 1, 2, 5, 10, 20, 50, … : the smallest at least `at_least`.
+std::size_t niceStep(double atLeast) {
+    std::size_t step = 1;
+    for (;;) {
+        for (std::size_t m : {1u, 2u, 5u})
+            if (static_cast<double>(step * m) >= atLeast) return step * m;
+        step *= 10;
+    }
+}
 
 }  // namespace
 
@@ -54,19 +69,29 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
         ImGui::SetCursorScreenPos(lo);
         ImGui::InvisibleButton("##track", {toFloat(x1 - x0 + 1.2 * font), height});
         const double mouseX = ImGui::GetIO().MousePos.x;
+        const double end = endTime(state);
+        // The narrowest gap between neighbouring keys, in pixels (uniform: all equal).
+        double minGap = (x1 - x0) / static_cast<double>(n - 1);
+        if (hasKeyTimes(state) && end > 0.0) {
+            double smallest = end;
+            for (std::size_t k = 1; k < n; ++k) smallest = std::min(smallest, state.keyTimes[k] - state.keyTimes[k - 1]);
+            minGap = smallest * (x1 - x0) / end;
+        }
+        const bool dense = minGap < kDenseMarkerPixels;
         if (ImGui::IsItemActivated()) {
-            state.timelineDrag = timelineKeyAt(x0, x1, n, mouseX, 0.5 * font);
+            state.timelineDrag = dense ? std::nullopt : timelineKeyAt(state, x0, x1, mouseX, 0.5 * font);
             if (state.timelineDrag) selectKey(state, *state.timelineDrag);
         }
         if (ImGui::IsItemActive()) {
             if (state.timelineDrag) {
-                const auto to = static_cast<std::size_t>(std::lround(timelineTime(x0, x1, n, mouseX)));
+                const std::optional<std::size_t> near = timelineKeyAt(state, x0, x1, mouseX, 1e9);
+                const std::size_t to = near ? *near : *state.timelineDrag;
                 if (to != *state.timelineDrag) {
                     moveKey(state, *state.timelineDrag, to);
                     state.timelineDrag = to;
                 }
             } else {
-                state.time = timelineTime(x0, x1, n, mouseX);
+                state.time = timelineTime(state, x0, x1, mouseX);
             }
         } else {
             state.timelineDrag.reset();
@@ -75,27 +100,61 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
         ImDrawList* draw = ImGui::GetWindowDrawList();
         const float midY = lo.y + 0.5f * height;
         draw->AddLine({toFloat(x0), midY}, {toFloat(x1), midY}, kTrack, 2.0f);
-        // Letters under the markers only when they do not crowd (more than 2 fonts apart).
-        const bool labels = (x1 - x0) / static_cast<double>(n - 1) > 2.0 * font;
         const float r = 0.3f * font;
-        for (std::size_t k = 0; k < n; ++k) {
-            const float x = toFloat(timelineX(x0, x1, n, static_cast<double>(k)));
-            const bool selected = k == state.selectedKey;
-            draw->AddCircleFilled({x, midY}, selected ? 1.3f * r : r, selected ? kSelected : kMarker, 12);
-            if (labels) {
-                // Right of the marker (left of the last one, at the track's end), on a patch of
-                // the background that breaks the track, so the letter is not struck through.
-                const std::string name = keyName(k);
-                const ImVec2 size = ImGui::CalcTextSize(name.c_str());
-                const float left = k + 1 == n ? x - 1.4f * r - size.x : x + 1.4f * r;
-                const ImVec2 at{left, midY - 0.5f * size.y};
-                const glm::vec4& bg = render::kSceneBackground;  // the panels' background
-                draw->AddRectFilled({at.x - 0.15f * font, at.y}, {at.x + size.x + 0.15f * font, at.y + size.y},
-                                    ImGui::GetColorU32(ImVec4{bg.r, bg.g, bg.b, bg.a}));
-                draw->AddText(at, selected ? kSelected : kMarker, name.c_str());
+        const glm::vec4& bg = render::kSceneBackground;  // the panels' background
+        const ImU32 background = ImGui::GetColorU32(ImVec4{bg.r, bg.g, bg.b, bg.a});
+        const auto label = [&](std::size_t k, float x, bool selected) {
+            // Right of the marker (left of the last one, at the track's end), on a patch of
+            // the background that breaks the track, so the letter is not struck through.
+            const std::string name = keyName(k);
+            const ImVec2 size = ImGui::CalcTextSize(name.c_str());
+            const float left = k + 1 == n ? x - 1.4f * r - size.x : x + 1.4f * r;
+            const ImVec2 at{left, midY - 0.5f * size.y};
+            draw->AddRectFilled({at.x - 0.15f * font, at.y}, {at.x + size.x + 0.15f * font, at.y + size.y}, background);
+            draw->AddText(at, selected ? kSelected : kMarker, name.c_str());
+        };
+        if (!dense) {
+            // Letters under the markers only when they do not crowd (more than 2 fonts apart).
+            const bool labels = minGap > 2.0 * font;
+            for (std::size_t k = 0; k < n; ++k) {
+                const float x = toFloat(timelineX(state, x0, x1, keyTime(state, k)));
+                const bool selected = k == state.selectedKey;
+                draw->AddCircleFilled({x, midY}, selected ? 1.3f * r : r, selected ? kSelected : kMarker, 12);
+                if (labels) label(k, x, selected);
             }
+        } else {
+            // The strip: per pixel column, whether a key falls in it (binary search), merged
+            // into runs; O(width log N) and at most one rectangle a run.
+            const int columns = std::max(1, static_cast<int>(x1 - x0));
+            const double perColumn = end / columns;
+            int runStart = -1;
+            for (int c = 0; c <= columns; ++c) {
+                bool hasKey = false;
+                if (c < columns) {
+                    const double a = c * perColumn, b = (c + 1) * perColumn;
+                    const std::size_t k = keyAtOrBefore(state, b);
+                    hasKey = keyTime(state, k) >= a || (c + 1 == columns);
+                }
+                if (hasKey && runStart < 0) runStart = c;
+                if (!hasKey && runStart >= 0) {
+                    draw->AddRectFilled({toFloat(x0 + runStart), midY - 0.6f * r}, {toFloat(x0 + c), midY + 0.6f * r},
+                                        kMarker);
+                    runStart = -1;
+                }
+            }
+            // Every m-th key labelled, m a round number keeping labels 4 fonts apart.
+            const double keysPerPixel = static_cast<double>(n - 1) / (x1 - x0);
+            const std::size_t every = niceStep(4.0 * font * keysPerPixel);
+            for (std::size_t k = 0; k < n; k += every) {
+                const float x = toFloat(timelineX(state, x0, x1, keyTime(state, k)));
+                draw->AddLine({x, midY - 1.2f * r}, {x, midY + 1.2f * r}, kMarker, 1.0f);
+                label(k, x, false);
+            }
+            const std::size_t selected = std::min(state.selectedKey, n - 1);
+            draw->AddCircleFilled({toFloat(timelineX(state, x0, x1, keyTime(state, selected))), midY}, 1.3f * r,
+                                  kSelected, 12);
         }
-        const float cx = toFloat(timelineX(x0, x1, n, clampTime(state, state.time)));
+        const float cx = toFloat(timelineX(state, x0, x1, clampTime(state, state.time)));
         draw->AddLine({cx, lo.y}, {cx, lo.y + height}, kCursor, 2.0f);
     }
     ImGui::End();

@@ -479,3 +479,46 @@ TEST(StateFileV2, AShorterListBringsTheDefaultTimeAndSelectionIntoRange) {
     EXPECT_EQ(s.time, 2.0);
     EXPECT_EQ(s.selectedKey, 2u);
 }
+
+// ---- version 3: the keys' own times ---------------------------------------------------------
+namespace {
+
+TEST(StateFileV3, KeyTimesRoundTripAndTheTimeRangeIsTheirs) {
+    AppState s;
+    s.keys = {Rbt::identity(), Rbt{{1, 0, 0}, rotlab::fromAxisAngle({0, 0, 1}, 1.0)},
+              Rbt{{2, 0, 0}, rotlab::fromAxisAngle({0, 0, 1}, 2.0)}};
+    s.keyTimes = {0.0, 0.0077, 0.1177};
+    s.time = 0.1;
+    const std::string text = rotlab::app::serializeState(s);
+    EXPECT_NE(text.find("\"version\":3"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"key_times\":[0.0,0.0077,0.1177]"), std::string::npos) << text;
+    const AppState back = rotlab::app::parseState(text);
+    EXPECT_EQ(back.keyTimes, s.keyTimes);
+    EXPECT_EQ(back.time, 0.1);
+    // Without times nothing is written, and the keys are at 0 … N−1.
+    EXPECT_EQ(rotlab::app::serializeState(AppState{}).find("key_times"), std::string::npos);
+    const std::string past = R"({"version": 3, "keys": [{}, {}], "key_times": [0, 0.5], "time": 0.75})";
+    EXPECT_EQ(usageErrorOf([&] { rotlab::app::parseState(past); }),
+              "state: time: expected a number (0 to the last key's time) in [0, 0.5], got 0.75");
+    for (const char* bad : {R"({"version": 3, "keys": [{}, {}], "key_times": [0, 0]})",
+                            R"({"version": 3, "keys": [{}, {}], "key_times": [0.5, 1]})",
+                            R"({"version": 3, "keys": [{}, {}], "key_times": [0, 1, 2]})"}) {
+        const std::string message = usageErrorOf([&] { rotlab::app::parseState(bad); });
+        EXPECT_EQ(message.rfind("state: key_times", 0), 0u) << bad << " → " << message;
+    }
+}
+
+TEST(StateFileV3, AVersionTwoFileStillLoadsWithItsKeysAtTheirIndices) {
+    const AppState s = rotlab::app::loadStateFile(ROTLAB_TEST_DATA "/state-v2-keys-at-their-indices.json");
+    ASSERT_EQ(s.keys.size(), 3u);
+    EXPECT_TRUE(s.keyTimes.empty());
+    EXPECT_EQ(s.time, 1.5);
+    EXPECT_EQ(s.selectedKey, 2u);
+    EXPECT_EQ(s.scheme, rotlab::SplineScheme::CatmullRom);
+    EXPECT_EQ(s.keys[2].t, (Vec3{1, 1, 0}));
+    // A version 2 file's "key_times" (no version 2 writer wrote one) is not read.
+    const AppState ignored = rotlab::app::parseState(R"({"version": 2, "keys": [{}, {}], "key_times": [0, 0.5]})");
+    EXPECT_TRUE(ignored.keyTimes.empty());
+}
+
+}  // namespace

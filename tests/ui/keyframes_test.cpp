@@ -228,3 +228,55 @@ TEST(KeyCurves, PiecewiseSlerpsAngularVelocityJumpsAtTheKeysCatmullRomsDoesNot) 
 
 }  // namespace
 }  // namespace rotlab::ui
+
+// ---- keys at a recording's times -------------------------------------------------------------
+namespace rotlab::ui {
+namespace {
+
+AppState timedState() {
+    AppState s;
+    s.keys = {Rbt::identity(), Rbt{{1, 0, 0}, fromAxisAngle({0, 0, 1}, 0.5)}, Rbt{{2, 0, 0}, fromAxisAngle({0, 0, 1}, 1.0)},
+              Rbt{{3, 0, 0}, fromAxisAngle({0, 0, 1}, 1.5)}};
+    s.keyTimes = {0.0, 0.01, 0.5, 0.6};
+    return s;
+}
+
+TEST(KeyTimes, TheSegmentAndUComeFromTheTimesAndTheEndIsTheLastTime) {
+    const AppState s = timedState();
+    EXPECT_DOUBLE_EQ(endTime(s), 0.6);
+    EXPECT_EQ(clampTime(s, 2.0), 0.6);
+    const KeySegment a = keySegment(s, 0.255);
+    EXPECT_EQ(a.index, 1u);
+    EXPECT_DOUBLE_EQ(a.u, 0.5);
+    EXPECT_EQ(keySegment(s, 0.6).index, 2u);
+    EXPECT_DOUBLE_EQ(keySegment(s, 0.6).u, 1.0);
+    EXPECT_EQ(keyAtOrBefore(s, 0.55), 2u);
+    // The translation follows the times too: halfway through segment 1 is x = 1.5.
+    AppState slerp = s;
+    EXPECT_NEAR(paneTranslationAt(slerp, 0.255).x, 1.5, 1e-12);
+}
+
+TEST(KeyTimes, TheTimelinePlacesKeysAtTheirTimesAndFindsThemByTime) {
+    const AppState s = timedState();
+    EXPECT_DOUBLE_EQ(timelineX(s, 100.0, 700.0, 0.5), 600.0);
+    EXPECT_DOUBLE_EQ(timelineTime(s, 100.0, 700.0, 400.0), 0.3);
+    EXPECT_EQ(timelineKeyAt(s, 100.0, 700.0, 598.0, 8.0), std::optional<std::size_t>{2});
+    EXPECT_EQ(timelineKeyAt(s, 100.0, 700.0, 400.0, 8.0), std::nullopt);
+}
+
+TEST(KeyTimes, AddingAndDeletingKeysKeepsOneTimePerKeyFromZero) {
+    AppState s = timedState();
+    s.time = 0.3;
+    ASSERT_TRUE(addKeyAtCurrentPose(s));
+    EXPECT_EQ(s.keys.size(), 5u);
+    EXPECT_EQ(s.keyTimes, (std::vector<double>{0.0, 0.01, 0.3, 0.5, 0.6}));
+    EXPECT_EQ(s.selectedKey, 2u);
+    EXPECT_EQ(s.time, 0.3) << "the picture stays";
+    selectKey(s, 0);
+    ASSERT_TRUE(deleteSelectedKey(s));
+    EXPECT_EQ(s.keyTimes, (std::vector<double>{0.0, 0.29, 0.49, 0.59}));
+    EXPECT_NEAR(s.time, 0.29, 1e-15);
+}
+
+}  // namespace
+}  // namespace rotlab::ui
