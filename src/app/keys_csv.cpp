@@ -182,6 +182,7 @@ struct Layout {
     bool kitti = false;        // 12 fields: R row-major with t in fields 3, 7, 11
     int headerLine = 0;        // the header's line, 0 without one
     std::string describe;      // "4 comma-separated numbers", for the count's message
+    bool byColumnName = false; // a bad number is named by its column (a header with extra columns)
 };
 
 // The layout a named header declares, or nullopt when `fields` name no quaternion (not a
@@ -241,6 +242,7 @@ std::optional<Layout> headerLayout(const std::vector<std::string_view>& fields, 
     if (translations != 0 && translations != 3)
         throw UsageError(where + ": the header names only part of the translation (expected tx, ty, tz or p_x ... all three)");
     const std::size_t used = 4 + (layout.time >= 0 ? 1 : 0) + (translations ? 3 : 0);
+    layout.byColumnName = used != fields.size();
     layout.describe = used == fields.size() ? std::to_string(fields.size()) + " comma-separated numbers"
                                             : std::to_string(fields.size()) + " comma-separated fields (as the header)";
     return layout;
@@ -434,7 +436,7 @@ private:
         }
         const auto at = [&](int index, std::string_view column) {
             return number(fields_[static_cast<std::size_t>(index)], [&] {
-                if (layout_->headerLine) return where() + " (column " + std::string(column) + ")";
+                if (layout_->byColumnName) return where() + " (column " + std::string(column) + ")";
                 return where() + " (item " + std::to_string(index + 1) + " of " + std::to_string(L.fields) + ")";
             });
         };

@@ -384,7 +384,7 @@ TEST(CaptureKeys, ABadCsvRowExits2NamingItsLineAndFlagsAreWarnings) {
                    "bad.csv:4 (item 3 of 4): 'zero' is not a number", folder, {"bad.csv"});
     writeFile(folder / "one.csv", "1,0,0,0\n");
     expectBadInput(runRotlab({"capture", "-o", folder / "x.png", "--keys", folder / "one.csv"}),
-                   "1 sample; a state holds 2 to 64 keys", folder, {"bad.csv", "one.csv"});
+                   "1 sample; a state holds 2 to 100000 keys", folder, {"bad.csv", "one.csv"});
     // A sign flip is flagged (and the capture goes on); --fix-flips negates the row.
     writeFile(folder / "flip.csv", "1,0,0,0\n-0.96592582628906831,0,-0.25881904510252074,0\n");
     const RunResult flagged = runRotlab(with({"capture", "-o", folder / "f.png", "--keys", folder / "flip.csv",
@@ -395,7 +395,7 @@ TEST(CaptureKeys, ABadCsvRowExits2NamingItsLineAndFlagsAreWarnings) {
     const RunResult fixed = runRotlab(with({"capture", "-o", folder / "f.png", "--keys", folder / "flip.csv",
                                             "--fix-flips", "--state-out", folder / "f.json"}));
     ASSERT_EQ(fixed.exitCode, 0) << fixed.stderrText;
-    EXPECT_NE(fixed.stderrText.find("fixed, row negated"), std::string::npos) << fixed.stderrText;
+    EXPECT_NE(fixed.stderrText.find("fixed, rows from here negated"), std::string::npos) << fixed.stderrText;
     EXPECT_GT(app::loadStateFile(folder / "f.json").keys[1].r.w, 0.0);
 }
 
@@ -420,7 +420,7 @@ TEST(CaptureKeys, WithTwoKeysTimeIsAlphaAndAVersion1FileDrawsAsItsVersion2Twin) 
     writeFile(folder / "v1.json", R"({"version": 1, "keys": {"a": {"q": [1, 0, 0, 0]},
         "b": {"t": [0.2, 0, 0], "q": [0.5, 0.5, 0.5, 0.5]}}, "alpha": 0.3, "target": "a"})");
     app::saveStateFile(folder / "v2.json", app::loadStateFile(folder / "v1.json"));
-    ASSERT_NE(readFile(folder / "v2.json").find("\"version\":2"), std::string::npos);
+    ASSERT_NE(readFile(folder / "v2.json").find("\"version\":3"), std::string::npos);
     for (const auto& [name, extra] :
          {std::pair{"v1.png", std::vector<std::string>{"--state", folder / "v1.json"}},
           std::pair{"v2.png", std::vector<std::string>{"--state", folder / "v2.json"}},
@@ -437,8 +437,8 @@ TEST(CaptureKeys, WithTwoKeysTimeIsAlphaAndAVersion1FileDrawsAsItsVersion2Twin) 
 TEST(WindowKeys, ABadCsvRowExits2NamingItsLineBeforeAnyWindowOpens) {
     // DISPLAY is unset (run_rotlab.h): reaching the window would fail on the display instead.
     TempFolder folder;
-    writeFile(folder / "bad.csv", "t,w,x,y,z\n0,1,0,0,0\n0,1,0,0,0\n");
-    expectBadInput(runRotlab({"--keys", folder / "bad.csv"}), "bad.csv:3: t = 0 is not after the t of line 2",
+    writeFile(folder / "bad.csv", "t,w,x,y,z\n1,1,0,0,0\n0,1,0,0,0\n");
+    expectBadInput(runRotlab({"--keys", folder / "bad.csv"}), "bad.csv:3: t = 0 is before the t of line 2",
                    folder, {"bad.csv"});
     expectBadInput(runRotlab({"--fix-flips"}), "--fix-flips: only with --keys", folder, {"bad.csv"});
 }

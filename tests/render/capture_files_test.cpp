@@ -69,8 +69,9 @@ TEST(CaptureFiles, ADemoOrStateFromAnEndlessFileStopsAtItsLimit) {
                          "state file '/dev/zero': too large (a state file is at most 1048576 bytes)");
     expectOneLineRefusal(runRotlab(capture(folder, {"--input", "/dev/zero"})),
                          "--input '/dev/zero': too large (a script is at most 4194304 bytes)");
+    // A key file is read line by line: an endless one stops at its first line too long.
     expectOneLineRefusal(runRotlab(capture(folder, {"--keys", "/dev/zero"})),
-                         "key file '/dev/zero': too large (a key file is at most 67108864 bytes)");
+                         "key file '/dev/zero': line 1 is longer than 65536 bytes");
     EXPECT_TRUE(folder.files().empty());
 }
 
