@@ -186,7 +186,7 @@ test('at 1600x900, devicePixelRatio 1, the page shows the picture `rotlab captur
 
 // Where the page's "Copy link" button sits at 1600x900, font 18 (beside "Reset eye", in the
 // inspector's State section).
-const copyLinkButtonRect = [1348, 782, 88, 32];
+const copyLinkButtonRect = [1348, 851, 88, 32];
 
 // The page's screenshot and the capture's PNG show one picture. Tolerance: SwiftShader and
 // llvmpipe rasterize triangle edges and line ends differently (which pixel centres a slanted
