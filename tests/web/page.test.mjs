@@ -429,7 +429,7 @@ test('"Copy link" puts the address that carries the state on the clipboard, Ctrl
                                                  'the state\'s JSON'));
   assert.equal(json.target, 'key');
   assert.equal(json.selected, 0);
-  assert.equal(json.version, 2);
+  assert.equal(json.version, 3);
   assert.deepEqual(errors, []);
   await page.close();
 });
