@@ -99,7 +99,7 @@ TEST(StateFile, SerializeThenParseIsExactOverARandomSweep) {
 TEST(StateFile, SerializedTextHasEveryDocumentedMemberOnOneLine) {
     const std::string text = rotlab::app::serializeState(AppState{});
     EXPECT_EQ(text.find('\n'), std::string::npos);
-    for (const char* key : {"\"version\":2", "\"keys\":[{\"t\":", "\"eye\"", "\"time\":0.5",
+    for (const char* key : {"\"version\":3", "\"keys\":[{\"t\":", "\"eye\"", "\"time\":0.5",
                             "\"target\":\"key\"", "\"selected\":1", "\"frame\":\"object-eye\"", "\"path\":\"short\"",
                             "\"euler_order\":\"XYZ\"", "\"euler_extrinsic\":false",
                             "\"last_drag\":null", "\"font_size\""})
@@ -280,12 +280,12 @@ const BadState kBadStates[] = {
     {"NanLiteralIsNotJson", R"({"version": 1, "alpha": NaN})", "state: (text): not valid JSON"},
     {"OverflowingNumber", R"({"version": 1, "alpha": 1e999})", "state: (text): not valid JSON"},
     {"TopLevelArray", "[1]", "state: (top level): expected an object, got an array"},
-    {"MissingVersion", R"({"alpha": 0.5})", "state: version: missing (this rotlab reads versions 1 and 2)"},
-    {"UnknownVersion", R"({"version": 3})", "state: version: unsupported version 3 (this rotlab reads versions 1 and 2)"},
-    {"VersionAsString", R"({"version": "1"})", "state: version: expected the number 1 or 2, got a string"},
+    {"MissingVersion", R"({"alpha": 0.5})", "state: version: missing (this rotlab reads versions 1 to 3)"},
+    {"UnknownVersion", R"({"version": 4})", "state: version: unsupported version 4 (this rotlab reads versions 1 to 3)"},
+    {"VersionAsString", R"({"version": "1"})", "state: version: expected the number 1, 2 or 3, got a string"},
     // Version 2: the list of keys, the time and the selected key, each named with its range.
-    {"V2KeysNotAList", R"({"version": 2, "keys": {"a": {}}})", "state: keys: expected a list of 2 to 64 keys, got an object"},
-    {"V2OneKey", R"({"version": 2, "keys": [{"q": [1, 0, 0, 0]}]})", "state: keys: expected a list of 2 to 64 keys, got 1"},
+    {"V2KeysNotAList", R"({"version": 2, "keys": {"a": {}}})", "state: keys: expected a list of 2 to 100000 keys, got an object"},
+    {"V2OneKey", R"({"version": 2, "keys": [{"q": [1, 0, 0, 0]}]})", "state: keys: expected a list of 2 to 100000 keys, got 1"},
     {"V2KeyZeroQuaternion", R"({"version": 2, "keys": [{}, {}, {"q": [0, 0, 0, 0]}]})", "state: keys[2].q: the zero quaternion is not a rotation"},
     {"V2KeyNotAnObject", R"({"version": 2, "keys": [{}, 3]})", "state: keys[1]: expected an object, got a number"},
     {"V2TimePastTheLastKey", R"({"version": 2, "keys": [{}, {}, {}], "time": 2.5})", "state: time: expected a number (0 to N−1) in [0, 2], got 2.5"},
@@ -475,7 +475,7 @@ TEST(StateFileV2, ListOfKeysTimeAndSelectedRoundTrip) {
     s.selectedKey = 3;
     s.scheme = rotlab::SplineScheme::Squad;
     const std::string text = rotlab::app::serializeState(s);
-    EXPECT_NE(text.find("\"version\":2"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"version\":3"), std::string::npos) << text;
     EXPECT_NE(text.find("\"time\":2.25"), std::string::npos) << text;
     EXPECT_EQ(text.find("\"alpha\""), std::string::npos) << text;
     const AppState back = rotlab::app::parseState(text);
@@ -495,3 +495,46 @@ TEST(StateFileV2, AShorterListBringsTheDefaultTimeAndSelectionIntoRange) {
     EXPECT_EQ(s.time, 2.0);
     EXPECT_EQ(s.selectedKey, 2u);
 }
+
+// ---- version 3: the keys' own times ---------------------------------------------------------
+namespace {
+
+TEST(StateFileV3, KeyTimesRoundTripAndTheTimeRangeIsTheirs) {
+    AppState s;
+    s.keys = {Rbt::identity(), Rbt{{1, 0, 0}, rotlab::fromAxisAngle({0, 0, 1}, 1.0)},
+              Rbt{{2, 0, 0}, rotlab::fromAxisAngle({0, 0, 1}, 2.0)}};
+    s.keyTimes = {0.0, 0.0077, 0.1177};
+    s.time = 0.1;
+    const std::string text = rotlab::app::serializeState(s);
+    EXPECT_NE(text.find("\"version\":3"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"key_times\":[0.0,0.0077,0.1177]"), std::string::npos) << text;
+    const AppState back = rotlab::app::parseState(text);
+    EXPECT_EQ(back.keyTimes, s.keyTimes);
+    EXPECT_EQ(back.time, 0.1);
+    // Without times nothing is written, and the keys are at 0 … N−1.
+    EXPECT_EQ(rotlab::app::serializeState(AppState{}).find("key_times"), std::string::npos);
+    const std::string past = R"({"version": 3, "keys": [{}, {}], "key_times": [0, 0.5], "time": 0.75})";
+    EXPECT_EQ(usageErrorOf([&] { rotlab::app::parseState(past); }),
+              "state: time: expected a number (0 to the last key's time) in [0, 0.5], got 0.75");
+    for (const char* bad : {R"({"version": 3, "keys": [{}, {}], "key_times": [0, 0]})",
+                            R"({"version": 3, "keys": [{}, {}], "key_times": [0.5, 1]})",
+                            R"({"version": 3, "keys": [{}, {}], "key_times": [0, 1, 2]})"}) {
+        const std::string message = usageErrorOf([&] { rotlab::app::parseState(bad); });
+        EXPECT_EQ(message.rfind("state: key_times", 0), 0u) << bad << " → " << message;
+    }
+}
+
+TEST(StateFileV3, AVersionTwoFileStillLoadsWithItsKeysAtTheirIndices) {
+    const AppState s = rotlab::app::loadStateFile(ROTLAB_TEST_DATA "/state-v2-keys-at-their-indices.json");
+    ASSERT_EQ(s.keys.size(), 3u);
+    EXPECT_TRUE(s.keyTimes.empty());
+    EXPECT_EQ(s.time, 1.5);
+    EXPECT_EQ(s.selectedKey, 2u);
+    EXPECT_EQ(s.scheme, rotlab::SplineScheme::CatmullRom);
+    EXPECT_EQ(s.keys[2].t, (Vec3{1, 1, 0}));
+    // A version 2 file's "key_times" (no version 2 writer wrote one) is not read.
+    const AppState ignored = rotlab::app::parseState(R"({"version": 2, "keys": [{}, {}], "key_times": [0, 0.5]})");
+    EXPECT_TRUE(ignored.keyTimes.empty());
+}
+
+}  // namespace
