@@ -3,6 +3,7 @@
 #include "app/keys_csv.h"
 
 #include "error_message.h"
+#include "tum_recording.h"
 
 #include <gtest/gtest.h>
 
@@ -378,17 +379,7 @@ TEST(KeysCsvFormats, EveryNKeepsRowsZeroNTwoNAndTheLastAtTheirIndices) {
 
 TEST(KeysCsvFormats, AHundredThousandRowsStreamWithinTheStatedBound) {
     const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "rotlab_keys_100k.txt";
-    {
-        std::ofstream out(path);
-        out << "# timestamp tx ty tz qx qy qz qw\n";
-        char row[160];
-        for (int i = 0; i < 100'000; ++i) {
-            const double a = 0.001 * i;
-            std::snprintf(row, sizeof row, "%.4f %.4f %.4f %.4f %.6f %.6f %.6f %.6f\n", 1305031098.0 + 0.01 * i,
-                          std::cos(a), std::sin(a), 0.0, 0.0, 0.0, std::sin(a / 2), std::cos(a / 2));
-            out << row;
-        }
-    }
+    rotlab::testing::writeTumRecording(path, 100'000, /*withHeader=*/true);
     const KeysCsv csv = readKeysCsv(path.string());
     std::filesystem::remove(path);
     ASSERT_EQ(csv.samples.size(), 100'000u);

@@ -3,6 +3,7 @@
 // vector at its last growth (old and new buffers, at most 3 N sizeof(KeySample)) plus 1 MiB
 // (one line, the warnings, the fields of a row) — the file's text itself is never held.
 #include "app/keys_csv.h"
+#include "tum_recording.h"
 
 #include <gtest/gtest.h>
 
@@ -40,16 +41,7 @@ namespace {
 TEST(KeysMemory, AHundredThousandRowFileIsReadWithinThreeSampleVectorsAndOneMebibyte) {
     const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "rotlab_keys_memory.txt";
     std::uintmax_t fileBytes = 0;
-    {
-        std::ofstream out(path);
-        char row[160];
-        for (int i = 0; i < 100'000; ++i) {
-            const double a = 0.001 * i;
-            std::snprintf(row, sizeof row, "%.4f %.4f %.4f %.4f %.6f %.6f %.6f %.6f\n", 1305031098.0 + 0.01 * i,
-                          std::cos(a), std::sin(a), 0.0, 0.0, 0.0, std::sin(a / 2), std::cos(a / 2));
-            out << row;
-        }
-    }
+    rotlab::testing::writeTumRecording(path, 100'000, /*withHeader=*/false);
     fileBytes = std::filesystem::file_size(path);
     const std::size_t before = gInUse;
     gPeak = gInUse;
