@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.22)
 project(rotlab VERSION 0.1.0 LANGUAGES C CXX)
 
 # rotlab: a sandbox for 3D rotations. Layers, arrows pointing down only:
-#   app -> ui -> render -> math
+#   app -> ui -> sandbox -> math,  ui -> render -> math
 # Every dependency comes from Debian's packages (see README.md).
 
 set(CMAKE_CXX_STANDARD 20)
@@ -41,21 +41,36 @@ if(ROTLAB_FUZZ)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
-# The web page (emscripten: scripts/build-web.sh) builds its own set of targets.
 if(EMSCRIPTEN)
-  include(src/app/web.cmake)
+  # The web page (scripts/build-web.sh): Debian's emscripten 3.1.6 with its frozen, prebuilt
+  # cache (no ports: they download). Header-only GLM and nlohmann-json from Debian, reached
+  # through a folder holding only them (never -I/usr/include: its C headers would shadow
+  # emscripten's); Dear ImGui built from its sources (third_party/imgui.cmake); exceptions on
+  # (emscripten disables them by default) for the codecs' errors, a bad link's among them.
+  set(ROTLAB_WEB_INCLUDE ${PROJECT_BINARY_DIR}/include)
+  file(MAKE_DIRECTORY ${ROTLAB_WEB_INCLUDE})
+  foreach(header_dir glm nlohmann)
+    if(NOT EXISTS /usr/include/${header_dir})
+      message(FATAL_ERROR "/usr/include/${header_dir} missing: apt-get install libglm-dev nlohmann-json3-dev")
+    endif()
+    file(CREATE_LINK /usr/include/${header_dir} ${ROTLAB_WEB_INCLUDE}/${header_dir} SYMBOLIC)
+  endforeach()
+  add_library(glm::glm INTERFACE IMPORTED)
+  target_include_directories(glm::glm SYSTEM INTERFACE ${ROTLAB_WEB_INCLUDE})
+  add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+  target_include_directories(nlohmann_json::nlohmann_json SYSTEM INTERFACE ${ROTLAB_WEB_INCLUDE})
+  add_compile_options(-fexceptions)
+  add_link_options(-fexceptions)
+  include(third_party/imgui.cmake)
+  add_subdirectory(src)
   return()
 endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
-add_subdirectory(src/math)
-if(ROTLAB_BUILD_GUI)
-  add_subdirectory(src/render)
-  add_subdirectory(src/ui)
-endif()
-add_subdirectory(src/app)
+add_subdirectory(src)
 
 if(ROTLAB_FUZZ)
   enable_testing()

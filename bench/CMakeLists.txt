@@ -16,7 +16,7 @@ endif()
 
 # issue 11: one spline evaluation and one motion sample (q, ω, ω') per scheme, over five keys.
 add_executable(rotlab_spline_bench spline_bench.cpp)
-target_link_libraries(rotlab_spline_bench PRIVATE rotlab_math rotlab_app_core benchmark::benchmark rotlab_warnings)
+target_link_libraries(rotlab_spline_bench PRIVATE rotlab_math rotlab_calc rotlab_files benchmark::benchmark rotlab_warnings)
 if(ROTLAB_BUILD_TESTS)
   add_test(NAME bench.spline_smoke COMMAND rotlab_spline_bench --benchmark_min_time=0.001)
   set_tests_properties(bench.spline_smoke PROPERTIES LABELS bench TIMEOUT 30)
@@ -25,7 +25,7 @@ endif()
 # ui work: the full UI's frame time vs the bare ImGui demo window (run under xvfb-run).
 if(ROTLAB_BUILD_GUI)
   add_executable(ui_frame_bench ui_frame_bench.cpp)
-  target_link_libraries(ui_frame_bench PRIVATE rotlab_hosts rotlab_warnings)
+  target_link_libraries(ui_frame_bench PRIVATE rotlab_hosts rotlab_ui rotlab_files rotlab_warnings)
   find_program(ROTLAB_XVFB_RUN xvfb-run)
   if(ROTLAB_BUILD_TESTS AND ROTLAB_XVFB_RUN)
     # Smoke test: both cases render a few frames and print their figures (no timing asserted).

@@ -1,9 +1,9 @@
 // rotlab_spline_bench: the cost of one spline evaluation and of one motion sample (q, ω⃗, ω⃗'),
 // per scheme, over five keys: what a timeline plot of K samples costs if it is recomputed;
-// and at a recording's size: loading a 100,000-row TUM file (app/keys_csv.h), and one
+// and at a recording's size: loading a 100,000-row TUM file (app/files/keys_csv.h), and one
 // evaluation among N = 100,000 keys at uneven times (the segment found by binary search).
 //   build/bench/rotlab_spline_bench
-#include "app/keys_csv.h"
+#include "app/files/keys_csv.h"
 #include "math/spline.h"
 
 #include <benchmark/benchmark.h>

@@ -10,11 +10,11 @@
 //   "keys5": five keys, the timeline shown)
 // BENCH_ONLY=full or BENCH_ONLY=demo runs one case only (scripts/bench-frame-instructions.sh
 // counts a case's instructions per frame under callgrind: a figure a busy machine can't blur).
-#include "app/host_glfw.h"
+#include "app/hosts/host_glfw.h"
 #include "render/gl.h"
 #include "ui/frame.h"
-#include "ui/layout.h"
-#include "ui/pane_view.h"
+#include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
         host.setSwapInterval(0);
         std::printf("GL_RENDERER: %s\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
         ui::Frame uiFrame;
-        ui::AppState state;
+        sandbox::AppState state;
         state.playback.playing = true;
         state.showS3 = argc > 2 && std::string_view(argv[2]) == "s3";
         // "no-rings": the Euler pane without its gimbal rings, to see what they cost.
@@ -152,8 +152,8 @@ int main(int argc, char** argv) {
         }
 
         // The full UI, dragging in the quaternion pane the whole time (the overlay drawn).
-        const ui::Layout layout = ui::computeLayout({1600.0, 900.0}, state);
-        const auto circle = ui::arcballCircle(state, layout.panes[ui::paneIndex(ui::PaneKind::QuatPower)]);
+        const sandbox::Layout layout = sandbox::computeLayout({1600.0, 900.0}, state);
+        const auto circle = sandbox::arcballCircle(state, layout.panes[sandbox::paneIndex(sandbox::PaneKind::QuatPower)]);
         const Vec2 centre = circle ? circle->center : Vec2{1000.0, 300.0};
         const double radius = circle ? circle->radius : 100.0;
         int fullVertices = 0, demoVertices = 0;
@@ -162,10 +162,10 @@ int main(int argc, char** argv) {
         const bool onlyFull = only && std::string_view(only) == "full";
         FrameTimer full(host, [&](int i) {
             host.pollEvents();
-            ui::FrameInput input = host.beginFrame();
+            sandbox::FrameInput input = host.beginFrame();
             input.dtSeconds = 1.0 / 60.0;
-            ui::MouseEvent event;
-            event.kind = i == 0 ? ui::MouseEvent::Kind::Press : ui::MouseEvent::Kind::Move;
+            sandbox::MouseEvent event;
+            event.kind = i == 0 ? sandbox::MouseEvent::Kind::Press : sandbox::MouseEvent::Kind::Move;
             const double phase = 0.05 * i;
             event.position = i == 0 ? centre
                                     : centre + 0.6 * radius * Vec2{std::cos(phase), std::sin(phase)};
@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
         bool showDemo = true;
         FrameTimer demo(host, [&](int i) {
             host.pollEvents();
-            const ui::FrameInput input = host.beginFrame();
+            const sandbox::FrameInput input = host.beginFrame();
             ImGui_ImplOpenGL3_NewFrame();
             ImGui::NewFrame();
             ImGui::ShowDemoWindow(&showDemo);

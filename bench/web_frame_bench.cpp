@@ -4,12 +4,12 @@
 // window. Each frame is timed from input to glFinish (WebGL's, which waits for SwiftShader);
 // the medians land in Module.benchResult as {full_ms, demo_ms, ...}, and beside them the part
 // up to the last GL call (full_submit_ms, demo_submit_ms: the CPU's side, WASM and WebGL calls).
-#include "app/host_web.h"
-#include "app/state_codec.h"
+#include "app/hosts/host_web.h"
+#include "app/files/state_codec.h"
 #include "render/gl.h"
 #include "ui/frame.h"
-#include "ui/layout.h"
-#include "ui/pane_view.h"
+#include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
 
 #include <backends/imgui_impl_opengl3.h>
 #include <emscripten.h>
@@ -29,7 +29,7 @@ constexpr int kFrames = 200;
 
 struct Bench {
     app::WebHost host;
-    ui::AppState state;
+    sandbox::AppState state;
     ui::Frame frame{app::stateFileCodec()};
     int index = 0;  // frames run so far, both cases
     std::vector<double> fullMs, demoMs;              // input to glFinish
@@ -53,14 +53,14 @@ double median(std::vector<double> v) {
 }
 
 void fullFrame(Bench& b, int i) {
-    ui::FrameInput input = b.host.beginFrame();
+    sandbox::FrameInput input = b.host.beginFrame();
     input.dtSeconds = 1.0 / 60.0;
-    const ui::Layout layout = ui::computeLayout(input.windowSize, b.state);
-    const auto circle = ui::arcballCircle(b.state, layout.panes[ui::paneIndex(ui::PaneKind::QuatPower)]);
+    const sandbox::Layout layout = sandbox::computeLayout(input.windowSize, b.state);
+    const auto circle = sandbox::arcballCircle(b.state, layout.panes[sandbox::paneIndex(sandbox::PaneKind::QuatPower)]);
     const Vec2 centre = circle ? circle->center : Vec2{1000.0, 300.0};
     const double radius = circle ? circle->radius : 100.0;
-    ui::MouseEvent event;
-    event.kind = i == 0 ? ui::MouseEvent::Kind::Press : ui::MouseEvent::Kind::Move;
+    sandbox::MouseEvent event;
+    event.kind = i == 0 ? sandbox::MouseEvent::Kind::Press : sandbox::MouseEvent::Kind::Move;
     const double phase = 0.05 * i;
     event.position = i == 0 ? centre : centre + 0.6 * radius * Vec2{std::cos(phase), std::sin(phase)};
     input.mouse.push_back(event);
@@ -68,7 +68,7 @@ void fullFrame(Bench& b, int i) {
 }
 
 void demoFrame(Bench& b) {
-    const ui::FrameInput input = b.host.beginFrame();
+    const sandbox::FrameInput input = b.host.beginFrame();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     ImGui::ShowDemoWindow(&b.showDemo);

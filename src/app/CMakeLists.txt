@@ -1,36 +1,25 @@
-# The app layer: the entry point, the calculator, the state file and the two hosts.
-
-# --- no GL: calculator, argument parsing, state file (owned by the calc work) ---
-find_package(nlohmann_json REQUIRED)
-add_library(rotlab_app_core STATIC
-  bounded_read.cpp
-  cli_args.cpp
-  options.cpp
-  output_format.cpp
-  capture_options.cpp
-  window_options.cpp
-  calc.cpp
-  calc_cli.cpp
-  calc_output.cpp
-  keys_csv.cpp
-  state_file.cpp
-  output_files.cpp
-  web_link.cpp        # the web page's link codec (web work); pure, tested natively
-  touch_gestures.cpp)  # the web page's touch gestures (web work); pure, tested natively
-target_link_libraries(rotlab_app_core
-  PUBLIC rotlab_math nlohmann_json::nlohmann_json
-  PRIVATE rotlab_warnings)
-
-# --- GL hosts: capture/OSMesa (capture work), window/GLFW (window work) ---
+# The app layer: the programs (calc, capture, the window, the page), the file formats they read
+# and write, their option parser and the hosts that own a GL context. A folder a library.
+add_subdirectory(cli)
+add_subdirectory(files)
+if(EMSCRIPTEN)
+  # The page: the web host and the page's loop (web/).
+  add_subdirectory(hosts)
+  add_subdirectory(web)
+  return()
+endif()
+add_subdirectory(calc)
+add_subdirectory(web)
 if(ROTLAB_BUILD_GUI)
-  include(demos.cmake)
-  include(hosts.cmake)
+  add_subdirectory(hosts)
+  add_subdirectory(capture)
+  add_subdirectory(window)
 endif()
 
 add_executable(rotlab main.cpp)
-target_link_libraries(rotlab PRIVATE rotlab_app_core rotlab_warnings)
+target_link_libraries(rotlab PRIVATE rotlab_calc rotlab_files rotlab_cli rotlab_warnings)
 if(ROTLAB_BUILD_GUI)
-  target_link_libraries(rotlab PRIVATE rotlab_hosts)
+  target_link_libraries(rotlab PRIVATE rotlab_capture rotlab_window)
   target_compile_definitions(rotlab PRIVATE ROTLAB_HAS_GUI)
 endif()
 # The binary lands at build/rotlab.

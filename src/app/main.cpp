@@ -1,18 +1,18 @@
 // rotlab: the entry point. Chooses the host and hands over:
-//   rotlab [--state FILE] [--state-out FILE] [...]   the window (app/window.h)
-//   rotlab --demo NAME|FILE.json                     the window on a demo (app/demo.h)
+//   rotlab [--state FILE] [--state-out FILE] [...]   the window (app/window/window.h)
+//   rotlab --demo NAME|FILE.json                     the window on a demo (app/files/demo.h)
 //   rotlab --list-demos                              the demos: name and title, one a line
-//   rotlab capture ...                               headless capture (app/capture.h)
-//   rotlab calc ...                                  the calculator (app/calc.h)
+//   rotlab capture ...                               headless capture (app/capture/capture.h)
+//   rotlab calc ...                                  the calculator (app/calc/calc.h)
 // Every failure a user can cause ends here as one line on stderr and a non-zero exit.
-#include "app/calc.h"
-#include "app/cli_args.h"
-#include "app/output_files.h"
+#include "app/calc/calc.h"
+#include "app/cli/cli_args.h"
+#include "app/files/output_files.h"
 #include "math/quat.h"
 #ifdef ROTLAB_HAS_GUI
-#include "app/capture.h"
-#include "app/demo.h"
-#include "app/window.h"
+#include "app/capture/capture.h"
+#include "app/files/demo.h"
+#include "app/window/window.h"
 #endif
 
 #include <csignal>
@@ -35,7 +35,7 @@ constexpr const char* kUsage =
     "       rotlab calc SUBCOMMAND ...            (rotlab calc --help)\n";
 
 // Every failure ends here: the files this run created are removed (all or nothing, see
-// app/output_files.h), and the message is printed on one line with control bytes escaped
+// app/files/output_files.h), and the message is printed on one line with control bytes escaped
 // (whatever built it: a UsageError is escaped already, a MathError or a library's message
 // may not be).
 int fail(const char* message, int exitCode) {

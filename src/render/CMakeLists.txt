@@ -1,6 +1,17 @@
 # rotlab_render: the GL loader, GL objects, meshes, shaders, readback and PNG encoding.
 # GL only (no GLFW, no ImGui). Every GL call goes through glad's function pointers.
 
+if(EMSCRIPTEN)
+  # WebGL 2: GLES3 headers, linked by emscripten; the shaders as GLSL ES 3.00. No readback or
+  # PNG: the page only draws.
+  add_library(rotlab_render STATIC
+    geometry.cpp gl_loader_web.cpp gpu_mesh.cpp scene.cpp shader_program.cpp shader_sources.cpp)
+  target_include_directories(rotlab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(rotlab_render PUBLIC rotlab_math PRIVATE rotlab_warnings)
+  rotlab_embed_text(rotlab_render shaders ${PROJECT_SOURCE_DIR}/shaders GLSL_ES)
+  return()
+endif()
+
 # --- glad: a GL 3.3 core loader generated at build time by Debian's python3-glad ---------
 # --reproducible makes glad use the GL spec it ships instead of downloading the latest one.
 find_program(ROTLAB_GLAD_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
@@ -25,19 +36,6 @@ set_target_properties(rotlab_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # IMGUI_IMPL_OPENGL_LOADER_CUSTOM (see ui/CMakeLists.txt).
 set(ROTLAB_GLAD_HEADER ${ROTLAB_GLAD_DIR}/include/glad/gl.h CACHE INTERNAL "glad's gl.h")
 
-# --- shaders/: embedded as string literals at build time (render/shader_sources.h) ---------
-set(ROTLAB_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
-file(GLOB ROTLAB_SHADER_FILES CONFIGURE_DEPENDS
-     ${ROTLAB_SHADER_DIR}/*.vert ${ROTLAB_SHADER_DIR}/*.geom ${ROTLAB_SHADER_DIR}/*.frag)
-set(ROTLAB_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
-add_custom_command(
-  OUTPUT ${ROTLAB_EMBEDDED_SHADERS}
-  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${ROTLAB_SHADER_DIR} -DOUTPUT=${ROTLAB_EMBEDDED_SHADERS}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  DEPENDS ${ROTLAB_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  COMMENT "Embedding shaders/"
-  VERBATIM)
-
 find_package(PNG REQUIRED)
 add_library(rotlab_render STATIC
   geometry.cpp
@@ -48,6 +46,7 @@ add_library(rotlab_render STATIC
   readback.cpp
   scene.cpp
   shader_program.cpp
-  ${ROTLAB_EMBEDDED_SHADERS})
+  shader_sources.cpp)
 target_include_directories(rotlab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotlab_render PUBLIC rotlab_math rotlab_glad PRIVATE PNG::PNG rotlab_warnings)
+rotlab_embed_text(rotlab_render shaders ${PROJECT_SOURCE_DIR}/shaders)

@@ -1,7 +1,7 @@
 // The one way rotlab includes OpenGL: glad's generated GL 3.3 core header. Every gl* name it
 // declares is a macro for a function pointer (glad_glClear, ...) that render::loadGl fills
 // from the current context, so no code links against libGL's or libOSMesa's exported gl*.
-// The web build (emscripten, app/host_web.cpp) compiles the same code against WebGL 2's
+// The web build (emscripten, app/hosts/host_web.cpp) compiles the same code against WebGL 2's
 // OpenGL ES 3.0 header instead: there the gl* functions are linked and loadGl only checks.
 #pragma once
 

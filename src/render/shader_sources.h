@@ -1,12 +1,17 @@
-// The GLSL sources of shaders/, embedded in the binary at build time (embed_shaders.cmake).
+// The shaders of shaders/, embedded at build time by src/embed_text.cmake (the web build's as
+// GLSL ES 3.00).
 #pragma once
 
+#include "embedded_text.h"
+
+#include <span>
 #include <string_view>
 
 namespace rotlab::render {
 
-// The text of shaders/<fileName> (e.g. "lit.vert"). Throws std::runtime_error for an unknown
-// name.
+std::span<const EmbeddedText> embeddedShaders();
+
+// The embedded text of shaders/`fileName`; std::runtime_error naming it when there is none.
 std::string_view shaderSource(std::string_view fileName);
 
 }  // namespace rotlab::render

@@ -27,14 +27,14 @@ Vec2 captionBoxSize(const ImFont& font, const std::string& text) {
     return {std::ceil(size.x) + 2.0f * m, std::ceil(logicalSize(font)) + 2.0f * m};
 }
 
-void drawCaptions(const std::vector<Caption>& captions, ImFont& font) {
+void drawCaptions(const std::vector<sandbox::Caption>& captions, ImFont& font) {
     ImDrawList* list = ImGui::GetForegroundDrawList();
-    for (const Caption& caption : captions) {
+    for (const sandbox::Caption& caption : captions) {
         const Vec2 box = captionBoxSize(font, caption.text);
-        const bool right = caption.corner == Caption::Corner::TopRight ||
-                           caption.corner == Caption::Corner::BottomRight;
-        const bool bottom = caption.corner == Caption::Corner::BottomLeft ||
-                            caption.corner == Caption::Corner::BottomRight;
+        const bool right = caption.corner == sandbox::Caption::Corner::TopRight ||
+                           caption.corner == sandbox::Caption::Corner::BottomRight;
+        const bool bottom = caption.corner == sandbox::Caption::Corner::BottomLeft ||
+                            caption.corner == sandbox::Caption::Corner::BottomRight;
         const float x = static_cast<float>(std::round(right ? caption.position.x - box.x
                                                             : caption.position.x));
         const float y = static_cast<float>(std::round(bottom ? caption.position.y - box.y

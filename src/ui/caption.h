@@ -3,6 +3,7 @@
 #pragma once
 
 #include "math/arcball.h"  // Vec2
+#include "sandbox/frame_input.h"  // Caption
 
 #include <string>
 #include <vector>
@@ -11,20 +12,11 @@ struct ImFont;
 
 namespace rotlab::ui {
 
-// Light text on a dark box. `position` (window pixels) is the box's corner that `corner`
-// names: the box is the text's size plus a margin of 0.3 font sizes on each side.
-struct Caption {
-    enum class Corner { TopLeft, TopRight, BottomLeft, BottomRight };
-    std::string text;  // UTF-8, one line
-    Vec2 position{0.0};
-    Corner corner = Corner::TopLeft;
-};
-
 // The box's size for `text` in `font`: (text width + 2m, line height + 2m), m = round(0.3·size).
 Vec2 captionBoxSize(const ImFont& font, const std::string& text);
 
 // Draws every caption on Dear ImGui's foreground draw list (over the panels and the panes),
 // box corners and text on whole pixels. Between ImGui::NewFrame and ImGui::Render.
-void drawCaptions(const std::vector<Caption>& captions, ImFont& font);
+void drawCaptions(const std::vector<sandbox::Caption>& captions, ImFont& font);
 
 }  // namespace rotlab::ui

@@ -2,8 +2,8 @@
 
 #include "math/code_snippet.h"
 #include "math/power.h"
-#include "ui/keyframes.h"
-#include "ui/pane_view.h"
+#include "sandbox/keyframes.h"
+#include "sandbox/pane_view.h"
 #include "ui/panel_style.h"
 
 #include <algorithm>
@@ -11,14 +11,14 @@
 
 namespace rotlab::ui {
 
-Quat snippetRotation(const AppState& state) {
-    if (state.snippet.source == SnippetSource::Key) {
+Quat snippetRotation(const sandbox::AppState& state) {
+    if (state.snippet.source == sandbox::SnippetSource::Key) {
         return state.keys[std::min(state.snippet.key, state.keys.size() - 1)].r;
     }
-    return paneQuatAt(state, clampTime(state, state.time));
+    return sandbox::paneQuatAt(state, sandbox::clampTime(state, state.time));
 }
 
-void drawCodeSection(AppState& state) {
+void drawCodeSection(sandbox::AppState& state) {
     if (!ImGui::CollapsingHeader("Copy as code")) return;
     constexpr SnippetLanguage kLanguages[] = {SnippetLanguage::Glm, SnippetLanguage::Eigen,
                                               SnippetLanguage::Scipy, SnippetLanguage::Threejs};
@@ -29,25 +29,25 @@ void drawCodeSection(AppState& state) {
             state.snippet.language = kLanguages[i];
     }
     // Two keys: key A, key B or q(α). More: the selected key or q(T).
-    const bool key = state.snippet.source == SnippetSource::Key;
+    const bool key = state.snippet.source == sandbox::SnippetSource::Key;
     if (state.keys.size() == 2) {
         if (ImGui::RadioButton("key A", key && state.snippet.key == 0)) {
-            state.snippet = {state.snippet.language, SnippetSource::Key, 0};
+            state.snippet = {state.snippet.language, sandbox::SnippetSource::Key, 0};
         }
         ImGui::SameLine();
         if (ImGui::RadioButton("key B", key && state.snippet.key == 1)) {
-            state.snippet = {state.snippet.language, SnippetSource::Key, 1};
+            state.snippet = {state.snippet.language, sandbox::SnippetSource::Key, 1};
         }
         ImGui::SameLine();
-        if (ImGui::RadioButton("q(α)", !key)) state.snippet.source = SnippetSource::Interpolant;
+        if (ImGui::RadioButton("q(α)", !key)) state.snippet.source = sandbox::SnippetSource::Interpolant;
     } else {
         if (key) state.snippet.key = state.selectedKey;
-        const std::string label = "key " + keyName(state.selectedKey);
+        const std::string label = "key " + sandbox::keyName(state.selectedKey);
         if (ImGui::RadioButton(label.c_str(), key)) {
-            state.snippet = {state.snippet.language, SnippetSource::Key, state.selectedKey};
+            state.snippet = {state.snippet.language, sandbox::SnippetSource::Key, state.selectedKey};
         }
         ImGui::SameLine();
-        if (ImGui::RadioButton("q(T)", !key)) state.snippet.source = SnippetSource::Interpolant;
+        if (ImGui::RadioButton("q(T)", !key)) state.snippet.source = sandbox::SnippetSource::Interpolant;
     }
     const std::string text = codeSnippet(snippetRotation(state), state.snippet.language);
     if (ImGui::Button("Copy code")) {

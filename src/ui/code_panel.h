@@ -3,13 +3,13 @@
 // snippet` prints) with a button that copies it.
 #pragma once
 
-#include "ui/app_state.h"
+#include "sandbox/app_state.h"
 
 namespace rotlab::ui {
 
 // The quaternion the snippet shows: key A, key B, or slerp's q(α) (the quaternion pane).
-Quat snippetRotation(const AppState& state);
+Quat snippetRotation(const sandbox::AppState& state);
 // The collapsible "Copy as code" section (inside the inspector's window).
-void drawCodeSection(AppState& state);
+void drawCodeSection(sandbox::AppState& state);
 
 }  // namespace rotlab::ui

@@ -9,28 +9,28 @@
 
 namespace rotlab::ui {
 
-void drawDemosMenu(AppState& state, const DemoLibrary& demos) {
+void drawDemosMenu(sandbox::AppState& state, const sandbox::DemoLibrary& demos) {
     if (demos.entries.empty()) return;
     if (ImGui::Button("Demos ▾")) ImGui::OpenPopup("##demos");
     if (ImGui::BeginPopup("##demos")) {
         for (std::size_t i = 0; i < demos.entries.size(); ++i) {
-            const DemoMenuEntry& entry = demos.entries[i];
+            const sandbox::DemoMenuEntry& entry = demos.entries[i];
             ImGui::PushID(static_cast<int>(i));
-            if (ImGui::Selectable(demoMenuLabel(entry, state).c_str(), entry.name == state.demo)) {
-                openDemo(state, demos, entry.name);
+            if (ImGui::Selectable(sandbox::demoMenuLabel(entry, state).c_str(), entry.name == state.demo)) {
+                sandbox::openDemo(state, demos, entry.name);
             }
             ImGui::PopID();
         }
         ImGui::Separator();
         if (state.demo.empty()) ImGui::BeginDisabled();
-        if (ImGui::Selectable("Restart the open demo from its start")) restartDemo(state, demos);
+        if (ImGui::Selectable("Restart the open demo from its start")) sandbox::restartDemo(state, demos);
         if (state.demo.empty()) ImGui::EndDisabled();
         ImGui::TextColored(kDimText, "← / → or Page Up / Page Down: previous / next");
         ImGui::EndPopup();
     }
 }
 
-void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts, const DemoLibrary& demos) {
+void drawDemoCard(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts, const sandbox::DemoLibrary& demos) {
     if (!state.card) return;
     const Viewport& place = layout.card;
     if (place.width <= 0.0 || place.height <= 0.0) return;
@@ -67,7 +67,7 @@ void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts, c
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("the demo from its start (Reset: the sandbox's default keys)");
             ImGui::SameLine();
             if (restarted) {
-                restartDemo(state, demos);
+                sandbox::restartDemo(state, demos);
                 if (!state.card) {
                     ImGui::End();
                     return;
@@ -87,10 +87,10 @@ void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts, c
             ImGui::PushTextWrapPos(start.x + wrap);
             // Numbers kept whole across the wrap (cardTextKeepingNumbersWhole).
             if (!state.card->text.empty())
-                ImGui::TextUnformatted(cardTextKeepingNumbersWhole(state.card->text).c_str());
+                ImGui::TextUnformatted(sandbox::cardTextKeepingNumbersWhole(state.card->text).c_str());
             if (!state.card->claim.empty()) {
                 ImGui::PushStyleColor(ImGuiCol_Text, kGreenText);
-                ImGui::TextUnformatted(cardTextKeepingNumbersWhole("Shows: " + state.card->claim).c_str());
+                ImGui::TextUnformatted(sandbox::cardTextKeepingNumbersWhole("Shows: " + state.card->claim).c_str());
                 ImGui::PopStyleColor();
             }
             ImGui::PopTextWrapPos();
@@ -100,7 +100,7 @@ void drawDemoCard(AppState& state, const Layout& layout, const UiFonts& fonts, c
     if (!open) state.card.reset();
 }
 
-void handleDemoKeys(AppState& state, const DemoLibrary& demos) {
+void handleDemoKeys(sandbox::AppState& state, const sandbox::DemoLibrary& demos) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeyShift || io.KeySuper) return;
     const auto pressed = [](ImGuiKey key) {
@@ -109,8 +109,8 @@ void handleDemoKeys(AppState& state, const DemoLibrary& demos) {
     int step = 0;
     if (pressed(ImGuiKey_RightArrow) || pressed(ImGuiKey_PageDown)) ++step;
     if (pressed(ImGuiKey_LeftArrow) || pressed(ImGuiKey_PageUp)) --step;
-    if (const auto next = steppedDemo(demos.entries, state.demo, step)) {
-        openDemo(state, demos, demos.entries[*next].name);
+    if (const auto next = sandbox::steppedDemo(demos.entries, state.demo, step)) {
+        sandbox::openDemo(state, demos, demos.entries[*next].name);
     }
 }
 

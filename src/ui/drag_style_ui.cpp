@@ -1,6 +1,6 @@
 #include "ui/drag_style_ui.h"
 
-#include "ui/pane_view.h"
+#include "sandbox/pane_view.h"
 #include "ui/panel_style.h"
 
 #include <glm/geometric.hpp>
@@ -8,7 +8,7 @@
 
 namespace rotlab::ui {
 
-void toggleDragStyle(AppState& state) {
+void toggleDragStyle(sandbox::AppState& state) {
     state.dragStyle = state.dragStyle == DragStyle::Arcball ? DragStyle::Trackball : DragStyle::Arcball;
 }
 
@@ -30,8 +30,8 @@ bool switchButton(const char* label, bool on) {
 
 }  // namespace
 
-void drawDragStyleControls(AppState& state) {
-    // A two-way switch, "arcball|trackball", the style in use lit (a group of ui::kToolbarGroups).
+void drawDragStyleControls(sandbox::AppState& state) {
+    // A two-way switch, "arcball|trackball", the style in use lit (a group of sandbox::kToolbarGroups).
     ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, {0.0f, ImGui::GetStyle().ItemSpacing.y});
     if (switchButton(kDragStyleLabels[0], state.dragStyle == DragStyle::Arcball)) state.dragStyle = DragStyle::Arcball;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("T: the arcball, path independent");
@@ -42,12 +42,12 @@ void drawDragStyleControls(AppState& state) {
     ImGui::PopStyleVar();
 }
 
-void drawS3Toggle(AppState& state) {
+void drawS3Toggle(sandbox::AppState& state) {
     if (switchButton(state.showS3 ? kS3ToggleLabels[1] : kS3ToggleLabels[0], state.showS3)) state.showS3 = !state.showS3;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("S: the unit quaternions, stereographically");
 }
 
-void drawConstraintControls(AppState& state) {
+void drawConstraintControls(sandbox::AppState& state) {
     const float font = ImGui::GetFontSize();
     ImGui::TextUnformatted("axis");
     ImGui::SameLine();
@@ -56,18 +56,18 @@ void drawConstraintControls(AppState& state) {
     // The axes a drag pressed now would use (Shift, Ctrl held) or the drag in progress uses:
     // the box follows the keys; choosing in it sets the default for unmodified drags.
     const ImGuiIO& io = ImGui::GetIO();
-    const ConstraintAxes active = activeConstraintAxes(state, io.KeyShift, io.KeyCtrl);
+    const sandbox::ConstraintAxes active = sandbox::activeConstraintAxes(state, io.KeyShift, io.KeyCtrl);
     int axes = static_cast<int>(active);
     ImGui::SetNextItemWidth(5.0f * font);
-    if (ImGui::Combo("##axes", &axes, kAxes, 3)) state.constraintAxes = static_cast<ConstraintAxes>(axes);
+    if (ImGui::Combo("##axes", &axes, kAxes, 3)) state.constraintAxes = static_cast<sandbox::ConstraintAxes>(axes);
     ImGui::SameLine();
     int pick = static_cast<int>(state.constraintPick);
     ImGui::SetNextItemWidth(5.5f * font);
-    if (ImGui::Combo("##pick", &pick, kPicks, 4)) state.constraintPick = static_cast<ConstraintPick>(pick);
+    if (ImGui::Combo("##pick", &pick, kPicks, 4)) state.constraintPick = static_cast<sandbox::ConstraintPick>(pick);
     ImGui::TextColored(kDimText, "Shift: eye axes, Ctrl: object");
 }
 
-void drawLoopReadout(const AppState& state) {
+void drawLoopReadout(const sandbox::AppState& state) {
     if (!state.drag) return;
     const ArcballDrag& d = state.drag->arcball;
     const bool arcball = d.style() == DragStyle::Arcball;

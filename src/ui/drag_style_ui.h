@@ -3,7 +3,7 @@
 // pane, and their shortcuts. Used by toolbar.cpp, inspector.cpp, overlay.cpp and help.cpp.
 #pragma once
 
-#include "ui/app_state.h"
+#include "sandbox/app_state.h"
 #include "ui/panels.h"
 
 #include <array>
@@ -17,19 +17,19 @@ inline constexpr std::array<const char*, 2> kDragStyleLabels = {"arcball", "trac
 inline constexpr std::array<const char*, 2> kS3ToggleLabels = {"S³ off", "S³ on"};
 
 // T: arcball ↔ trackball.
-void toggleDragStyle(AppState& state);
+void toggleDragStyle(sandbox::AppState& state);
 
-// Toolbar widgets (groups DragStyle and S3 of ui::kToolbarGroups): the style as a switch
+// Toolbar widgets (groups DragStyle and S3 of sandbox::kToolbarGroups): the style as a switch
 // "arcball|trackball" with the one in use lit, and the S³ view's toggle "S³ off" / "S³ on".
-void drawDragStyleControls(AppState& state);
-void drawS3Toggle(AppState& state);
+void drawDragStyleControls(sandbox::AppState& state);
+void drawS3Toggle(sandbox::AppState& state);
 // Inspector widgets: the constraint axes (free | eye | object) and pick (nearest | x | y | z).
-void drawConstraintControls(AppState& state);
+void drawConstraintControls(sandbox::AppState& state);
 
 // While dragging: the pointer's distance from its press point and, back within
 // kLoopClosedPixels of it, the residual rotation (0° for the arcball, the enclosed area for
 // the trackball) beside the enclosed area itself.
-void drawLoopReadout(const AppState& state);
+void drawLoopReadout(const sandbox::AppState& state);
 
 // The constraint's great circle on the sphere (the points ⟂ axis), front half bright, back
 // half faint, seen through the screen-space hack (v at c + r (v.x, −v.y)), with the

@@ -1,6 +1,6 @@
 #include "ui/euler_scene.h"
 
-#include "ui/euler_view.h"
+#include "sandbox/euler_view.h"
 
 #include <algorithm>
 
@@ -15,12 +15,12 @@ Mat4 withTranslation(const Mat3& r, const Vec3& t) {
 
 }  // namespace
 
-void addEulerPaneExtras(const AppState& state, render::PaneScene& scene) {
-    const EulerReadout readout = eulerReadout(state);
+void addEulerPaneExtras(const sandbox::AppState& state, render::PaneScene& scene) {
+    const sandbox::EulerReadout readout = sandbox::eulerReadout(state);
     const Vec3 centre(scene.object[3]);
     Vec3 angles = readout.lerp.angles;
     if (state.turns.shown) {
-        const TurnStep t = turnsOneByOne(state.euler, angles, state.turns.step);
+        const sandbox::TurnStep t = sandbox::turnsOneByOne(state.euler, angles, state.turns.step);
         scene.object = withTranslation(toMat3(t.rotation), centre);
         scene.drawGhosts = false;
         scene.trail.clear();  // the α trail belongs to the lerp, not to the turns
@@ -38,7 +38,7 @@ void addEulerPaneExtras(const AppState& state, render::PaneScene& scene) {
             angles[turn] *= std::clamp(state.turns.step - turn, 0.0, 1.0);
     }
     if (!state.showGimbalRings) return;
-    const auto rings = gimbalRings(state.euler, angles, readout.nearLock);
+    const auto rings = sandbox::gimbalRings(state.euler, angles, readout.nearLock);
     scene.ringCount = 3;
     for (std::size_t n = 0; n < 3; ++n) {
         render::GimbalRingDraw& d = scene.rings[n];

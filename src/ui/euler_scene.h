@@ -1,9 +1,9 @@
 // The Euler pane's extras in its 3D scene: the gimbal rings and the three turns one by one
-// (ui/euler_view.h computes them; this fills render::PaneScene).
+// (sandbox/euler_view.h computes them; this fills render::PaneScene).
 #pragma once
 
 #include "render/scene.h"
-#include "ui/app_state.h"
+#include "sandbox/app_state.h"
 
 namespace rotlab::ui {
 
@@ -14,6 +14,6 @@ inline constexpr std::array<float, 3> kGimbalRingRadii = {1.36f, 1.21f, 1.06f};
 // state.turns.shown: the object replaced by the turns applied up to state.turns.step, the
 // frames after the completed turns as ghosts (instead of keys A and B) and the current
 // turn's axis through the object.
-void addEulerPaneExtras(const AppState& state, render::PaneScene& scene);
+void addEulerPaneExtras(const sandbox::AppState& state, render::PaneScene& scene);
 
 }  // namespace rotlab::ui

@@ -3,9 +3,9 @@
 // as a matrix R(q), the product q_a q_b term by term, the inverse, the sandwich q[0,c]q⁻¹
 // beside R(q) c, a key's Rbt (t, r) with T(t)R(r), its inverse, the keys composed, and "do Q
 // to O with respect to A", O' = A Q A⁻¹ O, term by term (the drag in progress or the last).
-// The numbers are ui::formulaTerms' (ui/formulas.h); every line is short or breaks at spaces.
-#include "ui/formulas.h"
-#include "ui/keyframes.h"
+// The numbers are sandbox::formulaTerms' (sandbox/formulas.h); every line is short or breaks at spaces.
+#include "sandbox/formulas.h"
+#include "sandbox/keyframes.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
@@ -16,9 +16,9 @@ namespace rotlab::ui {
 
 namespace {
 
-std::string targetName(DragTarget target, std::size_t key) {
-    if (target == DragTarget::Eye) return "the eye E";
-    return "key " + keyName(key);
+std::string targetName(sandbox::DragTarget target, std::size_t key) {
+    if (target == sandbox::DragTarget::Eye) return "the eye E";
+    return "key " + sandbox::keyName(key);
 }
 
 // An Rbt as two lines under its name: its translation t and its rotation r.
@@ -35,7 +35,7 @@ void matrixRows(const Mat3& m) {
 
 }  // namespace
 
-void drawFormulas(AppState& state, const UiFonts& fonts) {
+void drawFormulas(sandbox::AppState& state, const UiFonts& fonts) {
     ImGui::SetNextItemOpen(state.showFormulas);
     state.showFormulas = ImGui::CollapsingHeader("Formulas (M)###formulas");
     if (state.scrollToFormulas) {
@@ -43,7 +43,7 @@ void drawFormulas(AppState& state, const UiFonts& fonts) {
         state.scrollToFormulas = false;
     }
     if (!state.showFormulas) return;
-    const FormulaTerms f = formulaTerms(state);
+    const sandbox::FormulaTerms f = sandbox::formulaTerms(state);
     if (fonts.mono) ImGui::PushFont(fonts.mono);
 
     // Quaternion to matrix: the notes' R(q) of [w, x, y, z].
@@ -55,7 +55,7 @@ void drawFormulas(AppState& state, const UiFonts& fonts) {
     matrixRows(f.qMatrix);
 
     // The product q_a q_b = [w_a w_b − v_a·v_b, w_a v_b + w_b v_a + v_a × v_b].
-    const ProductTerms& p = f.keyProduct;
+    const sandbox::ProductTerms& p = f.keyProduct;
     ImGui::TextColored(kDimText, "q_a q_b = [w_a w_b − v_a·v_b, w_a v_b + w_b v_a + v_a × v_b]  (R_a R_b)");
     ImGui::Text("w_a w_b = % .3f  v_a·v_b = % .3f", shown(p.w1w2), shown(p.v1DotV2));
     vecText("w_a v_b   ", p.w1v2);
@@ -84,7 +84,7 @@ void drawFormulas(AppState& state, const UiFonts& fonts) {
     rbtText("compose (t_a, r_a)(t_b, r_b) = (t_a + r_a t_b, r_a r_b):", f.keysComposed);
 
     if (f.drag) {
-        const DragProductTerms& d = *f.drag;
+        const sandbox::DragProductTerms& d = *f.drag;
         if (f.dragInProgress) {
             ImGui::TextColored(kGreenText, "dragging: O' = A Q A⁻¹ O");
         } else {

@@ -7,12 +7,12 @@
 #include "ui/caption.h"
 #include "ui/euler_scene.h"
 #include "ui/demo_card.h"
-#include "ui/input.h"
-#include "ui/layout.h"
+#include "sandbox/input.h"
+#include "sandbox/layout.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
-#include "ui/pane_view.h"
-#include "ui/s3_scene.h"
+#include "sandbox/pane_view.h"
+#include "sandbox/s3_view.h"
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
@@ -62,8 +62,8 @@ ImFont* addFont(const char* path, float size) {
 
 struct Frame::Impl {
     render::SceneRenderer scene;
-    StateCodec codec;
-    DemoLibrary demos;
+    sandbox::StateCodec codec;
+    sandbox::DemoLibrary demos;
     UiFonts fonts;
     float builtFontSize = 0.0f;
     float builtPixelRatio = 0.0f;
@@ -73,9 +73,9 @@ struct Frame::Impl {
     // its toggle, a state or demo that has it) turns it to lay the path across the screen.
     bool s3Open = false;
     std::string s3Demo;
-    void faceS3WhenOpened(AppState& state) {
+    void faceS3WhenOpened(sandbox::AppState& state) {
         if (state.showS3 && (!s3Open || state.demo != s3Demo)) {
-            state.s3View = s3ViewFacing(s3Scene(state), state.s3View);
+            state.s3View = sandbox::s3ViewFacing(sandbox::buildS3View(state), state.s3View);
         }
         s3Open = state.showS3;
         s3Demo = state.demo;
@@ -133,39 +133,33 @@ struct Frame::Impl {
         builtPixelRatio = pixelRatio;
     }
 
-    render::PaneScene paneScene(const AppState& state, PaneKind pane, const Layout& layout,
-                                const FrameInput& input) const {
-        const Viewport& vp = layout.panes[paneIndex(pane)];
-        const PaneCamera camera = paneCamera(state.eye, vp);
+    render::PaneScene paneScene(const sandbox::AppState& state, sandbox::PaneKind pane, const sandbox::Layout& layout,
+                                const sandbox::FrameInput& input) const {
+        const Viewport& vp = layout.panes[sandbox::paneIndex(pane)];
+        const sandbox::PaneCamera camera = sandbox::paneCamera(state.eye, vp);
         render::PaneScene s;
-        s.viewport = toFramebufferRect(vp, input.windowSize, input.framebufferWidth,
+        s.viewport = sandbox::toFramebufferRect(vp, input.windowSize, input.framebufferWidth,
                                        input.framebufferHeight);
         s.clearViewport = false;  // run() has cleared the whole window
         s.view = camera.view;
         s.projection = camera.projection;
-        s.object = paneObjectMatrix(state, pane, shownTime(state));
+        s.object = sandbox::paneObjectMatrix(state, pane, sandbox::shownTime(state));
         s.ghostA = state.keys.front().matrix();
         s.ghostB = state.keys.back().matrix();
-        s.trail = paneTrail(state, pane);
+        s.trail = sandbox::paneTrail(state, pane);
         Vec3 tip{0.0};
-        tip[trailAxis(state)] = kTrailAxisLength;
+        tip[sandbox::trailAxis(state)] = sandbox::kTrailAxisLength;
         s.trailCurrent = Vec3(s.object * glm::dvec4(tip, 1.0));
-        if (pane == PaneKind::EulerLerp) addEulerPaneExtras(state, s);
+        if (pane == sandbox::PaneKind::EulerLerp) addEulerPaneExtras(state, s);
         return s;
     }
 };
 
-float pixelRatio(const FrameInput& input) {
-    if (!(input.windowSize.x >= 1.0) || input.framebufferWidth < 1) return 1.0f;
-    const double ratio = std::round(100.0 * input.framebufferWidth / input.windowSize.x) / 100.0;
-    return static_cast<float>(std::clamp(ratio, 0.25, 8.0));
-}
+Frame::Frame() : Frame(sandbox::StateCodec{}) {}
 
-Frame::Frame() : Frame(StateCodec{}) {}
+Frame::Frame(sandbox::StateCodec codec) : Frame(std::move(codec), sandbox::DemoLibrary{}) {}
 
-Frame::Frame(StateCodec codec) : Frame(std::move(codec), DemoLibrary{}) {}
-
-Frame::Frame(StateCodec codec, DemoLibrary demos) {
+Frame::Frame(sandbox::StateCodec codec, sandbox::DemoLibrary demos) {
     if (!ImGui_ImplOpenGL3_Init(render::kGlslVersion)) {
         throw std::runtime_error("Dear ImGui: the OpenGL3 backend did not initialize");
     }
@@ -184,11 +178,11 @@ Frame::~Frame() {
     ImGui_ImplOpenGL3_Shutdown();
 }
 
-void Frame::run(AppState& state, const FrameInput& input) {
+void Frame::run(sandbox::AppState& state, const sandbox::FrameInput& input) {
     impl_->faceS3WhenOpened(state);  // before the input: a drag of the view starts from it
-    applyInput(state, input);
+    sandbox::applyInput(state, input);
     state.fontSize = std::clamp(state.fontSize, kMinFontSize, kMaxFontSize);
-    const float ratio = pixelRatio(input);
+    const float ratio = sandbox::pixelRatio(input);
     if (state.fontSize != impl_->builtFontSize || ratio != impl_->builtPixelRatio) {
         impl_->rebuildFonts(state.fontSize, ratio);
     }
@@ -200,11 +194,11 @@ void Frame::run(AppState& state, const FrameInput& input) {
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
-    handleShortcuts(state, impl_->codec, computeLayout(input.windowSize, state));
+    handleShortcuts(state, impl_->codec, sandbox::computeLayout(input.windowSize, state));
     handleDemoKeys(state, impl_->demos);
 
     // The panels first, so this frame's edits show in this frame's panes.
-    const Layout layout = computeLayout(input.windowSize, state);
+    const sandbox::Layout layout = sandbox::computeLayout(input.windowSize, state);
     impl_->overwideToolbarGroups = drawToolbar(state, layout, impl_->fonts, impl_->demos);
     drawTimeline(state, layout, impl_->fonts);
     drawPaneTabs(state, layout);
@@ -222,9 +216,9 @@ void Frame::run(AppState& state, const FrameInput& input) {
     // One clear for the whole window, panes and panels alike (the panels draw no background;
     // drawOverlay's separator lines part them): cheaper under llvmpipe than one per pane.
     render::clearColorDepthStencil(render::kSceneBackground);
-    for (const PaneKind pane : kAllPanes) {
-        if (!isShown(layout, pane)) continue;
-        if (state.showS3 && pane == PaneKind::QuatPower) continue;  // the S³ view is drawn there
+    for (const sandbox::PaneKind pane : sandbox::kAllPanes) {
+        if (!sandbox::isShown(layout, pane)) continue;
+        if (state.showS3 && pane == sandbox::PaneKind::QuatPower) continue;  // the S³ view is drawn there
         impl_->scene.drawPane(impl_->paneScene(state, pane, layout, input));
     }
     glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);

@@ -1,10 +1,10 @@
 // The Help window (every shortcut of kShortcuts), the shortcuts themselves, and the state's
 // copy/paste through the clipboard that Ctrl+C / Ctrl+V and the inspector's buttons share.
 #include "ui/drag_style_ui.h"
-#include "ui/formulas.h"
-#include "ui/input.h"
+#include "sandbox/formulas.h"
+#include "sandbox/input.h"
 #include "ui/panel_style.h"
-#include "ui/keyframes.h"
+#include "sandbox/keyframes.h"
 #include "ui/panels.h"
 
 #include <algorithm>
@@ -12,21 +12,21 @@
 
 namespace rotlab::ui {
 
-void toggleInspector(AppState& state, const Layout& layout) {
-    if (layout.inspectorDrawer && state.inspector == InspectorVisibility::Shown) {
+void toggleInspector(sandbox::AppState& state, const sandbox::Layout& layout) {
+    if (layout.inspectorDrawer && state.inspector == sandbox::InspectorVisibility::Shown) {
         state.drawerOpen = !state.drawerOpen;
-    } else if (state.inspector == InspectorVisibility::Shown) {
-        state.inspector = InspectorVisibility::Hidden;
+    } else if (state.inspector == sandbox::InspectorVisibility::Shown) {
+        state.inspector = sandbox::InspectorVisibility::Hidden;
     } else {
         // Shown again: as a column where it fits, else as a drawer, open.
-        state.inspector = InspectorVisibility::Shown;
+        state.inspector = sandbox::InspectorVisibility::Shown;
         state.drawerOpen = true;
     }
 }
 
 std::vector<Shortcut> helpShortcuts() { return {kShortcuts.begin(), kShortcuts.end()}; }
 
-void drawHelp(AppState& state, const UiFonts& fonts) {
+void drawHelp(sandbox::AppState& state, const UiFonts& fonts) {
     if (!state.showHelp) return;
     const float font = ImGui::GetFontSize();
     ImGui::SetNextWindowPos({4.0f * font, 6.0f * font}, ImGuiCond_FirstUseEver);
@@ -53,13 +53,13 @@ void drawHelp(AppState& state, const UiFonts& fonts) {
     ImGui::End();
 }
 
-void copyState(AppState& state, const StateCodec& codec) {
+void copyState(sandbox::AppState& state, const sandbox::StateCodec& codec) {
     if (!codec.serialize) return;
     ImGui::SetClipboardText(codec.serialize(state).c_str());
     state.statusMessage = "copied the state to the clipboard";
 }
 
-void pasteState(AppState& state, const StateCodec& codec) {
+void pasteState(sandbox::AppState& state, const sandbox::StateCodec& codec) {
     if (!codec.parse) return;
     const char* text = ImGui::GetClipboardText();
     if (text == nullptr || *text == '\0') {
@@ -67,7 +67,7 @@ void pasteState(AppState& state, const StateCodec& codec) {
         return;
     }
     try {
-        AppState pasted = codec.parse(text, state);
+        sandbox::AppState pasted = codec.parse(text, state);
         pasted.drag.reset();
         pasted.showHelp = state.showHelp;
         pasted.statusMessage = "pasted a state from the clipboard";
@@ -77,7 +77,7 @@ void pasteState(AppState& state, const StateCodec& codec) {
     }
 }
 
-void handleShortcuts(AppState& state, const StateCodec& codec, const Layout& layout) {
+void handleShortcuts(sandbox::AppState& state, const sandbox::StateCodec& codec, const sandbox::Layout& layout) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput) return;
     if (io.KeyCtrl) {
@@ -85,17 +85,17 @@ void handleShortcuts(AppState& state, const StateCodec& codec, const Layout& lay
         if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_V), false)) pasteState(state, codec);
         return;
     }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) deleteSelectedKey(state);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) sandbox::deleteSelectedKey(state);
     for (const ImWchar c : io.InputQueueCharacters) {
         switch (c) {
-            case ' ': togglePlayback(state); break;
-            case 'a': case 'A': selectKeyTarget(state, 0); break;
-            case 'b': case 'B': selectKeyTarget(state, 1); break;
-            case 'e': case 'E': state.target = DragTarget::Eye; break;
-            case 'k': case 'K': addKeyAtCurrentPose(state); break;
+            case ' ': sandbox::togglePlayback(state); break;
+            case 'a': case 'A': sandbox::selectKeyTarget(state, 0); break;
+            case 'b': case 'B': sandbox::selectKeyTarget(state, 1); break;
+            case 'e': case 'E': state.target = sandbox::DragTarget::Eye; break;
+            case 'k': case 'K': sandbox::addKeyAtCurrentPose(state); break;
             case 'f': case 'F':
-                state.frame = state.frame == ArcballFrame::ObjectEye ? ArcballFrame::WorldEye
-                                                                     : ArcballFrame::ObjectEye;
+                state.frame = state.frame == sandbox::ArcballFrame::ObjectEye ? sandbox::ArcballFrame::WorldEye
+                                                                     : sandbox::ArcballFrame::ObjectEye;
                 break;
             case 'p': case 'P':
                 state.path = state.path == PowerPath::Long ? PowerPath::Short : PowerPath::Long;
@@ -104,7 +104,7 @@ void handleShortcuts(AppState& state, const StateCodec& codec, const Layout& lay
             case '-': case '_': state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f); break;
             case 'h': case 'H': case '?': state.showHelp = !state.showHelp; break;
             case 'i': case 'I': toggleInspector(state, layout); break;
-            case 'm': case 'M': toggleFormulas(state, layout); break;
+            case 'm': case 'M': sandbox::toggleFormulas(state, layout); break;
             case 'g': case 'G': state.showGimbalRings = !state.showGimbalRings; break;
             case 't': case 'T': toggleDragStyle(state); break;
             case 's': case 'S': state.showS3 = !state.showS3; break;

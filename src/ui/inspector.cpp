@@ -2,11 +2,11 @@
 // copy/paste and reset.
 #include "ui/code_panel.h"
 #include "ui/drag_style_ui.h"
-#include "ui/formulas.h"
-#include "ui/keyframes.h"
+#include "sandbox/formulas.h"
+#include "sandbox/keyframes.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
-#include "ui/pane_view.h"
+#include "sandbox/pane_view.h"
 
 #include <imgui_internal.h>
 
@@ -39,7 +39,7 @@ bool dragDoubles(const char* label, double* values, int count, float speed, cons
 
 // The key's rotation as the notes' unit quaternion [cos θ/2, â sin θ/2], with |q| = 1.
 void unitQuatLines(const Quat& q, const UiFonts& fonts) {
-    const UnitQuatReading r = unitQuatReading(q);
+    const sandbox::UnitQuatReading r = sandbox::unitQuatReading(q);
     if (fonts.mono) ImGui::PushFont(fonts.mono);
     spacedTextColored(kDimText, r.formula);
     spacedText(r.values);
@@ -51,7 +51,7 @@ void unitQuatLines(const Quat& q, const UiFonts& fonts) {
 // (degrees); with `fonts`, the rotation as [cos θ/2, â sin θ/2] and |q|. Every rotation edit is
 // normalized; an edit that names no rotation (a zero quaternion or axis) is ignored and the
 // message says why.
-void keyEditor(const char* name, Rbt& key, AppState& state, const UiFonts* fonts = nullptr) {
+void keyEditor(const char* name, Rbt& key, sandbox::AppState& state, const UiFonts* fonts = nullptr) {
     ImGui::PushID(name);
     // Every row ends at the content region's right edge, its label included: the default width
     // (a share of the window's) ran under the vertical scrollbar when one came, and brought a
@@ -96,9 +96,9 @@ void keyEditor(const char* name, Rbt& key, AppState& state, const UiFonts* fonts
 
 }  // namespace
 
-void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
-                   const StateCodec& codec) {
-    if (state.inspector == InspectorVisibility::Hidden) return;
+void drawInspector(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts,
+                   const sandbox::StateCodec& codec) {
+    if (state.inspector == sandbox::InspectorVisibility::Hidden) return;
     // Where the layout makes it a drawer (a large font, a phone), it opens over the panes.
     const bool drawer = layout.inspectorDrawer;
     if (drawer && !state.drawerOpen) return;
@@ -130,11 +130,11 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
         if (ImGui::CollapsingHeader("Arcball drag", ImGuiTreeNodeFlags_DefaultOpen)) {
             drawConstraintControls(state);
             if (state.lastDrag) {
-                const LastDrag& d = *state.lastDrag;
+                const sandbox::LastDrag& d = *state.lastDrag;
                 if (fonts.mono) ImGui::PushFont(fonts.mono);
                 // φ and θ of the turn applied: from c0, c1 when the drag is constrained (the
                 // pointer's v0, v1 describe an arc the constraint does not turn by).
-                const DragReadout r = dragReadout(d);
+                const sandbox::DragReadout r = sandbox::dragReadout(d);
                 ImGui::TextColored(state.drag ? kGreenText : kDimText,
                                    state.drag ? "dragging" : "last drag");
                 drawLoopReadout(state);
@@ -149,8 +149,8 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                     std::snprintf(centre, sizeof centre, "c (%.0f, %.0f) px, r %.0f px", circle.center.x,
                                   circle.center.y, circle.radius);
                     spacedText(centre);
-                    const LiftReading l0 = liftReading(circle, arcball.pressPixel());
-                    const LiftReading l1 = liftReading(circle, arcball.pixel());
+                    const sandbox::LiftReading l0 = sandbox::liftReading(circle, arcball.pressPixel());
+                    const sandbox::LiftReading l1 = sandbox::liftReading(circle, arcball.pixel());
                     spacedText("v0: " + l0.pixelText);
                     spacedText("  " + l0.liftText);
                     spacedText("v1: " + l1.pixelText);
@@ -191,10 +191,10 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 keyEditor("B", state.keys[1], state, state.selectedKey == 1 ? &fonts : nullptr);
             }
         } else {
-            const std::string name = keyName(std::min(state.selectedKey, state.keys.size() - 1));
+            const std::string name = sandbox::keyName(std::min(state.selectedKey, state.keys.size() - 1));
             const std::string header = "Key " + name + " (selected)###selectedkey";
             if (ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
-                keyEditor(name.c_str(), selectedKeyRbt(state), state, &fonts);
+                keyEditor(name.c_str(), sandbox::selectedKeyRbt(state), state, &fonts);
             }
         }
         drawFormulas(state, fonts);
@@ -208,7 +208,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
             if (!canCopy) ImGui::EndDisabled();
             ImGui::SameLine();
             if (ImGui::Button("Reset")) {
-                const AppState defaults;
+                const sandbox::AppState defaults;
                 state.keys = defaults.keys;
                 state.selectedKey = defaults.selectedKey;
                 state.eye = defaults.eye;
@@ -218,7 +218,7 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
                 state.lastDrag.reset();
                 state.statusMessage = "reset keys, eye and α";
             }
-            if (ImGui::Button("Reset eye")) state.eye = AppState{}.eye;
+            if (ImGui::Button("Reset eye")) state.eye = sandbox::AppState{}.eye;
             // A host with a link to share (the web page): the address that carries the state.
             if (codec.copyLink) {
                 ImGui::SameLine();

@@ -1,12 +1,12 @@
 // Over the 3D panes: the separator lines between the regions, each pane's title (and the
 // matrix pane's NOT A ROTATION), and the arcball's circle, v0, v1 and arc.
 #include "math/interpolation.h"
-#include "ui/keyframes.h"
-#include "ui/pane_view.h"
+#include "sandbox/keyframes.h"
+#include "sandbox/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 #include "ui/drag_style_ui.h"
-#include "ui/s3_view.h"
+#include "ui/s3_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +37,7 @@ int circleSegments(double radiusPixels) {
 }
 
 // One-pixel lines along the edges the panes, numbers panels, toolbar and inspector share.
-void drawSeparators(ImDrawList* draw, const Layout& layout) {
+void drawSeparators(ImDrawList* draw, const sandbox::Layout& layout) {
     // Pixel row y (or column x) from a to b, as a one-pixel rectangle: two triangles, where an
     // anti-aliased line is six that each cross the screen (llvmpipe's cost is per triangle
     // and tile), for the same pixels.
@@ -52,10 +52,10 @@ void drawSeparators(ImDrawList* draw, const Layout& layout) {
     if (const Viewport& t = layout.timeline; t.height > 0.0) horizontal(t.y + t.height - 1.0, t.x, t.x + t.width);
     if (const Viewport& t = layout.tabs; t.height > 0.0) horizontal(t.y + t.height - 1.0, t.x, t.x + t.width);
     bool firstShown = true;
-    for (const PaneKind pane : kAllPanes) {
-        if (!isShown(layout, pane)) continue;
-        const Viewport& vp = layout.panes[paneIndex(pane)];
-        const Viewport& numbers = layout.numbers[paneIndex(pane)];
+    for (const sandbox::PaneKind pane : sandbox::kAllPanes) {
+        if (!sandbox::isShown(layout, pane)) continue;
+        const Viewport& vp = layout.panes[sandbox::paneIndex(pane)];
+        const Viewport& numbers = layout.numbers[sandbox::paneIndex(pane)];
         // The numbers under the pane (or beside it, in a landscape one-pane layout).
         if (numbers.y > vp.y) {
             horizontal(numbers.y - 1.0, numbers.x, numbers.x + numbers.width);
@@ -73,11 +73,11 @@ void drawSeparators(ImDrawList* draw, const Layout& layout) {
 // More than two keys: each key's point on the trail, t_k + R(c_k) (kTrailAxisLength e_axis),
 // as a dot (every pane's trail passes through it: each scheme interpolates the keys), the
 // selected key's ringed. With two keys the trail's ends are the keys and nothing is drawn.
-void drawKeyDots(ImDrawList* draw, const AppState& state, const Viewport& vp, float font) {
+void drawKeyDots(ImDrawList* draw, const sandbox::AppState& state, const Viewport& vp, float font) {
     if (state.keys.size() <= 2) return;
-    const PaneCamera camera = paneCamera(state.eye, vp);
+    const sandbox::PaneCamera camera = sandbox::paneCamera(state.eye, vp);
     Vec3 tip{0.0};
-    tip[trailAxis(state)] = kTrailAxisLength;
+    tip[sandbox::trailAxis(state)] = sandbox::kTrailAxisLength;
     for (std::size_t k = 0; k < state.keys.size(); ++k) {
         const Rbt& key = state.keys[k];
         const Vec3 p = key.t + rotate(key.r, tip);
@@ -114,7 +114,7 @@ void fittedText(ImDrawList* draw, ImFont* font, float size, float minSize, ImVec
 // While dragging in a pane: the radii to v0 and v1, the path the pointer took on the sphere,
 // the great-circle arc from v0 to v1 (its angle is φ, the rotation asked for θ = 2φ), the two
 // labels (apart when v0 and v1 meet), and a legend in the pane's lower left.
-void drawDrag(ImDrawList* draw, const ActiveDrag& drag, const ScreenCircle& circle,
+void drawDrag(ImDrawList* draw, const sandbox::ActiveDrag& drag, const ScreenCircle& circle,
               const Viewport& vp, ImFont* labelFont, float labelSize) {
     const float font = ImGui::GetFontSize();
     const Vec3& v0 = drag.arcball.v0();
@@ -132,7 +132,7 @@ void drawDrag(ImDrawList* draw, const ActiveDrag& drag, const ScreenCircle& circ
         for (const Vec3& v : onSphere) points.push_back(spherePoint(circle, v));
         return points;
     };
-    drawPolyline(draw, pixels(dragArc(drag.arcball, 49)), kGreatArcColor, 1.5f);
+    drawPolyline(draw, pixels(sandbox::dragArc(drag.arcball, 49)), kGreatArcColor, 1.5f);
     // The path the pointer took, lifted onto the sphere (outside the circle: along the rim).
     drawPolyline(draw, pixels(drag.pointerPath), kPointerPathColor, 3.0f);
     // Labels beside their tips; when the tips (nearly) meet, v0 goes left and v1 right.
@@ -168,23 +168,23 @@ void drawDrag(ImDrawList* draw, const ActiveDrag& drag, const ScreenCircle& circ
 
 }  // namespace
 
-void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts) {
+void drawOverlay(const sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts) {
     // Dear ImGui's background draw list: over the 3D panes (drawn before Dear ImGui), under
     // every window — so the floating Help window covers the overlay instead of the reverse.
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     drawSeparators(draw, layout);
     const float font = ImGui::GetFontSize();
-    const MatrixLerp matrix = paneMatrixAt(state, shownTime(state));
+    const MatrixLerp matrix = sandbox::paneMatrixAt(state, sandbox::shownTime(state));
     ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
     const float titleSize = fonts.title ? fonts.title->FontSize * ImGui::GetIO().FontGlobalScale : font;  // logical pixels
-    for (const PaneKind pane : kAllPanes) {
-        if (!isShown(layout, pane)) continue;
-        const Viewport& vp = layout.panes[paneIndex(pane)];
+    for (const sandbox::PaneKind pane : sandbox::kAllPanes) {
+        if (!sandbox::isShown(layout, pane)) continue;
+        const Viewport& vp = layout.panes[sandbox::paneIndex(pane)];
         const ImVec2 topLeft{toFloat(vp.x), toFloat(vp.y)};
         const float textWidth = toFloat(vp.width) - font;
         draw->PushClipRect(topLeft, {toFloat(vp.x + vp.width), toFloat(vp.y + vp.height)}, true);
-        if (state.showS3 && pane == PaneKind::QuatPower) {  // the S³ view instead of the pane
-            drawS3View(draw, state, vp, fonts);
+        if (state.showS3 && pane == sandbox::PaneKind::QuatPower) {  // the S³ view instead of the pane
+            drawS3Scene(draw, state, vp, fonts);
             draw->PopClipRect();
             continue;
         }
@@ -193,26 +193,26 @@ void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fon
         // shrunk to fit a narrow pane (never clipped).
         float y = topLeft.y + 0.3f * font;
         // The full title shrunk to fit, or where even shrunk it is too wide, the short one.
-        const std::string title = paneTitle(pane, state);
+        const std::string title = sandbox::paneTitle(pane, state);
         const bool fits = titleFont->CalcTextSizeA(font, FLT_MAX, 0.0f, title.c_str()).x <= textWidth;
         fittedText(draw, titleFont, titleSize, font, {topLeft.x + 0.5f * font, y}, textWidth,
-                   kTitleColor, fits ? title : paneShortTitle(pane, state));
+                   kTitleColor, fits ? title : sandbox::paneShortTitle(pane, state));
         y += titleSize + 0.1f * font;
-        if (pane == PaneKind::MatrixLerp && !matrix.isRotation()) {
+        if (pane == sandbox::PaneKind::MatrixLerp && !matrix.isRotation()) {
             fittedText(draw, titleFont, titleSize, font, {topLeft.x + 0.5f * font, y}, textWidth,
                        kRed, "NOT A ROTATION");
             y += titleSize + 0.1f * font;
         }
         // While a key is dragged every pane shows that key (shownTime): say so.
-        if (state.drag && state.drag->target != DragTarget::Eye) {
+        if (state.drag && state.drag->target != sandbox::DragTarget::Eye) {
             fittedText(draw, ImGui::GetFont(), font, 0.75f * font, {topLeft.x + 0.5f * font, y},
-                       textWidth, kGreenTextU32, draggedKeyText(state, state.drag->key));
+                       textWidth, kGreenTextU32, sandbox::draggedKeyText(state, state.drag->key));
         }
         // The arcball sphere's circle; while dragging in this pane, v0, v1 and the arc.
         const bool draggingHere = state.drag && state.drag->pane == pane;
         std::optional<ScreenCircle> circle =
             draggingHere ? std::optional<ScreenCircle>(state.drag->arcball.circle())
-                         : arcballCircle(state, vp);
+                         : sandbox::arcballCircle(state, vp);
         if (circle) {
             draw->AddCircle(toImVec(circle->center), toFloat(circle->radius),
                             IM_COL32(255, 255, 255, draggingHere ? 200 : 90),

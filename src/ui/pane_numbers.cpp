@@ -1,9 +1,9 @@
 // Under each pane its live numbers: the lerped matrix with det M and ‖MᵀM − I‖, the Euler
 // angles, the quaternion with its transition and way; and each method's angular-speed plot.
 #include "math/interpolation.h"
-#include "ui/euler_view.h"
-#include "ui/keyframes.h"
-#include "ui/pane_view.h"
+#include "sandbox/euler_view.h"
+#include "sandbox/keyframes.h"
+#include "sandbox/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
@@ -42,19 +42,19 @@ constexpr float kMinSpeedPlotFonts = 0.5f;
 // More than two keys, on the quaternion pane: |ω⃗′| too (pink), on the y-axis the three schemes
 // share (labelled at its top right), and piecewise slerp's jumps of ω⃗ at the keys as markers
 // with their Δω (accelerationPlot).
-void speedPlot(const AppState& state, PaneKind pane) {
-    const SpeedCurve curve = angularSpeedCurve(state, pane);
+void speedPlot(const sandbox::AppState& state, sandbox::PaneKind pane) {
+    const sandbox::SpeedCurve curve = sandbox::angularSpeedCurve(state, pane);
     double peak = 0.0;
     for (const std::optional<double>& w : curve.omega) peak = std::max(peak, w.value_or(0.0));
     // More than two keys: ω′ too, and the keys marked (with two, the plot is as it was).
     const bool manyKeys = state.keys.size() > 2;
     // |ω′| on the quaternion pane's plot only: the other two show ω with the keys marked (a
     // trace is ~400 vertices, and the frame budget is tight).
-    const bool acceleration = manyKeys && pane == PaneKind::QuatPower;
-    const double end = endTime(state);  // the plot spans [0, N−1] (α ∈ [0, 1] with two keys)
+    const bool acceleration = manyKeys && pane == sandbox::PaneKind::QuatPower;
+    const double end = sandbox::endTime(state);  // the plot spans [0, N−1] (α ∈ [0, 1] with two keys)
     const std::size_t n = curve.omega.size();
-    static const AccelerationPlot kNoPlot{};
-    const AccelerationPlot& accel = acceleration ? accelerationPlot(state) : kNoPlot;
+    static const sandbox::AccelerationPlot kNoPlot{};
+    const sandbox::AccelerationPlot& accel = acceleration ? sandbox::accelerationPlot(state) : kNoPlot;
     const bool jumps = !accel.jumps.empty();
     if (curve.undefinedAlpha) {
         textColoredf(kRedText, manyKeys ? "ω undefined at T = %.2f: det M = %.2g" : "ω undefined at α = %.2f: det M = %.2g",
@@ -75,7 +75,7 @@ void speedPlot(const AppState& state, PaneKind pane) {
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float font = ImGui::GetFontSize();
     // The rest of the panel, but never less than a readable height (the panel then scrolls).
-    const float least = pane == PaneKind::EulerLerp ? kMinEulerSpeedPlotFonts : kMinSpeedPlotFonts;
+    const float least = pane == sandbox::PaneKind::EulerLerp ? kMinEulerSpeedPlotFonts : kMinSpeedPlotFonts;
     const ImVec2 size{std::max(avail.x, 4.0f), std::max(avail.y, least * font)};
     const ImVec2 lo = ImGui::GetCursorScreenPos();
     const ImVec2 hi{lo.x + size.x, lo.y + size.y};
@@ -128,7 +128,7 @@ void speedPlot(const AppState& state, PaneKind pane) {
         const ImVec2 labelSize = ImGui::CalcTextSize(label);
         draw->AddText({hi.x - labelSize.x - pad, lo.y + pad}, kAcceleration, label);
         // Slerp's jumps: a marker at each key (ω⃗ is discontinuous there), with Δω.
-        for (const AccelerationPlot::Jump& j : accel.jumps) {
+        for (const sandbox::AccelerationPlot::Jump& j : accel.jumps) {
             const float x = xAt(static_cast<double>(j.key));
             const float h = 0.5f * font;
             draw->AddTriangleFilled({x, bottom - h}, {x - 0.4f * h, bottom}, {x + 0.4f * h, bottom}, kAcceleration);
@@ -138,21 +138,21 @@ void speedPlot(const AppState& state, PaneKind pane) {
             draw->AddText({textX, bottom - h - font}, kAcceleration, label);
         }
     }
-    const float x = xAt(shownTime(state));
+    const float x = xAt(sandbox::shownTime(state));
     draw->AddLine({x, lo.y}, {x, hi.y}, kAlphaCursor, 2.0f);
 }
 
-void matrixNumbers(const AppState& state) {
-    const MatrixLerp m = paneMatrixAt(state, shownTime(state));
-    textColoredf(kDimText, "%s", matrixFormulaText(state).data());
+void matrixNumbers(const sandbox::AppState& state) {
+    const MatrixLerp m = sandbox::paneMatrixAt(state, sandbox::shownTime(state));
+    textColoredf(kDimText, "%s", sandbox::matrixFormulaText(state).data());
     for (int row = 0; row < 3; ++row) {
         textf("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
                     shown(m.m[2][row]));
     }
     // Past the tolerance yet under "0.0000": two significant digits, so the deviation that
     // makes NOT A ROTATION is on screen beside it.
-    textf("det M      = %s", determinantText(m.det).c_str());
-    textf("‖MᵀM − I‖ = %s", deviationText(m.orthogonalityError).c_str());
+    textf("det M      = %s", sandbox::determinantText(m.det).c_str());
+    textf("‖MᵀM − I‖ = %s", sandbox::deviationText(m.orthogonalityError).c_str());
     if (m.isRotation()) {
         textColoredf(kGreenText, "a rotation");
     } else {
@@ -162,7 +162,7 @@ void matrixNumbers(const AppState& state) {
 
 // The Euler pane's header: the order (combo), intrinsic/extrinsic (toggle) and the three
 // turns one by one (toggle and slider), then the convention's formula. (The rings: key G.)
-void eulerHeader(AppState& state) {
+void eulerHeader(sandbox::AppState& state) {
     const float font = ImGui::GetFontSize();
     ImGui::SetNextItemWidth(4.2f * font);
     if (ImGui::BeginCombo("##eulerorder", std::string(toString(state.euler.order)).c_str())) {
@@ -192,11 +192,11 @@ void eulerHeader(AppState& state) {
     textColoredf(kDimText, "%s", eulerFormula(state.euler).c_str());
 }
 
-void eulerNumbers(AppState& state) {
+void eulerNumbers(sandbox::AppState& state) {
     eulerHeader(state);
-    const EulerReadout readout = eulerReadout(state);
+    const sandbox::EulerReadout readout = sandbox::eulerReadout(state);
     const EulerLerp& e = readout.lerp;
-    textColoredf(kDimText, "%s", eulerFormulaText(state).data());
+    textColoredf(kDimText, "%s", sandbox::eulerFormulaText(state).data());
     auto row = [](const char* label, const Vec3& radians) {
         const Vec3 d = radians * kDegPerRad;
         textf("%s % 7.1f % 7.1f % 7.1f", label, shown(d.x, 0.05), shown(d.y, 0.05),
@@ -206,9 +206,9 @@ void eulerNumbers(AppState& state) {
         row("e_A", e.a.angles);
         row("e_B", e.b.angles);
     } else {  // the segment's two keys
-        const std::size_t i = keySegment(state, shownTime(state)).index;
-        row(("e_" + keyName(i)).c_str(), e.a.angles);
-        row(("e_" + keyName(i + 1)).c_str(), e.b.angles);
+        const std::size_t i = sandbox::keySegment(state, sandbox::shownTime(state)).index;
+        row(("e_" + sandbox::keyName(i)).c_str(), e.a.angles);
+        row(("e_" + sandbox::keyName(i + 1)).c_str(), e.b.angles);
     }
     row("e  ", e.angles);
     // About the angles shown now, e(α): not keys A and B.
@@ -229,7 +229,7 @@ void eulerNumbers(AppState& state) {
     }
     if (readout.nearLock) {
         textColoredf(kRedText, "%s", ratio);
-        textColoredf(kRedText, "%s", lostAxisText(state.euler, e.angles).c_str());
+        textColoredf(kRedText, "%s", sandbox::lostAxisText(state.euler, e.angles).c_str());
     } else {
         textColoredf(kDimText, "%s", ratio);
     }
@@ -237,7 +237,7 @@ void eulerNumbers(AppState& state) {
 
 // More than two keys: the scheme, chosen in the quaternion pane's header (the other panes
 // follow: piecewise lerp with slerp, Catmull-Rom per channel otherwise).
-void schemeHeader(AppState& state) {
+void schemeHeader(sandbox::AppState& state) {
     constexpr SplineScheme kSchemes[] = {SplineScheme::Slerp, SplineScheme::CatmullRom, SplineScheme::Squad};
     for (std::size_t i = 0; i < 3; ++i) {
         const std::string label(toString(kSchemes[i]));
@@ -248,8 +248,8 @@ void schemeHeader(AppState& state) {
 }
 
 // The quaternion pane's q at T as â θ (the axis the pane's way round; "no axis" at θ = 0).
-void axisAngleText(const AppState& state, double time) {
-    const AxisAngle aa = quatPaneAxisAngle(state, time);
+void axisAngleText(const sandbox::AppState& state, double time) {
+    const AxisAngle aa = sandbox::quatPaneAxisAngle(state, time);
     if (aa.hasAxis) {
         textf("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
                     shown(aa.axis.z), aa.angle * kDegPerRad);
@@ -259,22 +259,22 @@ void axisAngleText(const AppState& state, double time) {
 }
 
 // Catmull-Rom or squad: the spline's formula, q(T), its segment and the control points used.
-void splineNumbers(const AppState& state, double time) {
-    const KeyCurves& curves = keyCurves(state);
-    const KeySegment segment = keySegment(state, time);
+void splineNumbers(const sandbox::AppState& state, double time) {
+    const sandbox::KeyCurves& curves = sandbox::keyCurves(state);
+    const sandbox::KeySegment segment = sandbox::keySegment(state, time);
     const std::size_t i = segment.index;
     const bool squad = state.scheme == SplineScheme::Squad;
     // (The whole formulas: math/spline.h and `rotlab calc spline --help`.)
-    textColoredf(kDimText, "%s", splineFormulaText(state).data());
-    quatText("q ", paneQuatAt(state, time));
+    textColoredf(kDimText, "%s", sandbox::splineFormulaText(state).data());
+    quatText("q ", sandbox::paneQuatAt(state, time));
     axisAngleText(state, time);
-    textf("segment %s → %s, u = %.3f", keyName(i).c_str(), keyName(i + 1).c_str(), segment.u);
+    textf("segment %s → %s, u = %.3f", sandbox::keyName(i).c_str(), sandbox::keyName(i + 1).c_str(), segment.u);
     if (squad) {
         quatText("s_i     ", curves.quat.outer[i]);
         quatText("s_{i+1} ", curves.quat.outer[i + 1]);
     } else {  // Catmull-Rom's inner Bézier points, named apart from the Euler angles' e
-        quatText((std::string(kBezierAfterName) + "    ").c_str(), curves.quat.outer[i]);
-        quatText((std::string(kBezierBeforeName) + " ").c_str(), curves.quat.inner[i + 1]);
+        quatText((std::string(sandbox::kBezierAfterName) + "    ").c_str(), curves.quat.outer[i]);
+        quatText((std::string(sandbox::kBezierBeforeName) + " ").c_str(), curves.quat.inner[i + 1]);
     }
 }
 
@@ -296,15 +296,15 @@ std::string quatString(const Quat& q) {
     return text;
 }
 
-void quatNumbers(AppState& state) {
-    const double time = shownTime(state);
+void quatNumbers(sandbox::AppState& state) {
+    const double time = sandbox::shownTime(state);
     if (state.keys.size() > 2) {
         schemeHeader(state);
         if (state.scheme != SplineScheme::Slerp) return splineNumbers(state, time);
     }
     // The notes' power written out: T = R_b R_a⁻¹ named with its numbers, the way, θ read
     // from the powered quaternion, T^α with αθ, then q and its axis-angle.
-    const QuatPowerReadout r = quatPowerReadout(state);
+    const sandbox::QuatPowerReadout r = sandbox::quatPowerReadout(state);
     spacedTextColored(kDimText, r.formula);
     labelledText(r.transitionName, quatString(r.transition));
     // The two ways of T = R_b R_a⁻¹: the short one turns θ ≤ 180°, the long one 360° − θ the
@@ -351,23 +351,23 @@ void quatNumbers(AppState& state) {
 
 }  // namespace
 
-void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts) {
-    for (const PaneKind pane : kAllPanes) {
-        if (!isShown(layout, pane)) continue;
+void drawNumbers(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts) {
+    for (const sandbox::PaneKind pane : sandbox::kAllPanes) {
+        if (!sandbox::isShown(layout, pane)) continue;
         char name[32];
-        std::snprintf(name, sizeof name, "##numbers%d", paneIndex(pane));
+        std::snprintf(name, sizeof name, "##numbers%d", sandbox::paneIndex(pane));
         // Never clipped, never cut mid-number: a line too wide for a narrow pane at a projector
         // font wraps at its spaces (spacedText), and what is then too tall scrolls.
         // Only a panel narrower than its widest unbroken label (a phone at a projector font)
         // scrolls sideways; its text still wraps at the visible edge.
-        const Viewport& rect = layout.numbers[paneIndex(pane)];
+        const Viewport& rect = layout.numbers[sandbox::paneIndex(pane)];
         const bool sideways = rect.width < kNumbersScrollSidewaysFonts * ImGui::GetFontSize();
         if (beginPanel(name, rect, sideways ? ImGuiWindowFlags_HorizontalScrollbar : 0)) {
             if (fonts.mono) ImGui::PushFont(fonts.mono);
             switch (pane) {
-                case PaneKind::MatrixLerp: matrixNumbers(state); break;
-                case PaneKind::EulerLerp: eulerNumbers(state); break;
-                case PaneKind::QuatPower: quatNumbers(state); break;
+                case sandbox::PaneKind::MatrixLerp: matrixNumbers(state); break;
+                case sandbox::PaneKind::EulerLerp: eulerNumbers(state); break;
+                case sandbox::PaneKind::QuatPower: quatNumbers(state); break;
             }
             speedPlot(state, pane);
             if (fonts.mono) ImGui::PopFont();

@@ -12,19 +12,19 @@ namespace {
 struct PaneTab {
     const char* label;
     const char* shortLabel;  // when the label does not fit its share of the strip
-    PaneKind pane;
+    sandbox::PaneKind pane;
     bool s3;
 };
 constexpr std::array<PaneTab, 4> kPaneTabs = {{
-    {"Matrix", "M", PaneKind::MatrixLerp, false},
-    {"Euler", "E", PaneKind::EulerLerp, false},
-    {"Quaternion", "Quat", PaneKind::QuatPower, false},
-    {"S³", "S³", PaneKind::QuatPower, true},
+    {"Matrix", "M", sandbox::PaneKind::MatrixLerp, false},
+    {"Euler", "E", sandbox::PaneKind::EulerLerp, false},
+    {"Quaternion", "Quat", sandbox::PaneKind::QuatPower, false},
+    {"S³", "S³", sandbox::PaneKind::QuatPower, true},
 }};
 
 }  // namespace
 
-void drawPaneTabs(AppState& state, const Layout& layout) {
+void drawPaneTabs(sandbox::AppState& state, const sandbox::Layout& layout) {
     if (layout.tabs.height <= 0.0) return;
     if (beginPanel("##tabs", layout.tabs, ImGuiWindowFlags_NoScrollbar)) {
         const ImGuiStyle& style = ImGui::GetStyle();

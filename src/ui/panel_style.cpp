@@ -1,7 +1,7 @@
 #include "ui/panel_style.h"
 
-#include "ui/polyline.h"
-#include "ui/text_wrap.h"
+#include "sandbox/polyline.h"
+#include "sandbox/text_wrap.h"
 
 #include <imgui_internal.h>
 
@@ -12,7 +12,7 @@ namespace rotlab::ui {
 
 void drawPolyline(ImDrawList* draw, const std::vector<Vec2>& points, ImU32 colour, float thickness) {
     constexpr double kTolerancePixels = 0.25;
-    const std::vector<Vec2> kept = simplifiedPolyline(points, kTolerancePixels);
+    const std::vector<Vec2> kept = sandbox::simplifiedPolyline(points, kTolerancePixels);
     if (kept.size() < 2) return;
     std::vector<ImVec2> pixels;
     pixels.reserve(kept.size());
@@ -54,7 +54,7 @@ void spacedText(std::string_view text) {
     const auto width = [](std::string_view s) {
         return static_cast<double>(ImGui::CalcTextSize(s.data(), s.data() + s.size()).x);
     };
-    for (const std::string_view line : spacedLines(text, right - ImGui::GetCursorPosX(), width)) {
+    for (const std::string_view line : sandbox::spacedLines(text, right - ImGui::GetCursorPosX(), width)) {
         ImGui::TextUnformatted(line.data(), line.data() + line.size());
     }
 }

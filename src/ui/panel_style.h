@@ -5,7 +5,7 @@
 #pragma once
 
 #include "math/quat.h"
-#include "ui/layout.h"
+#include "sandbox/layout.h"
 
 #include <imgui.h>
 

@@ -15,9 +15,9 @@
 //                                   clipboard copy/paste of the state live there too
 #pragma once
 
-#include "ui/app_state.h"
+#include "sandbox/app_state.h"
 #include "ui/frame.h"
-#include "ui/layout.h"
+#include "sandbox/layout.h"
 
 #include <array>
 #include <string>
@@ -71,33 +71,32 @@ inline constexpr float kMaxFontSize = 48.0f;
 
 // Returns the toolbar groups drawn wider than kToolbarGroups says (empty unless a label grew):
 // Frame::clippedPanels reports them. `demos` fills its Demos menu (ui/demo_card.h).
-struct DemoLibrary;
-std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts,
-                                     const DemoLibrary& demos);
-void drawNumbers(AppState& state, const Layout& layout, const UiFonts& fonts);
+std::vector<std::string> drawToolbar(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts,
+                                     const sandbox::DemoLibrary& demos);
+void drawNumbers(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts);
 // Nothing with two keys (layout.timeline is 0 tall).
-void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts);
-void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
-                   const StateCodec& codec);
-void drawOverlay(const AppState& state, const Layout& layout, const UiFonts& fonts);
+void drawTimeline(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts);
+void drawInspector(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts,
+                   const sandbox::StateCodec& codec);
+void drawOverlay(const sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts);
 // Inside the inspector: the collapsible Formulas section (formulas_panel.cpp).
-void drawFormulas(AppState& state, const UiFonts& fonts);
-// Key M and the toolbar's Formulas button open it: ui::toggleFormulas (ui/formulas.h).
-void drawHelp(AppState& state, const UiFonts& fonts);
+void drawFormulas(sandbox::AppState& state, const UiFonts& fonts);
+// Key M and the toolbar's Formulas button open it: sandbox::toggleFormulas (sandbox/formulas.h).
+void drawHelp(sandbox::AppState& state, const UiFonts& fonts);
 
 // Keyboard shortcuts of kShortcuts (all but quitting, which the window host handles), read
 // from this frame's Dear ImGui input when no text field has the keyboard.
-void handleShortcuts(AppState& state, const StateCodec& codec, const Layout& layout);
+void handleShortcuts(sandbox::AppState& state, const sandbox::StateCodec& codec, const sandbox::Layout& layout);
 
 // Shows or hides the inspector (key I, the toolbar's button): the column, or where the layout
 // makes it a drawer, opens or closes the drawer.
-void toggleInspector(AppState& state, const Layout& layout);
+void toggleInspector(sandbox::AppState& state, const sandbox::Layout& layout);
 
 // Narrow layouts: the pane tabs, Matrix · Euler · Quaternion · S³ (nothing otherwise).
-void drawPaneTabs(AppState& state, const Layout& layout);
+void drawPaneTabs(sandbox::AppState& state, const sandbox::Layout& layout);
 
 // Copy/paste through the ImGui clipboard; the outcome goes to state.statusMessage.
-void copyState(AppState& state, const StateCodec& codec);
-void pasteState(AppState& state, const StateCodec& codec);
+void copyState(sandbox::AppState& state, const sandbox::StateCodec& codec);
+void pasteState(sandbox::AppState& state, const sandbox::StateCodec& codec);
 
 }  // namespace rotlab::ui

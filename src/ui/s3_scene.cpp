@@ -1,255 +1,186 @@
 #include "ui/s3_scene.h"
 
-#include "math/interpolation.h"
 #include "math/spline.h"
-#include "ui/keyframes.h"
-#include "ui/pane_view.h"
+#include "ui/panel_style.h"
+#include "sandbox/s3_view.h"
 
-#include <algorithm>
-#include <cmath>
 #include <glm/geometric.hpp>
-#include <glm/matrix.hpp>
+#include <numbers>
+#include <optional>
+#include <string>
 
 namespace rotlab::ui {
 
 namespace {
 
-S3Polyline projected(const std::vector<Quat>& path) {
-    S3Polyline out;
-    out.reserve(path.size());
-    for (const Quat& q : path) out.push_back(stereographic(q));
-    return out;
+constexpr ImU32 kSphere = IM_COL32(200, 205, 215, 170);
+constexpr ImU32 kSphereFaint = IM_COL32(200, 205, 215, 55);
+constexpr ImU32 kKeyA = IM_COL32(140, 235, 140, 255);
+constexpr ImU32 kKeyB = IM_COL32(255, 140, 225, 255);
+constexpr ImU32 kText = IM_COL32(235, 235, 240, 255);
+constexpr ImU32 kDragPath = IM_COL32(120, 255, 140, 255);
+constexpr ImU32 kDim = IM_COL32(180, 184, 194, 255);
+constexpr ImU32 kHalo = IM_COL32(200, 205, 215, 150);
+// Beyond this |p| a curve is off any pane: stop drawing it (and restart when it returns).
+constexpr double kDrawRadius = sandbox::kS3DrawRadius;
+
+ImU32 withAlpha(ImU32 colour, int alpha) {
+    return (colour & ~IM_COL32_A_MASK) | (static_cast<ImU32>(alpha) << IM_COL32_A_SHIFT);
 }
 
-}  // namespace
-
-S3Scene s3Scene(const AppState& state, int samples) {
-    // The segment at T (with two keys, A and B): its keys, arcs and the other panes' paths.
-    const KeySegment segment = keySegment(state, shownTime(state));
-    const Quat a = state.keys[segment.index].r, b = state.keys[segment.index + 1].r;
-    const int n = std::max(samples, 2);
-    S3Scene s;
-    s.nameA = keyName(segment.index);
-    s.nameB = keyName(segment.index + 1);
-    if (state.keys.size() > 2) s.nameQ = "Q(T)";
-    s.keyA = stereographic(a);
-    s.keyB = stereographic(b);
-    s.minusA = stereographic(-a);
-    s.minusB = stereographic(-b);
-    // The time the panes show (a dragged key's own while it is dragged), so Q is the panes' object.
-    const Quat q = paneQuatAt(state, shownTime(state));
-    s.current = stereographic(q);
-    s.minusCurrent = stereographic(-q);
-    s.shortArc = projectedSlerpArc(a, b, PowerPath::Short, n);
-    s.longArc = projectedSlerpArc(a, b, PowerPath::Long, n);
-    s.longHighlighted = state.path == PowerPath::Long;
-    // The panes' own rotations at T = i + t (with a spline scheme their channels follow it,
-    // so the curves are not lerps between A and B), lifted to S³ starting at A's sign.
-    const bool spline = state.keys.size() > 2 && state.scheme != SplineScheme::Slerp;
-    const double start = static_cast<double>(segment.index);
-    std::vector<Quat> matrix{a}, euler{a}, quat{a};
-    for (int i = 1; i < n; ++i) {
-        const double time = start + static_cast<double>(i) / (n - 1);
-        // Where M(T) is singular (no nearest rotation) the path breaks: keep the previous.
-        const std::optional<Quat> m = nearestRotation(paneMatrixAt(state, time).m);
-        matrix.push_back(m ? *m : matrix.back());
-        euler.push_back(paneEulerAt(state, time).q);
-        if (spline) quat.push_back(paneQuatAt(state, time));
-    }
-    alignSigns(matrix);
-    alignSigns(euler);
-    s.matrixPath = projected(matrix);
-    s.eulerPath = projected(euler);
-    if (spline) s.splinePath = projected(quat);  // as paneQuatAt gives it: Q(T) is on it
-    if (state.drag && state.drag->target != DragTarget::Eye &&
-        state.drag->arcball.style() == DragStyle::Arcball) {
-        const ArcballDrag& d = state.drag->arcball;
-        const Vec3 c0 = d.constrainedV0(), c1 = d.constrainedV1();
-        // Q(t) = [cos tφ, sin tφ n̂] with n̂ = ±(c0 × c1)/|…| (the mode's order): the
-        // arcball's rotation at the point t of the arc from c0 to c1. At φ = π (c1 = −c0, the
-        // hemisphere crossed exactly) the cross product has no direction: any n̂ ⟂ c0 is an
-        // arc from c0 to c1, perpendicularTo(c0) is taken.
-        const Vec3 cross = glm::cross(c0, c1);
-        const double phi = std::atan2(glm::length(cross), glm::dot(c0, c1));
-        Vec3 axis = glm::length(cross) > 1e-12 ? glm::normalize(cross) : perpendicularTo(c0);
-        if (d.mode() == ArcballMode::Eye) axis = -axis;
-        const Quat e = state.eye.r, key0 = state.drag->targetAtPress.r;
-        std::vector<Quat> path;
-        for (int i = 0; i < n; ++i) {
-            const double t = static_cast<double>(i) / (n - 1);
-            const Quat turn = Quat::fromScalarVector(std::cos(t * phi), std::sin(t * phi) * axis);
-            path.push_back(normalize(e * turn * conjugate(e) * key0));
+// A curve of the projected ball; the stretches outside the unit sphere (w < 0) thinner and
+// fainter, so a curve that leaves the ball is seen to, whatever the view's turn.
+void polyline(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const sandbox::S3Polyline& points,
+              ImU32 colour, float thickness) {
+    std::vector<Vec2> run;
+    run.reserve(points.size());
+    bool runOutside = false;
+    auto flush = [&] {
+        if (run.size() >= 2) {
+            const int alpha = static_cast<int>((colour >> IM_COL32_A_SHIFT) & 0xFFu);
+            const ImU32 col = runOutside ? withAlpha(colour, alpha / 2) : colour;
+            drawPolyline(draw, run, col, runOutside ? 0.6f * thickness : thickness);
         }
-        s.dragPath = projected(path);
-    }
-    return s;
-}
-
-ScreenCircle s3Circle(const Viewport& pane, double fontSize) {
-    const double top = pane.y + std::min(13.0 * fontSize, 0.4 * pane.height);
-    const double bottom = pane.y + pane.height - std::min(2.0 * fontSize, 0.1 * pane.height);
-    const double radius = std::min(0.45 * (bottom - top), 0.42 * pane.width);
-    return {{pane.x + 0.5 * pane.width, 0.5 * (top + bottom)}, std::max(radius, 1.0)};
-}
-
-Vec2 s3Pixel(const ScreenCircle& c, const Quat& view, const Vec3& p) {
-    const Vec3 q = rotate(view, p);
-    return c.center + c.radius * Vec2{q.x, -q.y};
-}
-
-double s3Depth(const Quat& view, const Vec3& p) { return rotate(view, p).z; }
-
-double s3W(const Vec3& p) {
-    const double r2 = glm::dot(p, p);
-    return (1.0 - r2) / (1.0 + r2);
-}
-
-std::string s3WTag(const Vec3& p) {
-    const double w = s3W(p);
-    if (std::abs(w) < 5e-4) return " w=0";
-    return w < 0.0 ? " w<0" : "";
-}
-
-float s3MarkerRadius(float radius, double depth) {
-    const double scale = std::clamp(1.0 + 0.35 * depth, 0.55, 1.6);
-    return static_cast<float>(radius * scale);
-}
-
-namespace {
-
-// The unit eigenvector of the largest eigenvalue of symmetric positive semi-definite `m`
-// (power iteration from its largest column); the zero vector when m is 0.
-Vec3 dominantDirection(const Mat3& m) {
-    Vec3 v = m[0];
-    for (int i = 1; i < 3; ++i) {
-        if (glm::length(m[i]) > glm::length(v)) v = m[i];
-    }
-    if (!(glm::length(v) > 0.0)) return Vec3{0.0};
-    v = glm::normalize(v);
-    for (int i = 0; i < 200; ++i) {
-        const Vec3 next = m * v;
-        const double len = glm::length(next);
-        if (!(len > 0.0)) break;
-        v = next / len;
-    }
-    return v;
-}
-
-bool onScreen(const std::optional<Vec3>& p) { return p && glm::length(*p) <= kS3DrawRadius; }
-
-bool leavesBall(const S3Polyline& curve) {
-    for (const std::optional<Vec3>& p : curve) {
-        if (onScreen(p) && glm::dot(*p, *p) > 1.0) return true;
-    }
-    return false;
-}
-
-}  // namespace
-
-Quat s3ViewFacing(const S3Scene& s, const Quat& current) {
-    std::vector<Vec3> points;
-    const auto add = [&](const std::optional<Vec3>& p) {
-        if (p && glm::length(*p) <= 4.0) points.push_back(*p);
+        run.clear();
     };
-    add(s.keyA);
-    add(s.keyB);
-    add(s.current);
-    const S3Polyline& way = !s.splinePath.empty() ? s.splinePath : s.longHighlighted ? s.longArc : s.shortArc;
-    for (const std::optional<Vec3>& p : way) add(p);
-    if (points.size() < 2) return current;
-    Vec3 mean{0.0};
-    for (const Vec3& p : points) mean += p;
-    mean /= static_cast<double>(points.size());
-    Mat3 spread(0.0);
-    for (const Vec3& p : points) spread += glm::outerProduct(p - mean, p - mean);
-    const double total = spread[0][0] + spread[1][1] + spread[2][2];
-    if (!(total > 1e-18)) return current;
-    Vec3 along = dominantDirection(spread);
-    const Mat3 across = Mat3(1.0) - glm::outerProduct(along, along);
-    const Mat3 rest = across * spread * across;
-    const Vec3 second = dominantDirection(rest);
-    const Vec3 sight = rotate(conjugate(current), Vec3{0.0, 0.0, 1.0});  // toward the viewer
-    Vec3 normal{0.0};
-    if (glm::dot(second, rest * second) > 1e-4 * total) {
-        normal = glm::normalize(glm::cross(along, second));  // a plane: face it
-    } else {                                                  // a line: keep the sight's side
-        normal = sight - glm::dot(sight, along) * along;
-        normal = glm::length(normal) > 1e-9 ? glm::normalize(normal) : perpendicularTo(along);
-    }
-    if (glm::dot(normal, sight) < 0.0) normal = -normal;
-    if (s.keyA && s.keyB && glm::dot(*s.keyB - *s.keyA, along) < 0.0) along = -along;
-    const Vec3 up = glm::cross(normal, along);
-    // Rows along, up, normal: R p = (along·p, up·p, normal·p).
-    const Mat3 r = glm::transpose(Mat3(along, up, normal));
-    try {
-        return normalize(fromMat3(r));
-    } catch (const MathError&) {
-        return current;
-    }
-}
-
-std::vector<S3LegendEntry> s3Legend(const S3Scene& s, const AppState& state) {
-    using Swatch = S3LegendEntry::Swatch;
-    const bool spline = !s.splinePath.empty();
-    std::vector<S3LegendEntry> out;
-    const auto curve = [&](const S3Polyline& c, Swatch swatch, std::string text) {
-        for (const std::optional<Vec3>& p : c) {
-            if (onScreen(p)) {
-                out.push_back({swatch, std::move(text)});
-                return;
-            }
+    for (const std::optional<Vec3>& p : points) {
+        if (!p || glm::length(*p) > kDrawRadius) {
+            flush();
+            continue;
         }
+        const Vec2 at = sandbox::s3Pixel(c, view, *p);
+        const bool outside = glm::dot(*p, *p) > 1.0;
+        if (!run.empty() && outside != runOutside) {
+            flush();
+            run.push_back(at);  // no gap: the next run starts where this one ended
+        }
+        runOutside = outside;
+        if (run.empty() || run.back() != at) run.push_back(at);
+    }
+    flush();
+}
+
+// One of the sphere's great circles (w = 0): its front half (toward the viewer) brighter
+// and wider than its back, so the sphere reads as a ball and a point on it as front or back.
+void sphereCircle(ImDrawList* draw, const ScreenCircle& c, const Quat& view, int axis) {
+    std::vector<Vec2> run;
+    bool runFront = true;
+    auto flush = [&] {
+        if (run.size() >= 2) {
+            drawPolyline(draw, run, runFront ? kSphereFaint : withAlpha(kSphereFaint, 25), runFront ? 1.5f : 1.0f);
+        }
+        run.clear();
     };
-    if (spline) {
-        curve(s.splinePath, Swatch::PaneWay, std::string(toString(state.scheme)) + " (the pane's way)");
-        curve(s.shortArc, Swatch::OtherWay, "slerp arcs, short and long");
+    for (int i = 0; i <= 48; ++i) {
+        const double t = 2.0 * std::numbers::pi * i / 48;
+        Vec3 p{0.0};
+        p[(axis + 1) % 3] = std::cos(t);
+        p[(axis + 2) % 3] = std::sin(t);
+        const bool front = sandbox::s3Depth(view, p) >= 0.0;
+        const Vec2 at = sandbox::s3Pixel(c, view, p);
+        if (!run.empty() && front != runFront) {
+            const Vec2 last = run.back();
+            flush();
+            run.push_back(last);
+        }
+        runFront = front;
+        run.push_back(at);
+    }
+    flush();
+}
+
+// A key or Q: its size by depth (the sphere's front larger than its back), a halo and the
+// tag " w<0" outside the ball, " w=0" on the sphere, so a point drawn inside the outline is
+// not read as inside the ball.
+void marker(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const std::optional<Vec3>& p,
+            ImU32 colour, bool filled, float radius, const std::string& label) {
+    if (!p || glm::length(*p) > kDrawRadius) return;
+    const ImVec2 at = toImVec(sandbox::s3Pixel(c, view, *p));
+    const float r = sandbox::s3MarkerRadius(radius, sandbox::s3Depth(view, *p));
+    const std::string tag = sandbox::s3WTag(*p);
+    if (!tag.empty()) draw->AddCircle(at, r + 3.0f, kHalo, 16, 1.5f);
+    if (filled) {
+        draw->AddCircleFilled(at, r, colour, 16);
     } else {
-        curve(s.longHighlighted ? s.longArc : s.shortArc, Swatch::PaneWay,
-              s.longHighlighted ? "long arc (the pane's way)" : "short arc (the pane's way)");
-        curve(s.longHighlighted ? s.shortArc : s.longArc, Swatch::OtherWay, s.longHighlighted ? "short arc" : "long arc");
+        draw->AddCircle(at, r, colour, 16, 2.0f);
     }
-    // With a spline scheme the matrix entries and Euler angles follow Catmull-Rom.
-    curve(s.matrixPath, Swatch::Matrix, spline ? "matrix by Catmull-Rom, nearest" : "matrix lerp, nearest rotation");
-    curve(s.eulerPath, Swatch::Euler, spline ? "Euler angles by Catmull-Rom" : "Euler lerp");
-    out.push_back({Swatch::Sphere, "sphere w = 0 (half turns), its back faint"});
-    bool outside = leavesBall(s.matrixPath) || leavesBall(s.eulerPath) || leavesBall(s.shortArc) ||
-                   leavesBall(s.longArc) || leavesBall(s.splinePath) || leavesBall(s.dragPath);
-    for (const auto* m : {&s.keyA, &s.keyB, &s.minusA, &s.minusB, &s.current, &s.minusCurrent}) {
-        outside = outside || (onScreen(*m) && s3W(**m) < 0.0);
+    const std::string text = label + tag;
+    draw->AddText({at.x + r + 2.0f, at.y - r - 2.0f}, colour, text.c_str());
+}
+
+}  // namespace
+
+void drawS3Scene(ImDrawList* draw, const sandbox::AppState& state, const Viewport& pane, const UiFonts& fonts) {
+    const float font = ImGui::GetFontSize();
+    const ScreenCircle c = sandbox::s3Circle(pane, state.fontSize);
+    const Quat& view = state.s3View;
+    const sandbox::S3View s = sandbox::buildS3View(state);
+
+    // The unit sphere, w = 0 (the half turns): its outline, and three great circles for depth.
+    draw->AddCircle(toImVec(c.center), toFloat(c.radius), kSphere, 64, 2.0f);
+    for (int axis = 0; axis < 3; ++axis) sphereCircle(draw, c, view, axis);
+    // The other panes' paths, then the quaternion pane's two arcs (its own way bright), or,
+    // with a spline scheme, its spline bright and both arcs faint.
+    const bool spline = !s.splinePath.empty();
+    polyline(draw, c, view, s.matrixPath, kS3MatrixColour, 2.0f);
+    polyline(draw, c, view, s.eulerPath, kS3EulerColour, 2.0f);
+    if (!spline) {
+        polyline(draw, c, view, s.longHighlighted ? s.shortArc : s.longArc, withAlpha(kS3QuatColour, 90), 1.5f);
+        polyline(draw, c, view, s.longHighlighted ? s.longArc : s.shortArc, kS3QuatColour, 4.0f);
+    } else {  // a spline's Q(T) leaves the slerp arc between the keys: both arcs faint
+        polyline(draw, c, view, s.longArc, withAlpha(kS3QuatColour, 90), 1.5f);
+        polyline(draw, c, view, s.shortArc, withAlpha(kS3QuatColour, 90), 1.5f);
+        polyline(draw, c, view, s.splinePath, kS3QuatColour, 4.0f);
     }
-    if (outside) out.push_back({Swatch::Outside, "thin, faint, tagged w<0: outside the ball"});
-    curve(s.dragPath, Swatch::Drag, "the dragged key, press → now");
-    std::string dots, rings;
-    const auto name = [](std::string& list, const std::optional<Vec3>& p, const std::string& n) {
-        if (!onScreen(p)) return;
-        list += (list.empty() ? "" : ", ") + n;
+    polyline(draw, c, view, s.dragPath, kDragPath, 3.0f);
+    marker(draw, c, view, s.keyA, kKeyA, true, 6.0f, s.nameA);
+    marker(draw, c, view, s.keyB, kKeyB, true, 6.0f, s.nameB);
+    marker(draw, c, view, s.minusA, kKeyA, false, 6.0f, "−" + s.nameA);
+    marker(draw, c, view, s.minusB, kKeyB, false, 6.0f, "−" + s.nameB);
+    marker(draw, c, view, s.current, kS3QuatColour, true, 7.0f, s.nameQ);
+    marker(draw, c, view, s.minusCurrent, kS3QuatColour, false, 7.0f, "−" + s.nameQ);
+
+    // Title, legend, caption.
+    ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
+    const float titleSize = fonts.title ? fonts.title->FontSize * ImGui::GetIO().FontGlobalScale : font;  // logical pixels
+    const ImVec2 topLeft{toFloat(pane.x), toFloat(pane.y)};
+    draw->AddText(titleFont, titleSize, {topLeft.x + 0.5f * font, topLeft.y + 0.3f * font}, kText,
+                  "S³ from −1: p = v/(1+w)");
+    // The legend: only what is drawn (ui/s3_scene.h s3Legend).
+    const std::vector<sandbox::S3LegendEntry> entries = sandbox::s3Legend(s, state);
+    const auto swatch = [&](sandbox::S3LegendEntry::Swatch w) -> std::optional<ImU32> {
+        using Swatch = sandbox::S3LegendEntry::Swatch;
+        switch (w) {
+            case Swatch::PaneWay: return kS3QuatColour;
+            case Swatch::OtherWay: return withAlpha(kS3QuatColour, 90);
+            case Swatch::Matrix: return kS3MatrixColour;
+            case Swatch::Euler: return kS3EulerColour;
+            case Swatch::Sphere: return kSphere;
+            case Swatch::Outside: return withAlpha(kS3QuatColour, 127);
+            case Swatch::Drag: return kDragPath;
+            case Swatch::None: return std::nullopt;
+        }
+        return std::nullopt;
     };
-    name(dots, s.keyA, s.nameA);
-    name(dots, s.keyB, s.nameB);
-    name(dots, s.current, s.nameQ);
-    name(rings, s.minusA, "−" + s.nameA);
-    name(rings, s.minusB, "−" + s.nameB);
-    name(rings, s.minusCurrent, "−" + s.nameQ);
-    std::string markers;
-    if (!dots.empty()) markers = "dots " + dots;
-    if (!rings.empty()) markers += (markers.empty() ? "rings " : "; rings ") + rings;
-    if (!markers.empty()) out.push_back({Swatch::None, markers});
-    if (onScreen(s.minusCurrent)) out.push_back({Swatch::None, "−Q at −p/|p|²: the same rotation"});
-    return out;
+    float y = topLeft.y + 0.6f * font + titleSize;
+    // A backing under the legend, so curves and markers far out do not run through its text.
+    draw->AddRectFilled({topLeft.x, y - 0.2f * font},
+                        {topLeft.x + 19.0f * font, y + (1.15f * static_cast<float>(entries.size()) + 0.1f) * font},
+                        IM_COL32(28, 31, 36, 210));  // render::kSceneBackground
+    for (const sandbox::S3LegendEntry& e : entries) {
+        const float x = topLeft.x + 0.5f * font;
+        if (const std::optional<ImU32> colour = swatch(e.swatch)) {
+            draw->AddLine({x, y + 0.55f * font}, {x + 1.6f * font, y + 0.55f * font}, *colour, 3.0f);
+            draw->AddText({x + 2.0f * font, y}, kDim, e.text.c_str());
+        } else {
+            draw->AddText({x, y}, kDim, e.text.c_str());
+        }
+        y += 1.15f * font;
+    }
+    // The one line that says what the ball means.
+    const float bottom = toFloat(pane.y + pane.height);
+    draw->AddText({topLeft.x + 0.5f * font, bottom - 1.5f * font}, kText,
+                  "inside: w > 0   sphere: w = 0   outside: w < 0");
 }
-
-void beginS3Drag(AppState& state, const Viewport& pane, const Vec2& pixel) {
-    state.s3Drag = ArcballDrag(s3Circle(pane, state.fontSize), ArcballMode::Object);
-    state.s3Drag->begin(pixel);
-    state.s3ViewAtPress = state.s3View;
-}
-
-void moveS3Drag(AppState& state, const Vec2& pixel) {
-    if (!state.s3Drag) return;
-    state.s3Drag->drag(pixel);
-    state.s3View = normalize(state.s3Drag->rotation() * state.s3ViewAtPress);
-}
-
-void endS3Drag(AppState& state) { state.s3Drag.reset(); }
 
 }  // namespace rotlab::ui

@@ -8,7 +8,7 @@
 // labelled every m-th key only; markers cannot be dragged then (a click sets the time).
 // A bounded number of draw calls whatever N: the frame's budget is tight (bench/ui_frame_bench).
 #include "render/scene.h"
-#include "ui/keyframes.h"
+#include "sandbox/keyframes.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
@@ -39,7 +39,7 @@ std::size_t niceStep(double atLeast) {
 
 }  // namespace
 
-void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
+void drawTimeline(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts) {
     (void)fonts;
     if (!(layout.timeline.height > 0.0) || state.keys.size() <= 2) {
         state.timelineDrag.reset();
@@ -47,15 +47,15 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
     }
     if (beginPanel("##timeline", layout.timeline)) {
         const float font = ImGui::GetFontSize();
-        const TimelineTrack track = timelineTrack(layout.timeline, font);
-        if (state.keys.size() >= kMaxKeys) ImGui::BeginDisabled();
-        if (ImGui::Button(track.compact ? "+##addkey" : "+ key")) addKeyAtCurrentPose(state);
-        if (state.keys.size() >= kMaxKeys) ImGui::EndDisabled();
+        const sandbox::TimelineTrack track = sandbox::timelineTrack(layout.timeline, font);
+        if (state.keys.size() >= sandbox::kMaxKeys) ImGui::BeginDisabled();
+        if (ImGui::Button(track.compact ? "+##addkey" : "+ key")) sandbox::addKeyAtCurrentPose(state);
+        if (state.keys.size() >= sandbox::kMaxKeys) ImGui::EndDisabled();
         ImGui::SameLine();
-        if (ImGui::Button(track.compact ? "−##deletekey" : "− key")) deleteSelectedKey(state);
+        if (ImGui::Button(track.compact ? "−##deletekey" : "− key")) sandbox::deleteSelectedKey(state);
         if (!track.compact) {
             ImGui::SameLine();
-            ImGui::Text("key %s of %zu", keyName(std::min(state.selectedKey, state.keys.size() - 1)).c_str(),
+            ImGui::Text("key %s of %zu", sandbox::keyName(std::min(state.selectedKey, state.keys.size() - 1)).c_str(),
                         state.keys.size());
         }
         ImGui::SameLine();
@@ -69,29 +69,29 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
         ImGui::SetCursorScreenPos(lo);
         ImGui::InvisibleButton("##track", {toFloat(x1 - x0 + 1.2 * font), height});
         const double mouseX = ImGui::GetIO().MousePos.x;
-        const double end = endTime(state);
+        const double end = sandbox::endTime(state);
         // The narrowest gap between neighbouring keys, in pixels (uniform: all equal).
         double minGap = (x1 - x0) / static_cast<double>(n - 1);
-        if (hasKeyTimes(state) && end > 0.0) {
+        if (sandbox::hasKeyTimes(state) && end > 0.0) {
             double smallest = end;
             for (std::size_t k = 1; k < n; ++k) smallest = std::min(smallest, state.keyTimes[k] - state.keyTimes[k - 1]);
             minGap = smallest * (x1 - x0) / end;
         }
         const bool dense = minGap < kDenseMarkerPixels;
         if (ImGui::IsItemActivated()) {
-            state.timelineDrag = dense ? std::nullopt : timelineKeyAt(state, x0, x1, mouseX, 0.5 * font);
-            if (state.timelineDrag) selectKey(state, *state.timelineDrag);
+            state.timelineDrag = dense ? std::nullopt : sandbox::timelineKeyAt(state, x0, x1, mouseX, 0.5 * font);
+            if (state.timelineDrag) sandbox::selectKey(state, *state.timelineDrag);
         }
         if (ImGui::IsItemActive()) {
             if (state.timelineDrag) {
-                const std::optional<std::size_t> near = timelineKeyAt(state, x0, x1, mouseX, 1e9);
+                const std::optional<std::size_t> near = sandbox::timelineKeyAt(state, x0, x1, mouseX, 1e9);
                 const std::size_t to = near ? *near : *state.timelineDrag;
                 if (to != *state.timelineDrag) {
-                    moveKey(state, *state.timelineDrag, to);
+                    sandbox::moveKey(state, *state.timelineDrag, to);
                     state.timelineDrag = to;
                 }
             } else {
-                state.time = timelineTime(state, x0, x1, mouseX);
+                state.time = sandbox::timelineTime(state, x0, x1, mouseX);
             }
         } else {
             state.timelineDrag.reset();
@@ -106,7 +106,7 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
         const auto label = [&](std::size_t k, float x, bool selected) {
             // Right of the marker (left of the last one, at the track's end), on a patch of
             // the background that breaks the track, so the letter is not struck through.
-            const std::string name = keyName(k);
+            const std::string name = sandbox::keyName(k);
             const ImVec2 size = ImGui::CalcTextSize(name.c_str());
             const float left = k + 1 == n ? x - 1.4f * r - size.x : x + 1.4f * r;
             const ImVec2 at{left, midY - 0.5f * size.y};
@@ -117,7 +117,7 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
             // Letters under the markers only when they do not crowd (more than 2 fonts apart).
             const bool labels = minGap > 2.0 * font;
             for (std::size_t k = 0; k < n; ++k) {
-                const float x = toFloat(timelineX(state, x0, x1, keyTime(state, k)));
+                const float x = toFloat(sandbox::timelineX(state, x0, x1, sandbox::keyTime(state, k)));
                 const bool selected = k == state.selectedKey;
                 draw->AddCircleFilled({x, midY}, selected ? 1.3f * r : r, selected ? kSelected : kMarker, 12);
                 if (labels) label(k, x, selected);
@@ -132,8 +132,8 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
                 bool hasKey = false;
                 if (c < columns) {
                     const double a = c * perColumn, b = (c + 1) * perColumn;
-                    const std::size_t k = keyAtOrBefore(state, b);
-                    hasKey = keyTime(state, k) >= a || (c + 1 == columns);
+                    const std::size_t k = sandbox::keyAtOrBefore(state, b);
+                    hasKey = sandbox::keyTime(state, k) >= a || (c + 1 == columns);
                 }
                 if (hasKey && runStart < 0) runStart = c;
                 if (!hasKey && runStart >= 0) {
@@ -146,15 +146,15 @@ void drawTimeline(AppState& state, const Layout& layout, const UiFonts& fonts) {
             const double keysPerPixel = static_cast<double>(n - 1) / (x1 - x0);
             const std::size_t every = niceStep(4.0 * font * keysPerPixel);
             for (std::size_t k = 0; k < n; k += every) {
-                const float x = toFloat(timelineX(state, x0, x1, keyTime(state, k)));
+                const float x = toFloat(sandbox::timelineX(state, x0, x1, sandbox::keyTime(state, k)));
                 draw->AddLine({x, midY - 1.2f * r}, {x, midY + 1.2f * r}, kMarker, 1.0f);
                 label(k, x, false);
             }
             const std::size_t selected = std::min(state.selectedKey, n - 1);
-            draw->AddCircleFilled({toFloat(timelineX(state, x0, x1, keyTime(state, selected))), midY}, 1.3f * r,
+            draw->AddCircleFilled({toFloat(sandbox::timelineX(state, x0, x1, sandbox::keyTime(state, selected))), midY}, 1.3f * r,
                                   kSelected, 12);
         }
-        const float cx = toFloat(timelineX(state, x0, x1, clampTime(state, state.time)));
+        const float cx = toFloat(sandbox::timelineX(state, x0, x1, sandbox::clampTime(state, state.time)));
         draw->AddLine({cx, lo.y}, {cx, lo.y + height}, kCursor, 2.0f);
     }
     ImGui::End();

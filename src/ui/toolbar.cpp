@@ -1,12 +1,12 @@
 // The toolbar across the top: α (slider and typed entry), play/pause, speed, loop, ping-pong,
 // the drag target and frame, font size, Help, Inspector, Formulas and the Demos menu — in the groups of
-// ui::kToolbarGroups, which wrap where the layout says (ui/layout.h).
+// sandbox::kToolbarGroups, which wrap where the layout says (sandbox/layout.h).
 #include "ui/drag_style_ui.h"
-#include "ui/formulas.h"
+#include "sandbox/formulas.h"
 #include "ui/demo_card.h"
-#include "ui/input.h"
-#include "ui/keyframes.h"
-#include "ui/pane_view.h"
+#include "sandbox/input.h"
+#include "sandbox/keyframes.h"
+#include "sandbox/pane_view.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
 
@@ -22,12 +22,12 @@ namespace {
 // wrap says it starts a line, and each is measured against the width the layout assumed.
 class ToolbarFlow {
 public:
-    ToolbarFlow(const Layout& layout, std::vector<std::string>& overwide)
-        : starts_(toolbarLineStarts(layout.toolbar.width / ImGui::GetFontSize() -
+    ToolbarFlow(const sandbox::Layout& layout, std::vector<std::string>& overwide)
+        : starts_(sandbox::toolbarLineStarts(layout.toolbar.width / ImGui::GetFontSize() -
                                     2.0 * ImGui::GetStyle().WindowPadding.x / ImGui::GetFontSize())),
           overwide_(overwide) {}
 
-    void begin(ToolbarGroup group) {
+    void begin(sandbox::ToolbarGroup group) {
         index_ = static_cast<std::size_t>(group);
         if (!starts_[index_]) ImGui::SameLine();
         ImGui::BeginGroup();
@@ -35,7 +35,7 @@ public:
     void end() {
         ImGui::EndGroup();
         const float width = ImGui::GetItemRectSize().x / ImGui::GetFontSize();
-        const double allowed = kToolbarGroups[index_].widthFonts;
+        const double allowed = sandbox::kToolbarGroups[index_].widthFonts;
         if (width > allowed + 1e-3) {
             char what[96];
             std::snprintf(what, sizeof what, "##toolbar: group %zu is %.2f font sizes wide, laid out as %.2f",
@@ -45,90 +45,90 @@ public:
     }
 
 private:
-    std::array<bool, kToolbarGroups.size()> starts_;
+    std::array<bool, sandbox::kToolbarGroups.size()> starts_;
     std::vector<std::string>& overwide_;
     std::size_t index_ = 0;
 };
 
 // Play/Pause and the α (or T) slider `sliderWidth` wide.
 // `compact`: the button is a square ▶ / ‖ (the folded toolbar of a phone).
-void drawPlayAndSlider(AppState& state, float sliderWidth, bool compact = false) {
+void drawPlayAndSlider(sandbox::AppState& state, float sliderWidth, bool compact = false) {
     const float font = ImGui::GetFontSize();
     const double zero = 0.0, one = 1.0;
     const bool playing = state.playback.playing;
     if (compact ? ImGui::Button(playing ? "‖##play" : "▶##play", {ImGui::GetFrameHeight(), 0.0f})
                 : ImGui::Button(playing ? "Pause" : "Play", {5.0f * font, 0.0f})) {
-        togglePlayback(state);
+        sandbox::togglePlayback(state);
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(sliderWidth);
     // α with two keys; the time T ∈ [0, N−1] with more (the same slider).
-    const double end = endTime(state);
+    const double end = sandbox::endTime(state);
     const bool twoKeys = state.keys.size() == 2;
     ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &state.time, &zero, twoKeys ? &one : &end,
                         twoKeys ? "α = %.3f" : "T = %.3f");
 }
 
 // One toolbar group's widgets (the Alpha group: Play, the slider and the typed entry).
-void drawGroup(ToolbarGroup group, AppState& state, const Layout& layout, const DemoLibrary& demos) {
+void drawGroup(sandbox::ToolbarGroup group, sandbox::AppState& state, const sandbox::Layout& layout, const sandbox::DemoLibrary& demos) {
     const float font = ImGui::GetFontSize();
     const double zero = 0.0;
     switch (group) {
-        case ToolbarGroup::Alpha: {
+        case sandbox::ToolbarGroup::Alpha: {
             drawPlayAndSlider(state, 14.0f * font);
             ImGui::SameLine();
             ImGui::SetNextItemWidth(5.0f * font);
             const bool twoKeys = state.keys.size() == 2;
             if (ImGui::InputDouble(twoKeys ? "α##typed" : "T##typed", &state.time, 0.0, 0.0, "%.4f")) {
-                state.time = clampTime(state, state.time);
+                state.time = sandbox::clampTime(state, state.time);
             }
             break;
         }
-        case ToolbarGroup::Speed: {
+        case sandbox::ToolbarGroup::Speed: {
             ImGui::SetNextItemWidth(5.0f * font);
             const double maxSpeed = 4.0;
             ImGui::SliderScalar("speed", ImGuiDataType_Double, &state.playback.speed, &zero,
                                 &maxSpeed, "%.2f/s");
             break;
         }
-        case ToolbarGroup::Loop: ImGui::Checkbox("loop", &state.playback.loop); break;
-        case ToolbarGroup::PingPong: ImGui::Checkbox("ping-pong", &state.playback.pingPong); break;
-        case ToolbarGroup::DragStyle: drawDragStyleControls(state); break;
-        case ToolbarGroup::S3: drawS3Toggle(state); break;
-        case ToolbarGroup::Target: {
+        case sandbox::ToolbarGroup::Loop: ImGui::Checkbox("loop", &state.playback.loop); break;
+        case sandbox::ToolbarGroup::PingPong: ImGui::Checkbox("ping-pong", &state.playback.pingPong); break;
+        case sandbox::ToolbarGroup::DragStyle: drawDragStyleControls(state); break;
+        case sandbox::ToolbarGroup::S3: drawS3Toggle(state); break;
+        case sandbox::ToolbarGroup::Target: {
             ImGui::TextUnformatted("drag:");
             ImGui::SameLine();
-            const bool keyTarget = state.target == DragTarget::Key;
+            const bool keyTarget = state.target == sandbox::DragTarget::Key;
             if (state.keys.size() == 2) {
-                if (ImGui::RadioButton("A", keyTarget && state.selectedKey == 0)) selectKeyTarget(state, 0);
+                if (ImGui::RadioButton("A", keyTarget && state.selectedKey == 0)) sandbox::selectKeyTarget(state, 0);
                 ImGui::SameLine();
-                if (ImGui::RadioButton("B", keyTarget && state.selectedKey == 1)) selectKeyTarget(state, 1);
+                if (ImGui::RadioButton("B", keyTarget && state.selectedKey == 1)) sandbox::selectKeyTarget(state, 1);
             } else {  // the timeline selects which key
-                const std::string label = "key " + keyName(state.selectedKey);
-                if (ImGui::RadioButton(label.c_str(), keyTarget)) selectKeyTarget(state, state.selectedKey);
+                const std::string label = "key " + sandbox::keyName(state.selectedKey);
+                if (ImGui::RadioButton(label.c_str(), keyTarget)) sandbox::selectKeyTarget(state, state.selectedKey);
             }
             ImGui::SameLine();
-            if (ImGui::RadioButton("Eye", state.target == DragTarget::Eye)) state.target = DragTarget::Eye;
+            if (ImGui::RadioButton("Eye", state.target == sandbox::DragTarget::Eye)) state.target = sandbox::DragTarget::Eye;
             break;
         }
-        case ToolbarGroup::Frame: {
+        case sandbox::ToolbarGroup::Frame: {
             // The frame is the auxiliary frame for moving a key; the eye always orbits the
             // origin with the swapped order, so while it is the target the choice does not apply.
-            const bool frameApplies = arcballFrameApplies(state);
+            const bool frameApplies = sandbox::arcballFrameApplies(state);
             if (!frameApplies) ImGui::BeginDisabled();
             ImGui::TextUnformatted("frame:");
             ImGui::SameLine();
-            if (ImGui::RadioButton("object-eye", state.frame == ArcballFrame::ObjectEye)) {
-                state.frame = ArcballFrame::ObjectEye;
+            if (ImGui::RadioButton("object-eye", state.frame == sandbox::ArcballFrame::ObjectEye)) {
+                state.frame = sandbox::ArcballFrame::ObjectEye;
             }
             ImGui::SameLine();
-            if (ImGui::RadioButton("world-eye", state.frame == ArcballFrame::WorldEye)) {
-                state.frame = ArcballFrame::WorldEye;
+            if (ImGui::RadioButton("world-eye", state.frame == sandbox::ArcballFrame::WorldEye)) {
+                state.frame = sandbox::ArcballFrame::WorldEye;
             }
             if (!frameApplies) ImGui::EndDisabled();
             break;
         }
-        case ToolbarGroup::Font:
+        case sandbox::ToolbarGroup::Font:
             ImGui::TextUnformatted("font");
             ImGui::SameLine();
             if (ImGui::Button("−")) state.fontSize = std::max(kMinFontSize, state.fontSize - 2.0f);
@@ -137,22 +137,22 @@ void drawGroup(ToolbarGroup group, AppState& state, const Layout& layout, const 
             ImGui::SameLine();
             if (ImGui::Button("+")) state.fontSize = std::min(kMaxFontSize, state.fontSize + 2.0f);
             break;
-        case ToolbarGroup::Help:
+        case sandbox::ToolbarGroup::Help:
             if (ImGui::Button("Help")) state.showHelp = !state.showHelp;
             break;
-        case ToolbarGroup::Inspector:
+        case sandbox::ToolbarGroup::Inspector:
             if (ImGui::Button("Inspector")) toggleInspector(state, layout);
             break;
-        case ToolbarGroup::Formulas:
-            if (ImGui::Button("Formulas")) toggleFormulas(state, layout);
+        case sandbox::ToolbarGroup::Formulas:
+            if (ImGui::Button("Formulas")) sandbox::toggleFormulas(state, layout);
             break;
-        case ToolbarGroup::Demos: drawDemosMenu(state, demos); break;
+        case sandbox::ToolbarGroup::Demos: drawDemosMenu(state, demos); break;
     }
 }
 
 // The folded toolbar: Play, the slider across the rest of the row, and a menu with every
 // other group, one a line.
-void drawFoldedToolbar(AppState& state, const Layout& layout, const DemoLibrary& demos) {
+void drawFoldedToolbar(sandbox::AppState& state, const sandbox::Layout& layout, const sandbox::DemoLibrary& demos) {
     const ImGuiStyle& style = ImGui::GetStyle();
     const char* menu = "≡";
     const float menuWidth = ImGui::CalcTextSize(menu).x + 2.0f * style.FramePadding.x;
@@ -165,8 +165,8 @@ void drawFoldedToolbar(AppState& state, const Layout& layout, const DemoLibrary&
     ImGui::SameLine();
     if (ImGui::Button(menu)) ImGui::OpenPopup("##toolbarmenu");
     if (ImGui::BeginPopup("##toolbarmenu")) {
-        for (const ToolbarGroupSpec& spec : kToolbarGroups) {
-            if (spec.group == ToolbarGroup::Alpha) continue;
+        for (const sandbox::ToolbarGroupSpec& spec : sandbox::kToolbarGroups) {
+            if (spec.group == sandbox::ToolbarGroup::Alpha) continue;
             drawGroup(spec.group, state, layout, demos);
         }
         ImGui::EndPopup();
@@ -175,8 +175,8 @@ void drawFoldedToolbar(AppState& state, const Layout& layout, const DemoLibrary&
 
 }  // namespace
 
-std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, const UiFonts& fonts,
-                                     const DemoLibrary& demos) {
+std::vector<std::string> drawToolbar(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts,
+                                     const sandbox::DemoLibrary& demos) {
     (void)fonts;
     std::vector<std::string> overwide;
     // The layout makes the toolbar as tall as its lines (two at most; past that it folds into
@@ -186,7 +186,7 @@ std::vector<std::string> drawToolbar(AppState& state, const Layout& layout, cons
             drawFoldedToolbar(state, layout, demos);
         } else {
             ToolbarFlow flow(layout, overwide);
-            for (const ToolbarGroupSpec& spec : kToolbarGroups) {
+            for (const sandbox::ToolbarGroupSpec& spec : sandbox::kToolbarGroups) {
                 flow.begin(spec.group);
                 drawGroup(spec.group, state, layout, demos);
                 flow.end();

@@ -5,16 +5,16 @@
 add_executable(rotlab_app_tests cli_args_test.cpp state_file_test.cpp calc_output_test.cpp
   keys_csv_test.cpp output_files_test.cpp escape_test.cpp calc_property_test.cpp
   web_link_test.cpp options_test.cpp touch_gestures_test.cpp)
-target_link_libraries(rotlab_app_tests PRIVATE rotlab_app_core GTest::gtest_main rotlab_warnings)
+target_link_libraries(rotlab_app_tests
+  PRIVATE rotlab_calc rotlab_files rotlab_capture rotlab_window rotlab_touch GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_app_tests PRIVATE ROTLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 rotlab_gtests(rotlab_app_tests COST 35)
 
 # The key reader's peak heap on a 100,000-row file (its own binary: it counts operator new).
 add_executable(rotlab_keys_memory_tests keys_memory_test.cpp)
-target_link_libraries(rotlab_keys_memory_tests PRIVATE rotlab_app_core GTest::gtest_main rotlab_warnings)
+target_link_libraries(rotlab_keys_memory_tests PRIVATE rotlab_calc rotlab_files GTest::gtest_main rotlab_warnings)
 rotlab_gtests(rotlab_keys_memory_tests)
 
-find_package(nlohmann_json REQUIRED)
 add_executable(rotlab_calc_cli_tests calc_cli_test.cpp calc_spline_cli_test.cpp calc_hostile_cli_test.cpp
   calc_arcball_path_test.cpp
   run_process.cpp)
@@ -32,7 +32,7 @@ if(TARGET rotlab_hosts AND NOT ROTLAB_SANITIZE)
   rotlab_gtests(rotlab_heap_tuning_tests)
 endif()
 
-# The GLFW hosts' input queue (app/glfw_input.h): when a held-back key release goes up.
+# The GLFW hosts' input queue (app/hosts/glfw_input.h): when a held-back key release goes up.
 if(TARGET rotlab_hosts)
   add_executable(rotlab_glfw_input_tests glfw_input_test.cpp)
   target_link_libraries(rotlab_glfw_input_tests PRIVATE rotlab_hosts GTest::gtest_main rotlab_warnings)
@@ -61,18 +61,18 @@ rotlab_gtests(rotlab_snippet_run_tests)
 add_test(NAME calc_snippet_scipy_builds_the_same_rotation
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/snippet_scipy_test.py $<TARGET_FILE:rotlab>)
 
-# The demos (app/demo.h): every built-in demo loads, and its card's claim holds numerically.
-if(TARGET rotlab_demos)
+# The demos (app/files/demo.h): every built-in demo loads, and its card's claim holds numerically.
+if(TARGET rotlab_files)
   add_executable(rotlab_demo_tests demo_test.cpp)
-  target_link_libraries(rotlab_demo_tests PRIVATE rotlab_demos GTest::gtest_main rotlab_warnings)
+  target_link_libraries(rotlab_demo_tests PRIVATE rotlab_files GTest::gtest_main rotlab_warnings)
   target_compile_definitions(rotlab_demo_tests PRIVATE ROTLAB_DEMO_DIR="${PROJECT_SOURCE_DIR}/demos")
   rotlab_gtests(rotlab_demo_tests)
 endif()
 
-# The GIF writer's LZW (app/gif_lzw.h) against giflib's own encoder and decoder.
+# The GIF writer's LZW (app/capture/animation/gif_lzw.h) against giflib's own encoder and decoder.
 if(TARGET rotlab_hosts)
   add_executable(rotlab_gif_lzw_tests gif_lzw_test.cpp)
   target_link_libraries(rotlab_gif_lzw_tests
-    PRIVATE rotlab_hosts ${ROTLAB_GIF_LIBRARY} GTest::gtest_main rotlab_warnings)
+    PRIVATE rotlab_capture ${ROTLAB_GIF_LIBRARY} GTest::gtest_main rotlab_warnings)
   rotlab_gtests(rotlab_gif_lzw_tests)
 endif()

@@ -1,5 +1,5 @@
-// rotlab calc's printers (app/calc_output.h): one field list, two formats.
-#include "app/calc_output.h"
+// rotlab calc's printers (app/calc/calc_output.h): one field list, two formats.
+#include "app/calc/calc_output.h"
 
 #include <gtest/gtest.h>
 

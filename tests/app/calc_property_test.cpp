@@ -2,9 +2,9 @@
 // them), every subcommand either prints a quaternion unit to 4e-16 (and only finite numbers)
 // or refuses with one line. In-process (runCalc with stdout sent to a file), so thousands of
 // cases cost a fraction of a second; calc_cli_test checks the binary from the outside.
-#include "app/calc.h"
-#include "app/calc_cli.h"
-#include "app/cli_args.h"
+#include "app/calc/calc.h"
+#include "app/calc/calc_cli.h"
+#include "app/cli/cli_args.h"
 #include "math/quat.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// The shared command-line value parsers (app/cli_args.h).
-#include "app/cli_args.h"
+// The shared command-line value parsers (app/cli/cli_args.h).
+#include "app/cli/cli_args.h"
 
 #include "error_message.h"
 

@@ -1,13 +1,13 @@
-// The demos (app/demo.h): every built-in demo loads with its card, and each card's claim of
+// The demos (app/files/demo.h): every built-in demo loads with its card, and each card's claim of
 // the notes holds in the demo's own state, computed with the functions the panes draw from.
-#include "app/demo.h"
-#include "app/cli_args.h"
+#include "app/files/demo.h"
+#include "app/cli/cli_args.h"
 #include "math/interpolation.h"
 #include "math/rbt.h"
 #include "math/stereographic.h"
-#include "ui/euler_view.h"
-#include "ui/pane_view.h"
-#include "ui/s3_scene.h"
+#include "sandbox/euler_view.h"
+#include "sandbox/pane_view.h"
+#include "sandbox/s3_view.h"
 
 #include "error_message.h"
 
@@ -33,14 +33,14 @@ using rotlab::testing::usageErrorOf;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-ui::AppState demo(const std::string& name) {
+sandbox::AppState demo(const std::string& name) {
     return app::loadDemo(name).state;
 }
 
 // The angle a pane turns through as α runs 0 → 1: its angular-speed curve's integral (the
 // plot's own numbers), sampled finely.
-double turned(const ui::AppState& state, ui::PaneKind pane) {
-    const ui::SpeedCurve curve = ui::angularSpeedCurve(state, pane, 512);
+double turned(const sandbox::AppState& state, sandbox::PaneKind pane) {
+    const sandbox::SpeedCurve curve = sandbox::angularSpeedCurve(state, pane, 512);
     double total = 0.0;
     for (const std::optional<double>& w : curve.omega) {
         EXPECT_TRUE(w.has_value()) << "a rotation all along";
@@ -50,7 +50,7 @@ double turned(const ui::AppState& state, ui::PaneKind pane) {
 }
 
 // θ = 2φ of the recorded drag, cos φ = v0·v1.
-double dragAngle(const ui::LastDrag& drag) {
+double dragAngle(const sandbox::LastDrag& drag) {
     return 2.0 * std::acos(std::clamp(glm::dot(drag.v0, drag.v1), -1.0, 1.0));
 }
 
@@ -79,24 +79,24 @@ TEST(Demos, EveryBuiltInDemoLoadsWithItsCardInMenuOrder) {
         EXPECT_FALSE(d.state.drag.has_value()) << "a replayed drag is released";
         EXPECT_FALSE(d.state.playback.playing);
     }
-    const ui::DemoLibrary library = app::demoLibrary();
+    const sandbox::DemoLibrary library = app::demoLibrary();
     ASSERT_EQ(library.entries.size(), list.size());
     for (std::size_t i = 0; i < list.size(); ++i) EXPECT_EQ(library.entries[i].name, list[i].name);
 }
 
 TEST(Demos, MenuLoaderKeepsThePresentersFontAndInspector) {
-    ui::AppState current;
+    sandbox::AppState current;
     current.fontSize = 30.0f;
-    current.inspector = ui::InspectorVisibility::Hidden;
-    const ui::AppState s = app::demoLibrary().load("long-way", current);
+    current.inspector = sandbox::InspectorVisibility::Hidden;
+    const sandbox::AppState s = app::demoLibrary().load("long-way", current);
     EXPECT_EQ(s.fontSize, 30.0f);
-    EXPECT_EQ(s.inspector, ui::InspectorVisibility::Hidden);
+    EXPECT_EQ(s.inspector, sandbox::InspectorVisibility::Hidden);
     EXPECT_EQ(s.path, PowerPath::Long);
     EXPECT_EQ(s.demo, "long-way");
 }
 
 TEST(Demos, MatrixSquashHasZeroDeterminantAtAlphaHalf) {
-    const ui::AppState s = demo("matrix-squash");
+    const sandbox::AppState s = demo("matrix-squash");
     EXPECT_EQ(s.time, 0.5);
     EXPECT_NEAR(angleBetween(s.keys[0].r, s.keys[1].r), kPi, 1e-12) << "a half-turn pair";
     const MatrixLerp m = lerpMatrix(s.keys[0].r, s.keys[1].r, s.time);
@@ -106,25 +106,25 @@ TEST(Demos, MatrixSquashHasZeroDeterminantAtAlphaHalf) {
 }
 
 TEST(Demos, EulerLerpTurnsFarMoreThanTheArcBetweenTheKeys) {
-    const ui::AppState s = demo("euler-odd-path");
+    const sandbox::AppState s = demo("euler-odd-path");
     const double arc = angleBetween(s.keys[0].r, s.keys[1].r);
     EXPECT_LT(arc, 60.0 * kDeg);
-    EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), arc, 1e-9) << "slerp takes the arc";
-    EXPECT_GT(turned(s, ui::PaneKind::EulerLerp), 4.0 * arc);
+    EXPECT_NEAR(turned(s, sandbox::PaneKind::QuatPower), arc, 1e-9) << "slerp takes the arc";
+    EXPECT_GT(turned(s, sandbox::PaneKind::EulerLerp), 4.0 * arc);
     // Its midpoint is nowhere near the arc's.
     const EulerLerp e = lerpEuler(s.keys[0].r, s.keys[1].r, 0.5, s.euler);
     EXPECT_GT(angleBetween(e.q, slerp(s.keys[0].r, s.keys[1].r, 0.5)), 150.0 * kDeg);
 }
 
 TEST(Demos, ShortWayTurnsLessThanHalfATurnAndLongWayMoreWithTheSameKeys) {
-    const ui::AppState shortWay = demo("short-way");
-    const ui::AppState longWay = demo("long-way");
+    const sandbox::AppState shortWay = demo("short-way");
+    const sandbox::AppState longWay = demo("long-way");
     EXPECT_EQ(shortWay.keys[0].r, longWay.keys[0].r);
     EXPECT_EQ(shortWay.keys[1].r, longWay.keys[1].r);
     EXPECT_EQ(shortWay.path, PowerPath::Short);
     EXPECT_EQ(longWay.path, PowerPath::Long);
-    const double shortTurn = turned(shortWay, ui::PaneKind::QuatPower);
-    const double longTurn = turned(longWay, ui::PaneKind::QuatPower);
+    const double shortTurn = turned(shortWay, sandbox::PaneKind::QuatPower);
+    const double longTurn = turned(longWay, sandbox::PaneKind::QuatPower);
     EXPECT_LT(shortTurn, kPi);
     EXPECT_GT(longTurn, kPi);
     EXPECT_NEAR(shortTurn + longTurn, 2.0 * kPi, 1e-9);
@@ -136,17 +136,17 @@ TEST(Demos, ShortWayTurnsLessThanHalfATurnAndLongWayMoreWithTheSameKeys) {
 }
 
 TEST(Demos, ExactFlipHasWZeroAndBothWaysTurnHalfATurn) {
-    ui::AppState s = demo("exact-flip");
+    sandbox::AppState s = demo("exact-flip");
     const Quat transition = s.keys[1].r * inverse(s.keys[0].r);
     EXPECT_EQ(transition.w, 0.0);
     s.path = PowerPath::Short;
-    EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), kPi, 1e-9);
+    EXPECT_NEAR(turned(s, sandbox::PaneKind::QuatPower), kPi, 1e-9);
     s.path = PowerPath::Long;
-    EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), kPi, 1e-9);
+    EXPECT_NEAR(turned(s, sandbox::PaneKind::QuatPower), kPi, 1e-9);
 }
 
 TEST(Demos, NearGimbalLockASmallTurnSwingsTheAnglesHugely) {
-    const ui::AppState s = demo("gimbal-lock");
+    const sandbox::AppState s = demo("gimbal-lock");
     EXPECT_LT(angleBetween(s.keys[0].r, s.keys[1].r), 10.0 * kDeg);
     const EulerAngles a = toEuler(s.keys[0].r, s.euler);
     const EulerAngles b = toEuler(s.keys[1].r, s.euler);
@@ -157,17 +157,17 @@ TEST(Demos, NearGimbalLockASmallTurnSwingsTheAnglesHugely) {
 }
 
 TEST(Demos, HemisphereCrossingReplayRequestsANearlyFullTurn) {
-    const ui::AppState s = demo("hemisphere-crossing");
+    const sandbox::AppState s = demo("hemisphere-crossing");
     ASSERT_TRUE(s.lastDrag.has_value()) << "the replayed drag is recorded";
     EXPECT_GE(dragAngle(*s.lastDrag), 350.0 * kDeg);
     EXPECT_LT(s.lastDrag->quat.w, 0.0) << "θ/2 past 90°";
     // Key B is the drag's rotation; the pane powers it the long way, the whole request.
     EXPECT_LT(angleBetween(s.keys[0].r, s.keys[1].r), 10.0 * kDeg);
-    EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), dragAngle(*s.lastDrag), 1e-9);
+    EXPECT_NEAR(turned(s, sandbox::PaneKind::QuatPower), dragAngle(*s.lastDrag), 1e-9);
 }
 
 TEST(Demos, ObjectEyeTurnsTheCubeAboutItsOwnCentre) {
-    const ui::AppState s = demo("object-eye");
+    const sandbox::AppState s = demo("object-eye");
     ASSERT_TRUE(s.lastDrag.has_value());
     EXPECT_GT(glm::length(s.keys[0].t), 0.5) << "the key is off the world origin";
     EXPECT_LT(glm::length(s.keys[1].t - s.keys[0].t), 1e-12) << "the centre stays";
@@ -178,7 +178,7 @@ TEST(Demos, ObjectEyeTurnsTheCubeAboutItsOwnCentre) {
 }
 
 TEST(Demos, WorldEyeCarriesTheCubesCentreRoundTheOrigin) {
-    const ui::AppState s = demo("world-eye");
+    const sandbox::AppState s = demo("world-eye");
     ASSERT_TRUE(s.lastDrag.has_value());
     EXPECT_NEAR(glm::length(s.keys[1].t), glm::length(s.keys[0].t), 1e-12) << "the same distance";
     EXPECT_GT(glm::length(s.keys[1].t - s.keys[0].t), 0.5) << "the centre moved";
@@ -189,14 +189,14 @@ TEST(Demos, WorldEyeCarriesTheCubesCentreRoundTheOrigin) {
 }
 
 TEST(Demos, EyeOrderMovesTheEyeSoTheViewIsTheWorldEyeDragsView) {
-    const ui::AppState eye = demo("eye-order");
-    const ui::AppState world = demo("world-eye");
+    const sandbox::AppState eye = demo("eye-order");
+    const sandbox::AppState world = demo("world-eye");
     ASSERT_TRUE(eye.lastDrag.has_value());
     EXPECT_EQ(eye.lastDrag->quat,
               arcballRotation(eye.lastDrag->v0, eye.lastDrag->v1, ArcballMode::Eye));
     EXPECT_GT(dragAngle(*eye.lastDrag), 60.0 * kDeg);
     EXPECT_EQ(eye.keys[1].t, world.keys[0].t) << "the keys did not move";
-    EXPECT_NEAR(glm::length(eye.eye.t), glm::length(ui::defaultEye().t), 1e-12) << "the eye orbits";
+    EXPECT_NEAR(glm::length(eye.eye.t), glm::length(sandbox::defaultEye().t), 1e-12) << "the eye orbits";
     // E'⁻¹ O = E⁻¹ O': moving the eye (swapped order) shows what moving the object showed.
     const Mat4 viewedByMovedEye = inverse(eye.eye).matrix() * eye.keys[1].matrix();
     const Mat4 movedObjectViewed = inverse(world.eye).matrix() * world.keys[1].matrix();
@@ -211,24 +211,24 @@ double maxAbs(const Mat3& m) {
 }
 
 TEST(Demos, GimbalRingsAtTheLockPutTheFirstAndThirdRingInOnePlane) {
-    const ui::AppState s = demo("gimbal-rings");
+    const sandbox::AppState s = demo("gimbal-rings");
     EXPECT_EQ(s.euler, intrinsic(EulerOrder::XYZ));
     EXPECT_TRUE(s.showGimbalRings);
-    const ui::EulerReadout readout = ui::eulerReadout(s);
+    const sandbox::EulerReadout readout = sandbox::eulerReadout(s);
     EXPECT_TRUE(readout.nearLock);
     EXPECT_LT(readout.distance, 1e-6) << "the middle angle at its singular 90°";
     EXPECT_NEAR(readout.singular, kPi / 2.0, 1e-15);
     const Vec3 angles = readout.lerp.angles;
-    const std::array<ui::GimbalRing, 3> rings = ui::gimbalRings(s.euler, angles, readout.nearLock);
+    const std::array<sandbox::GimbalRing, 3> rings = sandbox::gimbalRings(s.euler, angles, readout.nearLock);
     // The outer (x) and inner (z) rings turn about one line: their planes coincide.
-    const Vec3 outer = ui::ringAxis(rings[0]), middle = ui::ringAxis(rings[1]), inner = ui::ringAxis(rings[2]);
+    const Vec3 outer = sandbox::ringAxis(rings[0]), middle = sandbox::ringAxis(rings[1]), inner = sandbox::ringAxis(rings[2]);
     EXPECT_LT(glm::length(glm::cross(outer, inner)), 1e-6);
     EXPECT_GT(glm::length(glm::cross(outer, middle)), 0.999) << "the middle ring stays apart";
     EXPECT_TRUE(rings[0].highlighted);
     EXPECT_FALSE(rings[1].highlighted);
     EXPECT_TRUE(rings[2].highlighted);
     // The lost axis is ⟂ both remaining axes, x and the turned y: R_x(a1) e_z.
-    const Vec3 lost = ui::lostAxis(s.euler, angles);
+    const Vec3 lost = sandbox::lostAxis(s.euler, angles);
     EXPECT_LT(std::abs(glm::dot(lost, outer)), 1e-6);
     EXPECT_LT(std::abs(glm::dot(lost, middle)), 1e-6);
     EXPECT_NEAR(std::abs(glm::dot(lost, rotate(fromAxisAngle({1, 0, 0}, angles.x), Vec3{0, 0, 1}))), 1.0, 1e-6);
@@ -236,13 +236,13 @@ TEST(Demos, GimbalRingsAtTheLockPutTheFirstAndThirdRingInOnePlane) {
     const Quat moved = fromEuler(angles + Vec3{30.0 * kDeg, 0.0, -30.0 * kDeg}, s.euler);
     EXPECT_LT(angleBetween(moved, fromEuler(angles, s.euler)), 1e-6);
     // Key A (α = 0) is far from the lock.
-    ui::AppState atA = s;
+    sandbox::AppState atA = s;
     atA.time = 0.0;
-    EXPECT_FALSE(ui::eulerReadout(atA).nearLock);
+    EXPECT_FALSE(sandbox::eulerReadout(atA).nearLock);
 }
 
 TEST(Demos, IntrinsicXyzEqualsExtrinsicZyxWithTheAnglesReversed) {
-    const ui::AppState s = demo("intrinsic-extrinsic");
+    const sandbox::AppState s = demo("intrinsic-extrinsic");
     EXPECT_EQ(s.euler, extrinsic(EulerOrder::ZYX));
     EXPECT_TRUE(s.turns.shown) << "the 1-by-1 turns";
     EXPECT_EQ(s.turns.step, 2.5);
@@ -259,11 +259,11 @@ TEST(Demos, IntrinsicXyzEqualsExtrinsicZyxWithTheAnglesReversed) {
     const EulerAngles read = toEuler(s.keys[1].r, s.euler);
     EXPECT_LT(glm::length(read.angles - cba), 1e-12);
     // The turns one by one end at key B, each about a fixed axis (z, y, x in turn).
-    const ui::TurnStep done = ui::turnsOneByOne(s.euler, read.angles, 3.0);
+    const sandbox::TurnStep done = sandbox::turnsOneByOne(s.euler, read.angles, 3.0);
     EXPECT_LT(angleBetween(done.rotation, s.keys[1].r), 1e-12);
     const Vec3 fixedAxes[3] = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}};
     for (int turn = 0; turn < 3; ++turn) {
-        const ui::TurnStep t = ui::turnsOneByOne(s.euler, read.angles, turn + 0.5);
+        const sandbox::TurnStep t = sandbox::turnsOneByOne(s.euler, read.angles, turn + 0.5);
         EXPECT_EQ(t.current, turn);
         EXPECT_LT(glm::length(t.axis - fixedAxes[turn]), 1e-12) << "turn " << turn;
     }
@@ -297,7 +297,7 @@ std::vector<Vec3> liftedInput(const std::string& name) {
 }
 
 TEST(Demos, AClosedLoopLeavesTheArcballNothingAndTheTrackballItsEnclosedArea) {
-    const ui::AppState trackball = demo("arcball-trackball-loop");
+    const sandbox::AppState trackball = demo("arcball-trackball-loop");
     EXPECT_EQ(trackball.dragStyle, DragStyle::Trackball);
     ASSERT_TRUE(trackball.lastDrag.has_value());
     const std::vector<Vec3> loop = liftedInput("arcball-trackball-loop");
@@ -319,20 +319,20 @@ TEST(Demos, AClosedLoopLeavesTheArcballNothingAndTheTrackballItsEnclosedArea) {
     std::ifstream in(std::string(ROTLAB_DEMO_DIR) + "/arcball-trackball-loop.json");
     nlohmann::json j = nlohmann::json::parse(in);
     j["drag_style"] = "arcball";
-    const ui::AppState arcball = app::parseDemo(j.dump(), "loop", "demo 'loop'").state;
+    const sandbox::AppState arcball = app::parseDemo(j.dump(), "loop", "demo 'loop'").state;
     EXPECT_EQ(arcball.dragStyle, DragStyle::Arcball);
     EXPECT_EQ(arcball.keys[1].r, arcball.keys[0].r) << "residual 0°";
     EXPECT_EQ(arcball.keys[1].r, Quat::identity());
 }
 
 TEST(Demos, S3ViewDrawsQAndMinusQAtInversePointsAndTheLongWayEndsAtMinusB) {
-    const ui::AppState s = demo("s3-double-cover");
+    const sandbox::AppState s = demo("s3-double-cover");
     EXPECT_TRUE(s.showS3);
     EXPECT_EQ(s.path, PowerPath::Long);
     const Quat b = s.keys[1].r;
     // One rotation, two quaternions.
     EXPECT_LT(maxAbs(toMat3(b) - toMat3(-b)), 1e-15);
-    const ui::S3Scene scene = ui::s3Scene(s);
+    const sandbox::S3View scene = sandbox::buildS3View(s);
     const Vec3 pb = *scene.keyB, pmb = *scene.minusB;
     EXPECT_LT(glm::length(pb), 1.0) << "B (w > 0) inside the ball";
     EXPECT_GT(glm::length(pmb), 1.0) << "−B outside it";
@@ -346,7 +346,7 @@ TEST(Demos, S3ViewDrawsQAndMinusQAtInversePointsAndTheLongWayEndsAtMinusB) {
     EXPECT_TRUE(scene.longHighlighted);
     EXPECT_LT(glm::length(*scene.longArc.back() - pmb), 1e-9);
     EXPECT_NEAR(dot(slerp(s.keys[0].r, b, 1.0, s.path), -b), 1.0, 1e-12) << "the long way arrives at −B";
-    EXPECT_NEAR(turned(s, ui::PaneKind::QuatPower), 2.0 * kPi - angleBetween(s.keys[0].r, b), 1e-9);
+    EXPECT_NEAR(turned(s, sandbox::PaneKind::QuatPower), 2.0 * kPi - angleBetween(s.keys[0].r, b), 1e-9);
 }
 
 // --- a lecturer's own file ---------------------------------------------------------------
@@ -393,7 +393,7 @@ TEST_F(DemoFile, CircleFormInputGivesTheSameDragWhateverTheLayout) {
         return *app::loadDemo(path).state.lastDrag;
     };
     const std::string circle = R"("0 left press quat -0.4 0.1", "1 left move quat 0.3 -0.2", "2 left move quat 0.55 0.25")";
-    const ui::LastDrag at18 = drag("18", circle), at30 = drag("30", circle);
+    const sandbox::LastDrag at18 = drag("18", circle), at30 = drag("30", circle);
     EXPECT_LT(glm::length(at18.v0 - Vec3(-0.4, 0.1, std::sqrt(1.0 - 0.17))), 1e-12);
     EXPECT_LT(glm::length(at18.v1 - Vec3(0.55, 0.25, std::sqrt(1.0 - 0.365))), 1e-12);
     EXPECT_LT(glm::length(at30.v0 - at18.v0), 1e-12);
@@ -505,9 +505,9 @@ namespace {
 
 // ω⃗ just before and just after key k of the demo's spline in `scheme`: the one-sided limits
 // (sampleAt differentiates within T's segment; k − 1e-12 is the segment ending at k).
-std::pair<Vec3, Vec3> velocityAroundKey(ui::AppState s, SplineScheme scheme, std::size_t k) {
+std::pair<Vec3, Vec3> velocityAroundKey(sandbox::AppState s, SplineScheme scheme, std::size_t k) {
     s.scheme = scheme;
-    const QuatSpline& spline = ui::keyCurves(s).quat;  // the spline the quaternion pane draws
+    const QuatSpline& spline = sandbox::keyCurves(s).quat;  // the spline the quaternion pane draws
     const double t = static_cast<double>(k);
     return {sampleAt(spline, t - 1e-12).angularVelocity, sampleAt(spline, t).angularVelocity};
 }
@@ -515,7 +515,7 @@ std::pair<Vec3, Vec3> velocityAroundKey(ui::AppState s, SplineScheme scheme, std
 }  // namespace
 
 TEST(Demos, SplineSchemesSlerpsAngularVelocityJumpsAtEveryInteriorKeyTheSplinesDoNot) {
-    const ui::AppState s = demo("spline-schemes");
+    const sandbox::AppState s = demo("spline-schemes");
     ASSERT_EQ(s.keys.size(), 5u);
     for (std::size_t k = 1; k + 1 < s.keys.size(); ++k) {
         const auto [slerpBefore, slerpAfter] = velocityAroundKey(s, SplineScheme::Slerp, k);
@@ -526,9 +526,9 @@ TEST(Demos, SplineSchemesSlerpsAngularVelocityJumpsAtEveryInteriorKeyTheSplinesD
         }
         // Every scheme passes through the key.
         for (const SplineScheme scheme : {SplineScheme::Slerp, SplineScheme::CatmullRom, SplineScheme::Squad}) {
-            ui::AppState at = s;
+            sandbox::AppState at = s;
             at.scheme = scheme;
-            EXPECT_NEAR(std::abs(dot(ui::paneQuatAt(at, static_cast<double>(k)), s.keys[k].r)), 1.0, 1e-12);
+            EXPECT_NEAR(std::abs(dot(sandbox::paneQuatAt(at, static_cast<double>(k)), s.keys[k].r)), 1.0, 1e-12);
         }
     }
 }

@@ -1,7 +1,7 @@
 // For tests of bad input: the one-line message a UsageError carries.
 #pragma once
 
-#include "app/cli_args.h"
+#include "app/cli/cli_args.h"
 
 #include <string>
 

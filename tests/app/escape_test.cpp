@@ -1,5 +1,5 @@
 // Issue 14, item 6: error messages never echo bytes a terminal would act on.
-#include "app/cli_args.h"
+#include "app/cli/cli_args.h"
 #include "error_message.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// app/gif_lzw.h: the LZW data is byte for byte what giflib's own encoder (EGifPutLine)
+// app/capture/animation/gif_lzw.h: the LZW data is byte for byte what giflib's own encoder (EGifPutLine)
 // writes, over streams that exercise every code width, table resets and block boundaries;
 // and giflib's decoder reads it back.
-#include "app/gif_lzw.h"
+#include "app/capture/animation/gif_lzw.h"
 
 #include <gif_lib.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // KeyReleaseQueue: a key release goes up only after a NewFrame has seen its key down, in the
 // order the two GLFW hosts call it — the window polls its events between frames (release,
 // then poll), the page gets the browser's events before each animation frame.
-#include "app/glfw_input.h"
+#include "app/hosts/glfw_input.h"
 
 #include <gtest/gtest.h>
 

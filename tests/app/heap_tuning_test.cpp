@@ -1,7 +1,7 @@
 // retainFreedHeapMemory under glibc's malloc: a block of some megabytes (the size of
 // llvmpipe's per-frame scene) comes from the heap, not from mmap, and stays in the heap
 // after it is freed, so the next frame's allocation touches no new page.
-#include "app/heap_tuning.h"
+#include "app/hosts/heap_tuning.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// Keys from a CSV of samples (app/keys_csv.h): the two layouts, the header, and what such
+// Keys from a CSV of samples (app/files/keys_csv.h): the two layouts, the header, and what such
 // files hide (sign flips, jumps, non-unit rows), and bad rows named by line.
-#include "app/keys_csv.h"
+#include "app/files/keys_csv.h"
 
 #include "error_message.h"
 #include "tum_recording.h"

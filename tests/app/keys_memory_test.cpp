@@ -2,7 +2,7 @@
 // the peak while a 100,000-row recording is read is known. The stated bound: the kept samples'
 // vector at its last growth (old and new buffers, at most 3 N sizeof(KeySample)) plus 1 MiB
 // (one line, the warnings, the fields of a row) — the file's text itself is never held.
-#include "app/keys_csv.h"
+#include "app/files/keys_csv.h"
 #include "tum_recording.h"
 
 #include <gtest/gtest.h>

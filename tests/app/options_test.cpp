@@ -1,8 +1,8 @@
-// The option tables of capture and the window (app/options.h, capture_options.h,
+// The option tables of capture and the window (app/cli/options.h, capture_options.h,
 // window_options.h): one repeat rule, declared conflicts, and the checks of single values.
-#include "app/capture_options.h"
-#include "app/options.h"
-#include "app/window_options.h"
+#include "app/capture/capture_options.h"
+#include "app/cli/options.h"
+#include "app/window/window_options.h"
 
 #include "error_message.h"
 #include "temp_folder.h"

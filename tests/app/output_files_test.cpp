@@ -1,8 +1,8 @@
 // Issue 14, outputs: writeFileAtomically never replaces what is not ours (a symlink is written
 // through, a device or FIFO in place, a directory refused, "-" is standard output), names
 // errno's reason, and records the files it creates so a failing run can remove them.
-#include "app/output_files.h"
-#include "app/state_file.h"
+#include "app/files/output_files.h"
+#include "app/files/state_file.h"
 #include "error_message.h"
 
 #include "temp_folder.h"

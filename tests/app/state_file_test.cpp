@@ -1,6 +1,6 @@
-// The state file (app/state_file.h): parse, serialize, load and the atomic save.
-#include "app/cli_args.h"
-#include "app/state_file.h"
+// The state file (app/files/state_file.h): parse, serialize, load and the atomic save.
+#include "app/cli/cli_args.h"
+#include "app/files/state_file.h"
 
 #include "error_message.h"
 
@@ -24,7 +24,7 @@ using rotlab::Quat;
 using rotlab::Rbt;
 using rotlab::Vec3;
 using rotlab::app::UsageError;
-using rotlab::ui::AppState;
+using rotlab::sandbox::AppState;
 
 using rotlab::testing::usageErrorOf;
 
@@ -67,14 +67,14 @@ AppState randomState(std::mt19937_64& rng) {
     const double end = static_cast<double>(s.keys.size() - 1);
     s.time = std::uniform_real_distribution<double>(0, end)(rng);
     s.selectedKey = rng() % s.keys.size();
-    s.target = static_cast<rotlab::ui::DragTarget>(rng() % 2);
+    s.target = static_cast<rotlab::sandbox::DragTarget>(rng() % 2);
     s.scheme = static_cast<rotlab::SplineScheme>(rng() % 3);
-    s.frame = static_cast<rotlab::ui::ArcballFrame>(rng() % 2);
+    s.frame = static_cast<rotlab::sandbox::ArcballFrame>(rng() % 2);
     s.path = static_cast<rotlab::PowerPath>(rng() % 3);
     s.euler = {rotlab::kAllEulerOrders[rng() % 12],
                rng() % 2 ? rotlab::EulerFrame::Extrinsic : rotlab::EulerFrame::Intrinsic};
     if (rng() % 2) {
-        rotlab::ui::LastDrag d;
+        rotlab::sandbox::LastDrag d;
         d.v0 = direction();
         d.v1 = direction();
         d.quat = unitQuat();
@@ -117,13 +117,13 @@ TEST(StateFile, ReadsTheEulerConventionWithItsOptionalFrame) {
 TEST(StateFile, MissingMembersKeepTheDefaults) {
     AppState defaults;
     defaults.time = 0.25;
-    defaults.target = rotlab::ui::DragTarget::Eye;
+    defaults.target = rotlab::sandbox::DragTarget::Eye;
     const AppState s = rotlab::app::parseState(R"({"version": 1, "keys": {"a": {"t": [1, 2, 3]}}})", defaults);
     EXPECT_EQ(s.keys[0].t, (Vec3{1, 2, 3}));
     EXPECT_EQ(s.keys[0].r, defaults.keys[0].r);
     EXPECT_EQ(s.keys[1].r, defaults.keys[1].r);
     EXPECT_EQ(s.time, 0.25);
-    EXPECT_EQ(s.target, rotlab::ui::DragTarget::Eye);
+    EXPECT_EQ(s.target, rotlab::sandbox::DragTarget::Eye);
 }
 
 TEST(StateFile, ReadsEveryMember) {
@@ -136,8 +136,8 @@ TEST(StateFile, ReadsEveryMember) {
     EXPECT_EQ(s.keys[1].t, (Vec3{0, 1, 0}));
     EXPECT_EQ(s.eye.t, (Vec3{0, 0, 5}));
     EXPECT_EQ(s.time, 0.75);
-    EXPECT_EQ(s.target, rotlab::ui::DragTarget::Eye);
-    EXPECT_EQ(s.frame, rotlab::ui::ArcballFrame::WorldEye);
+    EXPECT_EQ(s.target, rotlab::sandbox::DragTarget::Eye);
+    EXPECT_EQ(s.frame, rotlab::sandbox::ArcballFrame::WorldEye);
     EXPECT_EQ(s.path, rotlab::PowerPath::Long);
     EXPECT_EQ(s.euler.order, rotlab::EulerOrder::ZYX);
     EXPECT_EQ(s.euler.frame, rotlab::EulerFrame::Intrinsic);  // no euler_extrinsic: as before
@@ -163,7 +163,7 @@ TEST(StateFile, ReadsADemosCardButNeverWritesIt) {
 
 TEST(StateFile, NullLastDragMeansNoDragEvenIfTheDefaultHasOne) {
     AppState defaults;
-    defaults.lastDrag = rotlab::ui::LastDrag{};
+    defaults.lastDrag = rotlab::sandbox::LastDrag{};
     EXPECT_FALSE(rotlab::app::parseState(R"({"version": 1, "last_drag": null})", defaults).lastDrag);
 }
 
@@ -182,8 +182,8 @@ TEST(StateFile, DragStyleConstraintAndS3AreOptionalMembersWrittenOnlyWhenSet) {
         EXPECT_EQ(plain.find(key), std::string::npos) << key;
     AppState s;
     s.dragStyle = rotlab::DragStyle::Trackball;
-    s.constraintAxes = rotlab::ui::ConstraintAxes::Object;
-    s.constraintPick = rotlab::ui::ConstraintPick::Z;
+    s.constraintAxes = rotlab::sandbox::ConstraintAxes::Object;
+    s.constraintPick = rotlab::sandbox::ConstraintPick::Z;
     s.showS3 = true;
     const std::string text = rotlab::app::serializeState(s);
     for (const char* key : {"\"drag_style\":\"trackball\"", "\"constraint_axes\":\"object\"",
@@ -191,8 +191,8 @@ TEST(StateFile, DragStyleConstraintAndS3AreOptionalMembersWrittenOnlyWhenSet) {
         EXPECT_NE(text.find(key), std::string::npos) << key << " in " << text;
     const AppState back = rotlab::app::parseState(text);
     EXPECT_EQ(back.dragStyle, rotlab::DragStyle::Trackball);
-    EXPECT_EQ(back.constraintAxes, rotlab::ui::ConstraintAxes::Object);
-    EXPECT_EQ(back.constraintPick, rotlab::ui::ConstraintPick::Z);
+    EXPECT_EQ(back.constraintAxes, rotlab::sandbox::ConstraintAxes::Object);
+    EXPECT_EQ(back.constraintPick, rotlab::sandbox::ConstraintPick::Z);
     EXPECT_TRUE(back.showS3);
     EXPECT_NE(usageErrorOf([] { rotlab::app::parseState(R"({"version": 1, "drag_style": "spin"})"); })
                   .find("drag_style"),
@@ -448,7 +448,7 @@ TEST(StateFileV2, AVersion1FileLoadsAsTwoKeysWithAlphaAsTheTime) {
     EXPECT_EQ(s.keys[0].r, (Quat{0, 0, 0, 1}));
     EXPECT_EQ(s.keys[1].t, (Vec3{0, 1, 0}));
     EXPECT_EQ(s.time, 0.75);
-    EXPECT_EQ(s.target, rotlab::ui::DragTarget::Key);
+    EXPECT_EQ(s.target, rotlab::sandbox::DragTarget::Key);
     EXPECT_EQ(s.selectedKey, 0u);
     // "b" selects key 1; a v1 file without alpha keeps the default time, brought into [0, 1].
     const AppState b = rotlab::app::parseState(R"({"version": 1, "target": "b"})", fiveKeys);
@@ -463,7 +463,7 @@ TEST(StateFileV2, TheCheckedInVersion1FileLoadsAsTwoKeys) {
     EXPECT_EQ(s.keys[0].t, (Vec3{0.25, 0, -0.5}));
     EXPECT_EQ(s.keys[1].r, (Quat{0.7071067811865476, 0, 0.7071067811865475, 0}));
     EXPECT_EQ(s.time, 0.25);
-    EXPECT_EQ(s.target, rotlab::ui::DragTarget::Eye);
+    EXPECT_EQ(s.target, rotlab::sandbox::DragTarget::Eye);
 }
 
 TEST(StateFileV2, ListOfKeysTimeAndSelectedRoundTrip) {

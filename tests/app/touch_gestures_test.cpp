@@ -1,6 +1,6 @@
-// The page's touch gestures (app/touch_gestures.h): which mouse actions a finger makes, and in
+// The page's touch gestures (app/web/touch_gestures.h): which mouse actions a finger makes, and in
 // which frame each is due.
-#include "app/touch_gestures.h"
+#include "app/web/touch_gestures.h"
 
 #include <gtest/gtest.h>
 
@@ -101,7 +101,7 @@ TEST(TouchGestures, APinchIsWheelClicksWhoseZoomFollowsTheFingers) {
     const std::vector<PointerAction> actions = touches.frameBegins();
     ASSERT_EQ(actions.size(), 1u);
     ASSERT_EQ(actions[0].kind, Kind::Scroll);
-    // ui::zoomEye scales the eye's distance by 0.9 per click: twice the spread, half the distance.
+    // sandbox::zoomEye scales the eye's distance by 0.9 per click: twice the spread, half the distance.
     EXPECT_NEAR(std::pow(0.9, actions[0].clicks), 0.5, 1e-12);
     // Back together: zoomed out by as much.
     touches.touchMove(1, {100.0, 400.0});
@@ -143,12 +143,12 @@ TEST(TouchGestures, AHorizontalSwipeOnTheTabStripStepsATabAndATapPressesTheTabUn
 }
 
 TEST(TouchGestures, StepPaneTabWalksMatrixEulerQuaternionS3AndStopsAtTheEnds) {
-    rotlab::ui::AppState state;
-    state.shownPane = rotlab::ui::PaneKind::MatrixLerp;
+    rotlab::sandbox::AppState state;
+    state.shownPane = rotlab::sandbox::PaneKind::MatrixLerp;
     std::string walk;
     const auto name = [&] {
-        return state.shownPane == rotlab::ui::PaneKind::MatrixLerp  ? "M"
-               : state.shownPane == rotlab::ui::PaneKind::EulerLerp ? "E"
+        return state.shownPane == rotlab::sandbox::PaneKind::MatrixLerp  ? "M"
+               : state.shownPane == rotlab::sandbox::PaneKind::EulerLerp ? "E"
                : state.showS3                                       ? "S"
                                                                     : "Q";
     };

@@ -1,7 +1,7 @@
-// The web page's link codec (app/web_link.h): encodeURIComponent's bytes, its inverse, and the
+// The web page's link codec (app/files/web_link.h): encodeURIComponent's bytes, its inverse, and the
 // state a page address starts from.
-#include "app/state_file.h"
-#include "app/web_link.h"
+#include "app/files/state_file.h"
+#include "app/files/web_link.h"
 
 #include <gtest/gtest.h>
 
@@ -17,8 +17,8 @@ using rotlab::app::encodeUriComponent;
 using rotlab::app::serializeState;
 using rotlab::app::stateFromLinkHash;
 using rotlab::app::stateLinkHash;
-using rotlab::ui::AppState;
-using rotlab::ui::DragTarget;
+using rotlab::sandbox::AppState;
+using rotlab::sandbox::DragTarget;
 
 TEST(WebLink, EncodesLikeJavaScriptsEncodeURIComponent) {
     // encodeURIComponent('{"a": [1.5, -2]} α~*\'()!_.') in any browser:
@@ -115,7 +115,7 @@ TEST(WebLink, ALinkWithAMemberGivenTwiceOrAnOverlongCardIsRefusedNamingTheMember
 TEST(WebLink, DemoHashOpensTheDemoTheLoaderGivesOrSaysWhyNotInOneLine) {
     AppState demo;
     demo.time = 0.25;
-    demo.card = rotlab::ui::DemoCard{"Title", "text", "claim"};
+    demo.card = rotlab::sandbox::DemoCard{"Title", "text", "claim"};
     std::string asked;
     const rotlab::app::LinkDemoLoader loader = [&](const std::string& name) {
         asked = name;
@@ -146,7 +146,7 @@ TEST(WebLink, DemoHashOpensTheDemoTheLoaderGivesOrSaysWhyNotInOneLine) {
 }
 
 TEST(WebLink, PaneShowsThatPaneAloneInAnyOrderBesideStateAndDemo) {
-    using rotlab::ui::PaneKind;
+    using rotlab::sandbox::PaneKind;
     struct Case {
         const char* name;
         PaneKind pane;
@@ -191,18 +191,18 @@ TEST(WebLink, TheLinkWrittenBackKeepsPaneBesideTheState) {
     state.time = 0.375;
     EXPECT_EQ(stateLinkHash(state).find("pane="), std::string::npos);
     state.soloPane = true;
-    state.shownPane = rotlab::ui::PaneKind::QuatPower;
+    state.shownPane = rotlab::sandbox::PaneKind::QuatPower;
     const std::string hash = stateLinkHash(state);
     EXPECT_TRUE(hash.starts_with("#state="));
     EXPECT_TRUE(hash.ends_with("&pane=quat")) << hash;
     state.showS3 = true;
     EXPECT_TRUE(stateLinkHash(state).ends_with("&pane=s3"));
-    state.shownPane = rotlab::ui::PaneKind::MatrixLerp;
+    state.shownPane = rotlab::sandbox::PaneKind::MatrixLerp;
     state.showS3 = false;
     const rotlab::app::LinkedState linked = stateFromLinkHash(stateLinkHash(state));
     EXPECT_EQ(linked.message, "");
     EXPECT_TRUE(linked.state.soloPane);
-    EXPECT_EQ(linked.state.shownPane, rotlab::ui::PaneKind::MatrixLerp);
+    EXPECT_EQ(linked.state.shownPane, rotlab::sandbox::PaneKind::MatrixLerp);
     EXPECT_EQ(linked.state.time, 0.375);
     EXPECT_EQ(stateLinkHash(linked.state), stateLinkHash(state));
 }

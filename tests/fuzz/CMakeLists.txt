@@ -7,17 +7,10 @@
 #   the normal and ASan builds: a replay driver per target that runs every file of the seed
 #     corpus (and every regression case kept there) once, as an ordinary test.
 set(ROTLAB_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz test runs its target")
-set(rotlab_fuzz_targets state_codec input_script cli_values options keys_csv)
-set(rotlab_fuzz_extra_input_script ${PROJECT_SOURCE_DIR}/src/app/input_script.cpp)
-# The demo loader and the link decoder (with its #demo= loader) need the demos (rotlab_demos:
-# the ui layer's pure half, no GL), built with ROTLAB_BUILD_GUI.
-if(TARGET rotlab_demos)
-  list(APPEND rotlab_fuzz_targets demo web_link)
-  set(rotlab_fuzz_libs_demo rotlab_demos)
-  set(rotlab_fuzz_libs_web_link rotlab_demos)
-elseif(ROTLAB_FUZZ)
-  message(STATUS "fuzz targets demo and web_link: not built without -DROTLAB_BUILD_GUI=ON")
-endif()
+set(rotlab_fuzz_targets state_codec input_script cli_values options keys_csv demo web_link)
+# capture's and the window's option tables, compiled in alone: their libraries draw with GL.
+set(rotlab_fuzz_extra_options ${PROJECT_SOURCE_DIR}/src/app/capture/capture_options.cpp
+    ${PROJECT_SOURCE_DIR}/src/app/window/window_options.cpp)
 
 foreach(name IN LISTS rotlab_fuzz_targets)
   set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/${name})
@@ -40,5 +33,5 @@ foreach(name IN LISTS rotlab_fuzz_targets)
     add_test(NAME FuzzCorpus.${name} COMMAND ${target} ${seeds})
   endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${target} PRIVATE ${rotlab_fuzz_libs_${name}} rotlab_app_core rotlab_warnings)
+  target_link_libraries(${target} PRIVATE rotlab_files rotlab_warnings)
 endforeach()

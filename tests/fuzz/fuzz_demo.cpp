@@ -1,8 +1,8 @@
-// libFuzzer target: the demo loader from bytes (app/demo.h parseDemo): the state codec on the
-// demo's text, then its "input" replayed through ui::applyInput. An accepted demo has a card
+// libFuzzer target: the demo loader from bytes (app/files/demo.h parseDemo): the state codec on the
+// demo's text, then its "input" replayed through sandbox::applyInput. An accepted demo has a card
 // and a state in every documented range that round-trips; a refusal is one clean line.
-#include "app/cli_args.h"
-#include "app/demo.h"
+#include "app/cli/cli_args.h"
+#include "app/files/demo.h"
 #include "fuzz_state_checks.h"
 
 #include <cstddef>

@@ -1,8 +1,8 @@
-// libFuzzer target: the capture's --input script reader (app/input_script.h). Accepted
+// libFuzzer target: the capture's --input script reader (app/files/input_script.h). Accepted
 // events have frames in 0..kMaxScriptFrame, never decreasing, finite pixels and a known
 // button; a refusal is one clean line.
-#include "app/cli_args.h"
-#include "app/input_script.h"
+#include "app/cli/cli_args.h"
+#include "app/files/input_script.h"
 #include "fuzz_checks.h"
 
 #include <cstddef>

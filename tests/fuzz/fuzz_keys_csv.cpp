@@ -1,10 +1,10 @@
-// libFuzzer target: the key-file reader (app/keys_csv.h parseKeysCsv) in all its formats
+// libFuzzer target: the key-file reader (app/files/keys_csv.h parseKeysCsv) in all its formats
 // (w,x,y,z or t,w,x,y,z, with or without a header, a leading BOM, CRLF, comments). The first
 // byte picks the options (--fix-flips, the jump threshold); the rest is the file. An accepted
 // file has 1 to kMaxKeyFileRows samples, each unit, on increasing lines (t increasing when
 // there is a t column); every warning and refusal is one clean line.
-#include "app/cli_args.h"
-#include "app/keys_csv.h"
+#include "app/cli/cli_args.h"
+#include "app/files/keys_csv.h"
 #include "fuzz_checks.h"
 
 #include <cmath>

@@ -1,11 +1,11 @@
-// libFuzzer target: the option tables of `rotlab capture` and the window (app/options.h,
+// libFuzzer target: the option tables of `rotlab capture` and the window (app/cli/options.h,
 // capture_options.h, window_options.h). The first byte picks the window ('w') or capture
 // (anything else); the rest is the argument list, arguments separated by NUL bytes. An
 // accepted list keeps every value in its range, no conflicting pair, and refuses itself
 // given twice (the first option repeated); a refusal is one clean line.
-#include "app/capture_options.h"
-#include "app/cli_args.h"
-#include "app/window_options.h"
+#include "app/capture/capture_options.h"
+#include "app/cli/cli_args.h"
+#include "app/window/window_options.h"
 #include "fuzz_checks.h"
 
 #include <cstddef>

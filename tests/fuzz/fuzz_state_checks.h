@@ -2,9 +2,9 @@
 // every accepted state must look like. A violation traps (fuzz_checks.h).
 #pragma once
 
-#include "app/state_file.h"
+#include "app/files/state_file.h"
 #include "fuzz_checks.h"
-#include "ui/app_state.h"
+#include "sandbox/app_state.h"
 
 #include <cmath>
 #include <string>
@@ -14,8 +14,8 @@ namespace rotlab::fuzz {
 
 // Every documented range holds, every rotation is unit, the card within its limits, and the
 // state round-trips exactly through serializeState.
-inline void checkState(const ui::AppState& state) {
-    if (state.keys.size() < ui::kMinKeys || state.keys.size() > ui::kMaxKeys) violated("key count out of [2, 64]");
+inline void checkState(const sandbox::AppState& state) {
+    if (state.keys.size() < sandbox::kMinKeys || state.keys.size() > sandbox::kMaxKeys) violated("key count out of [2, 64]");
     if (!(state.time >= 0.0 && state.time <= static_cast<double>(state.keys.size() - 1)))
         violated("time out of [0, N-1]");
     if (state.selectedKey >= state.keys.size()) violated("selected key out of range");

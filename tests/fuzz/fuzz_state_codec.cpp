@@ -1,8 +1,8 @@
-// libFuzzer target: the state codec (app/state_file.h parseState), the one way every state
+// libFuzzer target: the state codec (app/files/state_file.h parseState), the one way every state
 // comes in (--state, Ctrl+V, a link). An accepted state is within every documented range and
 // round-trips exactly through serializeState; a refused one is one clean line.
-#include "app/state_file.h"
-#include "app/cli_args.h"
+#include "app/files/state_file.h"
+#include "app/cli/cli_args.h"
 #include "fuzz_checks.h"
 
 #include <cstddef>
@@ -13,14 +13,14 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace rotlab;
     const std::string text(reinterpret_cast<const char*>(data), size);
-    ui::AppState state;
+    sandbox::AppState state;
     try {
         state = app::parseState(text);
     } catch (const app::UsageError& e) {
         fuzz::checkMessage(e.what());
         return 0;
     }
-    if (state.keys.size() < ui::kMinKeys || state.keys.size() > ui::kMaxKeys) fuzz::violated("key count out of [2, 64]");
+    if (state.keys.size() < sandbox::kMinKeys || state.keys.size() > sandbox::kMaxKeys) fuzz::violated("key count out of [2, 64]");
     if (!(state.time >= 0.0 && state.time <= static_cast<double>(state.keys.size() - 1)))
         fuzz::violated("time out of [0, N-1]");
     if (state.selectedKey >= state.keys.size()) fuzz::violated("selected key out of range");

@@ -1,10 +1,10 @@
-// libFuzzer target: the page's link decoder (app/web_link.h stateFromLinkHash), with the
+// libFuzzer target: the page's link decoder (app/files/web_link.h stateFromLinkHash), with the
 // page's loader of built-in demos for #demo=NAME. Whatever the hash, the result is a state in
 // every documented range with at most one clean line of message; a link read without a
 // message reads back the same state from the link the page would write for it.
-#include "app/demo.h"
-#include "app/cli_args.h"
-#include "app/web_link.h"
+#include "app/files/demo.h"
+#include "app/cli/cli_args.h"
+#include "app/files/web_link.h"
 #include "fuzz_state_checks.h"
 
 #include <cstddef>
@@ -15,8 +15,8 @@
 
 namespace {
 
-// The page's loader (app/web_main.cpp), its list of names read once.
-rotlab::ui::AppState builtInDemo(const std::string& name) {
+// The page's loader (app/web/web_main.cpp), its list of names read once.
+rotlab::sandbox::AppState builtInDemo(const std::string& name) {
     static const std::vector<rotlab::app::DemoInfo> demos = rotlab::app::listDemos();
     for (const rotlab::app::DemoInfo& d : demos)
         if (d.name == name) return rotlab::app::loadDemo(name).state;
@@ -28,7 +28,7 @@ rotlab::ui::AppState builtInDemo(const std::string& name) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace rotlab;
     const std::string_view hash(reinterpret_cast<const char*>(data), size);
-    const app::LinkedState linked = app::stateFromLinkHash(hash, ui::AppState{}, builtInDemo);
+    const app::LinkedState linked = app::stateFromLinkHash(hash, sandbox::AppState{}, builtInDemo);
     if (!linked.message.empty()) fuzz::checkMessage(linked.message);
     fuzz::checkState(linked.state);
     if (linked.message.empty()) {

@@ -1,5 +1,5 @@
 // Issue 14, the long drag: 10⁶ arcball moves over 10⁴ separate drags, composed into a key the
-// way ui::applyInput does (key = normalize(A Q A⁻¹ key_at_press), Q = the drag's rotation()),
+// way sandbox::applyInput does (key = normalize(A Q A⁻¹ key_at_press), Q = the drag's rotation()),
 // keep | |q| − 1 | ≤ 1e-15 after every move, and a drag whose path comes back to its press
 // pixel gives Q = I and A Q A⁻¹ key_at_press = key_at_press, bit for bit.
 #include "math/arcball.h"
@@ -44,7 +44,7 @@ TEST(LongDrag, AMillionMovesOverTenThousandDragsKeepTheKeyUnitAndReturnsRestoreI
         if (comesBack) {
             // The math half of "a drag back at its press pixel leaves the key bit-identical":
             // Q is exactly I and A I A⁻¹ O is exactly O (the UI's renormalization of an
-            // unchanged key is ui/input.cpp's to skip).
+            // unchanged key is sandbox/input.cpp's to skip).
             ASSERT_EQ(drag.rotation(), Quat::identity()) << "drag " << d;
             const Rbt back = doQtoOwrtA(Rbt::fromRotation(drag.rotation()), atPress, aux);
             ASSERT_EQ(back.r, atPress.r) << "drag " << d;

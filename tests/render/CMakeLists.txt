@@ -19,13 +19,13 @@ rotlab_gtests(rotlab_render_unit_tests)
 # SceneRenderer drawing into an OSMesa buffer.
 add_executable(rotlab_render_scene_tests scene_test.cpp)
 target_link_libraries(rotlab_render_scene_tests
-  PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)
+  PRIVATE rotlab_hosts rotlab_files rotlab_render GTest::gtest_main rotlab_warnings)
 rotlab_gtests(rotlab_render_scene_tests COST 9 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
 
 # `rotlab capture` run as a process: outputs, determinism, bad input.
 add_executable(rotlab_capture_cli_tests capture_cli_test.cpp capture_files_test.cpp)
 target_link_libraries(rotlab_capture_cli_tests
-  PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)
+  PRIVATE rotlab_hosts rotlab_files rotlab_render GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_capture_cli_tests PRIVATE
   ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_capture_cli_tests rotlab)
@@ -34,7 +34,7 @@ rotlab_gtests(rotlab_capture_cli_tests COST 65 PROPERTIES ENVIRONMENT "${ROTLAB_
 # Issue 14: outputs (symlink, device, FIFO, stdout, all or nothing), limits, state at load.
 add_executable(rotlab_capture_outputs_tests capture_outputs_test.cpp)
 target_link_libraries(rotlab_capture_outputs_tests
-  PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)
+  PRIVATE rotlab_hosts rotlab_files rotlab_render GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_capture_outputs_tests PRIVATE
   ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_capture_outputs_tests rotlab)
@@ -46,7 +46,7 @@ rotlab_gtests(rotlab_capture_outputs_tests COST 25 PROPERTIES ENVIRONMENT "${ROT
 # The full frame through `rotlab capture`: pixels the math predicts.
 add_executable(rotlab_frame_pixel_tests frame_pixels_test.cpp)
 target_link_libraries(rotlab_frame_pixel_tests
-  PRIVATE rotlab_app_core rotlab_ui_core rotlab_render GTest::gtest_main rotlab_warnings)
+  PRIVATE rotlab_calc rotlab_files rotlab_sandbox rotlab_render GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_frame_pixel_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_frame_pixel_tests rotlab)
 rotlab_gtests(rotlab_frame_pixel_tests COST 8 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
@@ -62,7 +62,7 @@ rotlab_gtests(rotlab_golden_tests COST 7 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER
 # Capture vs the window under Xvfb (xvfb-run, xdotool: Debian packages xvfb, xauth, xdotool).
 add_executable(rotlab_window_parity_tests window_parity_test.cpp)
 target_link_libraries(rotlab_window_parity_tests
-  PRIVATE rotlab_app_core rotlab_render GTest::gtest_main rotlab_warnings)
+  PRIVATE rotlab_calc rotlab_files rotlab_render GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_window_parity_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_window_parity_tests rotlab)
 rotlab_gtests(rotlab_window_parity_tests COST 8 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}" RUN_SERIAL TRUE)
@@ -98,7 +98,7 @@ endforeach()
 # `rotlab capture --demo` and `rotlab --list-demos`: every demo renders with its card.
 add_executable(rotlab_demo_capture_tests demo_capture_test.cpp)
 target_link_libraries(rotlab_demo_capture_tests
-  PRIVATE rotlab_demos rotlab_render GTest::gtest_main rotlab_warnings)
+  PRIVATE rotlab_files rotlab_render GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_demo_capture_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_demo_capture_tests rotlab)
 rotlab_gtests(rotlab_demo_capture_tests COST 20 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")

@@ -1,10 +1,10 @@
 // `rotlab capture` as a user runs it: outputs, determinism, and every bad input (exit 2, one
 // line on stderr naming the argument, no file left behind).
-#include "app/cli_args.h"
-#include "app/input_script.h"
-#include "app/state_file.h"
-#include "ui/keyframes.h"
-#include "ui/layout.h"
+#include "app/cli/cli_args.h"
+#include "app/files/input_script.h"
+#include "app/files/state_file.h"
+#include "sandbox/keyframes.h"
+#include "sandbox/layout.h"
 #include "run_rotlab.h"
 
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ namespace {
 // A small frame keeps each run around a quarter of a second.
 const std::vector<std::string> kSmall = {"--size", "480x270", "--font-size", "10"};
 // Big enough for 3D panes a drag can land in: at font 10 the quaternion pane starts at
-// x = 499, y = 40 and is over 250 pixels tall (ui::computeLayout).
+// x = 499, y = 40 and is over 250 pixels tall (sandbox::computeLayout).
 const std::vector<std::string> kMedium = {"--size", "960x540", "--font-size", "10"};
 
 std::vector<std::string> with(std::vector<std::string> args,
@@ -139,7 +139,7 @@ TEST(CaptureCli, StateOutRecordsTheReplayedDrag) {
                                           folder / "state.json"},
                                          kMedium));
     ASSERT_EQ(run.exitCode, 0) << run.stderrText;
-    const ui::AppState state = app::loadStateFile(folder / "state.json");
+    const sandbox::AppState state = app::loadStateFile(folder / "state.json");
     ASSERT_TRUE(state.lastDrag.has_value());
     EXPECT_NE(state.lastDrag->v0, state.lastDrag->v1);
     // It is the window's state format: it loads back as a state.
@@ -360,7 +360,7 @@ TEST(CaptureKeys, KeysFromACsvAndTheTimeAndSchemeGoIntoTheState) {
                                           folder / "out.json"}));
     ASSERT_EQ(run.exitCode, 0) << run.stderrText;
     EXPECT_EQ(run.stderrText, "");
-    const ui::AppState out = app::loadStateFile(folder / "out.json");
+    const sandbox::AppState out = app::loadStateFile(folder / "out.json");
     ASSERT_EQ(out.keys.size(), 5u);
     EXPECT_NEAR(out.keys[3].r.y, 0.70710678118654746, 1e-15);
     EXPECT_EQ(out.time, 2.5);
@@ -444,16 +444,16 @@ TEST(WindowKeys, ABadCsvRowExits2NamingItsLineBeforeAnyWindowOpens) {
 }
 
 // The timeline, clicked and dragged as a user does (capture replays the events into Dear ImGui
-// too): the pixels come from ui::timelineTrack, the geometry the timeline draws with.
+// too): the pixels come from sandbox::timelineTrack, the geometry the timeline draws with.
 TEST(CaptureKeys, TheTimelinesClicksSelectDragReorderAndTheButtonAdds) {
     TempFolder folder;
     writeFile(folder / "keys.csv", kFiveKeysCsv);
-    ui::AppState five;
+    sandbox::AppState five;
     five.keys.resize(5);
     five.fontSize = 10.0f;
-    const ui::Layout layout = ui::computeLayout({960.0, 540.0}, five);
-    const ui::TimelineTrack track = ui::timelineTrack(layout.timeline, 10.0);
-    const auto keyX = [&](double k) { return std::to_string(ui::timelineX(track.x0, track.x1, 5, k)); };
+    const sandbox::Layout layout = sandbox::computeLayout({960.0, 540.0}, five);
+    const sandbox::TimelineTrack track = sandbox::timelineTrack(layout.timeline, 10.0);
+    const auto keyX = [&](double k) { return std::to_string(sandbox::timelineX(track.x0, track.x1, 5, k)); };
     const std::string y = std::to_string(track.y);
     // The replay starts with the session's first frames, before any window exists: the pointer
     // first rests at the place for two frames (Dear ImGui hovers by the last frame's windows).
@@ -470,9 +470,9 @@ TEST(CaptureKeys, TheTimelinesClicksSelectDragReorderAndTheButtonAdds) {
         return app::loadStateFile(folder / "out.json");
     };
     // A click on D's marker selects key D (index 3); nothing moves.
-    ui::AppState s = run("2 left press " + keyX(3) + " " + y + "\n3 left release " + keyX(3) + " " + y + "\n");
+    sandbox::AppState s = run("2 left press " + keyX(3) + " " + y + "\n3 left release " + keyX(3) + " " + y + "\n");
     EXPECT_EQ(s.selectedKey, 3u);
-    EXPECT_EQ(s.target, ui::DragTarget::Key);
+    EXPECT_EQ(s.target, sandbox::DragTarget::Key);
     EXPECT_EQ(s.time, 0.5);
     EXPECT_NEAR(s.keys[3].r.y, 0.70710678118654746, 1e-15);
     // Dragging A's marker onto D's place moves key A there: B C D A E.
@@ -505,13 +505,13 @@ TEST(InputScript, ParsesEventsSkippingCommentsAndBlankLines) {
         "test");
     ASSERT_EQ(events.size(), 3u);
     EXPECT_EQ(events[0].frame, 0);
-    EXPECT_EQ(events[0].event.kind, ui::MouseEvent::Kind::Press);
+    EXPECT_EQ(events[0].event.kind, sandbox::MouseEvent::Kind::Press);
     EXPECT_EQ(events[0].event.button, 0);
     EXPECT_EQ(events[0].event.position, Vec2(10.0, 20.0));
     EXPECT_EQ(events[0].line, 3);
     EXPECT_EQ(events[1].event.button, 1);
     EXPECT_EQ(events[1].event.position, Vec2(1.5, -2.0));
-    EXPECT_EQ(events[2].event.kind, ui::MouseEvent::Kind::Release);
+    EXPECT_EQ(events[2].event.kind, sandbox::MouseEvent::Kind::Release);
     EXPECT_EQ(events[2].event.button, 2);
     EXPECT_EQ(events[2].line, 5);
 }

@@ -1,8 +1,8 @@
 // Files and text `rotlab capture` is given, hostile ones included: a card too long to draw is
 // refused at load (one line, exit 2) instead of aborting in Dear ImGui, a card at every limit
 // renders, a demo or script is read only up to its limit, and a caption must be UTF-8.
-#include "app/input_script.h"
-#include "app/state_file.h"
+#include "app/files/input_script.h"
+#include "app/files/state_file.h"
 #include "run_rotlab.h"
 
 #include <gtest/gtest.h>

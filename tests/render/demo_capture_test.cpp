@@ -1,9 +1,9 @@
 // `rotlab capture --demo`, `rotlab --list-demos` as a user runs them: every demo renders
 // headless with its card, its state is the loader's, and a bad demo file is one line, exit 2.
-#include "app/demo.h"
-#include "app/state_file.h"
+#include "app/files/demo.h"
+#include "app/files/state_file.h"
 #include "run_rotlab.h"
-#include "ui/layout.h"
+#include "sandbox/layout.h"
 
 #include <gtest/gtest.h>
 
@@ -46,15 +46,15 @@ TEST_P(EveryDemo, RendersHeadlessWithItsCardAndTheLoadersState) {
         // The card sits over the bottom-left of the panes, half a font size above their foot:
         // its opaque background is darker than the scene's along a row just inside it (a bare
         // grid row would be mostly background).
-        const ui::Layout layout = ui::computeLayout({800.0, 450.0}, 10.0f);
+        const sandbox::Layout layout = sandbox::computeLayout({800.0, 450.0}, 10.0f);
         const Viewport& pane = layout.panes.front();
         const int row = static_cast<int>(pane.y + pane.height) - 5 - 4;
         int card = 0;
         for (int x = 20; x < 200; x += 10) card += isBackground(image, x, row) ? 0 : 1;
         EXPECT_EQ(card, 18) << "the card is drawn along row " << row;
         // The capture's state is the loader's: the hosts share loadDemo.
-        const ui::AppState saved = app::loadStateFile(state);
-        const ui::AppState loaded = app::loadDemo(info.name).state;
+        const sandbox::AppState saved = app::loadStateFile(state);
+        const sandbox::AppState loaded = app::loadDemo(info.name).state;
         EXPECT_EQ(saved.keys[0].r, loaded.keys[0].r);
         EXPECT_EQ(saved.keys[1].r, loaded.keys[1].r);
         EXPECT_EQ(saved.keys[1].t, loaded.keys[1].t);

@@ -1,11 +1,11 @@
 // The full frame (`rotlab capture`, i.e. ui::Frame under OSMesa): pixels the math predicts.
-#include "app/state_file.h"
+#include "app/files/state_file.h"
 #include "math/arcball.h"
 #include "pixel_checks.h"
 #include "run_rotlab.h"
-#include "ui/app_state.h"
-#include "ui/layout.h"
-#include "ui/pane_view.h"
+#include "sandbox/app_state.h"
+#include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
 
 #include <gtest/gtest.h>
 
@@ -24,13 +24,13 @@ constexpr int kWidth = 960;
 constexpr int kHeight = 540;
 constexpr float kFontSize = 10.0f;
 
-const ui::Layout& layout() {
-    static const ui::Layout l = ui::computeLayout({kWidth, kHeight}, kFontSize);
+const sandbox::Layout& layout() {
+    static const sandbox::Layout l = sandbox::computeLayout({kWidth, kHeight}, kFontSize);
     return l;
 }
 
 // Captures `state` (through a state file, so the test and the capture agree on every field).
-render::RgbaImage capture(const TempFolder& folder, const ui::AppState& state,
+render::RgbaImage capture(const TempFolder& folder, const sandbox::AppState& state,
                           std::vector<std::string> extra = {}) {
     app::saveStateFile(folder / "state.json", state);
     std::vector<std::string> args = {"capture", "-o", folder / "frame.png", "--size", "960x540",
@@ -48,11 +48,11 @@ render::ImageRect paneRect(int pane) {
 }
 
 // The trail's pixels in pane `pane`: its polyline projected through the pane's camera.
-std::vector<Vec2> trailPixels(const ui::AppState& state, int pane) {
+std::vector<Vec2> trailPixels(const sandbox::AppState& state, int pane) {
     const Viewport& v = layout().panes[static_cast<std::size_t>(pane)];
-    const ui::PaneCamera camera = ui::paneCamera(state.eye, v);
+    const sandbox::PaneCamera camera = sandbox::paneCamera(state.eye, v);
     std::vector<Vec2> pixels;
-    for (const Vec3& p : ui::paneTrail(state, ui::kAllPanes[static_cast<std::size_t>(pane)])) {
+    for (const Vec3& p : sandbox::paneTrail(state, sandbox::kAllPanes[static_cast<std::size_t>(pane)])) {
         const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(p, 1.0);
         pixels.push_back({v.x + (clip.x / clip.w + 1.0) / 2.0 * v.width,
                           v.y + (1.0 - clip.y / clip.w) / 2.0 * v.height});
@@ -91,21 +91,21 @@ class EveryPaneShowsTheKey : public ::testing::TestWithParam<double> {};
 // design.
 TEST_P(EveryPaneShowsTheKey, SameFaceAtTheSamePixelInEachPane) {
     TempFolder folder;
-    ui::AppState state;
+    sandbox::AppState state;
     state.keys[0].r = fromAxisAngle(glm::normalize(Vec3(1.0, 1.0, 0.0)), glm::radians(40.0));
     state.keys[1].r = fromAxisAngle(glm::normalize(Vec3(0.0, 1.0, 1.0)), glm::radians(160.0));
     state.time = GetParam();
     // The Euler pane's gimbal rings (CaptureCli.GimbalRings...) would cover face pixels there
     // that the other panes show: this compares the objects alone.
     const render::RgbaImage image = capture(folder, state, {"--no-rings"});
-    std::array<std::vector<Vec2>, ui::kPaneCount> trails;
-    for (int pane = 0; pane < ui::kPaneCount; ++pane) trails[std::size_t(pane)] = trailPixels(state, pane);
+    std::array<std::vector<Vec2>, sandbox::kPaneCount> trails;
+    for (int pane = 0; pane < sandbox::kPaneCount; ++pane) trails[std::size_t(pane)] = trailPixels(state, pane);
     const render::ImageRect first = paneRect(0);
     int compared = 0, agreeing = 0;
     for (int dy = -first.height / 3; dy <= first.height / 3; dy += 2) {
         for (int dx = -first.width / 3; dx <= first.width / 3; dx += 2) {
             bool nearTrail = false;
-            for (int pane = 0; pane < ui::kPaneCount; ++pane) {
+            for (int pane = 0; pane < sandbox::kPaneCount; ++pane) {
                 const render::ImageRect r = paneRect(pane);
                 const Vec2 p(r.x + r.width / 2 + dx, r.y + r.height / 2 + dy);
                 nearTrail = nearTrail || distanceToPolyline(p, trails[std::size_t(pane)]) < 4.0;
@@ -114,7 +114,7 @@ TEST_P(EveryPaneShowsTheKey, SameFaceAtTheSamePixelInEachPane) {
             const int x0 = first.x + first.width / 2 + dx, y0 = first.y + first.height / 2 + dy;
             const auto reference = faceShownBy(image.pixel(x0, y0));
             if (!reference || !sameFaceAround(image, x0, y0, *reference)) continue;
-            for (int pane = 1; pane < ui::kPaneCount; ++pane) {
+            for (int pane = 1; pane < sandbox::kPaneCount; ++pane) {
                 const render::ImageRect r = paneRect(pane);
                 ++compared;
                 agreeing += faceShownBy(image.pixel(r.x + r.width / 2 + dx,
@@ -132,7 +132,7 @@ INSTANTIATE_TEST_SUITE_P(AtAlphaZeroAndOne, EveryPaneShowsTheKey, ::testing::Val
 // is a rotation (a whole cube).
 TEST(FramePixels, HalfwayMatrixLerpOfNearHalfTurnCoversFewerPixelsThanQuaternion) {
     TempFolder folder;
-    ui::AppState state;
+    sandbox::AppState state;
     state.keys[0].r = Quat::identity();
     state.keys[1].r = fromAxisAngle({0.0, 1.0, 0.0}, glm::radians(170.0));
     state.time = 0.5;
@@ -174,14 +174,14 @@ int ringDirections(const render::RgbaImage& image, const Vec2& center, double ra
 // is not there (the check can fail).
 TEST(FramePixels, ArcballCircleIsWhereScreenCirclePutsItInEachPane) {
     TempFolder folder;
-    const ui::AppState state;
+    const sandbox::AppState state;
     // The Euler pane's gimbal rings are circles too (of radius 1.06–1.36): off, so only the
     // overlay's circle is looked for.
     const render::RgbaImage image = capture(folder, state, {"--no-rings"});
-    const ui::ArcballSetup sphere = ui::arcballSetup(state);
-    for (int pane = 0; pane < ui::kPaneCount; ++pane) {
+    const sandbox::ArcballSetup sphere = sandbox::arcballSetup(state);
+    for (int pane = 0; pane < sandbox::kPaneCount; ++pane) {
         const Viewport& viewport = layout().panes[static_cast<std::size_t>(pane)];
-        const ui::PaneCamera camera = ui::paneCamera(state.eye, viewport);
+        const sandbox::PaneCamera camera = sandbox::paneCamera(state.eye, viewport);
         const std::optional<ScreenCircle> circle = screenCircle(
             sphere.centerWorld, sphere.radius, camera.view, camera.projection, viewport);
         ASSERT_TRUE(circle.has_value());

@@ -1,5 +1,5 @@
 // SceneRenderer under OSMesa: what the math predicts shows at the predicted pixels.
-#include "app/host_osmesa.h"
+#include "app/hosts/host_osmesa.h"
 #include "math/interpolation.h"
 #include "math/power.h"
 #include "math/quat.h"

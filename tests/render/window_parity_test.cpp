@@ -1,7 +1,7 @@
 // Capture and the window draw the same frame: the same state captured headless and
 // screenshotted from the GLFW window under Xvfb (Mesa's llvmpipe through GLX) gives the same
 // pixels, and a replayed drag gives the same state as the same drag done with xdotool.
-#include "app/state_file.h"
+#include "app/files/state_file.h"
 #include "pixel_checks.h"
 #include "run_rotlab.h"
 
@@ -20,8 +20,8 @@ RunResult underXvfb(const std::string& script) {
                       {"ASAN_OPTIONS=detect_leaks=0"});
 }
 
-ui::AppState demoState() {
-    ui::AppState state;
+sandbox::AppState demoState() {
+    sandbox::AppState state;
     state.keys[1].r = fromAxisAngle(glm::normalize(Vec3(0.3, 1.0, 0.6)), glm::radians(160.0));
     state.time = 0.5;
     return state;
@@ -80,8 +80,8 @@ TEST(WindowParity, ReplayedDragGivesTheWindowsLastDragAndKeys) {
                                          folder / "capture.json"});
     ASSERT_EQ(capture.exitCode, 0) << capture.stderrText;
 
-    const ui::AppState fromWindow = app::loadStateFile(folder / "window.json");
-    const ui::AppState fromCapture = app::loadStateFile(folder / "capture.json");
+    const sandbox::AppState fromWindow = app::loadStateFile(folder / "window.json");
+    const sandbox::AppState fromCapture = app::loadStateFile(folder / "capture.json");
     ASSERT_TRUE(fromWindow.lastDrag.has_value());
     ASSERT_TRUE(fromCapture.lastDrag.has_value());
     constexpr double kTolerance = 1e-12;  // the same doubles through the same code

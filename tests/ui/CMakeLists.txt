@@ -5,21 +5,20 @@
 add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp euler_view_test.cpp
   drag_style_input_test.cpp demo_library_test.cpp keyframes_test.cpp polyline_test.cpp
   text_wrap_test.cpp s3_scene_test.cpp)
-target_link_libraries(rotlab_ui_tests PRIVATE rotlab_ui_core GTest::gtest_main rotlab_warnings)
+target_link_libraries(rotlab_ui_tests PRIVATE rotlab_sandbox GTest::gtest_main rotlab_warnings)
 rotlab_gtests(rotlab_ui_tests COST 8)
 
 # The inspector's Formulas against the `rotlab calc` binary on the same inputs.
-find_package(nlohmann_json REQUIRED)
 add_executable(rotlab_ui_formulas_tests formulas_test.cpp pane_calc_test.cpp ../app/run_process.cpp)
 target_link_libraries(rotlab_ui_formulas_tests
-  PRIVATE rotlab_ui_core nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
+  PRIVATE rotlab_sandbox nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
 target_compile_definitions(rotlab_ui_formulas_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
 add_dependencies(rotlab_ui_formulas_tests rotlab)
 rotlab_gtests(rotlab_ui_formulas_tests)
 
 # ui::Frame in process under OSMesa: what the frame lays out fits (no clipped panel).
 add_executable(rotlab_ui_frame_tests frame_fit_test.cpp)
-target_link_libraries(rotlab_ui_frame_tests PRIVATE rotlab_hosts rotlab_ui GTest::gtest_main rotlab_warnings)
+target_link_libraries(rotlab_ui_frame_tests PRIVATE rotlab_hosts rotlab_ui rotlab_files GTest::gtest_main rotlab_warnings)
 if(ROTLAB_SANITIZE)
   rotlab_gtests(rotlab_ui_frame_tests COST 150 PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-osmesa.supp:print_suppressions=0")
@@ -31,12 +30,12 @@ endif()
 # (a Dear ImGui context for the clipboard; no GL).
 add_executable(rotlab_paste_state_tests paste_state_test.cpp)
 target_link_libraries(rotlab_paste_state_tests
-  PRIVATE rotlab_ui rotlab_app_core GTest::gtest_main rotlab_warnings)
+  PRIVATE rotlab_ui rotlab_calc rotlab_files GTest::gtest_main rotlab_warnings)
 rotlab_gtests(rotlab_paste_state_tests)
 
 # The layout and arcball circles the window uses, as JSON, for the window tests to aim with.
 add_executable(ui_layout_probe layout_probe.cpp)
-target_link_libraries(ui_layout_probe PRIVATE rotlab_ui_core rotlab_app_core rotlab_demos rotlab_warnings)
+target_link_libraries(ui_layout_probe PRIVATE rotlab_sandbox rotlab_calc rotlab_files rotlab_files rotlab_warnings)
 
 # docs/arcball-drag.input's comment names the circle the drag aims at: it is the window's.
 add_test(NAME ui_docs_drag_input_names_the_windows_circle

@@ -39,7 +39,7 @@ protected:
     }
 
     // The bounding box of the vertices drawCaptions added for `caption`.
-    Box drawnBox(const Caption& caption) {
+    Box drawnBox(const sandbox::Caption& caption) {
         ImDrawList* list = ImGui::GetForegroundDrawList();
         const int before = list->VtxBuffer.Size;
         drawCaptions({caption}, *font_);
@@ -70,13 +70,13 @@ TEST_F(CaptionFrame, EachCornerPutsTheBoxOnThatSideOfThePosition) {
     const Vec2 size = captionBoxSize(*font_, text);
     const Vec2 at{400.0, 300.0};
     struct Case {
-        Caption::Corner corner;
+        sandbox::Caption::Corner corner;
         double x0, y0;  // the box's expected top-left
     };
-    for (const Case& c : {Case{Caption::Corner::TopLeft, 400.0, 300.0},
-                          Case{Caption::Corner::TopRight, 400.0 - size.x, 300.0},
-                          Case{Caption::Corner::BottomLeft, 400.0, 300.0 - size.y},
-                          Case{Caption::Corner::BottomRight, 400.0 - size.x, 300.0 - size.y}}) {
+    for (const Case& c : {Case{sandbox::Caption::Corner::TopLeft, 400.0, 300.0},
+                          Case{sandbox::Caption::Corner::TopRight, 400.0 - size.x, 300.0},
+                          Case{sandbox::Caption::Corner::BottomLeft, 400.0, 300.0 - size.y},
+                          Case{sandbox::Caption::Corner::BottomRight, 400.0 - size.x, 300.0 - size.y}}) {
         const Box box = drawnBox({text, at, c.corner});
         EXPECT_FLOAT_EQ(box.x0, static_cast<float>(c.x0));
         EXPECT_FLOAT_EQ(box.y0, static_cast<float>(c.y0));
@@ -86,7 +86,7 @@ TEST_F(CaptionFrame, EachCornerPutsTheBoxOnThatSideOfThePosition) {
 }
 
 TEST_F(CaptionFrame, BoxCornersLandOnWholePixels) {
-    const Box box = drawnBox({"x", {100.4, 50.6}, Caption::Corner::TopLeft});
+    const Box box = drawnBox({"x", {100.4, 50.6}, sandbox::Caption::Corner::TopLeft});
     EXPECT_FLOAT_EQ(box.x0, 100.0f);
     EXPECT_FLOAT_EQ(box.y0, 51.0f);
 }

@@ -1,5 +1,5 @@
-// Stepping through the Demos menu (ui/demo_library.h): the presenter's ← / → and Page keys.
-#include "ui/demo_library.h"
+// Stepping through the Demos menu (sandbox/demo_library.h): the presenter's ← / → and Page keys.
+#include "sandbox/demo_library.h"
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 
 namespace {
 
-using rotlab::ui::AppState;
-using rotlab::ui::DemoLibrary;
-using rotlab::ui::DemoMenuEntry;
-using rotlab::ui::steppedDemo;
+using rotlab::sandbox::AppState;
+using rotlab::sandbox::DemoLibrary;
+using rotlab::sandbox::DemoMenuEntry;
+using rotlab::sandbox::steppedDemo;
 
 const std::vector<DemoMenuEntry> kMenu = {{"one", "One"}, {"two", "Two"}, {"three", "Three"}};
 
@@ -48,10 +48,10 @@ TEST(DemoSteps, OpenDemoSetsTheWholeStateOrSaysWhyNot) {
     };
     AppState state;
     state.time = 0.75;
-    rotlab::ui::openDemo(state, library, "one");
+    rotlab::sandbox::openDemo(state, library, "one");
     EXPECT_EQ(state.time, 0.125);
     EXPECT_EQ(state.demo, "one");
-    rotlab::ui::openDemo(state, library, "two");
+    rotlab::sandbox::openDemo(state, library, "two");
     EXPECT_EQ(state.demo, "one") << "a failed load leaves the state";
     EXPECT_EQ(state.statusMessage, "demo: demo 'two': card: missing");
 }
@@ -68,13 +68,13 @@ TEST(DemoSteps, RestartLoadsTheOpenDemoAgainFromItsStart) {
         return s;
     };
     AppState state;
-    EXPECT_FALSE(rotlab::ui::restartDemo(state, library)) << "no demo open";
+    EXPECT_FALSE(rotlab::sandbox::restartDemo(state, library)) << "no demo open";
     EXPECT_EQ(state.time, AppState{}.time);
-    rotlab::ui::openDemo(state, library, "two");
+    rotlab::sandbox::openDemo(state, library, "two");
     state.time = 0.1;
     state.keys[1].r = rotlab::Quat{0.0, 1.0, 0.0, 0.0};
     state.fontSize = 30.0f;
-    EXPECT_TRUE(rotlab::ui::restartDemo(state, library));
+    EXPECT_TRUE(rotlab::sandbox::restartDemo(state, library));
     EXPECT_EQ(state.demo, "two");
     EXPECT_EQ(state.time, 0.9);
     EXPECT_EQ(state.keys[1].r, rotlab::Quat::identity());
@@ -84,16 +84,16 @@ TEST(DemoSteps, RestartLoadsTheOpenDemoAgainFromItsStart) {
 TEST(DemoSteps, TheMenuMarksTheOpenDemoOnly) {
     AppState state;
     state.demo = "two";
-    EXPECT_EQ(rotlab::ui::demoMenuLabel(kMenu[1], state), "● Two");
-    EXPECT_EQ(rotlab::ui::demoMenuLabel(kMenu[0], state).find("●"), std::string::npos);
-    EXPECT_NE(rotlab::ui::demoMenuLabel(kMenu[0], state).find("One"), std::string::npos);
+    EXPECT_EQ(rotlab::sandbox::demoMenuLabel(kMenu[1], state), "● Two");
+    EXPECT_EQ(rotlab::sandbox::demoMenuLabel(kMenu[0], state).find("●"), std::string::npos);
+    EXPECT_NE(rotlab::sandbox::demoMenuLabel(kMenu[0], state).find("One"), std::string::npos);
 }
 
 TEST(DemoCardText, ADecimalPointBetweenDigitsIsADotImGuiDoesNotWrapAfter) {
-    EXPECT_EQ(rotlab::ui::cardTextKeepingNumbersWhole("area, 0.840 sr = 48.12°. Then"),
+    EXPECT_EQ(rotlab::sandbox::cardTextKeepingNumbersWhole("area, 0.840 sr = 48.12°. Then"),
               "area, 0\u2024840 sr = 48\u202412°. Then");
     // A full stop after a number, or before one, stays a full stop.
-    EXPECT_EQ(rotlab::ui::cardTextKeepingNumbersWhole("at 90. .5 end."), "at 90. .5 end.");
+    EXPECT_EQ(rotlab::sandbox::cardTextKeepingNumbersWhole("at 90. .5 end."), "at 90. .5 end.");
 }
 
 }  // namespace

@@ -2,10 +2,10 @@
 // (applyInput → applyMouseEvent): the style and constraint the state names reach the arcball,
 // Shift/Ctrl at the press constrain one drag, and a drag in the S³ view turns the view, not a key.
 #include "ui/frame.h"
-#include "ui/input.h"
-#include "ui/layout.h"
-#include "ui/pane_view.h"
-#include "ui/s3_scene.h"
+#include "sandbox/input.h"
+#include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
+#include "sandbox/s3_view.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 const Vec2 kWindow{1600.0, 900.0};
@@ -202,7 +202,7 @@ TEST(DragStyleInput, DragInTheS3ViewTurnsTheViewNotAKey) {
     EXPECT_NEAR(s.s3View.z, expected.z, 1e-12);
 }
 
-TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
+TEST(S3View, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
     // Key B dragged in the matrix pane from its circle's left rim to its right rim through the
     // centre: φ = π, θ = 2φ = 360°, the rotation is B again but the quaternion is −B. The S³
     // view's drag path runs from B to −B, through the outside of the ball.
@@ -216,7 +216,7 @@ TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
     applyInput(s, dragInput(path, false, false, /*release=*/false));
     ASSERT_TRUE(s.drag);
     EXPECT_LE(std::abs(dot(s.keys[1].r, -b0) - 1.0), 1e-12);  // −B: the same rotation
-    const S3Scene scene = s3Scene(s);
+    const S3View scene = buildS3View(s);
     ASSERT_EQ(scene.dragPath.size(), static_cast<std::size_t>(kS3ArcSamples));
     // Compared as quaternions (the projection stretches errors by 1/(1 + w)² near −1).
     const Quat first = inverseStereographic(*scene.dragPath.front());
@@ -228,7 +228,7 @@ TEST(S3Scene, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
     EXPECT_GT(farthest, 1.0);
 }
 
-TEST(S3Scene, CurrentQuaternionIsTheDraggedKeyWhileAKeyIsDragged) {
+TEST(S3View, CurrentQuaternionIsTheDraggedKeyWhileAKeyIsDragged) {
     // While key B is dragged every pane shows it at T = 1 (shownTime): so does the S³ view's
     // Q, not slerp at state.time = ½; key A's drag shows T = 0.
     for (const std::size_t key : {std::size_t{1}, std::size_t{0}}) {
@@ -242,7 +242,7 @@ TEST(S3Scene, CurrentQuaternionIsTheDraggedKeyWhileAKeyIsDragged) {
                                 /*release=*/false));
         ASSERT_TRUE(s.drag);
         const Quat dragged = s.keys[key].r;
-        const Quat shown = inverseStereographic(*s3Scene(s).current);
+        const Quat shown = inverseStereographic(*buildS3View(s).current);
         EXPECT_NEAR(std::abs(dot(shown, dragged)), 1.0, 1e-12) << "Q is the dragged key";
         // Released, the view is back at T.
         FrameInput release;
@@ -251,36 +251,36 @@ TEST(S3Scene, CurrentQuaternionIsTheDraggedKeyWhileAKeyIsDragged) {
         applyInput(s, release);
         ASSERT_FALSE(s.drag);
         const Quat atTime = slerp(s.keys[0].r, s.keys[1].r, 0.5, s.path);
-        EXPECT_NEAR(dot(inverseStereographic(*s3Scene(s).current), atTime), 1.0, 1e-12);
+        EXPECT_NEAR(dot(inverseStereographic(*buildS3View(s).current), atTime), 1.0, 1e-12);
     }
 }
 
-TEST(S3Scene, NamesTheSegmentsOwnKeysAndQOfTWithMoreThanTwoKeys) {
+TEST(S3View, NamesTheSegmentsOwnKeysAndQOfTWithMoreThanTwoKeys) {
     AppState s;  // two keys: A, B and Q(α), as the notes write them
-    EXPECT_EQ(s3Scene(s).nameA, "A");
-    EXPECT_EQ(s3Scene(s).nameB, "B");
-    EXPECT_EQ(s3Scene(s).nameQ, "Q(α)");
+    EXPECT_EQ(buildS3View(s).nameA, "A");
+    EXPECT_EQ(buildS3View(s).nameB, "B");
+    EXPECT_EQ(buildS3View(s).nameQ, "Q(α)");
     for (int i = 0; i < 3; ++i) {
         s.keys.push_back(Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 0.4 * (i + 1))));
     }
     s.time = 2.5;  // the third segment, keys C and D: its arcs are drawn between them
-    const S3Scene scene = s3Scene(s);
+    const S3View scene = buildS3View(s);
     EXPECT_EQ(scene.nameA, "C");
     EXPECT_EQ(scene.nameB, "D");
     EXPECT_EQ(scene.nameQ, "Q(T)");
     EXPECT_NEAR(std::abs(dot(inverseStereographic(*scene.keyA), s.keys[2].r)), 1.0, 1e-12);
 }
 
-TEST(S3Scene, WithASplineSchemeTheDrawnQuaternionCurveIsThePanesAndQOfTIsOnIt) {
+TEST(S3View, WithASplineSchemeTheDrawnQuaternionCurveIsThePanesAndQOfTIsOnIt) {
     AppState s;
     for (int i = 0; i < 3; ++i) {
         s.keys.push_back(Rbt::fromRotation(fromAxisAngle({0.3 * i, 1.0, -0.5}, 0.7 * (i + 1))));
     }
     s.time = 2.25;  // sample 24 of 96 on the third segment
-    EXPECT_TRUE(s3Scene(s).splinePath.empty()) << "piecewise slerp's way is the short arc";
+    EXPECT_TRUE(buildS3View(s).splinePath.empty()) << "piecewise slerp's way is the short arc";
     for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
         s.scheme = scheme;
-        const S3Scene scene = s3Scene(s);
+        const S3View scene = buildS3View(s);
         ASSERT_EQ(scene.splinePath.size(), static_cast<std::size_t>(kS3ArcSamples));
         EXPECT_NEAR(glm::length(*scene.splinePath[24] - *scene.current), 0.0, 1e-12) << "Q(T) is on it";
         EXPECT_NEAR(glm::length(*scene.splinePath[0] - *scene.keyA), 0.0, 1e-12) << "from key C";
@@ -298,9 +298,9 @@ TEST(S3Scene, WithASplineSchemeTheDrawnQuaternionCurveIsThePanesAndQOfTIsOnIt) {
     }
 }
 
-TEST(S3Scene, WithTwoKeysThePanesPathsAreTheLerpsBetweenTheKeys) {
+TEST(S3View, WithTwoKeysThePanesPathsAreTheLerpsBetweenTheKeys) {
     AppState s;  // the default keys: the matrix and Euler curves as the notes define them
-    const S3Scene scene = s3Scene(s);
+    const S3View scene = buildS3View(s);
     const Quat a = s.keys[0].r, b = s.keys[1].r;
     for (const std::size_t k : {std::size_t{10}, std::size_t{48}, std::size_t{80}}) {
         const double t = static_cast<double>(k) / (kS3ArcSamples - 1);
@@ -311,11 +311,11 @@ TEST(S3Scene, WithTwoKeysThePanesPathsAreTheLerpsBetweenTheKeys) {
     }
 }
 
-TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
+TEST(S3View, ShortArcInsideTheBallLongArcThroughTheOutside) {
     AppState s;
     s.keys[0].r = Quat::identity();
     s.keys[1].r = fromAxisAngle({0, 1, 0}, 170.0 * std::numbers::pi / 180.0);
-    const S3Scene scene = s3Scene(s);
+    const S3View scene = buildS3View(s);
     double shortMax = 0.0, longMax = 0.0;
     for (const auto& p : scene.shortArc) shortMax = std::max(shortMax, glm::length(*p));
     for (const auto& p : scene.longArc) longMax = std::max(longMax, glm::length(*p));
@@ -323,7 +323,7 @@ TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
     EXPECT_GT(longMax, 1.0);
     EXPECT_FALSE(scene.longHighlighted);
     s.path = PowerPath::Long;
-    EXPECT_TRUE(s3Scene(s).longHighlighted);
+    EXPECT_TRUE(buildS3View(s).longHighlighted);
     // Q(α) and −Q(α) are inversions of each other.
     const Vec3 p = *scene.current, m = *scene.minusCurrent;
     EXPECT_LE(glm::length(m + p / glm::dot(p, p)), 1e-12);
@@ -334,4 +334,4 @@ TEST(S3Scene, ShortArcInsideTheBallLongArcThroughTheOutside) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

@@ -1,5 +1,5 @@
-// The Euler pane's readout, gimbal rings and turns one by one (ui/euler_view.h).
-#include "ui/euler_view.h"
+// The Euler pane's readout, gimbal rings and turns one by one (sandbox/euler_view.h).
+#include "sandbox/euler_view.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -136,4 +136,4 @@ TEST(TurnsOneByOne, IntrinsicTurnsAboutTheMovedAxisExtrinsicAboutTheFixedOne) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

@@ -1,11 +1,11 @@
-// The inspector's Formulas (ui::formulaTerms), the key editor's unit quaternion and the drag's
+// The inspector's Formulas (sandbox::formulaTerms), the key editor's unit quaternion and the drag's
 // lift against `rotlab calc` on the same inputs: every number shown is the one the calculator
 // prints for it.
 #include "../app/run_process.h"
-#include "ui/formulas.h"
-#include "ui/input.h"
-#include "ui/layout.h"
-#include "ui/pane_view.h"
+#include "sandbox/formulas.h"
+#include "sandbox/input.h"
+#include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
 #include "ui/panels.h"
 
 #include <cmath>
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 using nlohmann::json;
@@ -257,4 +257,4 @@ TEST(Formulas, KeyMOpensTheFormulasWhereTheyCanBeReadAndClosesThemThere) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

@@ -1,16 +1,16 @@
 // ui::Frame under OSMesa, in process: at every font size from 10 to 48 px, at 1600x900 and
 // 1920x1080, with and without the inspector, no panel clips its content (what does not fit
 // wraps, shrinks or scrolls), and the pane titles fit their panes.
-#include "app/demo.h"
-#include "app/host_osmesa.h"
+#include "app/files/demo.h"
+#include "app/hosts/host_osmesa.h"
 #include "render/scene.h"
-#include "app/state_file.h"
+#include "app/files/state_file.h"
 #include "ui/frame.h"
-#include "ui/layout.h"
+#include "sandbox/layout.h"
 #include "ui/panel_style.h"
 #include "ui/panels.h"
-#include "ui/pane_view.h"
-#include "ui/s3_scene.h"
+#include "sandbox/pane_view.h"
+#include "sandbox/s3_view.h"
 
 #include <imgui_internal.h>
 
@@ -49,13 +49,13 @@ protected:
     }
 
     // Runs the frame until it settles (as capture does: four frames size a window and its
-    // scrollbars, app/capture.cpp) and returns what clipped.
+    // scrollbars, app/capture/capture.cpp) and returns what clipped.
     // `w` in logical pixels, drawn at `ratio` device pixels each (a phone at 3x, a 4K laptop
     // at 2x): the framebuffer is w × ratio, the layout and Dear ImGui's coordinates w.
-    static std::vector<std::string> clippedAt(const Window& w, AppState state, int ratio = 1,
+    static std::vector<std::string> clippedAt(const Window& w, sandbox::AppState state, int ratio = 1,
                                               bool drawCard = false) {
         host_->resize(w.width * ratio, w.height * ratio);
-        FrameInput input;
+        sandbox::FrameInput input;
         input.windowSize = {static_cast<double>(w.width), static_cast<double>(w.height)};
         input.framebufferWidth = w.width * ratio;
         input.framebufferHeight = w.height * ratio;
@@ -68,9 +68,9 @@ protected:
 
     static app::OsMesaHost* host_;
     static Frame* frame_;
-    static DemoLibrary demos_;
+    static sandbox::DemoLibrary demos_;
 };
-DemoLibrary FrameFit::demos_;
+sandbox::DemoLibrary FrameFit::demos_;
 app::OsMesaHost* FrameFit::host_ = nullptr;
 Frame* FrameFit::frame_ = nullptr;
 
@@ -82,17 +82,17 @@ std::string joined(const std::vector<std::string>& lines) {
 
 TEST_F(FrameFit, NoPanelClipsFromFont10To48AtBothSizesWithAndWithoutTheInspector) {
     for (const Window w : {Window{1600, 900}, Window{1920, 1080}}) {
-        for (const InspectorVisibility inspector :
-             {InspectorVisibility::Shown, InspectorVisibility::Hidden}) {
+        for (const sandbox::InspectorVisibility inspector :
+             {sandbox::InspectorVisibility::Shown, sandbox::InspectorVisibility::Hidden}) {
             for (float font = 10.0f; font <= 48.0f; font += 2.0f) {
-                AppState state;
+                sandbox::AppState state;
                 state.fontSize = font;
                 state.inspector = inspector;
                 state.showFormulas = true;
                 const std::vector<std::string> clipped = clippedAt(w, state);
                 EXPECT_TRUE(clipped.empty())
                     << w.width << "x" << w.height << " font " << font
-                    << (inspector == InspectorVisibility::Shown ? " inspector" : " no inspector")
+                    << (inspector == sandbox::InspectorVisibility::Shown ? " inspector" : " no inspector")
                     << joined(clipped);
             }
         }
@@ -101,7 +101,7 @@ TEST_F(FrameFit, NoPanelClipsFromFont10To48AtBothSizesWithAndWithoutTheInspector
 
 TEST_F(FrameFit, WithFiveKeysTheTimelineAndEveryPanelFitFromFont10To48) {
     for (float font = 10.0f; font <= 48.0f; font += 6.0f) {
-        AppState state;
+        sandbox::AppState state;
         state.keys.resize(5);  // the timeline strip appears under the toolbar
         state.time = 2.5;
         state.selectedKey = 4;
@@ -130,9 +130,9 @@ std::string screenName(const Screen& s, float font) {
 TEST_F(FrameFit, OnEveryScreenNoPanelCutsItsTextOutsideAScrollRegion) {
     for (const Screen& screen : kScreens) {
         for (const float font : {10.0f, 18.0f, 28.0f, 36.0f, 48.0f}) {
-            for (const auto inspector : {InspectorVisibility::Shown, InspectorVisibility::Hidden}) {
+            for (const auto inspector : {sandbox::InspectorVisibility::Shown, sandbox::InspectorVisibility::Hidden}) {
                 for (int variant = 0; variant < 3; ++variant) {
-                    AppState state;
+                    sandbox::AppState state;
                     state.fontSize = font;
                     state.inspector = inspector;
                     state.drawerOpen = true;  // where the inspector is a drawer, open
@@ -145,7 +145,7 @@ TEST_F(FrameFit, OnEveryScreenNoPanelCutsItsTextOutsideAScrollRegion) {
                     const std::vector<std::string> clipped = clippedAt(screen.logical, state, screen.ratio);
                     EXPECT_TRUE(clipped.empty())
                         << screenName(screen, font)
-                        << (inspector == InspectorVisibility::Shown ? " inspector" : "")
+                        << (inspector == sandbox::InspectorVisibility::Shown ? " inspector" : "")
                         << (variant == 1 ? " five keys" : variant == 2 ? " S³" : "") << joined(clipped);
                 }
             }
@@ -153,7 +153,7 @@ TEST_F(FrameFit, OnEveryScreenNoPanelCutsItsTextOutsideAScrollRegion) {
     }
 }
 
-// The card's limits (app/state_file.h) keep its window's draw list within 16-bit indices
+// The card's limits (app/files/state_file.h) keep its window's draw list within 16-bit indices
 // whatever the font: Dear ImGui writes each text item as one run of vertices, so no vertex
 // offset could split a longer one (a 25 KB text aborted the frame).
 TEST_F(FrameFit, ACardAtEveryLimitKeepsItsDrawListWithin16BitIndices) {
@@ -164,15 +164,15 @@ TEST_F(FrameFit, ACardAtEveryLimitKeepsItsDrawListWithin16BitIndices) {
     };
     // Each string at its limit, and the text alone as the card's last item: the item at the
     // card's foot stays visible, and a visible wrapped item is drawn whole, however tall.
-    const DemoCard cards[] = {
+    const sandbox::DemoCard cards[] = {
         {words(app::kMaxCardTitleBytes), words(app::kMaxCardTextBytes), words(app::kMaxCardClaimBytes)},
         {"t", words(app::kMaxCardTextBytes), ""},
         {"t", "", words(app::kMaxCardClaimBytes)},
     };
-    for (const DemoCard& card : cards) {
+    for (const sandbox::DemoCard& card : cards) {
         for (const Window w : {Window{1600, 900}, Window{1920, 1080}}) {
             for (const float font : {10.0f, 48.0f}) {
-                AppState state;
+                sandbox::AppState state;
                 state.card = card;
                 state.fontSize = font;
                 clippedAt(w, state, 1, /*drawCard=*/true);
@@ -196,10 +196,10 @@ TEST_F(FrameFit, ACardAtEveryLimitKeepsItsDrawListWithin16BitIndices) {
 // Every demo's card, on every screen at a projector font: the card and the
 // panels under it cut nothing outside a scroll region.
 TEST_F(FrameFit, EveryDemosCardFitsOnEveryScreen) {
-    for (const DemoMenuEntry& entry : demos_.entries) {
+    for (const sandbox::DemoMenuEntry& entry : demos_.entries) {
         for (const Screen& screen : kScreens) {
             for (const float font : {36.0f}) {  // font 18 at 1600x900: DemoCapture, the window sweep
-                AppState state = app::loadDemo(entry.name).state;
+                sandbox::AppState state = app::loadDemo(entry.name).state;
                 state.fontSize = font;
                 ASSERT_TRUE(state.card) << entry.name;
                 const std::vector<std::string> clipped = clippedAt(screen.logical, state, screen.ratio);
@@ -230,13 +230,13 @@ int drawnPixels(const render::RgbaView& pixels, const Viewport& rect) {
 // left the backend's buffers without storage, and every panel drew nothing from then on).
 TEST_F(FrameFit, EveryPanelIsDrawnAfterEachOfTwelveFontChangesUpAndDown) {
     const Window w{1600, 900};
-    AppState state;
+    sandbox::AppState state;
     const float steps[] = {+2, +2, +2, -2, -2, -2, -2, -2, +2, +2, +2, -2};
     for (std::size_t i = 0; i < std::size(steps); ++i) {
         state.fontSize += steps[i];
         clippedAt(w, state);
         const render::RgbaView pixels = host_->finishedPixels();
-        const Layout layout = computeLayout({1600.0, 900.0}, state);
+        const sandbox::Layout layout = sandbox::computeLayout({1600.0, 900.0}, state);
         const std::string when = "after change " + std::to_string(i + 1) + " (font " +
                                  std::to_string(static_cast<int>(state.fontSize)) + ")";
         EXPECT_GT(drawnPixels(pixels, layout.toolbar), 500) << "toolbar " << when;
@@ -249,17 +249,17 @@ TEST_F(FrameFit, EveryPanelIsDrawnAfterEachOfTwelveFontChangesUpAndDown) {
 
 // Runs `state` itself (not a copy) for five frames at w, at 1 device pixel per logical pixel:
 // `mouse` in the first, and `typed` as a typed character (a shortcut key) in the first.
-void runFrames(Frame& frame, app::OsMesaHost& host, AppState& state, const Window& w,
-               std::vector<MouseEvent> mouse = {}, char typed = 0) {
+void runFrames(Frame& frame, app::OsMesaHost& host, sandbox::AppState& state, const Window& w,
+               std::vector<sandbox::MouseEvent> mouse = {}, char typed = 0) {
     host.resize(w.width, w.height);
-    FrameInput input;
+    sandbox::FrameInput input;
     input.windowSize = {static_cast<double>(w.width), static_cast<double>(w.height)};
     input.framebufferWidth = w.width;
     input.framebufferHeight = w.height;
     ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
     for (int i = 0; i < 5; ++i) {
         if (i == 0 && typed != 0) ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(typed));
-        input.mouse = i == 0 ? mouse : std::vector<MouseEvent>{};
+        input.mouse = i == 0 ? mouse : std::vector<sandbox::MouseEvent>{};
         frame.run(state, input);
     }
 }
@@ -268,10 +268,10 @@ void runFrames(Frame& frame, app::OsMesaHost& host, AppState& state, const Windo
 // R_b R_a⁻¹, θ = 2·atan2(|v|, w), T^α with αθ, q) fit their panel with no scrolling, and so do
 // they at α = 1 of the odd-path demo, where q(1) = −B is said.
 TEST_F(FrameFit, TheQuaternionPanesPowerIsOnScreenAt1600x900Font18WithoutScrolling) {
-    AppState odd = app::loadDemo("euler-odd-path").state;
+    sandbox::AppState odd = app::loadDemo("euler-odd-path").state;
     odd.time = 1.0;
     odd.card.reset();
-    for (AppState state : {AppState{}, odd}) {
+    for (sandbox::AppState state : {sandbox::AppState{}, odd}) {
         runFrames(*frame_, *host_, state, Window{1600, 900});
         const ImGuiWindow* numbers = ImGui::FindWindowByName("##numbers2");
         ASSERT_NE(numbers, nullptr);
@@ -285,11 +285,11 @@ TEST_F(FrameFit, TheQuaternionPanesPowerIsOnScreenAt1600x900Font18WithoutScrolli
 // at 1600x900 font 18 (the column) and at a projector font (the drawer, closed before).
 TEST_F(FrameFit, KeyMOpensTheFormulasScrolledToThemWithoutSidewaysScroll) {
     for (const float font : {18.0f, 36.0f}) {
-        AppState state;
+        sandbox::AppState state;
         state.fontSize = font;
         runFrames(*frame_, *host_, state, Window{1600, 900}, {}, 'm');
         EXPECT_TRUE(state.showFormulas) << font;
-        EXPECT_EQ(state.inspector, InspectorVisibility::Shown);
+        EXPECT_EQ(state.inspector, sandbox::InspectorVisibility::Shown);
         const ImGuiWindow* inspector = ImGui::FindWindowByName("##inspector");
         ASSERT_NE(inspector, nullptr);
         EXPECT_TRUE(inspector->WasActive) << font;
@@ -304,8 +304,8 @@ TEST_F(FrameFit, KeyMOpensTheFormulasScrolledToThemWithoutSidewaysScroll) {
 }
 
 // The speed plot's height as the numbers panel of `pane` drew it last frame.
-float speedPlotHeight(PaneKind pane) {
-    const std::string name = "##numbers" + std::to_string(paneIndex(pane));
+float speedPlotHeight(sandbox::PaneKind pane) {
+    const std::string name = "##numbers" + std::to_string(sandbox::paneIndex(pane));
     ImGuiWindow* window = ImGui::FindWindowByName(name.c_str());
     if (!window) return -1.0f;
     return window->StateStorage.GetFloat(ImHashStr("##speedplotheight", 0, window->ID), -1.0f);
@@ -314,13 +314,13 @@ float speedPlotHeight(PaneKind pane) {
 TEST_F(FrameFit, TheEulerSpeedPlotKeepsAReadableHeightNearLockWithTheRingsAndTurnsOneByOne) {
     for (const float font : {18.0f, 24.0f, 28.0f}) {
         for (const Window w : {Window{1600, 900}, Window{1280, 720}}) {
-            AppState state = app::loadDemo("gimbal-lock").state;
+            sandbox::AppState state = app::loadDemo("gimbal-lock").state;
             state.fontSize = font;
             state.showGimbalRings = true;
             state.turns.shown = true;
             state.time = 0.5;
             runFrames(*frame_, *host_, state, w);
-            EXPECT_GE(speedPlotHeight(PaneKind::EulerLerp), 4.0f * font - 0.5f)
+            EXPECT_GE(speedPlotHeight(sandbox::PaneKind::EulerLerp), 4.0f * font - 0.5f)
                 << w.width << "x" << w.height << " font " << font;
         }
     }
@@ -340,7 +340,7 @@ TEST_F(FrameFit, HelpListsEachShortcutOnce) {
 }
 
 TEST_F(FrameFit, ACardsNumberIsNeverWrappedInsideIt) {
-    AppState state = app::loadDemo("arcball-trackball-loop").state;
+    sandbox::AppState state = app::loadDemo("arcball-trackball-loop").state;
     runFrames(*frame_, *host_, state, Window{1600, 900});
     ImFont* font = ImGui::GetFont();
     const float size = ImGui::GetFontSize();
@@ -351,7 +351,7 @@ TEST_F(FrameFit, ACardsNumberIsNeverWrappedInsideIt) {
     const float width = font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str(), text.c_str() + at + 2).x + 1.0f;
     const char* cut = font->CalcWordWrapPositionA(1.0f, text.c_str(), text.c_str() + text.size(), width);
     EXPECT_EQ(cut, text.c_str() + at + 2) << "the card's raw text wraps inside 0.840";
-    const std::string drawn = cardTextKeepingNumbersWhole(text);
+    const std::string drawn = sandbox::cardTextKeepingNumbersWhole(text);
     const std::size_t drawnAt = drawn.find("0\u2024840 sr");
     ASSERT_NE(drawnAt, std::string::npos);
     const char* drawnCut = font->CalcWordWrapPositionA(1.0f, drawn.c_str(), drawn.c_str() + drawn.size(), width);
@@ -359,11 +359,11 @@ TEST_F(FrameFit, ACardsNumberIsNeverWrappedInsideIt) {
 }
 
 TEST_F(FrameFit, TheS3ViewOpensWithThePathAcrossTheScreen) {
-    AppState state = app::loadDemo("s3-double-cover").state;
+    sandbox::AppState state = app::loadDemo("s3-double-cover").state;
     ASSERT_TRUE(state.showS3);
     const Quat before = state.s3View;
     runFrames(*frame_, *host_, state, Window{1600, 900});
-    const S3Scene scene = s3Scene(state);
+    const sandbox::S3View scene = sandbox::buildS3View(state);
     EXPECT_NE(state.s3View, before);
     // Q(α), outside the ball (w < 0), is drawn outside the outline: at its own |p|.
     const Vec3 q = rotate(state.s3View, *scene.current);
@@ -377,16 +377,16 @@ TEST_F(FrameFit, TheS3ViewOpensWithThePathAcrossTheScreen) {
 }
 
 TEST_F(FrameFit, AConstrainedDragDrawsItsCircleInItsOwnColourNotThePointerPathsGreen) {
-    AppState state;
+    sandbox::AppState state;
     const Window w{1600, 900};
-    const Layout layout = computeLayout({1600.0, 900.0}, state);
-    const Viewport pane = layout.panes[paneIndex(PaneKind::QuatPower)];
-    const ScreenCircle c = *arcballCircle(state, pane);
-    std::vector<MouseEvent> mouse;
+    const sandbox::Layout layout = sandbox::computeLayout({1600.0, 900.0}, state);
+    const Viewport pane = layout.panes[sandbox::paneIndex(sandbox::PaneKind::QuatPower)];
+    const ScreenCircle c = *sandbox::arcballCircle(state, pane);
+    std::vector<sandbox::MouseEvent> mouse;
     const Vec2 path[] = {c.center + Vec2{-20, -50}, c.center + Vec2{10, -52}, c.center + Vec2{70, -40}};
     for (std::size_t i = 0; i < std::size(path); ++i) {
-        MouseEvent e;
-        e.kind = i == 0 ? MouseEvent::Kind::Press : MouseEvent::Kind::Move;
+        sandbox::MouseEvent e;
+        e.kind = i == 0 ? sandbox::MouseEvent::Kind::Press : sandbox::MouseEvent::Kind::Move;
         e.position = path[i];
         e.shift = i == 0;
         mouse.push_back(e);

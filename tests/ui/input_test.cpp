@@ -1,7 +1,7 @@
 #include "ui/frame.h"
-#include "ui/input.h"
-#include "ui/layout.h"
-#include "ui/pane_view.h"
+#include "sandbox/input.h"
+#include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 #include <random>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 constexpr double kTight = 1e-12;
@@ -490,9 +490,9 @@ TEST(Zoom, ScrollUpMovesTheEyeTowardTheOriginAndIsClamped) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 MouseEvent routed(MouseEvent::Kind kind) {
@@ -518,4 +518,4 @@ TEST(ArcballMouseRouter, ADragKeepsItsMovesAndReleaseEvenOverAWidget) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

@@ -1,15 +1,15 @@
-// The keys as a timeline (ui/keyframes.h): the edits the timeline and the K / Delete shortcuts
+// The keys as a timeline (sandbox/keyframes.h): the edits the timeline and the K / Delete shortcuts
 // make, the track's mapping, and the layout's timeline strip (only with more than two keys).
-#include "ui/keyframes.h"
-#include "ui/input.h"
-#include "ui/layout.h"
-#include "ui/pane_view.h"
+#include "sandbox/keyframes.h"
+#include "sandbox/input.h"
+#include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 // Five keys about y at 0°, 30°, 60°, 90°, 120°, each translated by its index along x.
@@ -147,9 +147,9 @@ TEST(Keyframes, PlaybackRunsTheWholeTimelineAndLoopsAtTheLastKey) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 AppState fiveTurningKeys(SplineScheme scheme) {
@@ -227,10 +227,10 @@ TEST(KeyCurves, PiecewiseSlerpsAngularVelocityJumpsAtTheKeysCatmullRomsDoesNot) 
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox
 
 // ---- keys at a recording's times -------------------------------------------------------------
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 AppState timedState() {
@@ -279,4 +279,4 @@ TEST(KeyTimes, AddingAndDeletingKeysKeepsOneTimePerKeyFromZero) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

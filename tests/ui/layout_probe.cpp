@@ -2,10 +2,10 @@
 // pane's arcball circle for the state (the default state without a file) as one JSON object, so
 // the window tests (window_test.py) aim their xdotool drags with the very functions the window
 // uses. With --demo, "state" is also the demo's state as app::loadDemo gives it (serialized).
-#include "app/demo.h"
-#include "app/state_file.h"
-#include "ui/layout.h"
-#include "ui/pane_view.h"
+#include "app/files/demo.h"
+#include "app/files/state_file.h"
+#include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
 
 #include <nlohmann/json.hpp>
 
@@ -27,21 +27,21 @@ int main(int argc, char** argv) {
             return 2;
         }
         const bool demo = argc > 3 && std::string(argv[2]) == "--demo";
-        const ui::AppState state = demo       ? app::loadDemo(argv[3]).state
+        const sandbox::AppState state = demo       ? app::loadDemo(argv[3]).state
                                    : argc > 2 ? app::loadStateFile(argv[2])
-                                              : ui::AppState{};
+                                              : sandbox::AppState{};
         const Vec2 size{static_cast<double>(width), static_cast<double>(height)};
-        const ui::Layout layout = ui::computeLayout(size, state.fontSize, state.inspector);
+        const sandbox::Layout layout = sandbox::computeLayout(size, state.fontSize, state.inspector);
         auto rect = [](const Viewport& r) {
             return nlohmann::json::array({r.x, r.y, r.width, r.height});
         };
         nlohmann::json out;
         out["toolbar"] = rect(layout.toolbar);
         out["inspector"] = rect(layout.inspector);
-        for (int i = 0; i < ui::kPaneCount; ++i) {
+        for (int i = 0; i < sandbox::kPaneCount; ++i) {
             out["panes"].push_back(rect(layout.panes[i]));
             out["numbers"].push_back(rect(layout.numbers[i]));
-            const auto circle = ui::arcballCircle(state, layout.panes[i]);
+            const auto circle = sandbox::arcballCircle(state, layout.panes[i]);
             out["circles"].push_back(circle ? nlohmann::json::array({circle->center.x,
                                                                      circle->center.y,
                                                                      circle->radius})

@@ -1,11 +1,11 @@
-#include "ui/layout.h"
+#include "sandbox/layout.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <string>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 TEST(Layout, ThreeEqualPanesSideBySide) {
@@ -248,4 +248,4 @@ TEST(Layout, SoloShowsTheOnePaneAtEveryWidthWithoutTabs) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

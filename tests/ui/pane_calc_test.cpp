@@ -1,7 +1,7 @@
 // The quaternion pane's plots against `rotlab calc` on the same keys: the |ω⃗′| the pane plots
 // is calc spline's angular_acceleration, sample for sample.
 #include "../app/run_process.h"
-#include "ui/pane_view.h"
+#include "sandbox/pane_view.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 std::string arg(const Quat& q) {
@@ -44,4 +44,4 @@ TEST(PaneCalc, TheAccelerationPlotIsCalcSplinesAngularAccelerationAtEverySample)
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

@@ -1,9 +1,9 @@
-#include "ui/layout.h"
-#include "ui/pane_view.h"
+#include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
 
 #include "math/interpolation.h"
 #include "math/power.h"
-#include "ui/keyframes.h"
+#include "sandbox/keyframes.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 AppState halfTurnPair() {
@@ -308,9 +308,9 @@ TEST(PaneView, FormulaLinesBraceTheirSubscriptsAndCatmullRomsPointsAreNotNamedE)
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 // The quaternion pane writes the power out: T = R_b R_a⁻¹ named with T, θ read as
@@ -415,4 +415,4 @@ TEST(MatrixReadout, NotARotationForKeys06DegreesApartPrintsTheDeviationsDigits) 
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

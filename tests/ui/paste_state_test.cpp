@@ -1,7 +1,7 @@
 // Issue 14, item 4: a state pasted into a running window (Ctrl+V, the inspector's Paste JSON)
 // goes through the state codec's one validation; a bad one shows the codec's message and
 // leaves the current state exactly as it was (the window used to exit 2 later, in the frame).
-#include "app/state_codec.h"
+#include "app/files/state_codec.h"
 #include "ui/panels.h"
 
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 
 namespace {
 
-using rotlab::ui::AppState;
+using rotlab::sandbox::AppState;
 
 std::string gClipboard;
 

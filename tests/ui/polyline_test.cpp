@@ -1,5 +1,5 @@
-// simplifiedPolyline: the points a drawn path keeps (ui/polyline.h).
-#include "ui/polyline.h"
+// simplifiedPolyline: the points a drawn path keeps (sandbox/polyline.h).
+#include "sandbox/polyline.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 // The distance from p to the polyline `line` (its nearest segment).
@@ -79,4 +79,4 @@ TEST(SimplifiedPolyline, FewerThanThreePointsAndRepeatsComeBackDrawable) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

@@ -1,9 +1,9 @@
 // The S³ view's model: where its points are drawn (the view it opens with, their depth and w
 // tags) and what its legend lists.
-#include "ui/s3_scene.h"
+#include "sandbox/s3_view.h"
 
 #include "math/interpolation.h"
-#include "ui/pane_view.h"
+#include "sandbox/pane_view.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <numbers>
 #include <string>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -35,9 +35,9 @@ double fromCentre(const AppState& s, const Vec3& p) {
     return glm::length(s3Pixel(c, s.s3View, p) - c.center) / c.radius;
 }
 
-TEST(S3Scene, QWithNegativeWIsDrawnOutsideTheOutlineInTheViewItOpensWith) {
+TEST(S3View, QWithNegativeWIsDrawnOutsideTheOutlineInTheViewItOpensWith) {
     AppState s = doubleCover();
-    const S3Scene scene = s3Scene(s);
+    const S3View scene = buildS3View(s);
     ASSERT_TRUE(scene.current);
     EXPECT_LT(s3W(*scene.current), -0.3);
     EXPECT_EQ(s3WTag(*scene.current), " w<0");
@@ -55,13 +55,13 @@ TEST(S3Scene, QWithNegativeWIsDrawnOutsideTheOutlineInTheViewItOpensWith) {
     EXPECT_LT(s3Pixel(c, s.s3View, *scene.keyA).x, s3Pixel(c, s.s3View, *scene.keyB).x);
 }
 
-TEST(S3Scene, AnExactFlipsKeysAreTaggedOnTheSphereAndDrawnOnItsOutline) {
+TEST(S3View, AnExactFlipsKeysAreTaggedOnTheSphereAndDrawnOnItsOutline) {
     AppState s;
     const Vec3 axis = glm::normalize(Vec3{0.3, 1.0, 0.6});
     s.keys[1].r = Quat::fromScalarVector(0.0, axis);  // a half turn: w = 0
     s.keys[0].r = normalize(fromAxisAngle({1.0, 0.0, 0.0}, 0.7));
     s.time = 0.5;
-    const S3Scene scene = s3Scene(s);
+    const S3View scene = buildS3View(s);
     EXPECT_EQ(s3WTag(*scene.keyB), " w=0");
     EXPECT_EQ(s3WTag(*scene.minusB), " w=0");
     EXPECT_EQ(s3WTag(*scene.keyA), "");
@@ -73,7 +73,7 @@ TEST(S3Scene, AnExactFlipsKeysAreTaggedOnTheSphereAndDrawnOnItsOutline) {
     for (const auto& p : scene.shortArc) EXPECT_NEAR(s3Depth(s.s3View, *p), s3Depth(s.s3View, *scene.keyA), 1e-6);
 }
 
-TEST(S3Scene, MarkersOnTheSpheresFrontAreDrawnLargerThanOnItsBack) {
+TEST(S3View, MarkersOnTheSpheresFrontAreDrawnLargerThanOnItsBack) {
     const Quat view = Quat::identity();
     const float front = s3MarkerRadius(6.0f, s3Depth(view, Vec3{0.0, 0.0, 1.0}));
     const float middle = s3MarkerRadius(6.0f, s3Depth(view, Vec3{1.0, 0.0, 0.0}));
@@ -89,9 +89,9 @@ bool listed(const std::vector<S3LegendEntry>& legend, const std::string& text) {
                        [&](const S3LegendEntry& e) { return e.text.find(text) != std::string::npos; });
 }
 
-TEST(S3Scene, TheLegendListsOnlyTheMarkersThatAreDrawn) {
+TEST(S3View, TheLegendListsOnlyTheMarkersThatAreDrawn) {
     const AppState s = doubleCover();
-    const S3Scene scene = s3Scene(s);
+    const S3View scene = buildS3View(s);
     // −A, the image of −1, is at infinity: not drawn, not listed; −B and −Q(α) are.
     EXPECT_FALSE(scene.minusA && glm::length(*scene.minusA) <= kS3DrawRadius);
     const std::vector<S3LegendEntry> legend = s3Legend(scene, s);
@@ -103,12 +103,12 @@ TEST(S3Scene, TheLegendListsOnlyTheMarkersThatAreDrawn) {
     EXPECT_TRUE(listed(legend, "long arc (the pane's way)"));
 }
 
-TEST(S3Scene, TheLegendListsAMarkerAgainOnceItIsOnScreen) {
+TEST(S3View, TheLegendListsAMarkerAgainOnceItIsOnScreen) {
     AppState s = doubleCover();
     s.keys[0].r = normalize(fromAxisAngle({1.0, 0.0, 0.0}, 0.4));  // −A is then finite
-    const S3Scene scene = s3Scene(s);
+    const S3View scene = buildS3View(s);
     EXPECT_TRUE(listed(s3Legend(scene, s), "rings −A, −B, −Q(α)"));
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

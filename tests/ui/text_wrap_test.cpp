@@ -1,11 +1,11 @@
-#include "ui/text_wrap.h"
+#include "sandbox/text_wrap.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-namespace rotlab::ui {
+namespace rotlab::sandbox {
 namespace {
 
 // A monospaced width: one unit a character.
@@ -44,4 +44,4 @@ TEST(SpacedLines, EveryLineFitsWhenEveryWordDoes) {
 }
 
 }  // namespace
-}  // namespace rotlab::ui
+}  // namespace rotlab::sandbox

@@ -133,7 +133,7 @@ def default_state(path, **overrides):
         "version": 1,
         "keys": {"a": {"t": [0, 0, 0], "q": [1, 0, 0, 0]},
                  "b": {"t": [0, 0, 0], "q": [0.3153223623952687, 0, 0.9489846193555862, 0]}},
-        # The sandbox's default eye (ui/app_state.h): 6 from the origin, 20° up, pitched down.
+        # The sandbox's default eye (sandbox/app_state.h): 6 from the origin, 20° up, pitched down.
         "eye": {"t": [0, 2.0521208599540124, 5.638155724715451],
                 "q": [0.984807753012208, -0.17364817766693033, 0, 0]},
         "alpha": 0.5, "target": "b", "frame": "object-eye", "path": "short",

@@ -1,0 +1,61 @@
+#include "app/window/window_options.h"
+
+#include "app/cli/cli_args.h"
+#include "app/files/keys_csv.h"
+#include "app/cli/limits.h"
+#include "app/cli/options.h"
+#include "app/files/output_format.h"
+
+#include <cmath>
+
+namespace rotlab::app {
+
+WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
+    WindowOptions o;
+    using V = const std::string&;
+    OptionTable table;
+    table.unknownOption = [](const std::string& flag) {
+        return "unknown option " + flag + " (see rotlab --help)";
+    };
+    table.rows = {
+        {"--state", {}, true, [&o](V, V text) { o.statePath = text; }},
+        {"--demo", {}, true, [&o](V, V text) { o.demo = text; }},
+        {"--state-out", {}, true, [&o](V, V text) { o.stateOutPath = text; }},
+        {"--keys", {}, true, [&o](V, V text) { o.keysPath = text; }},
+        {"--fix-flips", {}, false, [&o](V, V) { o.fixFlips = true; }},
+        {"--keys-format", {}, true, [&o](V flag, V text) { o.keysFormat = parseKeysFormatOption(flag, text); }},
+        {"--every", {}, true, [&o](V flag, V text) { o.every = parseEveryOption(flag, text); }},
+        {"--screenshot", {}, true, [&o](V, V text) {
+             // The format follows the extension, as capture's -o; the window has PNG only.
+             bool png = false;
+             try {
+                 png = outputFormatOf(text) == OutputFormat::Png;
+             } catch (const UsageError&) {
+             }
+             if (!png) {
+                 throw UsageError("--screenshot: " + quotedForMessage(text) +
+                                  " is not a .png; the window writes PNG only (rotlab capture " +
+                                  "writes .webp, .gif and .mp4)");
+             }
+             o.screenshotPath = text;
+         }},
+        {"--frames", {}, true, [&o](V, V text) {
+             const double n = parseNumber("--frames", text);
+             if (!(n >= 1.0) || n != std::floor(n) || n > kMaxFrames) {
+                 throw UsageError("--frames: expected a whole number in 1.." + std::to_string(kMaxFrames) +
+                                  ", got " + quotedForMessage(text));
+             }
+             o.frames = static_cast<int>(n);
+         }},
+    };
+    table.conflicts = {
+        {"--state", "--demo", "--state and --demo exclude each other (a demo is a whole state)"},
+    };
+    const GivenOptions given = parseOptions(table, args);
+    if (o.fixFlips && !o.keysPath) throw UsageError("--fix-flips: only with --keys FILE.csv");
+    if (given.contains("--keys-format") && !o.keysPath) throw UsageError("--keys-format: only with --keys FILE");
+    if (given.contains("--every") && !o.keysPath) throw UsageError("--every: only with --keys FILE");
+    return o;
+}
+
+}  // namespace rotlab::app

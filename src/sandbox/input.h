@@ -1,0 +1,33 @@
+// Input to state: playback, the arcball events and zoom, applied without drawing (pure).
+#pragma once
+
+#include "sandbox/app_state.h"
+#include "sandbox/frame_input.h"
+#include "sandbox/layout.h"
+
+namespace rotlab::sandbox {
+
+// Advance the state by the input without drawing anything: playback of α, arcball drags
+// (press in a pane begins one, moves rotate the target, release ends it), scroll zoom.
+// Pure: no GL, no ImGui; the tests and the capture's replay use it directly.
+void applyInput(AppState& state, const FrameInput& input);
+
+// α += direction·speed·dt. Plain: past 1 it wraps to 0 (loop) or stops at 1. Ping-pong: α
+// runs a triangle wave of period 2 in phase φ (α = φ on [0,1], 2 − φ on [1,2]); at the end of
+// a period it wraps (loop) or stops at 0. Nothing happens while paused or for dt ≤ 0.
+void advancePlayback(AppState& state, double dtSeconds);
+// Play/pause; playing again from the end of a non-looping run restarts at α = 0.
+void togglePlayback(AppState& state);
+
+// One arcball event against the layout: button-0 press in a pane begins a drag on the sphere's
+// circle for the state's target and frame; a move sets target = A Q A⁻¹ target₀ with
+// Q = [v0·v1, v0×v1] (or the eye's swapped order) and records lastDrag; release ends it.
+void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& event);
+
+// Scroll zooms: the eye moves toward (scroll > 0) or away from the world origin, its distance
+// multiplied by 0.9^clicks and clamped to [kMinEyeDistance, kMaxEyeDistance].
+inline constexpr double kMinEyeDistance = 1.5;
+inline constexpr double kMaxEyeDistance = 60.0;
+void zoomEye(AppState& state, double scrollClicks);
+
+}  // namespace rotlab::sandbox
