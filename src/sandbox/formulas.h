@@ -1,6 +1,6 @@
 // The notes' formulas that the panes use but do not show, evaluated on the live state, for the
 // inspector's Formulas section (ui/formulas_panel.cpp). Pure: no GL, no ImGui; every number
-// is the math core's, the same functions `rotlab calc` prints (tests/app checks they agree).
+// is the math core's, the same functions `rotlab calc` prints (tests/sandbox checks they agree).
 #pragma once
 
 #include "math/arcball.h"

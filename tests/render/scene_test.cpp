@@ -4,7 +4,7 @@
 #include "math/power.h"
 #include "math/quat.h"
 #include "math/rbt.h"
-#include "pixel_checks.h"
+#include "support/pixel_checks.h"
 #include "render/gl.h"
 #include "render/png.h"
 #include "render/readback.h"

@@ -1,7 +1,7 @@
 // The drag styles, axis constraints and the S³ view through the window's own input path
 // (applyInput → applyMouseEvent): the style and constraint the state names reach the arcball,
 // Shift/Ctrl at the press constrain one drag, and a drag in the S³ view turns the view, not a key.
-#include "ui/frame.h"
+#include "sandbox/frame_input.h"
 #include "sandbox/input.h"
 #include "sandbox/layout.h"
 #include "sandbox/pane_view.h"

@@ -1,12 +1,11 @@
 // The inspector's Formulas (sandbox::formulaTerms), the key editor's unit quaternion and the drag's
 // lift against `rotlab calc` on the same inputs: every number shown is the one the calculator
 // prints for it.
-#include "../app/run_process.h"
+#include "support/run_process.h"
 #include "sandbox/formulas.h"
 #include "sandbox/input.h"
 #include "sandbox/layout.h"
 #include "sandbox/pane_view.h"
-#include "ui/panels.h"
 
 #include <cmath>
 

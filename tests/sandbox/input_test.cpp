@@ -1,4 +1,4 @@
-#include "ui/frame.h"
+#include "sandbox/frame_input.h"
 #include "sandbox/input.h"
 #include "sandbox/layout.h"
 #include "sandbox/pane_view.h"

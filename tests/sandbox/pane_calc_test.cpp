@@ -1,6 +1,6 @@
 // The quaternion pane's plots against `rotlab calc` on the same keys: the |ω⃗′| the pane plots
 // is calc spline's angular_acceleration, sample for sample.
-#include "../app/run_process.h"
+#include "support/run_process.h"
 #include "sandbox/pane_view.h"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,13 @@
-// Helpers for render tests: which cube face a pixel shows, pixel counts by colour, and a
-// default eye/projection like the sandbox's.
+// Helpers for the tests that look at pictures (render, capture, the window): which cube face
+// a pixel shows, pixel counts by colour, the difference of two images, and a PNG file read
+// back. Header-only: a test using it links rotlab_render.
 #pragma once
 
 #include "math/quat.h"
 #include "render/geometry.h"
 #include "render/image.h"
+#include "render/png.h"
+#include "support/temp_folder.h"
 
 #include <glm/ext/matrix_clip_space.hpp>
 #include <optional>
@@ -67,3 +70,12 @@ inline int maxChannelDifference(const RgbaImage& a, const RgbaImage& b) {
 }
 
 }  // namespace rotlab::render::testing
+
+namespace rotlab::testing {
+
+// The PNG file at `path`, decoded (render::decodePng's errors when it is not one).
+inline render::RgbaImage readPng(const std::string& path) {
+    return render::decodePng(readFile(path));
+}
+
+}  // namespace rotlab::testing

@@ -111,7 +111,7 @@ TEST_F(FrameFit, WithFiveKeysTheTimelineAndEveryPanelFitFromFont10To48) {
     }
 }
 
-// The screens of tests/ui/layout_test.cpp, in logical pixels with their pixel ratios.
+// The screens of tests/sandbox/layout_test.cpp, in logical pixels with their pixel ratios.
 struct Screen {
     Window logical;
     int ratio;

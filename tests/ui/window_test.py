@@ -497,7 +497,7 @@ def saved_fields(state):
 
 def loader_state(probe_binary, name):
     """The demo's state as app::loadDemo gives it (capture's is checked against the same in
-    tests/render/demo_capture_test.cpp)."""
+    tests/app/capture/demo_capture_test.cpp)."""
     return probe(probe_binary, "1600x900", "--demo", name)["state"]
 
 

@@ -2,7 +2,7 @@
 // window's way. The arcball over any path is one arcball from its first to its last point;
 // a trackball loop leaves the cap's area as a turn about the start; a constrained drag turns
 // about its axis by twice the angle between the projections; bad input is one line, exit 2.
-#include "run_process.h"
+#include "support/run_process.h"
 
 #include <gtest/gtest.h>
 

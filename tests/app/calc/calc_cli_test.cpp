@@ -1,5 +1,5 @@
 // Runs the built `rotlab calc` binary and checks what it prints and how it exits.
-#include "run_process.h"
+#include "support/run_process.h"
 
 #include <gtest/gtest.h>
 

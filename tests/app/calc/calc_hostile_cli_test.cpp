@@ -1,6 +1,6 @@
 // Issue 14 through the built binary: the exact commands the issue reports, each now a unit
 // quaternion (to 4e-16) or one line and exit 2.
-#include "run_process.h"
+#include "support/run_process.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // `rotlab calc spline` from the outside: the three schemes against closed forms (keys about
 // one axis, where every scheme reduces to the same scheme on the angle), the samples, the
 // key CSV, the help, and every bad input as one line and exit 2.
-#include "run_process.h"
+#include "support/run_process.h"
 
 #include <gtest/gtest.h>
 

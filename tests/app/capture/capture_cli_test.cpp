@@ -5,7 +5,9 @@
 #include "app/files/state_file.h"
 #include "sandbox/keyframes.h"
 #include "sandbox/layout.h"
-#include "run_rotlab.h"
+#include "support/pixel_checks.h"
+#include "support/run_process.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -27,19 +29,19 @@ std::vector<std::string> with(std::vector<std::string> args,
 }
 
 // exit 2, exactly one line on stderr containing `phrase`, and the folder holds only `kept`.
-void expectBadInput(const RunResult& run, const std::string& phrase, const TempFolder& folder,
+void expectBadInput(const ProcessResult& run, const std::string& phrase, const TempFolder& folder,
                     const std::vector<std::string>& kept = {}) {
-    EXPECT_EQ(run.exitCode, 2) << run.stderrText;
-    EXPECT_NE(run.stderrText.find(phrase), std::string::npos) << run.stderrText;
-    EXPECT_EQ(std::count(run.stderrText.begin(), run.stderrText.end(), '\n'), 1)
-        << run.stderrText;
+    EXPECT_EQ(run.exitCode, 2) << run.err;
+    EXPECT_NE(run.err.find(phrase), std::string::npos) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1)
+        << run.err;
     EXPECT_EQ(folder.files(), kept);
 }
 
 TEST(CaptureCli, WritesAPngOfTheRequestedSizeWithoutADisplay) {
     TempFolder folder;
-    const RunResult run = runRotlab(with({"capture", "-o", folder / "out.png"}));
-    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    const ProcessResult run = runRotlab(with({"capture", "-o", folder / "out.png"}));
+    ASSERT_EQ(run.exitCode, 0) << run.err;
     const render::RgbaImage image = readPng(folder / "out.png");
     EXPECT_EQ(image.width, 480);
     EXPECT_EQ(image.height, 270);
@@ -50,10 +52,10 @@ TEST(CaptureCli, SameInputsGiveByteIdenticalPngs) {
     TempFolder folder;
     writeFile(folder / "drag.txt", "0 left press 600 190\n2 left move 630 170\n4 left move 650 150\n");
     for (const char* name : {"a.png", "b.png"}) {
-        const RunResult run = runRotlab(with({"capture", "-o", folder / name, "--alpha", "0.3",
+        const ProcessResult run = runRotlab(with({"capture", "-o", folder / name, "--alpha", "0.3",
                                               "--input", folder / "drag.txt"},
                                              kMedium));
-        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+        ASSERT_EQ(run.exitCode, 0) << run.err;
     }
     EXPECT_TRUE(readFile(folder / "a.png") == readFile(folder / "b.png"));
 }
@@ -65,10 +67,10 @@ TEST(CaptureCli, ACaptionIsInsideEveryOnePaneCropS3Included) {
     for (const char* pane : {"matrix", "euler", "quat", "s3"}) {
         const std::string plain = folder / (std::string(pane) + ".png");
         const std::string captioned = folder / (std::string(pane) + "-caption.png");
-        RunResult run = runRotlab(with({"capture", "-o", plain, "--pane", pane}, kMedium));
-        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+        ProcessResult run = runRotlab(with({"capture", "-o", plain, "--pane", pane}, kMedium));
+        ASSERT_EQ(run.exitCode, 0) << run.err;
         run = runRotlab(with({"capture", "-o", captioned, "--pane", pane, "--caption", "a caption"}, kMedium));
-        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+        ASSERT_EQ(run.exitCode, 0) << run.err;
         EXPECT_FALSE(readFile(plain) == readFile(captioned)) << pane << ": the caption is not in the crop";
     }
 }
@@ -88,15 +90,15 @@ TEST(CaptureCli, SettledFramesAreSteady) {
 
 TEST(CaptureCli, FramesWriteNumberedFilesFromAlphaZeroToOne) {
     TempFolder folder;
-    const RunResult run = runRotlab(with({"capture", "-o", folder / "seq.png", "--frames", "3"}));
-    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    const ProcessResult run = runRotlab(with({"capture", "-o", folder / "seq.png", "--frames", "3"}));
+    ASSERT_EQ(run.exitCode, 0) << run.err;
     EXPECT_EQ(folder.files(),
               (std::vector<std::string>{"seq_000.png", "seq_001.png", "seq_002.png"}));
     // Each sequence frame is the single capture at its α: no frame lags behind its α.
     for (const auto& [index, alpha] : {std::pair{0, "0"}, std::pair{1, "0.5"}, std::pair{2, "1"}}) {
-        const RunResult single =
+        const ProcessResult single =
             runRotlab(with({"capture", "-o", folder / "single.png", "--alpha", alpha}));
-        ASSERT_EQ(single.exitCode, 0) << single.stderrText;
+        ASSERT_EQ(single.exitCode, 0) << single.err;
         EXPECT_TRUE(readFile(folder / ("seq_00" + std::to_string(index) + ".png")) == readFile(folder / "single.png"))
             << "frame " << index;
     }
@@ -104,21 +106,21 @@ TEST(CaptureCli, FramesWriteNumberedFilesFromAlphaZeroToOne) {
 
 TEST(CaptureCli, SheetTilesPaneCropsInOneImage) {
     TempFolder folder;
-    const RunResult pane =
+    const ProcessResult pane =
         runRotlab(with({"capture", "-o", folder / "pane.png", "--pane", "quat"}));
-    ASSERT_EQ(pane.exitCode, 0) << pane.stderrText;
+    ASSERT_EQ(pane.exitCode, 0) << pane.err;
     const render::RgbaImage cell = readPng(folder / "pane.png");
     EXPECT_LT(cell.width, 480 / 3 + 1);
-    const RunResult sheet = runRotlab(
+    const ProcessResult sheet = runRotlab(
         with({"capture", "-o", folder / "sheet.png", "--pane", "quat", "--sheet", "3x2"}));
-    ASSERT_EQ(sheet.exitCode, 0) << sheet.stderrText;
+    ASSERT_EQ(sheet.exitCode, 0) << sheet.err;
     const render::RgbaImage image = readPng(folder / "sheet.png");
     EXPECT_EQ(image.width, 3 * cell.width);
     EXPECT_EQ(image.height, 2 * cell.height);
     // The last cell is α = 1 and the pane crop at α = 1 is its pixels (but for the label).
-    const RunResult last = runRotlab(
+    const ProcessResult last = runRotlab(
         with({"capture", "-o", folder / "last.png", "--pane", "quat", "--alpha", "1"}));
-    ASSERT_EQ(last.exitCode, 0) << last.stderrText;
+    ASSERT_EQ(last.exitCode, 0) << last.err;
     const render::RgbaImage lastCell = readPng(folder / "last.png");
     const render::RgbaImage fromSheet =
         render::crop(image, {2 * cell.width, cell.height, cell.width, cell.height});
@@ -134,18 +136,18 @@ TEST(CaptureCli, StateOutRecordsTheReplayedDrag) {
     TempFolder folder;
     writeFile(folder / "drag.txt", "# a short drag in the quaternion pane\n0 left press 600 190\n"
                                    "1 left move 640 170\n2 left release 640 170\n");
-    const RunResult run = runRotlab(with({"capture", "-o", folder / "out.png", "--input",
+    const ProcessResult run = runRotlab(with({"capture", "-o", folder / "out.png", "--input",
                                           folder / "drag.txt", "--state-out",
                                           folder / "state.json"},
                                          kMedium));
-    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    ASSERT_EQ(run.exitCode, 0) << run.err;
     const sandbox::AppState state = app::loadStateFile(folder / "state.json");
     ASSERT_TRUE(state.lastDrag.has_value());
     EXPECT_NE(state.lastDrag->v0, state.lastDrag->v1);
     // It is the window's state format: it loads back as a state.
-    const RunResult again = runRotlab(
+    const ProcessResult again = runRotlab(
         with({"capture", "-o", folder / "again.png", "--state", folder / "state.json"}));
-    EXPECT_EQ(again.exitCode, 0) << again.stderrText;
+    EXPECT_EQ(again.exitCode, 0) << again.err;
 }
 
 // Pixels where `a` and `b` differ by more than 40 in some channel.
@@ -167,8 +169,8 @@ TEST(CaptureCli, GimbalRingsAreDrawnInTheEulerPaneAndNoRingsHidesThem) {
         std::vector<std::string> args = {"capture", "-o", folder / name, "--to", to};
         args.insert(args.end(), pose.begin(), pose.end());
         args.insert(args.end(), extra.begin(), extra.end());
-        const RunResult run = runRotlab(with(args, kMedium));
-        EXPECT_EQ(run.exitCode, 0) << run.stderrText;
+        const ProcessResult run = runRotlab(with(args, kMedium));
+        EXPECT_EQ(run.exitCode, 0) << run.err;
         return readPng(folder / name);
     };
     const render::RgbaImage rings = capture("rings.png", {});
@@ -189,8 +191,8 @@ TEST(CaptureCli, TurnsOneByOneEndsAtTheRotationAndStartsAtTheIdentity) {
         std::vector<std::string> args = {"capture", "-o", folder / name, "--pane", "euler",
                                          "--no-rings", "--from", "1,0,0,0", "--alpha", "1"};
         args.insert(args.end(), extra.begin(), extra.end());
-        const RunResult run = runRotlab(with(args, kMedium));
-        EXPECT_EQ(run.exitCode, 0) << run.stderrText;
+        const ProcessResult run = runRotlab(with(args, kMedium));
+        EXPECT_EQ(run.exitCode, 0) << run.err;
         return readPng(folder / name);
     };
     // Intrinsic XYZ (50, 40, 30) and extrinsic ZYX (30, 40, 50): the same rotation, so after
@@ -212,7 +214,7 @@ TEST(CaptureCli, TurnsOneByOneEndsAtTheRotationAndStartsAtTheIdentity) {
 }
 
 TEST(CaptureCli, HelpPrintsUsageAndExitsZero) {
-    const RunResult run = runRotlab({"capture", "--help"});
+    const ProcessResult run = runRotlab({"capture", "--help"});
     EXPECT_EQ(run.exitCode, 0);
 }
 
@@ -281,7 +283,7 @@ TEST(CaptureBadInput, MalformedInputFileNamesTheLine) {
 TEST(CaptureBadInput, OsMesaUnavailable) {
     TempFolder folder;
     expectBadInput(runRotlab({"capture", "-o", folder / "x.png"},
-                             {"ROTLAB_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8"}),
+                             {.environment = {"ROTLAB_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8"}}),
                    "OSMesa unavailable", folder);
 }
 
@@ -355,11 +357,11 @@ constexpr const char* kFiveKeysCsv =
 TEST(CaptureKeys, KeysFromACsvAndTheTimeAndSchemeGoIntoTheState) {
     TempFolder folder;
     writeFile(folder / "keys.csv", kFiveKeysCsv);
-    const RunResult run = runRotlab(with({"capture", "-o", folder / "k.png", "--keys", folder / "keys.csv",
+    const ProcessResult run = runRotlab(with({"capture", "-o", folder / "k.png", "--keys", folder / "keys.csv",
                                           "--time", "2.5", "--scheme", "squad", "--state-out",
                                           folder / "out.json"}));
-    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
-    EXPECT_EQ(run.stderrText, "");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_EQ(run.err, "");
     const sandbox::AppState out = app::loadStateFile(folder / "out.json");
     ASSERT_EQ(out.keys.size(), 5u);
     EXPECT_NEAR(out.keys[3].r.y, 0.70710678118654746, 1e-15);
@@ -387,29 +389,29 @@ TEST(CaptureKeys, ABadCsvRowExits2NamingItsLineAndFlagsAreWarnings) {
                    "1 sample; a state holds 2 to 100000 keys", folder, {"bad.csv", "one.csv"});
     // A sign flip is flagged (and the capture goes on); --fix-flips negates the row.
     writeFile(folder / "flip.csv", "1,0,0,0\n-0.96592582628906831,0,-0.25881904510252074,0\n");
-    const RunResult flagged = runRotlab(with({"capture", "-o", folder / "f.png", "--keys", folder / "flip.csv",
+    const ProcessResult flagged = runRotlab(with({"capture", "-o", folder / "f.png", "--keys", folder / "flip.csv",
                                               "--state-out", folder / "f.json"}));
-    ASSERT_EQ(flagged.exitCode, 0) << flagged.stderrText;
-    EXPECT_NE(flagged.stderrText.find("flip.csv:2: sign flip from line 1"), std::string::npos) << flagged.stderrText;
+    ASSERT_EQ(flagged.exitCode, 0) << flagged.err;
+    EXPECT_NE(flagged.err.find("flip.csv:2: sign flip from line 1"), std::string::npos) << flagged.err;
     EXPECT_LT(app::loadStateFile(folder / "f.json").keys[1].r.w, 0.0);
-    const RunResult fixed = runRotlab(with({"capture", "-o", folder / "f.png", "--keys", folder / "flip.csv",
+    const ProcessResult fixed = runRotlab(with({"capture", "-o", folder / "f.png", "--keys", folder / "flip.csv",
                                             "--fix-flips", "--state-out", folder / "f.json"}));
-    ASSERT_EQ(fixed.exitCode, 0) << fixed.stderrText;
-    EXPECT_NE(fixed.stderrText.find("fixed, rows from here negated"), std::string::npos) << fixed.stderrText;
+    ASSERT_EQ(fixed.exitCode, 0) << fixed.err;
+    EXPECT_NE(fixed.err.find("fixed, rows from here negated"), std::string::npos) << fixed.err;
     EXPECT_GT(app::loadStateFile(folder / "f.json").keys[1].r.w, 0.0);
 }
 
 TEST(CaptureKeys, FramesSpanTheWholeTimeline) {
     TempFolder folder;
     writeFile(folder / "keys.csv", kFiveKeysCsv);
-    const RunResult run = runRotlab(with({"capture", "-o", folder / "seq.png", "--keys", folder / "keys.csv",
+    const ProcessResult run = runRotlab(with({"capture", "-o", folder / "seq.png", "--keys", folder / "keys.csv",
                                           "--pane", "quat", "--frames", "3"}));
-    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    ASSERT_EQ(run.exitCode, 0) << run.err;
     // Frame i of 3 is the single picture at T = 2i: the middle one at key C, the last at E.
     for (const auto& [index, time] : {std::pair{1, "2"}, std::pair{2, "4"}}) {
-        const RunResult single = runRotlab(with({"capture", "-o", folder / "single.png", "--keys",
+        const ProcessResult single = runRotlab(with({"capture", "-o", folder / "single.png", "--keys",
                                                  folder / "keys.csv", "--pane", "quat", "--time", time}));
-        ASSERT_EQ(single.exitCode, 0) << single.stderrText;
+        ASSERT_EQ(single.exitCode, 0) << single.err;
         EXPECT_TRUE(readFile(folder / ("seq_00" + std::to_string(index) + ".png")) == readFile(folder / "single.png"))
             << "frame " << index;
     }
@@ -427,15 +429,15 @@ TEST(CaptureKeys, WithTwoKeysTimeIsAlphaAndAVersion1FileDrawsAsItsVersion2Twin) 
           std::pair{"time.png", std::vector<std::string>{"--state", folder / "v1.json", "--time", "0.3"}}}) {
         std::vector<std::string> args = {"capture", "-o", folder / name};
         args.insert(args.end(), extra.begin(), extra.end());
-        const RunResult run = runRotlab(with(args));
-        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+        const ProcessResult run = runRotlab(with(args));
+        ASSERT_EQ(run.exitCode, 0) << run.err;
     }
     EXPECT_TRUE(readFile(folder / "v1.png") == readFile(folder / "v2.png"));
     EXPECT_TRUE(readFile(folder / "v1.png") == readFile(folder / "time.png"));
 }
 
 TEST(WindowKeys, ABadCsvRowExits2NamingItsLineBeforeAnyWindowOpens) {
-    // DISPLAY is unset (run_rotlab.h): reaching the window would fail on the display instead.
+    // DISPLAY is unset (support/run_process.h): reaching the window would fail on the display instead.
     TempFolder folder;
     writeFile(folder / "bad.csv", "t,w,x,y,z\n1,1,0,0,0\n0,1,0,0,0\n");
     expectBadInput(runRotlab({"--keys", folder / "bad.csv"}), "bad.csv:3: t = 0 is before the t of line 2",
@@ -462,11 +464,11 @@ TEST(CaptureKeys, TheTimelinesClicksSelectDragReorderAndTheButtonAdds) {
         const std::size_t from = script.find("press ") + 6;
         const std::string at = script.substr(from, script.find('\n') - from);
         writeFile(folder / "in.txt", "0 left move " + at + "\n1 left move " + at + "\n" + script);
-        const RunResult r = runRotlab(with({"capture", "-o", folder / "t.png", "--keys", folder / "keys.csv",
+        const ProcessResult r = runRotlab(with({"capture", "-o", folder / "t.png", "--keys", folder / "keys.csv",
                                             "--time", "0.5", "--input", folder / "in.txt", "--state-out",
                                             folder / "out.json"},
                                            kMedium));
-        EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+        EXPECT_EQ(r.exitCode, 0) << r.err;
         return app::loadStateFile(folder / "out.json");
     };
     // A click on D's marker selects key D (index 3); nothing moves.

@@ -3,7 +3,9 @@
 // renders, a demo or script is read only up to its limit, and a caption must be UTF-8.
 #include "app/files/input_script.h"
 #include "app/files/state_file.h"
-#include "run_rotlab.h"
+#include "support/pixel_checks.h"
+#include "support/run_process.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +17,10 @@ namespace {
 
 const std::vector<std::string> kSmall = {"--size", "480x270", "--font-size", "10"};
 
-void expectOneLineRefusal(const RunResult& run, const std::string& phrase) {
-    EXPECT_EQ(run.exitCode, 2) << run.stderrText;
-    EXPECT_NE(run.stderrText.find(phrase), std::string::npos) << run.stderrText;
-    EXPECT_EQ(std::count(run.stderrText.begin(), run.stderrText.end(), '\n'), 1) << run.stderrText;
+void expectOneLineRefusal(const ProcessResult& run, const std::string& phrase) {
+    EXPECT_EQ(run.exitCode, 2) << run.err;
+    EXPECT_NE(run.err.find(phrase), std::string::npos) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
 }
 
 std::vector<std::string> capture(const TempFolder& folder, std::vector<std::string> args) {
@@ -54,9 +56,9 @@ TEST(CaptureFiles, ACardAtEveryLimitRendersAtTheSmallestAndLargestFont) {
                                         R"(", "text": ")" + words(app::kMaxCardTextBytes) + R"(", "claim": ")" +
                                         words(app::kMaxCardClaimBytes) + R"("}})");
     for (const char* font : {"10", "48"}) {
-        const RunResult run = runRotlab({"capture", "-o", folder / "card.png", "--demo", folder / "card.json",
+        const ProcessResult run = runRotlab({"capture", "-o", folder / "card.png", "--demo", folder / "card.json",
                                          "--size", "960x540", "--font-size", font});
-        ASSERT_EQ(run.exitCode, 0) << font << ": " << run.stderrText;
+        ASSERT_EQ(run.exitCode, 0) << font << ": " << run.err;
         EXPECT_EQ(readPng(folder / "card.png").width, 960);
     }
 }
@@ -87,8 +89,8 @@ TEST(CaptureFiles, ACaptionThatIsNotUtf8IsRefused) {
     expectOneLineRefusal(runRotlab(capture(folder, {"--caption", "cut \xce"})),
                          "capture --caption: not valid UTF-8 (byte 0xce at offset 4)");
     EXPECT_TRUE(folder.files().empty());
-    const RunResult run = runRotlab(capture(folder, {"--caption", "θ = 2φ, α ∈ [0, 1]"}));
-    EXPECT_EQ(run.exitCode, 0) << run.stderrText;
+    const ProcessResult run = runRotlab(capture(folder, {"--caption", "θ = 2φ, α ∈ [0, 1]"}));
+    EXPECT_EQ(run.exitCode, 0) << run.err;
 }
 
 TEST(CaptureFiles, AScriptAndAKeyFileStartingWithAUtf8ByteOrderMarkAreRead) {
@@ -98,8 +100,8 @@ TEST(CaptureFiles, AScriptAndAKeyFileStartingWithAUtf8ByteOrderMarkAreRead) {
     ASSERT_EQ(events.size(), 2u);
     EXPECT_EQ(events[0].line, 1);
     writeFile(folder / "k.csv", "\xEF\xBB\xBFw,x,y,z\r\n1,0,0,0\r\n0.96592582628906831,0,0.25881904510252074,0\r\n");
-    const RunResult run = runRotlab(capture(folder, {"--keys", folder / "k.csv"}));
-    EXPECT_EQ(run.exitCode, 0) << run.stderrText;
+    const ProcessResult run = runRotlab(capture(folder, {"--keys", folder / "k.csv"}));
+    EXPECT_EQ(run.exitCode, 0) << run.err;
 }
 
 }  // namespace

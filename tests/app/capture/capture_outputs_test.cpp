@@ -2,7 +2,9 @@
 // (symlink written through, device and FIFO in place, `-o -` to standard output), a failing
 // run removes every file it created, the replay's cost follows the events, the state is
 // validated whole at load, and messages show control bytes escaped.
-#include "run_rotlab.h"
+#include "support/pixel_checks.h"
+#include "support/run_process.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -15,11 +17,9 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
-#include <sys/wait.h>
 
 namespace rotlab::testing {
 namespace {
@@ -31,59 +31,13 @@ std::vector<std::string> small(std::vector<std::string> args) {
     return args;
 }
 
-struct CapturedRun {
-    int exitCode = -1;  // -1: killed by the test after the time limit
-    std::string out, err;
-};
-
-// ROTLAB_BINARY with `args`, stdout and stderr to files; killed after `limitSeconds` (a hang
-// guard far above the real cost, not a speed assertion: the figures are in
-// scripts/bench-replay.sh).
-CapturedRun runCaptured(const std::vector<std::string>& args, const TempFolder& folder, int limitSeconds = 120) {
-    std::vector<std::string> storage{ROTLAB_BINARY};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : storage) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const std::string outPath = (folder.path().parent_path() / (folder.path().filename().string() + ".out")).string();
-    const std::string errPath = outPath + ".err";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    std::vector<std::string> envStorage;
-    for (char** e = environ; *e != nullptr; ++e)
-        if (!std::string_view(*e).starts_with("DISPLAY=")) envStorage.emplace_back(*e);
-    std::vector<char*> envp;
-    for (std::string& e : envStorage) envp.push_back(e.data());
-    envp.push_back(nullptr);
-    CapturedRun run;
-    pid_t pid = 0;
-    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data()) == 0) {
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(limitSeconds);
-        int status = 0;
-        for (;;) {
-            if (::waitpid(pid, &status, WNOHANG) == pid) {
-                run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-                break;
-            }
-            if (std::chrono::steady_clock::now() > deadline) {
-                ::kill(pid, SIGKILL);
-                ::waitpid(pid, &status, 0);
-                break;
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        }
-    }
-    posix_spawn_file_actions_destroy(&actions);
-    run.out = readFile(outPath);
-    run.err = readFile(errPath);
-    std::filesystem::remove(outPath);
-    std::filesystem::remove(errPath);
-    return run;
+// ROTLAB_BINARY with `args`; stopped after `limitSeconds` (exit code -1: a hang guard far
+// above the real cost, not a speed assertion: the figures are in scripts/bench-replay.sh).
+ProcessResult runCaptured(const std::vector<std::string>& args, int limitSeconds = 120) {
+    return runRotlab(args, {.limitSeconds = limitSeconds});
 }
 
-void expectOneLineFailure(const CapturedRun& run, const std::string& phrase) {
+void expectOneLineFailure(const ProcessResult& run, const std::string& phrase) {
     EXPECT_EQ(run.exitCode, 2) << run.err;
     EXPECT_NE(run.err.find(phrase), std::string::npos) << run.err;
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
@@ -97,7 +51,7 @@ TEST(CaptureOutputs, ASymlinkIsWrittenThroughAndStaysALink) {
     TempFolder folder;
     writeFile(folder / "real.png", "old");
     std::filesystem::create_symlink("real.png", folder.path() / "link.png");
-    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "link.png"}), folder);
+    const ProcessResult run = runCaptured(small({"capture", "-o", folder / "link.png"}));
     ASSERT_EQ(run.exitCode, 0) << run.err;
     EXPECT_TRUE(std::filesystem::is_symlink(std::filesystem::symlink_status(folder.path() / "link.png")));
     EXPECT_EQ(readPng(folder / "real.png").width, 480);
@@ -109,7 +63,7 @@ TEST(CaptureOutputs, ADeviceIsWrittenInPlaceNeverReplaced) {
     const std::string null = folder / "null";
     ASSERT_EQ(::mknod(null.c_str(), S_IFCHR | 0666, ::makedev(1, 3)), 0)
         << "mknod needs root (CAP_MKNOD), as the issue's scenario: " << std::strerror(errno);
-    const CapturedRun run = runCaptured(small({"capture", "-o", null}), folder);
+    const ProcessResult run = runCaptured(small({"capture", "-o", null}));
     EXPECT_EQ(run.exitCode, 0) << run.err;
     EXPECT_TRUE(std::filesystem::is_character_file(std::filesystem::symlink_status(null)));
     EXPECT_EQ(folder.files(), std::vector<std::string>{"null"});
@@ -126,7 +80,7 @@ TEST(CaptureOutputs, AFifoGetsThePngInPlace) {
         for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;) received.append(buffer, static_cast<std::size_t>(n));
         ::close(fd);
     });
-    const CapturedRun run = runCaptured(small({"capture", "-o", fifo}), folder);
+    const ProcessResult run = runCaptured(small({"capture", "-o", fifo}));
     reader.join();
     EXPECT_EQ(run.exitCode, 0) << run.err;
     EXPECT_TRUE(isPng(received));
@@ -144,7 +98,7 @@ TEST(CaptureOutputs, ASequenceOntoADeviceOrFifoIsRefusedWithNoFilesBesideIt) {
     const std::string fifo = folder / "ff";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     for (const std::string& target : {null, fifo}) {
-        expectOneLineFailure(runCaptured(small({"capture", "-o", target, "--frames", "2"}), folder),
+        expectOneLineFailure(runCaptured(small({"capture", "-o", target, "--frames", "2"})),
                              "capture -o: '" + target + "' is a device or FIFO; --frames N writes numbered files");
         EXPECT_EQ(folder.files(), (std::vector<std::string>{"ff", "null"}));
     }
@@ -152,12 +106,12 @@ TEST(CaptureOutputs, ASequenceOntoADeviceOrFifoIsRefusedWithNoFilesBesideIt) {
 
 TEST(CaptureOutputs, DashWritesThePngToStandardOutput) {
     TempFolder folder;
-    const CapturedRun run = runCaptured(small({"capture", "-o", "-"}), folder);
+    const ProcessResult run = runCaptured(small({"capture", "-o", "-"}));
     ASSERT_EQ(run.exitCode, 0) << run.err;
     EXPECT_TRUE(isPng(run.out));
     EXPECT_EQ(render::decodePng(run.out).height, 270);
     EXPECT_TRUE(folder.files().empty());
-    expectOneLineFailure(runCaptured(small({"capture", "-o", "-", "--frames", "2"}), folder),
+    expectOneLineFailure(runCaptured(small({"capture", "-o", "-", "--frames", "2"})),
                          "standard output takes one PNG");
 }
 
@@ -165,7 +119,7 @@ TEST(CaptureOutputs, ADirectoryIsRefused) {
     TempFolder folder;
     std::filesystem::create_directory(folder.path() / "dir");
     std::filesystem::create_symlink("dir", folder.path() / "link");
-    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "link"}), folder), "folder");
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "link"})), "folder");
     EXPECT_EQ(folder.files(), (std::vector<std::string>{"dir", "link"}));
 }
 
@@ -180,9 +134,8 @@ TEST(CaptureOutputs, AFailedPngLeavesNoStateOut) {
     ::getrlimit(RLIMIT_FSIZE, &saved);
     const rlimit limit{4096, saved.rlim_max};
     ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limit), 0);
-    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "out.png", "--state-out",
-                                       folder / "state.json"}),
-                                folder);
+    const ProcessResult run =
+        runCaptured(small({"capture", "-o", folder / "out.png", "--state-out", folder / "state.json"}));
     ::setrlimit(RLIMIT_FSIZE, &saved);
     std::signal(SIGXFSZ, SIG_DFL);
     expectOneLineFailure(run, std::strerror(EFBIG));
@@ -194,7 +147,7 @@ TEST(CaptureOutputs, AFailedSequenceFrameRemovesTheFramesBeforeIt) {
     TempFolder folder;
     std::filesystem::create_directory(folder.path() / "seq_001.png");
     writeFile(folder / "seq_002.png", "an earlier run's");
-    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "seq.png", "--frames", "3"}), folder);
+    const ProcessResult run = runCaptured(small({"capture", "-o", folder / "seq.png", "--frames", "3"}));
     expectOneLineFailure(run, "is a directory");
     EXPECT_EQ(folder.files(), (std::vector<std::string>{"seq_001.png", "seq_002.png"}));
     EXPECT_EQ(readFile(folder / "seq_002.png"), "an earlier run's");
@@ -208,9 +161,8 @@ TEST(CaptureOutputs, AFailedStateOutRemovesThePicturesThisRunMade) {
     ASSERT_EQ(::mknod(full.c_str(), S_IFCHR | 0666, ::makedev(1, 7)), 0)
         << "mknod needs root (CAP_MKNOD): " << std::strerror(errno);
     writeFile(folder / "seq_000.png", "mine");
-    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "seq.png", "--frames", "2",
-                                       "--state-out", full}),
-                                folder);
+    const ProcessResult run =
+        runCaptured(small({"capture", "-o", folder / "seq.png", "--frames", "2", "--state-out", full}));
     expectOneLineFailure(run, std::strerror(ENOSPC));
     EXPECT_EQ(folder.files(), (std::vector<std::string>{"full", "seq_000.png"}));
     EXPECT_EQ(readFile(folder / "seq_000.png"), "mine");  // staged, never renamed over it
@@ -226,10 +178,10 @@ TEST(CaptureOutputs, AFailedStateOutLeavesNoMp4AndReplacesNone) {
         << "mknod needs root (CAP_MKNOD): " << std::strerror(errno);
     const std::vector<std::string> args =
         small({"capture", "-o", folder / "anim.mp4", "--frames", "2", "--state-out", full});
-    expectOneLineFailure(runCaptured(args, folder), std::strerror(ENOSPC));
+    expectOneLineFailure(runCaptured(args), std::strerror(ENOSPC));
     EXPECT_EQ(folder.files(), (std::vector<std::string>{"full"}));
     writeFile(folder / "anim.mp4", "mine");
-    expectOneLineFailure(runCaptured(args, folder), std::strerror(ENOSPC));
+    expectOneLineFailure(runCaptured(args), std::strerror(ENOSPC));
     EXPECT_EQ(folder.files(), (std::vector<std::string>{"anim.mp4", "full"}));
     EXPECT_TRUE(readFile(folder / "anim.mp4") == "mine");  // (no byte dump of an MP4 on failure)
 }
@@ -251,32 +203,10 @@ bool hasChildProcess(pid_t parent) {
     return false;
 }
 
-// Starts `rotlab capture ARGS` (output to /dev/null) and, once `ready(pid)` holds, sends it
-// `signal`; returns its wait status.
-int signalWhen(const std::vector<std::string>& args, const std::function<bool(pid_t)>& ready,
-               int signal) {
-    std::vector<std::string> storage{ROTLAB_BINARY};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : storage) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) return -1;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    int status = 0;
-    while (!ready(pid) && std::chrono::steady_clock::now() < deadline) {
-        if (::waitpid(pid, &status, WNOHANG) == pid) return status;  // ended first: a failure
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    ::kill(pid, signal);
-    ::waitpid(pid, &status, 0);
-    return status;
+// Runs `rotlab capture ARGS` and, once `ready(pid)` holds (or after 120 s), sends it `signal`.
+ProcessResult signalWhen(const std::vector<std::string>& args, const std::function<bool(pid_t)>& ready,
+                         int signal) {
+    return runRotlab(args, {.limitSeconds = 120, .stopWhen = ready, .stopSignal = signal});
 }
 
 // SIGTERM half-way through a sequence: the frames staged so far (.seq_NNN.png.tmp-PID-N) and
@@ -285,10 +215,10 @@ int signalWhen(const std::vector<std::string>& args, const std::function<bool(pi
 TEST(CaptureOutputs, SigtermMidSequenceLeavesNoTemporaryAndNoPicture) {
     TempFolder folder;
     // As soon as the first frame's temporary shows.
-    const int status = signalWhen(small({"capture", "-o", folder / "seq.png", "--frames", "400"}),
-                                  [&](pid_t) { return !folder.files().empty(); }, SIGTERM);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "exit status " << status;
-    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    const ProcessResult run = signalWhen(small({"capture", "-o", folder / "seq.png", "--frames", "400"}),
+                                         [&](pid_t) { return !folder.files().empty(); }, SIGTERM);
+    ASSERT_NE(run.signal, 0) << "exit status " << run.exitCode;
+    EXPECT_EQ(run.signal, SIGTERM);
     EXPECT_EQ(folder.files(), std::vector<std::string>{});
 }
 
@@ -296,10 +226,10 @@ TEST(CaptureOutputs, SigtermMidSequenceLeavesNoTemporaryAndNoPicture) {
 // after it has ended (it writes a file without a name: no scratch file to leave behind).
 TEST(CaptureOutputs, SigintMidMp4LeavesNoScratchFile) {
     TempFolder folder;
-    const int status = signalWhen(small({"capture", "-o", folder / "anim.mp4", "--frames", "400"}),
-                                  hasChildProcess, SIGINT);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "exit status " << status;
-    EXPECT_EQ(WTERMSIG(status), SIGINT);
+    const ProcessResult run = signalWhen(small({"capture", "-o", folder / "anim.mp4", "--frames", "400"}),
+                                         hasChildProcess, SIGINT);
+    ASSERT_NE(run.signal, 0) << "exit status " << run.exitCode;
+    EXPECT_EQ(run.signal, SIGINT);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     EXPECT_EQ(folder.files(), std::vector<std::string>{});
 }
@@ -311,31 +241,30 @@ TEST(CaptureOutputs, SigintMidMp4LeavesNoScratchFile) {
 TEST(CaptureLimits, AFarFrameNumberCostsOneFrame) {
     TempFolder folder;
     writeFile(folder / "far.txt", "100000 left move 10 10\n");
-    const CapturedRun run = runCaptured(small({"capture", "-o", folder / "x.png", "--input", folder / "far.txt"}),
-                                folder, 60);
+    const ProcessResult run =
+        runCaptured(small({"capture", "-o", folder / "x.png", "--input", folder / "far.txt"}), 60);
     EXPECT_EQ(run.exitCode, 0) << run.err;
     writeFile(folder / "far.txt", "100001 left move 10 10\n");
-    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "y.png", "--input", folder / "far.txt"}),
-                                     folder),
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "y.png", "--input", folder / "far.txt"})),
                          "FRAME must be a whole number in 0..100000");
 }
 
 TEST(CaptureLimits, TheWindowAndCaptureShareOneFrameLimit) {
     TempFolder folder;
-    expectOneLineFailure(runCaptured({"--frames", "1e9"}, folder), "--frames: expected a whole number in 1..10000");
-    expectOneLineFailure(runCaptured({"--frames", "10001"}, folder), "1..10000");
-    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--frames", "10001"}), folder),
+    expectOneLineFailure(runCaptured({"--frames", "1e9"}), "--frames: expected a whole number in 1..10000");
+    expectOneLineFailure(runCaptured({"--frames", "10001"}), "1..10000");
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--frames", "10001"})),
                          "--frames: expected a whole number in 1..10000");
 }
 
 TEST(CaptureLimits, AHugeStateFileOrScriptIsRefusedWithoutReadingIt) {
     TempFolder folder;
     writeFile(folder / "big.json", "{\"version\": 1, \"x\": [" + std::string(2 << 20, '1') + "]}");
-    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", folder / "big.json"}), folder),
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", folder / "big.json"})),
                          "too large");
-    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", "/dev/zero"}), folder),
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", "/dev/zero"})),
                          "too large");
-    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--input", "/dev/zero"}), folder),
+    expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--input", "/dev/zero"})),
                          "too large");
     EXPECT_EQ(folder.files(), std::vector<std::string>{"big.json"});
 }
@@ -352,7 +281,7 @@ TEST(CaptureState, AStateTheFrameCannotDrawIsRefusedAtLoadNamingTheMember) {
     };
     for (const auto& [text, phrase] : cases) {
         writeFile(folder / "s.json", text);
-        expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", folder / "s.json"}), folder),
+        expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", folder / "s.json"})),
                              phrase);
     }
     EXPECT_EQ(folder.files(), std::vector<std::string>{"s.json"});
@@ -360,7 +289,7 @@ TEST(CaptureState, AStateTheFrameCannotDrawIsRefusedAtLoadNamingTheMember) {
 
 TEST(CaptureState, ControlBytesInAMessageAreShownEscaped) {
     TempFolder folder;
-    const CapturedRun run = runCaptured({"capture", "-o", folder / "x.png", "--pane", "\x1b[31mred\x0c"}, folder);
+    const ProcessResult run = runCaptured({"capture", "-o", folder / "x.png", "--pane", "\x1b[31mred\x0c"});
     expectOneLineFailure(run, "\\x1b[31mred\\x0c");
     EXPECT_EQ(run.err.find('\x1b'), std::string::npos);
     EXPECT_EQ(run.err.find('\x0c'), std::string::npos);

@@ -2,7 +2,9 @@
 // headless with its card, its state is the loader's, and a bad demo file is one line, exit 2.
 #include "app/files/demo.h"
 #include "app/files/state_file.h"
-#include "run_rotlab.h"
+#include "support/pixel_checks.h"
+#include "support/run_process.h"
+#include "support/temp_folder.h"
 #include "sandbox/layout.h"
 
 #include <gtest/gtest.h>
@@ -36,10 +38,10 @@ TEST_P(EveryDemo, RendersHeadlessWithItsCardAndTheLoadersState) {
         const std::string state = folder / (info.name + ".json");
         // Small and at font 10, so ten captures stay quick (the demo's replay does not depend
         // on the size: the loader replays it in its reference window).
-        const RunResult run = runRotlab({"capture", "--demo", info.name, "-o", png, "--state-out",
+        const ProcessResult run = runRotlab({"capture", "--demo", info.name, "-o", png, "--state-out",
                                          state, "--size", "800x450", "--font-size", "10"});
-        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
-        EXPECT_EQ(run.stderrText, "");
+        ASSERT_EQ(run.exitCode, 0) << run.err;
+        EXPECT_EQ(run.err, "");
         const render::RgbaImage image = readPng(png);
         ASSERT_EQ(image.width, 800);
         ASSERT_EQ(image.height, 450);
@@ -74,13 +76,9 @@ INSTANTIATE_TEST_SUITE_P(Capture, EveryDemo, ::testing::ValuesIn(app::listDemos(
                          });
 
 TEST(DemoCapture, ListDemosPrintsEachNameAndTitleOnALine) {
-    const TempFolder folder;
-    const std::string out = folder / "list.txt";
-    // runProcess keeps stdout; a shell redirects it to a file for the check.
-    const RunResult run = runProcess(
-        {"/bin/sh", "-c", std::string("'") + ROTLAB_BINARY + "' --list-demos > '" + out + "'"});
-    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
-    std::istringstream lines(readFile(out));
+    const ProcessResult run = runRotlab({"--list-demos"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    std::istringstream lines(run.out);
     std::string line;
     for (const app::DemoInfo& info : app::listDemos()) {
         ASSERT_TRUE(std::getline(lines, line));
@@ -99,12 +97,12 @@ TEST(DemoCapture, AOnePaneCropOfADemoIsThePictureOfItsStateWithoutTheCard) {
     std::vector<std::string> demo{"capture", "--demo", "gimbal-rings", "-o", folder / "demo.png",
                                   "--state-out", state};
     demo.insert(demo.end(), common.begin(), common.end());
-    RunResult run = runRotlab(demo);
-    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    ProcessResult run = runRotlab(demo);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
     std::vector<std::string> plain{"capture", "--state", state, "-o", folder / "plain.png"};
     plain.insert(plain.end(), common.begin(), common.end());
     run = runRotlab(plain);
-    ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+    ASSERT_EQ(run.exitCode, 0) << run.err;
     EXPECT_TRUE(readFile(folder / "demo.png") == readFile(folder / "plain.png"))
         << "the cropped demo differs from its state's picture";
 }
@@ -113,22 +111,22 @@ TEST(DemoCapture, ABadDemoFileIsOneLineNamingTheFileAndNoPng) {
     const TempFolder folder;
     const std::string demo = folder / "bad.json";
     writeFile(demo, R"({"version": 1, "card": {"title": "x", "claim": 7}})");
-    const RunResult run = runRotlab({"capture", "--demo", demo, "-o", folder / "out.png"});
+    const ProcessResult run = runRotlab({"capture", "--demo", demo, "-o", folder / "out.png"});
     EXPECT_EQ(run.exitCode, 2);
-    EXPECT_EQ(run.stderrText,
+    EXPECT_EQ(run.err,
               "rotlab: demo file '" + demo + "': card.claim: expected a string, got a number\n");
     EXPECT_EQ(folder.files(), std::vector<std::string>{"bad.json"});
 }
 
 TEST(DemoCapture, AnUnknownDemoOrDemoWithStateIsOneLineExit2) {
     const TempFolder folder;
-    RunResult run = runRotlab({"capture", "--demo", "nope", "-o", folder / "out.png"});
+    ProcessResult run = runRotlab({"capture", "--demo", "nope", "-o", folder / "out.png"});
     EXPECT_EQ(run.exitCode, 2);
-    EXPECT_EQ(run.stderrText.rfind("rotlab: unknown demo 'nope'", 0), 0u) << run.stderrText;
+    EXPECT_EQ(run.err.rfind("rotlab: unknown demo 'nope'", 0), 0u) << run.err;
     run =
         runRotlab({"capture", "--demo", "long-way", "--state", "x.json", "-o", folder / "out.png"});
     EXPECT_EQ(run.exitCode, 2);
-    EXPECT_NE(run.stderrText.find("exclude each other"), std::string::npos) << run.stderrText;
+    EXPECT_NE(run.err.find("exclude each other"), std::string::npos) << run.err;
     EXPECT_TRUE(folder.files().empty());
 }
 

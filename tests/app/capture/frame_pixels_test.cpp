@@ -1,8 +1,9 @@
 // The full frame (`rotlab capture`, i.e. ui::Frame under OSMesa): pixels the math predicts.
 #include "app/files/state_file.h"
 #include "math/arcball.h"
-#include "pixel_checks.h"
-#include "run_rotlab.h"
+#include "support/pixel_checks.h"
+#include "support/run_process.h"
+#include "support/temp_folder.h"
 #include "sandbox/app_state.h"
 #include "sandbox/layout.h"
 #include "sandbox/pane_view.h"
@@ -36,8 +37,8 @@ render::RgbaImage capture(const TempFolder& folder, const sandbox::AppState& sta
     std::vector<std::string> args = {"capture", "-o", folder / "frame.png", "--size", "960x540",
                                      "--font-size", "10", "--state", folder / "state.json"};
     args.insert(args.end(), extra.begin(), extra.end());
-    const RunResult run = runRotlab(args);
-    EXPECT_EQ(run.exitCode, 0) << run.stderrText;
+    const ProcessResult run = runRotlab(args);
+    EXPECT_EQ(run.exitCode, 0) << run.err;
     return readPng(folder / "frame.png");
 }
 

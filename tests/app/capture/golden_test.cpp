@@ -2,8 +2,9 @@
 // Tolerance: every channel of every pixel within kChannelTolerance levels (llvmpipe is
 // deterministic on one machine, where the difference is 0; the slack absorbs rounding
 // differences of other CPUs' SIMD paths). Regenerate: tests/golden/regenerate.sh BUILD_DIR.
-#include "pixel_checks.h"
-#include "run_rotlab.h"
+#include "support/pixel_checks.h"
+#include "support/run_process.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -46,8 +47,8 @@ TEST(Golden, EveryCaseMatchesItsCommittedPng) {
         SCOPED_TRACE(c.name);
         std::vector<std::string> args = {"capture", "-o", folder / (c.name + ".png")};
         args.insert(args.end(), c.args.begin(), c.args.end());
-        const RunResult run = runRotlab(args);
-        ASSERT_EQ(run.exitCode, 0) << run.stderrText;
+        const ProcessResult run = runRotlab(args);
+        ASSERT_EQ(run.exitCode, 0) << run.err;
         const render::RgbaImage now = readPng(folder / (c.name + ".png"));
         const render::RgbaImage golden =
             readPng(std::string(ROTLAB_GOLDEN_DIR) + "/" + c.name + ".png");

@@ -1,7 +1,7 @@
 // The shared command-line value parsers (app/cli/cli_args.h).
 #include "app/cli/cli_args.h"
 
-#include "error_message.h"
+#include "support/error_message.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Issue 14, item 6: error messages never echo bytes a terminal would act on.
 #include "app/cli/cli_args.h"
-#include "error_message.h"
+#include "support/error_message.h"
 
 #include <gtest/gtest.h>
 

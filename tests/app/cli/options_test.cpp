@@ -4,8 +4,8 @@
 #include "app/cli/options.h"
 #include "app/window/window_options.h"
 
-#include "error_message.h"
-#include "temp_folder.h"
+#include "support/error_message.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 

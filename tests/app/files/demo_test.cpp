@@ -9,7 +9,7 @@
 #include "sandbox/pane_view.h"
 #include "sandbox/s3_view.h"
 
-#include "error_message.h"
+#include "support/error_message.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // files hide (sign flips, jumps, non-unit rows), and bad rows named by line.
 #include "app/files/keys_csv.h"
 
-#include "error_message.h"
-#include "tum_recording.h"
+#include "support/error_message.h"
+#include "support/tum_recording.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // vector at its last growth (old and new buffers, at most 3 N sizeof(KeySample)) plus 1 MiB
 // (one line, the warnings, the fields of a row) — the file's text itself is never held.
 #include "app/files/keys_csv.h"
-#include "tum_recording.h"
+#include "support/tum_recording.h"
 
 #include <gtest/gtest.h>
 

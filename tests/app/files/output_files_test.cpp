@@ -3,9 +3,9 @@
 // errno's reason, and records the files it creates so a failing run can remove them.
 #include "app/files/output_files.h"
 #include "app/files/state_file.h"
-#include "error_message.h"
+#include "support/error_message.h"
 
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 

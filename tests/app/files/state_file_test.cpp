@@ -2,9 +2,9 @@
 #include "app/cli/cli_args.h"
 #include "app/files/state_file.h"
 
-#include "error_message.h"
+#include "support/error_message.h"
 
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 

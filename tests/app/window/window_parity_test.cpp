@@ -2,8 +2,9 @@
 // screenshotted from the GLFW window under Xvfb (Mesa's llvmpipe through GLX) gives the same
 // pixels, and a replayed drag gives the same state as the same drag done with xdotool.
 #include "app/files/state_file.h"
-#include "pixel_checks.h"
-#include "run_rotlab.h"
+#include "support/pixel_checks.h"
+#include "support/run_process.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +15,9 @@ namespace {
 // In the sanitizer build LeakSanitizer is off for this side only (the window and X tools):
 // Mesa's GLX driver, unloaded before exit, leaves strdup'd strings LSan cannot attribute to
 // a module, so no suppression can name them. The capture side stays checked.
-RunResult underXvfb(const std::string& script) {
-    return runProcess({"/usr/bin/xvfb-run", "-a", "-s", "-screen 0 1920x1080x24", "/bin/sh",
-                       "-c", script},
-                      {"ASAN_OPTIONS=detect_leaks=0"});
+ProcessResult underXvfb(const std::string& script) {
+    return runProcess("/usr/bin/xvfb-run", {"-a", "-s", "-screen 0 1920x1080x24", "/bin/sh", "-c", script},
+                      {.environment = {"ASAN_OPTIONS=detect_leaks=0"}});
 }
 
 sandbox::AppState demoState() {
@@ -32,14 +32,14 @@ sandbox::AppState demoState() {
 TEST(WindowParity, CaptureEqualsTheWindowsScreenshotPixelForPixel) {
     TempFolder folder;
     app::saveStateFile(folder / "state.json", demoState());
-    const RunResult window = underXvfb("xdotool mousemove 1910 1070 && " +
+    const ProcessResult window = underXvfb("xdotool mousemove 1910 1070 && " +
                                        std::string(ROTLAB_BINARY) + " --state " +
                                        (folder / "state.json") +
                                        " --frames 4 --screenshot " + (folder / "window.png"));
-    ASSERT_EQ(window.exitCode, 0) << window.stderrText;
-    const RunResult capture = runRotlab({"capture", "-o", folder / "capture.png", "--state",
+    ASSERT_EQ(window.exitCode, 0) << window.err;
+    const ProcessResult capture = runRotlab({"capture", "-o", folder / "capture.png", "--state",
                                          folder / "state.json", "--size", "1600x900"});
-    ASSERT_EQ(capture.exitCode, 0) << capture.stderrText;
+    ASSERT_EQ(capture.exitCode, 0) << capture.err;
     const render::RgbaImage windowImage = readPng(folder / "window.png");
     const render::RgbaImage captureImage = readPng(folder / "capture.png");
     ASSERT_EQ(windowImage.width, captureImage.width);
@@ -70,15 +70,15 @@ TEST(WindowParity, ReplayedDragGivesTheWindowsLastDragAndKeys) {
               std::to_string(path.back().first) + " " + std::to_string(path.back().second) + "\n";
     writeFile(folder / "drag.input", script);
 
-    const RunResult window = underXvfb(
+    const ProcessResult window = underXvfb(
         std::string(ROTLAB_BINARY) + " --state " + (folder / "state.json") + " --state-out " +
         (folder / "window.json") + " & pid=$!; sleep 1.5; " + drag + "; kill -TERM $pid; wait $pid");
-    ASSERT_EQ(window.exitCode, 0) << window.stderrText;
-    const RunResult capture = runRotlab({"capture", "-o", folder / "capture.png", "--state",
+    ASSERT_EQ(window.exitCode, 0) << window.err;
+    const ProcessResult capture = runRotlab({"capture", "-o", folder / "capture.png", "--state",
                                          folder / "state.json", "--size", "1600x900", "--input",
                                          folder / "drag.input", "--state-out",
                                          folder / "capture.json"});
-    ASSERT_EQ(capture.exitCode, 0) << capture.stderrText;
+    ASSERT_EQ(capture.exitCode, 0) << capture.err;
 
     const sandbox::AppState fromWindow = app::loadStateFile(folder / "window.json");
     const sandbox::AppState fromCapture = app::loadStateFile(folder / "capture.json");
