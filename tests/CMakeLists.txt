@@ -1,4 +1,8 @@
-# Tests mirror the source tree: tests/math, tests/app, tests/render, tests/ui.
+# Tests mirror the source tree: tests/math, tests/render, tests/sandbox, tests/ui and
+# tests/app/<folder> test what the folder of the same name under src/ holds; tests/support is
+# the library they share. tests/golden (the golden pictures, checked by tests/app/capture),
+# tests/fuzz (fuzz targets and their seed corpora) and tests/web (the page in headless
+# Chromium, run by tests/web/run.sh) keep their own data and harnesses.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # Test code compiles without optimization, whatever the build type: at -O2 it was two thirds of
@@ -26,7 +30,22 @@ function(rotlab_gtests target)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ${arg_PROPERTIES})
   endif()
 endfunction()
+
+# The environment of every test that draws with OSMesa: no DISPLAY (the process runner also
+# strips it from what the tests spawn), so nothing headless may come to need one. Under
+# -DROTLAB_SANITIZE=ON, LeakSanitizer ignores Mesa's own leaks (tests/lsan-osmesa.supp) and
+# keeps quiet about it. One variable only: rotlab_gtests (gtest_discover_tests) splits a list
+# of them into separate properties.
+if(ROTLAB_SANITIZE)
+  set(ROTLAB_OSMESA_TEST_ENV
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-osmesa.supp:print_suppressions=0")
+else()
+  set(ROTLAB_OSMESA_TEST_ENV "DISPLAY=")
+endif()
+
+add_subdirectory(support)
 add_subdirectory(math)
+add_subdirectory(sandbox)
 add_subdirectory(app)
 add_subdirectory(fuzz)  # the fuzz targets' seed corpora, replayed (tests/fuzz/CMakeLists.txt)
 if(ROTLAB_BUILD_GUI)

@@ -1,33 +1,13 @@
-# tests/ui: owned by the ui work.
-#   rotlab_ui_tests   the pure ui core (layout, pane cameras, arcball input, playback)
-#   ui_window_*       the window under Xvfb, driven by tests/ui/window_test.py
-
-add_executable(rotlab_ui_tests layout_test.cpp input_test.cpp pane_view_test.cpp euler_view_test.cpp
-  drag_style_input_test.cpp demo_library_test.cpp keyframes_test.cpp polyline_test.cpp
-  text_wrap_test.cpp s3_scene_test.cpp)
-target_link_libraries(rotlab_ui_tests PRIVATE rotlab_sandbox GTest::gtest_main rotlab_warnings)
-rotlab_gtests(rotlab_ui_tests COST 8)
-
-# The inspector's Formulas against the `rotlab calc` binary on the same inputs.
-add_executable(rotlab_ui_formulas_tests formulas_test.cpp pane_calc_test.cpp ../app/run_process.cpp)
-target_link_libraries(rotlab_ui_formulas_tests
-  PRIVATE rotlab_sandbox nlohmann_json::nlohmann_json GTest::gtest_main rotlab_warnings)
-target_compile_definitions(rotlab_ui_formulas_tests PRIVATE ROTLAB_BINARY="$<TARGET_FILE:rotlab>")
-add_dependencies(rotlab_ui_formulas_tests rotlab)
-rotlab_gtests(rotlab_ui_formulas_tests)
+# tests/ui: the Dear ImGui half (src/ui): the frame in process, its panels and captions, and
+# the window under Xvfb (window_test.py), aimed with the sandbox's own layout (ui_layout_probe).
 
 # ui::Frame in process under OSMesa: what the frame lays out fits (no clipped panel).
 add_executable(rotlab_ui_frame_tests frame_fit_test.cpp)
 target_link_libraries(rotlab_ui_frame_tests PRIVATE rotlab_hosts rotlab_ui rotlab_files GTest::gtest_main rotlab_warnings)
-if(ROTLAB_SANITIZE)
-  rotlab_gtests(rotlab_ui_frame_tests COST 150 PROPERTIES ENVIRONMENT
-    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-osmesa.supp:print_suppressions=0")
-else()
-  rotlab_gtests(rotlab_ui_frame_tests COST 150 PROPERTIES ENVIRONMENT "DISPLAY=")
-endif()
+rotlab_gtests(rotlab_ui_frame_tests COST 150 PROPERTIES ENVIRONMENT "${ROTLAB_OSMESA_TEST_ENV}")
 
-# Pasting a state (issue 14): the panels' pasteState over the app's state codec, in-process
-# (a Dear ImGui context for the clipboard; no GL).
+# Pasting a state: the panels' pasteState over the app's state codec, in-process (a Dear
+# ImGui context for the clipboard; no GL).
 add_executable(rotlab_paste_state_tests paste_state_test.cpp)
 target_link_libraries(rotlab_paste_state_tests
   PRIVATE rotlab_ui rotlab_calc rotlab_files GTest::gtest_main rotlab_warnings)
@@ -35,7 +15,7 @@ rotlab_gtests(rotlab_paste_state_tests)
 
 # The layout and arcball circles the window uses, as JSON, for the window tests to aim with.
 add_executable(ui_layout_probe layout_probe.cpp)
-target_link_libraries(ui_layout_probe PRIVATE rotlab_sandbox rotlab_calc rotlab_files rotlab_files rotlab_warnings)
+target_link_libraries(ui_layout_probe PRIVATE rotlab_sandbox rotlab_calc rotlab_files rotlab_warnings)
 
 # docs/arcball-drag.input's comment names the circle the drag aims at: it is the window's.
 add_test(NAME ui_docs_drag_input_names_the_windows_circle
@@ -93,7 +73,7 @@ set_tests_properties(
   PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120 COST 20)
 # Ten windows, one per demo: a few seconds each on a loaded machine.
 # scripts/test.sh runs it on the optimized build (label demo-sweep): under the sanitizers it was
-# 20 to 40 s of CI's budget, and capture --demo (tests/render) takes each demo through the
+# 20 to 40 s of CI's budget, and capture --demo (tests/app/capture) takes each demo through the
 # same loader and frame there.
 set_tests_properties(ui_window_every_demo_opens_with_its_card_and_the_loaders_state
   PROPERTIES TIMEOUT 300 COST 60 LABELS demo-sweep)
@@ -105,7 +85,7 @@ set_tests_properties(ui_window_every_demo_opens_with_its_card_and_the_loaders_st
 if(ROTLAB_SANITIZE)
   set_tests_properties(
     ui_window_screenshot_shows_three_panes ui_window_xdotool_drag_turns_key_by_arcball_rotation
-  ui_window_shift_drag_is_constrained_to_the_eye_axis
+    ui_window_shift_drag_is_constrained_to_the_eye_axis
     ui_window_at_200_percent_has_the_same_logical_layout_and_drag
     ui_window_shortcuts_and_clipboard_copy_paste
     ui_window_twelve_font_changes_keep_every_panel_drawn
