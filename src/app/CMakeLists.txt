@@ -1,6 +1,6 @@
 # The app layer: the entry point, the calculator, the state file and the two hosts.
 
-# --- no GL: calculator, argument parsing, state file (owned by the calc work) ---
+# --- no GL: calculator, argument parsing, state file ---
 find_package(nlohmann_json REQUIRED)
 add_library(rotlab_app_core STATIC
   bounded_read.cpp
@@ -15,13 +15,13 @@ add_library(rotlab_app_core STATIC
   keys_csv.cpp
   state_file.cpp
   output_files.cpp
-  web_link.cpp        # the web page's link codec (web work); pure, tested natively
-  touch_gestures.cpp)  # the web page's touch gestures (web work); pure, tested natively
+  web_link.cpp        # the web page's link codec; pure, tested natively
+  touch_gestures.cpp)  # the web page's touch gestures; pure, tested natively
 target_link_libraries(rotlab_app_core
   PUBLIC rotlab_math nlohmann_json::nlohmann_json
   PRIVATE rotlab_warnings)
 
-# --- GL hosts: capture/OSMesa (capture work), window/GLFW (window work) ---
+# --- GL hosts: capture/OSMesa, window/GLFW ---
 if(ROTLAB_BUILD_GUI)
   include(demos.cmake)
   include(hosts.cmake)

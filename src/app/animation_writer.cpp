@@ -128,7 +128,7 @@ int appendToWebPString(const std::uint8_t* bytes, std::size_t size, const WebPPi
 // frame instead of its two: it encodes each frame's changed rectangle once to be blended over
 // the frame before (unchanged pixels transparent) and once over a canvas disposed to the
 // background, and keeps the smaller, which for the UI is the first: on the benchmark's 60
-// frames the file was byte for byte WebPAnimEncoder's, at 35 % less CPU. The first frame is
+// frames the file is byte for byte WebPAnimEncoder's, at 35 % less CPU. The first frame is
 // whole; a frame equal to the one before adds its duration to it (a single frame left is
 // written as a still image), as WebPAnimEncoder does, up to WebP's longest frame duration.
 class WebPWriter final : public AnimationWriter {

@@ -1,5 +1,4 @@
-// rotlab capture: the window's frames rendered headless with OSMesa, to PNG (the capture work
-// owns the implementation).
+// rotlab capture: the window's frames rendered headless with OSMesa, to PNG or an animation.
 #pragma once
 
 #include <string>

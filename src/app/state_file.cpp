@@ -166,7 +166,7 @@ constexpr EnumName<ArcballMode> kDragModes[] = {
     {"object", ArcballMode::Object}, {"eye", ArcballMode::Eye}};
 constexpr EnumName<PowerPath> kPaths[] = {
     {"short", PowerPath::Short}, {"long", PowerPath::Long}, {"direct", PowerPath::Direct}};
-// Optional members (issue 12; the version is unchanged: a reader without them ignores them,
+// Optional members (the version is unchanged: a reader without them ignores them,
 // and they are written only when not the default, so older files and outputs are unchanged).
 constexpr EnumName<DragStyle> kDragStyles[] = {{"arcball", DragStyle::Arcball}, {"trackball", DragStyle::Trackball}};
 constexpr EnumName<ui::ConstraintAxes> kConstraintAxes[] = {
@@ -469,13 +469,13 @@ ui::AppState readState(const std::string& jsonText, const ui::AppState& defaults
     if (const json* path = member(root, "path")) s.path = readEnum<PowerPath>(*path, "path", kPaths);
     if (const json* order = member(root, "euler_order"))
         s.euler.order = readEulerOrder(*order, "euler_order");
-    // Optional (older files lack it: intrinsic, as before).
+    // Optional (older files lack it: intrinsic).
     if (const json* extrinsic = member(root, "euler_extrinsic")) {
         if (!extrinsic->is_boolean())
             fail("euler_extrinsic", "expected true or false, got " + kindOf(*extrinsic));
         s.euler.frame = extrinsic->get<bool>() ? EulerFrame::Extrinsic : EulerFrame::Intrinsic;
     }
-    // Optional (issue 15; older files lack it: the lerp, not the turns): the Euler pane's
+    // Optional (older files lack it: the lerp, not the turns): the Euler pane's
     // three turns one by one, shown at this step in [0, 3]; null hides them.
     if (const json* turns = member(root, "euler_turns")) {
         s.turns.shown = !turns->is_null();

@@ -26,7 +26,7 @@ namespace rotlab::app {
 namespace {
 
 // How often a settled state is compared with the address: the address follows a change
-// within this plus one frame (the issue asks for half a second).
+// within this plus one frame, inside half a second.
 constexpr double kLinkCheckSeconds = 0.25;
 
 struct WebApp {

@@ -1,4 +1,4 @@
-// rotlab (no subcommand): the GLFW window host (the window work owns the implementation).
+// rotlab (no subcommand): the window, on the GLFW host.
 #pragma once
 
 #include <string>
