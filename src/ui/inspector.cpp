@@ -120,8 +120,8 @@ void drawInspector(AppState& state, const Layout& layout, const UiFonts& fonts,
         }
         // Wrapped text wraps at the visible right edge. By default it wraps at the work rect's,
         // which with a horizontal scrollbar is as wide as last frame's content: once anything
-        // was wider (the vertical scrollbar coming with a drag), the paragraph kept the
-        // content that wide and the horizontal scrollbar stayed.
+        // is wider (the vertical scrollbar coming with a drag), the paragraph keeps the
+        // content that wide and the horizontal scrollbar stays.
         ImGui::PushTextWrapPos(ImGui::GetWindowContentRegionMax().x + ImGui::GetScrollX());
         if (fonts.title) ImGui::PushFont(fonts.title);
         ImGui::TextUnformatted("Inspector");

@@ -180,8 +180,8 @@ void eulerHeader(AppState& state) {
     sameLineIfFits(toggleWidth("1 by 1"));
     ImGui::Checkbox("1 by 1", &state.turns.shown);
     if (state.turns.shown) {
-        // Beside the toggle when its text fits there, else on a row of its own (it was cut at
-        // the pane's edge at the default font).
+        // Beside the toggle when its text fits there, else on a row of its own (beside it, it
+        // would be cut at the pane's edge at the default font).
         const ImGuiStyle& style = ImGui::GetStyle();
         sameLineIfFits(ImGui::CalcTextSize("turns 3.00").x + 2.0f * style.FramePadding.x + font);
         ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
