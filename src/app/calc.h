@@ -1,4 +1,4 @@
-// rotlab calc: the calculator over the math core (the calc work owns the implementation).
+// rotlab calc: the calculator over the math core.
 #pragma once
 
 #include <span>

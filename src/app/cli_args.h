@@ -1,6 +1,6 @@
-// Parsing of the command-line values every subcommand shares (CONTRACT; the calc work owns
-// the implementation). Each parser names the argument in its error so the one-line message
-// says what was wrong and why.
+// Parsing of the command-line values every subcommand shares (CONTRACT: their messages are
+// tested). Each parser names the argument in its error so the one-line message says what was
+// wrong and why.
 #pragma once
 
 #include "math/euler.h"

@@ -1,5 +1,5 @@
 // The state file: AppState as one versioned JSON object, shared by the window (--state,
-// --state-out) and capture (the calc work owns the implementation).
+// --state-out), capture and the page's link.
 //
 //   {"version": 3,
 //    "keys": [{"t": [x,y,z], "q": [w,x,y,z]}, …]   (2 … ui::kMaxKeys keys, at times 0 … N−1),
