@@ -1,4 +1,4 @@
-# tests/app: owned by the app (calc) work.
+# tests/app: the app layer's tests.
 #   rotlab_app_tests       unit tests of the shared CLI value parsers and the state file
 #   rotlab_calc_cli_tests  runs the built `rotlab calc` binary on good and bad input
 

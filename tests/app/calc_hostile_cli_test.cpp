@@ -1,5 +1,5 @@
-// Issue 14 through the built binary: the exact commands the issue reports, each now a unit
-// quaternion (to 4e-16) or one line and exit 2.
+// Hostile numbers through the built binary: huge, tiny and subnormal arguments, each giving a
+// unit quaternion (to 4e-16) or one line and exit 2.
 #include "run_process.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 14, the calc surface: for random finite inputs (huge, tiny, subnormal, −0 among
+// The calc surface: for random finite inputs (huge, tiny, subnormal, −0 among
 // them), every subcommand either prints a quaternion unit to 4e-16 (and only finite numbers)
 // or refuses with one line. In-process (runCalc with stdout sent to a file), so thousands of
 // cases cost a fraction of a second; calc_cli_test checks the binary from the outside.

@@ -1,4 +1,4 @@
-// Issue 14, item 6: error messages never echo bytes a terminal would act on.
+// Error messages never echo bytes a terminal would act on.
 #include "app/cli_args.h"
 #include "error_message.h"
 

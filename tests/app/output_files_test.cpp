@@ -1,4 +1,4 @@
-// Issue 14, outputs: writeFileAtomically never replaces what is not ours (a symlink is written
+// Outputs: writeFileAtomically never replaces what is not ours (a symlink is written
 // through, a device or FIFO in place, a directory refused, "-" is standard output), names
 // errno's reason, and records the files it creates so a failing run can remove them.
 #include "app/output_files.h"
@@ -99,8 +99,8 @@ TEST_F(OutputFiles, AFifoIsWrittenInPlaceNotReplaced) {
     EXPECT_TRUE(rotlab::app::filesCreatedThisRun().empty());
 }
 
-// A private /dev/full (the same device numbers, in our folder; CI and this machine run as
-// root, as the issue's scenario does): the device is written in place, kept, and the
+// A private /dev/full (the same device numbers, in our folder; mknod needs root, which CI
+// runs as): the device is written in place, kept, and the
 // message is errno's reason.
 TEST_F(OutputFiles, AFullDeviceIsWrittenInPlaceAndTheMessageNamesNoSpace) {
     const std::string full = at("full");

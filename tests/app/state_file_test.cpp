@@ -314,7 +314,7 @@ const BadState kBadStates[] = {
     {"LastDragZeroQuat", R"({"version": 1, "last_drag": {"v0": [0, 0, 1], "v1": [0, 0, 1], "quat": [0, 0, 0, 0]}})", "state: last_drag.quat: the zero quaternion"},
     {"LastDragNotObject", R"({"version": 1, "last_drag": true})", "state: last_drag: expected an object, got a boolean"},
     {"NegativeFontSize", R"({"version": 1, "font_size": -1})", "state: font_size: expected pixels in [10, 48], got -1"},
-    // Issue 14: the state is validated whole, with the ranges its flags have.
+    // The state is validated whole, with the ranges its flags have.
     {"FontSizeAboveTheWindowsRange", R"({"version": 1, "font_size": 1000})", "state: font_size: expected pixels in [10, 48], got 1000"},
     {"FontSizeBelowTheWindowsRange", R"({"version": 1, "font_size": 9.5})", "state: font_size: expected pixels in [10, 48], got 9.5"},
     {"AlphaHuge", R"({"version": 1, "alpha": 1e308})", "state: alpha: expected a number in [0, 1], got 1e+308"},
@@ -434,7 +434,7 @@ TEST_F(StateFileOnDisk, LoadingADirectoryIsAnError) {
 
 }  // namespace
 
-// ---- version 2: a list of keys (issue 11) -------------------------------------------------
+// ---- version 2: a list of keys ---------------------------------------------------------
 
 TEST(StateFileV2, AVersion1FileLoadsAsTwoKeysWithAlphaAsTheTime) {
     AppState fiveKeys;

@@ -17,7 +17,7 @@ namespace rotlab::fuzz {
     std::abort();
 }
 
-// A refusal's message: one line, no byte a terminal would act on (issue 14, item 6).
+// A refusal's message: one line, no byte a terminal would act on.
 inline void checkMessage(std::string_view message) {
     if (message.empty()) violated("empty message");
     for (const char c : message) {
@@ -26,7 +26,7 @@ inline void checkMessage(std::string_view message) {
     }
 }
 
-// Every quaternion rotlab hands on is unit to 4e-16 (issue 14, item 8).
+// Every quaternion rotlab hands on is unit to 4e-16.
 inline void checkUnit(const Quat& q, const char* what) {
     if (!isFinite(q)) violated(what, "not finite");
     if (!(std::abs(norm(q) - 1.0) <= 4e-16)) violated(what, toString(q));

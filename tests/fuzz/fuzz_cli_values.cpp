@@ -1,7 +1,7 @@
 // libFuzzer target: the CLI's number and rotation parsers (app/cli_args.h) and the math they
 // feed. The first byte picks the parser; the rest is the argument. A rotation accepted in any
 // form (W,X,Y,Z | aa:... | euler:...) is unit to 4e-16; its power by any accepted number is
-// unit too (issue 14, items 7 and 8); a refusal is one clean line.
+// unit too; a refusal is one clean line.
 #include "app/cli_args.h"
 #include "fuzz_checks.h"
 #include "math/arcball.h"

@@ -27,7 +27,7 @@ if(TARGET Eigen3::Eigen)
   target_compile_definitions(rotlab_accuracy_dump PRIVATE ROTLAB_ACCURACY_WITH_EIGEN)
 endif()
 
-# The accuracy proof (issue 2 §5): worst angle and |norm − 1| per input class, limit 1e-15,
+# The accuracy proof: worst angle and |norm − 1| per input class, limit 1e-15,
 # through the CLI (6 runs per op, class and path: 144 processes, ~0.1 s each under ASan) and
 # the dump (12,000 cases, GLM/Eigen beside). scripts/test.sh runs it on the optimized build,
 # the binary users get (label accuracy).

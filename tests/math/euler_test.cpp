@@ -247,7 +247,7 @@ TEST(Euler, LockHardCodedIntrinsicAndExtrinsicPutTheTurnInA1) {
 TEST(Euler, NearTheLockRebuildsAtRoundingLevel) {
     // Middle angle 1e-3 down to 1e-8 from singular: not flagged. a1 is read from entries of
     // that size and loses ε/gap (2e-10 at 1e-6), but a3 is read after undoing that a1, so the
-    // rebuilt rotation stays a chain of roundings. (Regression: it was 1.1e-10 off at 1e-6.)
+    // rebuilt rotation stays a chain of roundings.
     Random rnd;
     for (EulerConvention c : allConventions()) {
         for (int n = 0; n < 400; ++n) {
@@ -289,8 +289,8 @@ TEST(Euler, RoundingNoiseAtABranchCutReadsTheSameAngles) {
     // Rotations whose a1 and/or a3 is exactly ±180° or 0°, and the identity: every quaternion
     // component moved by rounding noise (±1e-17, ±½ ulp(1), ±1 ulp(1); a zero component gets
     // either sign) reads the angles of the unmoved one —
-    // no 2π jump, no sign flip of a zero. (Issue 8: key B's e jumped (−180, 36.8, 180) →
-    // (180, 36.8, −180) from q.x = −8.75e-18.)
+    // no 2π jump, no sign flip of a zero (q.x = −8.75e-18 must not turn (−180, 36.8, 180) into
+    // (180, 36.8, −180)).
     const double d = kPi / 180;
     const std::vector<Vec3> onCuts = {
         {0, 0, 0}, {180 * d, 36.8 * d, 180 * d}, {180 * d, 0, 0}, {0, 0, 180 * d},

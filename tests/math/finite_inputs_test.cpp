@@ -1,4 +1,4 @@
-// Issue 14, "numbers": every finite input gives a finite, unit answer (or a reason). Huge,
+// Every finite input gives a finite, unit answer (or a reason). Huge,
 // tiny, subnormal and negative-zero inputs for every place a vector is normalized, for the
 // power with a huge exponent, and for the arcball lift of a pixel far outside the circle.
 #include "math/arcball.h"
@@ -17,7 +17,7 @@ namespace {
 
 using namespace rotlab::testing;
 
-// The issue's bound on every quaternion rotlab prints.
+// The bound on every quaternion rotlab prints: unit to 4e-16.
 constexpr double kUnit = 4e-16;
 constexpr double kSubnormal = std::numeric_limits<double>::denorm_min();
 
@@ -54,7 +54,8 @@ TEST(UnitVector, AnyFiniteNonZeroVectorBecomesUnit) {
     EXPECT_THROW(unitVector(Vec3{NAN, 1.0, 0.0}), MathError);
 }
 
-// calc from-axis-angle 1e200,0,0,90 printed [0.7071, 0, 0, 0]; 1e-160,0,0,90 was not unit.
+// An axis of length 1e200 or 1e-160 (calc from-axis-angle 1e200,0,0,90): squaring its
+// components overflows or underflows, so the length is taken scale-safely.
 TEST(FromAxisAngle, AnyFiniteAxisLengthGivesTheSameUnitQuaternion) {
     const double angle = std::numbers::pi / 2;
     const Quat expected = fromAxisAngle({1, 0, 0}, angle);

@@ -1,4 +1,4 @@
-// Issue 14, the long drag: 10⁶ arcball moves over 10⁴ separate drags, composed into a key the
+// The long drag: 10⁶ arcball moves over 10⁴ separate drags, composed into a key the
 // way ui::applyInput does (key = normalize(A Q A⁻¹ key_at_press), Q = the drag's rotation()),
 // keep | |q| − 1 | ≤ 1e-15 after every move, and a drag whose path comes back to its press
 // pixel gives Q = I and A Q A⁻¹ key_at_press = key_at_press, bit for bit.

@@ -400,8 +400,8 @@ TEST(Slerp, NegativeDotRegressionCases) {
     Random rnd;
     for (int n = 0; n < 1000; ++n) {
         const Quat a = rnd.unitQuat();
-        // b = −a: the same rotation. Short: stay at a. (Regression: a sign test on a·b that
-        // picks the long way would spin a full turn here.)
+        // b = −a: the same rotation. Short: stay at a (a sign test on a·b that picks the long
+        // way would spin a full turn here).
         for (double alpha : {0.25, 0.5, 0.75}) ASSERT_LE(maxDiff(slerp(a, -a, alpha), a), kChain);
         // b = −(small rotation of a): short is a tiny move, direct a near full turn.
         const Vec3 axis = rnd.unitVec();

@@ -432,7 +432,7 @@ TEST(FromTwoVectors, OppositeVectorsGiveAHalfTurnAboutAPerpendicular) {
 
 TEST(FromTwoVectors, NearlyOppositeVectorsStayAccurate) {
     // 1e-9 rad short of opposite: not the fallback, and still takes u to v.
-    // (Regression: [1 + u·v, u×v] returned an exact flip here, 1e-9 off.)
+    // ([1 + u·v, u×v] computed directly gives an exact flip here, 1e-9 off.)
     for (double gap : {1e-3, 1e-9, 1e-12, 1e-15, 1e-20, 1e-200}) {
         const Vec3 u{1, 0, 0};
         const Vec3 v{-std::cos(gap), std::sin(gap), 0};

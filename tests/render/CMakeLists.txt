@@ -1,4 +1,4 @@
-# tests/render: owned by the render work. Everything runs under OSMesa (no display).
+# tests/render: the render layer's tests and capture's. Everything runs under OSMesa (no display).
 
 # Every test runs without DISPLAY (runProcess in run_rotlab.h also strips it from what the
 # tests spawn). Under -DROTLAB_SANITIZE=ON, LeakSanitizer ignores Mesa's own leaks
@@ -31,7 +31,8 @@ target_compile_definitions(rotlab_capture_cli_tests PRIVATE
 add_dependencies(rotlab_capture_cli_tests rotlab)
 rotlab_gtests(rotlab_capture_cli_tests COST 65 PROPERTIES ENVIRONMENT "${ROTLAB_RENDER_TEST_ENV}")
 
-# Issue 14: outputs (symlink, device, FIFO, stdout, all or nothing), limits, state at load.
+# Hostile input through capture: outputs (symlink, device, FIFO, stdout, all or nothing), limits,
+# state at load.
 add_executable(rotlab_capture_outputs_tests capture_outputs_test.cpp)
 target_link_libraries(rotlab_capture_outputs_tests
   PRIVATE rotlab_hosts rotlab_render GTest::gtest_main rotlab_warnings)

@@ -58,8 +58,8 @@ TEST(CaptureCli, SameInputsGiveByteIdenticalPngs) {
     EXPECT_TRUE(readFile(folder / "a.png") == readFile(folder / "b.png"));
 }
 
-// --caption sits in the pane the crop shows: with --pane s3 (the quaternion pane's place) it
-// was placed in the matrix pane, outside the picture.
+// --caption sits in the pane the crop shows, --pane s3 (the quaternion pane's place) included,
+// not in the matrix pane outside the picture.
 TEST(CaptureCli, ACaptionIsInsideEveryOnePaneCropS3Included) {
     TempFolder folder;
     for (const char* pane : {"matrix", "euler", "quat", "s3"}) {
@@ -309,8 +309,8 @@ TEST(CaptureBadInput, BadValuesOfEveryOption) {
 }
 
 // One rule for every option: given twice, or with an option it excludes, is one line and
-// exit 2 before anything is written (the last one used to win: -o a.png -o b.png wrote b.png;
-// --keys k.csv --to Q replaced the file's last key).
+// exit 2 before anything is written (neither the last one winning, -o a.png -o b.png writing
+// b.png, nor --keys k.csv --to Q replacing the file's last key).
 TEST(CaptureBadInput, ARepeatedOptionOrAConflictingPairWritesNothing) {
     TempFolder folder;
     writeFile(folder / "k.csv", "1,0,0,0\n0.96592582628906831,0,0.25881904510252074,0\n");
@@ -343,7 +343,7 @@ TEST(WindowBadInput, RepeatsAScreenshotThatIsNotAPngAndListDemosArgumentsAreRefu
                    "rotlab: --list-demos: unexpected argument 'extra' (it takes none)", folder);
 }
 
-// --- more than two keys (issue 11): --keys, --time, --scheme, --frames over the timeline ---
+// --- more than two keys: --keys, --time, --scheme, --frames over the timeline ---
 
 // Five keys about y at 0°, 30°, 60°, 90°, 120°: steps under the 45° jump flag, no sign flip
 // (so nothing is printed but errors).

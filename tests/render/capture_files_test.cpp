@@ -75,7 +75,7 @@ TEST(CaptureFiles, ADemoOrStateFromAnEndlessFileStopsAtItsLimit) {
     EXPECT_TRUE(folder.files().empty());
 }
 
-// Malformed UTF-8 was drawn as '?' and the run exited 0.
+// Malformed UTF-8 in a caption is refused, not drawn as '?'.
 TEST(CaptureFiles, ACaptionThatIsNotUtf8IsRefused) {
     TempFolder folder;
     expectOneLineRefusal(runRotlab(capture(folder, {"--caption", "ab\xff"})),

@@ -1,4 +1,4 @@
-// Issue 14 through `rotlab capture` as a user runs it: outputs never replace what is not ours
+// Hostile input through `rotlab capture` as a user runs it: outputs never replace what is not ours
 // (symlink written through, device and FIFO in place, `-o -` to standard output), a failing
 // run removes every file it created, the replay's cost follows the events, the state is
 // validated whole at load, and messages show control bytes escaped.
@@ -91,7 +91,7 @@ void expectOneLineFailure(const CapturedRun& run, const std::string& phrase) {
 
 bool isPng(const std::string& bytes) { return bytes.starts_with("\x89PNG\r\n\x1a\n"); }
 
-// --- item 1: never replace what is not ours ------------------------------------------
+// --- never replace what is not ours ------------------------------------------------
 
 TEST(CaptureOutputs, ASymlinkIsWrittenThroughAndStaysALink) {
     TempFolder folder;
@@ -169,7 +169,7 @@ TEST(CaptureOutputs, ADirectoryIsRefused) {
     EXPECT_EQ(folder.files(), (std::vector<std::string>{"dir", "link"}));
 }
 
-// --- item 2: all or nothing -------------------------------------------------------------
+// --- all or nothing ---------------------------------------------------------------------
 
 // The PNG fails (a 4 KB file-size limit, `ulimit -f`): the state that would have been written
 // beside it is not left behind, and the message names the reason.
@@ -216,7 +216,7 @@ TEST(CaptureOutputs, AFailedStateOutRemovesThePicturesThisRunMade) {
     EXPECT_EQ(readFile(folder / "seq_000.png"), "mine");  // staged, never renamed over it
 }
 
-// Issue 13: an MP4 is one of the run's outputs like the rest. --state-out fails last (a full
+// An MP4 is one of the run's outputs like the rest. --state-out fails last (a full
 // device): the MP4 this run encoded is not left behind, nor is ffmpeg's scratch file, and a
 // file that was there before is not replaced.
 TEST(CaptureOutputs, AFailedStateOutLeavesNoMp4AndReplacesNone) {
@@ -304,10 +304,10 @@ TEST(CaptureOutputs, SigintMidMp4LeavesNoScratchFile) {
     EXPECT_EQ(folder.files(), std::vector<std::string>{});
 }
 
-// --- item 3: limits ---------------------------------------------------------------------
+// --- limits -----------------------------------------------------------------------------
 
-// `100000 left move 10 10` replayed 100,001 frames (~11 minutes, 2.4 GB); frames without
-// events are not rendered now (the figure: scripts/bench-replay.sh).
+// `100000 left move 10 10` costs one frame, not 100,001 (~11 minutes, 2.4 GB): frames without
+// events are not rendered (the figure: scripts/bench-replay.py).
 TEST(CaptureLimits, AFarFrameNumberCostsOneFrame) {
     TempFolder folder;
     writeFile(folder / "far.txt", "100000 left move 10 10\n");
@@ -340,7 +340,7 @@ TEST(CaptureLimits, AHugeStateFileOrScriptIsRefusedWithoutReadingIt) {
     EXPECT_EQ(folder.files(), std::vector<std::string>{"big.json"});
 }
 
-// --- items 4 and 6 at the process level ---------------------------------------------------
+// --- the state validated at load, messages escaped, at the process level ------------------
 
 TEST(CaptureState, AStateTheFrameCannotDrawIsRefusedAtLoadNamingTheMember) {
     TempFolder folder;

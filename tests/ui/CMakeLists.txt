@@ -1,4 +1,4 @@
-# tests/ui: owned by the ui work.
+# tests/ui: the ui layer's tests.
 #   rotlab_ui_tests   the pure ui core (layout, pane cameras, arcball input, playback)
 #   ui_window_*       the window under Xvfb, driven by tests/ui/window_test.py
 
@@ -27,7 +27,7 @@ else()
   rotlab_gtests(rotlab_ui_frame_tests COST 150 PROPERTIES ENVIRONMENT "DISPLAY=")
 endif()
 
-# Pasting a state (issue 14): the panels' pasteState over the app's state codec, in-process
+# Pasting a state: the panels' pasteState over the app's state codec, in-process
 # (a Dear ImGui context for the clipboard; no GL).
 add_executable(rotlab_paste_state_tests paste_state_test.cpp)
 target_link_libraries(rotlab_paste_state_tests

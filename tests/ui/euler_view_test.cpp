@@ -35,7 +35,7 @@ TEST(EulerReadout, LockFlagIsAboutTheAnglesShownNowNotTheKeys) {
 }
 
 TEST(EulerReadout, SmallTurnWithLargeAngleSwingWarnsNearLockWithTheRatio) {
-    // Issue 8: a 5° rotation whose Euler angles swing 78° must not read "gimbal lock: no" alone.
+    // A 5° rotation whose Euler angles swing 78° must not read "gimbal lock: no" alone.
     AppState s;
     s.keys[0].r = euler(0, 89, 0);
     s.keys[1].r = euler(78.7186, 84.9012, -78.675);

@@ -202,7 +202,7 @@ TEST(PaneView, PiecewiseSlerpThroughAKeyOnTheSameArcHasNoJumpAndAFlatAcceleratio
 
 TEST(PaneView, PiecewiseSlerpTurningAtAKeyIsAJumpOfOmegaNotASpikeOfSamplingHeight) {
     // 1.2 rad about x, then 1.2 rad about y: ω⃗ = 1.2 x̂, then 1.2 ŷ; at key B it jumps by
-    // 1.2 √2 rad per unit T, whatever the sampling (the old trace's spike was Δω/ΔT).
+    // 1.2 √2 rad per unit T, whatever the sampling (not a spike of height Δω/ΔT).
     AppState s;
     const Quat b = fromAxisAngle({1.0, 0.0, 0.0}, 1.2);
     s.keys = {Rbt::fromRotation(Quat::identity()), Rbt::fromRotation(b),

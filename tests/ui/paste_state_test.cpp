@@ -1,6 +1,6 @@
-// Issue 14, item 4: a state pasted into a running window (Ctrl+V, the inspector's Paste JSON)
-// goes through the state codec's one validation; a bad one shows the codec's message and
-// leaves the current state exactly as it was (the window used to exit 2 later, in the frame).
+// A state pasted into a running window (Ctrl+V, the inspector's Paste JSON) goes through the
+// state codec's one validation; a bad one shows the codec's message and leaves the current
+// state exactly as it was.
 #include "app/state_codec.h"
 #include "ui/panels.h"
 

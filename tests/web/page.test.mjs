@@ -484,7 +484,7 @@ test('at devicePixelRatio 2 the page is laid out in CSS pixels and a mouse drag 
   await page.close();
 });
 
-// The phone and the tablet of the issue, as Chromium emulates them (touch events, no mouse).
+// A phone and a tablet, as Chromium emulates them (touch events, no mouse).
 const devices = [
   { name: 'phone', viewport: { width: 390, height: 844, deviceScaleFactor: 3, isMobile: true, hasTouch: true } },
   { name: 'tablet', viewport: { width: 1180, height: 820, deviceScaleFactor: 2, isMobile: true, hasTouch: true } },
