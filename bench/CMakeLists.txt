@@ -1,5 +1,5 @@
 # benchmarks
-# rotlab_bench (math work): rotlab's slerp, pow, product, vector rotation and quat→matrix beside
+# rotlab_bench: rotlab's slerp, pow, product, vector rotation and quat→matrix beside
 # GLM's and Eigen's, in double, over 64K fresh inputs; prints ns/op and rotlab/GLM at the end.
 # Built with the project's build type (default RelWithDebInfo: -O2 -g -DNDEBUG).
 find_package(benchmark REQUIRED)
@@ -14,7 +14,8 @@ if(ROTLAB_BUILD_TESTS)
   set_tests_properties(bench.math_smoke PROPERTIES LABELS bench TIMEOUT 30)
 endif()
 
-# issue 11: one spline evaluation and one motion sample (q, ω, ω') per scheme, over five keys.
+# rotlab_spline_bench: one spline evaluation and one motion sample (q, ω, ω') per scheme, over
+# five keys.
 add_executable(rotlab_spline_bench spline_bench.cpp)
 target_link_libraries(rotlab_spline_bench PRIVATE rotlab_math rotlab_app_core benchmark::benchmark rotlab_warnings)
 if(ROTLAB_BUILD_TESTS)
@@ -22,7 +23,7 @@ if(ROTLAB_BUILD_TESTS)
   set_tests_properties(bench.spline_smoke PROPERTIES LABELS bench TIMEOUT 30)
 endif()
 
-# ui work: the full UI's frame time vs the bare ImGui demo window (run under xvfb-run).
+# ui_frame_bench: the full UI's frame time vs the bare ImGui demo window (run under xvfb-run).
 if(ROTLAB_BUILD_GUI)
   add_executable(ui_frame_bench ui_frame_bench.cpp)
   target_link_libraries(ui_frame_bench PRIVATE rotlab_hosts rotlab_warnings)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Accuracy of rotlab's pow and slerp against a 50-digit mpmath reference (issue 2, section 5).
+"""Accuracy of rotlab's pow and slerp against a 50-digit mpmath reference.
 
 Run with Debian's /usr/bin/python3 (python3-mpmath):
 

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Animated capture, speed and size (issue 13's goals: encoding adds ≤ 50 % to the time to
+# Animated capture, speed and size (the goals: encoding adds ≤ 50 % to the time to
 # render the frames; the WebP ≤ 2 MB): 60 frames of one 533x820 pane (--pane quat
 # --no-inspector at the default 1600x900) at 30 fps, as WebP and GIF (and MP4 when ffmpeg is
 # installed). capture times its own halves (ROTLAB_CAPTURE_TIMES, app/animation_writer.h).

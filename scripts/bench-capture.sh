@@ -1,5 +1,5 @@
 #!/bin/sh
-# Capture speed, process start to PNG on disk (issue 4's targets: ≤ 0.5 s for one 1600x900
+# Capture speed, process start to PNG on disk (the targets: ≤ 0.5 s for one 1600x900
 # capture, ≤ 6 s for a 60-frame sequence). Prints the median of RUNS runs of each.
 #   scripts/bench-capture.sh [BUILD_DIR] [RUNS]        (defaults: build, 5)
 # LP_NUM_THREADS (llvmpipe's rasterizer threads) is passed through when set.

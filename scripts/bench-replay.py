@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Replay cost of `rotlab capture --input` (issue 14, item 3): wall time and peak memory
-(max RSS of the process) for scripts whose cost used to follow the largest frame number.
+"""Replay cost of `rotlab capture --input`: wall time and peak memory (max RSS of the
+process) for scripts of a few events at large frame numbers and of many events: the cost
+follows the events, not the largest FRAME.
 
     /usr/bin/python3 scripts/bench-replay.py [BUILD_DIR]      (default: build)
 

@@ -8,8 +8,7 @@ slerp's speed is flat within a segment and steps at every interior key; Catmull-
 squad's are continuous there. Below the table: at each interior key, each scheme's speed just
 before the key (the last sample of the segment ending there, continued to the key) and at it.
 
-This is the check behind the speed-plot figure of issue 11 (the figure itself comes with the
-timeline's plot).
+It checks, outside the UI, what the timeline's speed plots show.
 
     scripts/spline-speed-table.py [--rotlab build/rotlab] [--samples 41]
 """

@@ -12,7 +12,7 @@
 #      SSE2 arithmetic rounds the same at every -O; the goldens are llvmpipe's pixels), with
 #      every memory error, leak and undefined behaviour fatal besides. A second, unsanitized
 #      run would repeat the same assertions for a third of CI's 15 minutes.
-#   4. The fuzz targets (build-fuzz/, clang + libFuzzer): the six run at once, each for
+#   4. The fuzz targets (build-fuzz/, clang + libFuzzer): the seven run at once, each for
 #      ROTLAB_FUZZ_SECONDS (default 30) from its seed corpus in tests/fuzz/; they must find
 #      nothing.
 # `cmake --build build && ctest --test-dir build` runs the whole suite unsanitized.
@@ -62,8 +62,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug \
 cmake --build build-asan -j"$jobs"
 # intercept_tls_get_addr=0: GCC 12's sanitizer runtime guesses a pre-2.25 glibc header in front
 # of a dynamic TLS block whenever the block starts 16 bytes past a page; Mesa's dlopen'd driver
-# has dynamic TLS, so now and then LeakSanitizer's tracer read a bogus range and died at exit
-# ("Tracer caught signal 11", after the test passed; CI stop 17). Off, LSan scans the threads'
+# has dynamic TLS, so now and then LeakSanitizer's tracer would read a bogus range and die at
+# exit ("Tracer caught signal 11", after the test passed). Off, LSan scans the threads'
 # TLS as glibc lays it out today.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
