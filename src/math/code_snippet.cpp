@@ -1,4 +1,5 @@
 #include "math/code_snippet.h"
+#include "math/enum_names.h"
 
 #include "math/euler.h"
 
@@ -15,22 +16,18 @@ std::string num(double v) {
 
 }  // namespace
 
+namespace {
+constexpr EnumNames<SnippetLanguage, 4> kSnippetLanguageNames{{{SnippetLanguage::Glm, "glm"},
+                                                               {SnippetLanguage::Eigen, "eigen"},
+                                                               {SnippetLanguage::Scipy, "scipy"},
+                                                               {SnippetLanguage::Threejs, "threejs"}}};
+}  // namespace
+
 std::optional<SnippetLanguage> parseSnippetLanguage(std::string_view name) {
-    for (SnippetLanguage l : {SnippetLanguage::Glm, SnippetLanguage::Eigen, SnippetLanguage::Scipy,
-                              SnippetLanguage::Threejs})
-        if (toString(l) == name) return l;
-    return std::nullopt;
+    return valueNamed(kSnippetLanguageNames, name);
 }
 
-std::string_view toString(SnippetLanguage language) {
-    switch (language) {
-        case SnippetLanguage::Glm: return "glm";
-        case SnippetLanguage::Eigen: return "eigen";
-        case SnippetLanguage::Scipy: return "scipy";
-        case SnippetLanguage::Threejs: return "threejs";
-    }
-    return "?";
-}
+std::string_view toString(SnippetLanguage language) { return nameOf(kSnippetLanguageNames, language); }
 
 std::string codeSnippet(const Quat& unitQ, SnippetLanguage language) {
     const Quat q = normalize(unitQ);

@@ -1,4 +1,5 @@
 #include "math/euler.h"
+#include "math/enum_names.h"
 
 #include <algorithm>
 #include <cctype>
@@ -85,14 +86,16 @@ Decomposition decomposeIntrinsic(const Mat3& m, int i, int j, bool proper) {
     return d;
 }
 
+using O = EulerOrder;
+constexpr EnumNames<EulerOrder, 12> kEulerOrderNames{
+    {{O::XYZ, "XYZ"}, {O::XZY, "XZY"}, {O::YXZ, "YXZ"}, {O::YZX, "YZX"}, {O::ZXY, "ZXY"}, {O::ZYX, "ZYX"},
+     {O::XYX, "XYX"}, {O::XZX, "XZX"}, {O::YXY, "YXY"}, {O::YZY, "YZY"}, {O::ZXZ, "ZXZ"}, {O::ZYZ, "ZYZ"}}};
 }  // namespace
 
 std::optional<EulerOrder> parseEulerOrder(std::string_view name) {
     std::string upper(name);
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    for (EulerOrder o : kAllEulerOrders)
-        if (toString(o) == upper) return o;
-    return std::nullopt;
+    return valueNamed(kEulerOrderNames, upper);
 }
 
 std::optional<EulerConvention> parseEulerSequence(std::string_view name) {
@@ -105,23 +108,7 @@ std::optional<EulerConvention> parseEulerSequence(std::string_view name) {
     return std::nullopt;
 }
 
-std::string_view toString(EulerOrder order) {
-    switch (order) {
-        case EulerOrder::XYZ: return "XYZ";
-        case EulerOrder::XZY: return "XZY";
-        case EulerOrder::YXZ: return "YXZ";
-        case EulerOrder::YZX: return "YZX";
-        case EulerOrder::ZXY: return "ZXY";
-        case EulerOrder::ZYX: return "ZYX";
-        case EulerOrder::XYX: return "XYX";
-        case EulerOrder::XZX: return "XZX";
-        case EulerOrder::YXY: return "YXY";
-        case EulerOrder::YZY: return "YZY";
-        case EulerOrder::ZXZ: return "ZXZ";
-        case EulerOrder::ZYZ: return "ZYZ";
-    }
-    return "?";
-}
+std::string_view toString(EulerOrder order) { return nameOf(kEulerOrderNames, order); }
 
 bool isProperEuler(EulerOrder order) {
     const std::string_view name = toString(order);

@@ -1,25 +1,19 @@
 #include "math/power.h"
+#include "math/enum_names.h"
 
 #include <cmath>
 #include <numbers>
 
 namespace rotlab {
 
-std::optional<PowerPath> parsePowerPath(std::string_view name) {
-    if (name == "direct") return PowerPath::Direct;
-    if (name == "short") return PowerPath::Short;
-    if (name == "long") return PowerPath::Long;
-    return std::nullopt;
-}
+namespace {
+constexpr EnumNames<PowerPath, 3> kPowerPathNames{
+    {{PowerPath::Direct, "direct"}, {PowerPath::Short, "short"}, {PowerPath::Long, "long"}}};
+}  // namespace
 
-std::string_view toString(PowerPath path) {
-    switch (path) {
-        case PowerPath::Direct: return "direct";
-        case PowerPath::Short: return "short";
-        case PowerPath::Long: return "long";
-    }
-    return "?";
-}
+std::optional<PowerPath> parsePowerPath(std::string_view name) { return valueNamed(kPowerPathNames, name); }
+
+std::string_view toString(PowerPath path) { return nameOf(kPowerPathNames, path); }
 
 namespace {
 

@@ -1,4 +1,5 @@
 #include "math/spline.h"
+#include "math/enum_names.h"
 
 #include "math/power.h"
 
@@ -12,21 +13,16 @@
 
 namespace rotlab {
 
+namespace {
+constexpr EnumNames<SplineScheme, 3> kSplineSchemeNames{
+    {{SplineScheme::Slerp, "slerp"}, {SplineScheme::CatmullRom, "catmull-rom"}, {SplineScheme::Squad, "squad"}}};
+}  // namespace
+
 std::optional<SplineScheme> parseSplineScheme(std::string_view name) {
-    if (name == "slerp") return SplineScheme::Slerp;
-    if (name == "catmull-rom") return SplineScheme::CatmullRom;
-    if (name == "squad") return SplineScheme::Squad;
-    return std::nullopt;
+    return valueNamed(kSplineSchemeNames, name);
 }
 
-std::string_view toString(SplineScheme scheme) {
-    switch (scheme) {
-        case SplineScheme::Slerp: return "slerp";
-        case SplineScheme::CatmullRom: return "catmull-rom";
-        case SplineScheme::Squad: return "squad";
-    }
-    return "?";
-}
+std::string_view toString(SplineScheme scheme) { return nameOf(kSplineSchemeNames, scheme); }
 
 namespace {
 

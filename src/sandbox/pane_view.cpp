@@ -1,5 +1,6 @@
 #include "sandbox/pane_view.h"
 
+#include "math/enum_names.h"
 #include "math/interpolation.h"
 #include "math/power.h"
 #include "sandbox/keyframes.h"
@@ -14,14 +15,12 @@
 
 namespace rotlab::sandbox {
 
-std::string_view paneTitle(PaneKind pane) {
-    switch (pane) {
-        case PaneKind::MatrixLerp: return "Matrix lerp";
-        case PaneKind::EulerLerp: return "Euler lerp";
-        case PaneKind::QuatPower: return "Quaternion power";
-    }
-    return "";
-}
+namespace {
+constexpr EnumNames<PaneKind, 3> kPaneTitles{
+    {{PaneKind::MatrixLerp, "Matrix lerp"}, {PaneKind::EulerLerp, "Euler lerp"}, {PaneKind::QuatPower, "Quaternion power"}}};
+}  // namespace
+
+std::string_view paneTitle(PaneKind pane) { return nameOf(kPaneTitles, pane, ""); }
 
 std::string paneShortTitle(PaneKind pane, const AppState& state) {
     switch (pane) {
