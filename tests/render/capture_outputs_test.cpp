@@ -108,7 +108,7 @@ TEST(CaptureOutputs, ADeviceIsWrittenInPlaceNeverReplaced) {
     TempFolder folder;
     const std::string null = folder / "null";
     ASSERT_EQ(::mknod(null.c_str(), S_IFCHR | 0666, ::makedev(1, 3)), 0)
-        << "mknod needs root (CAP_MKNOD), as the issue's scenario: " << std::strerror(errno);
+        << "mknod needs root (CAP_MKNOD), to make the device this test writes to: " << std::strerror(errno);
     const CapturedRun run = runCaptured(small({"capture", "-o", null}), folder);
     EXPECT_EQ(run.exitCode, 0) << run.err;
     EXPECT_TRUE(std::filesystem::is_character_file(std::filesystem::symlink_status(null)));
@@ -140,7 +140,7 @@ TEST(CaptureOutputs, ASequenceOntoADeviceOrFifoIsRefusedWithNoFilesBesideIt) {
     TempFolder folder;
     const std::string null = folder / "null";
     ASSERT_EQ(::mknod(null.c_str(), S_IFCHR | 0666, ::makedev(1, 3)), 0)
-        << "mknod needs root (CAP_MKNOD), as the issue's scenario: " << std::strerror(errno);
+        << "mknod needs root (CAP_MKNOD), to make the device this test writes to: " << std::strerror(errno);
     const std::string fifo = folder / "ff";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     for (const std::string& target : {null, fifo}) {
