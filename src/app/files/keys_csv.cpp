@@ -100,8 +100,8 @@ std::size_t blankFields(std::string_view line) {
 // A number; `what` is built only for the message of a bad one.
 template <class What>
 double number(std::string_view item, const What& what) {
-    const std::string_view digits = trimmedView(item);
 #if defined(__cpp_lib_to_chars)
+    const std::string_view digits = trimmedView(item);
     double value = 0.0;
     const auto [stop, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (error == std::errc{} && stop == digits.data() + digits.size() && !digits.empty() && std::isfinite(value))
