@@ -7,7 +7,6 @@
 // Every failure a user can cause ends here as one line on stderr and a non-zero exit.
 #include "app/calc/calc.h"
 #include "app/cli/cli_args.h"
-#include "app/files/output_files.h"
 #include "math/quat.h"
 #ifdef ROTLAB_HAS_GUI
 #include "app/capture/capture.h"
@@ -34,12 +33,11 @@ constexpr const char* kUsage =
     "       rotlab capture -o OUT.png [options]   (rotlab capture --help)\n"
     "       rotlab calc SUBCOMMAND ...            (rotlab calc --help)\n";
 
-// Every failure ends here: the files this run created are removed (all or nothing, see
-// app/files/output_files.h), and the message is printed on one line with control bytes escaped
-// (whatever built it: a UsageError is escaped already, a MathError or a library's message
-// may not be).
+// Every failure ends here, its outputs already undone (the program's OutputTransaction,
+// app/files/output_files.h, removed what it staged on the way out), and the message is
+// printed on one line with control bytes escaped (whatever built it: a UsageError is escaped
+// already, a MathError or a library's message may not be).
 int fail(const char* message, int exitCode) {
-    rotlab::app::removeFilesCreatedThisRun();
     std::fprintf(stderr, "rotlab: %s\n", rotlab::app::escapedForTerminal(message).c_str());
     return exitCode;
 }

@@ -1,8 +1,9 @@
-// Issue 14, outputs: writeFileAtomically never replaces what is not ours (a symlink is written
-// through, a device or FIFO in place, a directory refused, "-" is standard output), names
-// errno's reason, and records the files it creates so a failing run can remove them.
+// Output files: a write never replaces what is not ours (a symlink is written through, a
+// device or FIFO in place, a directory refused, "-" is standard output) and names errno's
+// reason; an OutputTransaction replaces nothing until it commits, knows the files its commit
+// created and removes them when the commit fails; a signal removes the temporaries.
 #include "app/files/output_files.h"
-#include "app/files/state_file.h"
+#include "app/files/temporary_files.h"
 #include "error_message.h"
 
 #include "temp_folder.h"
@@ -30,20 +31,11 @@
 namespace {
 
 namespace fs = std::filesystem;
+using rotlab::app::OutputTransaction;
 using rotlab::app::writeFileAtomically;
 using rotlab::testing::usageErrorOf;
 
-class OutputFiles : public rotlab::testing::TempFolderTest {
-protected:
-    void SetUp() override {
-        TempFolderTest::SetUp();
-        rotlab::app::forgetFilesCreatedThisRun();
-    }
-    void TearDown() override {
-        rotlab::app::forgetFilesCreatedThisRun();
-        TempFolderTest::TearDown();
-    }
-};
+class OutputFiles : public rotlab::testing::TempFolderTest {};
 
 TEST_F(OutputFiles, ASymlinkIsWrittenThroughAndStaysALink) {
     writeFileAtomically(at("target.png"), "old");
@@ -70,10 +62,12 @@ TEST_F(OutputFiles, AChainOfSymlinksIntoAnotherFolderWritesTheFinalFileBesideIts
 
 TEST_F(OutputFiles, ADanglingSymlinkCreatesTheFileItNames) {
     fs::create_symlink("made.txt", dir_ / "link");
-    writeFileAtomically(at("link"), "x");
+    OutputTransaction outputs;
+    outputs.write(at("link"), "x");
+    outputs.commit();
     EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "link")));
     EXPECT_EQ(read(dir_ / "made.txt"), "x");
-    EXPECT_EQ(rotlab::app::filesCreatedThisRun(), std::vector<std::string>{at("made.txt")});
+    EXPECT_EQ(outputs.created(), std::vector<std::string>{at("made.txt")});
 }
 
 TEST_F(OutputFiles, ASymlinkLoopIsRefusedWithItsReason) {
@@ -89,14 +83,16 @@ TEST_F(OutputFiles, AFifoIsWrittenInPlaceNotReplaced) {
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
     const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);  // so the writer's open succeeds
     ASSERT_GE(reader, 0);
-    writeFileAtomically(fifo, "through the pipe");
+    OutputTransaction outputs;
+    outputs.write(fifo, "through the pipe");  // at once: there is nothing to stage beside it
     char buffer[64] = {};
     const ssize_t n = ::read(reader, buffer, sizeof buffer);
     ::close(reader);
+    outputs.commit();
     EXPECT_EQ(std::string(buffer, n > 0 ? static_cast<std::size_t>(n) : 0), "through the pipe");
     EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));
     EXPECT_EQ(filesInDir(), std::vector<std::string>{"pipe"});
-    EXPECT_TRUE(rotlab::app::filesCreatedThisRun().empty());
+    EXPECT_TRUE(outputs.created().empty());
 }
 
 // A private /dev/full (the same device numbers, in our folder; CI and this machine run as
@@ -146,38 +142,80 @@ TEST_F(OutputFiles, DashIsStandardOutput) {
     EXPECT_EQ(filesInDir(), std::vector<std::string>{"stdout.bin"});  // no file named "-"
 }
 
+// The ledger is the transaction's list of the files its commit created: a commit whose last
+// rename fails (a folder took the name after staging) removes those and keeps the one it
+// replaced, and the files an earlier commit created.
 TEST_F(OutputFiles, TheLedgerHoldsOnlyFilesThisRunCreatedAndRemovesThem) {
     std::ofstream(dir_ / "existing.txt") << "mine before";
-    writeFileAtomically(at("existing.txt"), "replaced");
-    writeFileAtomically(at("new1.txt"), "1");
-    writeFileAtomically(at("new2.txt"), "2");
-    EXPECT_EQ(rotlab::app::filesCreatedThisRun(), (std::vector<std::string>{at("new1.txt"), at("new2.txt")}));
-    rotlab::app::removeFilesCreatedThisRun();
-    EXPECT_EQ(filesInDir(), std::vector<std::string>{"existing.txt"});
-    EXPECT_TRUE(rotlab::app::filesCreatedThisRun().empty());
+    OutputTransaction earlier;
+    earlier.write(at("kept.txt"), "0");
+    earlier.commit();
+    OutputTransaction outputs;
+    outputs.write(at("existing.txt"), "replaced");
+    outputs.write(at("new1.txt"), "1");
+    outputs.write(at("new2.txt"), "2");
+    outputs.commit();
+    EXPECT_EQ(outputs.created(), (std::vector<std::string>{at("new1.txt"), at("new2.txt")}));
+    outputs.write(at("existing.txt"), "again");
+    outputs.write(at("new3.txt"), "3");
+    outputs.write(at("blocked"), "4");
+    fs::create_directory(dir_ / "blocked");
+    EXPECT_EQ(usageErrorOf([&] { outputs.commit(); }),
+              "cannot write '" + at("blocked") + "': " + std::strerror(EISDIR));
+    EXPECT_EQ(filesInDir(),
+              (std::vector<std::string>{"blocked", "existing.txt", "kept.txt", "new1.txt", "new2.txt"}));
+    EXPECT_EQ(read(dir_ / "existing.txt"), "again");  // replaced before the failing rename
+    EXPECT_EQ(outputs.created(), (std::vector<std::string>{at("new1.txt"), at("new2.txt")}));
 }
 
 TEST_F(OutputFiles, ATransactionReplacesNothingUntilItCommits) {
     std::ofstream(dir_ / "kept.txt") << "mine";
     {
-        rotlab::app::OutputTransaction outputs;
-        writeFileAtomically(at("kept.txt"), "new");
-        writeFileAtomically(at("made.txt"), "new");
+        OutputTransaction outputs;
+        outputs.write(at("kept.txt"), "new");
+        outputs.write(at("made.txt"), "new");
         EXPECT_EQ(read(dir_ / "kept.txt"), "mine");
         EXPECT_FALSE(fs::exists(dir_ / "made.txt"));
     }  // no commit: an exception left the run
     EXPECT_EQ(filesInDir(), std::vector<std::string>{"kept.txt"});  // no temporary either
     EXPECT_EQ(read(dir_ / "kept.txt"), "mine");
-    {
-        rotlab::app::OutputTransaction outputs;
-        writeFileAtomically(at("kept.txt"), "new");
-        writeFileAtomically(at("made.txt"), "made");
-        outputs.commit();
-    }
+    OutputTransaction outputs;
+    outputs.write(at("kept.txt"), "new");
+    outputs.write(at("made.txt"), "made");
+    outputs.commit();
     EXPECT_EQ(read(dir_ / "kept.txt"), "new");
     EXPECT_EQ(read(dir_ / "made.txt"), "made");
-    EXPECT_EQ(rotlab::app::filesCreatedThisRun(), std::vector<std::string>{at("made.txt")});
+    EXPECT_EQ(outputs.created(), std::vector<std::string>{at("made.txt")});
     EXPECT_EQ(filesInDir(), (std::vector<std::string>{"kept.txt", "made.txt"}));
+}
+
+// A plain write is its own: an open transaction does not stage it, and ending that
+// transaction without a commit does not take it back.
+TEST_F(OutputFiles, APlainWriteIsNotStagedByAnOpenTransaction) {
+    {
+        OutputTransaction outputs;
+        outputs.write(at("staged.txt"), "later");
+        writeFileAtomically(at("plain.txt"), "now");
+        EXPECT_EQ(read(dir_ / "plain.txt"), "now");
+        EXPECT_FALSE(fs::exists(dir_ / "staged.txt"));
+    }
+    EXPECT_EQ(filesInDir(), std::vector<std::string>{"plain.txt"});
+    EXPECT_EQ(read(dir_ / "plain.txt"), "now");
+}
+
+// Two transactions open at once: each commits, or drops, only what it staged.
+TEST_F(OutputFiles, TwoTransactionsCommitOrDropOnlyTheirOwnFiles) {
+    OutputTransaction first;
+    first.write(at("first.txt"), "1");
+    {
+        OutputTransaction second;
+        second.write(at("second.txt"), "2");
+        EXPECT_EQ(filesInDir().size(), 2u);  // two hidden temporaries
+    }  // dropped: its temporary goes, the first's stays staged
+    EXPECT_EQ(filesInDir().size(), 1u);
+    first.commit();
+    EXPECT_EQ(filesInDir(), std::vector<std::string>{"first.txt"});
+    EXPECT_EQ(read(dir_ / "first.txt"), "1");
 }
 
 // A file-size limit (ulimit -f) in a child process: the write fails with EFBIG, the message
@@ -220,9 +258,9 @@ TEST_F(OutputFiles, ASignalRemovesTheStagedAndRegisteredTemporariesAndEndsByIt) 
     ASSERT_GE(child, 0);
     if (child == 0) {
         rotlab::app::removeTemporariesOnSignals();
-        rotlab::app::OutputTransaction outputs;
-        writeFileAtomically(at("kept.txt"), "new");  // staged: two hidden temporaries
-        writeFileAtomically(at("made.txt"), "new");
+        OutputTransaction outputs;
+        outputs.write(at("kept.txt"), "new");  // staged: two hidden temporaries
+        outputs.write(at("made.txt"), "new");
         rotlab::app::registerTemporaryFile(at("scratch"));
         rotlab::app::unregisterTemporaryFile(rotlab::app::registerTemporaryFile(at("done")));
         if (filesInDir().size() != 5) ::_exit(3);

@@ -1,5 +1,6 @@
 // The state file (app/files/state_file.h): parse, serialize, load and the atomic save.
 #include "app/cli/cli_args.h"
+#include "app/files/output_files.h"
 #include "app/files/state_file.h"
 
 #include "error_message.h"

@@ -15,6 +15,7 @@
 #include "app/files/keys_csv.h"
 #include "app/cli/limits.h"
 #include "app/files/output_files.h"
+#include "app/files/temporary_files.h"
 #include "app/files/state_codec.h"
 #include "app/files/state_file.h"
 #include "render/image.h"
@@ -266,8 +267,9 @@ std::vector<double> frameAlphas(int n, bool pingPong) {
     return alphas;
 }
 
-void writePng(const std::string& path, const render::RgbaView& pixels) {
-    writeFileAtomically(path, render::encodePngRgb(pixels, render::PngCompression::Fast));
+// Stages `pixels` as the PNG `path` in `outputs`.
+void writePng(OutputTransaction& outputs, const std::string& path, const render::RgbaView& pixels) {
+    outputs.write(path, render::encodePngRgb(pixels, render::PngCompression::Fast));
 }
 
 // The event lists of the frames that have events, in frame order (the script's frames never
@@ -386,8 +388,9 @@ int runCapture(const std::vector<std::string>& args) {
     }
     host->resize(options.size.width, options.size.height);
 
-    // All or nothing: every file below is staged and renamed into place only at the end; a
-    // SIGINT/SIGTERM/SIGHUP removes what is staged or being written (app/files/output_files.h).
+    // All or nothing: every file below is staged in `outputs` and renamed into place only at
+    // the end; a SIGINT/SIGTERM/SIGHUP removes what is staged or being written
+    // (app/files/output_files.h, app/files/temporary_files.h).
     removeTemporariesOnSignals();
     OutputTransaction outputs;
     CaptureSession session(*host, options.size, options.scale);
@@ -424,11 +427,11 @@ int runCapture(const std::vector<std::string>& args) {
         const std::vector<double> alphas = frameAlphas(*options.frames, options.pingPong);
         const int count = static_cast<int>(alphas.size());
         for (int i = 0; i < count; ++i) {
-            writePng(sequencePath(options.output, i, count), pictureAt(alphas[i]));
+            writePng(outputs, sequencePath(options.output, i, count), pictureAt(alphas[i]));
         }
     } else if (options.frames) {
         const std::unique_ptr<AnimationWriter> writer =
-            makeAnimationWriter(options.format, options.output, animation);
+            makeAnimationWriter(options.format, options.output, animation, outputs);
         writeAnimation(*writer, frameAlphas(*options.frames, options.pingPong), pictureAt);
     } else if (options.sheet) {
         const int columns = options.sheet->width, rows = options.sheet->height;
@@ -445,13 +448,13 @@ int runCapture(const std::vector<std::string>& args) {
             render::paste(sheet, pictureAt(alpha), (i % columns) * crop.width,
                           (i / columns) * crop.height);
         }
-        writePng(options.output, render::view(sheet));
+        writePng(outputs, options.output, render::view(sheet));
     } else {
-        writePng(options.output, render::crop(session.pixels(), crop));
+        writePng(outputs, options.output, render::crop(session.pixels(), crop));
     }
     // The state after the pictures; all of them are only staged until `outputs.commit()`, so
     // a failure anywhere replaces no file and leaves none behind (app/files/output_files.h).
-    if (options.stateOut) saveStateFile(*options.stateOut, saved);
+    if (options.stateOut) outputs.write(*options.stateOut, stateFileText(saved));
     outputs.commit();
     return 0;
 }

@@ -1,194 +1,205 @@
 #include "app/files/output_files.h"
 
 #include "app/cli/cli_args.h"
+#include "app/files/temporary_files.h"
 
 #include <atomic>
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <deque>
-#include <mutex>
+#include <filesystem>
+#include <optional>
 
-#include <signal.h>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace rotlab::app {
+
+// A regular file's bytes written and synced beside it under a temporary name, waiting to be
+// renamed onto it: the step both ways of writing share.
+struct OutputTransaction::Staged {
+    std::string temporary;
+    std::string target;  // the path resolved through its links
+    std::string name;    // the path as given, quoted for a message
+    bool targetExisted = false;
+    int slot = -1;  // its registration (app/files/temporary_files.h)
+};
+
 namespace {
 
-struct Staged {
-    std::string temporary, target;
-    bool targetExisted = false;
-    int slot = -1;  // its registration (registerTemporaryFile)
-};
+std::string errnoText(int error) { return std::strerror(error); }
 
-// What the signal handler reads: plain pointers to paths that live as long as the process
-// (a handler may neither lock nor free). A slot is null when free.
-std::atomic<const char*> gTemporaries[kMaxTemporaryFiles];
-
-struct Registry {
-    std::mutex mutex;
-    std::deque<std::string> names;  // never shrinks: a handler may be reading any of them
-    std::vector<int> freeSlots;
-    int nextSlot = 0;
-};
-Registry& registry() {
-    static Registry instance;
-    return instance;
+// A temporary name beside `path` that no other writer (thread or process) picks.
+std::string temporaryPathBeside(const std::filesystem::path& path) {
+    static std::atomic<unsigned> counter{0};
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+    return (folder / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                      std::to_string(counter++)))
+        .string();
 }
 
-// Points `slot` at a copy of `path` (caller holds the registry's lock).
-void pointSlotAt(Registry& r, int slot, const std::string& path) {
-    r.names.push_back(path);
-    gTemporaries[slot].store(r.names.back().c_str());
-}
-
-extern "C" void removeTemporariesAndRaise(int signal) {
-    for (std::atomic<const char*>& slot : gTemporaries) {
-        const char* path = slot.load();
-        if (path != nullptr) ::unlink(path);
+// Writes all of `bytes` to `fd`; false with errno set on failure.
+bool writeAll(int fd, const std::string& bytes) {
+    for (std::size_t written = 0; written < bytes.size();) {
+        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return false;
+        if (n == 0) {  // a device that takes nothing more
+            errno = ENOSPC;
+            return false;
+        }
+        written += static_cast<std::size_t>(n);
     }
-    // SA_RESETHAND restored the default action: pending now, it ends the run on return.
-    ::raise(signal);
+    return true;
 }
 
-struct Ledger {
-    std::mutex mutex;
-    std::vector<std::string> paths;
-    bool transactionOpen = false;
-    std::vector<Staged> staged;
-};
+// The path a write to `path` lands on: `path` itself, or, when it is a symbolic link, the
+// end of its chain of links (relative targets are relative to the link's folder). A link
+// pointing nowhere yet resolves to the file it names, which the write then creates.
+std::string resolveLinks(const std::string& path, const std::string& name) {
+    std::filesystem::path current(path);
+    for (int hop = 0; hop < 40; ++hop) {
+        struct stat info {};
+        if (::lstat(current.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return current.string();
+        std::error_code ec;
+        const std::filesystem::path target = std::filesystem::read_symlink(current, ec);
+        if (ec) throw UsageError("cannot write " + name + ": " + ec.message());
+        current = target.is_absolute() ? target : current.parent_path() / target;
+    }
+    throw UsageError("cannot write " + name + ": " + errnoText(ELOOP));
+}
 
-// Unlinks every staged temporary (the transaction did not commit). Caller holds the lock.
-void dropStaged(Ledger& l) {
-    for (const Staged& s : l.staged) {
-        ::unlink(s.temporary.c_str());
+// A path that exists and is not a regular file or a folder (a device such as /dev/null, a
+// FIFO): written in place, as a shell's `>` would; it is never replaced by a regular file.
+void writeInPlace(const std::string& path, const std::string& name, const std::string& bytes) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) throw UsageError("cannot write " + name + ": " + errnoText(errno));
+    if (!writeAll(fd, bytes)) {
+        const int error = errno;
+        ::close(fd);
+        throw UsageError("cannot write " + name + ": " + errnoText(error));
+    }
+    if (::close(fd) != 0 && errno != EINTR)
+        throw UsageError("cannot write " + name + ": " + errnoText(errno));
+}
+
+// Unlinks a staged temporary and ends its registration.
+void discard(const OutputTransaction::Staged& s) {
+    ::unlink(s.temporary.c_str());
+    unregisterTemporaryFile(s.slot);
+}
+
+// Writes `bytes` for `path`: at once when it is "-" (standard output), a device or a FIFO
+// (nothing to rename: nullopt), else into a temporary file beside the file `path` resolves
+// to, complete and synced, registered for removal on a signal. UsageError naming `path` and
+// the reason; no temporary is left then.
+std::optional<OutputTransaction::Staged> stage(const std::string& path, const std::string& bytes) {
+    const std::string name = quotedForMessage(path);
+    if (path == "-") {
+        if (!writeAll(STDOUT_FILENO, bytes))
+            throw UsageError("cannot write to standard output: " + errnoText(errno));
+        return std::nullopt;
+    }
+    if (path.empty() || !std::filesystem::path(path).has_filename())
+        throw UsageError("cannot write " + name + ": not a file name");
+    // Through symbolic links: the file a link points to gets the bytes (atomically, beside
+    // it); the link itself stays a link.
+    const std::string resolved = resolveLinks(path, name);
+    struct stat info {};
+    const bool exists = ::stat(resolved.c_str(), &info) == 0;
+    if (exists && S_ISDIR(info.st_mode)) throw UsageError("cannot write " + name + ": is a directory");
+    if (exists && !S_ISREG(info.st_mode)) {
+        writeInPlace(resolved, name, bytes);
+        return std::nullopt;
+    }
+    const std::filesystem::path target(resolved);
+    if (!target.has_filename()) throw UsageError("cannot write " + name + ": not a file name");
+
+    OutputTransaction::Staged s{"", resolved, name, exists, -1};
+    int fd = -1;
+    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+        s.temporary = temporaryPathBeside(target);
+        // Registered first (removed if a signal ends the run): a signal may come as it appears.
+        s.slot = registerTemporaryFile(s.temporary);
+        fd = ::open(s.temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0) break;
+        const int error = errno;
         unregisterTemporaryFile(s.slot);
+        errno = error;
+        if (error != EEXIST) break;
     }
-    l.staged.clear();
-}
+    if (fd < 0) throw UsageError("cannot write " + name + ": " + errnoText(errno));
 
-Ledger& ledger() {
-    static Ledger instance;  // the process's one ledger
-    return instance;
+    // From here on a failure removes the temporary file, so nothing is left behind.
+    const auto abandon = [&](int error) {
+        if (fd >= 0) ::close(fd);
+        discard(s);
+        throw UsageError("cannot write " + name + ": " + errnoText(error));
+    };
+    if (!writeAll(fd, bytes)) abandon(errno);
+    if (::fsync(fd) != 0) abandon(errno);
+    const int closed = ::close(fd);
+    fd = -1;
+    if (closed != 0) abandon(errno);
+    return s;
 }
 
 }  // namespace
 
-void recordCreatedFile(const std::string& path) {
-    Ledger& l = ledger();
-    const std::lock_guard lock(l.mutex);
-    l.paths.push_back(path);
+void writeFileAtomically(const std::string& path, const std::string& bytes) {
+    const std::optional<OutputTransaction::Staged> s = stage(path, bytes);
+    if (!s) return;
+    if (std::rename(s->temporary.c_str(), s->target.c_str()) != 0) {
+        const int error = errno;
+        discard(*s);
+        throw UsageError("cannot write " + s->name + ": " + errnoText(error));
+    }
+    unregisterTemporaryFile(s->slot);
 }
 
-std::vector<std::string> filesCreatedThisRun() {
-    Ledger& l = ledger();
-    const std::lock_guard lock(l.mutex);
-    return l.paths;
+OutputTransaction::OutputTransaction() = default;
+
+OutputTransaction::~OutputTransaction() { dropStaged(); }
+
+void OutputTransaction::dropStaged() {
+    for (const Staged& s : staged_) discard(s);
+    staged_.clear();
 }
 
-void removeFilesCreatedThisRun() {
-    Ledger& l = ledger();
-    const std::lock_guard lock(l.mutex);
-    dropStaged(l);
-    for (auto it = l.paths.rbegin(); it != l.paths.rend(); ++it) ::unlink(it->c_str());
-    l.paths.clear();
-}
-
-void forgetFilesCreatedThisRun() {
-    Ledger& l = ledger();
-    const std::lock_guard lock(l.mutex);
-    l.paths.clear();
-}
-
-OutputTransaction::OutputTransaction() {
-    Ledger& l = ledger();
-    const std::lock_guard lock(l.mutex);
-    l.transactionOpen = true;
-    l.staged.clear();
-}
-
-OutputTransaction::~OutputTransaction() {
-    Ledger& l = ledger();
-    const std::lock_guard lock(l.mutex);
-    dropStaged(l);
-    l.transactionOpen = false;
+void OutputTransaction::write(const std::string& path, const std::string& bytes) {
+    std::optional<Staged> s = stage(path, bytes);
+    if (s) staged_.push_back(std::move(*s));
 }
 
 void OutputTransaction::commit() {
-    Ledger& l = ledger();
-    const std::lock_guard lock(l.mutex);
-    // A signal during the renames removes what is renamed so far, too (the files this run
-    // created: each slot is pointed at its final name) and what is still staged.
+    // A signal during the renames removes what is renamed so far, too (the files this
+    // commit created: each slot is pointed at its final name) and what is still staged.
     std::vector<int> renamed;
-    const auto release = [&] {
-        for (const int slot : renamed) unregisterTemporaryFile(slot);
-    };
-    for (std::size_t i = 0; i < l.staged.size(); ++i) {
-        const Staged& s = l.staged[i];
+    const std::size_t createdBefore = created_.size();
+    for (std::size_t i = 0; i < staged_.size(); ++i) {
+        const Staged& s = staged_[i];
         if (std::rename(s.temporary.c_str(), s.target.c_str()) != 0) {
             const int error = errno;
-            l.staged.erase(l.staged.begin(), l.staged.begin() + static_cast<std::ptrdiff_t>(i));
-            dropStaged(l);
-            release();
-            throw UsageError("cannot write " + quotedForMessage(s.target) + ": " + std::strerror(error));
+            const std::string target = s.target;
+            staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i));
+            dropStaged();
+            // All or nothing: what this commit brought into existence goes again.
+            for (std::size_t c = createdBefore; c < created_.size(); ++c) ::unlink(created_[c].c_str());
+            created_.resize(createdBefore);
+            for (const int slot : renamed) unregisterTemporaryFile(slot);
+            throw UsageError("cannot write " + quotedForMessage(target) + ": " + std::strerror(error));
         }
         if (s.targetExisted) {
             unregisterTemporaryFile(s.slot);
         } else {
-            if (s.slot >= 0) {
-                Registry& r = registry();
-                const std::lock_guard registryLock(r.mutex);
-                pointSlotAt(r, s.slot, s.target);
-            }
+            retargetTemporaryFile(s.slot, s.target);
             renamed.push_back(s.slot);
-            l.paths.push_back(s.target);
+            created_.push_back(s.target);
         }
     }
-    l.staged.clear();
-    release();
-}
-
-bool stageForCommit(const std::string& temporary, const std::string& target, bool targetExisted,
-                    int slot) {
-    Ledger& l = ledger();
-    const std::lock_guard lock(l.mutex);
-    if (!l.transactionOpen) return false;
-    l.staged.push_back({temporary, target, targetExisted, slot});
-    return true;
-}
-
-int registerTemporaryFile(const std::string& path) {
-    Registry& r = registry();
-    const std::lock_guard lock(r.mutex);
-    int slot = -1;
-    if (!r.freeSlots.empty()) {
-        slot = r.freeSlots.back();
-        r.freeSlots.pop_back();
-    } else if (r.nextSlot < kMaxTemporaryFiles) {
-        slot = r.nextSlot++;
-    } else {
-        return -1;
-    }
-    pointSlotAt(r, slot, path);
-    return slot;
-}
-
-void unregisterTemporaryFile(int slot) {
-    if (slot < 0 || slot >= kMaxTemporaryFiles) return;
-    Registry& r = registry();
-    const std::lock_guard lock(r.mutex);
-    gTemporaries[slot].store(nullptr);
-    r.freeSlots.push_back(slot);
-}
-
-void removeTemporariesOnSignals() {
-    struct sigaction action {};
-    action.sa_handler = removeTemporariesAndRaise;
-    sigemptyset(&action.sa_mask);
-    for (const int signal : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&action.sa_mask, signal);
-    action.sa_flags = SA_RESETHAND;
-    for (const int signal : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(signal, &action, nullptr);
+    staged_.clear();
+    for (const int slot : renamed) unregisterTemporaryFile(slot);
 }
 
 }  // namespace rotlab::app

@@ -1,9 +1,17 @@
-// The files this run created: a small ledger, so that a run that fails leaves nothing
-// behind (all or nothing). writeFileAtomically (app/files/state_file.h) records each path it
-// brought into existence; main() removes them all on a failing exit (frames of a sequence
-// written before the failing one, a --state-out written before the PNG failed).
-// A file that existed before the run and was replaced is not "created" and is kept; inside an
-// OutputTransaction it is not even replaced until the whole run has succeeded.
+// Output files, written whole or not at all, in one of two explicit ways:
+//   writeFileAtomically(path, bytes)   one file: its bytes written and synced beside it under
+//                                      a temporary name, then renamed onto it
+//   OutputTransaction                  the files of a run that writes several (capture: a
+//                                      sequence's frames, the sheet, --state-out; the window:
+//                                      --screenshot, --state-out): each staged the same way,
+//                                      all renamed into place by commit(), all removed when
+//                                      the transaction ends without it
+// Both write through symbolic links (the file a link names is replaced, beside itself; the
+// link stays a link), write a device or FIFO in place (there is nothing to stage beside it,
+// and it is never replaced by a regular file), refuse a directory, and take "-" as standard
+// output. A failure throws UsageError "cannot write 'PATH': <errno's reason>" and leaves no
+// temporary behind; a signal during a capture removes the temporaries too
+// (app/files/temporary_files.h).
 #pragma once
 
 #include <string>
@@ -11,58 +19,41 @@
 
 namespace rotlab::app {
 
-// Records that this run created `path` (it did not exist before the write).
-void recordCreatedFile(const std::string& path);
-// The paths recorded so far, oldest first.
-std::vector<std::string> filesCreatedThisRun();
-// Unlinks every recorded path (ignoring ones already gone) and empties the ledger.
-void removeFilesCreatedThisRun();
-// Empties the ledger without touching the files (a run that succeeded; tests).
-void forgetFilesCreatedThisRun();
+// Writes `bytes` to `path` atomically (a temporary file in the target's folder, then rename):
+// nothing appears at or changes at `path` on failure. UsageError naming the path and reason.
+void writeFileAtomically(const std::string& path, const std::string& bytes);
 
-// All or nothing for a run that writes several files (capture: a sequence's frames, the
-// sheet, --state-out). While one is open, writeFileAtomically stages each regular file (its
-// bytes written and synced beside the target under a temporary name) instead of renaming it
-// into place; commit() renames them all, in order, at the end. A transaction that ends
-// without commit() (an exception on the way out) unlinks what it staged: no file of the
-// user's is replaced and none is left half-done. Devices, FIFOs and standard output are
-// written at once (there is nothing to stage them beside). One open at a time.
+// All or nothing for the files one run writes. write() stages a regular file (its bytes
+// complete and synced beside the target under a temporary name, registered for removal on a
+// signal); commit() renames them all, in the order written. Destroyed without commit() (an
+// exception on the way out), it unlinks what it staged: no file of the user's is replaced
+// and none is left half-done. Devices, FIFOs and standard output are written at once.
+// Transactions are independent of one another; one is used by one thread at a time.
 class OutputTransaction {
 public:
     OutputTransaction();
     ~OutputTransaction();
     OutputTransaction(const OutputTransaction&) = delete;
     OutputTransaction& operator=(const OutputTransaction&) = delete;
-    // Renames every staged file into place (recording the ones it creates). Throws
-    // UsageError naming the file and errno's reason if a rename fails; the files not yet
-    // renamed are unlinked then.
+
+    // Stages `bytes` for `path` (at once for "-", a device or a FIFO); UsageError as
+    // writeFileAtomically's, and nothing is staged then.
+    void write(const std::string& path, const std::string& bytes);
+    // Renames every staged file into place. Throws UsageError naming the file and errno's
+    // reason if a rename fails; the files this commit created so far and those not yet
+    // renamed are unlinked then (a file it already replaced stays replaced).
     void commit();
+    // The files commit() brought into existence (not the ones it replaced), oldest first.
+    const std::vector<std::string>& created() const { return created_; }
+
+    struct Staged;  // a file waiting for its rename (output_files.cpp)
+
+private:
+    // Unlinks every staged temporary and forgets them.
+    void dropStaged();
+
+    std::vector<Staged> staged_;
+    std::vector<std::string> created_;
 };
-
-// For writeFileAtomically: when a transaction is open, takes `temporary` (complete, synced;
-// registered as `slot`, see below) to be renamed onto `target` at commit and returns true;
-// otherwise returns false. The transaction unregisters the slot when it is done with it.
-bool stageForCommit(const std::string& temporary, const std::string& target, bool targetExisted,
-                    int slot);
-
-// --- Killed by a signal: no temporary file left behind ---------------------------------
-// Every temporary file this run is writing or has staged (".NAME.tmp-PID-N" beside NAME) is
-// registered from just before it exists until it is renamed or unlinked; a file renamed into
-// place by a commit still under way stays registered (by its final name, when the run
-// created it) until the commit ends. A handler installed by removeTemporariesOnSignals()
-// unlinks them all when SIGINT, SIGTERM or SIGHUP arrives, then ends the run by the signal's
-// default action (async-signal-safe: a fixed array of paths, unlink, raise). (ffmpeg writes
-// a file without a name: app/capture/animation/animation_writer.cpp.)
-
-// Registers `path`; returns its slot for unregisterTemporaryFile (-1 when all
-// kMaxTemporaryFiles slots are taken: the file is then not removed on a signal).
-int registerTemporaryFile(const std::string& path);
-// The file in `slot` is renamed or gone (-1: nothing).
-void unregisterTemporaryFile(int slot);
-// Installs the handler for SIGINT, SIGTERM and SIGHUP (capture; the window stops its loop
-// on them instead and writes its outputs).
-void removeTemporariesOnSignals();
-// A --frames sequence stages every picture before it commits them, so: all of them at once.
-inline constexpr int kMaxTemporaryFiles = 10000 + 64;
 
 }  // namespace rotlab::app

@@ -5,21 +5,13 @@
 #include "app/files/output_files.h"
 
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <span>
 #include <string_view>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace rotlab::app {
 namespace {
@@ -516,17 +508,6 @@ ordered_json toJson(const Vec3& v) { return ordered_json::array({v.x, v.y, v.z})
 ordered_json toJson(const Quat& q) { return ordered_json::array({q.w, q.x, q.y, q.z}); }
 ordered_json toJson(const Rbt& m) { return ordered_json{{"t", toJson(m.t)}, {"q", toJson(m.r)}}; }
 
-std::string errnoText(int error) { return std::strerror(error); }
-
-// A temporary name beside `path` that no other writer (thread or process) picks.
-std::string temporaryPathBeside(const std::filesystem::path& path) {
-    static std::atomic<unsigned> counter{0};
-    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
-    return (folder / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                      std::to_string(counter++)))
-        .string();
-}
-
 }  // namespace
 
 sandbox::AppState parseState(const std::string& jsonText, const sandbox::AppState& defaults) {
@@ -594,110 +575,10 @@ std::string serializeState(const sandbox::AppState& state) {
     return j.dump();
 }
 
+std::string stateFileText(const sandbox::AppState& state) { return serializeState(state) + "\n"; }
+
 void saveStateFile(const std::string& path, const sandbox::AppState& state) {
-    writeFileAtomically(path, serializeState(state) + "\n");
-}
-
-namespace {
-
-// Writes all of `bytes` to `fd`; false with errno set on failure.
-bool writeAll(int fd, const std::string& bytes) {
-    for (std::size_t written = 0; written < bytes.size();) {
-        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) return false;
-        if (n == 0) {  // a device that takes nothing more
-            errno = ENOSPC;
-            return false;
-        }
-        written += static_cast<std::size_t>(n);
-    }
-    return true;
-}
-
-// The path a write to `path` lands on: `path` itself, or, when it is a symbolic link, the
-// end of its chain of links (relative targets are relative to the link's folder). A link
-// pointing nowhere yet resolves to the file it names, which the write then creates.
-std::string resolveLinks(const std::string& path, const std::string& name) {
-    std::filesystem::path current(path);
-    for (int hop = 0; hop < 40; ++hop) {
-        struct stat info {};
-        if (::lstat(current.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return current.string();
-        std::error_code ec;
-        const std::filesystem::path target = std::filesystem::read_symlink(current, ec);
-        if (ec) throw UsageError("cannot write " + name + ": " + ec.message());
-        current = target.is_absolute() ? target : current.parent_path() / target;
-    }
-    throw UsageError("cannot write " + name + ": " + errnoText(ELOOP));
-}
-
-// A path that exists and is not a regular file or a folder (a device such as /dev/null, a
-// FIFO): written in place, as a shell's `>` would; it is never replaced by a regular file.
-void writeInPlace(const std::string& path, const std::string& name, const std::string& bytes) {
-    const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
-    if (fd < 0) throw UsageError("cannot write " + name + ": " + errnoText(errno));
-    if (!writeAll(fd, bytes)) {
-        const int error = errno;
-        ::close(fd);
-        throw UsageError("cannot write " + name + ": " + errnoText(error));
-    }
-    if (::close(fd) != 0 && errno != EINTR)
-        throw UsageError("cannot write " + name + ": " + errnoText(errno));
-}
-
-}  // namespace
-
-void writeFileAtomically(const std::string& path, const std::string& bytes) {
-    const std::string name = quotedForMessage(path);
-    if (path == "-") {  // standard output
-        if (!writeAll(STDOUT_FILENO, bytes))
-            throw UsageError("cannot write to standard output: " + errnoText(errno));
-        return;
-    }
-    if (path.empty() || !std::filesystem::path(path).has_filename())
-        throw UsageError("cannot write " + name + ": not a file name");
-    // Through symbolic links: the file a link points to gets the bytes (atomically, beside
-    // it); the link itself stays a link.
-    const std::string resolved = resolveLinks(path, name);
-    struct stat info {};
-    const bool exists = ::stat(resolved.c_str(), &info) == 0;
-    if (exists && S_ISDIR(info.st_mode)) throw UsageError("cannot write " + name + ": is a directory");
-    if (exists && !S_ISREG(info.st_mode)) return writeInPlace(resolved, name, bytes);
-    const std::filesystem::path target(resolved);
-    if (!target.has_filename()) throw UsageError("cannot write " + name + ": not a file name");
-
-    std::string temporary;
-    int fd = -1, slot = -1;
-    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-        temporary = temporaryPathBeside(target);
-        // Registered first (removed if a signal ends the run): a signal may come as it appears.
-        slot = registerTemporaryFile(temporary);
-        fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) break;
-        const int error = errno;
-        unregisterTemporaryFile(slot);
-        errno = error;
-        if (error != EEXIST) break;
-    }
-    if (fd < 0) throw UsageError("cannot write " + name + ": " + errnoText(errno));
-
-    // From here on a failure removes the temporary file, so nothing is left behind.
-    const auto abandon = [&](int error) {
-        if (fd >= 0) ::close(fd);
-        ::unlink(temporary.c_str());
-        unregisterTemporaryFile(slot);
-        throw UsageError("cannot write " + name + ": " + errnoText(error));
-    };
-    if (!writeAll(fd, bytes)) abandon(errno);
-    if (::fsync(fd) != 0) abandon(errno);
-    const int closed = ::close(fd);
-    fd = -1;
-    if (closed != 0) abandon(errno);
-    // Inside an OutputTransaction the rename waits for the whole run to succeed.
-    if (stageForCommit(temporary, resolved, exists, slot)) return;
-    if (std::rename(temporary.c_str(), resolved.c_str()) != 0) abandon(errno);
-    unregisterTemporaryFile(slot);
-    if (!exists) recordCreatedFile(resolved);
+    writeFileAtomically(path, stateFileText(state));
 }
 
 }  // namespace rotlab::app

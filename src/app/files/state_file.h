@@ -1,5 +1,5 @@
 // The state file: AppState as one versioned JSON object, shared by the window (--state,
-// --state-out) and capture (the calc work owns the implementation).
+// --state-out) and capture: the codec and its versions.
 //
 //   {"version": 3,
 //    "keys": [{"t": [x,y,z], "q": [w,x,y,z]}, …]   (2 … sandbox::kMaxKeys keys, at times 0 … N−1),
@@ -68,15 +68,10 @@ sandbox::AppState parseStateWithMember(const std::string& jsonText, const sandbo
 sandbox::AppState loadStateFile(const std::string& path, const sandbox::AppState& defaults = {});
 // The JSON text (17 significant digits).
 std::string serializeState(const sandbox::AppState& state);
-// Writes atomically (temporary file + rename); UsageError when the path is unwritable.
+// A state file's bytes: serializeState(state) and a newline (what --state-out writes).
+std::string stateFileText(const sandbox::AppState& state);
+// Writes stateFileText to `path` atomically (app/files/output_files.h writeFileAtomically);
+// UsageError when the path is unwritable.
 void saveStateFile(const std::string& path, const sandbox::AppState& state);
-
-// Writes `bytes` to `path` atomically: a temporary file in the same folder, then rename.
-// Nothing appears at `path` on failure. UsageError naming the path and the reason.
-// Through symlinks (the file a link names is replaced, beside itself); a device or FIFO is
-// written in place; a directory is refused; "-" is standard output. Files it creates are
-// recorded for removal on a failing exit, and inside an OutputTransaction the rename waits
-// for its commit (app/files/output_files.h).
-void writeFileAtomically(const std::string& path, const std::string& bytes);
 
 }  // namespace rotlab::app

@@ -110,14 +110,14 @@ int runWindow(const std::vector<std::string>& args) {
             if (lastFrame && options.screenshotPath) {
                 const render::RgbaImage image =
                     render::readFramebuffer(input.framebufferWidth, input.framebufferHeight);
-                writeFileAtomically(*options.screenshotPath,
-                                    render::encodePngRgb(image, render::PngCompression::Fast));
+                outputs.write(*options.screenshotPath,
+                              render::encodePngRgb(image, render::PngCompression::Fast));
             }
             host->swapBuffers();
         }
     }  // the frame's GL objects go before the context
     state.drag.reset();
-    if (options.stateOutPath) saveStateFile(*options.stateOutPath, state);
+    if (options.stateOutPath) outputs.write(*options.stateOutPath, stateFileText(state));
     outputs.commit();
     return 0;
 }

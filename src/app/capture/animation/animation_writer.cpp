@@ -10,7 +10,7 @@
 #include "app/cli/cli_args.h"
 #include "app/capture/animation/gif_lzw.h"
 #include "app/files/output_files.h"
-#include "app/files/state_file.h"
+#include "app/files/temporary_files.h"
 
 #include <gif_lib.h>
 #include <libimagequant.h>
@@ -133,8 +133,8 @@ int appendToWebPString(const std::uint8_t* bytes, std::size_t size, const WebPPi
 // written as a still image), as WebPAnimEncoder does, up to WebP's longest frame duration.
 class WebPWriter final : public AnimationWriter {
 public:
-    WebPWriter(std::string path, const AnimationSettings& settings)
-        : path_(std::move(path)), settings_(settings),
+    WebPWriter(std::string path, const AnimationSettings& settings, OutputTransaction& outputs)
+        : path_(std::move(path)), settings_(settings), outputs_(outputs),
           durationMs_(webpDurationMs(settings.fps)),
           current_(static_cast<std::size_t>(settings.width) * settings.height),
           previous_(current_.size()) {
@@ -233,7 +233,7 @@ public:
         }
         const std::string bytes(reinterpret_cast<const char*>(data.bytes), data.size);
         WebPDataClear(&data);
-        writeFileAtomically(path_, bytes);
+        outputs_.write(path_, bytes);
     }
 
 private:
@@ -265,6 +265,7 @@ private:
 
     std::string path_;
     AnimationSettings settings_;
+    OutputTransaction& outputs_;  // where finish() stages the file
     int durationMs_;
     WebPConfig config_{};
     std::vector<std::uint32_t> current_, previous_, sub_;  // ARGB words
@@ -359,8 +360,8 @@ int appendToString(GifFileType* gif, const GifByteType* bytes, int length) {
 // UI keeps a few hundred kilobytes a frame, and never more than 4 bytes a pixel.
 class GifWriter final : public AnimationWriter {
 public:
-    GifWriter(std::string path, const AnimationSettings& settings)
-        : path_(std::move(path)), settings_(settings),
+    GifWriter(std::string path, const AnimationSettings& settings, OutputTransaction& outputs)
+        : path_(std::move(path)), settings_(settings), outputs_(outputs),
           previous_(4 * static_cast<std::size_t>(settings.width) * settings.height) {}
 
     void addFrame(const render::RgbaView& frame) override {
@@ -434,7 +435,7 @@ public:
             throw;
         }
         if (EGifCloseFile(gif, &error) != GIF_OK) fail(GifErrorString(error));
-        writeFileAtomically(path_, bytes);
+        outputs_.write(path_, bytes);
     }
 
 private:
@@ -607,6 +608,7 @@ private:
 
     std::string path_;
     AnimationSettings settings_;
+    OutputTransaction& outputs_;  // where finish() stages the file
     std::vector<std::uint8_t> previous_;  // the last frame's RGBA, top-down
     std::vector<Frame> frames_;
     ColourTable colours_;
@@ -664,8 +666,9 @@ private:
 
 class Mp4Writer final : public AnimationWriter {
 public:
-    Mp4Writer(std::string path, const AnimationSettings& settings)
-        : path_(std::move(path)), settings_(settings), scratch_(checkedFfmpeg(path_)) {
+    Mp4Writer(std::string path, const AnimationSettings& settings, OutputTransaction& outputs)
+        : path_(std::move(path)), settings_(settings), outputs_(outputs),
+          scratch_(checkedFfmpeg(path_)) {
         int pipeFds[2];
         if (::pipe2(pipeFds, O_CLOEXEC) != 0) fail(std::strerror(errno));
         char rate[32], size[32];
@@ -742,7 +745,7 @@ public:
         std::string bytes;
         if (!scratch_.read(bytes)) fail(std::strerror(errno));
         if (bytes.empty()) fail("ffmpeg wrote nothing");
-        writeFileAtomically(path_, bytes);
+        outputs_.write(path_, bytes);
     }
 
 private:
@@ -791,6 +794,7 @@ private:
 
     std::string path_;
     AnimationSettings settings_;
+    OutputTransaction& outputs_;  // where finish() stages the file
     UnnamedFile scratch_;  // ffmpeg's output
     pid_t pid_ = -1;
     int pipe_ = -1;
@@ -971,11 +975,12 @@ bool ffmpegOnPath() {
 }
 
 std::unique_ptr<AnimationWriter> makeAnimationWriter(OutputFormat format, const std::string& path,
-                                                     const AnimationSettings& settings) {
+                                                     const AnimationSettings& settings,
+                                                     OutputTransaction& outputs) {
     switch (format) {
-        case OutputFormat::WebP: return std::make_unique<WebPWriter>(path, settings);
-        case OutputFormat::Gif: return std::make_unique<GifWriter>(path, settings);
-        case OutputFormat::Mp4: return std::make_unique<Mp4Writer>(path, settings);
+        case OutputFormat::WebP: return std::make_unique<WebPWriter>(path, settings, outputs);
+        case OutputFormat::Gif: return std::make_unique<GifWriter>(path, settings, outputs);
+        case OutputFormat::Mp4: return std::make_unique<Mp4Writer>(path, settings, outputs);
         case OutputFormat::Png: break;
     }
     throw std::logic_error("makeAnimationWriter: PNG sequences are not animations");

@@ -1,9 +1,10 @@
 // Animated outputs of `rotlab capture`: one small interface, one class per format (lossless
 // WebP through libwebp's WebPAnimEncoder, GIF through giflib with one libimagequant palette,
-// H.264 MP4 through a piped ffmpeg). Every file is written whole or not at all: a temporary
-// file beside it, renamed on success, removed on failure.
+// H.264 MP4 through a piped ffmpeg). Every file is written whole or not at all: staged in the
+// run's OutputTransaction (app/files/output_files.h), renamed when it commits.
 #pragma once
 
+#include "app/files/output_files.h"
 #include "app/files/output_format.h"
 #include "render/image.h"
 
@@ -34,7 +35,8 @@ double storedFrameMilliseconds(OutputFormat format, double fps);
 void checkAnimationFits(OutputFormat format, const AnimationSettings& settings, long long frames);
 
 // Frames in, one file out. addFrame takes a copy (its alpha is ignored: frames are opaque);
-// finish() writes the file; a writer destroyed before finish() leaves no file behind.
+// finish() stages the file in its OutputTransaction; a writer destroyed before finish()
+// leaves no file behind.
 class AnimationWriter {
 public:
     virtual ~AnimationWriter() = default;
@@ -42,11 +44,12 @@ public:
     virtual void finish() = 0;
 };
 
-// The writer for `format` (not Png) writing `path`. For Mp4 it starts ffmpeg at once:
-// UsageError when ffmpeg is not on PATH. Errors while encoding or writing: UsageError naming
-// the path.
+// The writer for `format` (not Png) writing `path`, staged in `outputs` by finish() (it must
+// outlive the writer). For Mp4 it starts ffmpeg at once: UsageError when ffmpeg is not on
+// PATH. Errors while encoding or writing: UsageError naming the path.
 std::unique_ptr<AnimationWriter> makeAnimationWriter(OutputFormat format, const std::string& path,
-                                                     const AnimationSettings& settings);
+                                                     const AnimationSettings& settings,
+                                                     OutputTransaction& outputs);
 
 // Feeds `writer` the picture `render(α)` for each α in order, then finishes it. The writer's
 // addFrame runs on a thread beside the rendering (each frame copied, handed over in order:
