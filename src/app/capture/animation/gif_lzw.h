@@ -1,4 +1,4 @@
-// GIF's LZW compression (GIF89a, appendix F), for the GIF writer (app/capture/animation/animation_writer.cpp):
+// GIF's LZW compression (GIF89a, appendix F), for the GIF writer (app/capture/animation/gif_writer.cpp):
 // the very bytes giflib's EGifPutLine writes, from a dense code table instead of giflib's
 // hash (4x faster: the 60 frames of scripts/bench-animation.sh took giflib 0.25 s).
 // The writer hands the sub-blocks to giflib (EGifPutCode), which writes the rest of the file.
