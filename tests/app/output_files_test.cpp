@@ -96,8 +96,7 @@ TEST_F(OutputFiles, AFifoIsWrittenInPlaceNotReplaced) {
 }
 
 // A private /dev/full (the same device numbers, in our folder; CI and this machine run as
-// root, as the scenario does): the device is written in place, kept, and the
-// message is errno's reason.
+// root): the device is written in place, kept, and the message is errno's reason.
 TEST_F(OutputFiles, AFullDeviceIsWrittenInPlaceAndTheMessageNamesNoSpace) {
     const std::string full = at("full");
     ASSERT_EQ(::mknod(full.c_str(), S_IFCHR | 0666, ::makedev(1, 7)), 0)

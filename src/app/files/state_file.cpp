@@ -158,7 +158,7 @@ constexpr EnumName<ArcballMode> kDragModes[] = {
     {"object", ArcballMode::Object}, {"eye", ArcballMode::Eye}};
 constexpr EnumName<PowerPath> kPaths[] = {
     {"short", PowerPath::Short}, {"long", PowerPath::Long}, {"direct", PowerPath::Direct}};
-// Optional members (issue 12; the version is unchanged: a reader without them ignores them,
+// Optional members (the version is unchanged: a reader without them ignores them,
 // and they are written only when not the default, so older files and outputs are unchanged).
 constexpr EnumName<DragStyle> kDragStyles[] = {{"arcball", DragStyle::Arcball}, {"trackball", DragStyle::Trackball}};
 constexpr EnumName<sandbox::ConstraintAxes> kConstraintAxes[] = {
@@ -467,7 +467,7 @@ sandbox::AppState readState(const std::string& jsonText, const sandbox::AppState
             fail("euler_extrinsic", "expected true or false, got " + kindOf(*extrinsic));
         s.euler.frame = extrinsic->get<bool>() ? EulerFrame::Extrinsic : EulerFrame::Intrinsic;
     }
-    // Optional (issue 15; older files lack it: the lerp, not the turns): the Euler pane's
+    // Optional (older files lack it: the lerp, not the turns): the Euler pane's
     // three turns one by one, shown at this step in [0, 3]; null hides them.
     if (const json* turns = member(root, "euler_turns")) {
         s.turns.shown = !turns->is_null();
