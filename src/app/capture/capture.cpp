@@ -400,7 +400,6 @@ int runCapture(const std::vector<std::string>& args) {
     }
     session.setCaptions(captions);
     session.setDrawCard(options.pane == PaneCrop::All);  // a one-pane crop leaves the card out
-    // The replay: frame k gets the script's frame-k events; then the frames settle.
     // The replay: each frame with events gets them; then the frames settle. Each replayed
     // frame waits for llvmpipe (finishedPixels), so its queued work cannot pile up: memory
     // stays that of one frame however long the script.
