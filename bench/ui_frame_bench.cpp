@@ -10,6 +10,9 @@
 //   "keys5": five keys, the timeline shown)
 // BENCH_ONLY=full or BENCH_ONLY=demo runs one case only (scripts/bench-frame-instructions.sh
 // counts a case's instructions per frame under callgrind: a figure a busy machine can't blur).
+// Under callgrind --collect-atstart=no only the counted frames' rendering (input to glFinish)
+// is collected: the total over FRAMES is the count of FRAMES frames, without start-up, JIT
+// compilation, warm-up or swaps.
 #include "app/host_glfw.h"
 #include "render/gl.h"
 #include "ui/frame.h"
@@ -18,6 +21,11 @@
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>  // its macros do nothing outside valgrind
+#else
+#define CALLGRIND_TOGGLE_COLLECT ((void)0)
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -72,8 +80,10 @@ public:
         for (int k = 0; k < count; ++k) {
             const Clock::time_point start = Clock::now();
             const double cpuStart = processCpuMs();
+            if (counted) CALLGRIND_TOGGLE_COLLECT;
             frame_(next_++);
             glFinish();
+            if (counted) CALLGRIND_TOGGLE_COLLECT;
             const Clock::time_point done = Clock::now();
             const double cpuDone = processCpuMs();
             host_.swapBuffers();
