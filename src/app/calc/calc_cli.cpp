@@ -162,23 +162,17 @@ Value parseValue(ValueKind kind, std::string_view name, std::string_view text, A
 
 struct GlobalSwitch {
     std::string_view flag;
+    std::string_view alias;  // another spelling ("-h"), or empty
     void (*apply)(Request&);
     std::string_view help;
 };
 const GlobalSwitch kGlobalSwitches[] = {
-    {"--json", [](Request& r) { r.format = OutputFormat::Json; },
+    {"--json", "", [](Request& r) { r.format = OutputFormat::Json; },
      "print one JSON object on stdout (numbers with 17 significant digits)"},
-    {"--rad", [](Request& r) { r.unit = AngleUnit::Radians; },
+    {"--rad", "", [](Request& r) { r.unit = AngleUnit::Radians; },
      "angles in radians, for input and output alike (default: degrees)"},
-    {"--help", [](Request& r) { r.help = true; }, "this help"},
-    {"-h", [](Request& r) { r.help = true; }, "this help"},
+    {"--help", "-h", [](Request& r) { r.help = true; }, "this help"},
 };
-
-const GlobalSwitch* findGlobalSwitch(std::string_view flag) {
-    for (const GlobalSwitch& s : kGlobalSwitches)
-        if (s.flag == flag) return &s;
-    return nullptr;
-}
 
 const Option* findOption(const Subcommand& sub, std::string_view flag) {
     for (const Option& o : sub.options)
@@ -208,60 +202,46 @@ std::string row(std::string_view first, std::string_view second, std::size_t wid
 
 }  // namespace
 
-bool isGlobalSwitch(std::string_view token) { return findGlobalSwitch(token) != nullptr; }
+bool isGlobalSwitch(std::string_view token) {
+    return std::ranges::any_of(kGlobalSwitches, [&](const GlobalSwitch& s) {
+        return s.flag == token || (!s.alias.empty() && s.alias == token);
+    });
+}
 
 Request parseRequest(const Subcommand& sub, std::span<const std::string> args) {
     Request request;
-    if (std::ranges::any_of(args, [](const std::string& a) { return a == "--help" || a == "-h"; })) {
-        request.help = true;  // help wins over everything else on the line
-        return request;
-    }
     const auto usage = [&] { return " (usage: " + usageLine(sub) + ")"; };
-    std::vector<std::string_view> positionalTexts;
+    std::vector<std::string> positionalTexts;
     std::map<std::string_view, std::string> optionTexts;  // flag → its text as given
-    GivenOptions flagsGiven("");  // the repeat rule every command shares (app/cli/options.h)
-    bool onlyValuesFollow = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view token = args[i];
-        if (onlyValuesFollow || (!token.starts_with("--") && token != "-h")) {
-            positionalTexts.push_back(token);  // values, negative numbers included
-            continue;
-        }
-        if (token == "--") {
-            onlyValuesFollow = true;
-            continue;
-        }
-        const std::size_t equals = token.find('=');
-        const std::string_view flag = token.substr(0, equals);
-        const std::string flagText(flag);
-        const Option* option = findOption(sub, flag);
-        const bool takesValue = option != nullptr && option->kind != ValueKind::Switch;
-        if (equals != std::string_view::npos && !takesValue && (option || isGlobalSwitch(flag)))
-            throw UsageError(flagText + ": takes no value");
-        if (const GlobalSwitch* global = findGlobalSwitch(flag)) {
-            global->apply(request);
-            continue;
-        }
-        if (option == nullptr) {
-            throw UsageError("unknown flag " + quotedForMessage(flag) + " for 'calc " +
-                             std::string(sub.name) + "'" + usage());
-        }
-        flagsGiven.add(flag, flag);
-        if (!takesValue) {
-            optionTexts[flag] = "";
-        } else if (equals != std::string_view::npos) {
-            optionTexts[flag] = token.substr(equals + 1);
-        } else if (i + 1 < args.size() && !std::string_view(args[i + 1]).starts_with("--")) {
-            optionTexts[flag] = args[++i];
-        } else {
-            throw UsageError(flagText + ": missing value " + std::string(metavar(option->kind)));
-        }
-        // A list takes every value up to the next flag, joined by single spaces.
-        while (takesValue && option->kind == ValueKind::PixelList && i + 1 < args.size() &&
-               !std::string_view(args[i + 1]).starts_with("--")) {
-            optionTexts[flag] += " " + args[++i];
-        }
+    OptionTable table;
+    table.valueAfterEquals = true;
+    table.dashedValues = false;
+    table.helpAnywhere = true;  // help wins over everything else on the line
+    table.positional = [&](const std::string& value) { positionalTexts.push_back(value); };
+    table.unknownOption = [&](const std::string& flag) {
+        return "unknown flag " + quotedForMessage(flag) + " for 'calc " + std::string(sub.name) + "'" + usage();
+    };
+    table.missingValue = [&](const std::string& flag) {
+        return flag + ": missing value " + std::string(metavar(findOption(sub, flag)->kind));
+    };
+    // The switches every subcommand takes may be given again (rotlab calc --json mul ... --json).
+    for (const GlobalSwitch& global : kGlobalSwitches) {
+        OptionRow& row = table.rows.emplace_back();
+        row.flag = global.flag;
+        if (!global.alias.empty()) row.aliases = {global.alias};
+        row.apply = [&request, &global](const std::string&, const std::string&) { global.apply(request); };
+        row.help = global.flag == "--help";
+        row.repeatable = true;
     }
+    for (const Option& o : sub.options) {  // each stores its text; it is parsed once --rad is known
+        OptionRow& row = table.rows.emplace_back();
+        row.flag = o.flag;
+        row.takesValue = o.kind != ValueKind::Switch;
+        row.takesList = o.kind == ValueKind::PixelList;
+        row.apply = [&optionTexts, &o](const std::string&, const std::string& text) { optionTexts[o.flag] = text; };
+    }
+    parseOptions(table, std::vector<std::string>(args.begin(), args.end()));
+    if (request.help) return request;
     // A repeated last positional takes zero or more values (the row's run checks how many).
     const bool repeatedLast = !sub.positionals.empty() && sub.positionals.back().repeated;
     const std::size_t fixed = sub.positionals.size() - (repeatedLast ? 1 : 0);
@@ -327,8 +307,7 @@ std::string helpText(const Subcommand& sub) {
         if (o.kind != ValueKind::Switch && o.defaultValue.empty() && !o.optional) help += " (required)";
         out += row(std::string(o.flag) + " " + std::string(metavar(o.kind)), help, width);
     }
-    for (const GlobalSwitch& s : kGlobalSwitches)
-        if (s.flag != "-h") out += row(s.flag, s.help, width);
+    for (const GlobalSwitch& s : kGlobalSwitches) out += row(s.flag, s.help, width);
     out += "\noutput (--json keys:";
     for (std::string_view key : sub.outputKeys) out += " " + std::string(key);
     out += ")\n" + std::string(sub.outputHelp) + "\n";
@@ -347,8 +326,7 @@ std::string overviewHelp(std::span<const Subcommand> subs) {
     for (const Subcommand& s : subs) width = std::max(width, s.name.size());
     for (const Subcommand& s : subs) out += row(s.name, s.summary, width);
     out += "\noptions of every subcommand:\n";
-    for (const GlobalSwitch& s : kGlobalSwitches)
-        if (s.flag != "-h") out += row(s.flag, s.help, width);
+    for (const GlobalSwitch& s : kGlobalSwitches) out += row(s.flag, s.help, width);
     out +=
         "\n--json keys (where they apply): quat [w,x,y,z], vector, matrix (row-major 3x3), det,\n"
         "orthogonality_error, axis (null: no axis), angle, euler [a1,a2,a3], order, gimbal_lock,\n"

@@ -190,5 +190,73 @@ TEST(GivenOptions, RefusesTheSecondOfOneOptionUnderAnySpelling) {
     EXPECT_EQ(usageErrorOf([&] { window.add("--output", "--output"); }), "--output: given more than once");
 }
 
+// A table with positionals, as calc's: values (negative numbers too) go to the positional
+// handler, "--" ends the options, "--flag=value" gives a value, a switch takes none.
+struct Recorded {
+    std::vector<std::string> positionals;
+    std::vector<std::string> options;  // "flag=value"
+    bool help = false;
+};
+
+OptionTable positionalTable(Recorded& r) {
+    using V = const std::string&;
+    OptionTable table;
+    table.positional = [&r](V value) { r.positionals.push_back(value); };
+    table.valueAfterEquals = true;
+    table.dashedValues = false;
+    table.helpAnywhere = true;
+    table.unknownOption = [](V flag) { return "unknown flag " + flag; };
+    table.missingValue = [](V flag) { return flag + ": missing value X"; };
+    const auto record = [&r](V flag, V value) { r.options.push_back(flag + "=" + value); };
+    table.rows = {{"--path", {}, true, record}, {"--eye", {}, false, record},
+                  {"--json", {}, false, record},
+                  {"--points", {}, true, record},
+                  {"--help", {"-h"}, false, [&r](V, V) { r.help = true; }, true}};
+    table.rows[2].repeatable = true;
+    table.rows[3].takesList = true;
+    return table;
+}
+
+TEST(OptionTable, PositionalsAreEveryArgumentThatIsNoOption) {
+    Recorded r;
+    parseOptions(positionalTable(r), {"-1,0,0,0", "--path", "short", "0.5", "-o", "--", "--eye", "-h=1"});
+    EXPECT_EQ(r.positionals, (std::vector<std::string>{"-1,0,0,0", "0.5", "-o", "--eye", "-h=1"}));
+    EXPECT_EQ(r.options, (std::vector<std::string>{"--path=short"}));
+    OptionTable optionsOnly;  // without a positional handler every argument is an option
+    optionsOnly.unknownOption = [](const std::string& flag) { return "no option " + flag; };
+    EXPECT_EQ(usageErrorOf([&] { parseOptions(optionsOnly, {"value"}); }), "no option value");
+    EXPECT_EQ(usageErrorOf([&] { parseOptions(optionsOnly, {"--"}); }), "no option --");
+}
+
+TEST(OptionTable, AValueAfterEqualsOrNextUnlessItIsAnOption) {
+    Recorded r;
+    parseOptions(positionalTable(r), {"--path=long", "--points", "1,2", "3,4", "--eye"});
+    EXPECT_EQ(r.options, (std::vector<std::string>{"--path=long", "--points=1,2 3,4", "--eye="}));
+    Recorded list;  // a list runs to the next option, or to "--"
+    parseOptions(positionalTable(list), {"--points=5,6", "7,8", "--", "9,9"});
+    EXPECT_EQ(list.options, (std::vector<std::string>{"--points=5,6 7,8"}));
+    EXPECT_EQ(list.positionals, (std::vector<std::string>{"9,9"}));
+    EXPECT_EQ(usageErrorOf([&] { parseOptions(positionalTable(r), {"--eye=1"}); }), "--eye: takes no value");
+    EXPECT_EQ(usageErrorOf([&] { parseOptions(positionalTable(r), {"--path", "--eye"}); }), "--path: missing value X");
+    EXPECT_EQ(usageErrorOf([&] { parseOptions(positionalTable(r), {"--path"}); }), "--path: missing value X");
+    EXPECT_EQ(usageErrorOf([&] { parseOptions(positionalTable(r), {"--bogus=1"}); }), "unknown flag --bogus");
+}
+
+TEST(OptionTable, ARepeatableRowMayComeAgainOthersMayNot) {
+    Recorded r;
+    parseOptions(positionalTable(r), {"--json", "--json"});
+    EXPECT_EQ(r.options.size(), 2u);
+    EXPECT_EQ(usageErrorOf([&] { parseOptions(positionalTable(r), {"--eye", "--eye"}); }),
+              "--eye: given more than once");
+}
+
+TEST(OptionTable, HelpAnywhereWinsOverEveryOtherArgument) {
+    Recorded r;
+    parseOptions(positionalTable(r), {"--bogus", "--eye=1", "--", "-h"});
+    EXPECT_TRUE(r.help);
+    EXPECT_TRUE(r.options.empty());
+    EXPECT_TRUE(r.positionals.empty());
+}
+
 }  // namespace
 }  // namespace rotlab::app
