@@ -61,11 +61,11 @@ void checkCapture(const std::vector<std::string>& args) {
     check(!o.fps || (*o.fps >= app::kMinFps && *o.fps <= app::kMaxFps), "--fps out of range");
     check(!o.loop || (*o.loop >= 0 && *o.loop <= app::kMaxLoop), "--loop out of range");
     check(!o.turns || *o.turns == app::kTurnsSweep || (*o.turns >= 0.0 && *o.turns <= 3.0), "--turns out of range");
-    check(!(o.stateFile && o.demo), "--state with --demo");
+    check(!(o.statePath && o.demo), "--state with --demo");
     check(!(o.frames && o.sheet), "--frames with --sheet");
     check(!(o.alpha && o.time), "--alpha with --time");
-    check(!(o.keysFile && (o.from || o.to)), "--keys with --from/--to");
-    check(!o.fixFlips || o.keysFile, "--fix-flips without --keys");
+    check(!(o.keysPath && (o.from || o.to)), "--keys with --from/--to");
+    check(!o.fixFlips || o.keysPath, "--fix-flips without --keys");
     check(!(o.frames && o.format == app::OutputFormat::Png && app::isDeviceOrFifo(o.output)),
           "a sequence onto a device or FIFO");
     if (o.from) fuzz::checkUnit(*o.from, "--from");

@@ -321,15 +321,15 @@ int runCapture(const std::vector<std::string>& args) {
     }
 
     // Every input is read and checked before the (slow) context is made.
-    sandbox::AppState state = options.stateFile ? loadStateFile(*options.stateFile)
+    sandbox::AppState state = options.statePath ? loadStateFile(*options.statePath)
                          : options.demo    ? loadDemo(*options.demo).state
                                            : sandbox::AppState{};
-    if (options.keysFile) {
+    if (options.keysPath) {
         KeysCsvOptions csv;
         csv.fixSignFlips = options.fixFlips;
         csv.format = options.keysFormat;
         csv.every = options.every;
-        loadKeysIntoState(*options.keysFile, csv, state);
+        loadKeysIntoState(*options.keysPath, csv, state);
     }
     if (options.scheme) state.scheme = *options.scheme;
     applyTimeOptions(options, state);
@@ -351,7 +351,7 @@ int runCapture(const std::vector<std::string>& args) {
     const std::vector<ScriptedMouseEvent> script =
         options.inputFile ? loadInputScript(*options.inputFile) : std::vector<ScriptedMouseEvent>{};
     checkWritable("-o", options.output);
-    if (options.stateOut) checkWritable("--state-out", *options.stateOut);
+    if (options.stateOutPath) checkWritable("--state-out", *options.stateOutPath);
     if (options.format == OutputFormat::Mp4 && !ffmpegOnPath()) {
         throw UsageError("capture -o " + quotedForMessage(options.output) +
                          ": MP4 needs ffmpeg, which is not on PATH (Debian: apt install ffmpeg)");
@@ -453,7 +453,7 @@ int runCapture(const std::vector<std::string>& args) {
     }
     // The state after the pictures; all of them are only staged until `outputs.commit()`, so
     // a failure anywhere replaces no file and leaves none behind (app/files/output_files.h).
-    if (options.stateOut) outputs.write(*options.stateOut, stateFileText(saved));
+    if (options.stateOutPath) outputs.write(*options.stateOutPath, stateFileText(saved));
     outputs.commit();
     return 0;
 }

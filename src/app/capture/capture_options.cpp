@@ -1,7 +1,6 @@
 #include "app/capture/capture_options.h"
 
 #include "app/cli/cli_args.h"
-#include "app/files/keys_csv.h"
 #include "app/cli/limits.h"
 #include "app/cli/options.h"
 
@@ -136,7 +135,8 @@ OptionTable captureTable(CaptureOptions& o) {
     table.unknownOption = [](const std::string& flag) {
         return "capture: unknown option '" + flag + "' (see rotlab capture --help)";
     };
-    table.rows = {
+    table.rows = runOptionRows(table.command, o);
+    table.rows.insert(table.rows.end(), {
         {"--help", {"-h"}, false, [&o](V, V) { o.help = true; }, true},
         {"--output", {"-o"}, true, [&o](V flag, V text) {
              if (text.empty()) throw UsageError("capture " + flag + ": empty file name");
@@ -151,8 +151,6 @@ OptionTable captureTable(CaptureOptions& o) {
              }
              o.scale = scale;
          }},
-        {"--state", {}, true, [&o](V, V text) { o.stateFile = text; }},
-        {"--demo", {}, true, [&o](V, V text) { o.demo = text; }},
         {"--alpha", {}, true, [&o](V, V text) {
              const double alpha = parseNumber("capture --alpha", text);
              if (alpha < 0.0 || alpha > 1.0) {
@@ -161,10 +159,6 @@ OptionTable captureTable(CaptureOptions& o) {
              o.alpha = alpha;
          }},
         {"--time", {}, true, [&o](V, V text) { o.time = parseNumber("capture --time", text); }},
-        {"--keys", {}, true, [&o](V, V text) { o.keysFile = text; }},
-        {"--fix-flips", {}, false, [&o](V, V) { o.fixFlips = true; }},
-        {"--keys-format", {}, true, [&o](V flag, V text) { o.keysFormat = parseKeysFormatOption("capture " + flag, text); }},
-        {"--every", {}, true, [&o](V flag, V text) { o.every = parseEveryOption("capture " + flag, text); }},
         {"--scheme", {}, true, [&o](V, V text) {
              o.scheme = parseSplineScheme(text);
              if (!o.scheme) {
@@ -192,7 +186,6 @@ OptionTable captureTable(CaptureOptions& o) {
              o.sheet = sheet;
          }},
         {"--input", {}, true, [&o](V, V text) { o.inputFile = text; }},
-        {"--state-out", {}, true, [&o](V, V text) { o.stateOut = text; }},
         {"--fps", {}, true, [&o](V, V text) {
              const double fps = parseNumber("capture --fps", text);
              if (fps < kMinFps || fps > kMaxFps) {
@@ -237,14 +230,14 @@ OptionTable captureTable(CaptureOptions& o) {
                  throw UsageError("capture --turns: expected a number in [0, 3] or sweep, got '" + text + "'");
              o.turns = step;
          }},
-    };
-    table.conflicts = {
-        {"--state", "--demo", "capture: --state and --demo exclude each other (a demo is a whole state)"},
+    });
+    table.conflicts = runOptionConflicts(table.command);
+    table.conflicts.insert(table.conflicts.end(), {
         {"--frames", "--sheet", "capture: --frames and --sheet exclude each other"},
         {"--alpha", "--time", "capture --alpha and --time exclude each other (give --time)"},
         {"--keys", "--from", "capture: --keys and --from exclude each other (the file's first row is key A)"},
         {"--keys", "--to", "capture: --keys and --to exclude each other (the file's last row is the last key)"},
-    };
+    });
     return table;
 }
 
@@ -285,10 +278,7 @@ CaptureOptions parseCaptureOptions(const std::vector<std::string>& args) {
     if (options.loop && options.format != OutputFormat::WebP && options.format != OutputFormat::Gif) {
         throw UsageError("capture --loop: only for .webp and .gif outputs");
     }
-    if (options.fixFlips && !options.keysFile) throw UsageError("capture --fix-flips: only with --keys FILE.csv");
-    if (given.contains("--keys-format") && !options.keysFile)
-        throw UsageError("capture --keys-format: only with --keys FILE");
-    if (given.contains("--every") && !options.keysFile) throw UsageError("capture --every: only with --keys FILE");
+    checkRunOptions("capture", given, options);
     return options;
 }
 

@@ -2,8 +2,8 @@
 // against one table (app/cli/options.h) before any file is read or any context made.
 #pragma once
 
-#include "app/files/keys_csv.h"
 #include "app/files/output_format.h"
+#include "app/files/run_options.h"
 #include "math/euler.h"
 #include "math/quat.h"
 #include "math/spline.h"
@@ -29,18 +29,13 @@ inline constexpr int kCaptureDefaultHeight = 900;
 inline constexpr double kTurnsSweep = -1.0;  // --turns sweep
 inline constexpr double kMinScale = 1.0, kMaxScale = 4.0;  // --scale
 
-struct CaptureOptions {
+// The run options (--state, --demo, --keys and how it is read, --state-out) as the window's.
+struct CaptureOptions : RunOptions {
     std::string output;
     Size size{kCaptureDefaultWidth, kCaptureDefaultHeight};
     double scale = 1.0;  // device pixels per logical pixel, [kMinScale, kMaxScale]
-    std::optional<std::string> stateFile;
-    std::optional<std::string> demo;
     std::optional<double> alpha;
     std::optional<double> time;  // checked against the keys' range once the state is known
-    std::optional<std::string> keysFile;
-    bool fixFlips = false;
-    KeysFormat keysFormat = KeysFormat::Auto;  // --keys-format (app/files/keys_csv.h)
-    std::size_t every = 1;                     // --every N
     std::optional<SplineScheme> scheme;
     std::optional<Quat> from, to;
     PaneCrop pane = PaneCrop::All;
@@ -49,7 +44,6 @@ struct CaptureOptions {
     std::optional<int> frames;
     std::optional<Size> sheet;  // columns × rows
     std::optional<std::string> inputFile;
-    std::optional<std::string> stateOut;
     OutputFormat format = OutputFormat::Png;
     std::optional<double> fps;
     std::optional<int> loop;

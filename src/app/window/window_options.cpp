@@ -1,7 +1,6 @@
 #include "app/window/window_options.h"
 
 #include "app/cli/cli_args.h"
-#include "app/files/keys_csv.h"
 #include "app/cli/limits.h"
 #include "app/cli/options.h"
 #include "app/files/output_format.h"
@@ -17,14 +16,8 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
     table.unknownOption = [](const std::string& flag) {
         return "unknown option " + flag + " (see rotlab --help)";
     };
-    table.rows = {
-        {"--state", {}, true, [&o](V, V text) { o.statePath = text; }},
-        {"--demo", {}, true, [&o](V, V text) { o.demo = text; }},
-        {"--state-out", {}, true, [&o](V, V text) { o.stateOutPath = text; }},
-        {"--keys", {}, true, [&o](V, V text) { o.keysPath = text; }},
-        {"--fix-flips", {}, false, [&o](V, V) { o.fixFlips = true; }},
-        {"--keys-format", {}, true, [&o](V flag, V text) { o.keysFormat = parseKeysFormatOption(flag, text); }},
-        {"--every", {}, true, [&o](V flag, V text) { o.every = parseEveryOption(flag, text); }},
+    table.rows = runOptionRows(table.command, o);
+    table.rows.insert(table.rows.end(), {
         {"--screenshot", {}, true, [&o](V, V text) {
              // The format follows the extension, as capture's -o; the window has PNG only.
              bool png = false;
@@ -47,14 +40,10 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& args) {
              }
              o.frames = static_cast<int>(n);
          }},
-    };
-    table.conflicts = {
-        {"--state", "--demo", "--state and --demo exclude each other (a demo is a whole state)"},
-    };
+    });
+    table.conflicts = runOptionConflicts(table.command);
     const GivenOptions given = parseOptions(table, args);
-    if (o.fixFlips && !o.keysPath) throw UsageError("--fix-flips: only with --keys FILE.csv");
-    if (given.contains("--keys-format") && !o.keysPath) throw UsageError("--keys-format: only with --keys FILE");
-    if (given.contains("--every") && !o.keysPath) throw UsageError("--every: only with --keys FILE");
+    checkRunOptions(table.command, given, o);
     return o;
 }
 

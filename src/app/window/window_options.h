@@ -2,7 +2,7 @@
 // (app/cli/options.h) before any file is read or the window opens.
 #pragma once
 
-#include "app/files/keys_csv.h"
+#include "app/files/run_options.h"
 
 #include <optional>
 #include <string>
@@ -10,16 +10,10 @@
 
 namespace rotlab::app {
 
-struct WindowOptions {
-    std::optional<std::string> statePath;
-    std::optional<std::string> demo;  // a built-in demo's name or a demo file (app/files/demo.h)
-    std::optional<std::string> stateOutPath;
+// The run options (--state, --demo, --keys and how it is read, --state-out) as capture's.
+struct WindowOptions : RunOptions {
     std::optional<std::string> screenshotPath;  // a .png (or a device or FIFO)
     std::optional<int> frames;  // render this many frames, then exit 0
-    std::optional<std::string> keysPath;  // --keys FILE.csv (app/files/keys_csv.h)
-    bool fixFlips = false;                // --fix-flips, with --keys
-    KeysFormat keysFormat = KeysFormat::Auto;  // --keys-format, with --keys
-    std::size_t every = 1;                     // --every N, with --keys
 };
 
 // The window's ARGS → its options; UsageError naming the flag for a bad value, an unknown or

@@ -258,5 +258,34 @@ TEST(OptionTable, HelpAnywhereWinsOverEveryOtherArgument) {
     EXPECT_TRUE(r.positionals.empty());
 }
 
+// The run options are one set of rows: the window's and capture's messages differ only by
+// capture's "capture" in front.
+TEST(RunOptions, TheWindowAndCaptureShareEachRowAndItsMessage) {
+    const std::vector<std::vector<std::string>> bad = {
+        {"--keys", "k", "--keys-format", "xml"}, {"--keys", "k", "--every", "0"}, {"--every", "2"},
+        {"--keys-format", "tum"},                 {"--fix-flips"},                 {"--state"},
+        {"--demo", "d", "--demo", "d"}};
+    for (const std::vector<std::string>& args : bad) {
+        const std::string window = usageErrorOf([&] { parseWindowOptions(args); });
+        ASSERT_FALSE(window.empty()) << args[0];
+        EXPECT_EQ(usageErrorOf([&] { parseCaptureOptions(withOutput(args)); }), "capture " + window);
+    }
+    EXPECT_EQ(usageErrorOf([] { parseCaptureOptions(withOutput({"--demo", "d", "--state", "s"})); }),
+              "capture: " + usageErrorOf([] { parseWindowOptions({"--demo", "d", "--state", "s"}); }));
+    const std::vector<std::string> good = {"--keys", "k.csv", "--keys-format", "euroc", "--every", "3",
+                                           "--fix-flips", "--state-out", "o.json", "--demo", "d"};
+    const WindowOptions w = parseWindowOptions(good);
+    const CaptureOptions c = parseCaptureOptions(withOutput(good));
+    for (const RunOptions* run : {static_cast<const RunOptions*>(&w), static_cast<const RunOptions*>(&c)}) {
+        EXPECT_EQ(run->keysPath, "k.csv");
+        EXPECT_EQ(run->keysFormat, KeysFormat::Euroc);
+        EXPECT_EQ(run->every, 3u);
+        EXPECT_TRUE(run->fixFlips);
+        EXPECT_EQ(run->stateOutPath, "o.json");
+        EXPECT_EQ(run->demo, "d");
+        EXPECT_FALSE(run->statePath);
+    }
+}
+
 }  // namespace
 }  // namespace rotlab::app
