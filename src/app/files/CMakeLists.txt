@@ -4,8 +4,8 @@
 # signal removes), and the run options the window and capture share (--state, --demo, --keys,
 # --state-out: the files a run reads and writes).
 add_library(rotlab_files STATIC
-  bounded_read.cpp state_file.cpp keys_csv.cpp input_script.cpp web_link.cpp demo.cpp
-  output_files.cpp temporary_files.cpp output_format.cpp run_options.cpp)
+  bounded_read.cpp state_file.cpp keys_csv.cpp keys_layout.cpp input_script.cpp web_link.cpp
+  demo.cpp output_files.cpp temporary_files.cpp output_format.cpp run_options.cpp)
 target_link_libraries(rotlab_files
   PUBLIC rotlab_sandbox rotlab_cli nlohmann_json::nlohmann_json
   PRIVATE rotlab_warnings)
