@@ -1,34 +1,23 @@
 #include "app/files/keys_layout.h"
 
 #include "app/cli/cli_args.h"
+#include "math/enum_names.h"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
-#include <utility>
 
 namespace rotlab::app {
 
 namespace {
-
-constexpr std::pair<std::string_view, KeysFormat> kFormatNames[] = {
-    {"auto", KeysFormat::Auto}, {"csv", KeysFormat::Csv},     {"tum", KeysFormat::Tum},
-    {"euroc", KeysFormat::Euroc}, {"kitti", KeysFormat::Kitti},
-};
-
+constexpr EnumNames<KeysFormat, 5> kFormatNames{{{KeysFormat::Auto, "auto"}, {KeysFormat::Csv, "csv"},
+                                                 {KeysFormat::Tum, "tum"}, {KeysFormat::Euroc, "euroc"},
+                                                 {KeysFormat::Kitti, "kitti"}}};
 }  // namespace
 
-std::optional<KeysFormat> parseKeysFormat(std::string_view name) {
-    for (const auto& [text, format] : kFormatNames)
-        if (text == name) return format;
-    return std::nullopt;
-}
+std::optional<KeysFormat> parseKeysFormat(std::string_view name) { return valueNamed(kFormatNames, name); }
 
-std::string_view toString(KeysFormat format) {
-    for (const auto& [text, value] : kFormatNames)
-        if (value == format) return text;
-    return "?";
-}
+std::string_view toString(KeysFormat format) { return nameOf(kFormatNames, format); }
 
 KeysFormat parseKeysFormatOption(std::string_view flag, std::string_view text) {
     if (const auto format = parseKeysFormat(text)) return *format;
