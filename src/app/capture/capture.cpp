@@ -12,7 +12,6 @@
 #include "app/files/demo.h"
 #include "app/hosts/host_osmesa.h"
 #include "app/files/input_script.h"
-#include "app/files/keys_csv.h"
 #include "app/cli/limits.h"
 #include "app/files/output_files.h"
 #include "app/files/temporary_files.h"
@@ -321,16 +320,7 @@ int runCapture(const std::vector<std::string>& args) {
     }
 
     // Every input is read and checked before the (slow) context is made.
-    sandbox::AppState state = options.statePath ? loadStateFile(*options.statePath)
-                         : options.demo    ? loadDemo(*options.demo).state
-                                           : sandbox::AppState{};
-    if (options.keysPath) {
-        KeysCsvOptions csv;
-        csv.fixSignFlips = options.fixFlips;
-        csv.format = options.keysFormat;
-        csv.every = options.every;
-        loadKeysIntoState(*options.keysPath, csv, state);
-    }
+    sandbox::AppState state = loadRunState(options);
     if (options.scheme) state.scheme = *options.scheme;
     applyTimeOptions(options, state);
     if (options.from) state.keys.front().r = *options.from;

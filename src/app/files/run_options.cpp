@@ -1,6 +1,8 @@
 #include "app/files/run_options.h"
 
 #include "app/cli/cli_args.h"
+#include "app/files/demo.h"
+#include "app/files/state_file.h"
 
 namespace rotlab::app {
 
@@ -32,6 +34,20 @@ void checkRunOptions(std::string_view command, const GivenOptions& given, const 
     if (run.fixFlips) throw UsageError(flagInMessage(command, "--fix-flips") + ": only with --keys FILE.csv");
     for (std::string_view flag : {"--keys-format", "--every"})
         if (given.contains(flag)) throw UsageError(flagInMessage(command, flag) + ": only with --keys FILE");
+}
+
+sandbox::AppState loadRunState(const RunOptions& run) {
+    sandbox::AppState state = run.statePath ? loadStateFile(*run.statePath)
+                              : run.demo    ? loadDemo(*run.demo).state
+                                            : sandbox::AppState{};
+    if (run.keysPath) {  // a bad row: FILE:LINE: reason
+        KeysCsvOptions csv;
+        csv.fixSignFlips = run.fixFlips;
+        csv.format = run.keysFormat;
+        csv.every = run.every;
+        loadKeysIntoState(*run.keysPath, csv, state);
+    }
+    return state;
 }
 
 }  // namespace rotlab::app

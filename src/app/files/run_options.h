@@ -34,4 +34,8 @@ std::vector<OptionConflict> runOptionConflicts(std::string_view command);
 // ("<command> --fix-flips: only with --keys FILE.csv", "... --every: only with --keys FILE").
 void checkRunOptions(std::string_view command, const GivenOptions& given, const RunOptions& run);
 
+// The state a run starts from: the --state file, else the --demo, else the defaults; then the
+// --keys file's rows as its keys (loadKeysIntoState). UsageError (exit 2) for a bad file.
+sandbox::AppState loadRunState(const RunOptions& run);
+
 }  // namespace rotlab::app

@@ -7,7 +7,6 @@
 #include "app/files/demo.h"
 #include "app/hosts/host_glfw.h"
 #include "app/cli/limits.h"
-#include "app/files/keys_csv.h"
 #include "app/files/output_files.h"
 #include "app/files/state_codec.h"
 #include "app/files/state_file.h"
@@ -61,17 +60,8 @@ std::string iniFilePath() {
 
 int runWindow(const std::vector<std::string>& args) {
     const WindowOptions options = parseWindowOptions(args);
-    // A bad state file is bad input: exit 2 before any window opens.
-    sandbox::AppState state = options.statePath ? loadStateFile(*options.statePath)
-                         : options.demo    ? loadDemo(*options.demo).state
-                                           : sandbox::AppState{};
-    if (options.keysPath) {  // a bad row: FILE:LINE: reason, exit 2, before any window opens
-        KeysCsvOptions csv;
-        csv.fixSignFlips = options.fixFlips;
-        csv.format = options.keysFormat;
-        csv.every = options.every;
-        loadKeysIntoState(*options.keysPath, csv, state);
-    }
+    // A bad state file or key file is bad input: exit 2 before any window opens.
+    sandbox::AppState state = loadRunState(options);
 
     std::optional<GlfwHost> host;
     try {
