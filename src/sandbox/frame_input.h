@@ -56,8 +56,8 @@ struct FrameInput {
     // window), drawn after the panels in the title font (ui/caption.h).
     std::vector<Caption> captions;
     // Whether a demo's card is drawn. capture's one-pane crops (--pane) leave it out: the card
-    // spans the panes from the first, so a crop would show a piece of it, and in one pane it
-    // would cover the picture (--caption labels a one-pane picture instead).
+    // sits beside or under the panes, so a crop would show a piece of it, or none
+    // (--caption labels a one-pane picture instead).
     bool drawCard = true;
 };
 

@@ -38,8 +38,6 @@ constexpr double kLandscapeAspect = 1.2;
 constexpr double kSideNumbersFonts = 26.0;
 // The inspector drawer: at least 20 font sizes, or this share of the width.
 constexpr double kDrawerFraction = 0.3;
-// A Wide card stays under the pane's title and NOT A ROTATION lines.
-constexpr double kCardTitleBandFonts = 3.4;
 // A card's window around its text: two window paddings and a scrollbar (8, 8 and 14 at 13 px).
 constexpr double kCardChromePerFont = (2.0 * 8.0 + 14.0) / kStyleFont;
 
@@ -167,18 +165,18 @@ Layout computeLayout(const LayoutRequest& request) {
         layout.inspector = {w - drawer, top - tabsHeight, drawer, below + tabsHeight};
     }
 
-    // The card: under the arcball circles in the first pane when the window is Wide, else over
-    // the numbers (the 3D views stay clear: the class compares their trails).
-    if (layout.mode == LayoutMode::Wide) {
-        const Viewport& first = layout.panes.front();
-        const double panesWidth = layout.panes.back().x + layout.panes.back().width - first.x;
-        const double width = std::max(8.0 * f, std::min(44.0 * f, 0.62 * panesWidth));
-        const double titleBand = kCardTitleBandFonts * f;
-        layout.card = {first.x + 0.5 * f, first.y + titleBand, std::min(width, std::max(panesWidth - f, 0.0)),
-                       std::max(first.height - titleBand - 0.5 * f, 0.0)};
-        layout.cardAnchoredBottom = true;
+    // The card never over a 3D view (the class compares their trails, ghosts and curves): in
+    // the Wide layout the inspector's column, anchored to its foot (the drag readout at its
+    // top stays in sight while the card is short enough); without the column, and in every
+    // other layout, over the numbers, anchored to their top-left.
+    const bool inColumn = layout.mode == LayoutMode::Wide && inspectorWidth > 0.0;
+    double x0 = w, x1 = 0.0, y0 = h, y1 = 0.0;
+    if (inColumn) {
+        x0 = layout.inspector.x;
+        x1 = layout.inspector.x + layout.inspector.width;
+        y0 = layout.inspector.y;
+        y1 = layout.inspector.y + layout.inspector.height;
     } else {
-        double x0 = w, x1 = 0.0, y0 = h, y1 = 0.0;
         for (const Viewport& n : layout.numbers) {
             if (n.width <= 0.0 || n.height <= 0.0) continue;
             x0 = std::min(x0, n.x);
@@ -186,16 +184,16 @@ Layout computeLayout(const LayoutRequest& request) {
             y0 = std::min(y0, n.y);
             y1 = std::max(y1, n.y + n.height);
         }
-        if (x1 <= x0 || y1 <= y0) x0 = x1 = y0 = y1 = 0.0;
-        // The text's width: the room less the card's padding and its scrollbar (Dear ImGui's
-        // style, scaled with the font and floored, is at most this).
-        const double inset = 0.25 * f;
-        const double chrome = kCardChromePerFont * f;
-        const double width = std::max(std::min(x1 - x0 - 2.0 * inset - chrome, 44.0 * f), 0.0);
-        layout.card = {std::min(x0 + inset, x1), std::min(y0 + inset, y1), width,
-                       std::max(y1 - y0 - 2.0 * inset, 0.0)};
-        layout.cardAnchoredBottom = false;
     }
+    if (x1 <= x0 || y1 <= y0) x0 = x1 = y0 = y1 = 0.0;
+    // The text's width: the room less the card's padding and its scrollbar (Dear ImGui's
+    // style, scaled with the font and floored, is at most this).
+    const double inset = 0.25 * f;
+    const double chrome = kCardChromePerFont * f;
+    const double width = std::max(std::min(x1 - x0 - 2.0 * inset - chrome, 44.0 * f), 0.0);
+    layout.card = {std::min(x0 + inset, x1), std::min(y0 + inset, y1), width,
+                   std::max(y1 - y0 - 2.0 * inset, 0.0)};
+    layout.cardAnchoredBottom = inColumn;
     return layout;
 }
 

@@ -91,9 +91,11 @@ struct Layout {
     // opens over the panes (inspectorDrawer: Projector, Narrow, Solo).
     Viewport inspector;
     bool inspectorDrawer = false;
-    // Where a demo's card may sit: its width is the card's text width; a Wide card is anchored to this
-    // rectangle's bottom-left (under the arcball circles), any other to its top-left (over the
-    // numbers, clear of the 3D views). Never over the toolbar or a tab.
+    // Where a demo's card may sit: its width is the card's text width. Never over a 3D view (the
+    // class compares the trails there), the toolbar or a tab: a Wide card in the inspector's
+    // column, anchored to this rectangle's bottom-left (the drag readout at the column's top
+    // stays in sight); any other (and a Wide one with the inspector hidden) over the numbers,
+    // anchored to its top-left.
     Viewport card;
     bool cardAnchoredBottom = true;
 };

@@ -9,6 +9,11 @@
 
 namespace rotlab::ui {
 
+namespace {
+// A title narrower than this many font sizes beside the card's boxes goes under them instead.
+constexpr float kTitleBesideBoxesFonts = 14.0f;
+}  // namespace
+
 void drawDemosMenu(sandbox::AppState& state, const sandbox::DemoLibrary& demos) {
     if (demos.entries.empty()) return;
     if (ImGui::Button("Demos ▾")) ImGui::OpenPopup("##demos");
@@ -36,8 +41,8 @@ void drawDemoCard(sandbox::AppState& state, const sandbox::Layout& layout, const
     if (place.width <= 0.0 || place.height <= 0.0) return;
     const ImGuiStyle& style = ImGui::GetStyle();
     const float wrap = toFloat(place.width);  // the text's width
-    // Wide: under the arcball circles, anchored bottom-left, over the ground grid. Otherwise over
-    // the numbers, anchored top-left, so the 3D views (and their trails) stay clear. Never taller
+    // Wide: in the inspector's column, anchored to its foot. Otherwise over the numbers,
+    // anchored top-left. Either way the 3D views (and their trails) stay clear. Never taller
     // than its place: a longer text scrolls inside the card.
     if (layout.cardAnchoredBottom) {
         ImGui::SetNextWindowPos({toFloat(place.x), toFloat(place.y + place.height)}, ImGuiCond_Always,
@@ -54,12 +59,14 @@ void drawDemoCard(sandbox::AppState& state, const sandbox::Layout& layout, const
     if (ImGui::Begin("##demo_card", nullptr, flags)) {
         const ImVec2 start = ImGui::GetCursorPos();
         // The close box at the top right, the fold box left of it, Restart left of that (when
-        // the card is a demo's); the title wraps short of them.
+        // the card is a demo's); the title wraps short of them, or, in a card too narrow to
+        // leave the title kTitleBesideBoxesFonts beside them, under them at the full width.
         const float box = ImGui::GetFrameHeight();
         const bool restart = !state.demo.empty() && static_cast<bool>(demos.load);
         const float restartWidth =
             restart ? ImGui::CalcTextSize("Restart").x + 2.0f * style.FramePadding.x + style.ItemSpacing.x : 0.0f;
         const float boxes = 2.0f * box + style.ItemSpacing.x + restartWidth;
+        const bool titleUnderBoxes = wrap - boxes < kTitleBesideBoxesFonts * ImGui::GetFontSize();
         ImGui::SetCursorPos({start.x + wrap - boxes, start.y});
         if (restart) {
             bool restarted = false;
@@ -77,8 +84,8 @@ void drawDemoCard(sandbox::AppState& state, const sandbox::Layout& layout, const
         if (ImGui::SmallButton(state.cardFolded ? "▸" : "▾")) state.cardFolded = !state.cardFolded;
         ImGui::SameLine();
         if (ImGui::SmallButton("×")) open = false;
-        ImGui::SetCursorPos(start);
-        ImGui::PushTextWrapPos(start.x + wrap - boxes - style.ItemSpacing.x);
+        if (!titleUnderBoxes) ImGui::SetCursorPos(start);  // else on the line under the boxes
+        ImGui::PushTextWrapPos(titleUnderBoxes ? start.x + wrap : start.x + wrap - boxes - style.ItemSpacing.x);
         if (fonts.title) ImGui::PushFont(fonts.title);
         ImGui::TextUnformatted(state.card->title.c_str());
         if (fonts.title) ImGui::PopFont();

@@ -13,8 +13,9 @@ namespace rotlab::ui {
 // one sets the whole state (openDemo). Nothing when the host gave no demos.
 void drawDemosMenu(sandbox::AppState& state, const sandbox::DemoLibrary& demos);
 
-// The card of state.card over the bottom-left of the panes, until its × closes it; ▾/▸ folds
-// it to its title and back; Restart (a demo's card) loads the demo again (restartDemo).
+// The card of state.card where layout.card says (never over a 3D view), until its × closes
+// it; ▾/▸ folds it to its title and back; Restart (a demo's card) loads the demo again
+// (restartDemo).
 void drawDemoCard(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts, const sandbox::DemoLibrary& demos);
 
 // Right / Page Down: the next demo in the menu; Left / Page Up: the previous (steppedDemo),

@@ -182,15 +182,14 @@ TEST(Layout, OnEveryScreenEachShownViewKeepsItsWidthAndHalfTheHeight) {
                     const bool three = l.mode == LayoutMode::Wide || l.mode == LayoutMode::Projector;
                     EXPECT_EQ(shown, three ? kPaneCount : 1) << at;
                     EXPECT_EQ(l.tabs.height > 0.0, l.mode == LayoutMode::Narrow) << at;
-                    // A card never covers the toolbar, the timeline or the tabs; off the Wide
-                    // layout it sits over the numbers, clear of every 3D view.
+                    // A card never covers the toolbar, the timeline, the tabs or a 3D view (the
+                    // class compares the trails there): the inspector's column in the Wide
+                    // layout, else over the numbers.
                     EXPECT_TRUE(inside(l.card, screen)) << at;
                     EXPECT_FALSE(overlaps(l.card, l.toolbar) || overlaps(l.card, l.timeline) ||
                                  overlaps(l.card, l.tabs)) << at;
-                    if (l.mode != LayoutMode::Wide) {
-                        for (const Viewport& view : l.panes) {
-                            EXPECT_FALSE(overlaps(l.card, view)) << at;
-                        }
+                    for (const Viewport& view : l.panes) {
+                        EXPECT_FALSE(overlaps(l.card, view)) << at;
                     }
                 }
             }
@@ -231,7 +230,11 @@ TEST(Layout, TheDefaultWindowKeepsItsWideLayout) {
     EXPECT_FALSE(l.toolbarFolded);
     EXPECT_FALSE(l.inspectorDrawer);
     EXPECT_EQ(l.tabs.height, 0.0);
+    // The card in the inspector's column, at its foot.
     EXPECT_TRUE(l.cardAnchoredBottom);
+    EXPECT_GE(l.card.x, l.inspector.x);
+    EXPECT_LE(l.card.x + l.card.width, l.inspector.x + l.inspector.width);
+    EXPECT_LE(l.card.y + l.card.height, l.inspector.y + l.inspector.height);
 }
 
 TEST(Layout, SoloShowsTheOnePaneAtEveryWidthWithoutTabs) {

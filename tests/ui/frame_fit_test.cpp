@@ -209,6 +209,144 @@ TEST_F(FrameFit, EveryDemosCardFitsOnEveryScreen) {
     }
 }
 
+// The demo card's window as Dear ImGui placed it in the last frame (0 × 0 when not drawn).
+Viewport drawnCard() {
+    const ImGuiWindow* card = ImGui::FindWindowByName("##demo_card");
+    if (card == nullptr || !card->Active) return {0.0, 0.0, 0.0, 0.0};
+    return {card->Pos.x, card->Pos.y, card->Size.x, card->Size.y};
+}
+
+bool overlaps(const Viewport& a, const Viewport& b) {
+    return a.width > 0.0 && a.height > 0.0 && b.width > 0.0 && b.height > 0.0 && a.x < b.x + b.width &&
+           b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
+
+// The bounding box of `pane`'s trail in window pixels: paneTrail's world points through the
+// pane's camera (screenCircle's projected centre of each), within the pane's 3D view.
+Viewport trailBox(const sandbox::AppState& state, const sandbox::Layout& layout, sandbox::PaneKind pane) {
+    const Viewport& view = layout.panes[sandbox::paneIndex(pane)];
+    const sandbox::PaneCamera camera = sandbox::paneCamera(state.eye, view);
+    double x0 = view.x + view.width, y0 = view.y + view.height, x1 = view.x, y1 = view.y;
+    for (const Vec3& p : sandbox::paneTrail(state, pane)) {
+        const std::optional<ScreenCircle> c = screenCircle(p, 0.01, camera.view, camera.projection, view);
+        if (!c) continue;
+        x0 = std::min(x0, std::max(c->center.x, view.x));
+        x1 = std::max(x1, std::min(c->center.x, view.x + view.width));
+        y0 = std::min(y0, std::max(c->center.y, view.y));
+        y1 = std::max(y1, std::min(c->center.y, view.y + view.height));
+    }
+    if (x1 < x0 || y1 < y0) return {0.0, 0.0, 0.0, 0.0};
+    return {x0, y0, std::max(x1 - x0, 1.0), std::max(y1 - y0, 1.0)};
+}
+
+std::string rectText(const Viewport& r) {
+    return std::to_string(static_cast<int>(r.x)) + "," + std::to_string(static_cast<int>(r.y)) + " " +
+           std::to_string(static_cast<int>(r.width)) + "x" + std::to_string(static_cast<int>(r.height));
+}
+
+// Every demo's card, open and unfolded, on every screen of the sweep (in logical pixels, at
+// one device pixel each: the layout and the card are in logical pixels) at the window's font
+// with the inspector and without, and at a projector's: the card Dear ImGui draws covers no
+// pane's 3D view, so neither the trails the cards ask the class to compare ("Compare the
+// trails"), nor the ghosts, cubes and S³ curves they point at. The trails' boxes are checked
+// by name too.
+TEST_F(FrameFit, NoDemosCardCoversAPanesTrailOr3DViewOnAnyScreen) {
+    struct Case {
+        float font;
+        sandbox::InspectorVisibility inspector;
+    };
+    constexpr Case kCases[] = {{18.0f, sandbox::InspectorVisibility::Shown},
+                               {18.0f, sandbox::InspectorVisibility::Hidden},
+                               {36.0f, sandbox::InspectorVisibility::Shown}};
+    for (const sandbox::DemoMenuEntry& entry : demos_.entries) {
+        for (std::size_t s = 0; s < std::size(kScreens); ++s) {
+            const Screen& screen = kScreens[s];
+            if (s > 0 && screen.logical.width == kScreens[s - 1].logical.width &&
+                screen.logical.height == kScreens[s - 1].logical.height)
+                continue;  // the same logical screen at another ratio
+            for (const auto [font, inspector] : kCases) {
+                {
+                    sandbox::AppState state = app::loadDemo(entry.name).state;
+                    state.fontSize = font;
+                    state.inspector = inspector;
+                    ASSERT_TRUE(state.card) << entry.name;
+                    clippedAt(screen.logical, state, 1, /*drawCard=*/true);
+                    const Viewport card = drawnCard();
+                    const std::string at = entry.name + " " + screenName({screen.logical, 1}, font) +
+                                           (inspector == sandbox::InspectorVisibility::Shown ? " inspector" : "") +
+                                           ": card " + rectText(card);
+                    ASSERT_GT(card.width * card.height, 0.0) << at;
+                    const sandbox::Layout layout = sandbox::computeLayout(
+                        {static_cast<double>(screen.logical.width), static_cast<double>(screen.logical.height)}, state);
+                    for (const sandbox::PaneKind pane : sandbox::kAllPanes) {
+                        if (!sandbox::isShown(layout, pane)) continue;
+                        if (!(state.showS3 && pane == sandbox::PaneKind::QuatPower)) {
+                            const Viewport trail = trailBox(state, layout, pane);
+                            EXPECT_FALSE(overlaps(card, trail))
+                                << at << " covers the " << sandbox::paneTitle(pane) << " trail " << rectText(trail);
+                        }
+                        EXPECT_FALSE(overlaps(card, layout.panes[sandbox::paneIndex(pane)]))
+                            << at << " covers the " << sandbox::paneTitle(pane) << " view "
+                            << rectText(layout.panes[sandbox::paneIndex(pane)]);
+                    }
+                }
+            }
+        }
+    }
+}
+
+// The card's ▾/▸ box, clicked with Dear ImGui's mouse (down one frame, up the next), folds the
+// card to its title, clear of everything but its own place, and a second click unfolds it to
+// the height it had.
+TEST_F(FrameFit, ACardFoldsToItsTitleAndBackWithItsFoldBox) {
+    sandbox::AppState state = app::loadDemo("euler-odd-path").state;
+    const Window w{1600, 900};
+    const sandbox::Layout layout = sandbox::computeLayout({1600.0, 900.0}, state);
+    host_->resize(w.width, w.height);
+    sandbox::FrameInput input;
+    input.windowSize = {1600.0, 900.0};
+    input.framebufferWidth = w.width;
+    input.framebufferHeight = w.height;
+    ImGuiIO& io = ImGui::GetIO();
+    io.DeltaTime = 1.0f / 60.0f;
+    io.MousePos = {-1.0f, -1.0f};
+    io.MouseDown[0] = false;
+    for (int i = 0; i < 5; ++i) frame_->run(state, input);
+    const Viewport open = drawnCard();
+    ASSERT_GT(open.height, 0.0);
+    // The fold box: right of Restart, the two boxes and Restart ending the title's row
+    // (ui/demo_card.cpp).
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float font = ImGui::GetFontSize();
+    const float box = ImGui::GetFrameHeight();
+    const float restartWidth = ImGui::CalcTextSize("Restart").x + 2.0f * style.FramePadding.x + style.ItemSpacing.x;
+    const float boxes = 2.0f * box + style.ItemSpacing.x + restartWidth;
+    const float foldX = static_cast<float>(open.x) + style.WindowPadding.x + static_cast<float>(layout.card.width) -
+                        boxes + restartWidth + 0.5f * (ImGui::CalcTextSize("▾").x + 2.0f * style.FramePadding.x);
+    const auto click = [&] {
+        const float foldY = static_cast<float>(drawnCard().y) + style.WindowPadding.y + 0.5f * font;
+        io.MousePos = {foldX, foldY};
+        frame_->run(state, input);
+        io.MouseDown[0] = true;
+        frame_->run(state, input);
+        io.MouseDown[0] = false;
+        frame_->run(state, input);
+        io.MousePos = {-1.0f, -1.0f};
+        for (int i = 0; i < 4; ++i) frame_->run(state, input);
+    };
+    click();
+    EXPECT_TRUE(state.cardFolded);
+    const Viewport folded = drawnCard();
+    // The boxes' row and the title's two lines (at most), nothing of the text.
+    EXPECT_LT(folded.height, 6.0 * font) << rectText(folded) << " from " << rectText(open);
+    EXPECT_LT(folded.height, 0.5 * open.height);
+    // Anchored to the foot of its place: the folded card keeps its bottom edge.
+    EXPECT_NEAR(folded.y + folded.height, open.y + open.height, 1.0);
+    click();
+    EXPECT_FALSE(state.cardFolded);
+    EXPECT_EQ(drawnCard().height, open.height);
+}
+
 // How many pixels of `rect` differ from the background the frame clears to: a panel that drew
 // its widgets and text has hundreds, a panel that drew nothing has none.
 int drawnPixels(const render::RgbaView& pixels, const Viewport& rect) {

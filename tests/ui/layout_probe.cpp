@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
         nlohmann::json out;
         out["toolbar"] = rect(layout.toolbar);
         out["inspector"] = rect(layout.inspector);
+        out["card"] = rect(layout.card);  // where a demo's card may sit
+        out["card_anchored_bottom"] = layout.cardAnchoredBottom;
         for (int i = 0; i < sandbox::kPaneCount; ++i) {
             out["panes"].push_back(rect(layout.panes[i]));
             out["numbers"].push_back(rect(layout.numbers[i]));

@@ -518,15 +518,18 @@ def test_demos(rotlab, probe_binary, workdir):
         state = json.load(open(out))
         check(saved_fields(state) == saved_fields(loader_state(probe_binary, name)),
               "%s: the window's state is the demo loader's" % name)
-        # The card: over the bottom-left of the panes, half a font size above their foot; its
-        # opaque background differs from the scene's along a row just inside it.
-        x, y, w, h = probe(probe_binary, "1600x900", out)["panes"][0]
-        row = int(y + h) - int(0.5 * state["font_size"]) - 4
+        # The card: at the foot of the inspector's column (the layout's card place, clear of
+        # the 3D views); its opaque background differs from the scene's along a row just inside
+        # its foot.
+        layout = probe(probe_binary, "1600x900", out)
+        check(layout["card_anchored_bottom"], "%s: the card is anchored to its place's foot" % name)
+        x, y, w, h = layout["card"]
+        row = int(y + h) - 4
         width, height, pixels = read_png_row(png, row)
         check((width, height) == (1600, 900), "%s: the screenshot is the 1600x900 window" % name)
-        covered = sum(1 for px in range(20, int(w) - 20, 10)
-                      if any(abs(a - b) > 3 for a, b in zip(pixels[px], clear)))
-        samples = len(range(20, int(w) - 20, 10))
+        columns = range(int(x) + 10, int(x + w) - 10, 10)
+        covered = sum(1 for px in columns if any(abs(a - b) > 3 for a, b in zip(pixels[px], clear)))
+        samples = len(columns)
         check(covered == samples, "%s: the card is drawn (row %d: %d/%d samples)" % (name, row, covered, samples))
     # A lecturer's file with a bad member: the state file's one line naming it, exit 2.
     bad = os.path.join(workdir, "bad_demo.json")

@@ -45,15 +45,17 @@ TEST_P(EveryDemo, RendersHeadlessWithItsCardAndTheLoadersState) {
         const render::RgbaImage image = readPng(png);
         ASSERT_EQ(image.width, 800);
         ASSERT_EQ(image.height, 450);
-        // The card sits over the bottom-left of the panes, half a font size above their foot:
-        // its opaque background is darker than the scene's along a row just inside it (a bare
-        // grid row would be mostly background).
+        // The card sits at the foot of the inspector's column (the layout's card place): its
+        // opaque background differs from the scene's along a row just inside its foot.
         const sandbox::Layout layout = sandbox::computeLayout({800.0, 450.0}, 10.0f);
-        const Viewport& pane = layout.panes.front();
-        const int row = static_cast<int>(pane.y + pane.height) - 5 - 4;
-        int card = 0;
-        for (int x = 20; x < 200; x += 10) card += isBackground(image, x, row) ? 0 : 1;
-        EXPECT_EQ(card, 18) << "the card is drawn along row " << row;
+        const Viewport& place = layout.card;
+        ASSERT_TRUE(layout.cardAnchoredBottom);
+        const int row = static_cast<int>(place.y + place.height) - 4;
+        int card = 0, samples = 0;
+        for (int x = static_cast<int>(place.x) + 5; x < static_cast<int>(place.x + place.width) - 5; x += 10, ++samples)
+            card += isBackground(image, x, row) ? 0 : 1;
+        EXPECT_GE(samples, 15);
+        EXPECT_EQ(card, samples) << "the card is drawn along row " << row;
         // The capture's state is the loader's: the hosts share loadDemo.
         const sandbox::AppState saved = app::loadStateFile(state);
         const sandbox::AppState loaded = app::loadDemo(info.name).state;
