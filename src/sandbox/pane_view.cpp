@@ -332,6 +332,24 @@ QuatPowerReadout quatPowerReadout(const AppState& state) {
     r.powerFormula = format("%s^%s = [cos(%sθ/2), â sin(%sθ/2)]", base.c_str(), t, t, t);
     const double half = 0.5 * r.u * r.theta * kDegrees;
     r.powerValues = format("%sθ %.1f°: [cos %.1f°, â sin %.1f°]", t, 2.0 * half, half, half);
+    // The two ways: the short one turns θ ≤ 180°, the long one 360° − θ the other way; at
+    // the exact flip both turn 180°, about +â and −â.
+    const Quat shortWay = poweredRepresentative(r.transition, PowerPath::Short);
+    const double shortAngle = 2.0 * std::atan2(glm::length(shortWay.vec()), shortWay.w) * kDegrees;
+    r.flip = r.transition.w == 0.0;
+    r.shortWay = format(r.flip ? "short %.1f° +â" : "short %.1f°", shortAngle);
+    r.longWay = format(r.flip ? "long %.1f° −â (P)" : "long %.1f° (P)", 360.0 - shortAngle);
+    r.shortWayCompact = format("short %.1f°", shortAngle);
+    r.longWayCompact = format("long %.1f°", 360.0 - shortAngle);
+    if (state.path == PowerPath::Long) {
+        r.poweredLine = r.flip      ? "powers −T (flip: about −â), long:"
+                        : r.negated ? "powers −T (w ≤ 0), long:"
+                                    : "powers T (w ≤ 0), long:";
+    } else {
+        r.poweredLine = r.flip      ? "powers T (flip: about +â), short:"
+                        : r.negated ? "powers −T (w ≥ 0), short:"
+                                    : "powers T (w ≥ 0), short:";
+    }
     if (r.antipodeOfKey) {
         const std::size_t k = *r.antipodeOfKey;
         const std::string name = keyName(k);

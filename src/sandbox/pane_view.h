@@ -163,6 +163,15 @@ struct QuatPowerReadout {
     std::string powerValues;       // "αθ 70.0°: [cos 35.0°, â sin 35.0°]"
     std::string antipode;          // "q(1) = −B: the same rotation as B", or empty
     std::string antipodeAngle;     // "θ 210.1° about â = 149.9° about −â", or empty
+    // The two ways of T and what is powered, as the pane's toggles and the line under them
+    // say. At the exact flip (T's w = 0: both ways turn 180°, about ±â, the axis of T):
+    //   "short 180.0° +â", "long 180.0° −â (P)", "powers T (flip: about +â), short:" or
+    //   "powers −T (flip: about −â), long:";
+    // else "short 52.5°", "long 307.5° (P)", "powers −T (w ≥ 0), short:" and the like.
+    bool flip = false;             // T's w = 0
+    std::string shortWay, longWay;  // the toggles' labels
+    std::string shortWayCompact, longWayCompact;  // in a pane too narrow: "short 52.5°", "long 307.5°"
+    std::string poweredLine;       // the line under them (what is powered, and why)
 };
 QuatPowerReadout quatPowerReadout(const AppState& state);
 

@@ -307,36 +307,17 @@ void quatNumbers(sandbox::AppState& state) {
     const sandbox::QuatPowerReadout r = sandbox::quatPowerReadout(state);
     spacedTextColored(kDimText, r.formula);
     labelledText(r.transitionName, quatString(r.transition));
-    // The two ways of T = R_b R_a⁻¹: the short one turns θ ≤ 180°, the long one 360° − θ the
-    // other way; the radio buttons carry the angles, the one in use is marked.
-    const Quat shortWay = poweredRepresentative(r.transition, PowerPath::Short);
-    const double shortAngle = 2.0 * std::atan2(glm::length(shortWay.vec()), shortWay.w);
-    const bool flip = r.transition.w == 0.0;
-    char shortLabel[48], longLabel[48];
-    std::snprintf(shortLabel, sizeof shortLabel, flip ? "short %.1f° +â" : "short %.1f°",
-                  shortAngle * kDegPerRad);
-    std::snprintf(longLabel, sizeof longLabel, flip ? "long %.1f° −â (P)" : "long %.1f° (P)",
-                  (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
-    // In a pane too narrow for a label even on a row of its own, just the way and its angle.
-    char shortCompact[32], longCompact[32];
-    std::snprintf(shortCompact, sizeof shortCompact, "short %.1f°", shortAngle * kDegPerRad);
-    std::snprintf(longCompact, sizeof longCompact, "long %.1f°", (2.0 * std::numbers::pi - shortAngle) * kDegPerRad);
+    // The two ways of T = R_b R_a⁻¹ (the readout's labels carry the angles, ±â at the flip;
+    // in a pane too narrow for a label even on a row of its own, just the way and its angle);
+    // the one in use is marked.
     const float room = ImGui::GetContentRegionAvail().x;
-    const char* shortShown = toggleWidth(shortLabel) <= room ? shortLabel : shortCompact;
-    const char* longShown = toggleWidth(longLabel) <= room ? longLabel : longCompact;
+    const char* shortShown = toggleWidth(r.shortWay.c_str()) <= room ? r.shortWay.c_str() : r.shortWayCompact.c_str();
+    const char* longShown = toggleWidth(r.longWay.c_str()) <= room ? r.longWay.c_str() : r.longWayCompact.c_str();
     if (ImGui::RadioButton(shortShown, state.path != PowerPath::Long)) state.path = PowerPath::Short;
     sameLineIfFits(toggleWidth(longShown));
     if (ImGui::RadioButton(longShown, state.path == PowerPath::Long)) state.path = PowerPath::Long;
     // Exactly what is powered: T itself or its antipode −T, and why.
-    if (state.path == PowerPath::Long) {
-        textColoredf(kRedText, flip ? "powers −T (flip: about −â), long:"
-                                          : r.negated ? "powers −T (w ≤ 0), long:"
-                                                      : "powers T (w ≤ 0), long:");
-    } else {
-        textColoredf(kDimText, flip ? "powers T (flip: about +â), short:"
-                                          : r.negated ? "powers −T (w ≥ 0), short:"
-                                                      : "powers T (w ≥ 0), short:");
-    }
+    textColoredf(state.path == PowerPath::Long ? kRedText : kDimText, "%s", r.poweredLine.c_str());
     spacedTextColored(kDimText, r.thetaFormula);
     spacedText(r.thetaValues);
     spacedTextColored(kDimText, r.powerFormula);

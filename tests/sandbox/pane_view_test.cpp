@@ -353,6 +353,44 @@ TEST(QuatPowerReadout, TheLongWayReadsThetaOfMinusTOver180) {
     EXPECT_EQ(r.powerValues, "αθ 55.0°: [cos 27.5°, â sin 27.5°]");
 }
 
+// At the exact flip (T = [0, â]) both ways turn 180°, about +â and −â: the toggles and the
+// line under them say so in â, the unit axis the notes write the flip with, never v.
+TEST(QuatPowerReadout, AtTheExactFlipTheWaysAndThePoweredLineReadPlusOrMinusAHat) {
+    AppState s;
+    s.keys[0].r = Quat::identity();
+    s.keys[1].r = Quat{0.0, 0.0, 0.6, 0.8};  // 180° about (0, 0.6, 0.8)
+    s.path = PowerPath::Short;
+    QuatPowerReadout r = quatPowerReadout(s);
+    EXPECT_TRUE(r.flip);
+    EXPECT_EQ(r.shortWay, "short 180.0° +â");
+    EXPECT_EQ(r.longWay, "long 180.0° −â (P)");
+    EXPECT_EQ(r.poweredLine, "powers T (flip: about +â), short:");
+    s.path = PowerPath::Long;
+    r = quatPowerReadout(s);
+    EXPECT_EQ(r.longWay, "long 180.0° −â (P)");
+    EXPECT_EQ(r.poweredLine, "powers −T (flip: about −â), long:");
+    for (const std::string& text : {r.shortWay, r.longWay, r.poweredLine}) {
+        for (const char* v : {"+v", "−v", "±v", " v)", " v "}) EXPECT_EQ(text.find(v), std::string::npos) << text;
+    }
+    EXPECT_EQ(r.shortWayCompact, "short 180.0°");
+    EXPECT_EQ(r.longWayCompact, "long 180.0°");
+}
+
+// Off the flip the ways carry no axis, and the line says which sign of w is powered.
+TEST(QuatPowerReadout, OffTheFlipTheWaysCarryTheirAnglesAndThePoweredLineTheSignOfW) {
+    AppState s;
+    s.keys[0].r = Quat::identity();
+    s.keys[1].r = fromAxisAngle(glm::normalize(Vec3{0.3, 1.0, 0.6}), 120.0 * std::numbers::pi / 180.0);
+    s.path = PowerPath::Short;
+    QuatPowerReadout r = quatPowerReadout(s);
+    EXPECT_FALSE(r.flip);
+    EXPECT_EQ(r.shortWay, "short 120.0°");
+    EXPECT_EQ(r.longWay, "long 240.0° (P)");
+    EXPECT_EQ(r.poweredLine, "powers T (w ≥ 0), short:");
+    s.path = PowerPath::Long;
+    EXPECT_EQ(quatPowerReadout(s).poweredLine, "powers −T (w ≤ 0), long:");
+}
+
 TEST(QuatPowerReadout, MoreKeysNameTheSegmentsKeysAndU) {
     AppState s;
     s.keys = {Rbt::identity(), Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 1.0)),

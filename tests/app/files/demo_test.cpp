@@ -143,6 +143,11 @@ TEST(Demos, ExactFlipHasWZeroAndBothWaysTurnHalfATurn) {
     EXPECT_NEAR(turned(s, sandbox::PaneKind::QuatPower), kPi, 1e-9);
     s.path = PowerPath::Long;
     EXPECT_NEAR(turned(s, sandbox::PaneKind::QuatPower), kPi, 1e-9);
+    // The pane names the two ways' axes as the card does, +â and −â.
+    const sandbox::QuatPowerReadout r = sandbox::quatPowerReadout(s);
+    EXPECT_TRUE(r.flip);
+    EXPECT_EQ(r.longWay, "long 180.0° −â (P)");
+    EXPECT_EQ(r.poweredLine, "powers −T (flip: about −â), long:");
 }
 
 TEST(Demos, NearGimbalLockASmallTurnSwingsTheAnglesHugely) {
