@@ -24,6 +24,10 @@ struct DemoLibrary {
     // The whole state of demo `name` (its card set), keeping the presenter's settings from
     // `current`; throws a std::exception whose what() is one line.
     std::function<AppState(const std::string& name, const AppState& current)> load;
+    // Set by a host that opens key files from a file picker (the web page): the Demos menu's
+    // "Open keys…" calls it; the host then loads the chosen file into the state. Unset, no
+    // such item (the window and capture take --keys FILE).
+    std::function<void()> openKeys;
 };
 
 // The entry `step` places after `current` in the menu (step < 0: before), clamped to the

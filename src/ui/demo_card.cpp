@@ -18,6 +18,10 @@ void drawDemosMenu(sandbox::AppState& state, const sandbox::DemoLibrary& demos) 
     if (demos.entries.empty()) return;
     if (ImGui::Button("Demos ▾")) ImGui::OpenPopup("##demos");
     if (ImGui::BeginPopup("##demos")) {
+        if (demos.openKeys) {
+            if (ImGui::Selectable("Open keys… (TUM, EuRoC, KITTI, CSV)")) demos.openKeys();
+            ImGui::Separator();
+        }
         for (std::size_t i = 0; i < demos.entries.size(); ++i) {
             const sandbox::DemoMenuEntry& entry = demos.entries[i];
             ImGui::PushID(static_cast<int>(i));

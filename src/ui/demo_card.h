@@ -9,8 +9,9 @@
 
 namespace rotlab::ui {
 
-// The toolbar's "Demos" button and its popup: one item per demo, in the menu's order; choosing
-// one sets the whole state (openDemo). Nothing when the host gave no demos.
+// The toolbar's "Demos" button and its popup: "Open keys…" first when the host can open a key
+// file (DemoLibrary::openKeys), then one item per demo, in the menu's order; choosing one sets
+// the whole state (openDemo). Nothing when the host gave no demos.
 void drawDemosMenu(sandbox::AppState& state, const sandbox::DemoLibrary& demos);
 
 // The card of state.card where layout.card says (never over a 3D view), until its × closes

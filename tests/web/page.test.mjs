@@ -1,13 +1,14 @@
 // The web page (build-web/, scripts/build-web.sh) in Debian's headless Chromium, driven by
 // puppeteer-core: it loads clean and draws, matches `rotlab capture` of the same state, a real
 // mouse drag gives what `rotlab calc arcball` gives, the keys work, a bad link says so, a
-// finger drags and pinches on a phone and a tablet (Chromium's touch emulation), and #pane=
-// shows one pane alone.
+// finger drags and pinches on a phone and a tablet (Chromium's touch emulation), #pane=
+// shows one pane alone, and a key file opened from the Demos menu or dropped on the canvas
+// loads as `--keys` loads it, with the command line's messages.
 //   ROTLAB_WEB_DIR=build-web ROTLAB_BIN=build/rotlab node --test tests/web/page.test.mjs
 // (tests/web/run.sh sets these up.)
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync, spawn } from 'node:child_process';
+import { execFileSync, spawn, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
@@ -671,4 +672,108 @@ test('#pane= with an unknown pane or an unknown part says so in one line', async
     assert.deepEqual(errors, []);
     await page.close();
   }
+});
+
+// A recording in TUM's layout (200 poses at uneven times), the docs' picture's.
+const recordingPath = path.join(here, '..', '..', 'docs', 'recorded-trajectory.tum.txt');
+
+// Where the toolbar's "Demos ▾" button sits at 1600x900, font 18 (the second toolbar row's
+// last group), and its menu's first item, the page's "Open keys…".
+const demosButton = [965, 55];
+const openKeysItem = [1060, 75];
+
+// What `rotlab capture --keys NAME` says of the key file `file`, run in its folder (so the
+// messages name it as the page does): its exit status and stderr lines without "rotlab: ".
+function cliKeyMessages(file) {
+  const run = spawnSync(rotlab, ['capture', '--keys', path.basename(file), '--size', '160x90',
+                                 '-o', path.join(work, 'keys-cli.png')],
+                        { cwd: path.dirname(file), env: { ...process.env, DISPLAY: '' }, encoding: 'utf8' });
+  return { status: run.status, lines: run.stderr.split('\n').filter((l) => l).map((l) => l.replace(/^rotlab: /, '')) };
+}
+
+// The keys and key_times `rotlab capture --keys FILE --state-out` loads.
+function cliKeysState(file) {
+  const out = path.join(work, 'keys-cli.json');
+  execFileSync(rotlab, ['capture', '--keys', file, '--size', '160x90', '-o', path.join(work, 'keys-cli.png'),
+                        '--state-out', out], { env: { ...process.env, DISPLAY: '' } });
+  return JSON.parse(readFileSync(out, 'utf8'));
+}
+
+function assertSameKeys(state, native) {
+  assert.equal(state.keys.length, native.keys.length);
+  state.keys.forEach((key, k) => {
+    assertClose(key.q, native.keys[k].q, `key ${k} q`, 1e-12);
+    assertClose(key.t, native.keys[k].t, `key ${k} t`, 1e-12);
+  });
+  assertClose(state.key_times, native.key_times, 'key_times', 1e-9);
+}
+
+test('"Open keys…" in the Demos menu picks a key file: a TUM recording loads its keys at their times, as --keys loads it', async () => {
+  const { page, errors } = await openPage();
+  await sleep(300);
+  await page.mouse.click(...demosButton);
+  await sleep(300);
+  const [chooser] = await Promise.all([page.waitForFileChooser({ timeout: 5000 }), page.mouse.click(...openKeysItem)]);
+  await chooser.accept([recordingPath]);
+  const state = await waitForHashState(page, (s) => s.keys.length === 200, 'the recording\'s 200 keys');
+  assertSameKeys(state, cliKeysState(recordingPath));
+  assert.ok(state.key_times[199] > 9 && state.key_times[199] < 11, `the times in seconds: ${state.key_times[199]}`);
+  assert.ok(!(await pageMessage(page)).shown, 'a good file says nothing');
+  await sleep(300);
+  const shot = path.join(work, 'web-keys.png');
+  await page.screenshot({ path: shot });
+  console.log(`the page after opening ${path.basename(recordingPath)}: ${shot}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a key file dropped on the canvas loads as "Open keys…" loads it', async () => {
+  const { page, errors } = await openPage('#demo=short-way');
+  await sleep(300);
+  const text = readFileSync(recordingPath, 'utf8');
+  await page.evaluate((contents) => {
+    const files = new DataTransfer();
+    files.items.add(new File([contents], 'recorded-trajectory.tum.txt', { type: 'text/plain' }));
+    const canvas = document.getElementById('canvas');
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: files, bubbles: true, cancelable: true }));
+    }
+  }, text);
+  const state = await waitForHashState(page, (s) => s.keys.length === 200, 'the dropped recording\'s keys');
+  assertSameKeys(state, cliKeysState(recordingPath));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a bad key file shows the command line\'s one-line message and keeps the state; warnings show as the command line prints them', async () => {
+  const bad = path.join(work, 'bad-keys.txt');
+  writeFileSync(bad, '# timestamp tx ty tz qx qy qz qw\n1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 zero 1\n');
+  const cli = cliKeyMessages(bad);
+  assert.equal(cli.status, 2);
+  assert.equal(cli.lines.length, 1, cli.lines.join('\n'));
+  assert.match(cli.lines[0], /^bad-keys\.txt:3 /);
+  const { page, errors } = await openPage(stateHash(demoStateText));
+  await sleep(300);
+  const before = await waitForHashState(page, () => true, 'a state');
+  const input = await page.$('#keys-file');
+  await input.uploadFile(bad);
+  const message = await poll(() => pageMessage(page), (m) => (m.shown ? m : undefined), () => 'no message for a bad file');
+  assert.equal(message.text, cli.lines[0]);
+  assert.ok(message.height < 40, 'the message is one line');
+  await sleep(600);
+  assert.deepEqual((await hashState(page)).keys, before.keys, 'a refused file changes nothing');
+
+  // A repeated time: the row dropped, one warning, the rest loaded.
+  const repeated = path.join(work, 'repeated-keys.txt');
+  writeFileSync(repeated, '1.0 0 0 0 0 0 0 1\n1.5 0 0 0 0 0 0.28 0.96\n1.5 0 0 0 0 0 0.6 0.8\n2.0 0 0 0 0 0 0.6 0.8\n');
+  const warned = cliKeyMessages(repeated);
+  assert.equal(warned.status, 0);
+  assert.equal(warned.lines.length, 1, warned.lines.join('\n'));
+  assert.match(warned.lines[0], /^warning: repeated-keys\.txt:3: .*repeats/);
+  await input.uploadFile(repeated);
+  const state = await waitForHashState(page, (s) => s.keys.length === 3, 'the three kept keys');
+  assert.deepEqual(state.key_times, [0, 0.5, 1]);
+  assert.equal((await pageMessage(page)).text, warned.lines[0]);
+  assert.deepEqual(errors, []);
+  await page.close();
 });

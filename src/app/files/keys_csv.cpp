@@ -313,7 +313,8 @@ KeysCsv readKeysCsv(const std::string& path, const KeysCsvOptions& options) {
     return parser.finish();
 }
 
-void loadKeysIntoState(const std::string& path, const KeysCsvOptions& options, sandbox::AppState& state) {
+std::vector<std::string> loadKeysIntoState(const std::string& path, const KeysCsvOptions& options,
+                                           sandbox::AppState& state) {
     KeysCsv csv = readKeysCsv(path, options);
     if (csv.samples.size() < sandbox::kMinKeys || csv.samples.size() > sandbox::kMaxKeys) {
         throw UsageError(quotedForMessage(path) + ": " + std::to_string(csv.samples.size()) +
@@ -323,26 +324,31 @@ void loadKeysIntoState(const std::string& path, const KeysCsvOptions& options, s
     for (const std::string& warning : csv.warnings) {
         std::fprintf(stderr, "rotlab: warning: %s\n", escapedForTerminal(warning).c_str());
     }
-    state.keys.clear();
-    state.keys.reserve(csv.samples.size());
-    for (const KeySample& sample : csv.samples) state.keys.push_back(Rbt{sample.translation, sample.q});
-    state.keyTimes.clear();
+    // Built aside and moved in once checked: a refused file leaves the state as it was (the
+    // page goes on with it).
+    std::vector<Rbt> keys;
+    keys.reserve(csv.samples.size());
+    for (const KeySample& sample : csv.samples) keys.push_back(Rbt{sample.translation, sample.q});
+    std::vector<double> keyTimes;
     if (csv.hasTime) {
-        state.keyTimes.reserve(csv.samples.size());
+        keyTimes.reserve(csv.samples.size());
         const double t0 = csv.samples.front().t;
-        for (const KeySample& sample : csv.samples) state.keyTimes.push_back(sample.t - t0);
+        for (const KeySample& sample : csv.samples) keyTimes.push_back(sample.t - t0);
         // Distinct times can round to the same difference only past 2^52 of their spacing;
         // such a file would not be a recording. Keep them increasing all the same.
-        for (std::size_t i = 1; i < state.keyTimes.size(); ++i)
-            if (!(state.keyTimes[i] > state.keyTimes[i - 1]))
+        for (std::size_t i = 1; i < keyTimes.size(); ++i)
+            if (!(keyTimes[i] > keyTimes[i - 1]))
                 throw UsageError(quotedForMessage(path) + ":" + std::to_string(csv.samples[i].line) +
                                  ": t is not distinct from the row before's once the first time is subtracted");
     }
+    state.keys = std::move(keys);
+    state.keyTimes = std::move(keyTimes);
     state.drag.reset();
     const double end = state.keyTimes.empty() ? static_cast<double>(state.keys.size() - 1) : state.keyTimes.back();
     state.time = std::clamp(state.time, 0.0, end);
     state.selectedKey = std::min(state.selectedKey, state.keys.size() - 1);
     state.snippet.key = std::min(state.snippet.key, state.keys.size() - 1);
+    return std::move(csv.warnings);
 }
 
 }  // namespace rotlab::app

@@ -101,7 +101,9 @@ KeysCsv readKeysCsv(const std::string& path, const KeysCsvOptions& options = {})
 // (keyTimes, seconds from 0), else at 0 … N−1. Each warning is printed on stderr ("rotlab:
 // warning: FILE:LINE: ..."); the time and the selected key are brought into the new range.
 // UsageError "FILE: N samples; a state holds 2 to 100000 keys" unless 2 ≤ N ≤ kMaxKeys, or as
-// readKeysCsv.
-void loadKeysIntoState(const std::string& path, const KeysCsvOptions& options, sandbox::AppState& state);
+// readKeysCsv (the state is then unchanged). Returns the warnings it printed (the page shows
+// them too).
+std::vector<std::string> loadKeysIntoState(const std::string& path, const KeysCsvOptions& options,
+                                           sandbox::AppState& state);
 
 }  // namespace rotlab::app

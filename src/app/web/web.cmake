@@ -32,7 +32,7 @@ add_executable(rotlab_web web_main.cpp)
 target_link_libraries(rotlab_web PRIVATE rotlab_hosts rotlab_files rotlab_touch rotlab_warnings)
 add_dependencies(rotlab_web rotlab_web_fonts)
 target_link_options(rotlab_web PRIVATE ${ROTLAB_WEB_LINK_OPTIONS}
-  -sEXPORTED_FUNCTIONS=_main,_rotlab_quat_pane_arcball_circle,_rotlab_layout_rect,_rotlab_touch
+  -sEXPORTED_FUNCTIONS=_main,_rotlab_quat_pane_arcball_circle,_rotlab_layout_rect,_rotlab_touch,_rotlab_open_keys,_rotlab_key_file_unreadable
   --embed-file ${ROTLAB_WEB_FONTS}@/usr/share/fonts/truetype/dejavu)
 set_target_properties(rotlab_web PROPERTIES OUTPUT_NAME rotlab SUFFIX .html
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}

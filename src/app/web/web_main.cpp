@@ -3,12 +3,13 @@
 // and after each frame that left the state settled and changed, the address rewritten to
 // carry it (app/files/web_link.h). Touches become mouse actions (app/web/touch_gestures.h) applied at
 // the start of the frame they are due in.
-#include "app/cli/cli_args.h"
-#include "app/files/demo.h"
-#include "app/hosts/host_web.h"
-#include "app/files/state_codec.h"
-#include "app/web/touch_gestures.h"
-#include "app/files/web_link.h"
+#include "app/cli_args.h"
+#include "app/demo.h"
+#include "app/host_web.h"
+#include "app/keys_csv.h"
+#include "app/state_codec.h"
+#include "app/touch_gestures.h"
+#include "app/web_link.h"
 #include "ui/frame.h"
 #include "sandbox/layout.h"
 #include "sandbox/pane_view.h"
@@ -21,6 +22,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 namespace rotlab::app {
 namespace {
@@ -38,8 +40,8 @@ struct WebApp {
     sandbox::FrameInput lastInput;
     TouchGestures touches;
 
-    WebApp(sandbox::AppState initial, sandbox::StateCodec codec)
-        : state(std::move(initial)), frame(std::move(codec), demoLibrary()) {}
+    WebApp(sandbox::AppState initial, sandbox::StateCodec codec, sandbox::DemoLibrary demos)
+        : state(std::move(initial)), frame(std::move(codec), std::move(demos)) {}
 };
 
 WebApp* gApp = nullptr;
@@ -77,6 +79,57 @@ EM_JS(void, rotlab_install_touch, (), {
     for (var type in kinds) {
         window.addEventListener(type, listener, { capture: true, passive: false });
     }
+});
+// clang-format on
+
+// The page opens key files (the Demos menu's "Open keys…" clicks the hidden file input
+// #keys-file; a file dropped on the canvas comes the same way): the file's first limitBytes + 1
+// bytes (a larger file is refused as the command line refuses it) are written to emscripten's
+// file system in /keys, the working folder, under the file's own name (so the messages name it
+// as the command line names a file in its folder), read by rotlab_open_keys and removed.
+// clang-format off
+EM_JS(void, rotlab_install_key_files, (double limitBytes), {
+    FS.mkdir("/keys");
+    FS.chdir("/keys");
+    var open = function(file) {
+        if (!file) return;
+        var name = file.name.split("/").join("_") || "keys";
+        file.slice(0, limitBytes + 1).arrayBuffer().then(function(buffer) {
+            FS.writeFile(name, new Uint8Array(buffer));
+            try {
+                ccall("rotlab_open_keys", null, ["string"], [name]);
+            } finally {
+                FS.unlink(name);
+            }
+        }, function(error) {
+            ccall("rotlab_key_file_unreadable", null, ["string", "string"], [name, String(error)]);
+        });
+    };
+    var input = document.getElementById("keys-file");
+    if (input) {
+        input.addEventListener("change", function() {
+            var file = input.files[0];
+            input.value = "";  // the same file chosen again is a change again
+            open(file);
+        });
+    }
+    var hasFiles = function(event) {
+        return event.dataTransfer && Array.prototype.indexOf.call(event.dataTransfer.types, "Files") >= 0;
+    };
+    Module.canvas.addEventListener("dragover", function(event) {
+        if (!hasFiles(event)) return;
+        event.preventDefault();
+        event.dataTransfer.dropEffect = "copy";
+    });
+    Module.canvas.addEventListener("drop", function(event) {
+        if (!hasFiles(event)) return;
+        event.preventDefault();
+        open(event.dataTransfer.files[0]);
+    });
+});
+EM_JS(void, rotlab_choose_key_file, (), {
+    var input = document.getElementById("keys-file");
+    if (input) input.click();
 });
 // clang-format on
 
@@ -129,7 +182,9 @@ int runPage() {
         copyPageLinkToClipboard();
     };
     try {
-        gApp = new WebApp(std::move(linked.state), std::move(codec));  // lives as the page does
+        sandbox::DemoLibrary demos = demoLibrary();
+        demos.openKeys = [] { rotlab_choose_key_file(); };
+        gApp = new WebApp(std::move(linked.state), std::move(codec), std::move(demos));  // lives as the page does
     } catch (const std::exception& e) {
         showPageMessage(std::string("rotlab cannot start: ") + e.what());
         std::fprintf(stderr, "rotlab: %s\n", e.what());
@@ -139,6 +194,7 @@ int runPage() {
     // devicePixelRatio; the frame rasterizes it at the ratio).
     gApp->pageHash = pageLocationHash();
     rotlab_install_touch();
+    rotlab_install_key_files(static_cast<double>(kMaxKeyFileBytes));
     emscripten_set_main_loop_arg(runFrame, nullptr, 0, false);
     return 0;
 }
@@ -190,6 +246,39 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_layout_rect(const char* which
                   rect->height);
     text = buffer;
     return text.c_str();
+}
+
+// A key file the page was given (rotlab_install_key_files), in the working folder under `name`:
+// read as `rotlab --keys NAME` reads it (the format detected, app/keys_csv.h) into the state
+// (the demo's card, if any, closed: it was about other keys). The command
+// line's messages: its warnings on the console ("rotlab: warning: …") and in the page's message
+// line, or the one-line refusal there (and "rotlab: …" on the console), the state unchanged.
+extern "C" EMSCRIPTEN_KEEPALIVE void rotlab_open_keys(const char* name) {
+    using namespace rotlab;
+    if (!app::gApp || name == nullptr) return;
+    sandbox::AppState& state = app::gApp->state;
+    try {
+        const std::vector<std::string> warnings = app::loadKeysIntoState(name, app::KeysCsvOptions{}, state);
+        state.card.reset();
+        state.demo.clear();
+        state.statusMessage = "opened " + std::to_string(state.keys.size()) + " keys from " + app::quotedForMessage(name);
+        std::string shown;
+        for (const std::string& warning : warnings) shown += (shown.empty() ? "warning: " : "; warning: ") + warning;
+        app::showPageMessage(shown);
+    } catch (const std::exception& e) {
+        app::showPageMessage(e.what());
+        std::fprintf(stderr, "rotlab: %s\n", e.what());
+    }
+}
+
+// The browser could not read the file given (rotlab_install_key_files): one line, as the
+// command line's "cannot read key file 'x': …".
+extern "C" EMSCRIPTEN_KEEPALIVE void rotlab_key_file_unreadable(const char* name, const char* reason) {
+    using namespace rotlab;
+    const std::string message = "cannot read key file " + app::quotedForMessage(name ? name : "") + ": " +
+                                (reason ? reason : "");
+    app::showPageMessage(message);
+    std::fprintf(stderr, "rotlab: %s\n", message.c_str());
 }
 
 // A finger of the canvas (rotlab_install_touch): kind 0 touched down, 1 moved, 2 lifted or

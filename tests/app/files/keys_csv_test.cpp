@@ -388,3 +388,42 @@ TEST(KeysCsvFormats, AHundredThousandRowsStreamWithinTheStatedBound) {
 }
 
 }  // namespace formats
+
+namespace loading {
+
+using rotlab::app::loadKeysIntoState;
+
+std::filesystem::path writeKeyFile(const std::string& name, const std::string& text) {
+    const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+// The page loads key files into a live state: loading returns the warnings it printed, and a
+// file refused after it was read (times that coincide once the first is subtracted: 1e16 and
+// 1e16 + 2 from −1e16 are both 2e16) leaves the state's keys and times as they were.
+TEST(LoadKeysIntoState, ReturnsItsWarningsAndARefusedFileLeavesTheStateAsItWas) {
+    const std::filesystem::path warned =
+        writeKeyFile("rotlab_keys_repeat.txt", "1.0 0 0 0 0 0 0 1\n1.5 0 0 0 0 0 0.28 0.96\n"
+                                               "1.5 0 0 0 0 0 0.6 0.8\n2.0 0 0 0 0 0 0.6 0.8\n");
+    rotlab::sandbox::AppState state;
+    const std::vector<std::string> warnings = loadKeysIntoState(warned.string(), {}, state);
+    std::filesystem::remove(warned);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find(":3: t = 1.5 repeats the t of line 2"), std::string::npos) << warnings[0];
+    EXPECT_EQ(state.keys.size(), 3u);
+    EXPECT_EQ(state.keyTimes, (std::vector<double>{0.0, 0.5, 1.0}));
+
+    const rotlab::sandbox::AppState before = state;
+    const std::filesystem::path collapsing = writeKeyFile(
+        "rotlab_keys_collapse.csv", "t,w,x,y,z\n-10000000000000000,1,0,0,0\n10000000000000000,1,0,0,0\n"
+                                    "10000000000000002,1,0,0,0\n");
+    const std::string message = usageErrorOf([&] { loadKeysIntoState(collapsing.string(), {}, state); });
+    std::filesystem::remove(collapsing);
+    EXPECT_NE(message.find(":4: t is not distinct from the row before's"), std::string::npos) << message;
+    ASSERT_EQ(state.keys.size(), before.keys.size());
+    for (std::size_t k = 0; k < state.keys.size(); ++k) EXPECT_EQ(state.keys[k].r, before.keys[k].r);
+    EXPECT_EQ(state.keyTimes, before.keyTimes);
+}
+
+}  // namespace loading
