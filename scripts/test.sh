@@ -20,21 +20,33 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ $(id -u) -eq 0 ]]; then scripts/install-deps.sh; fi
 jobs="$(nproc)"
-# Each stage says how long it took (CI's budget for the whole suite is 15 minutes).
+# Each stage says how long it took (CI's budget for the whole suite is 10 minutes), in wall
+# seconds and in CPU seconds (user + system of every process it ran): the CPU seconds do not
+# move with the machine's load, so two runs on a busy machine still compare.
 # At the end, pass or fail, the list again: the last lines of a CI log show where time went.
+clock_ticks=$(getconf CLK_TCK)
+cpu_seconds() {  # the children's user + system CPU so far (fields 16, 17 of /proc/$$/stat)
+  local -a stat
+  read -r -a stat < /proc/$$/stat
+  echo $(( (stat[15] + stat[16]) / clock_ticks ))
+}
 stage_start=0  # the first stage reports the installation
+stage_cpu_start=0
 stage_name="installation"
 stage_times=()
+stage_took() { echo "$(( SECONDS - stage_start )) s, $(( $(cpu_seconds) - stage_cpu_start )) CPU-s"; }
 stage() {
-  stage_times+=("$(( SECONDS - stage_start )) s  $stage_name")
-  echo "== $* (the stage before took $(( SECONDS - stage_start )) s) =="
+  local took; took=$(stage_took)
+  stage_times+=("$took  $stage_name")
+  echo "== $* (the stage before took $took) =="
   stage_start=$SECONDS
+  stage_cpu_start=$(cpu_seconds)
   stage_name=$*
 }
 summary() {
   local rc=$?
-  if ((rc)); then stage_times+=("$(( SECONDS - stage_start )) s  $stage_name (failed, exit $rc)"); fi
-  echo "== scripts/test.sh: $SECONDS s in all =="
+  if ((rc)); then stage_times+=("$(stage_took)  $stage_name (failed, exit $rc)"); fi
+  echo "== scripts/test.sh: $SECONDS s, $(cpu_seconds) CPU-s in all =="
   printf '   %s\n' "${stage_times[@]}"
 }
 trap summary EXIT
