@@ -85,10 +85,10 @@ stage "fuzz targets (libFuzzer, ${ROTLAB_FUZZ_SECONDS:-30} s each)"
 # -O1 -g1 as in stage 3: for 30 s runs a faster build is worth more than faster executions.
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DROTLAB_FUZZ=ON -DROTLAB_BUILD_GUI=ON -DROTLAB_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_COMPILER=clang++ -DROTLAB_FUZZ=ON -DROTLAB_BUILD_GUI=OFF -DROTLAB_BUILD_BENCH=OFF \
   -DROTLAB_FUZZ_SECONDS="${ROTLAB_FUZZ_SECONDS:-30}"
-# Only the fuzz binaries (GUI on for the demos the demo and link targets load; nothing of GL
-# is built): the code they link is tested above.
+# Only the fuzz binaries: they link the file formats, the sandbox, the option parser and the
+# math (no GL: GUI off, so configuring looks for no GL library); the code is tested above.
 cmake --build build-fuzz -j"$jobs" --target rotlab_fuzz_state_codec rotlab_fuzz_input_script \
   rotlab_fuzz_cli_values rotlab_fuzz_options rotlab_fuzz_keys_csv rotlab_fuzz_demo rotlab_fuzz_web_link
 # The seven at once, so the stage's wall time stays the 30 s: on two cores each gets two
