@@ -7,6 +7,25 @@ include(GoogleTest)
 # FMA contraction without -march), so every exact comparison means what it meant.
 add_compile_options(-O0)
 
+# <gtest/gtest.h> precompiled once (rotlab_test_pch) and reused by every GoogleTest binary:
+# parsing it is about 0.5 to 0.9 CPU-s of each of the 48 test files' compile under the
+# sanitizers. Off by default under ccache, which compiles a file using a precompiled header
+# uncached unless its sloppiness allows it. Only <gtest/gtest.h>: a larger header (with
+# nlohmann/json or GLM) costs the files that do not use it more to load than it saves the rest.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(rotlab_test_pch_default OFF)
+else()
+  set(rotlab_test_pch_default ON)
+endif()
+option(ROTLAB_TEST_PCH "Precompile <gtest/gtest.h> once for the test binaries" ${rotlab_test_pch_default})
+if(ROTLAB_TEST_PCH)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp
+       CONTENT "// The test binaries' precompiled header's own translation unit.\n")
+  add_library(rotlab_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
+  target_link_libraries(rotlab_test_pch PRIVATE GTest::gtest rotlab_warnings)
+  target_precompile_headers(rotlab_test_pch PRIVATE <gtest/gtest.h>)
+endif()
+
 # rotlab_gtests(TARGET [COST SECONDS] [PROPERTIES ...]): a GoogleTest binary's tests, for ctest.
 # Normally one ctest test per TEST (gtest_discover_tests). Under the sanitizers, one ctest test
 # for the whole binary, run in one process: a sanitized process takes about 0.2 s to start and
@@ -16,6 +35,9 @@ add_compile_options(-O0)
 # the long ones first. PROPERTIES: ctest properties for every test made.
 function(rotlab_gtests target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "PROPERTIES")
+  if(ROTLAB_TEST_PCH)
+    target_precompile_headers(${target} REUSE_FROM rotlab_test_pch)
+  endif()
   if(ROTLAB_SANITIZE)
     add_test(NAME ${target} COMMAND ${target})
     set_tests_properties(${target} PROPERTIES TIMEOUT 900 ${arg_PROPERTIES})
