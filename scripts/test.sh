@@ -20,21 +20,33 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ $(id -u) -eq 0 ]]; then scripts/install-deps.sh; fi
 jobs="$(nproc)"
-# Each stage says how long it took (CI's budget for the whole suite is 15 minutes).
+# Each stage says how long it took (CI's budget for the whole suite is 10 minutes), in wall
+# seconds and in CPU seconds (user + system of every process it ran): the CPU seconds do not
+# move with the machine's load, so two runs on a busy machine still compare.
 # At the end, pass or fail, the list again: the last lines of a CI log show where time went.
+clock_ticks=$(getconf CLK_TCK)
+cpu_seconds() {  # the children's user + system CPU so far (fields 16, 17 of /proc/$$/stat)
+  local -a stat
+  read -r -a stat < /proc/$$/stat
+  echo $(( (stat[15] + stat[16]) / clock_ticks ))
+}
 stage_start=0  # the first stage reports the installation
+stage_cpu_start=0
 stage_name="installation"
 stage_times=()
+stage_took() { echo "$(( SECONDS - stage_start )) s, $(( $(cpu_seconds) - stage_cpu_start )) CPU-s"; }
 stage() {
-  stage_times+=("$(( SECONDS - stage_start )) s  $stage_name")
-  echo "== $* (the stage before took $(( SECONDS - stage_start )) s) =="
+  local took; took=$(stage_took)
+  stage_times+=("$took  $stage_name")
+  echo "== $* (the stage before took $took) =="
   stage_start=$SECONDS
+  stage_cpu_start=$(cpu_seconds)
   stage_name=$*
 }
 summary() {
   local rc=$?
-  if ((rc)); then stage_times+=("$(( SECONDS - stage_start )) s  $stage_name (failed, exit $rc)"); fi
-  echo "== scripts/test.sh: $SECONDS s in all =="
+  if ((rc)); then stage_times+=("$(stage_took)  $stage_name (failed, exit $rc)"); fi
+  echo "== scripts/test.sh: $SECONDS s, $(cpu_seconds) CPU-s in all =="
   printf '   %s\n' "${stage_times[@]}"
 }
 trap summary EXIT
@@ -73,10 +85,10 @@ stage "fuzz targets (libFuzzer, ${ROTLAB_FUZZ_SECONDS:-30} s each)"
 # -O1 -g1 as in stage 3: for 30 s runs a faster build is worth more than faster executions.
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DROTLAB_FUZZ=ON -DROTLAB_BUILD_GUI=ON -DROTLAB_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_COMPILER=clang++ -DROTLAB_FUZZ=ON -DROTLAB_BUILD_GUI=OFF -DROTLAB_BUILD_BENCH=OFF \
   -DROTLAB_FUZZ_SECONDS="${ROTLAB_FUZZ_SECONDS:-30}"
-# Only the fuzz binaries (GUI on for the demos the demo and link targets load; nothing of GL
-# is built): the code they link is tested above.
+# Only the fuzz binaries: they link the file formats, the sandbox, the option parser and the
+# math (no GL: GUI off, so configuring looks for no GL library); the code is tested above.
 cmake --build build-fuzz -j"$jobs" --target rotlab_fuzz_state_codec rotlab_fuzz_input_script \
   rotlab_fuzz_cli_values rotlab_fuzz_options rotlab_fuzz_keys_csv rotlab_fuzz_demo rotlab_fuzz_web_link
 # The seven at once, so the stage's wall time stays the 30 s: on two cores each gets two
