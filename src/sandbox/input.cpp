@@ -176,11 +176,14 @@ float pixelRatio(const FrameInput& input) {
     return static_cast<float>(std::clamp(ratio, 0.25, 8.0));
 }
 
-void applyInput(AppState& state, const FrameInput& input) {
+void applyInput(AppState& state, const FrameInput& input, const Layout& layout) {
     advancePlayback(state, input.dtSeconds);
-    const Layout layout = computeLayout(input.windowSize, state);
     for (const MouseEvent& event : input.mouse) applyMouseEvent(state, layout, event);
     if (input.scrollY != 0.0) zoomEye(state, input.scrollY);
+}
+
+void applyInput(AppState& state, const FrameInput& input) {
+    applyInput(state, input, frameLayout(state, input));
 }
 
 bool ArcballMouseRouter::accept(const MouseEvent& event, bool widgetWantsMouse) {

@@ -9,7 +9,10 @@ namespace rotlab::sandbox {
 
 // Advance the state by the input without drawing anything: playback of α, arcball drags
 // (press in a pane begins one, moves rotate the target, release ends it), scroll zoom.
-// Pure: no GL, no ImGui; the tests and the capture's replay use it directly.
+// `layout` is the frame's (frameLayout(state, input)): none of these change what it depends on.
+// Pure: no GL, no ImGui; the frame, the tests and a demo's replay use it directly.
+void applyInput(AppState& state, const FrameInput& input, const Layout& layout);
+// applyInput against frameLayout(state, input).
 void applyInput(AppState& state, const FrameInput& input);
 
 // α += direction·speed·dt. Plain: past 1 it wraps to 0 (loop) or stops at 1. Ping-pong: α

@@ -60,6 +60,10 @@ Layout computeLayout(const Vec2& windowSize, const AppState& state) {
     return computeLayout(layoutRequest(windowSize, state));
 }
 
+Layout frameLayout(const AppState& state, const FrameInput& input) {
+    return computeLayout(layoutRequest(input.windowSize, state));
+}
+
 Layout computeLayout(const Vec2& windowSize, float fontSize, InspectorVisibility inspector,
                      std::size_t keyCount) {
     LayoutRequest request;
@@ -82,6 +86,7 @@ Layout computeLayout(const LayoutRequest& request) {
     const double widgetRow = (kWidgetRowPerFont + 2.0 * kWindowPaddingPerFont) * f;  // one row, padded
 
     Layout layout;
+    layout.request = request;
     constexpr Viewport kEmpty{0.0, 0.0, 0.0, 0.0};  // a pane the layout does not show
     layout.panes.fill(kEmpty);
     layout.numbers.fill(kEmpty);

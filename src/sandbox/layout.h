@@ -1,12 +1,14 @@
 // The window's layout as a pure function of its size and the font size: a toolbar strip
 // across the top, three equal 3D panes side by side under it with each pane's live numbers
-// below it, and the inspector as a column on the right under the toolbar. Shared by applyInput (which pane a press hit),
-// the frame's drawing and capture's --pane crop, so all three agree to the pixel.
+// below it, and the inspector as a column on the right under the toolbar. The frame computes
+// it once (frameLayout) and hands it to applyInput (which pane a press hit) and the panels;
+// capture's --pane crop and a demo's replay call frameLayout too, so all agree to the pixel.
 #pragma once
 
 #include "math/arcball.h"
 #include "render/scene.h"
 #include "sandbox/app_state.h"
+#include "sandbox/frame_input.h"
 
 #include <array>
 #include <cstddef>
@@ -69,12 +71,14 @@ struct LayoutRequest {
     std::size_t keyCount = 2;
     PaneKind shownPane = PaneKind::QuatPower;  // the pane Narrow and Solo show
     bool soloPane = false;                     // Solo whatever the width
+    bool operator==(const LayoutRequest&) const = default;
 };
 // The request for this state and window.
 LayoutRequest layoutRequest(const Vec2& windowSize, const AppState& state);
 
 // Rectangles in logical window pixels (origin top-left, y down; math's Viewport).
 struct Layout {
+    LayoutRequest request;  // what it was computed from
     LayoutMode mode = LayoutMode::Wide;
     // One row (Play, α, and a menu holding the rest) when the groups would wrap into more than
     // two lines, and always in Narrow and Solo.
@@ -110,6 +114,9 @@ Layout computeLayout(const Vec2& windowSize, float fontSize,
                      std::size_t keyCount = 2);
 // computeLayout for this state's font size, inspector, keys and shown pane.
 Layout computeLayout(const Vec2& windowSize, const AppState& state);
+// The frame's layout: computeLayout(layoutRequest(input.windowSize, state)). What every caller
+// that lays out a frame of this state uses: the frame, capture, a demo's replay, the page.
+Layout frameLayout(const AppState& state, const FrameInput& input);
 
 // True when the layout draws `pane` (its viewport is not empty).
 bool isShown(const Layout& layout, PaneKind pane);

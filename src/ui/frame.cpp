@@ -180,8 +180,10 @@ Frame::~Frame() {
 
 void Frame::run(sandbox::AppState& state, const sandbox::FrameInput& input) {
     impl_->faceS3WhenOpened(state);  // before the input: a drag of the view starts from it
-    sandbox::applyInput(state, input);
     state.fontSize = std::clamp(state.fontSize, kMinFontSize, kMaxFontSize);
+    // The frame's layout, once: the arcball's presses, the shortcuts and the panels use it.
+    sandbox::Layout layout = sandbox::frameLayout(state, input);
+    sandbox::applyInput(state, input, layout);
     const float ratio = sandbox::pixelRatio(input);
     if (state.fontSize != impl_->builtFontSize || ratio != impl_->builtPixelRatio) {
         impl_->rebuildFonts(state.fontSize, ratio);
@@ -194,11 +196,15 @@ void Frame::run(sandbox::AppState& state, const sandbox::FrameInput& input) {
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
-    handleShortcuts(state, impl_->codec, sandbox::computeLayout(input.windowSize, state));
+    handleShortcuts(state, impl_->codec, layout);
     handleDemoKeys(state, impl_->demos);
+    // A key that changed what the layout depends on (the font, the inspector, the keys, the
+    // pane, a pasted state or a demo) shows in this frame's panels.
+    if (sandbox::layoutRequest(input.windowSize, state) != layout.request) {
+        layout = sandbox::frameLayout(state, input);
+    }
 
     // The panels first, so this frame's edits show in this frame's panes.
-    const sandbox::Layout layout = sandbox::computeLayout(input.windowSize, state);
     impl_->overwideToolbarGroups = drawToolbar(state, layout, impl_->fonts, impl_->demos);
     drawTimeline(state, layout, impl_->fonts);
     drawPaneTabs(state, layout);

@@ -402,6 +402,21 @@ TEST_F(DemoFile, CircleFormInputGivesTheSameDragWhateverTheLayout) {
     EXPECT_GT(glm::length(drag("30", pixels).v1 - drag("18", pixels).v1), 1e-3) << "pixels move with the layout";
 }
 
+TEST_F(DemoFile, CircleFormInputWithThreeKeysIsMeasuredInTheLayoutWithTheTimeline) {
+    // Three keys put the timeline under the toolbar and move the panes down: the circle the
+    // offsets are measured from is the one the press then lands in, so the drag lifts to the
+    // offsets' own sphere points.
+    const std::string path = write("three.json", R"({"version": 2, "card": {"title": "x"},
+        "keys": [{"t": [0, 0, 0], "q": [1, 0, 0, 0]}, {"t": [0, 0, 0], "q": [0.8, 0.6, 0, 0]},
+                 {"t": [0, 0, 0], "q": [0.6, 0, 0.8, 0]}],
+        "input": ["0 left press quat -0.4 0.1", "1 left move quat 0.55 0.25"]})");
+    const app::Demo d = app::loadDemo(path);
+    ASSERT_EQ(d.state.keys.size(), 3u);
+    ASSERT_TRUE(d.state.lastDrag.has_value());
+    EXPECT_LT(glm::length(d.state.lastDrag->v0 - Vec3(-0.4, 0.1, std::sqrt(1.0 - 0.17))), 1e-12);
+    EXPECT_LT(glm::length(d.state.lastDrag->v1 - Vec3(0.55, 0.25, std::sqrt(1.0 - 0.365))), 1e-12);
+}
+
 TEST_F(DemoFile, ABadCircleFormLineNamesTheFileTheLineAndTheField) {
     const auto message = [&](const std::string& line) {
         const std::string path = write("c.json", R"({"version": 1, "card": {"title": "x"}, "input": ["0 left press quat 0 0", ")" +

@@ -303,6 +303,25 @@ TEST_F(FrameFit, KeyMOpensTheFormulasScrolledToThemWithoutSidewaysScroll) {
     }
 }
 
+// Key K adds a third key, which puts the timeline into the layout: the frame it is pressed in
+// already draws its panels in that layout (the timeline strip, the inspector under it).
+TEST_F(FrameFit, AKeyAddedWithKShowsTheTimelineInTheFrameItIsPressedIn) {
+    sandbox::AppState state;
+    runFrames(*frame_, *host_, state, Window{1600, 900});  // two keys, settled: no timeline
+    sandbox::FrameInput input;
+    ImGui::GetIO().AddInputCharacter('k');
+    frame_->run(state, input);
+    ASSERT_EQ(state.keys.size(), 3u);
+    const sandbox::Layout layout = sandbox::computeLayout({1600.0, 900.0}, state);
+    ASSERT_GT(layout.timeline.height, 0.0);
+    const ImGuiWindow* timeline = ImGui::FindWindowByName("##timeline");
+    ASSERT_NE(timeline, nullptr);
+    EXPECT_TRUE(timeline->Active) << "drawn in the frame K was pressed in";
+    const ImGuiWindow* inspector = ImGui::FindWindowByName("##inspector");
+    ASSERT_NE(inspector, nullptr);
+    EXPECT_EQ(inspector->Pos.y, static_cast<float>(layout.inspector.y)) << "under the timeline";
+}
+
 // The speed plot's height as the numbers panel of `pane` drew it last frame.
 float speedPlotHeight(sandbox::PaneKind pane) {
     const std::string name = "##numbers" + std::to_string(sandbox::paneIndex(pane));

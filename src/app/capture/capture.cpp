@@ -119,6 +119,17 @@ public:
     ImGuiSession& operator=(const ImGuiSession&) = delete;
 };
 
+// Every frame's input before its events: `size` device pixels at `scale` of them per logical
+// pixel (the frame's coordinates, and the --input script's), one 60th of a second.
+sandbox::FrameInput frameInputAt(Size size, double scale) {
+    sandbox::FrameInput input;
+    input.dtSeconds = kFrameSeconds;
+    input.windowSize = Vec2{static_cast<double>(size.width), static_cast<double>(size.height)} / scale;
+    input.framebufferWidth = size.width;
+    input.framebufferHeight = size.height;
+    return input;
+}
+
 // The headless host of ui::Frame: the same frame function as the window, fed the way the
 // GLFW host feeds it (app/hosts/host_glfw.cpp): Dear ImGui sees the pointer and buttons; a press
 // goes to the arcball only when no ImGui widget wants the mouse; moves and releases go to
@@ -133,13 +144,9 @@ public:
 
     // One frame with this frame's scripted events (possibly none).
     void runFrame(sandbox::AppState& state, const std::vector<sandbox::MouseEvent>& events) {
-        sandbox::FrameInput input;
+        sandbox::FrameInput input = frameInputAt(size_, scale_);
         input.captions = captions_;
         input.drawCard = drawCard_;
-        input.dtSeconds = kFrameSeconds;
-        input.windowSize = Vec2{static_cast<double>(size_.width), static_cast<double>(size_.height)} / scale_;
-        input.framebufferWidth = size_.width;
-        input.framebufferHeight = size_.height;
         ImGuiIO& io = ImGui::GetIO();
         std::array<bool, 3> pressedThisFrame{};
         for (const sandbox::MouseEvent& event : events) {
@@ -186,12 +193,6 @@ private:
     bool drawCard_ = true;
 };
 
-// The frame's layout at this size for this state's font and inspector: the very rectangles
-// ui::Frame draws into, for the crops and the captions placed over them.
-sandbox::Layout captureLayout(Size size, double scale, const sandbox::AppState& state) {
-    return sandbox::computeLayout(Vec2{static_cast<double>(size.width), static_cast<double>(size.height)} / scale,
-                             state);
-}
 
 // The part of the frame `pane` names, in image pixels (top-left origin): the pane's 3D view
 // and its numbers under it; everything for PaneCrop::All.
@@ -367,7 +368,9 @@ int runCapture(const std::vector<std::string>& args) {
                          "GL_MAX_VIEWPORT_DIMS " + std::to_string(host->maxWidth()) + "x" +
                          std::to_string(host->maxHeight()));
     }
-    const sandbox::Layout layout = captureLayout(options.size, options.scale, state);
+    // The frames' layout: the very rectangles ui::Frame draws into, for the crops and the
+    // captions placed over them.
+    const sandbox::Layout layout = sandbox::frameLayout(state, frameInputAt(options.size, options.scale));
     const render::ImageRect crop = cropRect(options.pane, options.size, options.scale, layout);
     if (options.sheet &&
         (static_cast<long long>(crop.width) * options.sheet->width > kMaxSheetSide ||

@@ -144,8 +144,10 @@ void replay(sandbox::AppState& state, const std::vector<DemoEvent>& script, cons
     input.windowSize = kDemoWindowSize;
     for (const DemoEvent& e : script) {
         sandbox::MouseEvent event = e.scripted.event;
+        // The frame's layout for this state (its keys too: more than two show the timeline),
+        // for the circle an event is measured from and for the press it then is.
+        const sandbox::Layout layout = sandbox::frameLayout(state, input);
         if (e.pane) {
-            const sandbox::Layout layout = sandbox::computeLayout(kDemoWindowSize, state.fontSize, state.inspector);
             const std::optional<ScreenCircle> circle = replayCircle(state, layout, *e.pane);
             if (!circle || !(circle->radius > 0.0)) {
                 throw UsageError(sourceName + ": input:" + std::to_string(e.scripted.line) +
@@ -155,7 +157,7 @@ void replay(sandbox::AppState& state, const std::vector<DemoEvent>& script, cons
                               circle->center.y - circle->radius * e.offset.y};
         }
         input.mouse = {event};
-        sandbox::applyInput(state, input);
+        sandbox::applyInput(state, input, layout);
     }
     if (state.drag || state.s3Drag) {
         sandbox::MouseEvent release;

@@ -156,7 +156,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_quat_pane_arcball_circle() {
     if (!app::gApp) return text.c_str();
     const sandbox::FrameInput& input = app::gApp->lastInput;
     const sandbox::AppState& state = app::gApp->state;
-    const sandbox::Layout layout = sandbox::computeLayout(input.windowSize, state);
+    const sandbox::Layout layout = sandbox::frameLayout(state, input);
     if (!sandbox::isShown(layout, sandbox::PaneKind::QuatPower)) return text.c_str();
     const auto circle =
         sandbox::arcballCircle(state, layout.panes[sandbox::paneIndex(sandbox::PaneKind::QuatPower)]);
@@ -176,7 +176,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* rotlab_layout_rect(const char* which
     static std::string text;
     text.clear();
     if (!app::gApp || which == nullptr) return text.c_str();
-    const sandbox::Layout layout = sandbox::computeLayout(app::gApp->lastInput.windowSize, app::gApp->state);
+    const sandbox::Layout layout = sandbox::frameLayout(app::gApp->state, app::gApp->lastInput);
     const std::string name = which;
     const Viewport* rect = name == "tabs"      ? &layout.tabs
                            : name == "toolbar" ? &layout.toolbar
@@ -201,7 +201,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE void rotlab_touch(int kind, double id, double x,
     const auto finger = static_cast<std::int64_t>(id);
     const Vec2 position{x, y};
     if (kind == 0) {
-        app.touches.touchStart(finger, position, sandbox::computeLayout(app.lastInput.windowSize, app.state).tabs);
+        app.touches.touchStart(finger, position, sandbox::frameLayout(app.state, app.lastInput).tabs);
     } else if (kind == 1) {
         app.touches.touchMove(finger, position);
     } else {
