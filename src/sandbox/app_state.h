@@ -9,7 +9,6 @@
 #include "math/power.h"
 #include "math/rbt.h"
 #include "math/spline.h"
-#include "sandbox/key_curves.h"
 
 #include <cmath>
 #include <cstddef>
@@ -182,9 +181,6 @@ struct AppState {
     bool showHelp = false;
     // The timeline's marker held by the mouse (ui/timeline.cpp): dragging it reorders the keys.
     std::optional<std::size_t> timelineDrag;
-    // The keys' curves, built from keys/scheme/euler when they change (sandbox/pane_view.h
-    // keyCurves): a cache, not state; never in the file.
-    mutable KeyCurves curves;
     InspectorVisibility inspector = InspectorVisibility::Shown;
     // The one pane a narrow layout (a phone, a portrait tablet: sandbox/layout.h) shows, chosen by
     // its tabs (with showS3, the S³ tab); soloPane shows it alone at every width (the page's

@@ -26,10 +26,10 @@ Vec3 unit(int axis) {
 
 }  // namespace
 
-EulerReadout eulerReadout(const AppState& state) {
+EulerReadout eulerReadout(const AppState& state, const KeyCurves& curves) {
     EulerReadout r;
     const double time = shownTime(state);
-    r.lerp = paneEulerAt(state, time);
+    r.lerp = paneEulerAt(state, curves, time);
     const double a2 = r.lerp.angles[1];
     r.singular = singularMiddleAngle(state.euler.order, a2);
     r.distance = std::abs(a2 - r.singular);
@@ -41,7 +41,7 @@ EulerReadout eulerReadout(const AppState& state) {
     const double segmentStart = static_cast<double>(keySegment(state, time).index);
     const double lo = std::max(segmentStart, time - h), hi = std::min(segmentStart + 1.0, time + h);
     if (hi > lo) {
-        const EulerLerp eLo = paneEulerAt(state, lo), eHi = paneEulerAt(state, hi);
+        const EulerLerp eLo = paneEulerAt(state, curves, lo), eHi = paneEulerAt(state, curves, hi);
         r.omega = angleBetween(normalize(eLo.q), normalize(eHi.q)) / (hi - lo);
         // Catmull-Rom's angles do not move at a constant rate: ‖de/dT‖ by the same difference.
         if (state.scheme != SplineScheme::Slerp) r.angleRate = glm::length(eHi.angles - eLo.angles) / (hi - lo);

@@ -6,6 +6,7 @@
 #include "math/euler.h"
 #include "math/interpolation.h"
 #include "sandbox/app_state.h"
+#include "sandbox/key_curves.h"
 
 #include <array>
 #include <optional>
@@ -29,7 +30,9 @@ struct EulerReadout {
 
 // The readout at the state's α: only e(α) decides the flags (not keys A and B). ω by the
 // central difference angle(R(α − h), R(α + h)) / 2h, h = 1e-4 (one-sided at the ends).
-EulerReadout eulerReadout(const AppState& state);
+// `curves` are the state's (sandbox/pane_view.h); the form without them builds them.
+EulerReadout eulerReadout(const AppState& state, const KeyCurves& curves);
+inline EulerReadout eulerReadout(const AppState& state) { return eulerReadout(state, buildKeyCurves(state)); }
 
 // One gimbal ring: a circle about its turn's axis, drawn in `frame` (the turns outside it
 // and its own applied), `turn` 0, 1, 2 for a1, a2, a3; `axis` 0 x, 1 y, 2 z.

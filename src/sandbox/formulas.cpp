@@ -45,9 +45,9 @@ ProductTerms productTerms(const Quat& q1, const Quat& q2) {
     return p;
 }
 
-FormulaTerms formulaTerms(const AppState& state) {
+FormulaTerms formulaTerms(const AppState& state, const KeyCurves& curves) {
     FormulaTerms f;
-    f.q = paneQuatAt(state, shownTime(state));
+    f.q = paneQuatAt(state, curves, shownTime(state));
     f.qMatrix = toMat3(f.q);
     f.keyProduct = productTerms(state.keys[0].r, state.keys[1].r);
     f.qInverse = inverse(f.q);

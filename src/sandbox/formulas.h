@@ -5,6 +5,7 @@
 
 #include "math/arcball.h"
 #include "sandbox/app_state.h"
+#include "sandbox/key_curves.h"
 #include "sandbox/layout.h"
 
 #include <optional>
@@ -57,8 +58,10 @@ struct FormulaTerms {
     bool dragInProgress = false;
 };
 
-// Every term above for the state at shownTime(state).
-FormulaTerms formulaTerms(const AppState& state);
+// Every term above for the state at shownTime(state); `curves` are the state's
+// (sandbox/pane_view.h), the form without them builds them.
+FormulaTerms formulaTerms(const AppState& state, const KeyCurves& curves);
+inline FormulaTerms formulaTerms(const AppState& state) { return formulaTerms(state, buildKeyCurves(state)); }
 
 // Key M, the toolbar's Formulas button: opens the Formulas section where it can be read (the
 // inspector shown, its drawer open) and has the inspector scroll to it; when it is open and on

@@ -1,14 +1,15 @@
 // The keys' curves as the panes evaluate them, built once from the keys (per change of the keys,
-// the scheme or the Euler convention; never per sample): the quaternion spline with its control
-// points (math/spline.h), and each key's matrix, Euler angles and translation for the
-// per-channel schemes. AppState keeps one (AppState::curves); sandbox/pane_view.h's keyCurves()
-// returns it, rebuilt when what it was built from differs from the state.
+// their times, the scheme or the Euler convention; never per sample): the quaternion spline with
+// its control points (math/spline.h), and each key's matrix, Euler angles and translation for the
+// per-channel schemes. A KeyCurveCache, owned by whoever draws frames (ui::Frame), keeps the last
+// curves and the quaternion pane's |ω⃗′| plot between frames; AppState holds neither.
 #pragma once
 
 #include "math/euler.h"
 #include "math/rbt.h"
 #include "math/power.h"
 #include "math/spline.h"
+#include "sandbox/app_state.h"
 
 #include <vector>
 
@@ -28,25 +29,52 @@ struct AccelerationPlot {
     bool pending = false;     // a key is being dragged: nothing computed
 };
 
+// What the pane evaluators (sandbox/pane_view.h paneMatrixAt …) read under Catmull-Rom and
+// squad. Piecewise slerp reads the keys themselves, so its curves are empty.
 struct KeyCurves {
-    // What the curves were built from: valid while these equal the state's.
-    bool built = false;
-    std::vector<Rbt> keys;
-    std::vector<double> times;  // the keys' times (AppState::keyTimes), empty: 0 … N−1
     SplineScheme scheme = SplineScheme::Slerp;
-    EulerConvention euler;
-
+    std::vector<double> times;        // the keys' times (AppState::keyTimes), empty: 0 … N−1
     QuatSpline quat;                  // the rotation spline by `scheme`
     std::vector<Mat3> matrices;       // R(c_i)
-    std::vector<EulerAngles> angles;  // euler(c_i) in `euler`
+    std::vector<EulerAngles> angles;  // euler(c_i) in the state's convention
     std::vector<Vec3> eulerAngles;    // their angles, the Euler pane's channels
     std::vector<Vec3> translations;   // t_i
+};
 
-    // The quaternion pane's |ω⃗′| plot (sandbox/pane_view.h accelerationPlot), built on first use
-    // from the keys above, for the quaternion pane's way `accelerationPath`.
-    bool accelerationBuilt = false;
-    PowerPath accelerationPath = PowerPath::Short;
-    AccelerationPlot accelerationPlot;
+// The curves of `state`'s keys by its scheme and Euler convention: O(N) powers and logs under
+// Catmull-Rom and squad; empty (no work) under piecewise slerp.
+KeyCurves buildKeyCurves(const AppState& state);
+
+// The last state's curves and |ω⃗′| plot, kept between calls and frames: each is rebuilt only
+// when what it was built from differs from the state asked about (a comparison of N keys).
+class KeyCurveCache {
+public:
+    // buildKeyCurves(state), rebuilt when the keys, their times, the scheme or the Euler
+    // convention differ from the last build; under piecewise slerp empty, with no comparison.
+    const KeyCurves& curves(const AppState& state);
+    // accelerationPlot(state) (sandbox/pane_view.h), recomputed when the keys, their times, the
+    // scheme or the quaternion pane's way differ from the last computed plot.
+    const AccelerationPlot& accelerationPlot(const AppState& state);
+
+private:
+    // What a cached value was built from: the state's keys, their times (empty when it has
+    // none), its scheme, Euler convention and way.
+    struct Source {
+        bool built = false;
+        std::vector<Rbt> keys;
+        std::vector<double> times;
+        SplineScheme scheme = SplineScheme::Slerp;
+        EulerConvention euler;
+        PowerPath path = PowerPath::Short;
+    };
+    static Source sourceOf(const AppState& state);
+    // True when `source` holds `state`'s keys, times and scheme.
+    static bool sameKeysAndScheme(const Source& source, const AppState& state);
+
+    Source curvesSource_;
+    KeyCurves curves_;
+    Source plotSource_;
+    AccelerationPlot plot_;
 };
 
 }  // namespace rotlab::sandbox

@@ -83,8 +83,9 @@ bool addKeyAtCurrentPose(AppState& state) {
                                   : state.keyTimes[n - 1] + (state.keyTimes[n - 1] - state.keyTimes[n - 2]);
         }
         const bool pastEnd = time > state.keyTimes.back();
+        const KeyCurves curves = buildKeyCurves(state);
         const Rbt pose = pastEnd ? state.keys.back()
-                                 : Rbt{paneTranslationAt(state, time), normalize(paneQuatAt(state, time))};
+                                 : Rbt{paneTranslationAt(state, curves, time), normalize(paneQuatAt(state, curves, time))};
         const std::size_t index = before + 1;
         state.drag.reset();
         state.keys.insert(state.keys.begin() + static_cast<std::ptrdiff_t>(index), pose);
@@ -93,7 +94,8 @@ bool addKeyAtCurrentPose(AppState& state) {
         selectKey(state, index);
         return true;
     }
-    const Rbt pose{paneTranslationAt(state, time), normalize(paneQuatAt(state, time))};
+    const KeyCurves curves = buildKeyCurves(state);
+    const Rbt pose{paneTranslationAt(state, curves, time), normalize(paneQuatAt(state, curves, time))};
     const std::size_t index = std::min(static_cast<std::size_t>(std::floor(time)) + 1, state.keys.size());
     state.drag.reset();
     state.keys.insert(state.keys.begin() + static_cast<std::ptrdiff_t>(index), pose);

@@ -167,61 +167,23 @@ const Rbt& currentTargetRbt(const AppState& state) {
     return targetRbt(state, state.target, state.selectedKey);
 }
 
-namespace {
-
-bool sameKeys(const std::vector<Rbt>& a, const std::vector<Rbt>& b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (a[i].t != b[i].t || !(a[i].r == b[i].r)) return false;
-    return true;
-}
-
-}  // namespace
-
-const KeyCurves& keyCurves(const AppState& state) {
-    KeyCurves& c = state.curves;
-    const bool timed = hasKeyTimes(state);
-    if (c.built && c.scheme == state.scheme && c.euler == state.euler && sameKeys(c.keys, state.keys) &&
-        (timed ? c.times == state.keyTimes : c.times.empty()))
-        return c;
-    c = KeyCurves{};
-    c.keys = state.keys;
-    if (timed) c.times = state.keyTimes;
-    c.scheme = state.scheme;
-    c.euler = state.euler;
-    std::vector<Quat> rotations;
-    rotations.reserve(state.keys.size());
-    for (const Rbt& key : state.keys) {
-        rotations.push_back(key.r);
-        c.matrices.push_back(toMat3(key.r));
-        c.angles.push_back(toEuler(key.r, state.euler));
-        c.eulerAngles.push_back(c.angles.back().angles);
-        c.translations.push_back(key.t);
-    }
-    c.quat = makeQuatSpline(rotations, state.scheme, c.times);
-    c.built = true;
-    return c;
-}
-
-MatrixLerp paneMatrixAt(const AppState& state, double time) {
+MatrixLerp paneMatrixAt(const AppState& state, const KeyCurves& c, double time) {
     const KeySegment s = keySegment(state, time);
     if (state.scheme == SplineScheme::Slerp) {
         return lerpMatrix(state.keys[s.index].r, state.keys[s.index + 1].r, s.u);
     }
     MatrixLerp out;
-    const KeyCurves& c = keyCurves(state);
     out.m = catmullRomPiecewise<Mat3>(c.matrices, clampTime(state, time), c.times);
     out.det = glm::determinant(out.m);
     out.orthogonalityError = orthogonalityError(out.m);
     return out;
 }
 
-EulerLerp paneEulerAt(const AppState& state, double time) {
+EulerLerp paneEulerAt(const AppState& state, const KeyCurves& c, double time) {
     const KeySegment s = keySegment(state, time);
     if (state.scheme == SplineScheme::Slerp) {
         return lerpEuler(state.keys[s.index].r, state.keys[s.index + 1].r, s.u, state.euler);
     }
-    const KeyCurves& c = keyCurves(state);
     EulerLerp out;
     out.a = c.angles[s.index];
     out.b = c.angles[s.index + 1];
@@ -230,40 +192,39 @@ EulerLerp paneEulerAt(const AppState& state, double time) {
     return out;
 }
 
-Quat paneQuatAt(const AppState& state, double time) {
+Quat paneQuatAt(const AppState& state, const KeyCurves& c, double time) {
     if (state.scheme == SplineScheme::Slerp) {
         const KeySegment s = keySegment(state, time);
         return slerp(state.keys[s.index].r, state.keys[s.index + 1].r, s.u, state.path);
     }
-    return evaluate(keyCurves(state).quat, clampTime(state, time));
+    return evaluate(c.quat, clampTime(state, time));
 }
 
-Vec3 paneTranslationAt(const AppState& state, double time) {
+Vec3 paneTranslationAt(const AppState& state, const KeyCurves& c, double time) {
     if (state.scheme == SplineScheme::Slerp) {
         const KeySegment s = keySegment(state, time);
         return (1.0 - s.u) * state.keys[s.index].t + s.u * state.keys[s.index + 1].t;
     }
-    const KeyCurves& c = keyCurves(state);
     return catmullRomPiecewise<Vec3>(c.translations, clampTime(state, time), c.times);
 }
 
-Mat3 paneRotationPart(const AppState& state, PaneKind pane, double time) {
+Mat3 paneRotationPart(const AppState& state, const KeyCurves& curves, PaneKind pane, double time) {
     switch (pane) {
-        case PaneKind::MatrixLerp: return paneMatrixAt(state, time).m;
-        case PaneKind::EulerLerp: return toMat3(paneEulerAt(state, time).q);
+        case PaneKind::MatrixLerp: return paneMatrixAt(state, curves, time).m;
+        case PaneKind::EulerLerp: return toMat3(paneEulerAt(state, curves, time).q);
         case PaneKind::QuatPower: break;
     }
-    return toMat3(paneQuatAt(state, time));
+    return toMat3(paneQuatAt(state, curves, time));
 }
 
-Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double time) {
-    Mat4 m(paneRotationPart(state, pane, time));
-    m[3] = glm::dvec4(paneTranslationAt(state, time), 1.0);
+Mat4 paneObjectMatrix(const AppState& state, const KeyCurves& curves, PaneKind pane, double time) {
+    Mat4 m(paneRotationPart(state, curves, pane, time));
+    m[3] = glm::dvec4(paneTranslationAt(state, curves, time), 1.0);
     return m;
 }
 
-AxisAngle quatPaneAxisAngle(const AppState& state, double time) {
-    const Quat q = paneQuatAt(state, time);
+AxisAngle quatPaneAxisAngle(const AppState& state, const KeyCurves& curves, double time) {
+    const Quat q = paneQuatAt(state, curves, time);
     const Quat followed = state.keys.front().r.w < 0.0 ? -q : q;  // q(0) = R_a, started at w ≥ 0
     const double s = glm::length(followed.vec());
     AxisAngle aa;
@@ -294,7 +255,7 @@ double noNegativeZero(double v, double halfUlp) { return std::abs(v) < halfUlp ?
 
 }  // namespace
 
-QuatPowerReadout quatPowerReadout(const AppState& state) {
+QuatPowerReadout quatPowerReadout(const AppState& state, const KeyCurves& curves) {
     QuatPowerReadout r;
     const double time = shownTime(state);
     const KeySegment segment = keySegment(state, time);
@@ -308,7 +269,7 @@ QuatPowerReadout quatPowerReadout(const AppState& state) {
     r.vLength = glm::length(r.powered.vec());
     r.theta = 2.0 * std::atan2(r.vLength, r.powered.w);
     r.power = pow(r.powered, r.u);
-    r.q = paneQuatAt(state, time);
+    r.q = paneQuatAt(state, curves, time);
     // At a key's time, q is that key or its antipode bit for bit (math/power.h's slerp).
     const double nearest = std::round(time);
     if (time == nearest) {
@@ -340,7 +301,7 @@ QuatPowerReadout quatPowerReadout(const AppState& state) {
         r.antipode = "q(" + at + ") = −" + name + ": the same rotation as " + name;
         // The pane reads q's angle along the path (quatPaneAxisAngle); the key's own reading
         // (the inspector's) is the same rotation about the opposite axis when they differ.
-        const double paneAngle = quatPaneAxisAngle(state, time).angle * kDegrees;
+        const double paneAngle = quatPaneAxisAngle(state, curves, time).angle * kDegrees;
         const double keyAngle = toAxisAngle(state.keys[k].r).angle * kDegrees;
         r.antipodeAngle = std::abs(paneAngle - keyAngle) < 0.05
                               ? format("θ %.1f°, as %s's", paneAngle, name.c_str())
@@ -380,7 +341,7 @@ int timelineSamples(const AppState& state, int perTwoKeys) {
     return std::max(perTwoKeys, static_cast<int>(std::min<std::size_t>(16 * segments, kMaxTimelineSamples)));
 }
 
-std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples) {
+std::vector<Vec3> paneTrail(const AppState& state, const KeyCurves& curves, PaneKind pane, int samples) {
     const int n = std::max(timelineSamples(state, samples), 2);
     const double end = endTime(state);
     Vec3 tip{0.0};
@@ -389,7 +350,7 @@ std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples) {
     points.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
         const double time = end * static_cast<double>(i) / (n - 1);
-        const Mat4 m = paneObjectMatrix(state, pane, time);
+        const Mat4 m = paneObjectMatrix(state, curves, pane, time);
         points.emplace_back(m * glm::dvec4(tip, 1.0));
     }
     return points;
@@ -440,9 +401,9 @@ double largestAcceleration(const QuatSpline& spline, std::size_t count, std::vec
 
 }  // namespace
 
-const AccelerationPlot& accelerationPlot(const AppState& state) {
+const AccelerationPlot* accelerationPlotStandIn(const AppState& state) {
     static const AccelerationPlot kNone{};
-    if (state.keys.size() < 3) return kNone;
+    if (state.keys.size() < 3) return &kNone;
     // While a key is dragged the keys change every frame: no |ω⃗′| (three splines' samples a
     // frame would not fit the frame budget); it returns at the release.
     static const AccelerationPlot kDragging = [] {
@@ -450,15 +411,20 @@ const AccelerationPlot& accelerationPlot(const AppState& state) {
         p.pending = true;
         return p;
     }();
-    if (state.drag && state.drag->target != DragTarget::Eye) return kDragging;
-    const KeyCurves& c = keyCurves(state);
-    KeyCurves& cache = state.curves;  // mutable: a cache of the keys' curves
-    if (cache.accelerationBuilt && cache.accelerationPath == state.path) return cache.accelerationPlot;
+    if (state.drag && state.drag->target != DragTarget::Eye) return &kDragging;
+    return nullptr;
+}
+
+AccelerationPlot accelerationPlot(const AppState& state) {
+    if (const AccelerationPlot* standIn = accelerationPlotStandIn(state)) return *standIn;
     AccelerationPlot plot;
     const std::size_t count = accelerationSampleCount(state.keys.size());
     std::vector<Quat> rotations;
     for (const Rbt& key : state.keys) rotations.push_back(key.r);
-    plot.peak = largestAcceleration(c.quat, count, &plot.times, &plot.magnitude);
+    // The state's own scheme at the keys' times (the quaternion pane's spline, paneQuatAt).
+    const QuatSpline spline =
+        makeQuatSpline(rotations, state.scheme, hasKeyTimes(state) ? state.keyTimes : std::vector<double>{});
+    plot.peak = largestAcceleration(spline, count, &plot.times, &plot.magnitude);
     // The shared axis: the two schemes whose |ω⃗′| is finite, on the same keys.
     double finitePeak = 0.0;
     for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
@@ -477,10 +443,7 @@ const AccelerationPlot& accelerationPlot(const AppState& state) {
             plot.jumps.push_back({k, glm::length(velocity(k) - velocity(k - 1))});
         }
     }
-    cache.accelerationPlot = std::move(plot);
-    cache.accelerationPath = state.path;
-    cache.accelerationBuilt = true;
-    return cache.accelerationPlot;
+    return plot;
 }
 
 std::optional<Quat> nearestRotation(const Mat3& m) {
@@ -502,13 +465,13 @@ std::optional<Quat> nearestRotation(const Mat3& m) {
     }
 }
 
-SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples) {
+SpeedCurve angularSpeedCurve(const AppState& state, const KeyCurves& curves, PaneKind pane, int samples) {
     const int n = std::max(timelineSamples(state, samples), 1);
     const double step = endTime(state) / n;
     SpeedCurve curve;
     auto rotationAt = [&](double alpha) -> std::optional<Quat> {
         if (pane == PaneKind::MatrixLerp) {
-            const Mat3 m = paneRotationPart(state, pane, alpha);
+            const Mat3 m = paneRotationPart(state, curves, pane, alpha);
             std::optional<Quat> r = nearestRotation(m);
             const double det = glm::determinant(m);
             if (!r && (!curve.undefinedAlpha || det < curve.undefinedDet)) {
@@ -517,8 +480,8 @@ SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples) 
             }
             return r;
         }
-        if (pane == PaneKind::EulerLerp) return paneEulerAt(state, alpha).q;
-        return paneQuatAt(state, alpha);
+        if (pane == PaneKind::EulerLerp) return paneEulerAt(state, curves, alpha).q;
+        return paneQuatAt(state, curves, alpha);
     };
     curve.omega.assign(static_cast<std::size_t>(n), std::nullopt);
     curve.velocity.assign(static_cast<std::size_t>(n), std::nullopt);

@@ -7,6 +7,7 @@
 #include "math/interpolation.h"
 #include "math/rbt.h"
 #include "sandbox/app_state.h"
+#include "sandbox/key_curves.h"
 #include "sandbox/keyframes.h"
 
 #include <optional>
@@ -104,10 +105,10 @@ const Rbt& targetRbt(const AppState& state, DragTarget target, std::size_t key);
 // The Rbt a drag pressed now would move: the selected key or the eye.
 const Rbt& currentTargetRbt(const AppState& state);
 
-// The state's KeyCurves (AppState::curves), rebuilt first when the keys, the scheme or the
-// Euler convention differ from what it was built from (a comparison of N keys; the build is
-// O(N) powers and logs, once per change, never per sample).
-const KeyCurves& keyCurves(const AppState& state);
+// The evaluators from here on read the keys' curves `curves`, which are the state's own
+// (KeyCurveCache::curves or buildKeyCurves of the same state: sandbox/key_curves.h). Each has a
+// form without them, which builds them for that one call (O(N) keys under Catmull-Rom and
+// squad), for a caller that evaluates once; one that samples holds the curves.
 
 // Each pane's interpolant at time T on segment i = keys i, i+1 at u = T − i (two keys: α = T).
 // state.scheme == Slerp (piecewise):
@@ -116,16 +117,32 @@ const KeyCurves& keyCurves(const AppState& state);
 // Catmull-Rom or squad: the quaternion by that spline (math/spline.h, short way: state.path
 // does not apply), the matrix entries, Euler angles and translations each by Catmull-Rom
 // (catmullRomPiecewise).
-MatrixLerp paneMatrixAt(const AppState& state, double time);
-EulerLerp paneEulerAt(const AppState& state, double time);
-Quat paneQuatAt(const AppState& state, double time);
-Vec3 paneTranslationAt(const AppState& state, double time);
+MatrixLerp paneMatrixAt(const AppState& state, const KeyCurves& curves, double time);
+EulerLerp paneEulerAt(const AppState& state, const KeyCurves& curves, double time);
+Quat paneQuatAt(const AppState& state, const KeyCurves& curves, double time);
+Vec3 paneTranslationAt(const AppState& state, const KeyCurves& curves, double time);
+inline MatrixLerp paneMatrixAt(const AppState& state, double time) {
+    return paneMatrixAt(state, buildKeyCurves(state), time);
+}
+inline EulerLerp paneEulerAt(const AppState& state, double time) {
+    return paneEulerAt(state, buildKeyCurves(state), time);
+}
+inline Quat paneQuatAt(const AppState& state, double time) { return paneQuatAt(state, buildKeyCurves(state), time); }
+inline Vec3 paneTranslationAt(const AppState& state, double time) {
+    return paneTranslationAt(state, buildKeyCurves(state), time);
+}
 
 // The pane's rotation part at T (a 3x3 that is not a rotation for matrix lerp):
 //   MatrixLerp: paneMatrixAt;  EulerLerp: R(paneEulerAt);  QuatPower: R(paneQuatAt).
-Mat3 paneRotationPart(const AppState& state, PaneKind pane, double time);
+Mat3 paneRotationPart(const AppState& state, const KeyCurves& curves, PaneKind pane, double time);
 // T(paneTranslationAt) with paneRotationPart as the 3x3 block.
-Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double time);
+Mat4 paneObjectMatrix(const AppState& state, const KeyCurves& curves, PaneKind pane, double time);
+inline Mat3 paneRotationPart(const AppState& state, PaneKind pane, double time) {
+    return paneRotationPart(state, buildKeyCurves(state), pane, time);
+}
+inline Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double time) {
+    return paneObjectMatrix(state, buildKeyCurves(state), pane, time);
+}
 
 // The quaternion pane's q(α) = (R_b R_a⁻¹)^α R_a as an angle and axis that follow the path
 // continuously: q(α) with the sign that starts it at w ≥ 0 (q(0) = ±R_a), read without folding
@@ -133,7 +150,10 @@ Mat4 paneObjectMatrix(const AppState& state, PaneKind pane, double time);
 // θ growing about the same axis (the same rotation as 2π − θ about −â) instead of a flip of the
 // axis mid-motion. The identity (v = 0) has no axis.
 // (With more keys, q(T) on its segment, signed as above against the first key.)
-AxisAngle quatPaneAxisAngle(const AppState& state, double time);
+AxisAngle quatPaneAxisAngle(const AppState& state, const KeyCurves& curves, double time);
+inline AxisAngle quatPaneAxisAngle(const AppState& state, double time) {
+    return quatPaneAxisAngle(state, buildKeyCurves(state), time);
+}
 
 // The quaternion pane's power, written out with its live numbers (piecewise slerp: segment
 // i = keys i, i+1 at u = T − i; two keys: A → B at u = α), as the pane prints it:
@@ -164,7 +184,8 @@ struct QuatPowerReadout {
     std::string antipode;          // "q(1) = −B: the same rotation as B", or empty
     std::string antipodeAngle;     // "θ 210.1° about â = 149.9° about −â", or empty
 };
-QuatPowerReadout quatPowerReadout(const AppState& state);
+QuatPowerReadout quatPowerReadout(const AppState& state, const KeyCurves& curves);
+inline QuatPowerReadout quatPowerReadout(const AppState& state) { return quatPowerReadout(state, buildKeyCurves(state)); }
 
 // ‖MᵀM − I‖ or |det M − 1| as the matrix pane prints it: "%.4f", except a deviation that
 // "%.4f" would round to 0 while it is past kRotationMatrixTolerance (so NOT A ROTATION is
@@ -183,7 +204,11 @@ inline constexpr std::size_t kMaxTimelineSamples = 1024;
 int timelineSamples(const AppState& state, int perTwoKeys);
 // World points p(T) = t(T) + M(T) (kTrailAxisLength e_axis) for T = i (N−1)/(n−1), n =
 // timelineSamples(state, samples).
-std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples = kTrailSamples);
+std::vector<Vec3> paneTrail(const AppState& state, const KeyCurves& curves, PaneKind pane,
+                            int samples = kTrailSamples);
+inline std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples = kTrailSamples) {
+    return paneTrail(state, buildKeyCurves(state), pane, samples);
+}
 
 // Angular speed ω(T) ≈ angle(R(T_i), R(T_i+1)) / ΔT in radians per unit T (per unit α with two
 // keys), at timelineSamples(state, samples) intervals of [0, N−1]. For matrix lerp R is the
@@ -200,7 +225,11 @@ struct SpeedCurve {
     std::optional<double> undefinedAlpha;
     double undefinedDet = 0.0;
 };
-SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples = kSpeedSamples);
+SpeedCurve angularSpeedCurve(const AppState& state, const KeyCurves& curves, PaneKind pane,
+                             int samples = kSpeedSamples);
+inline SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples = kSpeedSamples) {
+    return angularSpeedCurve(state, buildKeyCurves(state), pane, samples);
+}
 
 // The numbers panels' formula lines, subscripts braced (c_{i+1}, never the ambiguous c_i+1):
 //   matrix: "M = (1−α) R_A + α R_B" (two keys), "M = (1−u) R_i + u R_{i+1}" (slerp), or
@@ -226,9 +255,13 @@ inline constexpr std::string_view kBezierBeforeName = "c_{i+1}⁻";  // math/spl
 std::size_t accelerationSampleCount(std::size_t keyCount);
 // The smallest 1, 2 or 5 × 10ᵏ ≥ value (1e-12 for value ≤ 1e-12).
 double niceAxisTop(double value);
-// The plot for `state` (more than two keys; cached with the keys' curves, sandbox/key_curves.h).
-// While a key is dragged it is empty with `pending` set: shown again at the release.
-const AccelerationPlot& accelerationPlot(const AppState& state);
+// The plot for `state`, computed (KeyCurveCache::accelerationPlot keeps it while the keys stay).
+// Empty with two keys; while a key is dragged empty with `pending` set: shown again at the
+// release.
+AccelerationPlot accelerationPlot(const AppState& state);
+// The plot for those two cases (two keys, a key dragged), where there is nothing to compute;
+// nullptr when the plot is to be computed.
+const AccelerationPlot* accelerationPlotStandIn(const AppState& state);
 
 // The rotation of the polar decomposition M = R S (Newton iteration R ← (R + R⁻ᵀ)/2), or
 // nullopt when det M ≤ 0 within 1e-12 (no rotation is nearest in the proper sense).

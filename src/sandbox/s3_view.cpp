@@ -23,7 +23,7 @@ S3Polyline projected(const std::vector<Quat>& path) {
 
 }  // namespace
 
-S3View buildS3View(const AppState& state, int samples) {
+S3View buildS3View(const AppState& state, const KeyCurves& curves, int samples) {
     // The segment at T (with two keys, A and B): its keys, arcs and the other panes' paths.
     const KeySegment segment = keySegment(state, shownTime(state));
     const Quat a = state.keys[segment.index].r, b = state.keys[segment.index + 1].r;
@@ -37,7 +37,7 @@ S3View buildS3View(const AppState& state, int samples) {
     s.minusA = stereographic(-a);
     s.minusB = stereographic(-b);
     // The time the panes show (a dragged key's own while it is dragged), so Q is the panes' object.
-    const Quat q = paneQuatAt(state, shownTime(state));
+    const Quat q = paneQuatAt(state, curves, shownTime(state));
     s.current = stereographic(q);
     s.minusCurrent = stereographic(-q);
     s.shortArc = projectedSlerpArc(a, b, PowerPath::Short, n);
@@ -51,10 +51,10 @@ S3View buildS3View(const AppState& state, int samples) {
     for (int i = 1; i < n; ++i) {
         const double time = start + static_cast<double>(i) / (n - 1);
         // Where M(T) is singular (no nearest rotation) the path breaks: keep the previous.
-        const std::optional<Quat> m = nearestRotation(paneMatrixAt(state, time).m);
+        const std::optional<Quat> m = nearestRotation(paneMatrixAt(state, curves, time).m);
         matrix.push_back(m ? *m : matrix.back());
-        euler.push_back(paneEulerAt(state, time).q);
-        if (spline) quat.push_back(paneQuatAt(state, time));
+        euler.push_back(paneEulerAt(state, curves, time).q);
+        if (spline) quat.push_back(paneQuatAt(state, curves, time));
     }
     alignSigns(matrix);
     alignSigns(euler);

@@ -9,6 +9,7 @@
 #include "math/arcball.h"
 #include "math/stereographic.h"
 #include "sandbox/app_state.h"
+#include "sandbox/key_curves.h"
 
 #include <optional>
 #include <string>
@@ -40,7 +41,11 @@ struct S3View {
     // hemisphere (φ → π) carries the key to −key₀: the notes' 360°. Empty otherwise.
     S3Polyline dragPath;
 };
-S3View buildS3View(const AppState& state, int samples = kS3ArcSamples);
+// `curves` are the state's (sandbox/pane_view.h); the form without them builds them.
+S3View buildS3View(const AppState& state, const KeyCurves& curves, int samples = kS3ArcSamples);
+inline S3View buildS3View(const AppState& state, int samples = kS3ArcSamples) {
+    return buildS3View(state, buildKeyCurves(state), samples);
+}
 
 // Where the view sits in its pane: the unit sphere's circle, between the legend (the top
 // 13 font sizes) and the caption (the bottom 2): centred there, radius 0.45 × the height

@@ -11,14 +11,14 @@
 
 namespace rotlab::ui {
 
-Quat snippetRotation(const sandbox::AppState& state) {
+Quat snippetRotation(const sandbox::AppState& state, const sandbox::KeyCurves& curves) {
     if (state.snippet.source == sandbox::SnippetSource::Key) {
         return state.keys[std::min(state.snippet.key, state.keys.size() - 1)].r;
     }
-    return sandbox::paneQuatAt(state, sandbox::clampTime(state, state.time));
+    return sandbox::paneQuatAt(state, curves, sandbox::clampTime(state, state.time));
 }
 
-void drawCodeSection(sandbox::AppState& state) {
+void drawCodeSection(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache) {
     if (!ImGui::CollapsingHeader("Copy as code")) return;
     constexpr SnippetLanguage kLanguages[] = {SnippetLanguage::Glm, SnippetLanguage::Eigen,
                                               SnippetLanguage::Scipy, SnippetLanguage::Threejs};
@@ -49,7 +49,7 @@ void drawCodeSection(sandbox::AppState& state) {
         ImGui::SameLine();
         if (ImGui::RadioButton("q(T)", !key)) state.snippet.source = sandbox::SnippetSource::Interpolant;
     }
-    const std::string text = codeSnippet(snippetRotation(state), state.snippet.language);
+    const std::string text = codeSnippet(snippetRotation(state, curveCache.curves(state)), state.snippet.language);
     if (ImGui::Button("Copy code")) {
         ImGui::SetClipboardText(text.c_str());
         state.statusMessage = "copied the snippet to the clipboard";

@@ -4,12 +4,14 @@
 #pragma once
 
 #include "sandbox/app_state.h"
+#include "sandbox/key_curves.h"
 
 namespace rotlab::ui {
 
-// The quaternion the snippet shows: key A, key B, or slerp's q(α) (the quaternion pane).
-Quat snippetRotation(const sandbox::AppState& state);
+// The quaternion the snippet shows: key A, key B, or slerp's q(α) (the quaternion pane, by the
+// state's curves `curves`).
+Quat snippetRotation(const sandbox::AppState& state, const sandbox::KeyCurves& curves);
 // The collapsible "Copy as code" section (inside the inspector's window).
-void drawCodeSection(sandbox::AppState& state);
+void drawCodeSection(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache);
 
 }  // namespace rotlab::ui

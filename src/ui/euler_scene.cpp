@@ -15,8 +15,8 @@ Mat4 withTranslation(const Mat3& r, const Vec3& t) {
 
 }  // namespace
 
-void addEulerPaneExtras(const sandbox::AppState& state, render::PaneScene& scene) {
-    const sandbox::EulerReadout readout = sandbox::eulerReadout(state);
+void addEulerPaneExtras(const sandbox::AppState& state, const sandbox::KeyCurves& curves, render::PaneScene& scene) {
+    const sandbox::EulerReadout readout = sandbox::eulerReadout(state, curves);
     const Vec3 centre(scene.object[3]);
     Vec3 angles = readout.lerp.angles;
     if (state.turns.shown) {

@@ -4,6 +4,7 @@
 
 #include "render/scene.h"
 #include "sandbox/app_state.h"
+#include "sandbox/key_curves.h"
 
 namespace rotlab::ui {
 
@@ -13,7 +14,7 @@ inline constexpr std::array<float, 3> kGimbalRingRadii = {1.36f, 1.21f, 1.06f};
 // When state.showGimbalRings: the three rings at e(α) (highlighted near lock). When
 // state.turns.shown: the object replaced by the turns applied up to state.turns.step, the
 // frames after the completed turns as ghosts (instead of keys A and B) and the current
-// turn's axis through the object.
-void addEulerPaneExtras(const sandbox::AppState& state, render::PaneScene& scene);
+// turn's axis through the object. `curves` are the state's (sandbox/key_curves.h).
+void addEulerPaneExtras(const sandbox::AppState& state, const sandbox::KeyCurves& curves, render::PaneScene& scene);
 
 }  // namespace rotlab::ui

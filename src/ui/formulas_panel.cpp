@@ -35,7 +35,7 @@ void matrixRows(const Mat3& m) {
 
 }  // namespace
 
-void drawFormulas(sandbox::AppState& state, const UiFonts& fonts) {
+void drawFormulas(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, const UiFonts& fonts) {
     ImGui::SetNextItemOpen(state.showFormulas);
     state.showFormulas = ImGui::CollapsingHeader("Formulas (M)###formulas");
     if (state.scrollToFormulas) {
@@ -43,7 +43,7 @@ void drawFormulas(sandbox::AppState& state, const UiFonts& fonts) {
         state.scrollToFormulas = false;
     }
     if (!state.showFormulas) return;
-    const sandbox::FormulaTerms f = sandbox::formulaTerms(state);
+    const sandbox::FormulaTerms f = sandbox::formulaTerms(state, curveCache.curves(state));
     if (fonts.mono) ImGui::PushFont(fonts.mono);
 
     // Quaternion to matrix: the notes' R(q) of [w, x, y, z].

@@ -62,6 +62,7 @@ ImFont* addFont(const char* path, float size) {
 
 struct Frame::Impl {
     render::SceneRenderer scene;
+    sandbox::KeyCurveCache curveCache;  // the state's curves and |ω⃗′| plot, kept between frames
     sandbox::StateCodec codec;
     sandbox::DemoLibrary demos;
     UiFonts fonts;
@@ -75,7 +76,8 @@ struct Frame::Impl {
     std::string s3Demo;
     void faceS3WhenOpened(sandbox::AppState& state) {
         if (state.showS3 && (!s3Open || state.demo != s3Demo)) {
-            state.s3View = sandbox::s3ViewFacing(sandbox::buildS3View(state), state.s3View);
+            state.s3View =
+                sandbox::s3ViewFacing(sandbox::buildS3View(state, curveCache.curves(state)), state.s3View);
         }
         s3Open = state.showS3;
         s3Demo = state.demo;
@@ -133,7 +135,8 @@ struct Frame::Impl {
         builtPixelRatio = pixelRatio;
     }
 
-    render::PaneScene paneScene(const sandbox::AppState& state, sandbox::PaneKind pane, const sandbox::Layout& layout,
+    render::PaneScene paneScene(const sandbox::AppState& state, const sandbox::KeyCurves& curves,
+                                sandbox::PaneKind pane, const sandbox::Layout& layout,
                                 const sandbox::FrameInput& input) const {
         const Viewport& vp = layout.panes[sandbox::paneIndex(pane)];
         const sandbox::PaneCamera camera = sandbox::paneCamera(state.eye, vp);
@@ -143,14 +146,14 @@ struct Frame::Impl {
         s.clearViewport = false;  // run() has cleared the whole window
         s.view = camera.view;
         s.projection = camera.projection;
-        s.object = sandbox::paneObjectMatrix(state, pane, sandbox::shownTime(state));
+        s.object = sandbox::paneObjectMatrix(state, curves, pane, sandbox::shownTime(state));
         s.ghostA = state.keys.front().matrix();
         s.ghostB = state.keys.back().matrix();
-        s.trail = sandbox::paneTrail(state, pane);
+        s.trail = sandbox::paneTrail(state, curves, pane);
         Vec3 tip{0.0};
         tip[sandbox::trailAxis(state)] = sandbox::kTrailAxisLength;
         s.trailCurrent = Vec3(s.object * glm::dvec4(tip, 1.0));
-        if (pane == sandbox::PaneKind::EulerLerp) addEulerPaneExtras(state, s);
+        if (pane == sandbox::PaneKind::EulerLerp) addEulerPaneExtras(state, curves, s);
         return s;
     }
 };
@@ -208,12 +211,12 @@ void Frame::run(sandbox::AppState& state, const sandbox::FrameInput& input) {
     impl_->overwideToolbarGroups = drawToolbar(state, layout, impl_->fonts, impl_->demos);
     drawTimeline(state, layout, impl_->fonts);
     drawPaneTabs(state, layout);
-    drawInspector(state, layout, impl_->fonts, impl_->codec);
-    drawNumbers(state, layout, impl_->fonts);
+    drawInspector(state, impl_->curveCache, layout, impl_->fonts, impl_->codec);
+    drawNumbers(state, impl_->curveCache, layout, impl_->fonts);
     if (input.drawCard) drawDemoCard(state, layout, impl_->fonts, impl_->demos);
     drawHelp(state, impl_->fonts);
     impl_->faceS3WhenOpened(state);  // opened by this frame's keys or toolbar
-    drawOverlay(state, layout, impl_->fonts);
+    drawOverlay(state, impl_->curveCache, layout, impl_->fonts);
     drawCaptions(input.captions, *impl_->fonts.title);
     ImGui::Render();
 
@@ -222,10 +225,11 @@ void Frame::run(sandbox::AppState& state, const sandbox::FrameInput& input) {
     // One clear for the whole window, panes and panels alike (the panels draw no background;
     // drawOverlay's separator lines part them): cheaper under llvmpipe than one per pane.
     render::clearColorDepthStencil(render::kSceneBackground);
+    const sandbox::KeyCurves& curves = impl_->curveCache.curves(state);  // after every panel's edits
     for (const sandbox::PaneKind pane : sandbox::kAllPanes) {
         if (!sandbox::isShown(layout, pane)) continue;
         if (state.showS3 && pane == sandbox::PaneKind::QuatPower) continue;  // the S³ view is drawn there
-        impl_->scene.drawPane(impl_->paneScene(state, pane, layout, input));
+        impl_->scene.drawPane(impl_->paneScene(state, curves, pane, layout, input));
     }
     glViewport(0, 0, input.framebufferWidth, input.framebufferHeight);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -96,8 +96,8 @@ void keyEditor(const char* name, Rbt& key, sandbox::AppState& state, const UiFon
 
 }  // namespace
 
-void drawInspector(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts,
-                   const sandbox::StateCodec& codec) {
+void drawInspector(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, const sandbox::Layout& layout,
+                   const UiFonts& fonts, const sandbox::StateCodec& codec) {
     if (state.inspector == sandbox::InspectorVisibility::Hidden) return;
     // Where the layout makes it a drawer (a large font, a phone), it opens over the panes.
     const bool drawer = layout.inspectorDrawer;
@@ -197,8 +197,8 @@ void drawInspector(sandbox::AppState& state, const sandbox::Layout& layout, cons
                 keyEditor(name.c_str(), sandbox::selectedKeyRbt(state), state, &fonts);
             }
         }
-        drawFormulas(state, fonts);
-        drawCodeSection(state);
+        drawFormulas(state, curveCache, fonts);
+        drawCodeSection(state, curveCache);
         if (ImGui::CollapsingHeader("State", ImGuiTreeNodeFlags_DefaultOpen)) {
             const bool canCopy = static_cast<bool>(codec.serialize) && static_cast<bool>(codec.parse);
             if (!canCopy) ImGui::BeginDisabled();

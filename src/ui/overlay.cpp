@@ -168,13 +168,15 @@ void drawDrag(ImDrawList* draw, const sandbox::ActiveDrag& drag, const ScreenCir
 
 }  // namespace
 
-void drawOverlay(const sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts) {
+void drawOverlay(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, const sandbox::Layout& layout,
+                 const UiFonts& fonts) {
     // Dear ImGui's background draw list: over the 3D panes (drawn before Dear ImGui), under
     // every window — so the floating Help window covers the overlay instead of the reverse.
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     drawSeparators(draw, layout);
     const float font = ImGui::GetFontSize();
-    const MatrixLerp matrix = sandbox::paneMatrixAt(state, sandbox::shownTime(state));
+    const sandbox::KeyCurves& curves = curveCache.curves(state);
+    const MatrixLerp matrix = sandbox::paneMatrixAt(state, curves, sandbox::shownTime(state));
     ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
     const float titleSize = fonts.title ? fonts.title->FontSize * ImGui::GetIO().FontGlobalScale : font;  // logical pixels
     for (const sandbox::PaneKind pane : sandbox::kAllPanes) {
@@ -184,7 +186,7 @@ void drawOverlay(const sandbox::AppState& state, const sandbox::Layout& layout, 
         const float textWidth = toFloat(vp.width) - font;
         draw->PushClipRect(topLeft, {toFloat(vp.x + vp.width), toFloat(vp.y + vp.height)}, true);
         if (state.showS3 && pane == sandbox::PaneKind::QuatPower) {  // the S³ view instead of the pane
-            drawS3Scene(draw, state, vp, fonts);
+            drawS3Scene(draw, state, curves, vp, fonts);
             draw->PopClipRect();
             continue;
         }

@@ -42,8 +42,8 @@ constexpr float kMinSpeedPlotFonts = 0.5f;
 // More than two keys, on the quaternion pane: |ω⃗′| too (pink), on the y-axis the three schemes
 // share (labelled at its top right), and piecewise slerp's jumps of ω⃗ at the keys as markers
 // with their Δω (accelerationPlot).
-void speedPlot(const sandbox::AppState& state, sandbox::PaneKind pane) {
-    const sandbox::SpeedCurve curve = sandbox::angularSpeedCurve(state, pane);
+void speedPlot(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, sandbox::PaneKind pane) {
+    const sandbox::SpeedCurve curve = sandbox::angularSpeedCurve(state, curveCache.curves(state), pane);
     double peak = 0.0;
     for (const std::optional<double>& w : curve.omega) peak = std::max(peak, w.value_or(0.0));
     // More than two keys: ω′ too, and the keys marked (with two, the plot is as it was).
@@ -54,7 +54,7 @@ void speedPlot(const sandbox::AppState& state, sandbox::PaneKind pane) {
     const double end = sandbox::endTime(state);  // the plot spans [0, N−1] (α ∈ [0, 1] with two keys)
     const std::size_t n = curve.omega.size();
     static const sandbox::AccelerationPlot kNoPlot{};
-    const sandbox::AccelerationPlot& accel = acceleration ? sandbox::accelerationPlot(state) : kNoPlot;
+    const sandbox::AccelerationPlot& accel = acceleration ? curveCache.accelerationPlot(state) : kNoPlot;
     const bool jumps = !accel.jumps.empty();
     if (curve.undefinedAlpha) {
         textColoredf(kRedText, manyKeys ? "ω undefined at T = %.2f: det M = %.2g" : "ω undefined at α = %.2f: det M = %.2g",
@@ -142,8 +142,8 @@ void speedPlot(const sandbox::AppState& state, sandbox::PaneKind pane) {
     draw->AddLine({x, lo.y}, {x, hi.y}, kAlphaCursor, 2.0f);
 }
 
-void matrixNumbers(const sandbox::AppState& state) {
-    const MatrixLerp m = sandbox::paneMatrixAt(state, sandbox::shownTime(state));
+void matrixNumbers(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCache) {
+    const MatrixLerp m = sandbox::paneMatrixAt(state, curveCache.curves(state), sandbox::shownTime(state));
     textColoredf(kDimText, "%s", sandbox::matrixFormulaText(state).data());
     for (int row = 0; row < 3; ++row) {
         textf("[% .3f % .3f % .3f]", shown(m.m[0][row]), shown(m.m[1][row]),
@@ -192,9 +192,9 @@ void eulerHeader(sandbox::AppState& state) {
     textColoredf(kDimText, "%s", eulerFormula(state.euler).c_str());
 }
 
-void eulerNumbers(sandbox::AppState& state) {
+void eulerNumbers(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache) {
     eulerHeader(state);
-    const sandbox::EulerReadout readout = sandbox::eulerReadout(state);
+    const sandbox::EulerReadout readout = sandbox::eulerReadout(state, curveCache.curves(state));
     const EulerLerp& e = readout.lerp;
     textColoredf(kDimText, "%s", sandbox::eulerFormulaText(state).data());
     auto row = [](const char* label, const Vec3& radians) {
@@ -248,8 +248,8 @@ void schemeHeader(sandbox::AppState& state) {
 }
 
 // The quaternion pane's q at T as â θ (the axis the pane's way round; "no axis" at θ = 0).
-void axisAngleText(const sandbox::AppState& state, double time) {
-    const AxisAngle aa = sandbox::quatPaneAxisAngle(state, time);
+void axisAngleText(const sandbox::AppState& state, const sandbox::KeyCurves& curves, double time) {
+    const AxisAngle aa = sandbox::quatPaneAxisAngle(state, curves, time);
     if (aa.hasAxis) {
         textf("â (%6.3f %6.3f %6.3f) θ %.1f°", shown(aa.axis.x), shown(aa.axis.y),
                     shown(aa.axis.z), aa.angle * kDegPerRad);
@@ -259,15 +259,14 @@ void axisAngleText(const sandbox::AppState& state, double time) {
 }
 
 // Catmull-Rom or squad: the spline's formula, q(T), its segment and the control points used.
-void splineNumbers(const sandbox::AppState& state, double time) {
-    const sandbox::KeyCurves& curves = sandbox::keyCurves(state);
+void splineNumbers(const sandbox::AppState& state, const sandbox::KeyCurves& curves, double time) {
     const sandbox::KeySegment segment = sandbox::keySegment(state, time);
     const std::size_t i = segment.index;
     const bool squad = state.scheme == SplineScheme::Squad;
     // (The whole formulas: math/spline.h and `rotlab calc spline --help`.)
     textColoredf(kDimText, "%s", sandbox::splineFormulaText(state).data());
-    quatText("q ", sandbox::paneQuatAt(state, time));
-    axisAngleText(state, time);
+    quatText("q ", sandbox::paneQuatAt(state, curves, time));
+    axisAngleText(state, curves, time);
     textf("segment %s → %s, u = %.3f", sandbox::keyName(i).c_str(), sandbox::keyName(i + 1).c_str(), segment.u);
     if (squad) {
         quatText("s_i     ", curves.quat.outer[i]);
@@ -296,15 +295,16 @@ std::string quatString(const Quat& q) {
     return text;
 }
 
-void quatNumbers(sandbox::AppState& state) {
+void quatNumbers(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache) {
     const double time = sandbox::shownTime(state);
     if (state.keys.size() > 2) {
         schemeHeader(state);
-        if (state.scheme != SplineScheme::Slerp) return splineNumbers(state, time);
+        if (state.scheme != SplineScheme::Slerp) return splineNumbers(state, curveCache.curves(state), time);
     }
+    const sandbox::KeyCurves& curves = curveCache.curves(state);  // the scheme chosen above
     // The notes' power written out: T = R_b R_a⁻¹ named with its numbers, the way, θ read
     // from the powered quaternion, T^α with αθ, then q and its axis-angle.
-    const sandbox::QuatPowerReadout r = sandbox::quatPowerReadout(state);
+    const sandbox::QuatPowerReadout r = sandbox::quatPowerReadout(state, curves);
     spacedTextColored(kDimText, r.formula);
     labelledText(r.transitionName, quatString(r.transition));
     // The two ways of T = R_b R_a⁻¹: the short one turns θ ≤ 180°, the long one 360° − θ the
@@ -342,7 +342,7 @@ void quatNumbers(sandbox::AppState& state) {
     spacedTextColored(kDimText, r.powerFormula);
     spacedText(r.powerValues);
     spacedText("q " + quatString(r.q));
-    axisAngleText(state, time);
+    axisAngleText(state, curves, time);
     if (r.antipodeOfKey) {
         spacedTextColored(kGreenText, r.antipode);
         spacedTextColored(kGreenText, r.antipodeAngle);
@@ -351,7 +351,8 @@ void quatNumbers(sandbox::AppState& state) {
 
 }  // namespace
 
-void drawNumbers(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts) {
+void drawNumbers(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, const sandbox::Layout& layout,
+                 const UiFonts& fonts) {
     for (const sandbox::PaneKind pane : sandbox::kAllPanes) {
         if (!sandbox::isShown(layout, pane)) continue;
         char name[32];
@@ -365,11 +366,11 @@ void drawNumbers(sandbox::AppState& state, const sandbox::Layout& layout, const 
         if (beginPanel(name, rect, sideways ? ImGuiWindowFlags_HorizontalScrollbar : 0)) {
             if (fonts.mono) ImGui::PushFont(fonts.mono);
             switch (pane) {
-                case sandbox::PaneKind::MatrixLerp: matrixNumbers(state); break;
-                case sandbox::PaneKind::EulerLerp: eulerNumbers(state); break;
-                case sandbox::PaneKind::QuatPower: quatNumbers(state); break;
+                case sandbox::PaneKind::MatrixLerp: matrixNumbers(state, curveCache); break;
+                case sandbox::PaneKind::EulerLerp: eulerNumbers(state, curveCache); break;
+                case sandbox::PaneKind::QuatPower: quatNumbers(state, curveCache); break;
             }
-            speedPlot(state, pane);
+            speedPlot(state, curveCache, pane);
             if (fonts.mono) ImGui::PopFont();
         }
         ImGui::End();

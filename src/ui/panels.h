@@ -16,6 +16,7 @@
 #pragma once
 
 #include "sandbox/app_state.h"
+#include "sandbox/key_curves.h"
 #include "ui/frame.h"
 #include "sandbox/layout.h"
 
@@ -73,14 +74,17 @@ inline constexpr float kMaxFontSize = 48.0f;
 // Frame::clippedPanels reports them. `demos` fills its Demos menu (ui/demo_card.h).
 std::vector<std::string> drawToolbar(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts,
                                      const sandbox::DemoLibrary& demos);
-void drawNumbers(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts);
+// The panels that evaluate the panes' curves read them through `curveCache` (ui::Frame's).
+void drawNumbers(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, const sandbox::Layout& layout,
+                 const UiFonts& fonts);
 // Nothing with two keys (layout.timeline is 0 tall).
 void drawTimeline(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts);
-void drawInspector(sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts,
-                   const sandbox::StateCodec& codec);
-void drawOverlay(const sandbox::AppState& state, const sandbox::Layout& layout, const UiFonts& fonts);
+void drawInspector(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, const sandbox::Layout& layout,
+                   const UiFonts& fonts, const sandbox::StateCodec& codec);
+void drawOverlay(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, const sandbox::Layout& layout,
+                 const UiFonts& fonts);
 // Inside the inspector: the collapsible Formulas section (formulas_panel.cpp).
-void drawFormulas(sandbox::AppState& state, const UiFonts& fonts);
+void drawFormulas(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, const UiFonts& fonts);
 // Key M and the toolbar's Formulas button open it: sandbox::toggleFormulas (sandbox/formulas.h).
 void drawHelp(sandbox::AppState& state, const UiFonts& fonts);
 

@@ -110,11 +110,12 @@ void marker(ImDrawList* draw, const ScreenCircle& c, const Quat& view, const std
 
 }  // namespace
 
-void drawS3Scene(ImDrawList* draw, const sandbox::AppState& state, const Viewport& pane, const UiFonts& fonts) {
+void drawS3Scene(ImDrawList* draw, const sandbox::AppState& state, const sandbox::KeyCurves& curves,
+                 const Viewport& pane, const UiFonts& fonts) {
     const float font = ImGui::GetFontSize();
     const ScreenCircle c = sandbox::s3Circle(pane, state.fontSize);
     const Quat& view = state.s3View;
-    const sandbox::S3View s = sandbox::buildS3View(state);
+    const sandbox::S3View s = sandbox::buildS3View(state, curves);
 
     // The unit sphere, w = 0 (the half turns): its outline, and three great circles for depth.
     draw->AddCircle(toImVec(c.center), toFloat(c.radius), kSphere, 64, 2.0f);

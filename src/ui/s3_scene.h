@@ -17,6 +17,8 @@ inline constexpr unsigned kS3QuatColour = 0xFF3CD7FFu;    // IM_COL32(255, 215, 
 // The unit sphere (w = 0), A, B, −A, −B, Q(α), −Q(α), the short and long arcs (the pane's
 // own one bright), the matrix lerp's nearest rotation and the Euler lerp, a legend and the
 // one-line caption, all inside `pane`.
-void drawS3Scene(ImDrawList* draw, const sandbox::AppState& state, const Viewport& pane, const UiFonts& fonts);
+// `curves` are the state's (sandbox/key_curves.h).
+void drawS3Scene(ImDrawList* draw, const sandbox::AppState& state, const sandbox::KeyCurves& curves,
+                 const Viewport& pane, const UiFonts& fonts);
 
 }  // namespace rotlab::ui

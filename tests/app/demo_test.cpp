@@ -521,8 +521,9 @@ namespace {
 // ω⃗ just before and just after key k of the demo's spline in `scheme`: the one-sided limits
 // (sampleAt differentiates within T's segment; k − 1e-12 is the segment ending at k).
 std::pair<Vec3, Vec3> velocityAroundKey(sandbox::AppState s, SplineScheme scheme, std::size_t k) {
-    s.scheme = scheme;
-    const QuatSpline& spline = sandbox::keyCurves(s).quat;  // the spline the quaternion pane draws
+    std::vector<Quat> rotations;
+    for (const Rbt& key : s.keys) rotations.push_back(key.r);
+    const QuatSpline spline = makeQuatSpline(rotations, scheme);  // the quaternion pane's curve by `scheme`
     const double t = static_cast<double>(k);
     return {sampleAt(spline, t - 1e-12).angularVelocity, sampleAt(spline, t).angularVelocity};
 }

@@ -192,17 +192,48 @@ TEST(KeyCurves, CatmullRomAndSquadPanesAgreeWithTheMathSplines) {
 
 TEST(KeyCurves, BuiltOnceAndRebuiltWhenAKeyOrTheSchemeChanges) {
     AppState s = fiveTurningKeys(SplineScheme::CatmullRom);
-    const KeyCurves& first = keyCurves(s);
-    ASSERT_TRUE(first.built);
+    KeyCurveCache cache;
+    const KeyCurves& first = cache.curves(s);
+    ASSERT_EQ(first.quat.outer.size(), s.keys.size());
     const Quat d0 = first.quat.outer[1];
-    EXPECT_EQ(&keyCurves(s), &first);
-    EXPECT_EQ(keyCurves(s).quat.outer[1], d0) << "the same curves while nothing changed";
+    EXPECT_EQ(&cache.curves(s), &first);
+    EXPECT_EQ(cache.curves(s).quat.outer[1], d0) << "the same curves while nothing changed";
     s.keys[2].r = fromAxisAngle({0.0, 0.0, 1.0}, 0.4);  // an edit, as the inspector makes
-    EXPECT_NE(keyCurves(s).quat.outer[1], d0) << "rebuilt from the edited key";
-    EXPECT_NEAR(std::abs(dot(paneQuatAt(s, 2.0), s.keys[2].r)), 1.0, 1e-12) << "passes through it";
+    EXPECT_NE(cache.curves(s).quat.outer[1], d0) << "rebuilt from the edited key";
+    EXPECT_NEAR(std::abs(dot(paneQuatAt(s, cache.curves(s), 2.0), s.keys[2].r)), 1.0, 1e-12) << "passes through it";
     s.scheme = SplineScheme::Squad;
-    EXPECT_EQ(keyCurves(s).scheme, SplineScheme::Squad);
-    EXPECT_EQ(keyCurves(s).quat.scheme, SplineScheme::Squad);
+    EXPECT_EQ(cache.curves(s).scheme, SplineScheme::Squad);
+    EXPECT_EQ(cache.curves(s).quat.scheme, SplineScheme::Squad);
+}
+
+TEST(KeyCurves, PiecewiseSlerpNeedsNoCurvesAndItsPanesStillFollowTheKeys) {
+    AppState s = fiveTurningKeys(SplineScheme::Slerp);
+    KeyCurveCache cache;
+    EXPECT_TRUE(buildKeyCurves(s).quat.outer.empty());
+    EXPECT_TRUE(cache.curves(s).matrices.empty()) << "nothing built for slerp";
+    s.keys[2].r = fromAxisAngle({0.0, 0.0, 1.0}, 0.4);
+    EXPECT_EQ(paneQuatAt(s, cache.curves(s), 2.0), s.keys[2].r) << "the keys themselves";
+    s.scheme = SplineScheme::Squad;
+    EXPECT_EQ(cache.curves(s).matrices.size(), s.keys.size()) << "built once a spline is chosen";
+}
+
+TEST(KeyCurves, TheCachedAccelerationPlotIsKeptUntilTheKeysTheSchemeOrTheWayChange) {
+    AppState s = fiveTurningKeys(SplineScheme::Slerp);
+    KeyCurveCache cache;
+    const AccelerationPlot& first = cache.accelerationPlot(s);
+    const double jump = first.jumps.at(0).jump;
+    EXPECT_EQ(&cache.accelerationPlot(s), &first);
+    EXPECT_EQ(cache.accelerationPlot(s).jumps.at(0).jump, jump) << "kept while nothing changed";
+    s.path = PowerPath::Long;
+    EXPECT_EQ(cache.accelerationPlot(s).jumps.at(0).jump, accelerationPlot(s).jumps.at(0).jump);
+    EXPECT_NE(cache.accelerationPlot(s).jumps.at(0).jump, jump) << "recomputed the long way";
+    s.keys[1].r = fromAxisAngle({0.0, 1.0, 0.0}, 0.3);
+    EXPECT_EQ(cache.accelerationPlot(s).jumps.at(0).jump, accelerationPlot(s).jumps.at(0).jump) << "and for a key's edit";
+    s.scheme = SplineScheme::CatmullRom;
+    EXPECT_TRUE(cache.accelerationPlot(s).jumps.empty()) << "and for another scheme";
+    EXPECT_EQ(cache.accelerationPlot(s).peak, accelerationPlot(s).peak);
+    s.drag = ActiveDrag{};
+    EXPECT_TRUE(cache.accelerationPlot(s).pending) << "nothing while a key is dragged";
 }
 
 TEST(KeyCurves, PiecewiseSlerpsAngularVelocityJumpsAtTheKeysCatmullRomsDoesNot) {
