@@ -76,7 +76,7 @@ public:
             glFinish();
             const Clock::time_point done = Clock::now();
             const double cpuDone = processCpuMs();
-            host_.swapBuffers();
+            host_.endFrame();
             glFinish();
             const Clock::time_point shown = Clock::now();
             if (!counted) continue;
@@ -161,7 +161,6 @@ int main(int argc, char** argv) {
         const bool onlyDemo = only && std::string_view(only) == "demo";
         const bool onlyFull = only && std::string_view(only) == "full";
         FrameTimer full(host, [&](int i) {
-            host.pollEvents();
             sandbox::FrameInput input = host.beginFrame();
             input.dtSeconds = 1.0 / 60.0;
             sandbox::MouseEvent event;
@@ -177,7 +176,6 @@ int main(int argc, char** argv) {
         // The bare demo window: same context, fonts and backend.
         bool showDemo = true;
         FrameTimer demo(host, [&](int i) {
-            host.pollEvents();
             const sandbox::FrameInput input = host.beginFrame();
             ImGui_ImplOpenGL3_NewFrame();
             ImGui::NewFrame();

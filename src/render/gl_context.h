@@ -1,10 +1,10 @@
 // The seam between the render layer and whatever owns the GL context.
 //
-// A host (app/: the GLFW window, the OSMesa buffer) creates a context and gives the render
-// layer one thing: a way to look GL functions up in *that* context. Every GL call rotlab
-// makes — ours and Dear ImGui's OpenGL3 backend — goes through the one loader this fills
-// (glad, generated at build time), so one binary serves both hosts and libOSMesa's own
-// exported gl* symbols never shadow libGL's.
+// A host (the GLFW window, the OSMesa buffer, the page's canvas) creates a context and gives
+// the render layer one thing: a way to look GL functions up in *that* context. Every GL call
+// rotlab makes — ours and Dear ImGui's OpenGL3 backend — goes through the one loader this
+// fills (glad, generated at build time), so one binary serves both native hosts and
+// libOSMesa's own exported gl* symbols never shadow libGL's.
 #pragma once
 
 namespace rotlab::render {
@@ -15,15 +15,5 @@ using GetProcAddress = GlProc (*)(const char* name);
 // Loads the GL 3.3 core entry points of the current context through `getProcAddress`.
 // Returns false (and leaves GL unusable) when the context is missing or too old.
 bool loadGl(GetProcAddress getProcAddress);
-
-// A host: owns a GL context and its default framebuffer.
-class GlHost {
-public:
-    virtual ~GlHost() = default;
-    virtual void makeCurrent() = 0;
-    // The default framebuffer's size in pixels.
-    virtual int framebufferWidth() const = 0;
-    virtual int framebufferHeight() const = 0;
-};
 
 }  // namespace rotlab::render

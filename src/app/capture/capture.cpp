@@ -91,7 +91,6 @@ void checkWritable(const std::string& flag, const std::string& path) {
 
 // [SECTION] Session ---------------------------------------------------------------------
 
-constexpr double kFrameSeconds = 1.0 / 60.0;
 // Frames drawn before the picture. Dear ImGui needs four to settle a window: the first
 // sizes it (hidden), the second shows it and finds its content overflowing, the third adds
 // the scrollbar and lays the narrower content out again, and where that scrollbar is the
@@ -110,7 +109,7 @@ public:
         io.LogFilename = nullptr;
         io.DisplaySize = {static_cast<float>(size.width), static_cast<float>(size.height)};
         io.DisplayFramebufferScale = {1.0f, 1.0f};
-        io.DeltaTime = static_cast<float>(kFrameSeconds);
+        io.DeltaTime = static_cast<float>(kHeadlessFrameSeconds);
         io.MousePos = {-FLT_MAX, -FLT_MAX};  // no mouse until the script moves it
         io.BackendPlatformName = "rotlab_capture";
     }
@@ -119,55 +118,27 @@ public:
     ImGuiSession& operator=(const ImGuiSession&) = delete;
 };
 
-// Every frame's input before its events: `size` device pixels at `scale` of them per logical
-// pixel (the frame's coordinates, and the --input script's), one 60th of a second.
-sandbox::FrameInput frameInputAt(Size size, double scale) {
-    sandbox::FrameInput input;
-    input.dtSeconds = kFrameSeconds;
-    input.windowSize = Vec2{static_cast<double>(size.width), static_cast<double>(size.height)} / scale;
-    input.framebufferWidth = size.width;
-    input.framebufferHeight = size.height;
-    return input;
-}
-
-// The headless host of ui::Frame: the same frame function as the window, fed the way the
-// GLFW host feeds it (app/hosts/host_glfw.cpp): Dear ImGui sees the pointer and buttons; a press
-// goes to the arcball only when no ImGui widget wants the mouse; moves and releases go to
-// it while an arcball button is down.
+// The headless host of ui::Frame: the same frame function as the window, its input the
+// --input script's events queued frame by frame in the OSMesa host (app/hosts/host_osmesa.h),
+// which feeds them the way the GLFW host feeds the window's.
 class CaptureSession {
 public:
-    // `size` in device pixels, `scale` of them per logical pixel (the frame's coordinates,
-    // and the --input script's).
-    CaptureSession(OsMesaHost& host, Size size, double scale)
-        : host_(host), size_(size), scale_(scale), imgui_((host.makeCurrent(), size)),
-          frame_(stateFileCodec(), demoLibrary()) {}
+    // The host's buffer is the frames' device pixels, `scale` of them per logical pixel (the
+    // frame's coordinates, and the --input script's).
+    CaptureSession(OsMesaHost& host, double scale)
+        : host_(host), imgui_((host.makeCurrent(), Size{host.framebufferWidth(), host.framebufferHeight()})),
+          frame_(stateFileCodec(), demoLibrary()) {
+        host_.setPixelRatio(scale);
+    }
 
     // One frame with this frame's scripted events (possibly none).
     void runFrame(sandbox::AppState& state, const std::vector<sandbox::MouseEvent>& events) {
-        sandbox::FrameInput input = frameInputAt(size_, scale_);
+        host_.queueMouse(events);
+        sandbox::FrameInput input = host_.beginFrame();
         input.captions = captions_;
         input.drawCard = drawCard_;
-        ImGuiIO& io = ImGui::GetIO();
-        std::array<bool, 3> pressedThisFrame{};
-        for (const sandbox::MouseEvent& event : events) {
-            pointer_ = event.position;
-            hasPointer_ = true;
-            const auto button = static_cast<std::size_t>(event.button);
-            if (event.kind == sandbox::MouseEvent::Kind::Press) {
-                buttonsDown_[button] = true;
-                pressedThisFrame[button] = true;
-            } else if (event.kind == sandbox::MouseEvent::Kind::Release) {
-                buttonsDown_[button] = false;
-            }
-            if (arcballRouter_.accept(event, io.WantCaptureMouse)) input.mouse.push_back(event);
-        }
-        io.DeltaTime = static_cast<float>(kFrameSeconds);
-        if (hasPointer_) {
-            io.MousePos = {static_cast<float>(pointer_.x), static_cast<float>(pointer_.y)};
-        }
-        // As Dear ImGui's GLFW backend: a click within one frame still shows as down.
-        for (std::size_t b = 0; b < 3; ++b) io.MouseDown[b] = buttonsDown_[b] || pressedThisFrame[b];
         frame_.run(state, input);
+        host_.endFrame();
     }
 
     // The text drawn over every following frame (ui/caption.h).
@@ -175,20 +146,14 @@ public:
     void setDrawCard(bool draw) { drawCard_ = draw; }
 
     // The last frame's pixels, in the host's buffer (valid until the next frame).
-    render::RgbaView pixels() const { return host_.finishedPixels(); }
+    render::RgbaView pixels() { return host_.framePixels(); }
     // ui::Frame::layoutSettled of the last frame.
     bool layoutSettled() const { return frame_.layoutSettled(); }
 
 private:
     OsMesaHost& host_;
-    Size size_;
-    double scale_ = 1.0;
     ImGuiSession imgui_;
     ui::Frame frame_;  // after imgui_: the OpenGL3 backend needs the Dear ImGui context
-    Vec2 pointer_{0.0};
-    bool hasPointer_ = false;
-    std::array<bool, 3> buttonsDown_{};
-    sandbox::ArcballMouseRouter arcballRouter_;  // the window's rule for what reaches the arcball
     std::vector<sandbox::Caption> captions_;
     bool drawCard_ = true;
 };
@@ -370,7 +335,8 @@ int runCapture(const std::vector<std::string>& args) {
     }
     // The frames' layout: the very rectangles ui::Frame draws into, for the crops and the
     // captions placed over them.
-    const sandbox::Layout layout = sandbox::frameLayout(state, frameInputAt(options.size, options.scale));
+    const sandbox::Layout layout = sandbox::frameLayout(
+        state, OsMesaHost::frameInputAt(options.size.width, options.size.height, options.scale));
     const render::ImageRect crop = cropRect(options.pane, options.size, options.scale, layout);
     if (options.sheet &&
         (static_cast<long long>(crop.width) * options.sheet->width > kMaxSheetSide ||
@@ -393,7 +359,7 @@ int runCapture(const std::vector<std::string>& args) {
     // SIGINT/SIGTERM/SIGHUP removes what is staged or being written (app/files/output_files.h).
     removeTemporariesOnSignals();
     OutputTransaction outputs;
-    CaptureSession session(*host, options.size, options.scale);
+    CaptureSession session(*host, options.scale);
     std::vector<sandbox::Caption> captions;
     if (options.caption) {
         captions.push_back(userCaption(*options.caption, options.pane, layout, state.fontSize));

@@ -1,8 +1,14 @@
 #include "app/hosts/glfw_input.h"
 
+#include "render/readback.h"
+
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <utility>
 
 namespace rotlab::app {
 
@@ -66,6 +72,107 @@ void GlfwInputQueue::takeInto(sandbox::FrameInput& input) {
     input.scrollY = scroll_;
     scroll_ = 0.0;
     releases_.frameBegins();
+}
+
+namespace {
+
+GlfwPlatform* platformOf(GLFWwindow* window) {
+    return static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
+}
+
+void mouseButtonCallback(GLFWwindow* w, int button, int action, int mods) {
+    platformOf(w)->onMouseButton(button, action, mods);
+}
+void cursorPosCallback(GLFWwindow* w, double x, double y) { platformOf(w)->onCursorPos(x, y); }
+void scrollCallback(GLFWwindow* w, double, double y) { platformOf(w)->onScroll(y); }
+void keyCallback(GLFWwindow* w, int key, int scancode, int action, int mods) {
+    platformOf(w)->onKey(key, scancode, action, mods);
+}
+
+}  // namespace
+
+GlfwPlatform::GlfwPlatform(GLFWwindow* window, std::function<void(int key, int mods)> onKeyPress)
+    : window_(window), onKeyPress_(std::move(onKeyPress)) {
+    glfwSetWindowUserPointer(window_, this);
+    // Ours first: Dear ImGui's backend installs its own and chains to these.
+    glfwSetMouseButtonCallback(window_, mouseButtonCallback);
+    glfwSetCursorPosCallback(window_, cursorPosCallback);
+    glfwSetScrollCallback(window_, scrollCallback);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // a host that keeps one sets it (GlfwHost::setIniFile)
+    backendInitialized_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    // Keys after: ours replaces the backend's and forwards to it (see GlfwInputQueue).
+    glfwSetKeyCallback(window_, keyCallback);
+    lastTime_ = glfwGetTime();
+}
+
+GlfwPlatform::~GlfwPlatform() {
+    if (backendInitialized_) ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+}
+
+void GlfwPlatform::releaseDeferredKeys() { input_.releaseDeferredKeys(window_); }
+
+void GlfwPlatform::scroll(double clicks) { input_.scroll(clicks); }
+
+void GlfwPlatform::setPixelsPerLogical(double scale) { input_.setPixelsPerLogical(scale); }
+
+sandbox::FrameInput GlfwPlatform::beginFrame(const Vec2& windowSize, double pixelsPerLogical) {
+    ImGui_ImplGlfw_NewFrame();
+    input_.setPixelsPerLogical(pixelsPerLogical);
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.MousePos.x > -FLT_MAX / 2) {
+        const auto scale = static_cast<float>(pixelsPerLogical);
+        io.MousePos = {io.MousePos.x / scale, io.MousePos.y / scale};
+    }
+    io.DeltaTime = std::max(io.DeltaTime, 1e-4f);
+    sandbox::FrameInput input;
+    const double now = glfwGetTime();
+    input.dtSeconds = std::clamp(now - lastTime_, 0.0, 0.1);
+    lastTime_ = now;
+    input.windowSize = windowSize;
+    glfwGetFramebufferSize(window_, &input.framebufferWidth, &input.framebufferHeight);
+    input_.takeInto(input);
+    return input;
+}
+
+void GlfwPlatform::makeCurrent() const { glfwMakeContextCurrent(window_); }
+
+int GlfwPlatform::framebufferWidth() const {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    return w;
+}
+
+int GlfwPlatform::framebufferHeight() const {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    return h;
+}
+
+render::RgbaView GlfwPlatform::readPixels() {
+    pixels_ = render::readFramebuffer(framebufferWidth(), framebufferHeight());
+    return render::view(pixels_);
+}
+
+void GlfwPlatform::onMouseButton(int button, int action, int mods) {
+    input_.mouseButton(window_, button, action, mods);
+}
+
+void GlfwPlatform::onCursorPos(double x, double y) { input_.cursorPos(x, y); }
+
+void GlfwPlatform::onScroll(double yOffset) { input_.scroll(yOffset); }
+
+void GlfwPlatform::onKey(int key, int scancode, int action, int mods) {
+    if (action == GLFW_RELEASE) {
+        // Every release waits one NewFrame: a chord (Ctrl+C) typed within one frame, or
+        // split over two, is still seen whole.
+        input_.deferKeyRelease(key, scancode, mods);
+        return;
+    }
+    if (action == GLFW_PRESS && onKeyPress_) onKeyPress_(key, mods);
+    ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);
 }
 
 }  // namespace rotlab::app

@@ -1,11 +1,14 @@
 // What the two GLFW hosts (the window, app/hosts/host_glfw.cpp, and the web page, app/hosts/host_web.cpp)
-// do alike with GLFW's input: mouse events routed to the arcball by sandbox::ArcballMouseRouter
-// (with Shift/Ctrl for axis constraints), scroll over the panes, and key releases held back one
-// NewFrame. Each host owns one queue and forwards its callbacks to it.
+// do alike with GLFW's input: Dear ImGui's context and GLFW backend over their window, mouse
+// events routed to the arcball by sandbox::ArcballMouseRouter (with Shift/Ctrl for axis
+// constraints), scroll over the panes, key releases held back one NewFrame, and the frame's
+// clock. Each host makes its window, then one GlfwPlatform over it.
 #pragma once
 
+#include "render/image.h"
 #include "sandbox/frame_input.h"
 
+#include <functional>
 #include <vector>
 
 struct GLFWwindow;
@@ -60,6 +63,54 @@ private:
     double pixelsPerLogical_ = 1.0;
     sandbox::ArcballMouseRouter router_;
     KeyReleaseQueue releases_;
+};
+
+// Dear ImGui's platform side over one GLFW window, as both GLFW hosts run it.
+class GlfwPlatform {
+public:
+    // Over `window` (its context current): our mouse, cursor and scroll callbacks, then Dear
+    // ImGui's context (no imgui.ini) and GLFW backend, which chains to them, then our key
+    // callback, which replaces the backend's: a press goes to `onKeyPress` first (the window's
+    // quit keys) and then to the backend, a release is held back (KeyReleaseQueue).
+    GlfwPlatform(GLFWwindow* window, std::function<void(int key, int mods)> onKeyPress = {});
+    ~GlfwPlatform();  // the backend, then Dear ImGui's context
+    GlfwPlatform(const GlfwPlatform&) = delete;
+    GlfwPlatform& operator=(const GlfwPlatform&) = delete;
+
+    // The held-back releases the last NewFrame saw pressed reach the backend (before the
+    // frame's new events).
+    void releaseDeferredKeys();
+    // Wheel clicks that do not come through GLFW (the page's pinch), as GLFW's would.
+    void scroll(double clicks);
+    // Window pixels per logical pixel for the events queued from now on (GlfwInputQueue).
+    void setPixelsPerLogical(double scale);
+    // Dear ImGui's platform NewFrame, its pointer in logical pixels (÷ pixelsPerLogical) and its
+    // dt > 0 (two frames with one timestamp would give 0); and this frame's FrameInput: dt since
+    // the last call clamped to [0, 0.1] s (a stall never jumps α), `windowSize` (logical), the
+    // framebuffer's pixels, the queued mouse events and scroll, which are consumed.
+    sandbox::FrameInput beginFrame(const Vec2& windowSize, double pixelsPerLogical);
+
+    // What both hosts answer alike of their window (app/hosts/host.h): its context made current,
+    // its framebuffer's size in pixels, its pixels read back (render::readFramebuffer, kept
+    // until the next read).
+    void makeCurrent() const;
+    int framebufferWidth() const;
+    int framebufferHeight() const;
+    render::RgbaView readPixels();
+
+    // GLFW's callbacks (found through the window's user pointer).
+    void onMouseButton(int button, int action, int mods);
+    void onCursorPos(double x, double y);
+    void onScroll(double yOffset);
+    void onKey(int key, int scancode, int action, int mods);
+
+private:
+    GLFWwindow* window_;
+    std::function<void(int key, int mods)> onKeyPress_;
+    GlfwInputQueue input_;
+    double lastTime_ = 0.0;
+    bool backendInitialized_ = false;
+    render::RgbaImage pixels_;  // the last readPixels
 };
 
 }  // namespace rotlab::app

@@ -2,30 +2,11 @@
 #include "app/hosts/heap_tuning.h"
 
 #include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
 
 #include <algorithm>
-#include <cfloat>
 
 namespace rotlab::app {
-
-namespace {
-
-GlfwHost* hostOf(GLFWwindow* window) {
-    return static_cast<GlfwHost*>(glfwGetWindowUserPointer(window));
-}
-
-void mouseButtonCallback(GLFWwindow* w, int button, int action, int mods) {
-    hostOf(w)->onMouseButton(button, action, mods);
-}
-void cursorPosCallback(GLFWwindow* w, double x, double y) { hostOf(w)->onCursorPos(x, y); }
-void scrollCallback(GLFWwindow* w, double, double y) { hostOf(w)->onScroll(y); }
-void keyCallback(GLFWwindow* w, int key, int scancode, int action, int mods) {
-    hostOf(w)->onKey(key, scancode, action, mods);
-}
-
-}  // namespace
 
 GlfwHost::GlfwHost(int width, int height, const char* title, WindowVisibility visibility) {
     retainFreedHeapMemory();
@@ -51,40 +32,17 @@ GlfwHost::GlfwHost(int width, int height, const char* title, WindowVisibility vi
     }
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(1);
-    glfwSetWindowUserPointer(window_, this);
-    // Ours first: Dear ImGui's backend installs its own and chains to these.
-    glfwSetMouseButtonCallback(window_, mouseButtonCallback);
-    glfwSetCursorPosCallback(window_, cursorPosCallback);
-    glfwSetScrollCallback(window_, scrollCallback);
-
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // until setIniFile
-    imguiGlfwInitialized_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
-    // Keys after: ours replaces the backend's and forwards to it (see GlfwInputQueue).
-    glfwSetKeyCallback(window_, keyCallback);
-    lastTime_ = glfwGetTime();
+    // Esc (unless a text field has the keyboard) and Ctrl+Q close the window.
+    platform_.emplace(window_, [this](int key, int mods) {
+        if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL) != 0) requestClose();
+        if (key == GLFW_KEY_ESCAPE && !ImGui::GetIO().WantTextInput) requestClose();
+    });
 }
 
 GlfwHost::~GlfwHost() {
-    if (imguiGlfwInitialized_) ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
+    platform_.reset();
     glfwDestroyWindow(window_);
     glfwTerminate();
-}
-
-void GlfwHost::makeCurrent() { glfwMakeContextCurrent(window_); }
-
-int GlfwHost::framebufferWidth() const {
-    int w = 0, h = 0;
-    glfwGetFramebufferSize(window_, &w, &h);
-    return w;
-}
-
-int GlfwHost::framebufferHeight() const {
-    int w = 0, h = 0;
-    glfwGetFramebufferSize(window_, &w, &h);
-    return h;
 }
 
 Vec2 GlfwHost::windowSize() const {
@@ -109,58 +67,19 @@ void GlfwHost::setIniFile(std::string path) {
     ImGui::GetIO().IniFilename = iniPath_.empty() ? nullptr : iniPath_.c_str();
 }
 
-void GlfwHost::pollEvents() {
-    // The previous NewFrame has seen these keys down; now let Dear ImGui see them go up.
-    input_.releaseDeferredKeys(window_);
-    glfwPollEvents();
-}
-
 sandbox::FrameInput GlfwHost::beginFrame() {
-    ImGui_ImplGlfw_NewFrame();
+    // The previous NewFrame has seen these keys down; now let Dear ImGui see them go up.
+    platform_->releaseDeferredKeys();
+    glfwPollEvents();
     // Logical pixels: the window's pixels over GLFW's content scale (a 4K laptop at 200 %
-    // gets a 200 % UI), for the frame and for Dear ImGui's pointer alike.
+    // gets a 200 % UI).
     const double scale = contentScale();
-    input_.setPixelsPerLogical(scale);
-    ImGuiIO& io = ImGui::GetIO();
-    if (io.MousePos.x > -FLT_MAX / 2) {
-        io.MousePos = {io.MousePos.x / static_cast<float>(scale), io.MousePos.y / static_cast<float>(scale)};
-    }
-    sandbox::FrameInput input;
-    const double now = glfwGetTime();
-    // A stall (a breakpoint, a dragged window) must not jump α: at most 0.1 s per frame.
-    input.dtSeconds = std::clamp(now - lastTime_, 0.0, 0.1);
-    lastTime_ = now;
-    input.windowSize = windowSize() / scale;
-    glfwGetFramebufferSize(window_, &input.framebufferWidth, &input.framebufferHeight);
-    input_.takeInto(input);
-    return input;
+    return platform_->beginFrame(windowSize() / scale, scale);
 }
 
-void GlfwHost::swapBuffers() { glfwSwapBuffers(window_); }
+void GlfwHost::endFrame() { glfwSwapBuffers(window_); }
 bool GlfwHost::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
 void GlfwHost::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void GlfwHost::setSwapInterval(int interval) { glfwSwapInterval(interval); }
-
-void GlfwHost::onMouseButton(int button, int action, int mods) {
-    input_.mouseButton(window_, button, action, mods);
-}
-
-void GlfwHost::onCursorPos(double x, double y) { input_.cursorPos(x, y); }
-
-void GlfwHost::onScroll(double yOffset) { input_.scroll(yOffset); }
-
-void GlfwHost::onKey(int key, int scancode, int action, int mods) {
-    if (action == GLFW_PRESS) {
-        const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
-        if (key == GLFW_KEY_Q && ctrl) requestClose();
-        if (key == GLFW_KEY_ESCAPE && !ImGui::GetIO().WantTextInput) requestClose();
-    } else if (action == GLFW_RELEASE) {
-        // Every release waits one NewFrame: a chord (Ctrl+C) typed within one frame, or
-        // split over two, is still seen whole.
-        input_.deferKeyRelease(key, scancode, mods);
-        return;
-    }
-    ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);
-}
 
 }  // namespace rotlab::app

@@ -4,9 +4,11 @@
 #pragma once
 
 #include "app/hosts/glfw_input.h"
+#include "app/hosts/host.h"
 #include "render/gl_context.h"
 #include "sandbox/frame_input.h"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,7 +25,7 @@ public:
 
 enum class WindowVisibility { Shown, Hidden };
 
-class GlfwHost final : public render::GlHost {
+class GlfwHost final : public Host {
 public:
     // Opens a width × height window (logical pixels) titled `title`, GL 3.3 core, current,
     // with a Dear ImGui context and its GLFW backend. Throws NoDisplayError when GLFW cannot
@@ -33,9 +35,18 @@ public:
     GlfwHost(const GlfwHost&) = delete;
     GlfwHost& operator=(const GlfwHost&) = delete;
 
-    void makeCurrent() override;
-    int framebufferWidth() const override;
-    int framebufferHeight() const override;
+    void makeCurrent() override { platform_->makeCurrent(); }
+    int framebufferWidth() const override { return platform_->framebufferWidth(); }
+    int framebufferHeight() const override { return platform_->framebufferHeight(); }
+    // The window's events since the last frame (held-back key releases first), then Dear
+    // ImGui's platform NewFrame and this frame's FrameInput: logical pixels are the window's
+    // over GLFW's content scale, for the frame and Dear ImGui's pointer alike.
+    sandbox::FrameInput beginFrame() override;
+    // render::readFramebuffer of the default framebuffer.
+    render::RgbaView framePixels() override { return platform_->readPixels(); }
+    // Swaps the window's buffers.
+    void endFrame() override;
+
     // The window's size in logical pixels (the mouse's coordinates).
     Vec2 windowSize() const;
     // The monitor's content scale (HiDPI: 2 on a 2× display), from glfwGetWindowContentScale.
@@ -46,12 +57,6 @@ public:
     // The host keeps the path alive until Dear ImGui's context is destroyed (which saves it).
     void setIniFile(std::string path);
 
-    // Processes window events; mouse events the arcball should see are queued.
-    void pollEvents();
-    // Dear ImGui's platform NewFrame plus this frame's FrameInput (dt since the last call,
-    // sizes, the queued mouse events and scroll, which are consumed).
-    sandbox::FrameInput beginFrame();
-    void swapBuffers();
     bool shouldClose() const;
     void requestClose();
     // Vsync on (1) or off (0): the benchmark turns it off.
@@ -59,18 +64,10 @@ public:
 
     GLFWwindow* window() const { return window_; }
 
-    // GLFW callbacks (chained by Dear ImGui's backend); public only for the C callbacks.
-    void onMouseButton(int button, int action, int mods = 0);
-    void onCursorPos(double x, double y);
-    void onScroll(double yOffset);
-    void onKey(int key, int scancode, int action, int mods);
-
 private:
     GLFWwindow* window_ = nullptr;
-    GlfwInputQueue input_;  // mouse, scroll and held-back key releases (app/hosts/glfw_input.h)
-    double lastTime_ = 0.0;
-    bool imguiGlfwInitialized_ = false;
-    std::string iniPath_;  // outlives ImGui::DestroyContext in ~GlfwHost
+    std::string iniPath_;  // outlives Dear ImGui's context (platform_)
+    std::optional<GlfwPlatform> platform_;  // Dear ImGui's context and backend, the input queue
 };
 
 }  // namespace rotlab::app

@@ -6,6 +6,7 @@
 // After glad: osmesa.h includes <GL/gl.h>, which glad's header has already stood in for.
 #include <GL/osmesa.h>
 #include <dlfcn.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -127,6 +128,42 @@ render::RgbaView OsMesaHost::finishedPixels() const {
 void OsMesaHost::makeCurrent() {
     library_->makeCurrent(static_cast<OSMesaContext>(context_), buffer_.get(), GL_UNSIGNED_BYTE,
                           width_, height_);
+}
+
+void OsMesaHost::queueMouse(const std::vector<sandbox::MouseEvent>& events) {
+    queued_.insert(queued_.end(), events.begin(), events.end());
+}
+
+sandbox::FrameInput OsMesaHost::frameInputAt(int width, int height, double ratio) {
+    sandbox::FrameInput input;
+    input.dtSeconds = kHeadlessFrameSeconds;
+    input.windowSize = Vec2{static_cast<double>(width), static_cast<double>(height)} / ratio;
+    input.framebufferWidth = width;
+    input.framebufferHeight = height;
+    return input;
+}
+
+sandbox::FrameInput OsMesaHost::beginFrame() {
+    sandbox::FrameInput input = frameInputAt(width_, height_, pixelRatio_);
+    ImGuiIO& io = ImGui::GetIO();
+    std::array<bool, 3> pressedThisFrame{};
+    for (const sandbox::MouseEvent& event : queued_) {
+        pointer_ = event.position;
+        hasPointer_ = true;
+        const auto button = static_cast<std::size_t>(event.button);
+        if (event.kind == sandbox::MouseEvent::Kind::Press) {
+            buttonsDown_[button] = true;
+            pressedThisFrame[button] = true;
+        } else if (event.kind == sandbox::MouseEvent::Kind::Release) {
+            buttonsDown_[button] = false;
+        }
+        if (arcballRouter_.accept(event, io.WantCaptureMouse)) input.mouse.push_back(event);
+    }
+    queued_.clear();
+    io.DeltaTime = static_cast<float>(kHeadlessFrameSeconds);
+    if (hasPointer_) io.MousePos = {static_cast<float>(pointer_.x), static_cast<float>(pointer_.y)};
+    for (std::size_t b = 0; b < 3; ++b) io.MouseDown[b] = buttonsDown_[b] || pressedThisFrame[b];
+    return input;
 }
 
 }  // namespace rotlab::app

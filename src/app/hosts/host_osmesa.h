@@ -1,18 +1,24 @@
 // OsMesaHost: a GL host with no display — an OSMesa context drawing into a buffer in memory
 // (Mesa's llvmpipe on the CPU). The capture command and the render tests use it; the window
-// uses the GLFW host. Both hand render::loadGl their own get-proc-address.
+// uses the GLFW host. Both hand render::loadGl their own get-proc-address. Its input is a
+// script's: the mouse events capture queues for each frame, fed to the Dear ImGui context
+// the caller made as the GLFW backend would feed it.
 //
 // libOSMesa is opened at run time (dlopen), not linked: the binary starts (and the window
 // runs) where it is missing, capture reports "OSMesa unavailable" instead of failing to load,
 // and its exported gl* symbols never enter rotlab's symbol table.
 #pragma once
 
+#include "app/hosts/host.h"
 #include "render/gl_context.h"
 #include "render/image.h"
+#include "sandbox/frame_input.h"
 
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rotlab::app {
 
@@ -22,7 +28,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-class OsMesaHost final : public render::GlHost {
+// Every headless frame is one 60th of a second.
+inline constexpr double kHeadlessFrameSeconds = 1.0 / 60.0;
+
+class OsMesaHost final : public Host {
 public:
     // The library dlopen() tries: $ROTLAB_OSMESA_LIBRARY when set (tests use it to simulate a
     // machine without OSMesa), else libOSMesa.so.8, then libOSMesa.so.
@@ -51,9 +60,27 @@ public:
     // glReadPixels, no copy. Valid until the next frame or resize.
     render::RgbaView finishedPixels() const;
 
+    // Device pixels per logical pixel (capture --scale): a frame's window is the buffer's
+    // size over it, in the frame's and the script's coordinates.
+    void setPixelRatio(double ratio) { pixelRatio_ = ratio; }
+    // The next frame's mouse events, in logical pixels (capture's --input script).
+    void queueMouse(const std::vector<sandbox::MouseEvent>& events);
+    // The input of a frame of width × height device pixels at `ratio` before its events (what
+    // beginFrame hands out), for a layout wanted before the buffer has that size.
+    static sandbox::FrameInput frameInputAt(int width, int height, double ratio);
+
     void makeCurrent() override;
     int framebufferWidth() const override { return width_; }
     int framebufferHeight() const override { return height_; }
+    // frameInputAt this buffer and ratio, kHeadlessFrameSeconds long, with the queued events
+    // those the arcball takes (the window's rule, sandbox::ArcballMouseRouter); the current
+    // Dear ImGui context sees the pointer where the last event left it and a button down
+    // while held or when pressed within the frame (as Dear ImGui's GLFW backend shows a click).
+    sandbox::FrameInput beginFrame() override;
+    // finishedPixels.
+    render::RgbaView framePixels() override { return finishedPixels(); }
+    // Nothing to show: the frame stays in the buffer.
+    void endFrame() override {}
 
 private:
     struct Library;
@@ -62,6 +89,13 @@ private:
     std::unique_ptr<unsigned char[]> buffer_;
     int width_ = 0, height_ = 0;
     int maxWidth_ = 0, maxHeight_ = 0;
+    double pixelRatio_ = 1.0;
+    // The script's pointer: the next frame's events, where the pointer is, the buttons held.
+    std::vector<sandbox::MouseEvent> queued_;
+    Vec2 pointer_{0.0};
+    bool hasPointer_ = false;
+    std::array<bool, 3> buttonsDown_{};
+    sandbox::ArcballMouseRouter arcballRouter_;
 };
 
 }  // namespace rotlab::app

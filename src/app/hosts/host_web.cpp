@@ -1,13 +1,11 @@
 #include "app/hosts/host_web.h"
 
 #include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
 #include <emscripten.h>
 #include <emscripten/html5.h>
 #include <imgui.h>
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -16,17 +14,6 @@
 namespace rotlab::app {
 
 namespace {
-
-WebHost* gHost = nullptr;  // GLFW's callbacks carry no user pointer we can rely on here
-
-void mouseButtonCallback(GLFWwindow*, int button, int action, int mods) {
-    gHost->onMouseButton(button, action, mods);
-}
-void cursorPosCallback(GLFWwindow*, double x, double y) { gHost->onCursorPos(x, y); }
-void scrollCallback(GLFWwindow*, double, double y) { gHost->onScroll(y); }
-void keyCallback(GLFWwindow*, int key, int scancode, int action, int mods) {
-    gHost->onKey(key, scancode, action, mods);
-}
 
 // Emscripten's GLFW has no resize call that leaves fullscreen alone (glfwSetWindowSize
 // requests fullscreen when the size equals the screen's): size the canvas through the same
@@ -124,7 +111,6 @@ const char* getClipboardText(void*) {
 }  // namespace
 
 WebHost::WebHost() {
-    gHost = this;
     if (glfwInit() != GLFW_TRUE) throw std::runtime_error("GLFW did not initialize");
     glfwWindowHint(GLFW_ALPHA_BITS, 0);  // an opaque canvas, as a window's framebuffer
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
@@ -134,7 +120,6 @@ WebHost::WebHost() {
     emscripten_get_element_css_size("#canvas", &cssWidth, &cssHeight);
     const double ratio = pixelRatio();
     pixelsPerLogical_ = ratio;
-    input_.setPixelsPerLogical(ratio);
     window_ = glfwCreateWindow(std::max(1, static_cast<int>(std::lround(cssWidth * ratio))),
                                std::max(1, static_cast<int>(std::lround(cssHeight * ratio))),
                                "rotlab", nullptr, nullptr);
@@ -143,27 +128,18 @@ WebHost::WebHost() {
         throw std::runtime_error("this browser gave no WebGL 2 context");
     }
     glfwMakeContextCurrent(window_);
-    glfwSetMouseButtonCallback(window_, mouseButtonCallback);
-    glfwSetCursorPosCallback(window_, cursorPosCallback);
-    glfwSetScrollCallback(window_, scrollCallback);
-
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; a page keeps no files
-    imguiGlfwInitialized_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    // No quitting: a page is closed by its browser (Esc and Ctrl+Q do nothing here).
+    platform_.emplace(window_);
+    platform_->setPixelsPerLogical(ratio);
     rotlab_install_clipboard();
     ImGui::GetIO().SetClipboardTextFn = setClipboardText;  // after the backend's own
     ImGui::GetIO().GetClipboardTextFn = getClipboardText;
-    glfwSetKeyCallback(window_, keyCallback);
-    lastTime_ = glfwGetTime();
 }
 
 WebHost::~WebHost() {
-    if (imguiGlfwInitialized_) ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
+    platform_.reset();
     glfwDestroyWindow(window_);
     glfwTerminate();
-    gHost = nullptr;
 }
 
 double WebHost::pixelRatio() const {
@@ -189,28 +165,11 @@ Vec2 WebHost::fitCanvas() {
 sandbox::FrameInput WebHost::beginFrame() {
     // The browser delivered this frame's events before it: only the releases of keys the
     // previous NewFrame saw down go up now (a key pressed and released since waits a frame).
-    input_.releaseDeferredKeys(window_);
+    platform_->releaseDeferredKeys();
     const Vec2 css = fitCanvas();
-    ImGui_ImplGlfw_NewFrame();
-    ImGuiIO& io = ImGui::GetIO();
     // Logical pixels: GLFW's cursor is in canvas pixels (CSS × the ratio); the frame, Dear
     // ImGui and the queue work in CSS pixels, as the window host divides by its content scale.
-    const double scale = pixelsPerLogical_;
-    input_.setPixelsPerLogical(scale);
-    if (io.MousePos.x > -FLT_MAX / 2) {
-        io.MousePos = {io.MousePos.x / static_cast<float>(scale), io.MousePos.y / static_cast<float>(scale)};
-    }
-    // Two animation frames with one timestamp (headless Chromium's virtual time) give dt = 0,
-    // which Dear ImGui asserts against.
-    io.DeltaTime = std::max(io.DeltaTime, 1e-4f);
-    sandbox::FrameInput input;
-    const double now = glfwGetTime();
-    input.dtSeconds = std::clamp(now - lastTime_, 0.0, 0.1);
-    lastTime_ = now;
-    input.windowSize = css;
-    glfwGetFramebufferSize(window_, &input.framebufferWidth, &input.framebufferHeight);
-    input_.takeInto(input);
-    return input;
+    return platform_->beginFrame(css, pixelsPerLogical_);
 }
 
 void WebHost::pointerAction(const PointerAction& action) {
@@ -225,27 +184,10 @@ void WebHost::pointerAction(const PointerAction& action) {
             rotlab_synthesize_mouse(2, action.position.x, action.position.y);
             break;
         case PointerAction::Kind::Leave: rotlab_synthesize_mouse(0, -1.0e5, -1.0e5); break;
-        case PointerAction::Kind::Scroll: input_.scroll(action.clicks); break;
+        case PointerAction::Kind::Scroll: platform_->scroll(action.clicks); break;
         case PointerAction::Kind::NextTab:
         case PointerAction::Kind::PreviousTab: break;
     }
-}
-
-void WebHost::onMouseButton(int button, int action, int mods) {
-    input_.mouseButton(window_, button, action, mods);
-}
-
-void WebHost::onCursorPos(double x, double y) { input_.cursorPos(x, y); }
-
-void WebHost::onScroll(double yOffset) { input_.scroll(yOffset); }
-
-void WebHost::onKey(int key, int scancode, int action, int mods) {
-    // No quitting: a page is closed by its browser (Esc and Ctrl+Q do nothing here).
-    if (action == GLFW_RELEASE) {
-        input_.deferKeyRelease(key, scancode, mods);
-        return;
-    }
-    ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);
 }
 
 std::string pageLocationHash() {

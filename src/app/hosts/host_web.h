@@ -8,9 +8,11 @@
 #pragma once
 
 #include "app/hosts/glfw_input.h"
+#include "app/hosts/host.h"
 #include "app/web/touch_gestures.h"
 #include "sandbox/frame_input.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,23 +20,31 @@ struct GLFWwindow;
 
 namespace rotlab::app {
 
-class WebHost {
+class WebHost final : public Host {
 public:
     // Makes the canvas (#canvas) a WebGL 2 context sized to its CSS box × devicePixelRatio,
     // with a Dear ImGui context and its GLFW backend. Throws std::runtime_error without WebGL 2.
     WebHost();
-    ~WebHost();
+    ~WebHost() override;
     WebHost(const WebHost&) = delete;
     WebHost& operator=(const WebHost&) = delete;
 
-    // devicePixelRatio (2 on a HiDPI laptop): device pixels per CSS pixel.
-    double pixelRatio() const;
+    void makeCurrent() override { platform_->makeCurrent(); }
+    int framebufferWidth() const override { return platform_->framebufferWidth(); }
+    int framebufferHeight() const override { return platform_->framebufferHeight(); }
     // Dear ImGui's platform NewFrame plus this frame's FrameInput: the canvas resized to its
     // CSS box × devicePixelRatio when that changed; windowSize the CSS box (logical pixels),
     // the framebuffer the canvas's pixels, the pointer (ours and Dear ImGui's) in CSS pixels;
     // dt since the last frame in (0, 0.1] s (headless browsers can give two frames one
     // timestamp; Dear ImGui needs dt > 0); the queued mouse events and scroll, which are consumed.
-    sandbox::FrameInput beginFrame();
+    sandbox::FrameInput beginFrame() override;
+    // render::readFramebuffer of the canvas.
+    render::RgbaView framePixels() override { return platform_->readPixels(); }
+    // Nothing: the browser shows the canvas when the animation frame returns.
+    void endFrame() override {}
+
+    // devicePixelRatio (2 on a HiDPI laptop): device pixels per CSS pixel.
+    double pixelRatio() const;
 
     // A touch's mouse action at CSS pixel `position`, through emscripten's GLFW as a mouse
     // event of the left button would come (so Dear ImGui and the arcball see the one mouse);
@@ -42,21 +52,13 @@ public:
     // NextTab/PreviousTab are the page's, not here.
     void pointerAction(const PointerAction& action);
 
-    // GLFW callbacks (chained by Dear ImGui's backend); public only for the C callbacks.
-    void onMouseButton(int button, int action, int mods);
-    void onCursorPos(double x, double y);
-    void onScroll(double yOffset);
-    void onKey(int key, int scancode, int action, int mods);
-
 private:
     // Resizes the canvas to its CSS box × devicePixelRatio when that changed; returns the box.
     Vec2 fitCanvas();
 
     GLFWwindow* window_ = nullptr;
-    GlfwInputQueue input_;  // as in the window host (app/hosts/glfw_input.h)
+    std::optional<GlfwPlatform> platform_;  // as in the window host (app/hosts/glfw_input.h)
     double pixelsPerLogical_ = 1.0;  // canvas pixels per CSS pixel, as of the last fitCanvas
-    double lastTime_ = 0.0;
-    bool imguiGlfwInitialized_ = false;
 };
 
 // The page's side of the link (location.hash, history.replaceState, the clipboard, the

@@ -95,6 +95,7 @@ void runFrame(void*) {
         }
         app.lastInput = app.host.beginFrame();
         app.frame.run(app.state, app.lastInput);
+        app.host.endFrame();
         markPageFirstFrame();
         app.sinceLinkCheck += app.lastInput.dtSeconds;
         if (app.sinceLinkCheck >= kLinkCheckSeconds && settled(app.state)) {

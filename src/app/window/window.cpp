@@ -1,6 +1,6 @@
 // rotlab (no subcommand): the window. Set up (options, state, window, GL, frame), the main
-// loop (events → FrameInput → ui::Frame::run → swap), then the outputs (--screenshot,
-// --state-out) and clean-up in reverse order.
+// loop (the host's beginFrame → ui::Frame::run → endFrame, app/hosts/host.h), then the outputs
+// (--screenshot, --state-out) and clean-up in reverse order.
 #include "app/window/window.h"
 
 #include "app/cli/cli_args.h"
@@ -13,7 +13,6 @@
 #include "app/files/state_file.h"
 #include "app/window/window_options.h"
 #include "render/png.h"
-#include "render/readback.h"
 #include "ui/panels.h"
 #include "ui/frame.h"
 
@@ -99,21 +98,18 @@ int runWindow(const std::vector<std::string>& args) {
         int rendered = 0;
         bool lastFrame = false;
         while (!lastFrame) {
-            host->pollEvents();
+            const sandbox::FrameInput input = host->beginFrame();
             // Closing (Esc, Ctrl+Q, the window's close box, SIGINT/SIGTERM) or the N-th frame:
             // this frame is the last, and the one --screenshot reads back before the swap.
             lastFrame = host->shouldClose() || gStopRequested != 0 ||
                         (options.frames && rendered + 1 >= *options.frames);
-            const sandbox::FrameInput input = host->beginFrame();
             frame.run(state, input);
             ++rendered;
             if (lastFrame && options.screenshotPath) {
-                const render::RgbaImage image =
-                    render::readFramebuffer(input.framebufferWidth, input.framebufferHeight);
                 writeFileAtomically(*options.screenshotPath,
-                                    render::encodePngRgb(image, render::PngCompression::Fast));
+                                    render::encodePngRgb(host->framePixels(), render::PngCompression::Fast));
             }
-            host->swapBuffers();
+            host->endFrame();
         }
     }  // the frame's GL objects go before the context
     state.drag.reset();
