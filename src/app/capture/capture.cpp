@@ -12,9 +12,9 @@
 #include "app/files/demo.h"
 #include "app/hosts/host_osmesa.h"
 #include "app/files/input_script.h"
-#include "app/files/keys_csv.h"
 #include "app/cli/limits.h"
 #include "app/files/output_files.h"
+#include "app/files/temporary_files.h"
 #include "app/files/state_codec.h"
 #include "app/files/state_file.h"
 #include "render/image.h"
@@ -232,8 +232,9 @@ std::vector<double> frameAlphas(int n, bool pingPong) {
     return alphas;
 }
 
-void writePng(const std::string& path, const render::RgbaView& pixels) {
-    writeFileAtomically(path, render::encodePngRgb(pixels, render::PngCompression::Fast));
+// Stages `pixels` as the PNG `path` in `outputs`.
+void writePng(OutputTransaction& outputs, const std::string& path, const render::RgbaView& pixels) {
+    outputs.write(path, render::encodePngRgb(pixels, render::PngCompression::Fast));
 }
 
 // The event lists of the frames that have events, in frame order (the script's frames never
@@ -285,16 +286,7 @@ int runCapture(const std::vector<std::string>& args) {
     }
 
     // Every input is read and checked before the (slow) context is made.
-    sandbox::AppState state = options.stateFile ? loadStateFile(*options.stateFile)
-                         : options.demo    ? loadDemo(*options.demo).state
-                                           : sandbox::AppState{};
-    if (options.keysFile) {
-        KeysCsvOptions csv;
-        csv.fixSignFlips = options.fixFlips;
-        csv.format = options.keysFormat;
-        csv.every = options.every;
-        loadKeysIntoState(*options.keysFile, csv, state);
-    }
+    sandbox::AppState state = loadRunState(options);
     if (options.scheme) state.scheme = *options.scheme;
     applyTimeOptions(options, state);
     if (options.from) state.keys.front().r = *options.from;
@@ -315,7 +307,7 @@ int runCapture(const std::vector<std::string>& args) {
     const std::vector<ScriptedMouseEvent> script =
         options.inputFile ? loadInputScript(*options.inputFile) : std::vector<ScriptedMouseEvent>{};
     checkWritable("-o", options.output);
-    if (options.stateOut) checkWritable("--state-out", *options.stateOut);
+    if (options.stateOutPath) checkWritable("--state-out", *options.stateOutPath);
     if (options.format == OutputFormat::Mp4 && !ffmpegOnPath()) {
         throw UsageError("capture -o " + quotedForMessage(options.output) +
                          ": MP4 needs ffmpeg, which is not on PATH (Debian: apt install ffmpeg)");
@@ -355,8 +347,9 @@ int runCapture(const std::vector<std::string>& args) {
     }
     host->resize(options.size.width, options.size.height);
 
-    // All or nothing: every file below is staged and renamed into place only at the end; a
-    // SIGINT/SIGTERM/SIGHUP removes what is staged or being written (app/files/output_files.h).
+    // All or nothing: every file below is staged in `outputs` and renamed into place only at
+    // the end; a SIGINT/SIGTERM/SIGHUP removes what is staged or being written
+    // (app/files/output_files.h, app/files/temporary_files.h).
     removeTemporariesOnSignals();
     OutputTransaction outputs;
     CaptureSession session(*host, options.scale);
@@ -366,7 +359,6 @@ int runCapture(const std::vector<std::string>& args) {
     }
     session.setCaptions(captions);
     session.setDrawCard(options.pane == PaneCrop::All);  // a one-pane crop leaves the card out
-    // The replay: frame k gets the script's frame-k events; then the frames settle.
     // The replay: each frame with events gets them; then the frames settle. Each replayed
     // frame waits for llvmpipe (finishedPixels), so its queued work cannot pile up: memory
     // stays that of one frame however long the script.
@@ -393,11 +385,11 @@ int runCapture(const std::vector<std::string>& args) {
         const std::vector<double> alphas = frameAlphas(*options.frames, options.pingPong);
         const int count = static_cast<int>(alphas.size());
         for (int i = 0; i < count; ++i) {
-            writePng(sequencePath(options.output, i, count), pictureAt(alphas[i]));
+            writePng(outputs, sequencePath(options.output, i, count), pictureAt(alphas[i]));
         }
     } else if (options.frames) {
         const std::unique_ptr<AnimationWriter> writer =
-            makeAnimationWriter(options.format, options.output, animation);
+            makeAnimationWriter(options.format, options.output, animation, outputs);
         writeAnimation(*writer, frameAlphas(*options.frames, options.pingPong), pictureAt);
     } else if (options.sheet) {
         const int columns = options.sheet->width, rows = options.sheet->height;
@@ -414,13 +406,13 @@ int runCapture(const std::vector<std::string>& args) {
             render::paste(sheet, pictureAt(alpha), (i % columns) * crop.width,
                           (i / columns) * crop.height);
         }
-        writePng(options.output, render::view(sheet));
+        writePng(outputs, options.output, render::view(sheet));
     } else {
-        writePng(options.output, render::crop(session.pixels(), crop));
+        writePng(outputs, options.output, render::crop(session.pixels(), crop));
     }
     // The state after the pictures; all of them are only staged until `outputs.commit()`, so
     // a failure anywhere replaces no file and leaves none behind (app/files/output_files.h).
-    if (options.stateOut) saveStateFile(*options.stateOut, saved);
+    if (options.stateOutPath) outputs.write(*options.stateOutPath, stateFileText(saved));
     outputs.commit();
     return 0;
 }
