@@ -146,7 +146,7 @@ public:
     void setDrawCard(bool draw) { drawCard_ = draw; }
 
     // The last frame's pixels, in the host's buffer (valid until the next frame).
-    render::RgbaView pixels() { return host_.framePixels(); }
+    render::RgbaView pixels() const { return host_.finishedPixels(); }
     // ui::Frame::layoutSettled of the last frame.
     bool layoutSettled() const { return frame_.layoutSettled(); }
 

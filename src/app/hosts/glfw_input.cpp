@@ -1,7 +1,5 @@
 #include "app/hosts/glfw_input.h"
 
-#include "render/readback.h"
-
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
@@ -149,11 +147,6 @@ int GlfwPlatform::framebufferHeight() const {
     int w = 0, h = 0;
     glfwGetFramebufferSize(window_, &w, &h);
     return h;
-}
-
-render::RgbaView GlfwPlatform::readPixels() {
-    pixels_ = render::readFramebuffer(framebufferWidth(), framebufferHeight());
-    return render::view(pixels_);
 }
 
 void GlfwPlatform::onMouseButton(int button, int action, int mods) {

@@ -5,10 +5,11 @@
 // clock. Each host makes its window, then one GlfwPlatform over it.
 #pragma once
 
-#include "render/image.h"
+#include "app/hosts/host.h"
 #include "sandbox/frame_input.h"
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 struct GLFWwindow;
@@ -90,13 +91,11 @@ public:
     // framebuffer's pixels, the queued mouse events and scroll, which are consumed.
     sandbox::FrameInput beginFrame(const Vec2& windowSize, double pixelsPerLogical);
 
-    // What both hosts answer alike of their window (app/hosts/host.h): its context made current,
-    // its framebuffer's size in pixels, its pixels read back (render::readFramebuffer, kept
-    // until the next read).
+    // What both hosts answer alike of their window (app/hosts/host.h): its context made
+    // current, its framebuffer's size in pixels.
     void makeCurrent() const;
     int framebufferWidth() const;
     int framebufferHeight() const;
-    render::RgbaView readPixels();
 
     // GLFW's callbacks (found through the window's user pointer).
     void onMouseButton(int button, int action, int mods);
@@ -110,7 +109,17 @@ private:
     GlfwInputQueue input_;
     double lastTime_ = 0.0;
     bool backendInitialized_ = false;
-    render::RgbaImage pixels_;  // the last readPixels
+};
+
+// What the two GLFW hosts answer alike as hosts (app/hosts/host.h), through their platform.
+class GlfwPlatformHost : public Host {
+public:
+    void makeCurrent() override { platform_->makeCurrent(); }
+    int framebufferWidth() const override { return platform_->framebufferWidth(); }
+    int framebufferHeight() const override { return platform_->framebufferHeight(); }
+
+protected:
+    std::optional<GlfwPlatform> platform_;  // made by the host over its window
 };
 
 }  // namespace rotlab::app

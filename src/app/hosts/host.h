@@ -7,7 +7,6 @@
 //   host.endFrame();
 #pragma once
 
-#include "render/image.h"
 #include "sandbox/frame_input.h"
 
 namespace rotlab::app {
@@ -26,9 +25,6 @@ public:
     // (display, pointer, buttons, time): this frame's FrameInput, in logical pixels, its mouse
     // events those the arcball takes (sandbox::ArcballMouseRouter).
     virtual sandbox::FrameInput beginFrame() = 0;
-    // The frame drawn since beginFrame, top-down RGBA after GL has finished it: what a
-    // screenshot or a capture writes. Valid until the next frame.
-    virtual render::RgbaView framePixels() = 0;
     // Shows the frame drawn since beginFrame: the window swaps its buffers; the page's browser
     // and capture's buffer need nothing.
     virtual void endFrame() = 0;

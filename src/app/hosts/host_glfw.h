@@ -4,11 +4,9 @@
 #pragma once
 
 #include "app/hosts/glfw_input.h"
-#include "app/hosts/host.h"
 #include "render/gl_context.h"
 #include "sandbox/frame_input.h"
 
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,7 +23,7 @@ public:
 
 enum class WindowVisibility { Shown, Hidden };
 
-class GlfwHost final : public Host {
+class GlfwHost final : public GlfwPlatformHost {
 public:
     // Opens a width × height window (logical pixels) titled `title`, GL 3.3 core, current,
     // with a Dear ImGui context and its GLFW backend. Throws NoDisplayError when GLFW cannot
@@ -35,15 +33,10 @@ public:
     GlfwHost(const GlfwHost&) = delete;
     GlfwHost& operator=(const GlfwHost&) = delete;
 
-    void makeCurrent() override { platform_->makeCurrent(); }
-    int framebufferWidth() const override { return platform_->framebufferWidth(); }
-    int framebufferHeight() const override { return platform_->framebufferHeight(); }
     // The window's events since the last frame (held-back key releases first), then Dear
     // ImGui's platform NewFrame and this frame's FrameInput: logical pixels are the window's
     // over GLFW's content scale, for the frame and Dear ImGui's pointer alike.
     sandbox::FrameInput beginFrame() override;
-    // render::readFramebuffer of the default framebuffer.
-    render::RgbaView framePixels() override { return platform_->readPixels(); }
     // Swaps the window's buffers.
     void endFrame() override;
 
@@ -66,8 +59,7 @@ public:
 
 private:
     GLFWwindow* window_ = nullptr;
-    std::string iniPath_;  // outlives Dear ImGui's context (platform_)
-    std::optional<GlfwPlatform> platform_;  // Dear ImGui's context and backend, the input queue
+    std::string iniPath_;  // outlives Dear ImGui's context (reset first in ~GlfwHost)
 };
 
 }  // namespace rotlab::app

@@ -77,8 +77,6 @@ public:
     // Dear ImGui context sees the pointer where the last event left it and a button down
     // while held or when pressed within the frame (as Dear ImGui's GLFW backend shows a click).
     sandbox::FrameInput beginFrame() override;
-    // finishedPixels.
-    render::RgbaView framePixels() override { return finishedPixels(); }
     // Nothing to show: the frame stays in the buffer.
     void endFrame() override {}
 

@@ -8,11 +8,9 @@
 #pragma once
 
 #include "app/hosts/glfw_input.h"
-#include "app/hosts/host.h"
 #include "app/web/touch_gestures.h"
 #include "sandbox/frame_input.h"
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +18,7 @@ struct GLFWwindow;
 
 namespace rotlab::app {
 
-class WebHost final : public Host {
+class WebHost final : public GlfwPlatformHost {
 public:
     // Makes the canvas (#canvas) a WebGL 2 context sized to its CSS box × devicePixelRatio,
     // with a Dear ImGui context and its GLFW backend. Throws std::runtime_error without WebGL 2.
@@ -29,17 +27,12 @@ public:
     WebHost(const WebHost&) = delete;
     WebHost& operator=(const WebHost&) = delete;
 
-    void makeCurrent() override { platform_->makeCurrent(); }
-    int framebufferWidth() const override { return platform_->framebufferWidth(); }
-    int framebufferHeight() const override { return platform_->framebufferHeight(); }
     // Dear ImGui's platform NewFrame plus this frame's FrameInput: the canvas resized to its
     // CSS box × devicePixelRatio when that changed; windowSize the CSS box (logical pixels),
     // the framebuffer the canvas's pixels, the pointer (ours and Dear ImGui's) in CSS pixels;
     // dt since the last frame in (0, 0.1] s (headless browsers can give two frames one
     // timestamp; Dear ImGui needs dt > 0); the queued mouse events and scroll, which are consumed.
     sandbox::FrameInput beginFrame() override;
-    // render::readFramebuffer of the canvas.
-    render::RgbaView framePixels() override { return platform_->readPixels(); }
     // Nothing: the browser shows the canvas when the animation frame returns.
     void endFrame() override {}
 
@@ -57,7 +50,6 @@ private:
     Vec2 fitCanvas();
 
     GLFWwindow* window_ = nullptr;
-    std::optional<GlfwPlatform> platform_;  // as in the window host (app/hosts/glfw_input.h)
     double pixelsPerLogical_ = 1.0;  // canvas pixels per CSS pixel, as of the last fitCanvas
 };
 

@@ -12,6 +12,7 @@
 #include "app/files/state_file.h"
 #include "app/window/window_options.h"
 #include "render/png.h"
+#include "render/readback.h"
 #include "ui/panels.h"
 #include "ui/frame.h"
 
@@ -96,8 +97,10 @@ int runWindow(const std::vector<std::string>& args) {
             frame.run(state, input);
             ++rendered;
             if (lastFrame && options.screenshotPath) {
+                const render::RgbaImage image =
+                    render::readFramebuffer(input.framebufferWidth, input.framebufferHeight);
                 outputs.write(*options.screenshotPath,
-                              render::encodePngRgb(host->framePixels(), render::PngCompression::Fast));
+                              render::encodePngRgb(image, render::PngCompression::Fast));
             }
             host->endFrame();
         }
