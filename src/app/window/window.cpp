@@ -1,6 +1,6 @@
 // rotlab (no subcommand): the window. Set up (options, state, window, GL, frame), the main
-// loop (events → FrameInput → ui::Frame::run → swap), then the outputs (--screenshot,
-// --state-out) and clean-up in reverse order.
+// loop (the host's beginFrame → ui::Frame::run → endFrame, app/hosts/host.h), then the outputs
+// (--screenshot, --state-out) and clean-up in reverse order.
 #include "app/window/window.h"
 
 #include "app/cli/cli_args.h"
@@ -89,12 +89,11 @@ int runWindow(const std::vector<std::string>& args) {
         int rendered = 0;
         bool lastFrame = false;
         while (!lastFrame) {
-            host->pollEvents();
+            const sandbox::FrameInput input = host->beginFrame();
             // Closing (Esc, Ctrl+Q, the window's close box, SIGINT/SIGTERM) or the N-th frame:
             // this frame is the last, and the one --screenshot reads back before the swap.
             lastFrame = host->shouldClose() || gStopRequested != 0 ||
                         (options.frames && rendered + 1 >= *options.frames);
-            const sandbox::FrameInput input = host->beginFrame();
             frame.run(state, input);
             ++rendered;
             if (lastFrame && options.screenshotPath) {
@@ -103,7 +102,7 @@ int runWindow(const std::vector<std::string>& args) {
                 outputs.write(*options.screenshotPath,
                               render::encodePngRgb(image, render::PngCompression::Fast));
             }
-            host->swapBuffers();
+            host->endFrame();
         }
     }  // the frame's GL objects go before the context
     state.drag.reset();
