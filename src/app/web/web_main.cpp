@@ -3,13 +3,13 @@
 // and after each frame that left the state settled and changed, the address rewritten to
 // carry it (app/files/web_link.h). Touches become mouse actions (app/web/touch_gestures.h) applied at
 // the start of the frame they are due in.
-#include "app/cli_args.h"
-#include "app/demo.h"
-#include "app/host_web.h"
-#include "app/keys_csv.h"
-#include "app/state_codec.h"
-#include "app/touch_gestures.h"
-#include "app/web_link.h"
+#include "app/cli/cli_args.h"
+#include "app/files/demo.h"
+#include "app/hosts/host_web.h"
+#include "app/files/keys_csv.h"
+#include "app/files/state_codec.h"
+#include "app/web/touch_gestures.h"
+#include "app/files/web_link.h"
 #include "ui/frame.h"
 #include "sandbox/layout.h"
 #include "sandbox/pane_view.h"
