@@ -753,8 +753,9 @@ test('a bad key file shows the command line\'s one-line message and keeps the st
   assert.equal(cli.lines.length, 1, cli.lines.join('\n'));
   assert.match(cli.lines[0], /^bad-keys\.txt:3 /);
   const { page, errors } = await openPage(stateHash(demoStateText));
-  await sleep(300);
-  const before = await waitForHashState(page, () => true, 'a state');
+  // The state as the page writes it back into its address (version 3: keys as a list), once
+  // its first settled frame has; the refused file must leave exactly that.
+  const before = await waitForHashState(page, (s) => Array.isArray(s.keys), 'the page\'s own state in its address');
   const input = await page.$('#keys-file');
   await input.uploadFile(bad);
   const message = await poll(() => pageMessage(page), (m) => (m.shown ? m : undefined), () => 'no message for a bad file');
