@@ -16,7 +16,8 @@
 #   docs/euler-turns.png        the three turns one by one: intrinsic XYZ (top) and extrinsic
 #                               ZYX (below), the same rotation (needs imagemagick's convert)
 #   docs/recorded-trajectory.png  a 200-pose TUM recording (docs/recorded-trajectory.tum.txt)
-#                               at its own uneven times, Catmull-Rom, 2 s in
+#                               at its own uneven times, Catmull-Rom, 4.2 s in, seen from the
+#                               eye of docs/recorded-trajectory.state.json (the whole path)
 #   docs/spline-schemes.png     five keys (docs/spline-five-keys.state.json), the quaternion pane
 #                               in each scheme side by side: slerp, catmull-rom, squad; their
 #                               speed plots with |ω′| (piecewise slerp's spikes at the keys)
@@ -69,8 +70,8 @@ convert "$tmp/slerp.png" "$tmp/catmull-rom.png" "$tmp/squad.png" +append \
   -define png:exclude-chunk=date,time "$docs/spline-schemes.png"
 rm -r "$tmp"
 mkdir -p "$docs/demos"
-capture -o "$docs/recorded-trajectory.png" --size 1600x900 --keys "$docs/recorded-trajectory.tum.txt" \
-  --scheme catmull-rom --time 2
+capture -o "$docs/recorded-trajectory.png" --size 1600x900 --state "$docs/recorded-trajectory.state.json" \
+  --keys "$docs/recorded-trajectory.tum.txt" --scheme catmull-rom --time 4.2
 rm -f "$docs"/demos/*.png
 "$rotlab" --list-demos | while read -r name title; do
   capture -o "$docs/demos/$name.png" --size 1600x900 --demo "$name"
