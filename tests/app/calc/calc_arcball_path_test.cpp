@@ -2,7 +2,7 @@
 // window's way. The arcball over any path is one arcball from its first to its last point;
 // a trackball loop leaves the cap's area as a turn about the start; a constrained drag turns
 // about its axis by twice the angle between the projections; bad input is one line, exit 2.
-#include "support/run_process.h"
+#include "calc_process.h"
 
 #include <gtest/gtest.h>
 
@@ -16,21 +16,10 @@ namespace {
 
 using nlohmann::json;
 using rotlab::testing::ProcessResult;
+using rotlab::testing::calc;
+using rotlab::testing::calcJson;
 
 constexpr double kPi = std::numbers::pi;
-
-ProcessResult calc(std::vector<std::string> args) {
-    args.insert(args.begin(), "calc");
-    return rotlab::testing::runProcess(ROTLAB_BINARY, args);
-}
-
-json calcJson(std::vector<std::string> args) {
-    args.push_back("--json");
-    const ProcessResult r = calc(args);
-    EXPECT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(r.err, "");
-    return json::parse(r.out);
-}
 
 std::string pixel(double x, double y) {
     char buffer[64];

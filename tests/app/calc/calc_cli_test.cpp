@@ -1,5 +1,5 @@
 // Runs the built `rotlab calc` binary and checks what it prints and how it exits.
-#include "support/run_process.h"
+#include "calc_process.h"
 
 #include <gtest/gtest.h>
 
@@ -14,25 +14,13 @@ namespace {
 
 using nlohmann::json;
 using rotlab::testing::ProcessResult;
+using rotlab::testing::calc;
+using rotlab::testing::calcJson;
 
 constexpr double kPi = std::numbers::pi;
 const double kC45 = std::cos(kPi / 4), kS45 = std::sin(kPi / 4);
 // A quarter turn about z, as the shell would type it.
 const std::string kQuarterZ = "0.70710678118654757,0,0,0.70710678118654757";
-
-ProcessResult calc(std::vector<std::string> args) {
-    args.insert(args.begin(), "calc");
-    return rotlab::testing::runProcess(ROTLAB_BINARY, args);
-}
-
-// Runs `rotlab calc ARGS --json`, expects success and returns the parsed object.
-json calcJson(std::vector<std::string> args) {
-    args.push_back("--json");
-    const ProcessResult r = calc(args);
-    EXPECT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(r.err, "");
-    return json::parse(r.out);
-}
 
 void expectNumbers(const json& actual, const std::vector<double>& expected, double tolerance) {
     ASSERT_TRUE(actual.is_array()) << actual.dump();

@@ -1,7 +1,7 @@
 // `rotlab calc spline` from the outside: the three schemes against closed forms (keys about
 // one axis, where every scheme reduces to the same scheme on the angle), the samples, the
 // key CSV, the help, and every bad input as one line and exit 2.
-#include "support/run_process.h"
+#include "calc_process.h"
 
 #include <gtest/gtest.h>
 
@@ -18,21 +18,11 @@ namespace {
 
 using nlohmann::json;
 using rotlab::testing::ProcessResult;
+using rotlab::testing::calc;
+using rotlab::testing::calcJson;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
-
-ProcessResult calc(std::vector<std::string> args) {
-    args.insert(args.begin(), "calc");
-    return rotlab::testing::runProcess(ROTLAB_BINARY, args);
-}
-
-json calcJson(std::vector<std::string> args) {
-    args.push_back("--json");
-    const ProcessResult r = calc(args);
-    EXPECT_EQ(r.exitCode, 0) << r.err;
-    return json::parse(r.out);
-}
 
 // "W,X,Y,Z" of a turn of `degrees` about z, 17 digits.
 std::string aboutZ(double degrees) {
