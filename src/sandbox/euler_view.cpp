@@ -35,11 +35,14 @@ EulerReadout eulerReadout(const AppState& state, const KeyCurves& curves) {
     r.distance = std::abs(a2 - r.singular);
     r.locked = toEuler(r.lerp.q, state.euler).gimbalLock;
     r.nearLock = r.distance < kNearLockDegrees * std::numbers::pi / 180.0;
-    r.angleRate = glm::length(r.lerp.b.angles - r.lerp.a.angles);
-    constexpr double h = 1e-4;
-    // Within T's segment (the readout's rate is the segment's): [i, i+1] ∩ [T − h, T + h].
-    const double segmentStart = static_cast<double>(keySegment(state, time).index);
-    const double lo = std::max(segmentStart, time - h), hi = std::min(segmentStart + 1.0, time + h);
+    // Within T's segment [t_i, t_{i+1}] (the readout's rate is the segment's): e is linear in
+    // u = (T − t_i)/(t_{i+1} − t_i), so ‖de/dT‖ = ‖e_{i+1} − e_i‖ / (t_{i+1} − t_i).
+    const std::size_t segment = keySegment(state, time).index;
+    const double segmentStart = keyTime(state, segment), segmentEnd = keyTime(state, segment + 1);
+    r.angleRate = glm::length(r.lerp.b.angles - r.lerp.a.angles) / (segmentEnd - segmentStart);
+    // [t_i, t_{i+1}] ∩ [T − h, T + h]: h a small fraction of the segment (a recording's are ms).
+    const double h = 1e-4 * (segmentEnd - segmentStart);
+    const double lo = std::max(segmentStart, time - h), hi = std::min(segmentEnd, time + h);
     if (hi > lo) {
         const EulerLerp eLo = paneEulerAt(state, curves, lo), eHi = paneEulerAt(state, curves, hi);
         r.omega = angleBetween(normalize(eLo.q), normalize(eHi.q)) / (hi - lo);

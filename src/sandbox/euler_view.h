@@ -23,13 +23,17 @@ struct EulerReadout {
     bool nearLock = false;   // ... within kNearLockDegrees of it (locked or not)
     double singular = 0.0;   // the nearest singular value of the middle angle (rad)
     double distance = 0.0;   // |a2(α) − singular| (rad)
-    double angleRate = 0.0;  // ‖de/dα‖ = ‖e_B − e_A‖ (rad per unit α; e is linear in α)
-    double omega = 0.0;      // ω(α): how fast the object turns (rad per unit α)
-    std::optional<double> ratio;  // ‖de/dα‖ / ω, when ω > 1e-9
+    // ‖de/dT‖ = ‖e_{i+1} − e_i‖ / (t_{i+1} − t_i) (e is linear in u; two keys: ‖e_B − e_A‖ per
+    // unit α); under a spline scheme by the same difference as ω. Rad per unit T (per second
+    // with the keys' own times).
+    double angleRate = 0.0;
+    double omega = 0.0;      // ω(T): how fast the object turns, in the same unit
+    std::optional<double> ratio;  // ‖de/dT‖ / ω, when ω > 1e-9
 };
 
 // The readout at the state's α: only e(α) decides the flags (not keys A and B). ω by the
-// central difference angle(R(α − h), R(α + h)) / 2h, h = 1e-4 (one-sided at the ends).
+// central difference angle(R(T − h), R(T + h)) / 2h within T's segment, h = 1e-4 of the
+// segment's length (one-sided at its ends).
 // `curves` are the state's (sandbox/pane_view.h); the form without them builds them.
 EulerReadout eulerReadout(const AppState& state, const KeyCurves& curves);
 inline EulerReadout eulerReadout(const AppState& state) { return eulerReadout(state, buildKeyCurves(state)); }

@@ -18,7 +18,7 @@ namespace rotlab::sandbox {
 // The quaternion pane's |ω⃗′| plot (sandbox/pane_view.h accelerationPlot says what it holds).
 struct AccelerationPlot {
     std::vector<double> times;      // T_j
-    std::vector<double> magnitude;  // |ω⃗′(T_j)|, rad per unit T²
+    std::vector<double> magnitude;  // |ω⃗′(T_j)|, rad per unit T² (rad/s² with the keys' times)
     double peak = 0.0;              // the largest of `magnitude`
     double axis = 1.0;              // the shared top of the y-axis, rad per unit T²
     struct Jump {
@@ -26,6 +26,8 @@ struct AccelerationPlot {
         double jump = 0.0;    // |ω⃗_k − ω⃗_{k−1}|, rad per unit T
     };
     std::vector<Jump> jumps;  // slerp only: every interior key's
+    std::size_t largestJump = 0;  // the index in `jumps` of the largest
+    double shortestSegment = 1.0;  // the least t_{k+1} − t_k (where the markers crowd)
     bool pending = false;     // a key is being dragged: nothing computed
 };
 

@@ -39,6 +39,36 @@ std::size_t keyAtOrBefore(const AppState& state, double time) {
     return above == state.keyTimes.begin() ? 0 : static_cast<std::size_t>(above - state.keyTimes.begin()) - 1;
 }
 
+std::string rateUnit(const AppState& state) {
+    if (state.keys.size() == 2) return "rad per unit α";
+    return hasKeyTimes(state) ? "rad/s" : "rad per unit T";
+}
+
+std::string rateRateUnit(const AppState& state) {
+    if (state.keys.size() == 2) return "rad per unit α²";
+    return hasKeyTimes(state) ? "rad/s²" : "rad per unit T²";
+}
+
+std::vector<double> interiorKeyTimes(const AppState& state, double minGap) {
+    std::vector<double> times;
+    const std::size_t n = state.keys.size();
+    if (n < 3) return times;
+    if (!hasKeyTimes(state)) {
+        // Uniform: every m-th key, m the least whole number with m ≥ minGap.
+        const std::size_t every =
+            minGap >= static_cast<double>(n) ? n : std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(minGap)));
+        for (std::size_t k = 1; k + 1 < n; k += every) times.push_back(static_cast<double>(k));
+        return times;
+    }
+    auto k = state.keyTimes.begin() + 1;
+    const auto last = state.keyTimes.end() - 1;  // interior keys only
+    while (k < last) {
+        times.push_back(*k);
+        k = std::lower_bound(k + 1, last, *k + minGap);
+    }
+    return times;
+}
+
 KeySegment keySegment(const AppState& state, double time) {
     KeySegment s;
     if (state.keys.size() < 2) return s;

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rotlab::sandbox {
 
@@ -26,6 +27,16 @@ double endTime(const AppState& state);
 double clampTime(const AppState& state, double time);
 // The last key whose time is ≤ T (clamped), by binary search: O(log N).
 std::size_t keyAtOrBefore(const AppState& state, double time);
+
+// The unit of a rate over T, as the plots and readouts print it: "rad per unit α" (two keys),
+// "rad/s" (the keys carry their own times, in seconds), else "rad per unit T"; and of a rate
+// of a rate: "rad per unit α²", "rad/s²", "rad per unit T²".
+std::string rateUnit(const AppState& state);
+std::string rateRateUnit(const AppState& state);
+// The interior keys' times t_1 … t_{N−2}, thinned so that each is at least `minGap` after the
+// one before (the first kept is t_1): where keys crowd (a recording's thousands across a plot)
+// one tick stands for a run of them. O(M log N) for M kept, by binary search.
+std::vector<double> interiorKeyTimes(const AppState& state, double minGap);
 
 // Segment i (keys i and i+1) and u at the clamped time.
 struct KeySegment {

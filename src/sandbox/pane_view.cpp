@@ -148,7 +148,7 @@ std::vector<Vec3> dragArc(const ArcballDrag& drag, int points) {
 
 double shownTime(const AppState& state) {
     if (state.drag && state.drag->target == DragTarget::Key) {
-        return clampTime(state, static_cast<double>(state.drag->key));
+        return keyTime(state, std::min(state.drag->key, state.keys.size() - 1));
     }
     return clampTime(state, state.time);
 }
@@ -270,9 +270,7 @@ QuatPowerReadout quatPowerReadout(const AppState& state, const KeyCurves& curves
     r.power = pow(r.powered, r.u);
     r.q = paneQuatAt(state, curves, time);
     // At a key's time, q is that key or its antipode bit for bit (math/power.h's slerp).
-    const double nearest = std::round(time);
-    if (time == nearest) {
-        const std::size_t k = static_cast<std::size_t>(nearest);
+    if (const std::size_t k = keyAtOrBefore(state, time); time == keyTime(state, k)) {
         if (r.q == -state.keys[k].r && !(r.q == state.keys[k].r)) r.antipodeOfKey = k;
     }
 
@@ -283,7 +281,8 @@ QuatPowerReadout quatPowerReadout(const AppState& state, const KeyCurves& curves
     if (two) {
         r.formula = "q(α) = (R_b R_a⁻¹)^α R_a";
     } else {
-        r.formula = "q(T) = (c_{i+1} c_i⁻¹)^u c_i, u = T − i";
+        r.formula = hasKeyTimes(state) ? "q(T) = (c_{i+1} c_i⁻¹)^u c_i, u = (T − t_i)/(t_{i+1} − t_i)"
+                                       : "q(T) = (c_{i+1} c_i⁻¹)^u c_i, u = T − i";
     }
     r.transitionName = "T = " + to_ + " " + from_ + "⁻¹";
     r.thetaFormula = r.negated ? "θ of −T = 2·atan2(|v|, w)" : "θ = 2·atan2(|v|, w)";
@@ -314,7 +313,7 @@ QuatPowerReadout quatPowerReadout(const AppState& state, const KeyCurves& curves
     if (r.antipodeOfKey) {
         const std::size_t k = *r.antipodeOfKey;
         const std::string name = keyName(k);
-        const std::string at = two ? format("%.0f", static_cast<double>(k)) : format("%zu", k);
+        const std::string at = hasKeyTimes(state) ? format("%.6g s", keyTime(state, k)) : format("%zu", k);
         r.antipode = "q(" + at + ") = −" + name + ": the same rotation as " + name;
         // The pane reads q's angle along the path (quatPaneAxisAngle); the key's own reading
         // (the inspector's) is the same rotation about the opposite axis when they differ.
@@ -390,7 +389,7 @@ std::string_view splineFormulaText(const AppState& state) {
 
 std::size_t accelerationSampleCount(std::size_t keyCount) {
     const std::size_t segments = std::max<std::size_t>(keyCount, 2) - 1;
-    return segments * ((64 + segments - 1) / segments) + 1;
+    return std::min(segments * ((64 + segments - 1) / segments) + 1, kMaxTimelineSamples + 1);
 }
 
 double niceAxisTop(double value) {
@@ -439,25 +438,30 @@ AccelerationPlot accelerationPlot(const AppState& state) {
     std::vector<Quat> rotations;
     for (const Rbt& key : state.keys) rotations.push_back(key.r);
     // The state's own scheme at the keys' times (the quaternion pane's spline, paneQuatAt).
-    const QuatSpline spline =
-        makeQuatSpline(rotations, state.scheme, hasKeyTimes(state) ? state.keyTimes : std::vector<double>{});
+    const std::vector<double> times = hasKeyTimes(state) ? state.keyTimes : std::vector<double>{};
+    const QuatSpline spline = makeQuatSpline(rotations, state.scheme, times);
     plot.peak = largestAcceleration(spline, count, &plot.times, &plot.magnitude);
     // The shared axis: the two schemes whose |ω⃗′| is finite, on the same keys.
     double finitePeak = 0.0;
     for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad}) {
         finitePeak = std::max(finitePeak, scheme == state.scheme
                                               ? plot.peak
-                                              : largestAcceleration(makeQuatSpline(rotations, scheme), count,
+                                              : largestAcceleration(makeQuatSpline(rotations, scheme, times), count,
                                                                     nullptr, nullptr));
     }
     plot.axis = niceAxisTop(finitePeak);
     if (state.scheme == SplineScheme::Slerp) {
+        // ω⃗_i = 2 log(T_i^±) / (t_{i+1} − t_i): segment i turns by it at a constant rate.
         const auto velocity = [&](std::size_t i) {
             const Quat t = normalize(state.keys[i + 1].r * conjugate(state.keys[i].r));
-            return 2.0 * quatLog(poweredRepresentative(t, state.path)).vec();
+            return 2.0 * quatLog(poweredRepresentative(t, state.path)).vec() / (keyTime(state, i + 1) - keyTime(state, i));
         };
+        for (std::size_t k = 0; k + 1 < state.keys.size(); ++k)
+            plot.shortestSegment = std::min(k == 0 ? keyTime(state, 1) - keyTime(state, 0) : plot.shortestSegment,
+                                            keyTime(state, k + 1) - keyTime(state, k));
         for (std::size_t k = 1; k + 1 < state.keys.size(); ++k) {
             plot.jumps.push_back({k, glm::length(velocity(k) - velocity(k - 1))});
+            if (plot.jumps.back().jump > plot.jumps[plot.largestJump].jump) plot.largestJump = plot.jumps.size() - 1;
         }
     }
     return plot;

@@ -94,9 +94,9 @@ std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport&
 // constraint (no single arc).
 std::vector<Vec3> dragArc(const ArcballDrag& drag, int points);
 
-// The time T every pane shows: k while key k is dragged (each pane then shows the dragged key
-// itself, solid, so the cube follows the mouse at any T; with two keys α = 0 for A, 1 for B),
-// else state.time clamped to [0, N−1].
+// The time T every pane shows: t_k (keyTime) while key k is dragged (each pane then shows the
+// dragged key itself, solid, so the cube follows the mouse at any T; with two keys α = 0 for A,
+// 1 for B), else state.time clamped to [0, endTime].
 double shownTime(const AppState& state);
 
 // The Rbt a drag with this target moves: keys[key] (clamped to the last key) or the eye.
@@ -173,7 +173,7 @@ struct QuatPowerReadout {
     double theta = 0.0;    // 2·atan2(|v|, w) of powered
     Quat power = Quat::identity();  // [cos(uθ/2), â sin(uθ/2)]
     Quat q = Quat::identity();      // power · R_i
-    std::optional<std::size_t> antipodeOfKey;  // q = −keys[k] exactly, at T = k
+    std::optional<std::size_t> antipodeOfKey;  // q = −keys[k] exactly, at T = t_k
     // The lines, each short and breakable at its spaces:
     std::string formula;           // "q(α) = (R_b R_a⁻¹)^α R_a"
     std::string transitionName;    // "T = R_b R_a⁻¹" (printed with T)
@@ -253,14 +253,18 @@ inline constexpr std::string_view kBezierBeforeName = "c_{i+1}⁻";  // math/spl
 
 // The quaternion pane's |ω⃗′| plot with more than two keys: what `rotlab calc spline
 // --samples K` prints as angular_acceleration, |ω⃗′(T_j)| = |sampleAt(spline, T_j).
-// angularAcceleration| at T_j = j (N−1)/(K−1), K = accelerationSampleCount(N) (each key a
-// sample, with the derivatives of the segment it starts), for state.scheme. One y-axis for
-// every scheme on these keys: `axis` = niceAxisTop of the largest |ω⃗′| of Catmull-Rom and
-// squad (slerp's is 0 within a segment), so the three plots compare by height. Piecewise
-// slerp's ω⃗ is constant on a segment and jumps at each interior key k by
-// Δω = |ω⃗_k − ω⃗_{k−1}| (ω⃗_i = 2 log(T_i^±) of the segment's powered transition, state.path's
+// angularAcceleration| at T_j = t_0 + j (t_{N−1} − t_0)/(K−1), K = accelerationSampleCount(N)
+// (uniform keys: each key a sample, with the derivatives of the segment it starts), for
+// state.scheme at the keys' times. One y-axis for every scheme on these keys: `axis` =
+// niceAxisTop of the largest |ω⃗′| of Catmull-Rom and squad at the same times (slerp's is 0
+// within a segment), so the three plots compare by height. Piecewise slerp's ω⃗ is constant on
+// a segment and jumps at each interior key k by Δω = |ω⃗_k − ω⃗_{k−1}|
+// (ω⃗_i = 2 log(T_i^±)/(t_{i+1} − t_i), T_i^± the segment's powered transition, state.path's
 // way): an unbounded |ω⃗′| that `jumps` gives as jumps (drawn as markers), never as a height.
-// K = (N−1) ⌈64/(N−1)⌉ + 1: at least 65 samples, the keys among them.
+// Rad per unit T² (and per unit T for Δω); per second with the keys' own times.
+// K = min((N−1) ⌈64/(N−1)⌉ + 1, kMaxTimelineSamples + 1): at least 65 samples, the keys
+// among them up to 1,025 keys; past that evenly in time (a recording's thousands of keys cost
+// a bounded number of samples when they change).
 std::size_t accelerationSampleCount(std::size_t keyCount);
 // The smallest 1, 2 or 5 × 10ᵏ ≥ value (1e-12 for value ≤ 1e-12).
 double niceAxisTop(double value);

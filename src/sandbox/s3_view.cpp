@@ -43,13 +43,14 @@ S3View buildS3View(const AppState& state, const KeyCurves& curves, int samples) 
     s.shortArc = projectedSlerpArc(a, b, PowerPath::Short, n);
     s.longArc = projectedSlerpArc(a, b, PowerPath::Long, n);
     s.longHighlighted = state.path == PowerPath::Long;
-    // The panes' own rotations at T = i + t (with a spline scheme their channels follow it,
-    // so the curves are not lerps between A and B), lifted to S³ starting at A's sign.
+    // The panes' own rotations over the segment, T from t_i to t_{i+1} (with a spline scheme
+    // their channels follow it, so the curves are not lerps between A and B), lifted to S³
+    // starting at A's sign.
     const bool spline = state.keys.size() > 2 && state.scheme != SplineScheme::Slerp;
-    const double start = static_cast<double>(segment.index);
+    const double start = keyTime(state, segment.index), length = keyTime(state, segment.index + 1) - start;
     std::vector<Quat> matrix{a}, euler{a}, quat{a};
     for (int i = 1; i < n; ++i) {
-        const double time = start + static_cast<double>(i) / (n - 1);
+        const double time = start + length * static_cast<double>(i) / (n - 1);
         // Where M(T) is singular (no nearest rotation) the path breaks: keep the previous.
         const std::optional<Quat> m = nearestRotation(paneMatrixAt(state, curves, time).m);
         matrix.push_back(m ? *m : matrix.back());

@@ -28,7 +28,7 @@ struct S3View {
     std::optional<Vec3> keyA, keyB, minusA, minusB;  // images of A, B, −A, −B
     std::optional<Vec3> current, minusCurrent;       // Q(α) along state.path at T = shownTime, and −Q
     S3Polyline shortArc, longArc;  // slerp(A, B, t, Short / Long), t ∈ [0, 1]
-    // Each pane's own rotation over the segment, T = i + t (two keys: T = α = t):
+    // Each pane's own rotation over the segment, T = t_i + t (t_{i+1} − t_i) (two keys: T = α = t):
     S3Polyline matrixPath;         // nearestRotation(paneMatrixAt(T)), signs aligned from A
     S3Polyline eulerPath;          // paneEulerAt(T), signs aligned from A
     // More than two keys and a spline scheme: the quaternion pane's curve paneQuatAt(T), the

@@ -56,21 +56,26 @@ void speedPlot(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCach
     static const sandbox::AccelerationPlot kNoPlot{};
     const sandbox::AccelerationPlot& accel = acceleration ? curveCache.accelerationPlot(state) : kNoPlot;
     const bool jumps = !accel.jumps.empty();
+    // Slerp's jump markers crowd where keys are closer than a label ("Δω 0.12"): the largest alone.
+    const float plotWidth = std::max(ImGui::GetContentRegionAvail().x, 4.0f);
+    const bool crowdedJumps = jumps && accel.shortestSegment * plotWidth / end < 5.0 * ImGui::GetFontSize();
+    const std::string unit = sandbox::rateUnit(state);
+    const char* rate = unit.c_str();
     if (curve.undefinedAlpha) {
         textColoredf(kRedText, manyKeys ? "ω undefined at T = %.2f: det M = %.2g" : "ω undefined at α = %.2f: det M = %.2g",
                            *curve.undefinedAlpha, shown(curve.undefinedDet, 5e-13));
     } else if (acceleration && accel.pending) {
-        textColoredf(kDimText, "ω per unit T: max %.2f; |ω′| when the drag ends", peak);
+        textColoredf(kDimText, "ω, %s: max %.2f; |ω′| when the drag ends", rate, peak);
+    } else if (acceleration && crowdedJumps) {
+        textColoredf(kDimText, "ω, %s: max %.2f; |ω′| (pink) 0 between keys, at a key ω jumps: ▲ the largest, Δω", rate,
+                     peak);
     } else if (acceleration && jumps) {
-        textColoredf(kDimText, "ω per unit T: max %.2f; |ω′| (pink) 0 between keys, at a key ω jumps by Δω (▲)",
-                           peak);
+        textColoredf(kDimText, "ω, %s: max %.2f; |ω′| (pink) 0 between keys, at a key ω jumps by Δω (▲)", rate, peak);
     } else if (acceleration) {
-        textColoredf(kDimText, "ω per unit T: max %.2f; |ω′| (pink) max %.2f, axis 0 … %g shared by the schemes",
-                           peak, accel.peak, accel.axis);
-    } else if (manyKeys) {
-        textColoredf(kDimText, "ω, rad per unit T: max %.2f", peak);
+        textColoredf(kDimText, "ω, %s: max %.2f; |ω′| (pink) max %.2f, axis 0 … %g %s shared by the schemes", rate, peak,
+                     accel.peak, accel.axis, sandbox::rateRateUnit(state).c_str());
     } else {
-        textColoredf(kDimText, "ω, rad per unit α: max %.2f", peak);
+        textColoredf(kDimText, "ω, %s: max %.2f", rate, peak);
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float font = ImGui::GetFontSize();
@@ -89,8 +94,10 @@ void speedPlot(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCach
     const double scale = std::max(1.1 * peak, 1e-3);
     auto xAt = [&](double time) { return lo.x + toFloat(time / end) * size.x; };
     if (manyKeys) {
-        for (std::size_t k = 1; k + 1 < state.keys.size(); ++k) {
-            const float x = xAt(static_cast<double>(k));
+        // A tick at each interior key's time; where keys crowd (closer than 3 pixels), one tick
+        // for a run of them.
+        for (const double time : sandbox::interiorKeyTimes(state, 3.0 * end / std::max(size.x, 1.0f))) {
+            const float x = xAt(time);
             draw->AddLine({x, lo.y}, {x, hi.y}, kKeyTick, 1.0f);
         }
     }
@@ -127,15 +134,21 @@ void speedPlot(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCach
         std::snprintf(label, sizeof label, "|ω′| %g", accel.axis);
         const ImVec2 labelSize = ImGui::CalcTextSize(label);
         draw->AddText({hi.x - labelSize.x - pad, lo.y + pad}, kAcceleration, label);
-        // Slerp's jumps: a marker at each key (ω⃗ is discontinuous there), with Δω.
-        for (const sandbox::AccelerationPlot::Jump& j : accel.jumps) {
-            const float x = xAt(static_cast<double>(j.key));
+        // Slerp's jumps: a marker at each key (ω⃗ is discontinuous there), with Δω; where the
+        // keys are closer than a label's width, the largest jump's alone.
+        const auto marker = [&](const sandbox::AccelerationPlot::Jump& j) {
+            const float x = xAt(sandbox::keyTime(state, j.key));
             const float h = 0.5f * font;
             draw->AddTriangleFilled({x, bottom - h}, {x - 0.4f * h, bottom}, {x + 0.4f * h, bottom}, kAcceleration);
             std::snprintf(label, sizeof label, "Δω %.2f", j.jump);
             const float width = ImGui::CalcTextSize(label).x;
             const float textX = std::clamp(x - 0.5f * width, lo.x, hi.x - width);
             draw->AddText({textX, bottom - h - font}, kAcceleration, label);
+        };
+        if (crowdedJumps) {
+            marker(accel.jumps[accel.largestJump]);
+        } else {
+            for (const sandbox::AccelerationPlot::Jump& j : accel.jumps) marker(j);
         }
     }
     const float x = xAt(sandbox::shownTime(state));

@@ -1,6 +1,8 @@
 // The Euler pane's readout, gimbal rings and turns one by one (sandbox/euler_view.h).
 #include "sandbox/euler_view.h"
 
+#include "sandbox/pane_view.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -133,6 +135,25 @@ TEST(TurnsOneByOne, IntrinsicTurnsAboutTheMovedAxisExtrinsicAboutTheFixedOne) {
     EXPECT_LT(quatDistance(ex.rotation, euler(90, 20, 0, extrinsic(EulerOrder::XYZ))), 1e-15);
     // Step 0 is the identity.
     EXPECT_LT(quatDistance(turnsOneByOne(intrinsic(EulerOrder::XYZ), a, 0.0).rotation, Quat{1, 0, 0, 0}), 1e-15);
+}
+
+TEST(EulerReadout, WithTheKeysTimesOmegaAndTheAngleRateArePerSecondOnEverySegment) {
+    // Keys at 0, 0.5 and 2.5 s. At T = 2.2 s (segment 1, past the first second) the object
+    // turns; ‖de/dT‖ = ‖e_C − e_B‖ / 2 s, and ω is the turn's rate by a small difference.
+    AppState s;
+    s.keys = {Rbt::identity(), Rbt::fromRotation(euler(20, 10, 0)), Rbt::fromRotation(euler(60, 30, 40))};
+    s.keyTimes = {0.0, 0.5, 2.5};
+    s.scheme = SplineScheme::Slerp;
+    s.time = 2.2;
+    const EulerReadout r = eulerReadout(s);
+    const Vec3 eB = toEuler(s.keys[1].r, s.euler).angles, eC = toEuler(s.keys[2].r, s.euler).angles;
+    EXPECT_NEAR(r.angleRate, glm::length(eC - eB) / 2.0, 1e-12);
+    constexpr double d = 1e-3;
+    const double omega = angleBetween(normalize(paneEulerAt(s, 2.2 - d).q), normalize(paneEulerAt(s, 2.2 + d).q)) / (2 * d);
+    EXPECT_GT(omega, 0.1);
+    EXPECT_NEAR(r.omega, omega, 1e-5 * omega);
+    ASSERT_TRUE(r.ratio.has_value());
+    EXPECT_NEAR(*r.ratio, r.angleRate / r.omega, 1e-12);
 }
 
 }  // namespace

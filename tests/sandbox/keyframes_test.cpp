@@ -257,6 +257,34 @@ TEST(KeyCurves, PiecewiseSlerpsAngularVelocityJumpsAtTheKeysCatmullRomsDoesNot) 
     EXPECT_LT(crAtKeys, 0.25 * slerpAtKeys);
 }
 
+TEST(KeyTimes, InteriorKeyTimesAreEveryInteriorKeyOrOneForEachRunCloserThanTheGap) {
+    AppState s;
+    s.keys.assign(6, Rbt::identity());
+    s.keyTimes = {0.0, 0.1, 0.15, 0.2, 1.0, 2.0};
+    EXPECT_EQ(interiorKeyTimes(s, 0.0), (std::vector<double>{0.1, 0.15, 0.2, 1.0}));
+    EXPECT_EQ(interiorKeyTimes(s, 0.08), (std::vector<double>{0.1, 0.2, 1.0}));
+    EXPECT_EQ(interiorKeyTimes(s, 5.0), (std::vector<double>{0.1}));
+    s.keyTimes.clear();  // uniform: every m-th key
+    EXPECT_EQ(interiorKeyTimes(s, 1.0), (std::vector<double>{1, 2, 3, 4}));
+    EXPECT_EQ(interiorKeyTimes(s, 1.5), (std::vector<double>{1, 3}));
+    EXPECT_EQ(interiorKeyTimes(s, 1e300), (std::vector<double>{1}));
+    EXPECT_EQ(rateUnit(s), "rad per unit T");
+    s.keys.resize(2);
+    EXPECT_TRUE(interiorKeyTimes(s, 0.0).empty());
+    EXPECT_EQ(rateUnit(s), "rad per unit α");
+}
+
+TEST(KeyTimes, ThinnedTicksOfAHundredThousandKeysAreBoundedByTheGap) {
+    AppState s;
+    s.keys.assign(100000, Rbt::identity());
+    s.keyTimes.resize(s.keys.size());
+    for (std::size_t k = 0; k < s.keyTimes.size(); ++k) s.keyTimes[k] = 0.01 * static_cast<double>(k);
+    const std::vector<double> ticks = interiorKeyTimes(s, endTime(s) / 500.0);
+    EXPECT_LE(ticks.size(), 501u);
+    EXPECT_GE(ticks.size(), 400u);
+    for (std::size_t i = 1; i < ticks.size(); ++i) EXPECT_GE(ticks[i] - ticks[i - 1], endTime(s) / 500.0 - 1e-9);
+}
+
 }  // namespace
 }  // namespace rotlab::sandbox
 

@@ -238,6 +238,85 @@ TEST(PaneView, EverySchemesAccelerationPlotSharesOneAxisAboveTheFiniteSchemesPea
     EXPECT_GT(std::abs(peakCatmullRom - peakSquad), 0.05 * axis);
 }
 
+// Three keys at a recording's uneven times: 1.2 rad about x in 0.5 s, then 1.2 rad about y
+// in 2 s.
+AppState unevenlyTimedTurns() {
+    AppState s;
+    const Quat b = fromAxisAngle({1.0, 0.0, 0.0}, 1.2);
+    s.keys = {Rbt::fromRotation(Quat::identity()), Rbt::fromRotation(b),
+              Rbt::fromRotation(fromAxisAngle({0.0, 1.0, 0.0}, 1.2) * b)};
+    s.keyTimes = {0.0, 0.5, 2.5};
+    return s;
+}
+
+TEST(PaneView, WithTheKeysTimesSlerpsJumpIsInRadiansPerSecond) {
+    // ω⃗_0 = 1.2 x̂ / 0.5 s = 2.4 x̂, ω⃗_1 = 1.2 ŷ / 2 s = 0.6 ŷ: Δω = √(2.4² + 0.6²) rad/s.
+    AppState s = unevenlyTimedTurns();
+    s.scheme = SplineScheme::Slerp;
+    const AccelerationPlot plot = accelerationPlot(s);
+    ASSERT_EQ(plot.jumps.size(), 1u);
+    EXPECT_NEAR(plot.jumps[0].jump, std::hypot(2.4, 0.6), 1e-12);
+    EXPECT_EQ(plot.shortestSegment, 0.5);
+    EXPECT_EQ(rateUnit(s), "rad/s");
+    EXPECT_EQ(rateRateUnit(s), "rad/s²");
+}
+
+TEST(PaneView, WithTheKeysTimesTheSharedAccelerationAxisIsTheSchemesAtThoseTimes) {
+    AppState s = unevenlyTimedTurns();
+    s.keys.push_back(Rbt::fromRotation(fromAxisAngle({0.0, 0.0, 1.0}, 0.4)));
+    s.keyTimes.push_back(2.6);
+    std::vector<Quat> rotations;
+    for (const Rbt& key : s.keys) rotations.push_back(key.r);
+    const std::size_t count = accelerationSampleCount(s.keys.size());
+    double peak = 0.0;
+    for (const SplineScheme scheme : {SplineScheme::CatmullRom, SplineScheme::Squad})
+        for (const SplineSample& sample : sampleEvenly(makeQuatSpline(rotations, scheme, s.keyTimes), count))
+            peak = std::max(peak, glm::length(sample.angularAcceleration));
+    for (const SplineScheme scheme : {SplineScheme::Slerp, SplineScheme::CatmullRom, SplineScheme::Squad}) {
+        s.scheme = scheme;
+        const AccelerationPlot plot = accelerationPlot(s);
+        EXPECT_EQ(plot.axis, niceAxisTop(peak)) << toString(scheme);
+        EXPECT_EQ(plot.times.front(), 0.0);
+        EXPECT_EQ(plot.times.back(), 2.6) << "sampled over the keys' seconds";
+    }
+}
+
+TEST(PaneView, TheAccelerationSamplesOfAThousandsOfKeysRecordingAreBounded) {
+    EXPECT_EQ(accelerationSampleCount(1025), 1025u);  // up to 1,025 keys: each key a sample
+    EXPECT_EQ(accelerationSampleCount(5000), kMaxTimelineSamples + 1);
+    EXPECT_EQ(accelerationSampleCount(100000), kMaxTimelineSamples + 1);
+}
+
+TEST(PaneView, WhileAKeyOfARecordingIsDraggedEveryPaneShowsItAtItsOwnTime) {
+    AppState s = unevenlyTimedTurns();
+    s.drag = ActiveDrag{};
+    s.drag->target = DragTarget::Key;
+    s.drag->key = 1;
+    EXPECT_EQ(shownTime(s), 0.5);
+    const Quat q = paneQuatAt(s, shownTime(s));
+    EXPECT_NEAR(angleBetween(normalize(q), s.keys[1].r), 0.0, 1e-12);
+}
+
+TEST(QuatPowerReadout, WithTheKeysTimesUIsTheFractionOfTheSegmentsSeconds) {
+    AppState s = unevenlyTimedTurns();
+    s.time = 1.0;  // segment 1, (1 − 0.5)/2 = 0.25 of the way
+    const QuatPowerReadout r = quatPowerReadout(s);
+    EXPECT_EQ(r.segment, 1u);
+    EXPECT_DOUBLE_EQ(r.u, 0.25);
+    EXPECT_NE(r.formula.find("u = (T − t_i)/(t_{i+1} − t_i)"), std::string::npos) << r.formula;
+}
+
+TEST(QuatPowerReadout, AtARecordedKeysTimeItsAntipodeIsNamedWithTheTime) {
+    // The last key on the far hemisphere: the short way from B ends at −C, at C's 2.5 s.
+    AppState s = unevenlyTimedTurns();
+    s.keys[2].r = -s.keys[2].r;
+    s.time = 2.5;
+    const QuatPowerReadout r = quatPowerReadout(s);
+    ASSERT_TRUE(r.antipodeOfKey.has_value());
+    EXPECT_EQ(*r.antipodeOfKey, 2u);
+    EXPECT_EQ(r.antipode, "q(2.5 s) = −C: the same rotation as C");
+}
+
 TEST(PaneView, WhileAKeyIsDraggedTheAccelerationPlotWaitsForTheRelease) {
     AppState s;
     s.keys.push_back(Rbt::fromRotation(fromAxisAngle({0.0, 0.0, 1.0}, 0.7)));

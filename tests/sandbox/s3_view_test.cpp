@@ -110,5 +110,22 @@ TEST(S3View, TheLegendListsAMarkerAgainOnceItIsOnScreen) {
     EXPECT_TRUE(listed(s3Legend(scene, s), "rings −A, −B, −Q(α)"));
 }
 
+TEST(S3View, WithTheKeysTimesThePanesPathsRunOverTheSegmentsSeconds) {
+    // Segment 1 runs from 0.25 s to 3 s: the Euler pane's path ends at key C itself (or its
+    // antipode, the signs being aligned from B), not at whatever the pane shows at T = 2.
+    AppState s;
+    s.keys = {Rbt::identity(), Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 0.8)),
+              Rbt::fromRotation(fromAxisAngle(glm::normalize(Vec3{0.3, 1.0, 0.2}), 1.6))};
+    s.keyTimes = {0.0, 0.25, 3.0};
+    s.time = 1.0;
+    const S3View view = buildS3View(s, buildKeyCurves(s), 33);
+    ASSERT_FALSE(view.eulerPath.empty());
+    ASSERT_TRUE(view.eulerPath.back().has_value());
+    const Vec3 end = *view.eulerPath.back();
+    const double toC = std::min(glm::length(end - stereographic(s.keys[2].r).value_or(Vec3{1e9})),
+                                glm::length(end - stereographic(-s.keys[2].r).value_or(Vec3{1e9})));
+    EXPECT_LT(toC, 1e-9);
+}
+
 }  // namespace
 }  // namespace rotlab::sandbox
