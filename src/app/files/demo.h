@@ -34,9 +34,9 @@
 namespace rotlab::app {
 
 inline constexpr Vec2 kDemoWindowSize{1600.0, 900.0};
-// A demo file is a state file: at most kMaxStateBytes, checked on its raw bytes (its "input"
-// included, so no demo file can hold a script past kMaxScriptBytes either).
-inline constexpr std::size_t kMaxDemoBytes = kMaxStateBytes;
+// A demo file is a state file of a lesson: at most 1 MiB, checked on its raw bytes (its
+// "input" included, so no demo file can hold a script past kMaxScriptBytes either).
+inline constexpr std::size_t kMaxDemoBytes = std::size_t{1} << 20;
 // A circle-form offset is at most this many radii from the centre.
 inline constexpr double kMaxDemoOffsetRadii = 100.0;
 

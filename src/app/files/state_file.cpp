@@ -257,6 +257,8 @@ class DuplicateMemberCheck : public nlohmann::json_sax<json> {
 public:
     // The first duplicate's field, if any.
     const std::optional<std::string>& duplicate() const { return duplicate_; }
+    // Whether the text nests deeper than kMaxStateDepth (the check stopped there).
+    bool tooDeep() const { return tooDeep_; }
 
     bool null() override { return scalar(); }
     bool boolean(bool) override { return scalar(); }
@@ -291,6 +293,10 @@ private:
     };
     bool open(bool object) {
         scalar();  // an element of the enclosing array
+        if (levels_.size() >= kMaxStateDepth) {
+            tooDeep_ = true;
+            return false;
+        }
         levels_.push_back({object, {}, {}, 0});
         return true;
     }
@@ -314,6 +320,7 @@ private:
 
     std::vector<Level> levels_;
     std::optional<std::string> duplicate_;
+    bool tooDeep_ = false;
 };
 
 // The JSON text parsed; a member given twice is refused, naming it.
@@ -321,6 +328,7 @@ json parseJsonOnce(const std::string& jsonText) {
     DuplicateMemberCheck check;
     json::sax_parse(jsonText, &check);
     if (check.duplicate()) fail(*check.duplicate(), "given twice (each member may appear once)");
+    if (check.tooDeep()) fail("(text)", "nested deeper than " + std::to_string(kMaxStateDepth) + " levels");
     try {
         return json::parse(jsonText);
     } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999

@@ -38,7 +38,12 @@
 namespace rotlab::app {
 
 // The state's ranges, checked at load (the names are the JSON members):
-inline constexpr std::size_t kMaxStateBytes = 1 << 20;  // a state file or a pasted state
+// A state file or a pasted state: room for kMaxKeys keys and their times at 17 digits (at
+// most about 210 bytes a key; tests/app/files/state_file_test.cpp checks the bound).
+inline constexpr std::size_t kMaxStateBytes = std::size_t{32} << 20;
+// Arrays and objects nested in a state's text at most (the depth 1 MiB could hold; a state
+// itself is 4 deep): memory for the nesting stays what a 1 MiB text would need.
+inline constexpr std::size_t kMaxStateDepth = std::size_t{1} << 19;
 inline constexpr double kMinStateFontSize = 10.0;       // font_size, as --font-size and the
 inline constexpr double kMaxStateFontSize = 48.0;       //   window's +/- (ui kMin/kMaxFontSize)
 inline constexpr double kMaxStateTranslation = 1e6;     // |each coordinate| of keys.*.t, eye.t
@@ -48,12 +53,12 @@ inline constexpr double kMaxStateTranslation = 1e6;     // |each coordinate| of 
 inline constexpr std::size_t kMaxCardTitleBytes = 256;   // card.title
 inline constexpr std::size_t kMaxCardTextBytes = 4096;   // card.text
 inline constexpr std::size_t kMaxCardClaimBytes = 1024;  // card.claim
-// keys: 2 … sandbox::kMaxKeys (sandbox::kMinKeys, kMaxKeys; a file of that many is past kMaxStateBytes:
-// the bytes limit the larger); key_times (version 3): null or one per key, 0 first, strictly
+// keys: 2 … sandbox::kMaxKeys (sandbox::kMinKeys, kMaxKeys; kMaxStateBytes holds that many at
+// 17 digits); key_times (version 3): null or one per key, 0 first, strictly
 // increasing; time ∈ [0, N−1] or [0, the last key time] (version 1's alpha ∈ [0, 1], as
 // --alpha); selected a whole number in [0, N−1]; quaternions non-zero (normalized);
-// last_drag.v0/v1 non-zero (normalized); every number finite; no member given twice in
-// one object (refused naming it: "state: version: given twice").
+// last_drag.v0/v1 non-zero (normalized); every number finite; at most kMaxStateDepth levels
+// of nesting; no member given twice in one object (refused naming it: "state: version: given twice").
 
 // Parses the JSON text and validates the whole state (one place for --state, the window's
 // Ctrl+V and any other way a state comes in); throws UsageError naming the field ("state: keys.a.q: expected 4

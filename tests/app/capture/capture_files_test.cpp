@@ -68,7 +68,7 @@ TEST(CaptureFiles, ADemoOrStateFromAnEndlessFileStopsAtItsLimit) {
     expectOneLineRefusal(runRotlab(capture(folder, {"--demo", "/dev/zero"})),
                          "demo file '/dev/zero': too large (a demo file is at most 1048576 bytes)");
     expectOneLineRefusal(runRotlab(capture(folder, {"--state", "/dev/zero"})),
-                         "state file '/dev/zero': too large (a state file is at most 1048576 bytes)");
+                         "state file '/dev/zero': too large (a state file is at most 33554432 bytes)");
     expectOneLineRefusal(runRotlab(capture(folder, {"--input", "/dev/zero"})),
                          "--input '/dev/zero': too large (a script is at most 4194304 bytes)");
     // A key file is read line by line: an endless one stops at its first line too long.

@@ -413,10 +413,53 @@ TEST_F(StateFileOnDisk, TheSizeLimitIsOnTheRawBytesAndNamesTheLimit) {
     const std::string path = (dir_ / "padded.json").string();
     {
         std::ofstream out(path, std::ios::binary);
-        out << "{\"version\": 1" << std::string(3'000'000, ' ') << "}";
+        out << "{\"version\": 1" << std::string(rotlab::app::kMaxStateBytes, ' ') << "}";
     }
     EXPECT_EQ(usageErrorOf([&] { rotlab::app::loadStateFile(path); }),
-              "state file '" + path + "': too large (a state file is at most 1048576 bytes)");
+              "state file '" + path + "': too large (a state file is at most 33554432 bytes)");
+}
+
+// A recording's keys at 17 digits, each number as long as a double prints: `count` keys with
+// their times.
+AppState longestKeys(std::size_t count) {
+    AppState s;
+    s.keys.clear();
+    for (std::size_t k = 0; k < count; ++k) {
+        const double tiny = -1.2345678901234567e-200;
+        s.keys.push_back(Rbt{{tiny, tiny, tiny}, Quat{1.0, tiny, tiny, tiny}});
+        s.keyTimes.push_back(k == 0 ? 0.0 : 1234.5678901234567 + 0.1234567890123457 * static_cast<double>(k));
+    }
+    s.time = 0.0;
+    return s;
+}
+
+TEST(StateFile, AStateOfAsManyKeysAsTheWindowHoldsFitsTheFileLimit) {
+    // The bytes a key adds, at its longest, measured on 1,000 and 2,000 keys.
+    const std::size_t thousand = rotlab::app::stateFileText(longestKeys(1000)).size();
+    const std::size_t perKey = (rotlab::app::stateFileText(longestKeys(2000)).size() - thousand) / 1000;
+    EXPECT_GE(perKey, 150u);
+    EXPECT_LE(thousand + perKey * (rotlab::sandbox::kMaxKeys - 1000), rotlab::app::kMaxStateBytes);
+}
+
+TEST_F(StateFileOnDisk, AStateOfTenThousandRecordedKeysRoundTripsExactly) {
+    // Past what a 1 MiB limit held (about 5,000 keys): --state-out's file loads again.
+    const AppState saved = longestKeys(10000);
+    const std::string path = (dir_ / "recording.json").string();
+    rotlab::app::saveStateFile(path, saved);
+    ASSERT_GT(std::filesystem::file_size(path), std::size_t{1} << 20);
+    const AppState loaded = rotlab::app::loadStateFile(path);
+    ASSERT_EQ(loaded.keys.size(), saved.keys.size());
+    EXPECT_EQ(loaded.keyTimes, saved.keyTimes);
+    for (std::size_t k = 0; k < saved.keys.size(); ++k) {
+        ASSERT_EQ(loaded.keys[k].t, saved.keys[k].t) << k;
+        ASSERT_TRUE(loaded.keys[k].r == saved.keys[k].r) << k;
+    }
+}
+
+TEST(StateFile, NestingDeeperThanTheDepthLimitIsRefusedNamingTheLimit) {
+    const std::size_t depth = rotlab::app::kMaxStateDepth + 1;
+    const std::string deep = R"({"version": 1, "x": )" + std::string(depth, '[') + std::string(depth, ']') + "}";
+    EXPECT_EQ(usageErrorOf([&] { rotlab::app::parseState(deep); }), "state: (text): nested deeper than 524288 levels");
 }
 
 TEST_F(StateFileOnDisk, AFileStartingWithAUtf8ByteOrderMarkLoads) {
