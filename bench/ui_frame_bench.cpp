@@ -5,9 +5,9 @@
 // is timed twice (vsync off): rendered (from input to glFinish) and presented (to after
 // glfwSwapBuffers, which under Xvfb copies the 1600x900 frame to the X server); prints medians
 // and their ratio. The two cases take turns, ten counted frames at a time (takeTurns).
-//   ui_frame_bench [FRAMES] [s3|no-rings|keys5]   (default 200 measured frames per case, after 20
-//   warm-up frames; "s3": the S³ view in the quaternion pane's place, the drag turning it;
-//   "keys5": five keys, the timeline shown)
+//   ui_frame_bench [FRAMES] [s3|no-rings|keys5|keys5000]   (default 200 measured frames per case,
+//   after 20 warm-up frames; "s3": the S³ view in the quaternion pane's place, the drag turning
+//   it; "keys5": five keys, the timeline shown; "keys5000": a recording's 5,000 timed keys)
 // BENCH_ONLY=full or BENCH_ONLY=demo runs one case only (scripts/bench-frame-instructions.sh
 // counts a case's instructions per frame under callgrind: a figure a busy machine can't blur).
 // Under callgrind --collect-atstart=no only the counted frames' rendering (input to glFinish)
@@ -35,6 +35,7 @@
 #include <cstdlib>
 #include <exception>
 #include <functional>
+#include <numbers>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -159,6 +160,28 @@ int main(int argc, char** argv) {
                           Rbt::fromRotation(fromAxisAngle({1.0, 0.0, 0.0}, 2.0)),
                           Rbt::fromRotation(fromAxisAngle({0.0, 0.0, 1.0}, 1.0)), state.keys[0]};
             state.time = 1.5;
+        }
+        // "keys5000": a recording's 5,000 poses at uneven times (25 to 35 ms apart) on a
+        // Catmull-Rom spline, the cube travelling a loop: the timeline as a strip, the plots'
+        // ticks and the key dots thinned, the trails and |ω′| over the whole recording.
+        if (argc > 2 && std::string_view(argv[2]) == "keys5000") {
+            state.keys.clear();
+            state.keyTimes.clear();
+            double time = 0.0;
+            // One loop of a 0.6 radius while turning up to 3 rad about a wandering axis, as a
+            // handheld camera's recording might.
+            for (int k = 0; k < 5000; ++k) {
+                const double s = 2.0 * std::numbers::pi * k / 4999.0;
+                state.keys.push_back(Rbt{{0.6 * std::cos(s), 0.15 * std::sin(3.0 * s), 0.6 * std::sin(s)},
+                                         normalize(fromAxisAngle(glm::normalize(Vec3{0.3 * std::sin(s), 1.0, 0.3 * std::cos(2.0 * s)}), 0.48 * s))});
+                state.keyTimes.push_back(time);
+                time += 0.025 + 0.01 * ((k * 7919) % 11) / 10.0;
+            }
+            state.scheme = SplineScheme::CatmullRom;
+            state.time = 0.4 * state.keyTimes.back();
+            // The drag turns the eye around the recording (a key dragged rebuilds its curves:
+            // BENCH_KEY_DRAG=1 measures that instead).
+            if (!std::getenv("BENCH_KEY_DRAG")) state.target = sandbox::DragTarget::Eye;
         }
 
         // The full UI, dragging in the quaternion pane the whole time (the overlay drawn).

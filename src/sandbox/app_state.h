@@ -64,7 +64,7 @@ struct LastDrag {
 // with two keys) it loops to 0, ping-pongs, or stops.
 struct Playback {
     bool playing = false;
-    double speed = 0.25;  // keys per second (α per second with two keys)
+    double speed = 0.25;  // keys per second (α per second with two keys; × real time with keyTimes)
     bool loop = true;
     bool pingPong = false;
     int direction = +1;  // ping-pong's current direction

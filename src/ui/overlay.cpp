@@ -70,22 +70,14 @@ void drawSeparators(ImDrawList* draw, const sandbox::Layout& layout) {
     }
 }
 
-// More than two keys: each key's point on the trail, t_k + R(c_k) (kTrailAxisLength e_axis),
-// as a dot (every pane's trail passes through it: each scheme interpolates the keys), the
-// selected key's ringed. With two keys the trail's ends are the keys and nothing is drawn.
+// More than two keys: each key's point on the trail as a dot (every pane's trail passes through
+// it: each scheme interpolates the keys), the selected key's ringed, one dot a dot's width
+// where keys crowd (sandbox::keyDots). With two keys the trail's ends are the keys.
 void drawKeyDots(ImDrawList* draw, const sandbox::AppState& state, const Viewport& vp, float font) {
-    if (state.keys.size() <= 2) return;
-    const sandbox::PaneCamera camera = sandbox::paneCamera(state.eye, vp);
-    Vec3 tip{0.0};
-    tip[sandbox::trailAxis(state)] = sandbox::kTrailAxisLength;
-    for (std::size_t k = 0; k < state.keys.size(); ++k) {
-        const Rbt& key = state.keys[k];
-        const Vec3 p = key.t + rotate(key.r, tip);
-        const std::optional<ScreenCircle> c = screenCircle(p, 0.01, camera.view, camera.projection, vp);
-        if (!c) continue;
-        const ImVec2 at = toImVec(c->center);
+    for (const sandbox::KeyDot& dot : sandbox::keyDots(state, vp, 0.56 * font)) {
+        const ImVec2 at = toImVec(dot.pixel);
         draw->AddCircleFilled(at, 0.28f * font, IM_COL32(255, 255, 255, 230), 8);
-        if (k == state.selectedKey) draw->AddCircle(at, 0.5f * font, IM_COL32(255, 217, 51, 255), 12, 2.0f);
+        if (dot.selected) draw->AddCircle(at, 0.5f * font, IM_COL32(255, 217, 51, 255), 12, 2.0f);
     }
 }
 

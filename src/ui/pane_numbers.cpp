@@ -94,9 +94,11 @@ void speedPlot(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCach
     const double scale = std::max(1.1 * peak, 1e-3);
     auto xAt = [&](double time) { return lo.x + toFloat(time / end) * size.x; };
     if (manyKeys) {
-        // A tick at each interior key's time; where keys crowd (closer than 3 pixels), one tick
-        // for a run of them.
-        for (const double time : sandbox::interiorKeyTimes(state, 3.0 * end / std::max(size.x, 1.0f))) {
+        // A tick at each interior key's time; where keys crowd (a recording's thousands), one
+        // tick at least 4 font sizes on from the last, as the timeline labels its keys.
+        const double perPixel = end / std::max(size.x, 1.0f);
+        const bool crowded = size.x < 6.0f * static_cast<float>(state.keys.size() - 1);  // under 6 px a key
+        for (const double time : sandbox::interiorKeyTimes(state, crowded ? 4.0 * font * perPixel : 0.0)) {
             const float x = xAt(time);
             draw->AddLine({x, lo.y}, {x, hi.y}, kKeyTick, 1.0f);
         }

@@ -65,8 +65,9 @@ void drawPlayAndSlider(sandbox::AppState& state, float sliderWidth, bool compact
     // α with two keys; the time T ∈ [0, N−1] with more (the same slider).
     const double end = sandbox::endTime(state);
     const bool twoKeys = state.keys.size() == 2;
+    // With the keys' own times T is in seconds, and says so.
     ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &state.time, &zero, twoKeys ? &one : &end,
-                        twoKeys ? "α = %.3f" : "T = %.3f");
+                        twoKeys ? "α = %.3f" : sandbox::hasKeyTimes(state) ? "T = %.3f s" : "T = %.3f");
 }
 
 // One toolbar group's widgets (the Alpha group: Play, the slider and the typed entry).
@@ -87,8 +88,12 @@ void drawGroup(sandbox::ToolbarGroup group, sandbox::AppState& state, const sand
         case sandbox::ToolbarGroup::Speed: {
             ImGui::SetNextItemWidth(5.0f * font);
             const double maxSpeed = 4.0;
+            // Keys (α) per second; with the keys' own times, seconds of the recording per
+            // second: "1.00×" plays it in real time.
+            const bool realTime = sandbox::hasKeyTimes(state);
             ImGui::SliderScalar("speed", ImGuiDataType_Double, &state.playback.speed, &zero,
-                                &maxSpeed, "%.2f/s");
+                                &maxSpeed, realTime ? "%.2f×" : "%.2f/s");
+            if (realTime && ImGui::IsItemHovered()) ImGui::SetTooltip("× real time (the keys' own seconds)");
             break;
         }
         case sandbox::ToolbarGroup::Loop: ImGui::Checkbox("loop", &state.playback.loop); break;

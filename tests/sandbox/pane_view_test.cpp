@@ -282,7 +282,7 @@ TEST(PaneView, WithTheKeysTimesTheSharedAccelerationAxisIsTheSchemesAtThoseTimes
 }
 
 TEST(PaneView, TheAccelerationSamplesOfAThousandsOfKeysRecordingAreBounded) {
-    EXPECT_EQ(accelerationSampleCount(1025), 1025u);  // up to 1,025 keys: each key a sample
+    EXPECT_EQ(accelerationSampleCount(kMaxTimelineSamples + 1), kMaxTimelineSamples + 1);  // each key a sample
     EXPECT_EQ(accelerationSampleCount(5000), kMaxTimelineSamples + 1);
     EXPECT_EQ(accelerationSampleCount(100000), kMaxTimelineSamples + 1);
 }
@@ -315,6 +315,31 @@ TEST(QuatPowerReadout, AtARecordedKeysTimeItsAntipodeIsNamedWithTheTime) {
     ASSERT_TRUE(r.antipodeOfKey.has_value());
     EXPECT_EQ(*r.antipodeOfKey, 2u);
     EXPECT_EQ(r.antipode, "q(2.5 s) = −C: the same rotation as C");
+}
+
+TEST(PaneView, KeyDotsAreOneAKeyApartAndOneACellWhereAThousandKeysCrowd) {
+    const Viewport pane{0.0, 0.0, 600.0, 500.0};
+    AppState s = unevenlyTimedTurns();
+    EXPECT_EQ(keyDots(s, pane, 10.0).size(), 3u);  // apart: every key
+    // 5,000 keys on one small loop: one dot a 10-pixel cell, the selected key's among them.
+    s.keys.clear();
+    s.keyTimes.clear();
+    for (int k = 0; k < 5000; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / 5000.0;
+        s.keys.push_back(Rbt{{0.3 * std::cos(a), 0.0, 0.3 * std::sin(a)}, Quat::identity()});
+    }
+    s.selectedKey = 1234;
+    const std::vector<KeyDot> dots = keyDots(s, pane, 10.0);
+    EXPECT_LT(dots.size(), 200u);
+    EXPECT_GT(dots.size(), 20u);
+    EXPECT_EQ(std::count_if(dots.begin(), dots.end(), [](const KeyDot& d) { return d.selected && d.key == 1234; }), 1);
+    for (std::size_t i = 0; i < dots.size(); ++i)
+        for (std::size_t j = i + 1; j < dots.size(); ++j) {
+            if (dots[i].selected || dots[j].selected) continue;
+            const bool sameCell = std::floor(dots[i].pixel.x / 10.0) == std::floor(dots[j].pixel.x / 10.0) &&
+                                  std::floor(dots[i].pixel.y / 10.0) == std::floor(dots[j].pixel.y / 10.0);
+            EXPECT_FALSE(sameCell) << dots[i].key << " and " << dots[j].key;
+        }
 }
 
 TEST(PaneView, WhileAKeyIsDraggedTheAccelerationPlotWaitsForTheRelease) {
