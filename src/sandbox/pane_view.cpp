@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <glm/common.hpp>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -114,6 +115,21 @@ AxisConstraint dragConstraint(const AppState& state, bool shift, bool ctrl) {
         case ConstraintPick::Z: return AxisConstraint::fixed(frame[2]);
     }
     return AxisConstraint::nearestOf(frame);
+}
+
+Rbt framingEye(const AppState& state) {
+    Vec3 lo{0.0}, hi{0.0};
+    for (std::size_t k = 0; k < state.keys.size(); ++k) {
+        lo = k == 0 ? state.keys[k].t : glm::min(lo, state.keys[k].t);
+        hi = k == 0 ? state.keys[k].t : glm::max(hi, state.keys[k].t);
+    }
+    const Vec3 centre = 0.5 * (lo + hi);
+    double radius = 0.0;
+    for (const Rbt& key : state.keys) radius = std::max(radius, glm::length(key.t - centre));
+    radius += kTrailAxisLength;
+    const double distance = 1.15 * radius / std::sin(0.5 * kFieldOfViewRadians);
+    const Vec3 back = rotate(state.eye.r, Vec3{0.0, 0.0, 1.0});  // the eye looks down its −z
+    return Rbt{centre + distance * back, state.eye.r};
 }
 
 std::optional<ScreenCircle> arcballCircle(const AppState& state, const Viewport& vp) {

@@ -48,6 +48,12 @@ struct PaneCamera {
 // makes kFieldOfViewRadians span the pane's shorter side.
 PaneCamera paneCamera(const Rbt& eye, const Viewport& paneViewport);
 
+// The eye that frames the whole trajectory (key F): R(E) kept, the eye moved back along its
+// own z axis from the centre c of the keys' positions' bounding box to the distance
+// d = 1.15 r / sin(fov/2) at which the sphere of radius r = max_k |t_k − c| + kTrailAxisLength
+// (every key's object and trail tip) fits across the pane's shorter side.
+Rbt framingEye(const AppState& state);
+
 // The arcball for the current target and frame (the notes' frames):
 //   target key, object-eye:  sphere on the key's origin, A = T(O) R(E), ArcballMode::Object
 //   target key, world-eye:   sphere at the world origin, A = R(E),     ArcballMode::Object

@@ -5,6 +5,7 @@
 #include "sandbox/input.h"
 #include "ui/panel_style.h"
 #include "sandbox/keyframes.h"
+#include "sandbox/pane_view.h"
 #include "ui/panels.h"
 
 #include <algorithm>
@@ -93,7 +94,8 @@ void handleShortcuts(sandbox::AppState& state, const sandbox::StateCodec& codec,
             case 'b': case 'B': sandbox::selectKeyTarget(state, 1); break;
             case 'e': case 'E': state.target = sandbox::DragTarget::Eye; break;
             case 'k': case 'K': sandbox::addKeyAtCurrentPose(state); break;
-            case 'f': case 'F':
+            case 'f': case 'F': state.eye = sandbox::framingEye(state); break;
+            case 'w': case 'W':
                 state.frame = state.frame == sandbox::ArcballFrame::ObjectEye ? sandbox::ArcballFrame::WorldEye
                                                                      : sandbox::ArcballFrame::ObjectEye;
                 break;

@@ -39,12 +39,13 @@ struct Shortcut {
     std::string_view keys;
     std::string_view action;
 };
-inline constexpr std::array<Shortcut, 22> kShortcuts = {{
+inline constexpr std::array<Shortcut, 23> kShortcuts = {{
     {"Space", "play / pause α"},
     {"A / B / E", "arcball target: key A, key B, the eye"},
     {"K", "add a key at the current pose (3 or more: the timeline)"},
     {"Delete", "delete the selected key (while more than two)"},
-    {"F", "arcball frame: object-eye ↔ world-eye"},
+    {"F", "frame the whole trajectory (the eye fits every key)"},
+    {"W", "arcball frame: object-eye ↔ world-eye"},
     {"P", "quaternion pane: short way ↔ long way"},
     {"G", "Euler pane: gimbal rings on / off"},
     {"T", "drag style: arcball ↔ trackball"},

@@ -342,6 +342,33 @@ TEST(PaneView, KeyDotsAreOneAKeyApartAndOneACellWhereAThousandKeysCrowd) {
         }
 }
 
+TEST(PaneView, TheFramingEyeShowsEveryKeysObjectInsideThePaneAndKeepsItsTurn) {
+    // A recorded path 40 units long, off to one side: from the default eye most of it is out of
+    // view; from the framing eye every key's position and trail tip projects inside the pane.
+    AppState s;
+    s.keys.clear();
+    for (int k = 0; k < 200; ++k) {
+        const double a = 0.05 * k;
+        s.keys.push_back(Rbt{{30.0 + 20.0 * std::cos(a), 2.0 * std::sin(3.0 * a), -10.0 + 15.0 * std::sin(a)},
+                             fromAxisAngle({0.0, 1.0, 0.0}, a)});
+    }
+    const Viewport pane{0.0, 0.0, 500.0, 400.0};
+    const auto inside = [&](const Rbt& eye) {
+        const PaneCamera camera = paneCamera(eye, pane);
+        int count = 0;
+        for (const Rbt& key : s.keys)
+            for (const Vec3& offset : {Vec3{0.0}, Vec3{kTrailAxisLength, 0.0, 0.0}, Vec3{0.0, 0.0, -kTrailAxisLength}}) {
+                const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(key.t + offset, 1.0);
+                if (clip.w > 0.0 && std::abs(clip.x / clip.w) < 1.0 && std::abs(clip.y / clip.w) < 1.0) ++count;
+            }
+        return count;
+    };
+    EXPECT_LT(inside(s.eye), 300);
+    const Rbt framed = framingEye(s);
+    EXPECT_EQ(inside(framed), 600);
+    EXPECT_TRUE(framed.r == s.eye.r) << "the eye keeps its turn";
+}
+
 TEST(PaneView, WhileAKeyIsDraggedTheAccelerationPlotWaitsForTheRelease) {
     AppState s;
     s.keys.push_back(Rbt::fromRotation(fromAxisAngle({0.0, 0.0, 1.0}, 0.7)));
