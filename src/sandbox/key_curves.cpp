@@ -3,15 +3,19 @@
 #include "sandbox/keyframes.h"
 #include "sandbox/pane_view.h"
 
+#include <cstring>
+#include <type_traits>
+
 namespace rotlab::sandbox {
 
 namespace {
 
-bool sameKeys(const std::vector<Rbt>& a, const std::vector<Rbt>& b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (a[i].t != b[i].t || !(a[i].r == b[i].r)) return false;
-    return true;
+// Bit for bit (a key whose −0 became +0 is rebuilt, which changes nothing): one memcmp, as the
+// panels ask for the curves several times a frame and a recording has thousands of keys.
+static_assert(std::is_trivially_copyable_v<Rbt> && sizeof(Rbt) == 7 * sizeof(double));
+template <class T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 }  // namespace
@@ -46,8 +50,8 @@ KeyCurveCache::Source KeyCurveCache::sourceOf(const AppState& state) {
 }
 
 bool KeyCurveCache::sameKeysAndScheme(const Source& source, const AppState& state) {
-    return source.built && source.scheme == state.scheme && sameKeys(source.keys, state.keys) &&
-           (hasKeyTimes(state) ? source.times == state.keyTimes : source.times.empty());
+    return source.built && source.scheme == state.scheme && sameBits(source.keys, state.keys) &&
+           (hasKeyTimes(state) ? sameBits(source.times, state.keyTimes) : source.times.empty());
 }
 
 const KeyCurves& KeyCurveCache::curves(const AppState& state) {

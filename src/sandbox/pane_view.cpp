@@ -388,21 +388,28 @@ std::vector<Vec3> paneTrail(const AppState& state, const KeyCurves& curves, Pane
     return points;
 }
 
-std::vector<KeyDot> keyDots(const AppState& state, const Viewport& vp, double cellPixels) {
-    std::vector<KeyDot> dots;
-    if (state.keys.size() <= 2) return dots;
-    const PaneCamera camera = paneCamera(state.eye, vp);
-    const Mat4 toClip = camera.projection * camera.view;
+std::vector<Vec3> keyTips(const AppState& state) {
+    std::vector<Vec3> tips;
+    if (state.keys.size() <= 2) return tips;
     Vec3 tip{0.0};
     tip[trailAxis(state)] = kTrailAxisLength;
+    tips.reserve(state.keys.size());
+    for (const Rbt& key : state.keys) tips.push_back(key.t + rotate(key.r, tip));
+    return tips;
+}
+
+std::vector<KeyDot> keyDots(const AppState& state, const std::vector<Vec3>& tips, const Viewport& vp, double cellPixels) {
+    std::vector<KeyDot> dots;
+    if (state.keys.size() <= 2 || tips.size() != state.keys.size()) return dots;
+    const PaneCamera camera = paneCamera(state.eye, vp);
+    const Mat4 toClip = camera.projection * camera.view;
     const double cell = std::max(cellPixels, 1.0);
     const auto columns = static_cast<std::size_t>(std::ceil(vp.width / cell)) + 1;
     const auto rows = static_cast<std::size_t>(std::ceil(vp.height / cell)) + 1;
     std::vector<bool> taken(columns * rows, false);
     const std::size_t selected = std::min(state.selectedKey, state.keys.size() - 1);
     for (std::size_t k = 0; k < state.keys.size(); ++k) {
-        const Rbt& key = state.keys[k];
-        const glm::dvec4 clip = toClip * glm::dvec4(key.t + rotate(key.r, tip), 1.0);
+        const glm::dvec4 clip = toClip * glm::dvec4(tips[k], 1.0);
         if (!(clip.w > 0.0)) continue;  // at or behind the eye
         const Vec2 pixel{vp.x + 0.5 * (clip.x / clip.w + 1.0) * vp.width, vp.y + 0.5 * (1.0 - clip.y / clip.w) * vp.height};
         const double cx = (pixel.x - vp.x) / cell, cy = (pixel.y - vp.y) / cell;

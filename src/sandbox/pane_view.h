@@ -215,7 +215,7 @@ std::string determinantText(double det);
 int trailAxis(const AppState& state);
 // The samples a trail or speed curve takes over the whole timeline: `perTwoKeys` with two keys
 // (the default counts), at least 16 per segment with more, at most kMaxTimelineSamples.
-inline constexpr std::size_t kMaxTimelineSamples = 256;
+inline constexpr std::size_t kMaxTimelineSamples = 128;
 int timelineSamples(const AppState& state, int perTwoKeys);
 // World points p(T) = t(T) + M(T) (kTrailAxisLength e_axis) for T = i (N−1)/(n−1), n =
 // timelineSamples(state, samples).
@@ -234,7 +234,15 @@ struct KeyDot {
     std::size_t key = 0;
     bool selected = false;
 };
-std::vector<KeyDot> keyDots(const AppState& state, const Viewport& paneViewport, double cellPixels);
+// The points t_k + R(c_k) (kTrailAxisLength e_axis), world coordinates, one per key; empty with
+// two keys. The same for every pane: computed once a frame.
+std::vector<Vec3> keyTips(const AppState& state);
+// The dots of `tips` (keyTips(state)) in one pane.
+std::vector<KeyDot> keyDots(const AppState& state, const std::vector<Vec3>& tips, const Viewport& paneViewport,
+                            double cellPixels);
+inline std::vector<KeyDot> keyDots(const AppState& state, const Viewport& paneViewport, double cellPixels) {
+    return keyDots(state, keyTips(state), paneViewport, cellPixels);
+}
 
 // Angular speed ω(T) ≈ angle(R(T_i), R(T_i+1)) / ΔT in radians per unit T (per unit α with two
 // keys), at timelineSamples(state, samples) intervals of [0, N−1]. For matrix lerp R is the
@@ -280,7 +288,7 @@ inline constexpr std::string_view kBezierBeforeName = "c_{i+1}⁻";  // math/spl
 // way): an unbounded |ω⃗′| that `jumps` gives as jumps (drawn as markers), never as a height.
 // Rad per unit T² (and per unit T for Δω); per second with the keys' own times.
 // K = min((N−1) ⌈64/(N−1)⌉ + 1, kMaxTimelineSamples + 1): at least 65 samples, the keys
-// among them up to 257 keys; past that evenly in time (a recording's thousands of keys cost
+// among them up to 129 keys; past that evenly in time (a recording's thousands of keys cost
 // a bounded number of samples when they change).
 std::size_t accelerationSampleCount(std::size_t keyCount);
 // The smallest 1, 2 or 5 × 10ᵏ ≥ value (1e-12 for value ≤ 1e-12).
