@@ -745,6 +745,29 @@ test('a key file dropped on the canvas loads as "Open keys…" loads it', async 
   await page.close();
 });
 
+test('a recording too long for an address leaves the address without a state and says so once', async () => {
+  // 6,000 TUM poses (about 2 MiB as a link): the page opens them, its address holds no state.
+  const rows = ['# timestamp tx ty tz qx qy qz qw'];
+  for (let k = 0; k < 6000; ++k) {
+    const a = 0.001 * k;
+    rows.push(`${(100 + 0.03 * k).toFixed(4)} ${Math.cos(a).toFixed(4)} 0.1000 ${Math.sin(a).toFixed(4)} 0 ${Math.sin(a / 2).toFixed(6)} 0 ${Math.cos(a / 2).toFixed(6)}`);
+  }
+  const file = path.join(work, 'long-recording.tum.txt');
+  writeFileSync(file, rows.join('\n') + '\n');
+  const { page, errors } = await openPage('#demo=short-way');
+  await sleep(300);
+  const input = await page.$('#keys-file');
+  await input.uploadFile(file);
+  const message = await poll(() => pageMessage(page), (m) => (m.shown && /address keeps no state/.test(m.text) ? m : undefined),
+                             (m) => `no message about the address: ${m && m.text}`);
+  assert.equal(message.text, 'the address keeps no state: 6000 keys make a link longer than 1 MiB (Ctrl+C copies the state)');
+  const hash = await poll(() => page.evaluate(() => location.hash), (h) => (h === '' ? h : undefined),
+                          (h) => `the address still holds ${String(h).slice(0, 40)}`);
+  assert.equal(hash, '');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a bad key file shows the command line\'s one-line message and keeps the state; warnings show as the command line prints them', async () => {
   const bad = path.join(work, 'bad-keys.txt');
   writeFileSync(bad, '# timestamp tx ty tz qx qy qz qw\n1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 zero 1\n');

@@ -79,6 +79,15 @@ std::string stateLinkHash(const sandbox::AppState& state) {
     return hash;
 }
 
+std::optional<std::string> stateLinkHashWithin(const sandbox::AppState& state, std::size_t maxBytes) {
+    // A key is at least {"t":[0,0,0],"q":[1,0,0,0]} (27 bytes before escaping).
+    constexpr std::size_t kLeastKeyBytes = 27;
+    if (state.keys.size() > maxBytes / kLeastKeyBytes) return std::nullopt;
+    std::string hash = stateLinkHash(state);
+    if (hash.size() > maxBytes) return std::nullopt;
+    return hash;
+}
+
 namespace {
 
 constexpr std::string_view kFallback = "; showing the default state instead";

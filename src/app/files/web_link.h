@@ -37,6 +37,13 @@ std::string_view linkPaneName(const sandbox::AppState& state);
 // when the state shows one pane alone.
 std::string stateLinkHash(const sandbox::AppState& state);
 
+// The longest address fragment the page writes (Chromium keeps addresses up to 2 MiB): past it
+// a state, a recording's thousands of keys, stays out of the address.
+inline constexpr std::size_t kMaxLinkBytes = std::size_t{1} << 20;
+// stateLinkHash(state) when it is at most `maxBytes` long, else nullopt; a state whose keys alone
+// could not fit (27 bytes a key at the least) is not serialized at all.
+std::optional<std::string> stateLinkHashWithin(const sandbox::AppState& state, std::size_t maxBytes = kMaxLinkBytes);
+
 struct LinkedState {
     sandbox::AppState state;
     // Empty when the hash was empty or read; otherwise one line for the page saying what was

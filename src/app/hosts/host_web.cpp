@@ -25,8 +25,10 @@ EM_JS(void, rotlab_set_canvas_size, (int width, int height), {
 EM_JS(char*, rotlab_location_hash, (), {
     return allocateUTF8(window.location.hash);
 });
+// An empty hash: the address without its fragment.
 EM_JS(void, rotlab_replace_hash, (const char* hash), {
-    history.replaceState(null, "", UTF8ToString(hash));
+    var fragment = UTF8ToString(hash);
+    history.replaceState(null, "", fragment === "" ? location.pathname + location.search : fragment);
 });
 EM_JS(char*, rotlab_location_href, (), {
     return allocateUTF8(window.location.href);

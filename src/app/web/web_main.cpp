@@ -36,6 +36,7 @@ struct WebApp {
     sandbox::AppState state;
     ui::Frame frame;
     std::string pageHash;   // what location.hash holds
+    bool linkTooLong = false;  // the state is past kMaxLinkBytes: the address holds none
     double sinceLinkCheck = 0.0;
     sandbox::FrameInput lastInput;
     TouchGestures touches;
@@ -49,8 +50,17 @@ WebApp* gApp = nullptr;
 // Settled: no drag, no slider or text field held; then the state is what the user chose.
 bool settled(const sandbox::AppState& state) { return !state.drag && !ImGui::IsAnyItemActive(); }
 
+// The address follows the state; a state too large for an address (a recording's thousands of
+// keys) leaves it empty, saying so once.
 void updatePageHash(WebApp& app) {
-    const std::string hash = stateLinkHash(app.state);
+    const std::optional<std::string> link = stateLinkHashWithin(app.state);
+    const std::string hash = link ? *link : std::string();
+    if (!link && !app.linkTooLong) {
+        showPageMessage("the address keeps no state: " + std::to_string(app.state.keys.size()) +
+                        " keys make a link longer than " + std::to_string(kMaxLinkBytes >> 20) +
+                        " MiB (Ctrl+C copies the state)");
+    }
+    app.linkTooLong = !link;
     if (hash == app.pageHash) return;
     app.pageHash = hash;
     replacePageHash(hash);

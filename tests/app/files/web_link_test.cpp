@@ -239,3 +239,25 @@ TEST(WebLink, AnUnknownPartABadPaneOrAPartTwiceIsTheDefaultStateAndOneLine) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(WebLink, AStateTooLongForAnAddressHasNoLinkAndOneThatFitsHasItsOwn) {
+    AppState s;
+    const std::string full = stateLinkHash(s);
+    EXPECT_EQ(rotlab::app::stateLinkHashWithin(s, full.size()), full);
+    EXPECT_EQ(rotlab::app::stateLinkHashWithin(s, full.size() - 1), std::nullopt);
+    // A recording of 50,000 keys is refused by its key count alone (no 10 MB serialized).
+    s.keys.assign(50000, rotlab::Rbt::identity());
+    s.keyTimes.clear();
+    s.time = 0.0;
+    EXPECT_EQ(rotlab::app::stateLinkHashWithin(s), std::nullopt);
+    // 2,000 identity keys fit 1 MiB, as they serialize.
+    s.keys.resize(2000);
+    const std::optional<std::string> fits = rotlab::app::stateLinkHashWithin(s);
+    ASSERT_TRUE(fits.has_value());
+    EXPECT_LE(fits->size(), rotlab::app::kMaxLinkBytes);
+    EXPECT_EQ(stateFromLinkHash(*fits).state.keys.size(), 2000u);
+}
+
+}  // namespace
