@@ -84,59 +84,72 @@ double endTime(const QuatSpline& spline) {
     return spline.keys.empty() ? 0.0 : static_cast<double>(spline.keys.size() - 1);
 }
 
-CatmullRomControls catmullRomControls(std::span<const Quat> c, std::span<const double> times) {
-    CatmullRomControls out = catmullRomControls(c);
-    if (times.empty()) return out;
-    checkSplineTimes(times, c.size());
+namespace {
+
+// Key i's Catmull-Rom points d_i, e_i (the exponents at the top of this file; uniform where the
+// spacings on both sides are equal or there are no times). Keys unit, times checked.
+void catmullRomControlAt(std::span<const Quat> c, std::span<const double> times, std::size_t i, Quat& d, Quat& e) {
     const std::size_t n = c.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    const Quat& before = c[i == 0 ? 0 : i - 1];   // c_{−1} = c_0
+    const Quat& after = c[i + 1 == n ? i : i + 1];  // c_N = c_{N−1}
+    const Quat x = after * conjugate(before);      // c_{i+1} c_{i−1}⁻¹
+    if (!times.empty()) {
         const double hBefore = i == 0 ? times[1] - times[0] : times[i] - times[i - 1];
         const double hAfter = i + 1 == n ? times[n - 1] - times[n - 2] : times[i + 1] - times[i];
-        if (hBefore == hAfter) continue;  // a_i = b_i = 1/6 exactly: the uniform points
-        const Quat& before = c[i == 0 ? 0 : i - 1];
-        const Quat& after = c[i + 1 == n ? i : i + 1];
-        const Quat x = after * conjugate(before);
-        const double span = 3.0 * (hBefore + hAfter);
-        out.d[i] = powShortWay(x, hAfter / span) * c[i];
-        out.e[i] = powShortWay(x, -hBefore / span) * c[i];
+        if (hBefore != hAfter) {
+            const double span = 3.0 * (hBefore + hAfter);
+            d = powShortWay(x, hAfter / span) * c[i];
+            e = powShortWay(x, -hBefore / span) * c[i];
+            return;
+        }
     }
+    d = powShortWay(x, 1.0 / 6.0) * c[i];  // a_i = b_i = 1/6 exactly: the uniform points
+    e = powShortWay(x, -1.0 / 6.0) * c[i];
+}
+
+// Key i's squad points s⁺_i, s⁻_i on aligned unit keys (the ends: the keys themselves).
+void squadControlAt(std::span<const Quat> c, std::span<const double> times, std::size_t i, Quat& out, Quat& in) {
+    if (i == 0 || i + 1 == c.size()) {
+        out = in = c[i];
+        return;
+    }
+    const Quat inv = conjugate(c[i]);  // c_i⁻¹ of a unit key
+    const Quat forward = quatLog(inv * c[i + 1]);   // L⁺_i
+    const Quat backward = quatLog(inv * c[i - 1]);  // L⁻_i
+    const double hBefore = times.empty() ? 1.0 : times[i] - times[i - 1];
+    const double hAfter = times.empty() ? 1.0 : times[i + 1] - times[i];
+    if (hBefore == hAfter) {  // Shoemake's s_i on both sides
+        out = in = c[i] * quatExp(-0.25 * (forward + backward));
+        return;
+    }
+    const Quat velocity = (1.0 / (hBefore + hAfter)) * (forward + -backward);  // V_i
+    out = c[i] * quatExp(0.5 * (hAfter * velocity + -forward));
+    in = c[i] * quatExp(-0.5 * (hBefore * velocity + backward));
+}
+
+}  // namespace
+
+CatmullRomControls catmullRomControls(std::span<const Quat> c, std::span<const double> times) {
+    checkKeyCount(c.size());
+    checkSplineTimes(times, c.size());
+    CatmullRomControls out;
+    out.d.resize(c.size());
+    out.e.resize(c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) catmullRomControlAt(c, times, i, out.d[i], out.e[i]);
     return out;
 }
 
 SquadControls squadControls(std::span<const Quat> c, std::span<const double> times) {
-    SquadControls out;
-    out.out = squadControls(c);
-    out.in = out.out;
-    if (times.empty()) return out;
+    checkKeyCount(c.size());
     checkSplineTimes(times, c.size());
-    for (std::size_t i = 1; i + 1 < c.size(); ++i) {
-        const double hBefore = times[i] - times[i - 1], hAfter = times[i + 1] - times[i];
-        if (hBefore == hAfter) continue;  // Shoemake's s_i on both sides
-        const Quat inv = conjugate(c[i]);
-        const Quat forward = quatLog(inv * c[i + 1]);   // L⁺_i
-        const Quat backward = quatLog(inv * c[i - 1]);  // L⁻_i
-        const Quat velocity = (1.0 / (hBefore + hAfter)) * (forward + -backward);  // V_i
-        out.out[i] = c[i] * quatExp(0.5 * (hAfter * velocity + -forward));
-        out.in[i] = c[i] * quatExp(-0.5 * (hBefore * velocity + backward));
-    }
+    SquadControls out;
+    out.out.resize(c.size());
+    out.in.resize(c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) squadControlAt(c, times, i, out.out[i], out.in[i]);
     return out;
 }
 
-CatmullRomControls catmullRomControls(std::span<const Quat> c) {
-    checkKeyCount(c.size());
-    const std::size_t n = c.size();
-    CatmullRomControls out;
-    out.d.reserve(n);
-    out.e.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const Quat& before = c[i == 0 ? 0 : i - 1];   // c_{−1} = c_0
-        const Quat& after = c[i + 1 == n ? i : i + 1];  // c_N = c_{N−1}
-        const Quat x = after * conjugate(before);      // c_{i+1} c_{i−1}⁻¹
-        out.d.push_back(powShortWay(x, 1.0 / 6.0) * c[i]);
-        out.e.push_back(powShortWay(x, -1.0 / 6.0) * c[i]);
-    }
-    return out;
-}
+CatmullRomControls catmullRomControls(std::span<const Quat> c) { return catmullRomControls(c, {}); }
 
 std::vector<Quat> alignSigns(std::span<const Quat> c) {
     std::vector<Quat> out(c.begin(), c.end());
@@ -145,17 +158,22 @@ std::vector<Quat> alignSigns(std::span<const Quat> c) {
     return out;
 }
 
-std::vector<Quat> squadControls(std::span<const Quat> c) {
-    checkKeyCount(c.size());
-    const std::size_t n = c.size();
-    std::vector<Quat> s(c.begin(), c.end());  // s_0 = c_0, s_{N−1} = c_{N−1}
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const Quat inv = conjugate(c[i]);  // c_i⁻¹ of a unit key
-        const Quat sum = quatLog(inv * c[i + 1]) + quatLog(inv * c[i - 1]);
-        s[i] = c[i] * quatExp(-0.25 * sum);
+std::vector<Quat> squadControls(std::span<const Quat> c) { return squadControls(c, {}).out; }
+
+namespace {
+
+// Key i as the spline holds it: a key already unit to rounding is kept bit for bit, so the
+// curve passes exactly through the keys as given (normalize could move one by an ulp).
+Quat splineKey(const Quat& key, std::size_t i) {
+    try {
+        const bool unit = std::abs(norm2(key) - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon();
+        return unit ? key : normalize(key);
+    } catch (const MathError& e) {
+        throw MathError("key " + std::to_string(i) + ": " + e.what());
     }
-    return s;
 }
+
+}  // namespace
 
 QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme, std::span<const double> times) {
     checkKeyCount(keys.size());
@@ -164,16 +182,7 @@ QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme, std::
     spline.scheme = scheme;
     spline.times.assign(times.begin(), times.end());
     spline.keys.reserve(keys.size());
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        try {
-            // A key already unit to rounding is kept bit for bit, so the curve passes exactly
-            // through the keys as given (normalize could move one by an ulp).
-            const bool unit = std::abs(norm2(keys[i]) - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon();
-            spline.keys.push_back(unit ? keys[i] : normalize(keys[i]));
-        } catch (const MathError& e) {
-            throw MathError("key " + std::to_string(i) + ": " + e.what());
-        }
-    }
+    for (std::size_t i = 0; i < keys.size(); ++i) spline.keys.push_back(splineKey(keys[i], i));
     switch (scheme) {
         case SplineScheme::Slerp: break;
         case SplineScheme::CatmullRom: {
@@ -191,6 +200,27 @@ QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme, std::
         }
     }
     return spline;
+}
+
+bool replaceSplineKey(QuatSpline& spline, std::size_t k, const Quat& key) {
+    const std::size_t n = spline.keys.size();
+    if (k >= n) throw MathError("key " + std::to_string(k) + " does not exist");
+    Quat q = splineKey(key, k);
+    if (spline.scheme == SplineScheme::Squad) {
+        // alignSigns: the key takes its predecessor's hemisphere; if its successor then fell on
+        // the other one, every later key would flip: not a local change.
+        if (k > 0 && dot(spline.keys[k - 1], q) < 0.0) q = -q;
+        if (k + 1 < n && dot(q, spline.keys[k + 1]) < 0.0) return false;
+    }
+    spline.keys[k] = q;
+    const std::size_t first = k == 0 ? 0 : k - 1, last = std::min(k + 1, n - 1);
+    for (std::size_t i = first; i <= last; ++i) {
+        if (spline.scheme == SplineScheme::CatmullRom)
+            catmullRomControlAt(spline.keys, spline.times, i, spline.outer[i], spline.inner[i]);
+        if (spline.scheme == SplineScheme::Squad)
+            squadControlAt(spline.keys, spline.times, i, spline.outer[i], spline.inner[i]);
+    }
+    return true;
 }
 
 Quat evaluateSegment(const QuatSpline& spline, std::size_t i, double u) {

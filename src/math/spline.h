@@ -107,6 +107,12 @@ SquadControls squadControls(std::span<const Quat> alignedUnitKeys, std::span<con
 // unless 2 ≤ N ≤ kMaxSplineKeys and every key is finite and non-zero (the message names the key
 // by index). `times` (empty: 0 … N−1) as checkSplineTimes requires.
 QuatSpline makeQuatSpline(std::span<const Quat> keys, SplineScheme scheme, std::span<const double> times = {});
+// Key k replaced by `key` in place, as makeQuatSpline of the changed keys would hold it, bit for
+// bit: the key and the control points of keys k−1 … k+1 (each depends on its neighbours only),
+// O(1). False, and the spline unchanged, where the change is not local: under squad a key whose
+// successor would then need the other sign (alignSigns would flip every later key); build anew
+// then. Throws MathError for a zero or non-finite key, or k ≥ N.
+bool replaceSplineKey(QuatSpline& spline, std::size_t k, const Quat& key);
 // q(T) = segment i's formula at u (see the top of this file), i and u as splineTime says.
 // Throws MathError for T outside [t_0, t_{N−1}].
 Quat evaluate(const QuatSpline& spline, double t);

@@ -54,9 +54,38 @@ bool KeyCurveCache::sameKeysAndScheme(const Source& source, const AppState& stat
            (hasKeyTimes(state) ? sameBits(source.times, state.keyTimes) : source.times.empty());
 }
 
+std::optional<std::size_t> KeyCurveCache::onlyChangedKey(const Source& source, const AppState& state) {
+    if (!source.built || source.scheme != state.scheme || source.keys.size() != state.keys.size() ||
+        !(hasKeyTimes(state) ? sameBits(source.times, state.keyTimes) : source.times.empty())) {
+        return std::nullopt;
+    }
+    std::optional<std::size_t> changed;
+    for (std::size_t k = 0; k < state.keys.size(); ++k) {
+        if (std::memcmp(&source.keys[k], &state.keys[k], sizeof(Rbt)) == 0) continue;
+        if (changed) return std::nullopt;  // a second one
+        changed = k;
+    }
+    return changed;
+}
+
 const KeyCurves& KeyCurveCache::curves(const AppState& state) {
     static const KeyCurves kSlerp{};  // piecewise slerp's: nothing to build
     if (state.scheme == SplineScheme::Slerp) return kSlerp;
+    if (curvesSource_.euler == state.euler) {
+        // One key changed (a key dragged in a recording of thousands): that key's entries and
+        // its neighbours' control points, O(1), as buildKeyCurves would make them.
+        if (const std::optional<std::size_t> k = onlyChangedKey(curvesSource_, state)) {
+            const Rbt& key = state.keys[*k];
+            if (replaceSplineKey(curves_.quat, *k, key.r)) {
+                curves_.matrices[*k] = toMat3(key.r);
+                curves_.angles[*k] = toEuler(key.r, state.euler);
+                curves_.eulerAngles[*k] = curves_.angles[*k].angles;
+                curves_.translations[*k] = key.t;
+                curvesSource_.keys[*k] = key;
+                return curves_;
+            }
+        }
+    }
     if (!sameKeysAndScheme(curvesSource_, state) || curvesSource_.euler != state.euler) {
         curves_ = buildKeyCurves(state);
         curvesSource_ = sourceOf(state);

@@ -11,6 +11,7 @@
 #include "math/spline.h"
 #include "sandbox/app_state.h"
 
+#include <optional>
 #include <vector>
 
 namespace rotlab::sandbox {
@@ -52,7 +53,8 @@ KeyCurves buildKeyCurves(const AppState& state);
 class KeyCurveCache {
 public:
     // buildKeyCurves(state), rebuilt when the keys, their times, the scheme or the Euler
-    // convention differ from the last build; under piecewise slerp empty, with no comparison.
+    // convention differ from the last build, or where only one key differs (a drag) updated in
+    // O(1) to the same values; under piecewise slerp empty, with no comparison.
     const KeyCurves& curves(const AppState& state);
     // accelerationPlot(state) (sandbox/pane_view.h), recomputed when the keys, their times, the
     // scheme or the quaternion pane's way differ from the last computed plot.
@@ -72,6 +74,9 @@ private:
     static Source sourceOf(const AppState& state);
     // True when `source` holds `state`'s keys, times and scheme.
     static bool sameKeysAndScheme(const Source& source, const AppState& state);
+    // The one key that differs, when `source` holds `state`'s times and scheme and every other
+    // key; nullopt when none or more differ.
+    static std::optional<std::size_t> onlyChangedKey(const Source& source, const AppState& state);
 
     Source curvesSource_;
     KeyCurves curves_;

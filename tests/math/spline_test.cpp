@@ -574,3 +574,56 @@ TEST(RbtSpline, TranslationFollowsTheSchemeLinearForSlerpCatmullRomOtherwise) {
 
 }  // namespace
 }  // namespace rotlab
+
+namespace rotlab {
+namespace {
+
+bool sameSplineBits(const QuatSpline& a, const QuatSpline& b) {
+    const auto same = [](const std::vector<Quat>& x, const std::vector<Quat>& y) {
+        if (x.size() != y.size()) return false;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if (!(x[i] == y[i])) return false;
+        return true;
+    };
+    return a.scheme == b.scheme && same(a.keys, b.keys) && same(a.outer, b.outer) && same(a.inner, b.inner) &&
+           a.times == b.times;
+}
+
+TEST(ReplaceSplineKey, ReplacingOneKeyGivesTheSplineBuiltAnewBitForBit) {
+    // Eight keys at uneven times; each key in turn moved a little (not past a hemisphere).
+    std::vector<Quat> keys;
+    std::vector<double> times;
+    for (int i = 0; i < 8; ++i) {
+        keys.push_back(fromAxisAngle(glm::normalize(Vec3{0.3 * i, 1.0, 0.2 - 0.1 * i}), 0.4 * i));
+        times.push_back(i == 0 ? 0.0 : times.back() + 0.02 + 0.013 * (i % 3));
+    }
+    for (const SplineScheme scheme : {SplineScheme::Slerp, SplineScheme::CatmullRom, SplineScheme::Squad})
+        for (const bool timed : {false, true})
+            for (std::size_t k = 0; k < keys.size(); ++k) {
+                const std::vector<double> t = timed ? times : std::vector<double>{};
+                QuatSpline spline = makeQuatSpline(keys, scheme, t);
+                std::vector<Quat> moved = keys;
+                moved[k] = 1.5 * (fromAxisAngle({0.0, 0.0, 1.0}, 0.05) * keys[k]);  // not unit: normalized
+                ASSERT_TRUE(replaceSplineKey(spline, k, moved[k])) << toString(scheme) << " key " << k;
+                EXPECT_TRUE(sameSplineBits(spline, makeQuatSpline(moved, scheme, t)))
+                    << toString(scheme) << (timed ? " timed" : "") << " key " << k;
+            }
+}
+
+TEST(ReplaceSplineKey, ASquadKeyThatWouldFlipItsSuccessorsSignIsLeftToARebuild) {
+    // Keys 90° apart in turn; key 1 moved to the far side of key 2's hemisphere.
+    const std::vector<Quat> keys = {Quat::identity(), fromAxisAngle({0.0, 1.0, 0.0}, 1.0),
+                                    fromAxisAngle({0.0, 1.0, 0.0}, 2.0), fromAxisAngle({0.0, 1.0, 0.0}, 3.0)};
+    QuatSpline spline = makeQuatSpline(keys, SplineScheme::Squad);
+    const QuatSpline before = spline;
+    const Quat far = fromAxisAngle({0.0, 1.0, 0.0}, -2.2);  // w > 0 beside key 0, but · key 2 < 0
+    ASSERT_GE(dot(far, spline.keys[0]), 0.0);
+    ASSERT_LT(dot(far, spline.keys[2]), 0.0);
+    EXPECT_FALSE(replaceSplineKey(spline, 1, far));
+    EXPECT_TRUE(sameSplineBits(spline, before)) << "unchanged when refused";
+    EXPECT_THROW(replaceSplineKey(spline, 1, Quat{0.0, 0.0, 0.0, 0.0}), MathError);
+    EXPECT_THROW(replaceSplineKey(spline, 4, Quat::identity()), MathError);
+}
+
+}  // namespace
+}  // namespace rotlab

@@ -3,7 +3,7 @@
 # library's stepping and the inspector's formulas.
 add_executable(rotlab_sandbox_tests layout_test.cpp input_test.cpp pane_view_test.cpp
   euler_view_test.cpp drag_style_input_test.cpp demo_library_test.cpp keyframes_test.cpp
-  polyline_test.cpp text_wrap_test.cpp s3_view_test.cpp)
+  polyline_test.cpp text_wrap_test.cpp s3_view_test.cpp key_curves_test.cpp)
 target_link_libraries(rotlab_sandbox_tests PRIVATE rotlab_sandbox GTest::gtest_main rotlab_warnings)
 rotlab_gtests(rotlab_sandbox_tests COST 8)
 
