@@ -332,7 +332,15 @@ json parseJsonOnce(const std::string& jsonText) {
     try {
         return json::parse(jsonText);
     } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
-        fail("(text)", std::string("not valid JSON: ") + e.what());
+        // nlohmann quotes the token it stopped at, which can be megabytes of digits: the
+        // message keeps its first 160 bytes (cut at a UTF-8 character's start).
+        std::string what = e.what();
+        if (what.size() > 160) {
+            std::size_t cut = 160;
+            while (cut > 0 && (static_cast<unsigned char>(what[cut]) & 0xC0) == 0x80) --cut;
+            what = what.substr(0, cut) + "…";
+        }
+        fail("(text)", "not valid JSON: " + what);
     }
 }
 

@@ -259,7 +259,7 @@ TEST(CaptureLimits, TheWindowAndCaptureShareOneFrameLimit) {
 
 TEST(CaptureLimits, AHugeStateFileOrScriptIsRefusedWithoutReadingIt) {
     TempFolder folder;
-    writeFile(folder / "big.json", "{\"version\": 1, \"x\": [" + std::string(2 << 20, '1') + "]}");
+    writeFile(folder / "big.json", "{\"version\": 1, \"x\": [" + std::string(33 << 20, '1') + "]}");
     expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", folder / "big.json"})),
                          "too large");
     expectOneLineFailure(runCaptured(small({"capture", "-o", folder / "x.png", "--state", "/dev/zero"})),

@@ -456,6 +456,13 @@ TEST_F(StateFileOnDisk, AStateOfTenThousandRecordedKeysRoundTripsExactly) {
     }
 }
 
+TEST(StateFile, AMegabyteLongNumberIsRefusedInAShortLine) {
+    const std::string text = R"({"version": 1, "x": [)" + std::string(1 << 20, '1') + "]}";
+    const std::string message = usageErrorOf([&] { rotlab::app::parseState(text); });
+    EXPECT_NE(message.find("not valid JSON: "), std::string::npos) << message.substr(0, 200);
+    EXPECT_LT(message.size(), 300u);
+}
+
 TEST(StateFile, NestingDeeperThanTheDepthLimitIsRefusedNamingTheLimit) {
     const std::size_t depth = rotlab::app::kMaxStateDepth + 1;
     const std::string deep = R"({"version": 1, "x": )" + std::string(depth, '[') + std::string(depth, ']') + "}";
