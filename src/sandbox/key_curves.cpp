@@ -102,4 +102,14 @@ const AccelerationPlot& KeyCurveCache::accelerationPlot(const AppState& state) {
     return plot_;
 }
 
+const SpeedCurve& KeyCurveCache::speedCurve(const AppState& state, PaneKind pane) {
+    const auto index = static_cast<std::size_t>(pane);
+    Source& source = speedSources_[index];
+    if (!sameKeysAndScheme(source, state) || source.euler != state.euler || source.path != state.path) {
+        speeds_[index] = angularSpeedCurve(state, curves(state), pane);
+        source = sourceOf(state);
+    }
+    return speeds_[index];
+}
+
 }  // namespace rotlab::sandbox

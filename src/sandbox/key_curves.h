@@ -2,7 +2,8 @@
 // their times, the scheme or the Euler convention; never per sample): the quaternion spline with
 // its control points (math/spline.h), and each key's matrix, Euler angles and translation for the
 // per-channel schemes. A KeyCurveCache, owned by whoever draws frames (ui::Frame), keeps the last
-// curves and the quaternion pane's |ω⃗′| plot between frames; AppState holds neither.
+// curves, the panes' speed curves and the quaternion pane's |ω⃗′| plot between frames; AppState
+// holds none of them.
 #pragma once
 
 #include "math/euler.h"
@@ -32,6 +33,17 @@ struct AccelerationPlot {
     bool pending = false;     // a key is being dragged: nothing computed
 };
 
+// A pane's angular-speed curve (sandbox/pane_view.h angularSpeedCurve says what it holds).
+struct SpeedCurve {
+    std::vector<std::optional<double>> omega;  // one per interval
+    // ω⃗ per interval: â θ / ΔT from R(T_i+1) R(T_i)⁻¹ = [cos θ/2, sin θ/2 â] (short way), world
+    // coordinates; |ω⃗| = ω. Its change between intervals is the angular acceleration.
+    std::vector<std::optional<Vec3>> velocity;
+    // The sample α where M is most singular among those without a rotation, and its det M.
+    std::optional<double> undefinedAlpha;
+    double undefinedDet = 0.0;
+};
+
 // What the pane evaluators (sandbox/pane_view.h paneMatrixAt …) read under Catmull-Rom and
 // squad. Piecewise slerp reads the keys themselves, so its curves are empty.
 struct KeyCurves {
@@ -59,6 +71,10 @@ public:
     // accelerationPlot(state) (sandbox/pane_view.h), recomputed when the keys, their times, the
     // scheme or the quaternion pane's way differ from the last computed plot.
     const AccelerationPlot& accelerationPlot(const AppState& state);
+    // angularSpeedCurve(state, curves(state), pane) (sandbox/pane_view.h), recomputed when the
+    // keys, their times, the scheme, the Euler convention or the way differ from the last
+    // computed curve of that pane (the speed curves do not depend on T or the eye).
+    const SpeedCurve& speedCurve(const AppState& state, PaneKind pane);
 
 private:
     // What a cached value was built from: the state's keys, their times (empty when it has
@@ -82,6 +98,8 @@ private:
     KeyCurves curves_;
     Source plotSource_;
     AccelerationPlot plot_;
+    Source speedSources_[3];  // by PaneKind
+    SpeedCurve speeds_[3];
 };
 
 }  // namespace rotlab::sandbox

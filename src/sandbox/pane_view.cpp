@@ -366,15 +366,14 @@ int trailAxis(const AppState& state) {
     return best;
 }
 
-int timelineSamples(const AppState& state, int perTwoKeys) {
-    // At most kMaxTimelineSamples: a recording's thousands of keys are drawn at the frame budget.
+int timelineSamples(const AppState& state, int perTwoKeys, std::size_t cap) {
     const std::size_t segments = std::max<std::size_t>(state.keys.size(), 2) - 1;
     if (segments == 1) return perTwoKeys;
-    return std::max(perTwoKeys, static_cast<int>(std::min<std::size_t>(16 * segments, kMaxTimelineSamples)));
+    return std::max(perTwoKeys, static_cast<int>(std::min<std::size_t>(16 * segments, cap)));
 }
 
 std::vector<Vec3> paneTrail(const AppState& state, const KeyCurves& curves, PaneKind pane, int samples) {
-    const int n = std::max(timelineSamples(state, samples), 2);
+    const int n = std::max(timelineSamples(state, samples, kMaxTrailSamples), 2);
     const double end = endTime(state);
     Vec3 tip{0.0};
     tip[trailAxis(state)] = kTrailAxisLength;
@@ -443,7 +442,7 @@ std::string_view splineFormulaText(const AppState& state) {
 
 std::size_t accelerationSampleCount(std::size_t keyCount) {
     const std::size_t segments = std::max<std::size_t>(keyCount, 2) - 1;
-    return std::min(segments * ((64 + segments - 1) / segments) + 1, kMaxTimelineSamples + 1);
+    return std::min(segments * ((64 + segments - 1) / segments) + 1, kMaxAccelerationSamples + 1);
 }
 
 double niceAxisTop(double value) {

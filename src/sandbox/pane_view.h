@@ -214,11 +214,15 @@ std::string determinantText(double det);
 // (A to B): the one farthest from the axis of the transition R_b R_a⁻¹ expressed in A's frame.
 int trailAxis(const AppState& state);
 // The samples a trail or speed curve takes over the whole timeline: `perTwoKeys` with two keys
-// (the default counts), at least 16 per segment with more, at most kMaxTimelineSamples.
-inline constexpr std::size_t kMaxTimelineSamples = 128;
-int timelineSamples(const AppState& state, int perTwoKeys);
+// (the default counts), at least 16 per segment with more, at most `cap`: kMaxTimelineSamples
+// for the speed curves and |ω⃗′| (kept between frames: KeyCurveCache), kMaxTrailSamples for
+// the trails (a 3D line rebuilt every frame; a recording's thousands of keys within the frame
+// budget).
+inline constexpr std::size_t kMaxTimelineSamples = 256;
+inline constexpr std::size_t kMaxTrailSamples = 128;
+int timelineSamples(const AppState& state, int perTwoKeys, std::size_t cap = kMaxTimelineSamples);
 // World points p(T) = t(T) + M(T) (kTrailAxisLength e_axis) for T = i (N−1)/(n−1), n =
-// timelineSamples(state, samples).
+// timelineSamples(state, samples, kMaxTrailSamples).
 std::vector<Vec3> paneTrail(const AppState& state, const KeyCurves& curves, PaneKind pane,
                             int samples = kTrailSamples);
 inline std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int samples = kTrailSamples) {
@@ -245,20 +249,13 @@ inline std::vector<KeyDot> keyDots(const AppState& state, const Viewport& paneVi
 }
 
 // Angular speed ω(T) ≈ angle(R(T_i), R(T_i+1)) / ΔT in radians per unit T (per unit α with two
-// keys), at timelineSamples(state, samples) intervals of [0, N−1]. For matrix lerp R is the
+// keys, per second with the keys' times), at timelineSamples(state, samples) intervals of
+// [0, endTime]. For matrix lerp R is the
 // polar (nearest) rotation of M; an interval
 // with an end where M has no nearest rotation (det M ≤ 1e-12, as a half-turn pair at α = ½)
 // has no speed: nullopt, never a made-up number. Slerp's curve is constant: the transition's
 // angle.
-struct SpeedCurve {
-    std::vector<std::optional<double>> omega;  // one per interval
-    // ω⃗ per interval: â θ / ΔT from R(T_i+1) R(T_i)⁻¹ = [cos θ/2, sin θ/2 â] (short way), world
-    // coordinates; |ω⃗| = ω. Its change between intervals is the angular acceleration.
-    std::vector<std::optional<Vec3>> velocity;
-    // The sample α where M is most singular among those without a rotation, and its det M.
-    std::optional<double> undefinedAlpha;
-    double undefinedDet = 0.0;
-};
+// (struct SpeedCurve: sandbox/key_curves.h, where KeyCurveCache keeps one a pane.)
 SpeedCurve angularSpeedCurve(const AppState& state, const KeyCurves& curves, PaneKind pane,
                              int samples = kSpeedSamples);
 inline SpeedCurve angularSpeedCurve(const AppState& state, PaneKind pane, int samples = kSpeedSamples) {
@@ -287,9 +284,11 @@ inline constexpr std::string_view kBezierBeforeName = "c_{i+1}⁻";  // math/spl
 // (ω⃗_i = 2 log(T_i^±)/(t_{i+1} − t_i), T_i^± the segment's powered transition, state.path's
 // way): an unbounded |ω⃗′| that `jumps` gives as jumps (drawn as markers), never as a height.
 // Rad per unit T² (and per unit T for Δω); per second with the keys' own times.
-// K = min((N−1) ⌈64/(N−1)⌉ + 1, kMaxTimelineSamples + 1): at least 65 samples, the keys
-// among them up to 129 keys; past that evenly in time (a recording's thousands of keys cost
-// a bounded number of samples when they change).
+// K = min((N−1) ⌈64/(N−1)⌉ + 1, kMaxAccelerationSamples + 1): at least 65 samples, the keys
+// among them up to 257 keys; past that evenly in time (a recording's thousands of keys cost a
+// bounded number of samples when they change, and its |ω⃗′|, spiking at every key, a bounded
+// line to draw).
+inline constexpr std::size_t kMaxAccelerationSamples = 256;
 std::size_t accelerationSampleCount(std::size_t keyCount);
 // The smallest 1, 2 or 5 × 10ᵏ ≥ value (1e-12 for value ≤ 1e-12).
 double niceAxisTop(double value);

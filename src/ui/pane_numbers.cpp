@@ -43,7 +43,7 @@ constexpr float kMinSpeedPlotFonts = 0.5f;
 // share (labelled at its top right), and piecewise slerp's jumps of ω⃗ at the keys as markers
 // with their Δω (accelerationPlot).
 void speedPlot(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCache, sandbox::PaneKind pane) {
-    const sandbox::SpeedCurve curve = sandbox::angularSpeedCurve(state, curveCache.curves(state), pane);
+    const sandbox::SpeedCurve& curve = curveCache.speedCurve(state, pane);
     double peak = 0.0;
     for (const std::optional<double>& w : curve.omega) peak = std::max(peak, w.value_or(0.0));
     // More than two keys: ω′ too, and the keys marked (with two, the plot is as it was).

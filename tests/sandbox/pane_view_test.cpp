@@ -282,9 +282,9 @@ TEST(PaneView, WithTheKeysTimesTheSharedAccelerationAxisIsTheSchemesAtThoseTimes
 }
 
 TEST(PaneView, TheAccelerationSamplesOfAThousandsOfKeysRecordingAreBounded) {
-    EXPECT_EQ(accelerationSampleCount(kMaxTimelineSamples + 1), kMaxTimelineSamples + 1);  // each key a sample
-    EXPECT_EQ(accelerationSampleCount(5000), kMaxTimelineSamples + 1);
-    EXPECT_EQ(accelerationSampleCount(100000), kMaxTimelineSamples + 1);
+    EXPECT_EQ(accelerationSampleCount(kMaxAccelerationSamples + 1), kMaxAccelerationSamples + 1);  // each key a sample
+    EXPECT_EQ(accelerationSampleCount(5000), kMaxAccelerationSamples + 1);
+    EXPECT_EQ(accelerationSampleCount(100000), kMaxAccelerationSamples + 1);
 }
 
 TEST(PaneView, WhileAKeyOfARecordingIsDraggedEveryPaneShowsItAtItsOwnTime) {
