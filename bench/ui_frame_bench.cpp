@@ -5,9 +5,9 @@
 // is timed twice (vsync off): rendered (from input to glFinish) and presented (to after
 // glfwSwapBuffers, which under Xvfb copies the 1600x900 frame to the X server); prints medians
 // and their ratio. The two cases take turns, ten counted frames at a time (takeTurns).
-//   ui_frame_bench [FRAMES] [s3|no-rings|keys5|keys5000]   (default 200 measured frames per case,
+//   ui_frame_bench [FRAMES] [s3|no-rings|keys5|keys5000|keys100000]   (default 200 measured frames per case,
 //   after 20 warm-up frames; "s3": the S³ view in the quaternion pane's place, the drag turning
-//   it; "keys5": five keys, the timeline shown; "keys5000": a recording's 5,000 timed keys)
+//   it; "keys5": five keys, the timeline shown; "keys5000", "keys100000": a recording's timed keys)
 // BENCH_ONLY=full or BENCH_ONLY=demo runs one case only (scripts/bench-frame-instructions.sh
 // counts a case's instructions per frame under callgrind: a figure a busy machine can't blur).
 // Under callgrind --collect-atstart=no only the counted frames' rendering (input to glFinish)
@@ -164,14 +164,16 @@ int main(int argc, char** argv) {
         // "keys5000": a recording's 5,000 poses at uneven times (25 to 35 ms apart) on a
         // Catmull-Rom spline, the cube travelling a loop: the timeline as a strip, the plots'
         // ticks and the key dots thinned, the trails and |ω′| over the whole recording.
-        if (argc > 2 && std::string_view(argv[2]) == "keys5000") {
+        const std::string_view recording = argc > 2 ? std::string_view(argv[2]) : std::string_view();
+        if (recording == "keys5000" || recording == "keys100000") {
+            const int count = recording == "keys5000" ? 5000 : 100000;
             state.keys.clear();
             state.keyTimes.clear();
             double time = 0.0;
             // One loop of a 0.6 radius while turning up to 3 rad about a wandering axis, as a
             // handheld camera's recording might.
-            for (int k = 0; k < 5000; ++k) {
-                const double s = 2.0 * std::numbers::pi * k / 4999.0;
+            for (int k = 0; k < count; ++k) {
+                const double s = 2.0 * std::numbers::pi * k / (count - 1);
                 state.keys.push_back(Rbt{{0.6 * std::cos(s), 0.15 * std::sin(3.0 * s), 0.6 * std::sin(s)},
                                          normalize(fromAxisAngle(glm::normalize(Vec3{0.3 * std::sin(s), 1.0, 0.3 * std::cos(2.0 * s)}), 0.48 * s))});
                 state.keyTimes.push_back(time);

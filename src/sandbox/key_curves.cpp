@@ -71,6 +71,7 @@ std::optional<std::size_t> KeyCurveCache::onlyChangedKey(const Source& source, c
 const KeyCurves& KeyCurveCache::curves(const AppState& state) {
     static const KeyCurves kSlerp{};  // piecewise slerp's: nothing to build
     if (state.scheme == SplineScheme::Slerp) return kSlerp;
+    if (sameKeysAndScheme(curvesSource_, state) && curvesSource_.euler == state.euler) return curves_;
     if (curvesSource_.euler == state.euler) {
         // One key changed (a key dragged in a recording of thousands): that key's entries and
         // its neighbours' control points, O(1), as buildKeyCurves would make them.

@@ -387,41 +387,38 @@ std::vector<Vec3> paneTrail(const AppState& state, const KeyCurves& curves, Pane
     return points;
 }
 
-std::vector<Vec3> keyTips(const AppState& state) {
-    std::vector<Vec3> tips;
-    if (state.keys.size() <= 2) return tips;
-    Vec3 tip{0.0};
-    tip[trailAxis(state)] = kTrailAxisLength;
-    tips.reserve(state.keys.size());
-    for (const Rbt& key : state.keys) tips.push_back(key.t + rotate(key.r, tip));
-    return tips;
-}
-
-std::vector<KeyDot> keyDots(const AppState& state, const std::vector<Vec3>& tips, const Viewport& vp, double cellPixels) {
+std::vector<KeyDot> keyDots(const AppState& state, const Viewport& vp, double cellPixels) {
     std::vector<KeyDot> dots;
-    if (state.keys.size() <= 2 || tips.size() != state.keys.size()) return dots;
+    const std::size_t n = state.keys.size();
+    if (n <= 2) return dots;
     const PaneCamera camera = paneCamera(state.eye, vp);
     const Mat4 toClip = camera.projection * camera.view;
+    Vec3 tip{0.0};
+    tip[trailAxis(state)] = kTrailAxisLength;
     const double cell = std::max(cellPixels, 1.0);
     const auto columns = static_cast<std::size_t>(std::ceil(vp.width / cell)) + 1;
     const auto rows = static_cast<std::size_t>(std::ceil(vp.height / cell)) + 1;
     std::vector<bool> taken(columns * rows, false);
-    const std::size_t selected = std::min(state.selectedKey, state.keys.size() - 1);
-    for (std::size_t k = 0; k < state.keys.size(); ++k) {
-        const glm::dvec4 clip = toClip * glm::dvec4(tips[k], 1.0);
-        if (!(clip.w > 0.0)) continue;  // at or behind the eye
+    const std::size_t selected = std::min(state.selectedKey, n - 1);
+    const std::size_t stride = (n + kMaxKeyDotKeys - 1) / kMaxKeyDotKeys;
+    const auto dotOf = [&](std::size_t k) {
+        const Rbt& key = state.keys[k];
+        const glm::dvec4 clip = toClip * glm::dvec4(key.t + rotate(key.r, tip), 1.0);
+        if (!(clip.w > 0.0)) return;  // at or behind the eye
         const Vec2 pixel{vp.x + 0.5 * (clip.x / clip.w + 1.0) * vp.width, vp.y + 0.5 * (1.0 - clip.y / clip.w) * vp.height};
         const double cx = (pixel.x - vp.x) / cell, cy = (pixel.y - vp.y) / cell;
         if (k != selected) {
             if (!(cx >= 0.0 && cy >= 0.0 && cx < static_cast<double>(columns) && cy < static_cast<double>(rows))) {
-                continue;  // off the pane: nothing drawn there
+                return;  // off the pane: nothing drawn there
             }
             const std::size_t index = static_cast<std::size_t>(cy) * columns + static_cast<std::size_t>(cx);
-            if (taken[index]) continue;
+            if (taken[index]) return;
             taken[index] = true;
         }
         dots.push_back({pixel, k, k == selected});
-    }
+    };
+    for (std::size_t k = 0; k < n; k += stride) dotOf(k);
+    if (selected % stride != 0) dotOf(selected);
     return dots;
 }
 

@@ -232,21 +232,15 @@ inline std::vector<Vec3> paneTrail(const AppState& state, PaneKind pane, int sam
 // More than two keys: each key's point on the trail, t_k + R(c_k) (kTrailAxisLength e_axis),
 // in the pane's window pixels (keys behind the eye left out). Where keys crowd (a recording's
 // thousands), one dot per cell of `cellPixels` square: the first key whose point falls in it;
-// the selected key always. O(N) projections, at most one dot a cell.
+// the selected key always. At most kMaxKeyDotKeys keys are projected, every m-th of more
+// (m = ⌈N / kMaxKeyDotKeys⌉: a recording's neighbours m apart are a dot's width apart or less).
+inline constexpr std::size_t kMaxKeyDotKeys = 4096;
 struct KeyDot {
     Vec2 pixel{0.0};
     std::size_t key = 0;
     bool selected = false;
 };
-// The points t_k + R(c_k) (kTrailAxisLength e_axis), world coordinates, one per key; empty with
-// two keys. The same for every pane: computed once a frame.
-std::vector<Vec3> keyTips(const AppState& state);
-// The dots of `tips` (keyTips(state)) in one pane.
-std::vector<KeyDot> keyDots(const AppState& state, const std::vector<Vec3>& tips, const Viewport& paneViewport,
-                            double cellPixels);
-inline std::vector<KeyDot> keyDots(const AppState& state, const Viewport& paneViewport, double cellPixels) {
-    return keyDots(state, keyTips(state), paneViewport, cellPixels);
-}
+std::vector<KeyDot> keyDots(const AppState& state, const Viewport& paneViewport, double cellPixels);
 
 // Angular speed ω(T) ≈ angle(R(T_i), R(T_i+1)) / ΔT in radians per unit T (per unit α with two
 // keys, per second with the keys' times), at timelineSamples(state, samples) intervals of

@@ -73,9 +73,8 @@ void drawSeparators(ImDrawList* draw, const sandbox::Layout& layout) {
 // More than two keys: each key's point on the trail as a dot (every pane's trail passes through
 // it: each scheme interpolates the keys), the selected key's ringed, one dot a dot's width
 // where keys crowd (sandbox::keyDots). With two keys the trail's ends are the keys.
-void drawKeyDots(ImDrawList* draw, const sandbox::AppState& state, const std::vector<Vec3>& tips, const Viewport& vp,
-                 float font) {
-    for (const sandbox::KeyDot& dot : sandbox::keyDots(state, tips, vp, font)) {
+void drawKeyDots(ImDrawList* draw, const sandbox::AppState& state, const Viewport& vp, float font) {
+    for (const sandbox::KeyDot& dot : sandbox::keyDots(state, vp, font)) {
         const ImVec2 at = toImVec(dot.pixel);
         draw->AddCircleFilled(at, 0.28f * font, IM_COL32(255, 255, 255, 230), 8);
         if (dot.selected) draw->AddCircle(at, 0.5f * font, IM_COL32(255, 217, 51, 255), 12, 2.0f);
@@ -172,7 +171,6 @@ void drawOverlay(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCa
     const MatrixLerp matrix = sandbox::paneMatrixAt(state, curves, sandbox::shownTime(state));
     ImFont* titleFont = fonts.title ? fonts.title : ImGui::GetFont();
     const float titleSize = fonts.title ? fonts.title->FontSize * ImGui::GetIO().FontGlobalScale : font;  // logical pixels
-    const std::vector<Vec3> tips = sandbox::keyTips(state);
     for (const sandbox::PaneKind pane : sandbox::kAllPanes) {
         if (!sandbox::isShown(layout, pane)) continue;
         const Viewport& vp = layout.panes[sandbox::paneIndex(pane)];
@@ -184,7 +182,7 @@ void drawOverlay(const sandbox::AppState& state, sandbox::KeyCurveCache& curveCa
             draw->PopClipRect();
             continue;
         }
-        drawKeyDots(draw, state, tips, vp, font);
+        drawKeyDots(draw, state, vp, font);
         // The title, and the matrix pane's warning, large enough for the back of the room and
         // shrunk to fit a narrow pane (never clipped).
         float y = topLeft.y + 0.3f * font;

@@ -333,6 +333,18 @@ TEST(PaneView, KeyDotsAreOneAKeyApartAndOneACellWhereAThousandKeysCrowd) {
     EXPECT_LT(dots.size(), 200u);
     EXPECT_GT(dots.size(), 20u);
     EXPECT_EQ(std::count_if(dots.begin(), dots.end(), [](const KeyDot& d) { return d.selected && d.key == 1234; }), 1);
+    // 100,000 keys on the same loop: every m-th projected, the same cells filled, the selected
+    // key (off the stride) among them.
+    AppState many = s;
+    many.keys.clear();
+    for (int k = 0; k < 100000; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / 100000.0;
+        many.keys.push_back(Rbt{{0.3 * std::cos(a), 0.0, 0.3 * std::sin(a)}, Quat::identity()});
+    }
+    many.selectedKey = 77777;
+    const std::vector<KeyDot> manyDots = keyDots(many, pane, 10.0);
+    EXPECT_NEAR(static_cast<double>(manyDots.size()), static_cast<double>(dots.size()), 0.1 * static_cast<double>(dots.size()));
+    EXPECT_EQ(std::count_if(manyDots.begin(), manyDots.end(), [](const KeyDot& d) { return d.selected && d.key == 77777; }), 1);
     for (std::size_t i = 0; i < dots.size(); ++i)
         for (std::size_t j = i + 1; j < dots.size(); ++j) {
             if (dots[i].selected || dots[j].selected) continue;
