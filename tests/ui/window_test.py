@@ -396,7 +396,13 @@ def run_keys(rotlab, workdir, name, keys, screenshot=None):
 def test_keys(rotlab, workdir):
     # Shortcuts: E targets the eye, P switches to the long way, + rebuilds the fonts larger.
     # T toggles the drag style to the trackball, S shows the S³ view (optional state members).
-    after = run_keys(rotlab, workdir, "keys", ["e", "p", "plus", "plus", "t", "s"])
+    # W switches the arcball to world-eye; F frames the keys: both at the origin, so the eye
+    # backs off along its own axis to 1.15 (1 + 0) / sin 14° from it.
+    after = run_keys(rotlab, workdir, "keys", ["e", "p", "plus", "plus", "t", "s", "w", "f"])
+    check(after["frame"] == "world-eye", "W switches the arcball frame to world-eye")
+    distance = math.sqrt(sum(c * c for c in after["eye"]["t"]))
+    check(abs(distance - 1.15 / math.sin(math.radians(14.0))) < 1e-9,
+          "F frames the keys: the eye %.6f from them" % distance)
     check(after.get("drag_style") == "trackball", "T switches the drag style to the trackball")
     check(after.get("s3_view") is True, "S shows the S³ view")
     check(after["target"] == "eye", "E selects the eye as the arcball target")
