@@ -13,7 +13,6 @@ namespace rotlab {
 namespace {
 
 using namespace rotlab::testing;
-constexpr double kPi = std::numbers::pi;
 
 // A random point on the upper hemisphere (z ≥ 0).
 Vec3 hemispherePoint(Random& rnd) {

@@ -15,7 +15,6 @@ namespace rotlab {
 namespace {
 
 using namespace rotlab::testing;
-constexpr double kPi = std::numbers::pi;
 
 // A closed pixel loop: n + 1 points on the circle of `radius` px about `center`, starting and
 // ending at angle `start` (exactly the same pixel), counter-clockwise on the screen (y up).

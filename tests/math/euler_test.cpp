@@ -15,19 +15,6 @@ namespace rotlab {
 namespace {
 
 using namespace rotlab::testing;
-constexpr double kPi = std::numbers::pi;
-
-// The textbook matrix about coordinate axis 0/1/2, independent of the quaternion code.
-Mat3 axisMatrix(int axis, double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
-    Mat3 m(1.0);  // m[col][row]
-    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    m[i][i] = c;
-    m[j][i] = -s;
-    m[i][j] = s;
-    m[j][j] = c;
-    return m;
-}
 
 int axisIndex(char letter) {
     return letter - 'X';

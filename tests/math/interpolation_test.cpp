@@ -13,7 +13,6 @@ namespace rotlab {
 namespace {
 
 using namespace rotlab::testing;
-constexpr double kPi = std::numbers::pi;
 
 TEST(MatrixLerp, EndpointsAreTheRotations) {
     Random rnd;

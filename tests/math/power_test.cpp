@@ -13,8 +13,6 @@ namespace rotlab {
 namespace {
 
 using namespace rotlab::testing;
-constexpr double kPi = std::numbers::pi;
-constexpr double kSqrtHalf = 0.70710678118654752440;
 constexpr PowerPath kAllPaths[] = {PowerPath::Direct, PowerPath::Short, PowerPath::Long};
 
 TEST(Pow, AlphaZeroIsExactlyTheIdentity) {

@@ -16,20 +16,6 @@ namespace rotlab {
 namespace {
 
 using namespace rotlab::testing;
-constexpr double kPi = std::numbers::pi;
-constexpr double kSqrtHalf = 0.70710678118654752440;
-
-// The rotation about a coordinate axis as the textbook matrix, independent of the quaternion.
-Mat3 axisMatrix(int axis, double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
-    Mat3 m(1.0);  // m[col][row]
-    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    m[i][i] = c;
-    m[j][i] = -s;  // row i, col j
-    m[i][j] = s;   // row j, col i
-    m[j][j] = c;
-    return m;
-}
 
 TEST(QuatNorm, IsTheTrueLengthForHugeAndTinyComponents) {
     // |Q|² overflows to inf at 1e200 and underflows to 0 at 1e-170: both are scaled first.

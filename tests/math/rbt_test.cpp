@@ -12,7 +12,6 @@ namespace rotlab {
 namespace {
 
 using namespace rotlab::testing;
-constexpr double kPi = std::numbers::pi;
 
 Rbt randomRbt(Random& rnd) {
     return {rnd.vec(-5, 5), rnd.unitQuat()};

@@ -13,7 +13,6 @@ namespace rotlab {
 namespace {
 
 using namespace rotlab::testing;
-constexpr double kPi = std::numbers::pi;
 
 TEST(Stereographic, KnownQuaternions) {
     // The identity at the centre; a half turn about x (w = 0) on the unit sphere at x̂.

@@ -15,9 +15,13 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <random>
 
 namespace rotlab::testing {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kSqrtHalf = 0.70710678118654752440;
 
 inline constexpr double kEps = DBL_EPSILON;  // 2.22e-16
 // One or two operations on O(1) values (a product, a matrix entry): 8ε ≈ 1.8e-15.
@@ -89,6 +93,19 @@ inline double maxDiff(const Vec3& a, const Vec3& b) {
     return std::fmax(std::fmax(std::abs(a.x - b.x), std::abs(a.y - b.y)), std::abs(a.z - b.z));
 }
 // The same quaternion up to the antipode: min(|a − b|, |a + b|) componentwise.
+// The rotation about coordinate axis 0/1/2 as the textbook matrix, independent of the
+// quaternion code.
+inline Mat3 axisMatrix(int axis, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    Mat3 m(1.0);  // m[col][row]
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    m[i][i] = c;
+    m[j][i] = -s;  // row i, col j
+    m[i][j] = s;   // row j, col i
+    m[j][j] = c;
+    return m;
+}
+
 inline double maxDiffUpToSign(const Quat& a, const Quat& b) {
     return std::fmin(maxDiff(a, b), maxDiff(a, -b));
 }

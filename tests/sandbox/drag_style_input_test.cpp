@@ -17,9 +17,11 @@
 namespace rotlab::sandbox {
 namespace {
 
-const Vec2 kWindow{1600.0, 900.0};
+// Named apart from input_test.cpp's kWindow, event, dragInput and quatPane (other parameters):
+// the unity build compiles both files as one.
+const Vec2 kWindowSize{1600.0, 900.0};
 
-MouseEvent event(MouseEvent::Kind kind, Vec2 position, bool shift = false, bool ctrl = false) {
+MouseEvent mouseAt(MouseEvent::Kind kind, Vec2 position, bool shift = false, bool ctrl = false) {
     MouseEvent e;
     e.kind = kind;
     e.position = position;
@@ -29,21 +31,21 @@ MouseEvent event(MouseEvent::Kind kind, Vec2 position, bool shift = false, bool 
 }
 
 // Press at path[0] (with the modifiers), a move to each later point; released if `release`.
-FrameInput dragInput(const std::vector<Vec2>& path, bool shift = false, bool ctrl = false, bool release = true) {
+FrameInput dragPath(const std::vector<Vec2>& path, bool shift = false, bool ctrl = false, bool release = true) {
     FrameInput input;
     input.dtSeconds = 0.0;
-    input.windowSize = kWindow;
-    input.mouse.push_back(event(MouseEvent::Kind::Press, path.front(), shift, ctrl));
-    for (std::size_t i = 1; i < path.size(); ++i) input.mouse.push_back(event(MouseEvent::Kind::Move, path[i]));
-    if (release) input.mouse.push_back(event(MouseEvent::Kind::Release, path.back()));
+    input.windowSize = kWindowSize;
+    input.mouse.push_back(mouseAt(MouseEvent::Kind::Press, path.front(), shift, ctrl));
+    for (std::size_t i = 1; i < path.size(); ++i) input.mouse.push_back(mouseAt(MouseEvent::Kind::Move, path[i]));
+    if (release) input.mouse.push_back(mouseAt(MouseEvent::Kind::Release, path.back()));
     return input;
 }
 
-Viewport quatPane(const AppState& s) {
-    return computeLayout(kWindow, s.fontSize, s.inspector).panes[paneIndex(PaneKind::QuatPower)];
+Viewport quatPaneOf(const AppState& s) {
+    return computeLayout(kWindowSize, s.fontSize, s.inspector).panes[paneIndex(PaneKind::QuatPower)];
 }
 
-ScreenCircle circleOf(const AppState& s) { return *arcballCircle(s, quatPane(s)); }
+ScreenCircle circleOf(const AppState& s) { return *arcballCircle(s, quatPaneOf(s)); }
 
 std::vector<Vec2> loopAround(const Vec2& centre, double radius, int n) {
     std::vector<Vec2> loop;
@@ -61,7 +63,7 @@ TEST(DragStyleInput, TrackballLoopInTheWindowLeavesWhatCalcComposes) {
     const ScreenCircle c = circleOf(s);
     const std::vector<Vec2> loop = loopAround(c.center + Vec2{10, -5}, 0.4 * c.radius, 200);
     const Rbt before = s.keys[1];
-    applyInput(s, dragInput(loop, false, false, /*release=*/false));
+    applyInput(s, dragPath(loop, false, false, /*release=*/false));
     ASSERT_TRUE(s.drag);
     EXPECT_TRUE(s.drag->arcball.loopClosed());
     const DragPathResult expected =
@@ -77,7 +79,7 @@ TEST(DragStyleInput, TrackballLoopInTheWindowLeavesWhatCalcComposes) {
 TEST(DragStyleInput, ArcballLoopInTheWindowLeavesNoTurn) {
     AppState s;
     const ScreenCircle c = circleOf(s);
-    applyInput(s, dragInput(loopAround(c.center, 0.4 * c.radius, 120), false, false, false));
+    applyInput(s, dragPath(loopAround(c.center, 0.4 * c.radius, 120), false, false, false));
     ASSERT_TRUE(s.drag);
     EXPECT_EQ(s.drag->arcball.rotation(), Quat::identity());
 }
@@ -86,14 +88,14 @@ TEST(DragStyleInput, ShiftAtThePressConstrainsToTheNearestEyeAxis) {
     AppState s;
     const ScreenCircle c = circleOf(s);
     // Sideways from the centre: a turn about the eye's y.
-    applyInput(s, dragInput({c.center, c.center + Vec2{30, 2}, c.center + Vec2{60, 25}}, /*shift=*/true, false, false));
+    applyInput(s, dragPath({c.center, c.center + Vec2{30, 2}, c.center + Vec2{60, 25}}, /*shift=*/true, false, false));
     ASSERT_TRUE(s.drag && s.drag->arcball.axis());
     EXPECT_EQ(*s.drag->arcball.axis(), Vec3(0, 1, 0));
     const Quat q = s.drag->arcball.rotation();
     EXPECT_LE(std::hypot(q.x, q.z), 1e-15);
     // Without Shift (and the toolbar's "free"), the same drag is unconstrained.
     AppState free;
-    applyInput(free, dragInput({c.center, c.center + Vec2{30, 2}, c.center + Vec2{60, 25}}, false, false, false));
+    applyInput(free, dragPath({c.center, c.center + Vec2{30, 2}, c.center + Vec2{60, 25}}, false, false, false));
     ASSERT_TRUE(free.drag);
     EXPECT_FALSE(free.drag->arcball.axis());
 }
@@ -104,7 +106,7 @@ TEST(DragStyleInput, TheOverlaysArcOfAConstrainedDragRunsOnTheConstraintCircleFr
     // Up and to the right, Shift: constrained to the eye's y (the nearest axis), so v0, v1 are
     // off the plane ⟂ y and the unconstrained arc v0 → v1 would leave it.
     const std::vector<Vec2> path{c.center + Vec2{-20, -50}, c.center + Vec2{10, -52}, c.center + Vec2{70, -40}};
-    applyInput(s, dragInput(path, /*shift=*/true, false, false));
+    applyInput(s, dragPath(path, /*shift=*/true, false, false));
     ASSERT_TRUE(s.drag && s.drag->arcball.axis());
     const ArcballDrag& d = s.drag->arcball;
     const Vec3 axis = *d.axis();
@@ -122,7 +124,7 @@ TEST(DragStyleInput, TheOverlaysArcOfAConstrainedDragRunsOnTheConstraintCircleFr
     EXPECT_NEAR(2.0 * psi, 2.0 * std::acos(std::clamp(d.rotation().w, -1.0, 1.0)), 1e-9);
     // Free, the arc is v0 → v1 itself.
     AppState free;
-    applyInput(free, dragInput(path, false, false, false));
+    applyInput(free, dragPath(path, false, false, false));
     const std::vector<Vec3> freeArc = dragArc(free.drag->arcball, 49);
     ASSERT_EQ(freeArc.size(), 49u);
     EXPECT_LE(glm::length(freeArc.front() - free.drag->arcball.v0()), 1e-12);
@@ -133,7 +135,7 @@ TEST(DragStyleInput, AConstrainedDragsReadoutGivesTheAppliedTurnFromC0AndC1NotTh
     AppState s;
     const ScreenCircle c = circleOf(s);
     const std::vector<Vec2> path{c.center + Vec2{-20, -50}, c.center + Vec2{10, -52}, c.center + Vec2{70, -40}};
-    applyInput(s, dragInput(path, /*shift=*/true, false, false));
+    applyInput(s, dragPath(path, /*shift=*/true, false, false));
     ASSERT_TRUE(s.drag && s.drag->arcball.axis() && s.lastDrag);
     const ArcballDrag& d = s.drag->arcball;
     const LastDrag& last = *s.lastDrag;
@@ -150,7 +152,7 @@ TEST(DragStyleInput, AConstrainedDragsReadoutGivesTheAppliedTurnFromC0AndC1NotTh
     EXPECT_GT(std::abs(freeTheta - applied), 0.5 / 180.0 * std::numbers::pi) << "the free v0, v1 would misread it";
     // Free: v0, v1 themselves.
     AppState free;
-    applyInput(free, dragInput(path, false, false, false));
+    applyInput(free, dragPath(path, false, false, false));
     const DragReadout f = dragReadout(*free.lastDrag);
     EXPECT_FALSE(f.constrained);
     EXPECT_EQ(f.from, free.drag->arcball.v0());
@@ -167,7 +169,7 @@ TEST(DragStyleInput, TheAxisBoxFollowsShiftAndCtrlAndTheDragInProgress) {
     s.constraintAxes = ConstraintAxes::Free;
     // Pressed with Shift, the drag keeps its axes after Shift is let go.
     const ScreenCircle c = circleOf(s);
-    applyInput(s, dragInput({c.center, c.center + Vec2{30, 2}, c.center + Vec2{60, 25}}, /*shift=*/true, false, false));
+    applyInput(s, dragPath({c.center, c.center + Vec2{30, 2}, c.center + Vec2{60, 25}}, /*shift=*/true, false, false));
     ASSERT_TRUE(s.drag);
     EXPECT_EQ(activeConstraintAxes(s, false, false), ConstraintAxes::Eye);
 }
@@ -176,7 +178,7 @@ TEST(DragStyleInput, CtrlConstrainsToTheObjectsOwnAxesInEyeCoordinates) {
     AppState s;
     s.constraintPick = ConstraintPick::Y;
     const ScreenCircle c = circleOf(s);
-    applyInput(s, dragInput({c.center, c.center + Vec2{40, 0}}, false, /*ctrl=*/true, false));
+    applyInput(s, dragPath({c.center, c.center + Vec2{40, 0}}, false, /*ctrl=*/true, false));
     ASSERT_TRUE(s.drag && s.drag->arcball.axis());
     // Key B's y axis, in eye coordinates: R(E)⁻¹ R(B) ŷ.
     const Vec3 expected = rotate(conjugate(s.eye.r) * s.keys[1].r, {0, 1, 0});
@@ -188,8 +190,8 @@ TEST(DragStyleInput, DragInTheS3ViewTurnsTheViewNotAKey) {
     s.showS3 = true;
     const Rbt before = s.keys[1];
     const Quat view0 = s.s3View;
-    const ScreenCircle c = s3Circle(quatPane(s), s.fontSize);
-    applyInput(s, dragInput({c.center, c.center + Vec2{0.5 * c.radius, 0}}));
+    const ScreenCircle c = s3Circle(quatPaneOf(s), s.fontSize);
+    applyInput(s, dragPath({c.center, c.center + Vec2{0.5 * c.radius, 0}}));
     EXPECT_EQ(s.keys[1].r, before.r);
     EXPECT_FALSE(s.drag);
     EXPECT_FALSE(s.s3Drag);
@@ -208,12 +210,12 @@ TEST(S3View, DragAcrossTheHemisphereCarriesTheKeyToItsAntipode) {
     // view's drag path runs from B to −B, through the outside of the ball.
     AppState s;
     s.showS3 = true;
-    const Layout layout = computeLayout(kWindow, s.fontSize, s.inspector);
+    const Layout layout = computeLayout(kWindowSize, s.fontSize, s.inspector);
     const ScreenCircle c = *arcballCircle(s, layout.panes[paneIndex(PaneKind::MatrixLerp)]);
     const Quat b0 = s.keys[1].r;
     std::vector<Vec2> path;
     for (int i = 0; i <= 40; ++i) path.push_back(c.center + Vec2{c.radius * (-1.0 + i / 20.0), 0.0});
-    applyInput(s, dragInput(path, false, false, /*release=*/false));
+    applyInput(s, dragPath(path, false, false, /*release=*/false));
     ASSERT_TRUE(s.drag);
     EXPECT_LE(std::abs(dot(s.keys[1].r, -b0) - 1.0), 1e-12);  // −B: the same rotation
     const S3View scene = buildS3View(s);
@@ -236,9 +238,9 @@ TEST(S3View, CurrentQuaternionIsTheDraggedKeyWhileAKeyIsDragged) {
         s.target = DragTarget::Key;
         s.selectedKey = key;
         s.time = 0.5;
-        const Layout layout = computeLayout(kWindow, s.fontSize, s.inspector);
+        const Layout layout = computeLayout(kWindowSize, s.fontSize, s.inspector);
         const ScreenCircle c = *arcballCircle(s, layout.panes[paneIndex(PaneKind::MatrixLerp)]);
-        applyInput(s, dragInput({c.center, c.center + Vec2{0.4 * c.radius, 0.1 * c.radius}}, false, false,
+        applyInput(s, dragPath({c.center, c.center + Vec2{0.4 * c.radius, 0.1 * c.radius}}, false, false,
                                 /*release=*/false));
         ASSERT_TRUE(s.drag);
         const Quat dragged = s.keys[key].r;
@@ -247,7 +249,7 @@ TEST(S3View, CurrentQuaternionIsTheDraggedKeyWhileAKeyIsDragged) {
         // Released, the view is back at T.
         FrameInput release;
         release.dtSeconds = 0.0;
-        release.mouse.push_back(event(MouseEvent::Kind::Release, c.center));
+        release.mouse.push_back(mouseAt(MouseEvent::Kind::Release, c.center));
         applyInput(s, release);
         ASSERT_FALSE(s.drag);
         const Quat atTime = slerp(s.keys[0].r, s.keys[1].r, 0.5, s.path);

@@ -13,7 +13,7 @@
 namespace rotlab::sandbox {
 namespace {
 
-std::string arg(const Quat& q) {
+std::string quatArg(const Quat& q) {
     char text[128];
     std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g,%.17g", q.w, q.x, q.y, q.z);
     return text;
@@ -30,7 +30,7 @@ TEST(PaneCalc, TheAccelerationPlotIsCalcSplinesAngularAccelerationAtEverySample)
         const AccelerationPlot plot = accelerationPlot(s);
         std::vector<std::string> args = {"calc", "spline", "--scheme", std::string(toString(scheme)), "--samples",
                                          std::to_string(plot.times.size()), "--rad", "--json"};
-        for (const Rbt& k : s.keys) args.push_back(arg(k.r));
+        for (const Rbt& k : s.keys) args.push_back(quatArg(k.r));
         const rotlab::testing::ProcessResult r = rotlab::testing::runProcess(ROTLAB_BINARY, args);
         ASSERT_EQ(r.exitCode, 0) << r.err;
         const nlohmann::json samples = nlohmann::json::parse(r.out)["samples"];

@@ -19,7 +19,7 @@ using rotlab::testing::ProcessResult;
 using rotlab::testing::calc;
 using rotlab::testing::calcJson;
 
-constexpr double kPi = std::numbers::pi;
+using rotlab::testing::kPi;
 
 std::string pixel(double x, double y) {
     char buffer[64];
@@ -119,17 +119,17 @@ TEST(CalcArcballPath, TextSaysWhichStyleAndTheArea) {
     EXPECT_NE(r.out.find("residual angle about v0 (deg):"), std::string::npos) << r.out;
 }
 
-struct BadInput {
+struct ArcballBadInput {
     const char* property;
     std::vector<std::string> args;
     std::string named;
 };
-void PrintTo(const BadInput& c, std::ostream* os) { *os << c.property; }
+void PrintTo(const ArcballBadInput& c, std::ostream* os) { *os << c.property; }
 
-class CalcArcballPathBadInput : public ::testing::TestWithParam<BadInput> {};
+class CalcArcballPathBadInput : public ::testing::TestWithParam<ArcballBadInput> {};
 
 TEST_P(CalcArcballPathBadInput, ExitsTwoWithOneLineNamingTheArgument) {
-    const BadInput& c = GetParam();
+    const ArcballBadInput& c = GetParam();
     const ProcessResult r = calc(c.args);
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_EQ(r.out, "");
@@ -138,7 +138,7 @@ TEST_P(CalcArcballPathBadInput, ExitsTwoWithOneLineNamingTheArgument) {
     EXPECT_NE(r.err.find(c.named), std::string::npos) << r.err;
 }
 
-const BadInput kBadInputs[] = {
+const ArcballBadInput kArcballBadInputs[] = {
     {"MissingPoints", {"arcball-path", "--center", "1,1", "--radius", "5"}, "--points: missing"},
     {"PointsWithoutValue", {"arcball-path", "--center", "1,1", "--radius", "5", "--points"}, "--points: missing value"},
     {"BadPointIsNumbered", {"arcball-path", "--center", "1,1", "--radius", "5", "--points", "1,1", "2,2,2"},
@@ -153,8 +153,8 @@ const BadInput kBadInputs[] = {
     {"ZeroRadius", {"arcball-path", "--center", "1,1", "--radius", "0", "--points", "1,1"}, "--radius"},
 };
 
-INSTANTIATE_TEST_SUITE_P(AllKinds, CalcArcballPathBadInput, ::testing::ValuesIn(kBadInputs),
-                         [](const ::testing::TestParamInfo<BadInput>& param) {
+INSTANTIATE_TEST_SUITE_P(AllKinds, CalcArcballPathBadInput, ::testing::ValuesIn(kArcballBadInputs),
+                         [](const ::testing::TestParamInfo<ArcballBadInput>& param) {
                              return std::string(param.param.property);
                          });
 

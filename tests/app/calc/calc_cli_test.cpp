@@ -17,7 +17,7 @@ using rotlab::testing::ProcessResult;
 using rotlab::testing::calc;
 using rotlab::testing::calcJson;
 
-constexpr double kPi = std::numbers::pi;
+using rotlab::testing::kPi;
 const double kC45 = std::cos(kPi / 4), kS45 = std::sin(kPi / 4);
 // A quarter turn about z, as the shell would type it.
 const std::string kQuarterZ = "0.70710678118654757,0,0,0.70710678118654757";

@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
 namespace rotlab::testing {
+
+inline constexpr double kPi = std::numbers::pi;
 
 // `rotlab calc ARGS`: its exit code, standard output and standard error.
 inline ProcessResult calc(std::vector<std::string> args) {

@@ -21,7 +21,7 @@ using rotlab::testing::ProcessResult;
 using rotlab::testing::calc;
 using rotlab::testing::calcJson;
 
-constexpr double kPi = std::numbers::pi;
+using rotlab::testing::kPi;
 constexpr double kDeg = kPi / 180.0;
 
 // "W,X,Y,Z" of a turn of `degrees` about z, 17 digits.

@@ -15,7 +15,8 @@
 namespace rotlab::testing {
 namespace {
 
-const std::vector<std::string> kSmall = {"--size", "480x270", "--font-size", "10"};
+// capture_cli_test.cpp's kSmall under a name of its own: the unity build compiles both files as one.
+const std::vector<std::string> kSmallFrame = {"--size", "480x270", "--font-size", "10"};
 
 void expectOneLineRefusal(const ProcessResult& run, const std::string& phrase) {
     EXPECT_EQ(run.exitCode, 2) << run.err;
@@ -26,7 +27,7 @@ void expectOneLineRefusal(const ProcessResult& run, const std::string& phrase) {
 std::vector<std::string> capture(const TempFolder& folder, std::vector<std::string> args) {
     std::vector<std::string> all = {"capture", "-o", folder / "x.png"};
     all.insert(all.end(), args.begin(), args.end());
-    all.insert(all.end(), kSmall.begin(), kSmall.end());
+    all.insert(all.end(), kSmallFrame.begin(), kSmallFrame.end());
     return all;
 }
 

@@ -245,8 +245,6 @@ TEST_F(OutputFiles, AFileSizeLimitFailsCleanlyNamingTheReason) {
     EXPECT_TRUE(filesInDir().empty());
 }
 
-}  // namespace
-
 // In a child process: files staged by an open transaction and one registered by hand are
 // unlinked when SIGTERM arrives, one unregistered is not, and the child ends by SIGTERM.
 TEST_F(OutputFiles, ASignalRemovesTheStagedAndRegisteredTemporariesAndEndsByIt) {
@@ -273,3 +271,5 @@ TEST_F(OutputFiles, ASignalRemovesTheStagedAndRegisteredTemporariesAndEndsByIt) 
     EXPECT_EQ(filesInDir(), (std::vector<std::string>{"done", "kept.txt"}));
     EXPECT_EQ(read(dir_ / "kept.txt"), "mine");
 }
+
+}  // namespace
