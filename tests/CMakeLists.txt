@@ -30,6 +30,16 @@ if(ROTLAB_TEST_PCH)
   target_precompile_headers(rotlab_test_pch PRIVATE <gtest/gtest.h>)
 endif()
 
+# Each GoogleTest binary's files compiled as one translation unit (CMake's unity build): what
+# they all instantiate (GoogleTest's templates, std::vector<std::string>, nlohmann/json in the
+# calc CLI tests) is compiled once per binary instead of once per file: in the sanitizer build
+# the test code's compile went from about 129 to 90 CPU-s (docs/performance.md). The files are
+# included in their listed order, so each binary registers the same tests in the same order.
+# Names in the files' unnamed namespaces must then differ from file to file of a binary.
+# Editing one test file recompiles its whole binary: -DROTLAB_TEST_UNITY=OFF for file-by-file
+# builds.
+option(ROTLAB_TEST_UNITY "Compile each GoogleTest binary's files as one translation unit" ON)
+
 # rotlab_gtests(TARGET [COST SECONDS] [PROPERTIES ...]): a GoogleTest binary's tests, for ctest.
 # Normally one ctest test per TEST (gtest_discover_tests). Under the sanitizers, one ctest test
 # for the whole binary, run in one process: a sanitized process takes about 0.2 s to start and
@@ -39,6 +49,9 @@ endif()
 # the long ones first. PROPERTIES: ctest properties for every test made.
 function(rotlab_gtests target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "PROPERTIES")
+  if(ROTLAB_TEST_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   if(ROTLAB_TEST_PCH)
     target_precompile_headers(${target} REUSE_FROM rotlab_test_pch)
   endif()
