@@ -12,6 +12,12 @@ set(rotlab_fuzz_targets state_codec input_script cli_values options keys_csv dem
 set(rotlab_fuzz_extra_options ${PROJECT_SOURCE_DIR}/src/app/capture/capture_options.cpp
     ${PROJECT_SOURCE_DIR}/src/app/window/window_options.cpp)
 
+# The replay driver, compiled once for the seven replays.
+if(NOT ROTLAB_FUZZ)
+  add_library(rotlab_fuzz_replay_main OBJECT replay_main.cpp)
+  target_link_libraries(rotlab_fuzz_replay_main PRIVATE rotlab_warnings)
+endif()
+
 foreach(name IN LISTS rotlab_fuzz_targets)
   set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/${name})
   if(ROTLAB_FUZZ)
@@ -29,7 +35,8 @@ foreach(name IN LISTS rotlab_fuzz_targets)
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${limit})
   else()
     set(target rotlab_fuzz_replay_${name})
-    add_executable(${target} fuzz_${name}.cpp replay_main.cpp ${rotlab_fuzz_extra_${name}})
+    add_executable(${target} fuzz_${name}.cpp ${rotlab_fuzz_extra_${name}})
+    target_link_libraries(${target} PRIVATE rotlab_fuzz_replay_main)
     add_test(NAME FuzzCorpus.${name} COMMAND ${target} ${seeds})
   endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
