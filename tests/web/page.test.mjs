@@ -746,9 +746,9 @@ test('a key file dropped on the canvas loads as "Open keys…" loads it', async 
 });
 
 test('a recording too long for an address leaves the address without a state and says so once', async () => {
-  // 6,000 TUM poses (about 2 MiB as a link): the page opens them, its address holds no state.
+  // 12,000 TUM poses (about 1.6 MiB as a link): the page opens them, its address holds none.
   const rows = ['# timestamp tx ty tz qx qy qz qw'];
-  for (let k = 0; k < 6000; ++k) {
+  for (let k = 0; k < 12000; ++k) {
     const a = 0.001 * k;
     rows.push(`${(100 + 0.03 * k).toFixed(4)} ${Math.cos(a).toFixed(4)} 0.1000 ${Math.sin(a).toFixed(4)} 0 ${Math.sin(a / 2).toFixed(6)} 0 ${Math.cos(a / 2).toFixed(6)}`);
   }
@@ -760,7 +760,7 @@ test('a recording too long for an address leaves the address without a state and
   await input.uploadFile(file);
   const message = await poll(() => pageMessage(page), (m) => (m.shown && /address keeps no state/.test(m.text) ? m : undefined),
                              (m) => `no message about the address: ${m && m.text}`);
-  assert.equal(message.text, 'the address keeps no state: 6000 keys make a link longer than 1 MiB (Ctrl+C copies the state)');
+  assert.equal(message.text, 'the address keeps no state: 12000 keys make a link longer than 1 MiB (Ctrl+C copies the state)');
   const hash = await poll(() => page.evaluate(() => location.hash), (h) => (h === '' ? h : undefined),
                           (h) => `the address still holds ${String(h).slice(0, 40)}`);
   assert.equal(hash, '');

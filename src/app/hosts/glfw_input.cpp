@@ -41,6 +41,20 @@ void GlfwInputQueue::scroll(double yOffset) {
     scroll_ += yOffset;
 }
 
+namespace {
+
+bool isModifier(int key) {
+    switch (key) {
+        case GLFW_KEY_LEFT_CONTROL: case GLFW_KEY_RIGHT_CONTROL:
+        case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT:
+        case GLFW_KEY_LEFT_ALT: case GLFW_KEY_RIGHT_ALT:
+        case GLFW_KEY_LEFT_SUPER: case GLFW_KEY_RIGHT_SUPER: return true;
+        default: return false;
+    }
+}
+
+}  // namespace
+
 void KeyReleaseQueue::defer(Release release) { pending_.push_back(release); }
 
 void KeyReleaseQueue::frameBegins() {
@@ -56,12 +70,24 @@ std::vector<KeyReleaseQueue::Release> KeyReleaseQueue::takeSeen() {
 
 void GlfwInputQueue::deferKeyRelease(int key, int scancode, int mods) {
     releases_.defer({key, scancode, mods});
+    if (isModifier(key)) modifierReleasePending_ = true;
 }
 
 void GlfwInputQueue::releaseDeferredKeys(GLFWwindow* window) {
     for (const KeyReleaseQueue::Release& r : releases_.takeSeen()) {
         ImGui_ImplGlfw_KeyCallback(window, r.key, r.scancode, GLFW_RELEASE, r.mods);
     }
+    for (const unsigned int c : heldSeen_) ImGui_ImplGlfw_CharCallback(window, c);
+    heldSeen_.clear();
+}
+
+void GlfwInputQueue::character(GLFWwindow* window, unsigned int codepoint) {
+    // Held while a modifier's release is, and behind characters already held: in typed order.
+    if (modifierReleasePending_ || !heldPending_.empty() || !heldSeen_.empty()) {
+        heldPending_.push_back(codepoint);
+        return;
+    }
+    ImGui_ImplGlfw_CharCallback(window, codepoint);
 }
 
 void GlfwInputQueue::takeInto(sandbox::FrameInput& input) {
@@ -70,6 +96,9 @@ void GlfwInputQueue::takeInto(sandbox::FrameInput& input) {
     input.scrollY = scroll_;
     scroll_ = 0.0;
     releases_.frameBegins();
+    heldSeen_.insert(heldSeen_.end(), heldPending_.begin(), heldPending_.end());
+    heldPending_.clear();
+    modifierReleasePending_ = false;
 }
 
 namespace {
@@ -86,6 +115,7 @@ void scrollCallback(GLFWwindow* w, double, double y) { platformOf(w)->onScroll(y
 void keyCallback(GLFWwindow* w, int key, int scancode, int action, int mods) {
     platformOf(w)->onKey(key, scancode, action, mods);
 }
+void charCallback(GLFWwindow* w, unsigned int codepoint) { platformOf(w)->onCharacter(codepoint); }
 
 }  // namespace
 
@@ -102,6 +132,7 @@ GlfwPlatform::GlfwPlatform(GLFWwindow* window, std::function<void(int key, int m
     backendInitialized_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
     // Keys after: ours replaces the backend's and forwards to it (see GlfwInputQueue).
     glfwSetKeyCallback(window_, keyCallback);
+    glfwSetCharCallback(window_, charCallback);
     lastTime_ = glfwGetTime();
 }
 
@@ -167,5 +198,7 @@ void GlfwPlatform::onKey(int key, int scancode, int action, int mods) {
     if (action == GLFW_PRESS && onKeyPress_) onKeyPress_(key, mods);
     ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);
 }
+
+void GlfwPlatform::onCharacter(unsigned int codepoint) { input_.character(window_, codepoint); }
 
 }  // namespace rotlab::app

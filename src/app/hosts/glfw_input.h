@@ -51,6 +51,11 @@ public:
     void deferKeyRelease(int key, int scancode, int mods);
     // ...reaches Dear ImGui's GLFW backend once a NewFrame has seen the key down.
     void releaseDeferredKeys(GLFWwindow* window);
+    // A typed character: to Dear ImGui at once, unless a modifier (Ctrl, Shift, Alt, Super) went
+    // up since the last frame began, its release still held back: then it waits for that
+    // release, so "b" typed just after Ctrl+Q is a "b", not Ctrl+B (characters typed after a
+    // held one wait behind it, in order).
+    void character(GLFWwindow* window, unsigned int codepoint);
     // The window's pixels per logical pixel (GLFW's content scale, the page's devicePixelRatio):
     // events are queued in logical pixels, the frame's coordinates.
     void setPixelsPerLogical(double scale) { pixelsPerLogical_ = scale > 0.0 ? scale : 1.0; }
@@ -64,6 +69,9 @@ private:
     double pixelsPerLogical_ = 1.0;
     sandbox::ArcballMouseRouter router_;
     KeyReleaseQueue releases_;
+    bool modifierReleasePending_ = false;   // a modifier's release deferred since the frame began
+    std::vector<unsigned int> heldPending_;  // characters typed after it, since the frame began
+    std::vector<unsigned int> heldSeen_;     // ... before it: given with the releases
 };
 
 // Dear ImGui's platform side over one GLFW window, as both GLFW hosts run it.
@@ -72,7 +80,8 @@ public:
     // Over `window` (its context current): our mouse, cursor and scroll callbacks, then Dear
     // ImGui's context (no imgui.ini) and GLFW backend, which chains to them, then our key
     // callback, which replaces the backend's: a press goes to `onKeyPress` first (the window's
-    // quit keys) and then to the backend, a release is held back (KeyReleaseQueue).
+    // quit keys) and then to the backend, a release is held back (KeyReleaseQueue); and our
+    // character callback (GlfwInputQueue::character), which replaces the backend's too.
     GlfwPlatform(GLFWwindow* window, std::function<void(int key, int mods)> onKeyPress = {});
     ~GlfwPlatform();  // the backend, then Dear ImGui's context
     GlfwPlatform(const GlfwPlatform&) = delete;
@@ -102,6 +111,7 @@ public:
     void onCursorPos(double x, double y);
     void onScroll(double yOffset);
     void onKey(int key, int scancode, int action, int mods);
+    void onCharacter(unsigned int codepoint);
 
 private:
     GLFWwindow* window_;

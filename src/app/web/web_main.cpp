@@ -37,7 +37,7 @@ struct WebApp {
     ui::Frame frame;
     std::string pageHash;   // what location.hash holds
     bool linkTooLong = false;  // the state is past kMaxLinkBytes: the address holds none
-    double sinceLinkCheck = 0.0;
+    double sinceLinkCheck = kLinkCheckSeconds;  // the first settled frame writes the address
     sandbox::FrameInput lastInput;
     TouchGestures touches;
 
