@@ -55,11 +55,29 @@ bool isModifier(int key) {
 
 }  // namespace
 
-void KeyReleaseQueue::defer(Release release) { pending_.push_back(release); }
+void KeyReleaseQueue::defer(Release release) {
+    pending_.push_back(release);
+    if (isModifier(release.key)) modifierPending_ = true;
+}
+
+bool KeyReleaseQueue::holdCharacter(unsigned int codepoint) {
+    if (!modifierPending_ && pendingCharacters_.empty() && seenCharacters_.empty()) return false;
+    pendingCharacters_.push_back(codepoint);
+    return true;
+}
 
 void KeyReleaseQueue::frameBegins() {
     seen_.insert(seen_.end(), pending_.begin(), pending_.end());
     pending_.clear();
+    seenCharacters_.insert(seenCharacters_.end(), pendingCharacters_.begin(), pendingCharacters_.end());
+    pendingCharacters_.clear();
+    modifierPending_ = false;
+}
+
+std::vector<unsigned int> KeyReleaseQueue::takeSeenCharacters() {
+    std::vector<unsigned int> seen;
+    seen.swap(seenCharacters_);
+    return seen;
 }
 
 std::vector<KeyReleaseQueue::Release> KeyReleaseQueue::takeSeen() {
@@ -70,24 +88,17 @@ std::vector<KeyReleaseQueue::Release> KeyReleaseQueue::takeSeen() {
 
 void GlfwInputQueue::deferKeyRelease(int key, int scancode, int mods) {
     releases_.defer({key, scancode, mods});
-    if (isModifier(key)) modifierReleasePending_ = true;
 }
 
 void GlfwInputQueue::releaseDeferredKeys(GLFWwindow* window) {
     for (const KeyReleaseQueue::Release& r : releases_.takeSeen()) {
         ImGui_ImplGlfw_KeyCallback(window, r.key, r.scancode, GLFW_RELEASE, r.mods);
     }
-    for (const unsigned int c : heldSeen_) ImGui_ImplGlfw_CharCallback(window, c);
-    heldSeen_.clear();
+    for (const unsigned int c : releases_.takeSeenCharacters()) ImGui_ImplGlfw_CharCallback(window, c);
 }
 
 void GlfwInputQueue::character(GLFWwindow* window, unsigned int codepoint) {
-    // Held while a modifier's release is, and behind characters already held: in typed order.
-    if (modifierReleasePending_ || !heldPending_.empty() || !heldSeen_.empty()) {
-        heldPending_.push_back(codepoint);
-        return;
-    }
-    ImGui_ImplGlfw_CharCallback(window, codepoint);
+    if (!releases_.holdCharacter(codepoint)) ImGui_ImplGlfw_CharCallback(window, codepoint);
 }
 
 void GlfwInputQueue::takeInto(sandbox::FrameInput& input) {
@@ -96,9 +107,6 @@ void GlfwInputQueue::takeInto(sandbox::FrameInput& input) {
     input.scrollY = scroll_;
     scroll_ = 0.0;
     releases_.frameBegins();
-    heldSeen_.insert(heldSeen_.end(), heldPending_.begin(), heldPending_.end());
-    heldPending_.clear();
-    modifierReleasePending_ = false;
 }
 
 namespace {

@@ -21,6 +21,9 @@ namespace rotlab::app {
 // frame, a fast typist) would never be seen down. A release is held back until the NewFrame
 // after the frame that began with its key down: frameBegins marks what that frame's NewFrame
 // sees, takeSeen hands over what a NewFrame has seen.
+// A character typed after a modifier's (Ctrl, Shift, Alt, Super) release in the same batch
+// would be read with the modifier still down ("b" just after Ctrl+Q as Ctrl+B): it is held back
+// with that release, and characters typed after a held one wait behind it, in typed order.
 class KeyReleaseQueue {
 public:
     struct Release {
@@ -28,15 +31,23 @@ public:
     };
     // A key went up: held back.
     void defer(Release release);
+    // A character typed now: true when it is held back (a modifier's release, or a held
+    // character, is waiting), to be handed over by takeSeenCharacters; false: give it now.
+    bool holdCharacter(unsigned int codepoint);
     // A frame begins: its NewFrame sees every key pressed so far down.
     void frameBegins();
     // The releases deferred before the last frameBegins (their key was seen down), in order,
     // removed from the queue; later ones wait for the next frame.
     std::vector<Release> takeSeen();
+    // The characters held before the last frameBegins, in order, removed from the queue: given
+    // after takeSeen's releases.
+    std::vector<unsigned int> takeSeenCharacters();
 
 private:
     std::vector<Release> pending_;  // since the last frameBegins
     std::vector<Release> seen_;     // before it
+    bool modifierPending_ = false;  // a modifier's release among pending_
+    std::vector<unsigned int> pendingCharacters_, seenCharacters_;
 };
 
 class GlfwInputQueue {
@@ -51,10 +62,8 @@ public:
     void deferKeyRelease(int key, int scancode, int mods);
     // ...reaches Dear ImGui's GLFW backend once a NewFrame has seen the key down.
     void releaseDeferredKeys(GLFWwindow* window);
-    // A typed character: to Dear ImGui at once, unless a modifier (Ctrl, Shift, Alt, Super) went
-    // up since the last frame began, its release still held back: then it waits for that
-    // release, so "b" typed just after Ctrl+Q is a "b", not Ctrl+B (characters typed after a
-    // held one wait behind it, in order).
+    // A typed character: to Dear ImGui at once, or held with a modifier's release
+    // (KeyReleaseQueue::holdCharacter) and given with it.
     void character(GLFWwindow* window, unsigned int codepoint);
     // The window's pixels per logical pixel (GLFW's content scale, the page's devicePixelRatio):
     // events are queued in logical pixels, the frame's coordinates.
@@ -69,9 +78,6 @@ private:
     double pixelsPerLogical_ = 1.0;
     sandbox::ArcballMouseRouter router_;
     KeyReleaseQueue releases_;
-    bool modifierReleasePending_ = false;   // a modifier's release deferred since the frame began
-    std::vector<unsigned int> heldPending_;  // characters typed after it, since the frame began
-    std::vector<unsigned int> heldSeen_;     // ... before it: given with the releases
 };
 
 // Dear ImGui's platform side over one GLFW window, as both GLFW hosts run it.

@@ -1,4 +1,5 @@
-// KeyReleaseQueue: a key release goes up only after a NewFrame has seen its key down, in the
+// KeyReleaseQueue: a key release goes up only after a NewFrame has seen its key down (and a
+// character typed after a modifier's release waits for it), in the
 // order the two GLFW hosts call it — the window polls its events between frames (release,
 // then poll), the page gets the browser's events before each animation frame.
 #include "app/hosts/glfw_input.h"
@@ -50,6 +51,27 @@ TEST(KeyReleaseQueue, ReleasesAfterAFrameBeganWaitForTheNextOneAndKeepTheirOrder
     EXPECT_TRUE(queue.takeSeen().empty());
     queue.frameBegins();
     EXPECT_EQ(keysOf(queue.takeSeen()), std::vector<int>{86});
+}
+
+TEST(KeyReleaseQueue, ACharacterTypedAfterAModifiersReleaseWaitsForItAndTheRestKeepTheirOrder) {
+    // Ctrl, Q and Ctrl's release, then "a" and "b", all before one frame: the frame sees Ctrl
+    // down (Ctrl+Q); "a" and "b" come with Ctrl's release, at the next frame. A character typed
+    // after the frame began, while they wait, waits behind them.
+    KeyReleaseQueue queue;
+    EXPECT_FALSE(queue.holdCharacter('x')) << "nothing waiting: given at once";
+    queue.defer({81, 24, 2});   // Q
+    EXPECT_FALSE(queue.holdCharacter('y')) << "a plain key's release holds nothing back";
+    queue.defer({341, 37, 0});  // Ctrl
+    EXPECT_TRUE(queue.holdCharacter('a'));
+    EXPECT_TRUE(queue.holdCharacter('b'));
+    EXPECT_TRUE(queue.takeSeenCharacters().empty());
+    queue.frameBegins();         // this frame's NewFrame sees Ctrl down
+    EXPECT_TRUE(queue.holdCharacter('c')) << "behind the held ones";
+    EXPECT_EQ(keysOf(queue.takeSeen()), (std::vector<int>{81, 341}));
+    EXPECT_EQ(queue.takeSeenCharacters(), (std::vector<unsigned int>{'a', 'b'}));
+    queue.frameBegins();
+    EXPECT_EQ(queue.takeSeenCharacters(), std::vector<unsigned int>{'c'});
+    EXPECT_FALSE(queue.holdCharacter('d')) << "nothing waiting any more";
 }
 
 }  // namespace
