@@ -49,16 +49,17 @@ KeyCurveCache::Source KeyCurveCache::sourceOf(const AppState& state) {
     return source;
 }
 
-bool KeyCurveCache::sameKeysAndScheme(const Source& source, const AppState& state) {
-    return source.built && source.scheme == state.scheme && sameBits(source.keys, state.keys) &&
+bool KeyCurveCache::sameTimesAndScheme(const Source& source, const AppState& state) {
+    return source.built && source.scheme == state.scheme &&
            (hasKeyTimes(state) ? sameBits(source.times, state.keyTimes) : source.times.empty());
 }
 
+bool KeyCurveCache::sameKeysAndScheme(const Source& source, const AppState& state) {
+    return sameTimesAndScheme(source, state) && sameBits(source.keys, state.keys);
+}
+
 std::optional<std::size_t> KeyCurveCache::onlyChangedKey(const Source& source, const AppState& state) {
-    if (!source.built || source.scheme != state.scheme || source.keys.size() != state.keys.size() ||
-        !(hasKeyTimes(state) ? sameBits(source.times, state.keyTimes) : source.times.empty())) {
-        return std::nullopt;
-    }
+    if (!sameTimesAndScheme(source, state) || source.keys.size() != state.keys.size()) return std::nullopt;
     std::optional<std::size_t> changed;
     for (std::size_t k = 0; k < state.keys.size(); ++k) {
         if (std::memcmp(&source.keys[k], &state.keys[k], sizeof(Rbt)) == 0) continue;
@@ -71,8 +72,8 @@ std::optional<std::size_t> KeyCurveCache::onlyChangedKey(const Source& source, c
 const KeyCurves& KeyCurveCache::curves(const AppState& state) {
     static const KeyCurves kSlerp{};  // piecewise slerp's: nothing to build
     if (state.scheme == SplineScheme::Slerp) return kSlerp;
-    if (sameKeysAndScheme(curvesSource_, state) && curvesSource_.euler == state.euler) return curves_;
     if (curvesSource_.euler == state.euler) {
+        if (sameKeysAndScheme(curvesSource_, state)) return curves_;
         // One key changed (a key dragged in a recording of thousands): that key's entries and
         // its neighbours' control points, O(1), as buildKeyCurves would make them.
         if (const std::optional<std::size_t> k = onlyChangedKey(curvesSource_, state)) {
@@ -87,10 +88,8 @@ const KeyCurves& KeyCurveCache::curves(const AppState& state) {
             }
         }
     }
-    if (!sameKeysAndScheme(curvesSource_, state) || curvesSource_.euler != state.euler) {
-        curves_ = buildKeyCurves(state);
-        curvesSource_ = sourceOf(state);
-    }
+    curves_ = buildKeyCurves(state);
+    curvesSource_ = sourceOf(state);
     return curves_;
 }
 

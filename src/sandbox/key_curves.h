@@ -88,7 +88,8 @@ private:
         PowerPath path = PowerPath::Short;
     };
     static Source sourceOf(const AppState& state);
-    // True when `source` holds `state`'s keys, times and scheme.
+    // True when `source` holds `state`'s times and scheme; ... and its keys too.
+    static bool sameTimesAndScheme(const Source& source, const AppState& state);
     static bool sameKeysAndScheme(const Source& source, const AppState& state);
     // The one key that differs, when `source` holds `state`'s times and scheme and every other
     // key; nullopt when none or more differ.
