@@ -49,6 +49,14 @@ std::string rateRateUnit(const AppState& state) {
     return hasKeyTimes(state) ? "rad/s²" : "rad per unit T²";
 }
 
+double shortestKeySpacing(const AppState& state) {
+    if (!hasKeyTimes(state) || state.keyTimes.size() < 2) return 1.0;
+    double shortest = state.keyTimes[1] - state.keyTimes[0];
+    for (std::size_t k = 2; k < state.keyTimes.size(); ++k)
+        shortest = std::min(shortest, state.keyTimes[k] - state.keyTimes[k - 1]);
+    return shortest;
+}
+
 std::vector<double> interiorKeyTimes(const AppState& state, double minGap) {
     std::vector<double> times;
     const std::size_t n = state.keys.size();

@@ -33,6 +33,9 @@ std::size_t keyAtOrBefore(const AppState& state, double time);
 // of a rate: "rad per unit α²", "rad/s²", "rad per unit T²".
 std::string rateUnit(const AppState& state);
 std::string rateRateUnit(const AppState& state);
+// The least spacing t_{k+1} − t_k between neighbouring keys (1 without keyTimes, or with fewer
+// than two keys): where markers at the keys' times crowd. O(N).
+double shortestKeySpacing(const AppState& state);
 // The interior keys' times t_1 … t_{N−2}, thinned so that each is at least `minGap` after the
 // one before (the first kept is t_1): where keys crowd (a recording's thousands across a plot)
 // one tick stands for a run of them. O(M log N) for M kept, by binary search.

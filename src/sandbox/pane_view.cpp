@@ -506,9 +506,7 @@ AccelerationPlot accelerationPlot(const AppState& state) {
             const Quat t = normalize(state.keys[i + 1].r * conjugate(state.keys[i].r));
             return 2.0 * quatLog(poweredRepresentative(t, state.path)).vec() / (keyTime(state, i + 1) - keyTime(state, i));
         };
-        for (std::size_t k = 0; k + 1 < state.keys.size(); ++k)
-            plot.shortestSegment = std::min(k == 0 ? keyTime(state, 1) - keyTime(state, 0) : plot.shortestSegment,
-                                            keyTime(state, k + 1) - keyTime(state, k));
+        plot.shortestSegment = shortestKeySpacing(state);
         for (std::size_t k = 1; k + 1 < state.keys.size(); ++k) {
             plot.jumps.push_back({k, glm::length(velocity(k) - velocity(k - 1))});
             if (plot.jumps.back().jump > plot.jumps[plot.largestJump].jump) plot.largestJump = plot.jumps.size() - 1;

@@ -71,12 +71,7 @@ void drawTimeline(sandbox::AppState& state, const sandbox::Layout& layout, const
         const double mouseX = ImGui::GetIO().MousePos.x;
         const double end = sandbox::endTime(state);
         // The narrowest gap between neighbouring keys, in pixels (uniform: all equal).
-        double minGap = (x1 - x0) / static_cast<double>(n - 1);
-        if (sandbox::hasKeyTimes(state) && end > 0.0) {
-            double smallest = end;
-            for (std::size_t k = 1; k < n; ++k) smallest = std::min(smallest, state.keyTimes[k] - state.keyTimes[k - 1]);
-            minGap = smallest * (x1 - x0) / end;
-        }
+        const double minGap = sandbox::shortestKeySpacing(state) * (x1 - x0) / end;
         const bool dense = minGap < kDenseMarkerPixels;
         if (ImGui::IsItemActivated()) {
             state.timelineDrag = dense ? std::nullopt : sandbox::timelineKeyAt(state, x0, x1, mouseX, 0.5 * font);
