@@ -7,22 +7,22 @@
 
 namespace rotlab {
 
+std::optional<Vec2> windowPixel(const glm::dvec4& eyePoint, const Mat4& projection, const Viewport& vp) {
+    const glm::dvec4 clip = projection * eyePoint;
+    if (!(clip.w > 0.0)) return std::nullopt;  // at or behind the eye
+    const double nx = clip.x / clip.w, ny = clip.y / clip.w;
+    return Vec2{vp.x + 0.5 * (nx + 1.0) * vp.width, vp.y + 0.5 * (1.0 - ny) * vp.height};
+}
+
 std::optional<ScreenCircle> screenCircle(const Vec3& originWorld, double sphereRadius,
                                          const Mat4& view, const Mat4& projection,
                                          const Viewport& vp) {
     const glm::dvec4 eye = view * glm::dvec4(originWorld, 1.0);
-    // Project a point in eye space to window pixels (origin top-left, y down).
-    auto toPixel = [&](const glm::dvec4& p) -> std::optional<Vec2> {
-        const glm::dvec4 clip = projection * p;
-        if (!(clip.w > 0.0)) return std::nullopt;  // at or behind the eye
-        const double nx = clip.x / clip.w, ny = clip.y / clip.w;
-        return Vec2{vp.x + 0.5 * (nx + 1.0) * vp.width, vp.y + 0.5 * (1.0 - ny) * vp.height};
-    };
-    const auto c = toPixel(eye);
+    const auto c = windowPixel(eye, projection, vp);
     // The screen-space hack: the radius is the projected length of sphereRadius held
     // upright at the centre's depth (exact for an orthographic eye, close for a perspective
     // one when the sphere is small against its distance).
-    const auto top = toPixel(eye + glm::dvec4(0.0, sphereRadius, 0.0, 0.0));
+    const auto top = windowPixel(eye + glm::dvec4(0.0, sphereRadius, 0.0, 0.0), projection, vp);
     if (!c || !top) return std::nullopt;
     return ScreenCircle{*c, glm::length(*top - *c)};
 }

@@ -36,6 +36,11 @@ struct ScreenCircle {
     double radius = 1.0;
 };
 
+// The window pixel (origin top-left, y down) of a point in eye coordinates seen through
+// `projection` (eye → clip) in `viewport`: (x + (n_x + 1) w/2, y + (1 − n_y) h/2) of its
+// normalized device coordinates n; nullopt at or behind the eye (clip w ≤ 0).
+std::optional<Vec2> windowPixel(const glm::dvec4& eyePoint, const Mat4& projection, const Viewport& viewport);
+
 // The screen circle of a sphere of `sphereRadius` centred at `originWorld`, seen through
 // `view` (world → eye) and `projection` (eye → clip), in `viewport`. The centre is the
 // projected origin; the radius is the projected size of sphereRadius at the origin's depth

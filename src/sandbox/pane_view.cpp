@@ -392,7 +392,6 @@ std::vector<KeyDot> keyDots(const AppState& state, const Viewport& vp, double ce
     const std::size_t n = state.keys.size();
     if (n <= 2) return dots;
     const PaneCamera camera = paneCamera(state.eye, vp);
-    const Mat4 toClip = camera.projection * camera.view;
     Vec3 tip{0.0};
     tip[trailAxis(state)] = kTrailAxisLength;
     const double cell = std::max(cellPixels, 1.0);
@@ -403,9 +402,10 @@ std::vector<KeyDot> keyDots(const AppState& state, const Viewport& vp, double ce
     const std::size_t stride = (n + kMaxKeyDotKeys - 1) / kMaxKeyDotKeys;
     const auto dotOf = [&](std::size_t k) {
         const Rbt& key = state.keys[k];
-        const glm::dvec4 clip = toClip * glm::dvec4(key.t + rotate(key.r, tip), 1.0);
-        if (!(clip.w > 0.0)) return;  // at or behind the eye
-        const Vec2 pixel{vp.x + 0.5 * (clip.x / clip.w + 1.0) * vp.width, vp.y + 0.5 * (1.0 - clip.y / clip.w) * vp.height};
+        const std::optional<Vec2> seen =
+            windowPixel(camera.view * glm::dvec4(key.t + rotate(key.r, tip), 1.0), camera.projection, vp);
+        if (!seen) return;  // at or behind the eye
+        const Vec2 pixel = *seen;
         const double cx = (pixel.x - vp.x) / cell, cy = (pixel.y - vp.y) / cell;
         if (k != selected) {
             if (!(cx >= 0.0 && cy >= 0.0 && cx < static_cast<double>(columns) && cy < static_cast<double>(rows))) {

@@ -64,6 +64,17 @@ TEST(ScreenCircle, BehindTheEyeHasNone) {
     EXPECT_FALSE(screenCircle({0, 0, 5}, 1.0, view, proj, {0, 0, 100, 100}).has_value());
 }
 
+TEST(WindowPixel, APointInEyeCoordinatesLandsWhereTheScreenCircleCentreDoes) {
+    // The eye-space point (1, 0, −5) of the hand-computed perspective case: x = 560, y = 350.
+    const Mat4 proj = glm::perspective(kPi / 2, 800.0 / 600.0, 0.1, 100.0);
+    const auto p = windowPixel({1.0, 0.0, -5.0, 1.0}, proj, {100, 50, 800, 600});
+    ASSERT_TRUE(p.has_value());
+    EXPECT_NEAR(p->x, 560.0, 1e-12);
+    EXPECT_NEAR(p->y, 350.0, 1e-12);
+    EXPECT_FALSE(windowPixel({0.0, 0.0, 5.0, 1.0}, proj, {100, 50, 800, 600}).has_value()) << "behind the eye";
+    EXPECT_FALSE(windowPixel({0.0, 0.0, 0.0, 1.0}, proj, {100, 50, 800, 600}).has_value()) << "at the eye";
+}
+
 TEST(Lift, CentreIsStraightUp) {
     const ScreenCircle c{{400, 300}, 200};
     EXPECT_EQ(lift(c, {400, 300}), Vec3(0, 0, 1));
