@@ -317,31 +317,30 @@ TEST(QuatPowerReadout, AtARecordedKeysTimeItsAntipodeIsNamedWithTheTime) {
     EXPECT_EQ(r.antipode, "q(2.5 s) = −C: the same rotation as C");
 }
 
-TEST(PaneView, KeyDotsAreOneAKeyApartAndOneACellWhereAThousandKeysCrowd) {
-    const Viewport pane{0.0, 0.0, 600.0, 500.0};
-    AppState s = unevenlyTimedTurns();
-    EXPECT_EQ(keyDots(s, pane, 10.0).size(), 3u);  // apart: every key
-    // 5,000 keys on one small loop: one dot a 10-pixel cell, the selected key's among them.
+// `count` keys on one small loop of radius 0.3 about the origin, `selected` selected.
+AppState keysOnALoop(int count, std::size_t selected) {
+    AppState s;
     s.keys.clear();
-    s.keyTimes.clear();
-    for (int k = 0; k < 5000; ++k) {
-        const double a = 2.0 * std::numbers::pi * k / 5000.0;
+    for (int k = 0; k < count; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / count;
         s.keys.push_back(Rbt{{0.3 * std::cos(a), 0.0, 0.3 * std::sin(a)}, Quat::identity()});
     }
-    s.selectedKey = 1234;
+    s.selectedKey = selected;
+    return s;
+}
+
+TEST(PaneView, KeyDotsAreOneAKeyApartAndOneACellWhereAThousandKeysCrowd) {
+    const Viewport pane{0.0, 0.0, 600.0, 500.0};
+    EXPECT_EQ(keyDots(unevenlyTimedTurns(), pane, 10.0).size(), 3u);  // apart: every key
+    // 5,000 keys on one small loop: one dot a 10-pixel cell, the selected key's among them.
+    const AppState s = keysOnALoop(5000, 1234);
     const std::vector<KeyDot> dots = keyDots(s, pane, 10.0);
     EXPECT_LT(dots.size(), 200u);
     EXPECT_GT(dots.size(), 20u);
     EXPECT_EQ(std::count_if(dots.begin(), dots.end(), [](const KeyDot& d) { return d.selected && d.key == 1234; }), 1);
     // 100,000 keys on the same loop: every m-th projected, the same cells filled, the selected
     // key (off the stride) among them.
-    AppState many = s;
-    many.keys.clear();
-    for (int k = 0; k < 100000; ++k) {
-        const double a = 2.0 * std::numbers::pi * k / 100000.0;
-        many.keys.push_back(Rbt{{0.3 * std::cos(a), 0.0, 0.3 * std::sin(a)}, Quat::identity()});
-    }
-    many.selectedKey = 77777;
+    const AppState many = keysOnALoop(100000, 77777);
     const std::vector<KeyDot> manyDots = keyDots(many, pane, 10.0);
     EXPECT_NEAR(static_cast<double>(manyDots.size()), static_cast<double>(dots.size()), 0.1 * static_cast<double>(dots.size()));
     EXPECT_EQ(std::count_if(manyDots.begin(), manyDots.end(), [](const KeyDot& d) { return d.selected && d.key == 77777; }), 1);
