@@ -219,9 +219,14 @@ void drawInspector(sandbox::AppState& state, sandbox::KeyCurveCache& curveCache,
                 state.statusMessage = "reset keys, eye and α";
             }
             if (ImGui::Button("Reset eye")) state.eye = sandbox::AppState{}.eye;
+            // F's framing for a finger or a mouse: a recording opened on a phone starts from the
+            // default eye, its path partly out of view.
+            sameLineIfFits(buttonWidth("Frame all"));
+            if (ImGui::Button("Frame all")) state.eye = sandbox::framingEye(state);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("F: the eye backs off until every key is in view");
             // A host with a link to share (the web page): the address that carries the state.
             if (codec.copyLink) {
-                ImGui::SameLine();
+                sameLineIfFits(buttonWidth("Copy link"));
                 if (ImGui::Button("Copy link")) {
                     codec.copyLink(state);
                     state.statusMessage = "copied a link to this state";

@@ -47,6 +47,8 @@ bool beginPanel(const char* name, const Viewport& rect, ImGuiWindowFlags extra =
 void sameLineIfFits(float width);
 // The width of a checkbox or radio button with this label: its box, the inner spacing, the text.
 float toggleWidth(const char* label);
+// The width of a button with this label: the text and its frame padding on both sides.
+float buttonWidth(const char* label);
 
 // Rounds what would print as "-0.000" to 0, so signs shown are signs that matter.
 inline double shown(double v, double halfUlpOfFormat = 5e-4) {
