@@ -86,8 +86,19 @@ struct ActiveDrag {
     // kMaxPointerPathPoints): the overlay draws the path the drag took, which the arc from v0
     // to v1 is not (across the hemisphere's edge, v1 runs along the rim).
     std::vector<Vec3> pointerPath;
+    // Window pixels: a drag whose pointer never went further than kTapSlopPixels from its
+    // press is a tap (sandbox/input.h).
+    Vec2 pressPosition{0.0};
+    bool leftTapSlop = false;
 };
 inline constexpr std::size_t kMaxPointerPathPoints = 512;
+
+// The last tap in a pane (a press released within kTapSlopPixels of it) and the seconds
+// since: a second press within kDoubleTapSeconds and kDoubleTapPixels of it frames the keys.
+struct PaneTap {
+    Vec2 position{0.0};
+    double seconds = 0.0;
+};
 
 // The default eye: kDefaultEyeDistance from the world origin, raised by
 // kDefaultEyeElevationRadians and pitched down as much, so it looks at the origin (the
@@ -181,6 +192,7 @@ struct AppState {
     bool showHelp = false;
     // The timeline's marker held by the mouse (ui/timeline.cpp): dragging it reorders the keys.
     std::optional<std::size_t> timelineDrag;
+    std::optional<PaneTap> lastTap;  // sandbox::applyInput: a double tap frames the keys
     InspectorVisibility inspector = InspectorVisibility::Shown;
     // The one pane a narrow layout (a phone, a portrait tablet: sandbox/layout.h) shows, chosen by
     // its tabs (with showS3, the S³ tab); soloPane shows it alone at every width (the page's

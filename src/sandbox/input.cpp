@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <optional>
+#include <utility>
 
 namespace rotlab::sandbox {
 
@@ -110,6 +112,12 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
                 if (!state.s3Drag) beginS3Drag(state, layout.panes[paneIndex(*pane)], event.position);
                 return;
             }
+            const std::optional<PaneTap> tap = std::exchange(state.lastTap, std::nullopt);
+            if (tap && tap->seconds <= kDoubleTapSeconds &&
+                glm::length(event.position - tap->position) <= kDoubleTapPixels) {
+                state.eye = framingEye(state);
+                return;
+            }
             const std::optional<ScreenCircle> circle =
                 arcballCircle(state, layout.panes[paneIndex(*pane)]);
             if (!circle || !(circle->radius > 0.0)) return;  // the sphere is behind the eye
@@ -126,6 +134,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             drag.frame = state.frame;
             drag.constraintAxes = activeConstraintAxes(state, event.shift, event.ctrl);
             drag.pointerPath.push_back(drag.arcball.v0());
+            drag.pressPosition = event.position;
             state.lastDrag = lastDragOf(drag, Quat::identity());
             state.drag = drag;
             return;
@@ -134,6 +143,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             if (state.s3Drag) return moveS3Drag(state, event.position);
             if (!state.drag) return;
             ActiveDrag& drag = *state.drag;
+            if (glm::length(event.position - drag.pressPosition) > kTapSlopPixels) drag.leftTapSlop = true;
             drag.arcball.drag(event.position);
             recordPointerPath(drag);
             // Q is already renormalized by arcballRotation; the result's rotation is
@@ -157,6 +167,10 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             if (event.button == 0 && state.s3Drag) return endS3Drag(state);
             if (event.button != 0 || !state.drag) return;
             state.drag->arcball.end();
+            if (!state.drag->leftTapSlop &&
+                glm::length(event.position - state.drag->pressPosition) <= kTapSlopPixels) {
+                state.lastTap = PaneTap{state.drag->pressPosition, 0.0};
+            }
             state.drag.reset();
             return;
     }
@@ -178,6 +192,7 @@ float pixelRatio(const FrameInput& input) {
 
 void applyInput(AppState& state, const FrameInput& input, const Layout& layout) {
     advancePlayback(state, input.dtSeconds);
+    if (state.lastTap) state.lastTap->seconds += std::max(input.dtSeconds, 0.0);
     for (const MouseEvent& event : input.mouse) applyMouseEvent(state, layout, event);
     if (input.scrollY != 0.0) zoomEye(state, input.scrollY);
 }

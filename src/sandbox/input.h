@@ -25,7 +25,14 @@ void togglePlayback(AppState& state);
 // One arcball event against the layout: button-0 press in a pane begins a drag on the sphere's
 // circle for the state's target and frame; a move sets target = A Q A⁻¹ target₀ with
 // Q = [v0·v1, v0×v1] (or the eye's swapped order) and records lastDrag; release ends it.
+// A double tap (or double click) in a pane frames the keys as key F does (framingEye): its
+// second press begins no drag. Both taps are a press and release within kTapSlopPixels, the
+// second press within kDoubleTapSeconds (AppState::lastTap, aged by applyInput) and
+// kDoubleTapPixels of the first tap.
 void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& event);
+inline constexpr double kTapSlopPixels = 8.0;
+inline constexpr double kDoubleTapSeconds = 0.3;
+inline constexpr double kDoubleTapPixels = 24.0;
 
 // Scroll zooms: the eye moves toward (scroll > 0) or away from the world origin, its distance
 // multiplied by 0.9^clicks and clamped to [kMinEyeDistance, kMaxEyeDistance].

@@ -44,7 +44,7 @@ inline constexpr std::array<Shortcut, 23> kShortcuts = {{
     {"A / B / E", "arcball target: key A, key B, the eye"},
     {"K", "add a key at the current pose (3 or more: the timeline)"},
     {"Delete", "delete the selected key (while more than two)"},
-    {"F", "frame the whole trajectory (the eye fits every key)"},
+    {"F", "frame the whole trajectory (the eye fits every key); a double tap or click in a pane too"},
     {"W", "arcball frame: object-eye ↔ world-eye"},
     {"P", "quaternion pane: short way ↔ long way"},
     {"G", "Euler pane: gimbal rings on / off"},

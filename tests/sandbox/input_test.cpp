@@ -268,6 +268,69 @@ TEST(ArcballInput, AClickWithoutMotionLeavesTheKeysBitIdentical) {
     }
 }
 
+// A state whose keys lie far off to one side, so that framing them moves the eye.
+AppState farKeysState() {
+    AppState s = sampleState();
+    s.keys.push_back(Rbt{{12.0, 0.0, -4.0}, Quat::identity()});
+    return s;
+}
+
+FrameInput tapInput(Vec2 at, double dtSeconds) {
+    FrameInput input = dragInput({at});
+    input.dtSeconds = dtSeconds;
+    return input;
+}
+
+TEST(ArcballInput, ADoubleTapInAPaneFramesTheKeysAndTurnsNothing) {
+    AppState s = farKeysState();
+    const Viewport vp = quatPane(s);
+    const Vec2 pixel{vp.x + 0.55 * vp.width, vp.y + 0.45 * vp.height};
+    const AppState before = s;
+    applyInput(s, tapInput(pixel, 0.0));
+    EXPECT_EQ(s.eye.t, before.eye.t) << "one tap frames nothing";
+    applyInput(s, tapInput(pixel + Vec2{kDoubleTapPixels - 1.0, 0.0}, kDoubleTapSeconds - 0.05));
+    const Rbt framed = framingEye(before);
+    EXPECT_EQ(s.eye.t, framed.t);
+    EXPECT_EQ(s.eye.r, before.eye.r);
+    EXPECT_GT(glm::length(s.eye.t), glm::length(before.eye.t));
+    for (std::size_t k = 0; k < s.keys.size(); ++k) {
+        EXPECT_EQ(s.keys[k].r, before.keys[k].r);
+        EXPECT_EQ(s.keys[k].t, before.keys[k].t);
+    }
+    EXPECT_FALSE(s.drag) << "the second press begins no drag";
+    // A third tap right after is a first tap again, not a second double tap.
+    const Rbt afterDouble = s.eye;
+    applyInput(s, tapInput(pixel, 0.05));
+    EXPECT_EQ(s.eye.t, afterDouble.t);
+}
+
+TEST(ArcballInput, TapsTooFarApartInTimeOrPlaceOrADragBetweenFrameNothing) {
+    const AppState start = farKeysState();
+    const Viewport vp = quatPane(start);
+    const Vec2 pixel{vp.x + 0.55 * vp.width, vp.y + 0.45 * vp.height};
+    const auto eyeAfter = [&](const std::vector<FrameInput>& inputs) {
+        AppState s = start;
+        for (const FrameInput& input : inputs) applyInput(s, input);
+        return s.eye;
+    };
+    // Too late: the seconds add up over frames.
+    FrameInput idle;
+    idle.windowSize = kWindow;
+    idle.dtSeconds = 0.2;
+    EXPECT_EQ(eyeAfter({tapInput(pixel, 0.0), idle, tapInput(pixel, 0.2)}).t, start.eye.t);
+    // Too far.
+    EXPECT_EQ(eyeAfter({tapInput(pixel, 0.0), tapInput(pixel + Vec2{kDoubleTapPixels + 1.0, 0.0}, 0.1)}).t,
+              start.eye.t);
+    // The first "tap" went past the slop and came back: a drag, then a tap.
+    FrameInput dragAndBack = dragInput({pixel, pixel + Vec2{3.0 * kTapSlopPixels, 0.0}, pixel});
+    EXPECT_EQ(eyeAfter({dragAndBack, tapInput(pixel, 0.1)}).t, start.eye.t);
+    // A release further than the slop from its press.
+    EXPECT_EQ(eyeAfter({dragInput({pixel, pixel + Vec2{kTapSlopPixels + 1.0, 0.0}}), tapInput(pixel, 0.1)}).t,
+              start.eye.t);
+    // And the same taps close enough do frame, so the cases above are the only difference.
+    EXPECT_EQ(eyeAfter({tapInput(pixel, 0.0), tapInput(pixel, 0.1)}).t, framingEye(start).t);
+}
+
 TEST(ArcballInput, ADragBackToItsPressPixelRestoresTheKeyExactly) {
     AppState s = sampleState();
     const Rbt before = s.keys[1];

@@ -5,6 +5,7 @@
 #include "app/files/state_file.h"
 #include "sandbox/keyframes.h"
 #include "sandbox/layout.h"
+#include "sandbox/pane_view.h"
 #include "support/pixel_checks.h"
 #include "support/run_process.h"
 #include "support/temp_folder.h"
@@ -443,6 +444,35 @@ TEST(WindowKeys, ABadCsvRowExits2NamingItsLineBeforeAnyWindowOpens) {
     expectBadInput(runRotlab({"--keys", folder / "bad.csv"}), "bad.csv:3: t = 0 is before the t of line 2",
                    folder, {"bad.csv"});
     expectBadInput(runRotlab({"--fix-flips"}), "--fix-flips: only with --keys", folder, {"bad.csv"});
+}
+
+// A double click in a pane, replayed as a user makes it: the eye frames every key, as key F
+// frames them (sandbox::framingEye); the keys stay.
+TEST(CaptureKeys, ADoubleClickInAPaneFramesTheKeys) {
+    TempFolder folder;
+    writeFile(folder / "keys.csv", kFiveKeysCsv);
+    const auto run = [&](const std::vector<std::string>& extra) {
+        std::vector<std::string> args = {"capture", "-o", folder / "t.png", "--keys", folder / "keys.csv",
+                                         "--state-out", folder / "out.json"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const ProcessResult r = runRotlab(with(args, kMedium));
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return app::loadStateFile(folder / "out.json");
+    };
+    const sandbox::AppState before = run({});
+    const sandbox::Layout layout = sandbox::computeLayout({960.0, 540.0}, before);
+    const Viewport pane = layout.panes[sandbox::paneIndex(sandbox::PaneKind::EulerLerp)];
+    const std::string at = std::to_string(pane.x + 0.5 * pane.width) + " " + std::to_string(pane.y + 0.4 * pane.height);
+    // Frames 2 and 4 at the capture's 1/60 s a frame: 33 ms apart.
+    writeFile(folder / "in.txt", "0 left move " + at + "\n2 left press " + at + "\n2 left release " + at +
+                                     "\n4 left press " + at + "\n4 left release " + at + "\n");
+    const sandbox::AppState after = run({"--input", folder / "in.txt"});
+    const Rbt framed = sandbox::framingEye(before);
+    EXPECT_EQ(after.eye.t, framed.t);
+    EXPECT_EQ(after.eye.r, before.eye.r);
+    EXPECT_NE(after.eye.t, before.eye.t);
+    ASSERT_EQ(after.keys.size(), before.keys.size());
+    for (std::size_t k = 0; k < after.keys.size(); ++k) EXPECT_EQ(after.keys[k].r, before.keys[k].r);
 }
 
 // The timeline, clicked and dragged as a user does (capture replays the events into Dear ImGui
