@@ -185,9 +185,9 @@ test('at 1600x900, devicePixelRatio 1, the page shows the picture `rotlab captur
   assert.deepEqual(errors, []);
 });
 
-// Where the page's "Copy link" button sits at 1600x900, font 18 (beside "Reset eye", in the
-// inspector's State section).
-const copyLinkButtonRect = [1348, 851, 88, 32];
+// Where the page's "Copy link" button sits at 1600x900, font 18 (after "Reset eye" and
+// "Frame all", in the inspector's State section), with 3 px to spare on each side.
+const copyLinkButtonRect = [1440, 851, 88, 32];
 
 // The page's screenshot and the capture's PNG show one picture. Tolerance: SwiftShader and
 // llvmpipe rasterize triangle edges and line ends differently (which pixel centres a slanted
@@ -591,6 +591,32 @@ for (const device of devices) {
     await page.close();
   });
 }
+
+test('phone: a double tap in the pane frames the keys as key F does, and turns nothing', async () => {
+  const { page, errors, touch } = await openDevicePage(devices[0], stateHash(demoStateText));
+  const before = await waitForHashState(page, () => true, 'a state');
+  const [x, y, w, h] = await layoutRect(page, 'quat');
+  const at = [x + 0.5 * w, y + 0.4 * h];
+  for (let tap = 0; tap < 2; ++tap) {  // two taps 40 ms apart (a double tap: within 0.3 s)
+    await touch('touchStart', [at]);
+    await touch('touchEnd', []);
+    await sleep(40);
+  }
+  const moved = (s) => s.eye.t.some((v, i) => v !== before.eye.t[i]);
+  const tapped = await waitForHashState(page, moved, 'the eye moved');
+  assert.deepEqual(tapped.eye.q, before.eye.q, 'the eye keeps its turn');
+  assert.deepEqual(tapped.keys, before.keys, 'the keys stay');
+  assert.equal(await page.evaluate(() => window.mouseEventsSeen), 0, 'a touch made mouse events');
+  await page.close();
+  // Key F on the same state frames the same eye.
+  const keyed = await openDevicePage(devices[0], stateHash(demoStateText));
+  await keyed.page.keyboard.press('f');
+  const framed = await waitForHashState(keyed.page, moved, 'the eye framed by F');
+  assertClose(tapped.eye.t, framed.eye.t, 'the eye a double tap and F give');
+  assert.deepEqual(errors, []);
+  assert.deepEqual(keyed.errors, []);
+  await keyed.page.close();
+});
 
 test('phone: the tab strip takes a tap on a tab and a swipe to the next one', async () => {
   const { page, errors, touch } = await openDevicePage(devices[0], stateHash(demoStateText));
