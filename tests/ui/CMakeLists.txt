@@ -43,6 +43,8 @@ add_test(NAME ui_window_shift_drag_is_constrained_to_the_eye_axis
           $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_shortcuts_and_clipboard_copy_paste
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} keys $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
+add_test(NAME ui_window_double_click_in_a_pane_frames_the_keys
+  COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} doubleclick $<TARGET_FILE:rotlab> ${ROTLAB_WINDOW_WORK})
 add_test(NAME ui_window_twelve_font_changes_keep_every_panel_drawn
   COMMAND ${ROTLAB_XVFB} ${ROTLAB_WINDOW_TEST} fontkeys $<TARGET_FILE:rotlab>
           $<TARGET_FILE:ui_layout_probe> ${ROTLAB_WINDOW_WORK})
@@ -66,6 +68,7 @@ set_tests_properties(
   ui_window_shift_drag_is_constrained_to_the_eye_axis
   ui_window_at_200_percent_has_the_same_logical_layout_and_drag
   ui_window_shortcuts_and_clipboard_copy_paste ui_window_bad_state_exits_2_before_opening
+  ui_window_double_click_in_a_pane_frames_the_keys
   ui_window_twelve_font_changes_keep_every_panel_drawn
   ui_window_failed_state_out_replaces_no_screenshot
   ui_window_every_demo_opens_with_its_card_and_the_loaders_state
@@ -88,6 +91,7 @@ if(ROTLAB_SANITIZE)
     ui_window_shift_drag_is_constrained_to_the_eye_axis
     ui_window_at_200_percent_has_the_same_logical_layout_and_drag
     ui_window_shortcuts_and_clipboard_copy_paste
+    ui_window_double_click_in_a_pane_frames_the_keys
     ui_window_twelve_font_changes_keep_every_panel_drawn
     ui_window_failed_state_out_replaces_no_screenshot
     ui_window_every_demo_opens_with_its_card_and_the_loaders_state

@@ -8,6 +8,7 @@
                                                    at twice the pixels turns key B as at 100 %
   window_test.py shiftdrag  ROTLAB PROBE WORKDIR   a Shift-drag (xdotool) is constrained to the eye's y
   window_test.py keys       ROTLAB WORKDIR         shortcuts E, P and Ctrl+C / Ctrl+V through the clipboard
+  window_test.py doubleclick ROTLAB WORKDIR        a double click in a pane frames the keys as F does
   window_test.py fontkeys   ROTLAB PROBE WORKDIR   twelve font changes (+ and −): every panel still drawn
   window_test.py nodisplay  ROTLAB WORKDIR         no DISPLAY: one line suggesting capture, exit 1
   window_test.py badstate   ROTLAB WORKDIR         malformed --state: one line naming the field, exit 2
@@ -363,9 +364,10 @@ def test_shiftdrag(rotlab, probe_binary, workdir):
     check(close(got, expected) or close(got, [-c for c in expected]), "key B turned by R(E) Q R(E)⁻¹")
 
 
-def run_keys(rotlab, workdir, name, keys, screenshot=None):
-    """Opens the window on the default state, types `keys` (xdotool key names), quits with
-    Escape and returns the --state-out JSON (and writes the last frame to `screenshot`)."""
+def run_keys(rotlab, workdir, name, keys, screenshot=None, double_click=False):
+    """Opens the window on the default state, types `keys` (xdotool key names) or double-clicks
+    in a pane, quits with Escape and returns the --state-out JSON (and writes the last frame to
+    `screenshot`)."""
     state_path = os.path.join(workdir, name + "_state.json")
     out_path = os.path.join(workdir, name + "_state_out.json")
     if os.path.exists(out_path):
@@ -380,6 +382,10 @@ def run_keys(rotlab, workdir, name, keys, screenshot=None):
         time.sleep(1.0)
         xdotool("mousemove", "--window", wid, 5, 300)  # over a pane, not a widget
         xdotool("windowfocus", "--sync", wid)
+        if double_click:
+            time.sleep(0.3)
+            xdotool("click", "--repeat", 2, "--delay", 80, 1)
+            time.sleep(0.5)
         for key in keys:
             xdotool("key", key)
             time.sleep(0.3)
@@ -411,6 +417,19 @@ def test_keys(rotlab, workdir):
     # Ctrl+C copies the state (path short) to the clipboard, P changes it, Ctrl+V restores it.
     after = run_keys(rotlab, workdir, "copypaste", ["ctrl+c", "p", "ctrl+v"])
     check(after["path"] == "short", "Ctrl+C then P then Ctrl+V pastes back the copied state")
+
+
+def test_doubleclick(rotlab, workdir):
+    # A double click in a pane (real X clicks 80 ms apart) frames the keys as F does: the eye
+    # keeps its turn and backs off to 1.15 (1 + 0) / sin 14° from the keys at the origin; the
+    # keys do not move.
+    before = default_state(os.path.join(workdir, "doubleclick_before.json"))
+    after = run_keys(rotlab, workdir, "doubleclick", [], double_click=True)
+    distance = math.sqrt(sum(c * c for c in after["eye"]["t"]))
+    check(abs(distance - 1.15 / math.sin(math.radians(14.0))) < 1e-9,
+          "a double click frames the keys: the eye %.6f from them" % distance)
+    check(after["eye"]["q"] == before["eye"]["q"], "the eye keeps its turn: %r" % (after["eye"]["q"],))
+    check(after["keys"][1]["q"] == before["keys"]["b"]["q"], "key B did not turn: %r" % (after["keys"][1]["q"],))
 
 
 def test_fontkeys(rotlab, probe_binary, workdir):
@@ -595,6 +614,8 @@ def main():
         test_shiftdrag(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "keys":
         test_keys(sys.argv[2], sys.argv[3])
+    elif which == "doubleclick":
+        test_doubleclick(sys.argv[2], sys.argv[3])
     elif which == "fontkeys":
         test_fontkeys(sys.argv[2], sys.argv[3], sys.argv[4])
     elif which == "nodisplay":
