@@ -192,10 +192,11 @@ const copyLinkButtonRect = [1440, 851, 88, 32];
 // The page's screenshot and the capture's PNG show one picture. Tolerance: SwiftShader and
 // llvmpipe rasterize triangle edges and line ends differently (which pixel centres a slanted
 // edge covers) and round the lit faces' colours apart by a few levels, so a pixel counts as
-// different only past 24 levels (of 255) in some channel, and those may be at most 0.2% of the
-// picture (2880 pixels; measured: ~330, all on the cube's and the lines' edges). The text comes
-// from the same font atlas and the panels from the same layout, so one moved word (an 18 px
-// word is ~500 pixels, a line of numbers ~3000) or a shifted pane fails. The page's one extra
+// different only past 24 levels (of 255) in some channel, and those may be at most 0.07% of the
+// picture (1008 pixels; measured: 330–371, all on the cube's and the lines' edges). The text
+// comes from the same font atlas and the panels from the same layout, so a missing button (the
+// inspector's "Frame all": ~2000 pixels), a moved line of numbers (~3000) or a shifted pane
+// fails. The page's one extra
 // widget, the inspector's "Copy link" button, is left out by its rectangle (the toolbar's Demos
 // menu is in both: the page carries the demos too).
 function assertSamePicture(webPng, capturePng) {
@@ -215,7 +216,7 @@ function assertSamePicture(webPng, capturePng) {
   }
   const fraction = different / (1600 * 900);
   console.log(`pixels differing by > 24 levels: ${different} (${(100 * fraction).toFixed(3)}%), largest ${largest}`);
-  assert.ok(fraction <= 0.002, `${(100 * fraction).toFixed(3)}% of the pixels differ`);
+  assert.ok(fraction <= 0.0007, `${(100 * fraction).toFixed(3)}% of the pixels differ`);
 }
 
 test('#demo=NAME opens the demo: its state and card, the picture `rotlab capture --demo` makes', async () => {
