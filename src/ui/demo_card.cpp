@@ -68,7 +68,7 @@ void drawDemoCard(sandbox::AppState& state, const sandbox::Layout& layout, const
         const float box = ImGui::GetFrameHeight();
         const bool restart = !state.demo.empty() && static_cast<bool>(demos.load);
         const float restartWidth =
-            restart ? ImGui::CalcTextSize("Restart").x + 2.0f * style.FramePadding.x + style.ItemSpacing.x : 0.0f;
+            restart ? buttonWidth("Restart") + style.ItemSpacing.x : 0.0f;
         const float boxes = 2.0f * box + style.ItemSpacing.x + restartWidth;
         const bool titleUnderBoxes = wrap - boxes < kTitleBesideBoxesFonts * ImGui::GetFontSize();
         ImGui::SetCursorPos({start.x + wrap - boxes, start.y});

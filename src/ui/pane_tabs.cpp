@@ -35,7 +35,7 @@ void drawPaneTabs(sandbox::AppState& state, const sandbox::Layout& layout) {
             const PaneTab& tab = kPaneTabs[i];
             if (i > 0) ImGui::SameLine();
             const bool selected = state.shownPane == tab.pane && state.showS3 == tab.s3;
-            const bool fits = ImGui::CalcTextSize(tab.label).x + 2.0f * style.FramePadding.x <= width;
+            const bool fits = buttonWidth(tab.label) <= width;
             ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetColorU32(selected ? ImGuiCol_ButtonActive
                                                                                : ImGuiCol_FrameBg));
             ImGui::PushID(static_cast<int>(i));

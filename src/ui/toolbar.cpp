@@ -160,7 +160,7 @@ void drawGroup(sandbox::ToolbarGroup group, sandbox::AppState& state, const sand
 void drawFoldedToolbar(sandbox::AppState& state, const sandbox::Layout& layout, const sandbox::DemoLibrary& demos) {
     const ImGuiStyle& style = ImGui::GetStyle();
     const char* menu = "≡";
-    const float menuWidth = ImGui::CalcTextSize(menu).x + 2.0f * style.FramePadding.x;
+    const float menuWidth = buttonWidth(menu);
     // Play's label where the row has room for it and a slider of 12 font sizes, else ▶.
     const float font = ImGui::GetFontSize();
     const float room = ImGui::GetContentRegionAvail().x - menuWidth - 2.0f * style.ItemSpacing.x;
