@@ -2,6 +2,7 @@
 #include "math/enum_names.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace rotlab {
@@ -122,7 +123,12 @@ Quat pow(const Quat& q, double alpha) {
         sinH = sinA * ch - cosA * sh;  // sin(απ − αh)
     }
     // â sin(αθ/2) = v · sin(αθ/2)/|v|. As θ → 0 both shrink together; the quotient stays
-    // accurate for every s > 0 (it tends to α/|Q|), so no small-angle branch is needed.
+    // accurate for every normal s > 0 (it tends to α/|Q|), so no small-angle branch is needed.
+    // A subnormal |v| the long way (w < 0, θ ≈ 2π) keeps sin(αθ/2) large and 1/|v| would
+    // overflow: there the axis v/|v| is formed first.
+    if (s < std::numeric_limits<double>::min()) {
+        return {cosH, sinH * (q.x / s), sinH * (q.y / s), sinH * (q.z / s)};
+    }
     const double k = sinH / s;
     return {cosH, k * q.x, k * q.y, k * q.z};
 }
@@ -142,7 +148,10 @@ Quat quatLog(const Quat& q) {
         // No axis: log [1, 0] = 0; −1 is a full turn about an axis nobody chose, x as in pow.
         return q.w >= 0.0 ? Quat{0.0, 0.0, 0.0, 0.0} : Quat{0.0, std::numbers::pi, 0.0, 0.0};
     }
-    const double k = halfAngleOf(s, q.w) / s;  // θ/2 / |v|: tends to 1/w as θ → 0, no branch
+    const double h = halfAngleOf(s, q.w);
+    // A subnormal |v| with w < 0 (θ/2 ≈ π): h/|v| would overflow, so the axis comes first.
+    if (s < std::numeric_limits<double>::min()) return {0.0, h * (q.x / s), h * (q.y / s), h * (q.z / s)};
+    const double k = h / s;  // θ/2 / |v|: tends to 1/w as θ → 0, no branch
     return {0.0, k * q.x, k * q.y, k * q.z};
 }
 

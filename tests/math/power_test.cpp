@@ -216,6 +216,24 @@ TEST(Pow, NoNanAndFullAccuracyNearIdentity) {
     }
 }
 
+TEST(Pow, ASubnormalAxisTheLongWayIsAFiniteTurnAboutIt) {
+    // Q = [−1, ŷ s] with s subnormal: θ ≈ 2π about ŷ, a turn with a defined axis whose
+    // sin(αθ/2) stays large while 1/|v| overflows. Q^α = [cos απ, ŷ sin απ] to rounding, and the
+    // other key [1, ŷ s] taken the long way is its antipode's power: about −ŷ.
+    for (double s : {5e-323, 1e-310, 2e-308}) {
+        for (double alpha : {0.3, 0.5, 1.0, 1.5, -0.7}) {
+            const Quat direct = pow(Quat{-1.0, 0.0, s, 0.0}, alpha);
+            const Quat longWay = pow(Quat{1.0, 0.0, s, 0.0}, alpha, PowerPath::Long);
+            const double c = std::cos(alpha * kPi), si = std::sin(alpha * kPi);
+            ASSERT_TRUE(isFinite(direct) && isFinite(longWay)) << "s " << s << " alpha " << alpha;
+            EXPECT_LE(maxDiff(direct, Quat{c, 0.0, si, 0.0}), kFewUlps) << "s " << s << " alpha " << alpha;
+            EXPECT_LE(maxDiff(longWay, Quat{c, 0.0, -si, 0.0}), kFewUlps) << "s " << s << " alpha " << alpha;
+            EXPECT_NEAR(norm(direct), 1.0, 4e-16);
+        }
+    }
+    EXPECT_LE(maxDiff(quatLog(Quat{-1.0, 0.0, 5e-323, 0.0}), Quat{0.0, 0.0, kPi, 0.0}), kFewUlps);
+}
+
 TEST(Pow, NoNanAndAccurateNearHalfTurn) {
     // θ = π − 1e-9: w ≈ 5e-10. Short keeps it, long negates it; both finite and on formula.
     const Vec3 axis = glm::normalize(Vec3{2, 1, -1});
