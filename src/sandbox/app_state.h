@@ -90,6 +90,9 @@ struct ActiveDrag {
     // press is a tap (sandbox/input.h).
     Vec2 pressPosition{0.0};
     bool leftTapSlop = false;
+    // The last drag before this press: a double tap frames the keys and puts it back, so its
+    // two taps leave no zero-length drag in the inspector.
+    std::optional<LastDrag> lastDragBefore;
 };
 inline constexpr std::size_t kMaxPointerPathPoints = 512;
 
@@ -98,6 +101,7 @@ inline constexpr std::size_t kMaxPointerPathPoints = 512;
 struct PaneTap {
     Vec2 position{0.0};
     double seconds = 0.0;
+    std::optional<LastDrag> lastDragBefore;  // the tap's drag's ActiveDrag::lastDragBefore
 };
 
 // The default eye: kDefaultEyeDistance from the world origin, raised by

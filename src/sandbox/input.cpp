@@ -116,6 +116,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             if (tap && tap->seconds <= kDoubleTapSeconds &&
                 glm::length(event.position - tap->position) <= kDoubleTapPixels) {
                 state.eye = framingEye(state);
+                state.lastDrag = tap->lastDragBefore;
                 return;
             }
             const std::optional<ScreenCircle> circle =
@@ -135,6 +136,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             drag.constraintAxes = activeConstraintAxes(state, event.shift, event.ctrl);
             drag.pointerPath.push_back(drag.arcball.v0());
             drag.pressPosition = event.position;
+            drag.lastDragBefore = state.lastDrag;
             state.lastDrag = lastDragOf(drag, Quat::identity());
             state.drag = drag;
             return;
@@ -169,7 +171,7 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
             state.drag->arcball.end();
             if (!state.drag->leftTapSlop &&
                 glm::length(event.position - state.drag->pressPosition) <= kTapSlopPixels) {
-                state.lastTap = PaneTap{state.drag->pressPosition, 0.0};
+                state.lastTap = PaneTap{state.drag->pressPosition, 0.0, state.drag->lastDragBefore};
             }
             state.drag.reset();
             return;

@@ -26,7 +26,7 @@ void togglePlayback(AppState& state);
 // circle for the state's target and frame; a move sets target = A Q A⁻¹ target₀ with
 // Q = [v0·v1, v0×v1] (or the eye's swapped order) and records lastDrag; release ends it.
 // A double tap (or double click) in a pane frames the keys as key F does (framingEye): its
-// second press begins no drag. Both taps are a press and release within kTapSlopPixels, the
+// second press begins no drag, and lastDrag is again the one before the first tap. Both taps are a press and release within kTapSlopPixels, the
 // second press within kDoubleTapSeconds (AppState::lastTap, aged by applyInput) and
 // kDoubleTapPixels of the first tap.
 void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& event);

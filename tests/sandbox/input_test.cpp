@@ -285,9 +285,14 @@ TEST(ArcballInput, ADoubleTapInAPaneFramesTheKeysAndTurnsNothing) {
     AppState s = farKeysState();
     const Viewport vp = quatPane(s);
     const Vec2 pixel{vp.x + 0.55 * vp.width, vp.y + 0.45 * vp.height};
+    applyInput(s, dragInput({pixel, pixel + Vec2{40.0, 10.0}}));  // a real drag first
+    ASSERT_TRUE(s.lastDrag);
+    const LastDrag realDrag = *s.lastDrag;
     const AppState before = s;
-    applyInput(s, tapInput(pixel, 0.0));
+    applyInput(s, tapInput(pixel, 0.5));
     EXPECT_EQ(s.eye.t, before.eye.t) << "one tap frames nothing";
+    ASSERT_TRUE(s.lastDrag);
+    EXPECT_EQ(s.lastDrag->quat, Quat::identity()) << "a tap is a zero-length drag";
     applyInput(s, tapInput(pixel + Vec2{kDoubleTapPixels - 1.0, 0.0}, kDoubleTapSeconds - 0.05));
     const Rbt framed = framingEye(before);
     EXPECT_EQ(s.eye.t, framed.t);
@@ -298,6 +303,9 @@ TEST(ArcballInput, ADoubleTapInAPaneFramesTheKeysAndTurnsNothing) {
         EXPECT_EQ(s.keys[k].t, before.keys[k].t);
     }
     EXPECT_FALSE(s.drag) << "the second press begins no drag";
+    ASSERT_TRUE(s.lastDrag);
+    EXPECT_EQ(s.lastDrag->quat, realDrag.quat) << "the drag before the taps is the last one again";
+    EXPECT_EQ(s.lastDrag->v0, realDrag.v0);
     // A third tap right after is a first tap again, not a second double tap.
     const Rbt afterDouble = s.eye;
     applyInput(s, tapInput(pixel, 0.05));
