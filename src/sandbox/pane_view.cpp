@@ -118,10 +118,10 @@ AxisConstraint dragConstraint(const AppState& state, bool shift, bool ctrl) {
 }
 
 Rbt framingEye(const AppState& state) {
-    Vec3 lo{0.0}, hi{0.0};
-    for (std::size_t k = 0; k < state.keys.size(); ++k) {
-        lo = k == 0 ? state.keys[k].t : glm::min(lo, state.keys[k].t);
-        hi = k == 0 ? state.keys[k].t : glm::max(hi, state.keys[k].t);
+    Vec3 lo = state.keys.front().t, hi = lo;  // a state holds at least two keys
+    for (const Rbt& key : state.keys) {
+        lo = glm::min(lo, key.t);
+        hi = glm::max(hi, key.t);
     }
     const Vec3 centre = 0.5 * (lo + hi);
     double radius = 0.0;
