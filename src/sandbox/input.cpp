@@ -181,8 +181,10 @@ void applyMouseEvent(AppState& state, const Layout& layout, const MouseEvent& ev
 void zoomEye(AppState& state, double clicks) {
     const double distance = glm::length(state.eye.t);
     if (!(distance > 0.0) || !std::isfinite(clicks)) return;
-    const double wanted =
-        std::clamp(distance * std::pow(0.9, clicks), kMinEyeDistance, kMaxEyeDistance);
+    // An eye already past a bound (F framing a recording metres across, a state file's eye)
+    // is not pulled across the range by a scroll: the bound holds only what the scroll moves.
+    const double wanted = std::clamp(distance * std::pow(0.9, clicks), std::min(kMinEyeDistance, distance),
+                                     std::max(kMaxEyeDistance, distance));
     state.eye.t *= wanted / distance;
 }
 

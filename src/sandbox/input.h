@@ -35,7 +35,8 @@ inline constexpr double kDoubleTapSeconds = 0.3;
 inline constexpr double kDoubleTapPixels = 24.0;
 
 // Scroll zooms: the eye moves toward (scroll > 0) or away from the world origin, its distance
-// multiplied by 0.9^clicks and clamped to [kMinEyeDistance, kMaxEyeDistance].
+// multiplied by 0.9^clicks and clamped to [kMinEyeDistance, kMaxEyeDistance]; an eye already
+// outside that range (key F's framing can put it there) only moves back toward it.
 inline constexpr double kMinEyeDistance = 1.5;
 inline constexpr double kMaxEyeDistance = 60.0;
 void zoomEye(AppState& state, double scrollClicks);

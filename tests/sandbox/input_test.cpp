@@ -560,6 +560,26 @@ TEST(Zoom, ScrollUpMovesTheEyeTowardTheOriginAndIsClamped) {
     EXPECT_NEAR(glm::length(s.eye.t), kMaxEyeDistance, 1e-12);
 }
 
+TEST(Zoom, AnEyeOutsideTheRangeIsNotPulledAcrossItByAScroll) {
+    // F frames a recording metres across from further than kMaxEyeDistance: a scroll out then
+    // leaves it there (the clamp used to jump it in to the bound), a scroll in moves it in by 0.9.
+    AppState s;
+    s.keys[1].t = {200.0, 0.0, 0.0};
+    s.eye = framingEye(s);
+    const double framed = glm::length(s.eye.t);
+    ASSERT_GT(framed, kMaxEyeDistance);
+    zoomEye(s, -1.0);
+    EXPECT_EQ(glm::length(s.eye.t), framed);
+    zoomEye(s, 1.0);
+    EXPECT_NEAR(glm::length(s.eye.t), 0.9 * framed, 1e-9 * framed);
+    // Near the other bound alike: an eye closer than kMinEyeDistance stays on a scroll in.
+    s.eye.t = {0.0, 0.0, 1.0};
+    zoomEye(s, 1.0);
+    EXPECT_EQ(glm::length(s.eye.t), 1.0);
+    zoomEye(s, -1.0);
+    EXPECT_NEAR(glm::length(s.eye.t), 1.0 / 0.9, 1e-12);
+}
+
 }  // namespace
 }  // namespace rotlab::sandbox
 
